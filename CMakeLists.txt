@@ -1,0 +1,45 @@
+cmake_minimum_required(VERSION 3.25)
+project(cg_workbench VERSION 0.1 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+
+option(CGW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(CGW_WERROR "Treat warnings as errors" ON)
+
+add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
+# g++ 12 at -O3 reports std::string concatenations as overlapping memcpy (GCC bug 105329).
+add_compile_options(-Wno-restrict)
+if(CGW_WERROR)
+  add_compile_options(-Werror)
+endif()
+if(CGW_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+# --- Dependencies: Debian 12 packages only, nothing vendored or downloaded. ---
+find_package(PkgConfig REQUIRED)
+find_package(glm REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(tinyobjloader REQUIRED)
+find_package(GTest REQUIRED)
+find_package(benchmark REQUIRED)
+find_package(glfw3 REQUIRED)
+# Debian 12's OpenImageIOConfig.cmake names /usr/include/opencv4, which is not installed;
+# its pkg-config file works.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+add_subdirectory(core)
+add_subdirectory(workbench)
+
+enable_testing()
+add_subdirectory(tests)

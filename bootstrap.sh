@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Sets up a fresh Debian 12 machine for CG Workbench and runs one job:
+#   ./bootstrap.sh compare   install what is missing, build (Release), run the side-by-side
+#                            comparison of every visibility algorithm on scenes/default.json -> out/
+#   ./bootstrap.sh test      install what is missing, build, run the whole test suite (ctest),
+#                            then build and run it again under AddressSanitizer + UBSan
+set -euo pipefail
+cd "$(dirname "$0")"
+
+job="${1:-}"
+case "$job" in
+  compare|test) ;;
+  *) echo "usage: $0 compare|test" >&2; exit 2 ;;
+esac
+
+packages=(cmake ninja-build g++ pkg-config
+          libglfw3-dev libosmesa6-dev libimgui-dev libglm-dev libopenimageio-dev
+          libgtest-dev libbenchmark-dev nlohmann-json3-dev libtinyobjloader-dev)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "== installing: ${missing[*]}"
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  $sudo apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi
+
+jobs=$(nproc)
+build() {  # $1 = preset
+  cmake --preset "$1" -G Ninja > /dev/null
+  cmake --build --preset "$1" -j "$jobs"
+}
+
+build release
+if [ "$job" = compare ]; then
+  exec build/bin/workbench compare --scene scenes/default.json --out out
+fi
+
+echo "== tests (Release)"
+ctest --preset release -j "$jobs"
+echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
+build asan
+ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+  ctest --preset asan -j "$jobs"

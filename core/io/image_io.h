@@ -1,0 +1,26 @@
+// Writing (and reading back, for tests and tools) the workbench's image files through
+// OpenImageIO. Failures throw std::runtime_error naming the file.
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <vector>
+
+#include "io/image.h"
+
+namespace cgw {
+
+void write_png(const std::filesystem::path& path, const Image8& image);
+Image8 read_png(const std::filesystem::path& path);
+
+// One 32-bit unsigned integer channel (polygon ids), e.g. a TIFF.
+void write_uint32_image(const std::filesystem::path& path, int width, int height,
+                        const std::vector<std::uint32_t>& values);
+std::vector<std::uint32_t> read_uint32_image(const std::filesystem::path& path, int& width,
+                                             int& height);
+
+// One float channel (depth), e.g. an OpenEXR file.
+void write_float_image(const std::filesystem::path& path, int width, int height,
+                       const std::vector<float>& values);
+
+}  // namespace cgw

@@ -1,0 +1,128 @@
+#include "pipeline/screen_scene.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+#include "pipeline/clip.h"
+
+namespace cgw {
+namespace {
+
+// Newell's method: a robust normal for a planar polygon (any vertex order, concave too).
+glm::dvec3 newell_normal(const std::vector<glm::dvec3>& v) {
+  glm::dvec3 n{0.0};
+  for (std::size_t k = 0; k < v.size(); ++k) {
+    const glm::dvec3& a = v[k];
+    const glm::dvec3& b = v[(k + 1) % v.size()];
+    n.x += (a.y - b.y) * (a.z + b.z);
+    n.y += (a.z - b.z) * (a.x + b.x);
+    n.z += (a.x - b.x) * (a.y + b.y);
+  }
+  return n;
+}
+
+DepthPlane depth_plane_from_eye_plane(const ViewTransform& vt, const glm::dvec3& n, double d) {
+  const double w = vt.width, h = vt.height;
+  const double hw = vt.half_width, hh = vt.half_height;
+  const double near = vt.camera.near, far = vt.camera.far;
+  if (vt.camera.projection == Projection::perspective) {
+    // u = 1/s = dot(n, r(x, y)) / d with r = (x_ndc hw, y_ndc hh, -1); z_w = far (1 - near u) / (far - near).
+    const double k = far * near / (far - near);
+    const double ux = 2.0 * n.x * hw / w / d;
+    const double uy = -2.0 * n.y * hh / h / d;
+    const double u0 = (-n.x * hw + n.y * hh - n.z) / d;
+    return {-k * ux, -k * uy, far / (far - near) - k * u0};
+  }
+  // s = (n.x x_e + n.y y_e - d) / n.z with x_e = x_ndc hw, y_e = y_ndc hh; z_w = (s - near)/(far - near).
+  const double inv = 1.0 / (n.z * (far - near));
+  const double sx = 2.0 * n.x * hw / w;
+  const double sy = -2.0 * n.y * hh / h;
+  const double s0 = -n.x * hw + n.y * hh - d;
+  return {sx * inv, sy * inv, s0 * inv - near / (far - near)};
+}
+
+bool plane_is_edge_on(const ViewTransform& vt, const glm::dvec3& n, double d) {
+  // Perspective: the plane passes through the eye. Orthographic: it contains the view direction.
+  return vt.camera.projection == Projection::perspective ? d == 0.0 : n.z == 0.0;
+}
+
+std::int64_t twice_area(const std::vector<FixedPoint>& p) {
+  std::int64_t a = 0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const FixedPoint& u = p[k];
+    const FixedPoint& v = p[(k + 1) % p.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return a;
+}
+
+int clamp_to(double v, int lo, int hi) {
+  return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi)));
+}
+
+}  // namespace
+
+ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
+  ScreenScene out;
+  out.view = make_view_transform(scene.camera, width, height);
+  const ViewTransform& vt = out.view;
+  out.counts.polygons_in = scene.polygons.size();
+  out.polygons.reserve(scene.polygons.size());
+
+  std::vector<glm::dvec3> eye;
+  std::vector<glm::dvec4> clip;
+  for (const Polygon& poly : scene.polygons) {
+    eye.clear();
+    clip.clear();
+    for (const glm::dvec3& p : poly.vertices) {
+      const glm::dvec4 e = vt.view * glm::dvec4(p, 1.0);
+      eye.emplace_back(e);
+      clip.push_back(vt.projection * e);
+    }
+    const ClipOutcome outcome = clip_polygon(clip);
+    if (outcome == ClipOutcome::outside) {
+      ++out.counts.polygons_outside;
+      continue;
+    }
+    ScreenPolygon sp;
+    sp.id = poly.id;
+    sp.clipped = outcome == ClipOutcome::clipped;
+    const glm::dvec3 raw_normal = newell_normal(eye);
+    sp.eye_normal = raw_normal / glm::length(raw_normal);
+    glm::dvec3 centroid{0.0};
+    for (const glm::dvec3& e : eye) centroid += e;
+    centroid /= static_cast<double>(eye.size());
+    sp.eye_offset = glm::dot(sp.eye_normal, centroid);
+
+    sp.z_min = std::numeric_limits<double>::infinity();
+    sp.z_max = -sp.z_min;
+    double x_lo = sp.z_min, y_lo = sp.z_min, x_hi = sp.z_max, y_hi = sp.z_max;
+    for (const glm::dvec4& c : clip) {
+      const glm::dvec3 win = clip_to_window(vt, c);
+      sp.window.push_back(win);
+      sp.fixed.push_back(snap_to_grid(win.x, win.y));
+      sp.z_min = std::min(sp.z_min, win.z);
+      sp.z_max = std::max(sp.z_max, win.z);
+      x_lo = std::min(x_lo, win.x), x_hi = std::max(x_hi, win.x);
+      y_lo = std::min(y_lo, win.y), y_hi = std::max(y_hi, win.y);
+    }
+    sp.twice_signed_area = twice_area(sp.fixed);
+    if (sp.twice_signed_area == 0 || plane_is_edge_on(vt, sp.eye_normal, sp.eye_offset)) {
+      ++out.counts.polygons_degenerate;
+      continue;
+    }
+    if (sp.clipped) ++out.counts.polygons_clipped;
+    sp.edges = make_raster_edges(sp.fixed);
+    sp.depth = depth_plane_from_eye_plane(vt, sp.eye_normal, sp.eye_offset);
+    // Sample centres i + 0.5 inside [x_lo, x_hi]; one pixel of slack covers the snapping.
+    sp.col_begin = clamp_to(std::floor(x_lo) - 1, 0, width);
+    sp.col_end = clamp_to(std::ceil(x_hi) + 1, 0, width);
+    sp.row_begin = clamp_to(std::floor(y_lo) - 1, 0, height);
+    sp.row_end = clamp_to(std::ceil(y_hi) + 1, 0, height);
+    out.polygons.push_back(std::move(sp));
+  }
+  return out;
+}
+
+}  // namespace cgw

@@ -1,0 +1,66 @@
+// The view pipeline shared by all algorithms:
+//  1. world -> eye space (camera),
+//  2. eye -> clip space (perspective becomes parallel: the canonical view volume),
+//  3. clip against the view volume in homogeneous coordinates (near plane included),
+//  4. divide and map to the window; snap to the sampling grid (raster/sampling.h).
+// Each polygon keeps its id through all of it. The depth of a polygon at any window point comes
+// from its plane (exact, the same for every algorithm), not from interpolating clipped vertices.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "pipeline/view_transform.h"
+#include "raster/sampling.h"
+#include "scene/scene.h"
+
+namespace cgw {
+
+// Window depth as an affine function of window position: z_w(x, y) = dzdx x + dzdy y + z0.
+// (1/w is affine in window space for a plane, and z_w is affine in 1/w.)
+struct DepthPlane {
+  double dzdx = 0.0;
+  double dzdy = 0.0;
+  double z0 = 0.0;
+  double at(double x, double y) const { return dzdx * x + dzdy * y + z0; }
+  double at_pixel_centre(int i, int j) const { return at(i + 0.5, j + 0.5); }
+};
+
+struct ScreenPolygon {
+  PolygonId id = kBackgroundId;
+  std::vector<glm::dvec3> window;       // clipped vertices: window x, y (pixels) and z_w
+  std::vector<FixedPoint> fixed;        // the same x, y snapped to the sampling grid
+  std::vector<RasterEdge> edges;        // non-horizontal edges of `fixed`
+  DepthPlane depth;
+  glm::dvec3 eye_normal{0.0};           // plane in eye space: dot(eye_normal, P) = eye_offset
+  double eye_offset = 0.0;
+  std::int64_t twice_signed_area = 0;   // on the fixed grid, y down; > 0 is clockwise on screen
+  bool clipped = false;                 // cut by the view volume
+  // Conservative pixel bounds of possibly covered samples, clamped to the image: [begin, end).
+  int col_begin = 0, col_end = 0, row_begin = 0, row_end = 0;
+  double z_min = 0.0, z_max = 0.0;      // window depth range over the clipped vertices
+};
+
+struct PipelineCounts {
+  std::uint64_t polygons_in = 0;        // polygons in the scene
+  std::uint64_t polygons_clipped = 0;   // cut by a view-volume plane (and kept)
+  std::uint64_t polygons_outside = 0;   // wholly outside the view volume
+  std::uint64_t polygons_degenerate = 0;  // no area left on the sampling grid (edge-on, tiny)
+};
+
+struct ScreenScene {
+  ViewTransform view;
+  std::vector<ScreenPolygon> polygons;  // in id order
+  PipelineCounts counts;
+  int width() const { return view.width; }
+  int height() const { return view.height; }
+};
+
+ScreenScene build_screen_scene(const Scene& scene, int width, int height);
+inline ScreenScene build_screen_scene(const Scene& scene) {
+  return build_screen_scene(scene, scene.image.width, scene.image.height);
+}
+
+}  // namespace cgw

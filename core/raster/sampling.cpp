@@ -1,0 +1,77 @@
+#include "raster/sampling.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cgw {
+namespace {
+
+// floor(a / b) for b > 0.
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  if ((a % b != 0) && (a < 0)) --q;
+  return q;
+}
+
+std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
+
+}  // namespace
+
+FixedPoint snap_to_grid(double x, double y) {
+  const double s = static_cast<double>(kSubpixelSteps);
+  return {static_cast<std::int64_t>(std::llround(x * s)),
+          static_cast<std::int64_t>(std::llround(y * s))};
+}
+
+std::int64_t RasterEdge::first_pixel_right_of(std::int64_t row_y) const {
+  // The edge crosses the row at x_c = top.x + (row_y - top.y) * dx / dy (fixed point).
+  // Sample i is at or right of it when (i * S + S/2) * dy >= top.x * dy + (row_y - top.y) * dx.
+  const std::int64_t dy = bottom.y - top.y;
+  const std::int64_t dx = bottom.x - top.x;
+  const std::int64_t crossing_times_dy = top.x * dy + (row_y - top.y) * dx;
+  return ceil_div(crossing_times_dy - (kSubpixelSteps / 2) * dy, kSubpixelSteps * dy);
+}
+
+double RasterEdge::crossing_x(std::int64_t row_y) const {
+  const double t = static_cast<double>(row_y - top.y) / static_cast<double>(bottom.y - top.y);
+  return to_pixels(top.x) + t * to_pixels(bottom.x - top.x);
+}
+
+std::vector<RasterEdge> make_raster_edges(const std::vector<FixedPoint>& polygon) {
+  std::vector<RasterEdge> edges;
+  edges.reserve(polygon.size());
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const FixedPoint& a = polygon[k];
+    const FixedPoint& b = polygon[(k + 1) % polygon.size()];
+    if (a.y == b.y) continue;
+    edges.push_back(a.y < b.y ? RasterEdge{a, b} : RasterEdge{b, a});
+  }
+  return edges;
+}
+
+bool covers_sample(const std::vector<RasterEdge>& edges, int i, int j) {
+  const std::int64_t row_y = sample_row_y(j);
+  bool inside = false;
+  for (const RasterEdge& e : edges) {
+    if (e.spans_row(row_y) && i < e.first_pixel_right_of(row_y)) inside = !inside;
+  }
+  return inside;
+}
+
+void covered_spans(const std::vector<RasterEdge>& edges, int j, int width,
+                   std::vector<PixelSpan>& spans, std::vector<std::int64_t>& scratch) {
+  const std::int64_t row_y = sample_row_y(j);
+  scratch.clear();
+  for (const RasterEdge& e : edges) {
+    if (e.spans_row(row_y)) scratch.push_back(e.first_pixel_right_of(row_y));
+  }
+  std::sort(scratch.begin(), scratch.end());
+  // Even-odd: the samples between the 1st and 2nd crossing, 3rd and 4th, ... are inside.
+  for (std::size_t k = 0; k + 1 < scratch.size(); k += 2) {
+    const std::int64_t begin = std::max<std::int64_t>(scratch[k], 0);
+    const std::int64_t end = std::min<std::int64_t>(scratch[k + 1], width);
+    if (begin < end) spans.push_back({static_cast<int>(begin), static_cast<int>(end)});
+  }
+}
+
+}  // namespace cgw

@@ -1,0 +1,110 @@
+// Loading a scene file, in the order the checks happen:
+//   1. read the file (size checked first)            bounded_file.cpp
+//   2. parse JSON, keeping key order                  json_document.cpp
+//   3. check top-level keys, then read each section in file order
+//        image, camera                                view_reader.cpp
+//        polygons                                     polygon_reader.cpp
+//        meshes (expanded into polygons)              mesh_reader.cpp, obj_import.cpp
+//   4. check each polygon, number and colour them     polygon_collector.cpp
+#include "scene/scene_loader.h"
+
+#include <algorithm>
+#include <array>
+#include <string_view>
+
+#include "scene/bounded_file.h"
+#include "scene/json_document.h"
+#include "scene/json_reader.h"
+#include "scene/polygon_collector.h"
+#include "scene/scene_sections.h"
+
+namespace cgw {
+
+namespace {
+using scene_io::Json;
+
+constexpr std::string_view kDescription = "description";
+constexpr std::string_view kImage = "image";
+constexpr std::string_view kCamera = "camera";
+constexpr std::string_view kPolygons = "polygons";
+constexpr std::string_view kMeshes = "meshes";
+// Sections later versions will read. Accepting them now lets newer files load in this version,
+// with a warning that their content has no effect.
+constexpr std::string_view kTextures = "textures";
+constexpr std::string_view kMaterials = "materials";
+constexpr std::string_view kLights = "lights";
+constexpr std::array<std::string_view, 3> kReservedKeys = {kTextures, kMaterials, kLights};
+constexpr std::array<std::string_view, 8> kTopLevelKeys = {
+    kDescription, kImage, kCamera, kPolygons, kMeshes, kTextures, kMaterials, kLights};
+
+bool is_reserved(std::string_view key) {
+  return std::find(kReservedKeys.begin(), kReservedKeys.end(), key) != kReservedKeys.end();
+}
+
+std::string error_text(const std::string& file, const std::string& location,
+                       const std::string& message) {
+  return location.empty() ? file + ": " + message : file + ": " + location + ": " + message;
+}
+
+Scene read_document(const Json& document, const std::string& source,
+                    const std::filesystem::path& base_dir, const SceneLimits& limits) {
+  const scene_io::JsonReader reader(source, limits.max_abs_coordinate);
+  if (!document.is_object()) {
+    reader.fail(
+        "", "expected the scene to be a JSON object { ... }, got " + scene_io::describe(document));
+  }
+  reader.expect_object(document, "", kTopLevelKeys);
+
+  Scene scene;
+  scene.source = source;
+  scene_io::PolygonCollector collector(reader, limits, scene.warnings);
+  // File order matters: polygons and meshes get their ids in the order they are written.
+  for (const auto& member : document.items()) {
+    const std::string& key = member.key();
+    const Json& value = member.value();
+    if (key == kDescription) {
+      scene.description = reader.string(value, key);
+    } else if (key == kImage) {
+      scene.image = scene_io::read_image(reader, value, limits);
+    } else if (key == kCamera) {
+      scene.camera = scene_io::read_camera(reader, value);
+    } else if (key == kPolygons) {
+      scene_io::read_polygons(reader, value, collector);
+    } else if (key == kMeshes) {
+      scene_io::read_meshes(reader, value, base_dir, limits, collector);
+    } else if (is_reserved(key)) {
+      collector.warn(key +
+                     ": reserved for a later version of the scene format; ignored in this "
+                     "version");
+    }
+  }
+  collector.finish(scene);
+  return scene;
+}
+}  // namespace
+
+SceneError::SceneError(std::string file, std::string location, std::string message)
+    : std::runtime_error(error_text(file, location, message)),
+      file_(std::move(file)),
+      location_(std::move(location)),
+      message_(std::move(message)) {}
+
+Scene parse_scene(std::string_view json_text, const std::string& source,
+                  const std::filesystem::path& base_dir, const SceneLimits& limits) {
+  try {
+    const Json document = scene_io::parse_json_document(json_text, source);
+    return read_document(document, source, base_dir, limits);
+  } catch (const nlohmann::json::exception& e) {
+    // The readers check every type before reading; this keeps a missed case a SceneError.
+    throw SceneError(source, "", std::string("unexpected JSON error: ") + e.what());
+  }
+}
+
+Scene load_scene(const std::filesystem::path& path, const SceneLimits& limits) {
+  const std::string source = path.string();
+  const std::string text =
+      scene_io::read_bounded_file(path, limits.max_file_bytes, source, "", "the scene file");
+  return parse_scene(text, source, path.parent_path(), limits);
+}
+
+}  // namespace cgw

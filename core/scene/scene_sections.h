@@ -1,0 +1,20 @@
+// Readers for the top-level sections of a scene file, called by parse_scene in file order.
+#pragma once
+
+#include <filesystem>
+
+#include "scene/json_reader.h"
+#include "scene/polygon_collector.h"
+#include "scene/scene.h"
+#include "scene/scene_loader.h"
+
+namespace cgw::scene_io {
+
+ImageSpec read_image(const JsonReader& reader, const Json& value, const SceneLimits& limits);
+Camera read_camera(const JsonReader& reader, const Json& value);
+void read_polygons(const JsonReader& reader, const Json& value, PolygonCollector& collector);
+// OBJ paths resolve against `base_dir`.
+void read_meshes(const JsonReader& reader, const Json& value, const std::filesystem::path& base_dir,
+                 const SceneLimits& limits, PolygonCollector& collector);
+
+}  // namespace cgw::scene_io

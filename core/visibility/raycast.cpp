@@ -1,0 +1,72 @@
+// Ray casting, brute force (the family's reference):
+//  1. for each pixel, cast the ray from the eye through the pixel centre;
+//  2. intersect it with every polygon: the ray meets the polygon when its sample lies inside the
+//     polygon's projection (the shared fill rule) and then hits the plane at a distance found in
+//     double precision from the eye-space plane equation;
+//  3. the nearest hit (tie: lower id) gives the pixel its polygon; no hit gives background.
+// Trace: one step per ray, with its number of hits and the id it found.
+#include <limits>
+
+#include "visibility/registry.h"
+
+namespace cgw {
+namespace {
+
+class RayCast final : public VisibilityAlgorithm {
+ public:
+  VisibilityFrame run(const ScreenScene& scene, Trace* trace) const override {
+    VisibilityFrame frame(scene.width(), scene.height());
+    const ViewTransform& vt = scene.view;
+    std::uint64_t rays = 0, tests = 0, hits = 0;
+    for (int j = 0; j < frame.height; ++j) {
+      for (int i = 0; i < frame.width; ++i) {
+        const EyeRay ray = eye_ray_through(vt, i + 0.5, j + 0.5);
+        ++rays;
+        double best = std::numeric_limits<double>::infinity();
+        PolygonId best_id = kBackgroundId;
+        std::uint32_t hit_count = 0;
+        for (const ScreenPolygon& poly : scene.polygons) {
+          ++tests;
+          // The bounding box rejects cheaply; it never changes the answer of covers_sample().
+          if (i < poly.col_begin || i >= poly.col_end || j < poly.row_begin || j >= poly.row_end) {
+            continue;
+          }
+          if (!covers_sample(poly.edges, i, j)) continue;
+          const double s = (poly.eye_offset - glm::dot(poly.eye_normal, ray.origin)) /
+                           glm::dot(poly.eye_normal, ray.direction);
+          ++hit_count;
+          if (best_id == kBackgroundId || depth_wins(s, poly.id, best, best_id)) {
+            best = s;
+            best_id = poly.id;
+          }
+        }
+        const std::size_t at = frame.index(i, j);
+        hits += hit_count;
+        frame.depth_complexity[at] = hit_count;
+        frame.ids[at] = best_id;
+        if (best_id != kBackgroundId) {
+          frame.depth[at] = static_cast<float>(eye_depth_to_window(vt, best));
+        }
+        if (trace != nullptr) [[unlikely]] {
+          trace->record({{"step", "ray"}, {"x", i}, {"y", j}, {"hits", hit_count}, {"id", best_id}});
+        }
+      }
+    }
+    CounterSet& c = frame.counters;
+    c.set("visibility/rays", static_cast<double>(rays));
+    c.set("visibility/ray_polygon_tests", static_cast<double>(tests));
+    c.set("visibility/hits", static_cast<double>(hits));
+    return frame;
+  }
+};
+
+}  // namespace
+
+VisibilityAlgorithmInfo raycast_info() {
+  return {"raycast",
+          "ray casting, brute force: every pixel's ray against every polygon, double precision "
+          "(the reference)",
+          true, {}, [](const OptionValues&) { return std::make_unique<RayCast>(); }};
+}
+
+}  // namespace cgw

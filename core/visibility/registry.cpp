@@ -1,0 +1,51 @@
+#include "visibility/registry.h"
+
+#include <stdexcept>
+
+namespace cgw {
+
+VisibilityRegistry::VisibilityRegistry() {
+  // One line per algorithm. The reference comes first.
+  add(raycast_info());
+  add(zbuffer_info());
+}
+
+VisibilityRegistry& VisibilityRegistry::instance() {
+  static VisibilityRegistry registry;
+  return registry;
+}
+
+void VisibilityRegistry::add(VisibilityAlgorithmInfo info) {
+  if (find(info.name) != nullptr) {
+    throw std::logic_error("visibility algorithm registered twice: " + info.name);
+  }
+  algorithms_.push_back(std::move(info));
+}
+
+const VisibilityAlgorithmInfo* VisibilityRegistry::find(std::string_view name) const {
+  for (const VisibilityAlgorithmInfo& info : algorithms_) {
+    if (info.name == name) return &info;
+  }
+  return nullptr;
+}
+
+const VisibilityAlgorithmInfo& VisibilityRegistry::get(std::string_view name) const {
+  if (const VisibilityAlgorithmInfo* info = find(name)) return *info;
+  throw UsageError("unknown visibility algorithm '" + std::string(name) +
+                   "'; valid: " + join(names(), ", "));
+}
+
+const VisibilityAlgorithmInfo& VisibilityRegistry::reference() const {
+  for (const VisibilityAlgorithmInfo& info : algorithms_) {
+    if (info.is_reference) return info;
+  }
+  throw std::logic_error("no reference visibility algorithm registered");
+}
+
+std::vector<std::string> VisibilityRegistry::names() const {
+  std::vector<std::string> out;
+  for (const VisibilityAlgorithmInfo& info : algorithms_) out.push_back(info.name);
+  return out;
+}
+
+}  // namespace cgw

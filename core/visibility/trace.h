@@ -1,0 +1,37 @@
+// A bounded record of an algorithm's steps, for teaching: the GUI replays it and
+// `workbench render --trace` writes it. Algorithms receive a Trace* that is null when nobody
+// asked, so recording off costs one pointer test per step.
+#pragma once
+
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+namespace cgw {
+
+class Trace {
+ public:
+  static constexpr std::size_t kDefaultMaxEvents = 100'000;
+  explicit Trace(std::size_t max_events = kDefaultMaxEvents) : max_events_(max_events) {}
+
+  // Appends one step, e.g. {"step": "swap", "p": 3, "q": 5}. Past the limit, steps are counted
+  // but not kept.
+  void record(nlohmann::ordered_json event) {
+    ++seen_;
+    if (events_.size() < max_events_) events_.push_back(std::move(event));
+  }
+  bool full() const { return events_.size() >= max_events_; }
+  const std::vector<nlohmann::ordered_json>& events() const { return events_; }
+  std::size_t events_seen() const { return seen_; }
+  bool truncated() const { return seen_ > events_.size(); }
+  std::size_t max_events() const { return max_events_; }
+
+ private:
+  std::size_t max_events_;
+  std::size_t seen_ = 0;
+  std::vector<nlohmann::ordered_json> events_;
+};
+
+}  // namespace cgw

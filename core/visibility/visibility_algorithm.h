@@ -1,0 +1,36 @@
+// The one interface of the visibility family: given the scene in window space, say which
+// polygon is seen at each pixel centre. Everything that colours a pixel happens afterwards,
+// the same way for every algorithm.
+#pragma once
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/options.h"
+#include "pipeline/screen_scene.h"
+#include "visibility/frame.h"
+#include "visibility/trace.h"
+
+namespace cgw {
+
+class VisibilityAlgorithm {
+ public:
+  virtual ~VisibilityAlgorithm() = default;
+  // Fills ids, depth, depth_complexity and the algorithm's counters. Must follow the shared
+  // sampling rule (raster/sampling.h). The pipeline's counts are added by run_visibility().
+  // `trace` is null unless a trace was asked for; then the algorithm records its steps in it.
+  virtual VisibilityFrame run(const ScreenScene& scene, Trace* trace) const = 0;
+};
+
+struct VisibilityAlgorithmInfo {
+  std::string name;       // registry key, as typed on the command line
+  std::string summary;    // one line for `list`
+  bool is_reference = false;
+  std::vector<OptionSpec> options;
+  // Receives options already checked and completed with defaults by resolve_options().
+  std::function<std::unique_ptr<VisibilityAlgorithm>(const OptionValues&)> create;
+};
+
+}  // namespace cgw

@@ -1,0 +1,9 @@
+include(GoogleTest)
+file(GLOB CGW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
+add_executable(cgw_tests ${CGW_TEST_SOURCES})
+target_link_libraries(cgw_tests PRIVATE cgw_core GTest::gtest GTest::gtest_main PkgConfig::OIIO)
+target_compile_definitions(cgw_tests PRIVATE
+  CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  CGW_WORKBENCH_EXE="$<TARGET_FILE:workbench>")
+add_dependencies(cgw_tests workbench)
+gtest_discover_tests(cgw_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

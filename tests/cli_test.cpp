@@ -1,0 +1,197 @@
+// End to end: runs the built `workbench` and checks its files, its output and its exit codes.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+
+#include <nlohmann/json.hpp>
+
+#include "io/image_io.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kWorkbench = CGW_WORKBENCH_EXE;
+const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+Outcome run(const std::string& arguments) {
+  Outcome o;
+  const std::string command = "'" + kWorkbench + "' " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return o;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    o.output += buffer.data();
+  }
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+class WorkbenchCli : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = fs::temp_directory_path() /
+           ("cgw_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+    fs::remove_all(dir_);
+    fs::create_directories(dir_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return "'" + (dir_ / name).string() + "'"; }
+  nlohmann::json read_json(const std::string& name) const {
+    std::ifstream in(dir_ / name);
+    return nlohmann::json::parse(in);
+  }
+  fs::path dir_;
+};
+
+std::string scene(const std::string& name) { return "'" + (kScenes / name).string() + "'"; }
+
+TEST_F(WorkbenchCli, ListNamesEveryVisibilityAlgorithm) {
+  const Outcome o = run("list");
+  EXPECT_EQ(o.exit_code, 0);
+  EXPECT_NE(o.output.find("zbuffer"), std::string::npos);
+  EXPECT_NE(o.output.find("raycast (reference)"), std::string::npos);
+  const Outcome j = run("list --json");
+  ASSERT_EQ(j.exit_code, 0);
+  const auto doc = nlohmann::json::parse(j.output);
+  EXPECT_EQ(doc["families"][0]["family"], "visibility");
+  EXPECT_GE(doc["families"][0]["algorithms"].size(), 2u);
+}
+
+TEST_F(WorkbenchCli, RenderWritesImageIdsDepthHeatAndStats) {
+  const Outcome o = run("render --scene " + scene("default.json") + " --algo zbuffer --size 160x120 --out " +
+                        path("c.png") + " --ids " + path("ids.tif") + " --depth " + path("d.exr") +
+                        " --heat " + path("h.png") + " --stats " + path("s.json"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const cgw::Image8 color = cgw::read_png(dir_ / "c.png");
+  EXPECT_EQ(color.width, 160);
+  EXPECT_EQ(color.height, 120);
+  int w = 0, h = 0;
+  const auto ids = cgw::read_uint32_image(dir_ / "ids.tif", w, h);
+  EXPECT_EQ(w, 160);
+  EXPECT_EQ(h, 120);
+  EXPECT_GT(*std::max_element(ids.begin(), ids.end()), 8u) << "mesh faces have ids above 8";
+  EXPECT_TRUE(fs::exists(dir_ / "d.exr"));
+  EXPECT_TRUE(fs::exists(dir_ / "h.png"));
+  const auto stats = read_json("s.json");
+  EXPECT_EQ(stats["width"], 160);
+  EXPECT_EQ(stats["results"][0]["algorithm"], "zbuffer");
+  EXPECT_EQ(stats["results"][0]["error"]["reference"], "raycast");
+  EXPECT_EQ(stats["results"][0]["error"]["pixels_differing"], 0);
+}
+
+TEST_F(WorkbenchCli, RenderTraceRecordsZBufferFragmentsInOrderUpToTheLimit) {
+  const Outcome o = run("render --scene " + scene("diagonal_split.json") + " --algo zbuffer --out " +
+                        path("c.png") + " --trace " + path("t.json"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const auto t = read_json("t.json");
+  EXPECT_EQ(t["algorithm"], "zbuffer");
+  EXPECT_EQ(t["events_seen"], 25) << "one event per fragment";
+  EXPECT_EQ(t["events"][0]["step"], "fragment");
+  EXPECT_EQ(t["events"][0]["id"], 1);
+  EXPECT_EQ(t["events"].back()["id"], 2) << "polygons are drawn in id order";
+  const Outcome limited = run("render --scene " + scene("diagonal_split.json") +
+                              " --algo zbuffer --out " + path("c.png") + " --trace " +
+                              path("t2.json") + " --trace-limit 10");
+  ASSERT_EQ(limited.exit_code, 0) << limited.output;
+  const auto t2 = read_json("t2.json");
+  EXPECT_EQ(t2["events"].size(), 10u);
+  EXPECT_EQ(t2["events_seen"], 25);
+  EXPECT_TRUE(t2["truncated"].get<bool>());
+}
+
+TEST_F(WorkbenchCli, StatsDumpsCountersTimesAndErrorsInTheDocumentedShape) {
+  const Outcome o = run("stats --scene " + scene("concave.json") + " --algo all --repeat 3 --json " +
+                        path("s.json"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("px differing"), std::string::npos) << "prints the table";
+  const auto s = read_json("s.json");
+  EXPECT_TRUE(s["scene"].is_string());
+  EXPECT_EQ(s["width"], 320);
+  EXPECT_EQ(s["height"], 240);
+  ASSERT_GE(s["results"].size(), 2u);
+  for (const auto& r : s["results"]) {
+    EXPECT_EQ(r["family"], "visibility");
+    EXPECT_TRUE(r["options"].is_object());
+    EXPECT_EQ(r["time_ms"]["repeat"], 3);
+    EXPECT_LE(r["time_ms"]["min"].get<double>(), r["time_ms"]["median"].get<double>());
+    EXPECT_LE(r["time_ms"]["median"].get<double>(), r["time_ms"]["max"].get<double>());
+    EXPECT_TRUE(r["counters"].contains("visibility/pixels_covered"));
+    EXPECT_EQ(r["error"]["pixels_differing"], 0);
+    EXPECT_EQ(r["error"]["fraction"], 0.0);
+  }
+  EXPECT_TRUE(s["results"][1]["counters"].contains("visibility/depth_tests") ||
+              s["results"][0]["counters"].contains("visibility/depth_tests"));
+}
+
+TEST_F(WorkbenchCli, CompareWritesOnePngPerAlgorithmASheetDiffsAndStats) {
+  const Outcome o = run("compare --scene " + scene("default.json") + " --out " + path("out"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const std::string algo : {"zbuffer", "raycast"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "out" / (algo + ".png"))) << algo;
+    EXPECT_TRUE(fs::exists(dir_ / "out" / ("diff_" + algo + ".png"))) << algo;
+    EXPECT_TRUE(fs::exists(dir_ / "out" / ("complexity_" + algo + ".png"))) << algo;
+  }
+  const cgw::Image8 sheet = cgw::read_png(dir_ / "out" / "contact_sheet.png");
+  EXPECT_GT(sheet.width, 2 * 480) << "two images side by side";
+  EXPECT_GT(sheet.height, 3 * 360) << "image, heat map and difference rows";
+  EXPECT_EQ(read_json("out/stats.json")["results"].size(), 2u);
+}
+
+TEST_F(WorkbenchCli, UnknownAlgorithmExitsTwoAndListsTheValidOnes) {
+  const Outcome o = run("render --scene " + scene("default.json") + " --algo zbufer --out " + path("x.png"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("unknown visibility algorithm 'zbufer'"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("raycast"), std::string::npos);
+  EXPECT_FALSE(fs::exists(dir_ / "x.png"));
+}
+
+TEST_F(WorkbenchCli, BadSceneExitsTwoNamingTheFileAndPlace) {
+  std::ofstream(dir_ / "bad.json") << "{\n  \"image\": {\"width\": 10,, }\n}\n";
+  const Outcome o = run("stats --scene " + path("bad.json") + " --json " + path("s.json"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("bad.json"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("line 2"), std::string::npos) << o.output;
+  const Outcome missing = run("stats --scene " + path("nope.json") + " --json " + path("s.json"));
+  EXPECT_EQ(missing.exit_code, 2);
+  EXPECT_NE(missing.output.find("nope.json"), std::string::npos) << missing.output;
+}
+
+TEST_F(WorkbenchCli, UsageErrorsExitTwoAndHelpExitsZero) {
+  EXPECT_EQ(run("frobnicate").exit_code, 2);
+  EXPECT_EQ(run("").exit_code, 2);
+  EXPECT_EQ(run("stats --scene " + scene("default.json")).exit_code, 2) << "--json is required";
+  EXPECT_EQ(run("stats --scene " + scene("default.json") + " --json " + path("s.json") + " --repeat 0")
+                .exit_code,
+            2);
+  EXPECT_EQ(run("render --scene " + scene("default.json") + " --algo zbuffer --out " + path("c.png") +
+                " --size 0x5")
+                .exit_code,
+            2);
+  EXPECT_EQ(run("render --bogus 1").exit_code, 2);
+  for (const std::string cmd : {"list", "render", "stats", "compare"}) {
+    const Outcome o = run(cmd + " --help");
+    EXPECT_EQ(o.exit_code, 0) << cmd;
+    EXPECT_NE(o.output.find("usage: workbench " + cmd), std::string::npos) << cmd;
+  }
+}
+
+TEST_F(WorkbenchCli, UnwritableOutputFailsWithoutCrashing) {
+  const Outcome o = run("render --scene " + scene("diagonal_split.json") +
+                        " --algo zbuffer --out /nonexistent-dir/c.png");
+  EXPECT_EQ(o.exit_code, 1);
+  EXPECT_NE(o.output.find("/nonexistent-dir/c.png"), std::string::npos) << o.output;
+}
+
+}  // namespace

@@ -1,0 +1,118 @@
+// The shared sampling rule: pixel centres, top-left fill, exact shared edges.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "pipeline/screen_scene.h"
+#include "raster/sampling.h"
+#include "test_scenes.h"
+#include "visibility/registry.h"
+#include "visibility/run.h"
+
+namespace cgw {
+namespace {
+
+std::vector<FixedPoint> snapped(const std::vector<glm::dvec2>& v) {
+  std::vector<FixedPoint> out;
+  for (const auto& p : v) out.push_back(snap_to_grid(p.x, p.y));
+  return out;
+}
+
+int count_covered(const std::vector<FixedPoint>& poly, int w, int h) {
+  const auto edges = make_raster_edges(poly);
+  int n = 0;
+  for (int j = 0; j < h; ++j)
+    for (int i = 0; i < w; ++i) n += covers_sample(edges, i, j);
+  return n;
+}
+
+TEST(FillRule, PixelAlignedSquareCoversExactlyItsArea) {
+  EXPECT_EQ(count_covered(snapped({{2, 2}, {7, 2}, {7, 7}, {2, 7}}), 10, 10), 25);
+}
+
+TEST(FillRule, TopAndLeftEdgesAreInsideBottomAndRightAreNot) {
+  // Square with its edges through pixel centres: [1.5, 4.5] x [1.5, 4.5].
+  const auto edges = make_raster_edges(snapped({{1.5, 1.5}, {4.5, 1.5}, {4.5, 4.5}, {1.5, 4.5}}));
+  EXPECT_TRUE(covers_sample(edges, 1, 1));   // top-left corner sample, on top and left edges
+  EXPECT_TRUE(covers_sample(edges, 3, 1));   // on the top edge
+  EXPECT_TRUE(covers_sample(edges, 1, 3));   // on the left edge
+  EXPECT_FALSE(covers_sample(edges, 4, 2));  // on the right edge
+  EXPECT_FALSE(covers_sample(edges, 2, 4));  // on the bottom edge
+  EXPECT_EQ(count_covered(snapped({{1.5, 1.5}, {4.5, 1.5}, {4.5, 4.5}, {1.5, 4.5}}), 8, 8), 9);
+}
+
+TEST(FillRule, WindingDoesNotChangeCoverage) {
+  const std::vector<glm::dvec2> cw{{0.3, 0.7}, {6.2, 1.1}, {3.9, 5.8}};
+  const std::vector<glm::dvec2> ccw{cw[2], cw[1], cw[0]};
+  const auto a = make_raster_edges(snapped(cw)), b = make_raster_edges(snapped(ccw));
+  for (int j = 0; j < 8; ++j)
+    for (int i = 0; i < 8; ++i) EXPECT_EQ(covers_sample(a, i, j), covers_sample(b, i, j));
+}
+
+TEST(FillRule, SquareSplitOnItsDiagonalCoversEachOfItsPixelsOnce) {
+  // The diagonal from (2,2) to (7,7) runs through the centres of 5 pixels: each goes to one side.
+  const auto upper = make_raster_edges(snapped({{2, 2}, {7, 2}, {7, 7}}));
+  const auto lower = make_raster_edges(snapped({{2, 2}, {7, 7}, {2, 7}}));
+  int total = 0;
+  for (int j = 0; j < 10; ++j) {
+    for (int i = 0; i < 10; ++i) {
+      const int n = covers_sample(upper, i, j) + covers_sample(lower, i, j);
+      EXPECT_LE(n, 1) << "pixel " << i << "," << j << " covered twice";
+      total += n;
+    }
+  }
+  EXPECT_EQ(total, 25);
+}
+
+TEST(FillRule, SpansAgreeWithThePointTestOnRandomConcavePolygons) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-3.0, 23.0);
+  std::vector<PixelSpan> spans;
+  std::vector<std::int64_t> scratch;
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<glm::dvec2> v;
+    const int n = 3 + trial % 6;
+    for (int k = 0; k < n; ++k) v.push_back({coord(rng), coord(rng)});
+    const auto edges = make_raster_edges(snapped(v));
+    for (int j = 0; j < 20; ++j) {
+      spans.clear();
+      covered_spans(edges, j, 20, spans, scratch);
+      std::vector<bool> from_spans(20, false);
+      for (const PixelSpan& s : spans)
+        for (int i = s.begin; i < s.end; ++i) from_spans[static_cast<std::size_t>(i)] = true;
+      for (int i = 0; i < 20; ++i) {
+        ASSERT_EQ(from_spans[static_cast<std::size_t>(i)], covers_sample(edges, i, j))
+            << "trial " << trial << " pixel " << i << "," << j;
+      }
+    }
+  }
+}
+
+TEST(FillRule, TriangleFanAroundAnInteriorPointWritesEveryPixelExactlyOnce) {
+  Scene s = test::pixel_scene(24, 24);
+  const glm::dvec2 centre{11.5, 12.5};  // on a pixel centre: the hardest place for a shared vertex
+  const std::vector<glm::dvec2> ring{{3, 3}, {12, 1.5}, {21, 4}, {22.5, 12.5}, {20, 21}, {11.5, 22},
+                                     {2.5, 20}, {1.5, 12.5}};
+  for (std::size_t k = 0; k < ring.size(); ++k) {
+    test::add_window_polygon(s, {centre, ring[k], ring[(k + 1) % ring.size()]});
+  }
+  const ScreenScene screen = build_screen_scene(s);
+  for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
+    const VisibilityRun run = run_visibility(info, {}, screen);
+    std::uint64_t covered = 0;
+    for (std::uint32_t c : run.frame.depth_complexity) {
+      EXPECT_LE(c, 1u) << info.name;
+      covered += c;
+    }
+    // The fan's union is the ring polygon: same coverage, counted once.
+    Scene whole = test::pixel_scene(24, 24);
+    test::add_window_polygon(whole, ring);
+    const VisibilityRun ring_run = run_visibility(info, {}, build_screen_scene(whole));
+    std::uint64_t ring_covered = 0;
+    for (std::uint32_t c : ring_run.frame.depth_complexity) ring_covered += c;
+    EXPECT_EQ(covered, ring_covered) << info.name;
+  }
+}
+
+}  // namespace
+}  // namespace cgw

@@ -1,0 +1,130 @@
+#include "cli/args.h"
+
+#include <algorithm>
+#include <charconv>
+#include <set>
+
+#include "visibility/registry.h"
+
+namespace cgw::cli {
+namespace {
+
+const FlagSpec* find_flag(const CommandSpec& spec, const std::string& name) {
+  for (const FlagSpec& f : spec.flags) {
+    if (f.name == name) return &f;
+  }
+  return nullptr;
+}
+
+std::set<std::string> algorithm_option_names() {
+  std::set<std::string> names;
+  for (const auto& info : VisibilityRegistry::instance().all()) {
+    for (const OptionSpec& o : info.options) names.insert(o.name);
+  }
+  return names;
+}
+
+int parse_int(const std::string& text, const std::string& what) {
+  int value = 0;
+  const char* end = text.data() + text.size();
+  auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (ec != std::errc() || ptr != end) throw UsageError(what + ": not an integer: '" + text + "'");
+  return value;
+}
+
+}  // namespace
+
+Args::Args(const CommandSpec& spec, const std::vector<std::string>& argv) : spec_(spec) {
+  const std::set<std::string> option_names =
+      spec.takes_algorithm_options ? algorithm_option_names() : std::set<std::string>{};
+  for (std::size_t k = 0; k < argv.size(); ++k) {
+    const std::string& arg = argv[k];
+    if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
+      throw UsageError("unexpected argument '" + arg + "' (see workbench " + spec.name + " --help)");
+    }
+    std::string name = arg.substr(2);
+    std::optional<std::string> inline_value;
+    if (auto eq = name.find('='); eq != std::string::npos) {
+      inline_value = name.substr(eq + 1);
+      name.resize(eq);
+    }
+    const FlagSpec* flag = find_flag(spec, name);
+    const bool is_option = flag == nullptr && option_names.count(name) > 0;
+    if (flag == nullptr && !is_option) {
+      throw UsageError("unknown option --" + name + " for 'workbench " + spec.name +
+                       "' (see workbench " + spec.name + " --help)");
+    }
+    std::string value;
+    const bool wants_value = is_option || !flag->value.empty();
+    if (wants_value) {
+      if (inline_value) {
+        value = *inline_value;
+      } else if (k + 1 < argv.size()) {
+        value = argv[++k];
+      } else {
+        throw UsageError("--" + name + " needs a value");
+      }
+    } else if (inline_value) {
+      throw UsageError("--" + name + " takes no value");
+    }
+    auto& target = is_option ? algorithm_options_ : values_;
+    if (target.count(name) > 0) throw UsageError("--" + name + " given twice");
+    target[name] = value;
+  }
+}
+
+std::optional<std::string> Args::get(const std::string& name) const {
+  auto it = values_.find(name);
+  if (it == values_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::string Args::require(const std::string& name) const {
+  if (auto v = get(name)) return *v;
+  throw UsageError("workbench " + spec_.name + " needs --" + name + " (see --help)");
+}
+
+int Args::get_int(const std::string& name, int fallback, int min_value, int max_value) const {
+  auto v = get(name);
+  if (!v) return fallback;
+  const int value = parse_int(*v, "--" + name);
+  if (value < min_value || value > max_value) {
+    throw UsageError("--" + name + " " + *v + ": must be in [" + std::to_string(min_value) + ", " +
+                     std::to_string(max_value) + "]");
+  }
+  return value;
+}
+
+std::string help_text(const CommandSpec& spec) {
+  std::string out = "usage: workbench " + spec.name + " " + spec.usage + "\n\n" + spec.summary + "\n\n";
+  std::size_t width = 0;
+  auto left = [](const FlagSpec& f) { return "--" + f.name + (f.value.empty() ? "" : " " + f.value); };
+  for (const FlagSpec& f : spec.flags) width = std::max(width, left(f).size());
+  for (const FlagSpec& f : spec.flags) {
+    const std::string l = left(f);
+    out += "  " + l + std::string(width - l.size() + 2, ' ') + f.help + "\n";
+  }
+  if (spec.takes_algorithm_options) {
+    out += "\nAlgorithm options (see `workbench list`) are accepted as --NAME VALUE.\n";
+  }
+  return out;
+}
+
+std::pair<int, int> parse_size(const std::string& text) {
+  const auto x = text.find('x');
+  if (x == std::string::npos) throw UsageError("--size " + text + ": expected WxH, e.g. 640x480");
+  return {parse_int(text.substr(0, x), "--size width"), parse_int(text.substr(x + 1), "--size height")};
+}
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', start), text.size());
+    if (comma > start) out.push_back(text.substr(start, comma - start));
+    start = comma + 1;
+  }
+  return out;
+}
+
+}  // namespace cgw::cli

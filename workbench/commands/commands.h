@@ -1,0 +1,41 @@
+// The workbench's sub-commands. Each has a spec (flags and help) and a handler that returns the
+// process exit code. Errors are thrown: UsageError and SceneError exit 2, others exit 1.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "cli/args.h"
+#include "scene/scene.h"
+
+namespace cgw::cli {
+
+struct Command {
+  CommandSpec spec;
+  std::function<int(const Args&)> run;
+};
+
+Command list_command();
+Command render_command();
+Command stats_command();
+Command compare_command();
+
+// Shared by the commands.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;
+inline constexpr int kExitBadInput = 2;
+inline constexpr int kMaxRepeat = 1000;
+inline constexpr int kMaxTraceEvents = 10'000'000;
+
+// --scene F, with --size WxH overriding the scene's image size (checked against the limits).
+Scene load_cli_scene(const Args& args);
+FlagSpec scene_flag();
+FlagSpec size_flag();
+FlagSpec repeat_flag();
+void write_json_file(const std::filesystem::path& path, const nlohmann::ordered_json& doc);
+
+}  // namespace cgw::cli

@@ -1,0 +1,88 @@
+#include <filesystem>
+#include <iostream>
+
+#include "commands/commands.h"
+#include "io/image_io.h"
+#include "measure/visualize.h"
+#include "report/format.h"
+#include "report/stats_json.h"
+#include "report/summary.h"
+#include "shading/flat_color.h"
+
+namespace cgw::cli {
+namespace {
+
+constexpr std::size_t kMaxCounterLines = 6;
+
+SheetColumn column_for(const VisibilityResult& r, const VisibilityExperiment& experiment,
+                       const Scene& scene, const Image8& reference_image,
+                       std::uint32_t max_complexity) {
+  SheetColumn c;
+  c.title = r.run.algorithm + (r.run.algorithm == experiment.reference_name ? " (reference)" : "");
+  c.lines.push_back("time " + format_ms(r.run.time.median_ms) + " ms (median of " +
+                    std::to_string(r.run.time.repeat) + ")");
+  for (const Counter& k : key_counters(r.run)) {
+    if (c.lines.size() > kMaxCounterLines) break;
+    c.lines.push_back(short_counter_name(k.name) + " " + format_value(k.value));
+  }
+  c.lines.push_back("differs from " + experiment.reference_name + ": " +
+                    std::to_string(r.error.pixels_differing) + " px");
+  c.image = shade_flat(r.run.frame, scene);
+  c.depth_complexity = heat_map(r.run.frame.depth_complexity, r.run.frame.width,
+                                r.run.frame.height, max_complexity);
+  c.difference = difference_image(reference_image, r.error.mask);
+  c.difference_caption = "vs " + experiment.reference_name + " (magenta: differs)";
+  return c;
+}
+
+int run_compare(const Args& args) {
+  const Scene scene = load_cli_scene(args);
+  const std::filesystem::path dir = args.require("out");
+  const auto algorithms = select_visibility_algorithms(args.get("algo").value_or("all"));
+  const int repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
+  const ScreenScene screen = build_screen_scene(scene);
+  const VisibilityExperiment experiment =
+      run_visibility_experiment(screen, algorithms, args.algorithm_options(), repeat);
+
+  std::filesystem::create_directories(dir);
+  const Image8 reference_image = shade_flat(experiment.reference, scene);
+  std::uint32_t max_complexity = 1;  // one scale for all heat maps, so they can be compared
+  for (const VisibilityResult& r : experiment.results) {
+    for (std::uint32_t v : r.run.frame.depth_complexity) max_complexity = std::max(max_complexity, v);
+  }
+  std::vector<SheetColumn> columns;
+  for (const VisibilityResult& r : experiment.results) {
+    columns.push_back(column_for(r, experiment, scene, reference_image, max_complexity));
+    const SheetColumn& c = columns.back();
+    write_png(dir / (r.run.algorithm + ".png"), c.image);
+    write_png(dir / ("complexity_" + r.run.algorithm + ".png"), c.depth_complexity);
+    write_png(dir / ("diff_" + r.run.algorithm + ".png"), c.difference);
+  }
+  const std::string heading = scene.source + "  " + std::to_string(screen.width()) + "x" +
+                              std::to_string(screen.height()) + ", " +
+                              std::to_string(scene.polygons.size()) + " polygons";
+  write_png(dir / "contact_sheet.png", make_contact_sheet(heading, columns));
+  write_json_file(dir / "stats.json", stats_json(scene, screen, experiment));
+  print_table(std::cout, experiment);
+  std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", " << (dir / "stats.json").string()
+            << " and one PNG per algorithm (image, complexity_*, diff_*)\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command compare_command() {
+  return {{"compare",
+           "The main job: run visibility algorithms side by side on a scene and write one PNG per "
+           "algorithm, a contact sheet, difference images against the reference and stats.json.",
+           "--scene F --out DIR [--algo all|A,B] [--repeat N] [--size WxH]",
+           {scene_flag(),
+            {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
+            {"algo", "LIST", "'all' (default) or a comma-separated list of algorithms"},
+            repeat_flag(),
+            size_flag()},
+           true},
+          run_compare};
+}
+
+}  // namespace cgw::cli

@@ -1,0 +1,39 @@
+#include <iostream>
+
+#include "commands/commands.h"
+#include "report/stats_json.h"
+#include "report/summary.h"
+
+namespace cgw::cli {
+namespace {
+
+int run_stats(const Args& args) {
+  const Scene scene = load_cli_scene(args);
+  const std::string json_path = args.require("json");
+  const auto algorithms = select_visibility_algorithms(args.get("algo").value_or("all"));
+  const ScreenScene screen = build_screen_scene(scene);
+  const int repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
+  const VisibilityExperiment experiment =
+      run_visibility_experiment(screen, algorithms, args.algorithm_options(), repeat);
+  write_json_file(json_path, stats_json(scene, screen, experiment));
+  print_table(std::cout, experiment);
+  return kExitOk;
+}
+
+}  // namespace
+
+Command stats_command() {
+  return {{"stats",
+           "Run visibility algorithms on a scene and dump, per algorithm, its counters, its time "
+           "(median, min, max over --repeat runs) and its error against the reference.",
+           "--scene F --json out.json [--algo all|A,B] [--repeat N] [--size WxH]",
+           {scene_flag(),
+            {"json", "FILE", "where to write the stats JSON (docs/stats-format.md)"},
+            {"algo", "LIST", "'all' (default) or a comma-separated list of algorithms"},
+            repeat_flag(),
+            size_flag()},
+           true},
+          run_stats};
+}
+
+}  // namespace cgw::cli

@@ -1,0 +1,57 @@
+// workbench: the CG Workbench command line. `workbench help` lists the sub-commands.
+#include <exception>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "commands/commands.h"
+#include "scene/scene_loader.h"
+
+namespace {
+
+using cgw::cli::Command;
+
+std::vector<Command> all_commands() {
+  return {cgw::cli::list_command(), cgw::cli::render_command(), cgw::cli::stats_command(),
+          cgw::cli::compare_command()};
+}
+
+void print_usage(const std::vector<Command>& commands) {
+  std::cout << "usage: workbench COMMAND [options]   (workbench COMMAND --help for details)\n\n";
+  for (const Command& c : commands) std::cout << "  " << c.spec.name << "\n      " << c.spec.summary << "\n";
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const std::vector<Command> commands = all_commands();
+  const std::vector<std::string> args(argv + 1, argv + argc);
+  if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
+    print_usage(commands);
+    return args.empty() ? cgw::cli::kExitBadInput : cgw::cli::kExitOk;
+  }
+  for (const Command& command : commands) {
+    if (command.spec.name != args[0]) continue;
+    const std::vector<std::string> rest(args.begin() + 1, args.end());
+    if (!rest.empty() && (rest[0] == "--help" || rest[0] == "-h")) {
+      std::cout << cgw::cli::help_text(command.spec);
+      return cgw::cli::kExitOk;
+    }
+    try {
+      return command.run(cgw::cli::Args(command.spec, rest));
+    } catch (const cgw::SceneError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return cgw::cli::kExitBadInput;
+    } catch (const cgw::UsageError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return cgw::cli::kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return cgw::cli::kExitFailure;
+    }
+  }
+  std::cerr << "error: unknown command '" << args[0] << "'; commands:";
+  for (const Command& c : commands) std::cerr << " " << c.spec.name;
+  std::cerr << "\n";
+  return cgw::cli::kExitBadInput;
+}

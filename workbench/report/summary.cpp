@@ -1,0 +1,107 @@
+#include "report/summary.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <set>
+
+#include "report/format.h"
+#include "report/text_renderer.h"
+
+namespace cgw {
+namespace {
+
+// Counters every visibility run carries (the pipeline's, plus coverage).
+const std::set<std::string>& shared_counter_names() {
+  static const std::set<std::string> names{
+      "visibility/polygons_in", "visibility/polygons_clipped", "visibility/polygons_outside",
+      "visibility/polygons_degenerate", "visibility/pixels_covered"};
+  return names;
+}
+
+constexpr int kMargin = 10;
+constexpr int kGap = 6;
+constexpr Rgb8 kSheetBackground{32, 32, 36};
+constexpr Rgb8 kTitleColor{255, 255, 255};
+constexpr Rgb8 kTextColor{200, 200, 205};
+constexpr Rgb8 kCaptionColor{150, 150, 160};
+
+void blit(Image8& dst, const Image8& src, int x, int y) {
+  for (int j = 0; j < src.height; ++j) {
+    for (int i = 0; i < src.width; ++i) {
+      if (x + i < dst.width && y + j < dst.height) dst.at(x + i, y + j) = src.at(i, j);
+    }
+  }
+}
+
+}  // namespace
+
+std::vector<Counter> key_counters(const VisibilityRun& run) {
+  std::vector<Counter> out;
+  for (const Counter& c : run.frame.counters.all()) {
+    if (shared_counter_names().count(c.name) == 0) out.push_back(c);
+  }
+  return out;
+}
+
+void print_table(std::ostream& out, const VisibilityExperiment& experiment) {
+  char line[512];
+  std::snprintf(line, sizeof line, "%-18s %12s %12s %14s %10s  %s\n", "algorithm", "median ms",
+                "min ms", "px differing", "fraction", "counters");
+  out << line;
+  for (const VisibilityResult& r : experiment.results) {
+    std::string counters;
+    for (const Counter& c : key_counters(r.run)) {
+      counters += short_counter_name(c.name) + "=" + format_value(c.value) + " ";
+    }
+    std::snprintf(line, sizeof line, "%-18s %12s %12s %14llu %10.6f  ", r.run.algorithm.c_str(),
+                  format_ms(r.run.time.median_ms).c_str(), format_ms(r.run.time.min_ms).c_str(),
+                  static_cast<unsigned long long>(r.error.pixels_differing), r.error.fraction);
+    out << line << counters << "\n";
+  }
+  out << "(error: pixels whose polygon id differs from the reference, " << experiment.reference_name
+      << ")\n";
+}
+
+Image8 make_contact_sheet(const std::string& heading, const std::vector<SheetColumn>& columns) {
+  const TextRenderer text;
+  const int lh = text.line_height();
+  int tile_w = 0, tile_h = 0;
+  std::size_t max_lines = 0;
+  for (const SheetColumn& c : columns) {
+    tile_w = std::max({tile_w, c.image.width, text.text_width(c.title)});
+    tile_h = std::max(tile_h, c.image.height);
+    max_lines = std::max(max_lines, c.lines.size());
+    for (const std::string& l : c.lines) tile_w = std::max(tile_w, text.text_width(l));
+  }
+  const int label_h = lh * static_cast<int>(max_lines + 1) + kGap;
+  const int caption_h = lh + 2;
+  const int column_h = tile_h + label_h + 2 * (caption_h + tile_h + kGap);
+  const int n = static_cast<int>(columns.size());
+  const int width = std::max(2 * kMargin + n * tile_w + std::max(0, n - 1) * kMargin,
+                             2 * kMargin + text.text_width(heading));
+  const int top = kMargin + lh + kGap;
+  Image8 sheet(width, top + column_h + kMargin, kSheetBackground);
+  text.draw(sheet, kMargin, kMargin, heading, kTitleColor);
+  for (int k = 0; k < n; ++k) {
+    const SheetColumn& c = columns[static_cast<std::size_t>(k)];
+    const int x = kMargin + k * (tile_w + kMargin);
+    int y = top;
+    blit(sheet, c.image, x, y);
+    y += tile_h + kGap / 2;
+    text.draw(sheet, x, y, c.title, kTitleColor);
+    y += lh;
+    for (const std::string& l : c.lines) {
+      text.draw(sheet, x, y, l, kTextColor);
+      y += lh;
+    }
+    y = top + tile_h + label_h;
+    text.draw(sheet, x, y, "depth complexity", kCaptionColor);
+    blit(sheet, c.depth_complexity, x, y + caption_h);
+    y += caption_h + tile_h + kGap;
+    text.draw(sheet, x, y, c.difference_caption, kCaptionColor);
+    blit(sheet, c.difference, x, y + caption_h);
+  }
+  return sheet;
+}
+
+}  // namespace cgw
