@@ -66,7 +66,7 @@ VisibilityAlgorithmInfo raycast_info() {
   return {"raycast",
           "ray casting, brute force: every pixel's ray against every polygon, double precision "
           "(the reference)",
-          true, {}, [](const OptionValues&) { return std::make_unique<RayCast>(); }};
+          true, true, {}, [](const OptionValues&) { return std::make_unique<RayCast>(); }};
 }
 
 }  // namespace cgw

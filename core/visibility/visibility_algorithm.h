@@ -5,6 +5,7 @@
 
 #include <functional>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -24,10 +25,23 @@ class VisibilityAlgorithm {
   virtual VisibilityFrame run(const ScreenScene& scene, Trace* trace) const = 0;
 };
 
+// An algorithm stopped because it hit one of its explicit limits (max splits, max recursion...)
+// or met input it is defined to refuse (the textbook painter on a cycle). The message names the
+// limit or the polygons, and the option that changes it.
+class AlgorithmError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 struct VisibilityAlgorithmInfo {
   std::string name;       // registry key, as typed on the command line
   std::string summary;    // one line for `list`
   bool is_reference = false;
+  // Exact: every depth decision is made in double precision at the pixel centre (ties to the
+  // lower id), so the id buffer must equal the reference's on ANY scene, random ones included.
+  // Inexact algorithms (low-precision depth formats) must still match on the shipped scenes
+  // where the docs say so; elsewhere their difference is a measured property.
+  bool exact = true;
   std::vector<OptionSpec> options;
   // Receives options already checked and completed with defaults by resolve_options().
   std::function<std::unique_ptr<VisibilityAlgorithm>(const OptionValues&)> create;

@@ -62,7 +62,7 @@ class ZBuffer final : public VisibilityAlgorithm {
 
 VisibilityAlgorithmInfo zbuffer_info() {
   return {"zbuffer", "z-buffer: per-polygon rasterisation, float32 depth test per pixel centre",
-          false, {}, [](const OptionValues&) { return std::make_unique<ZBuffer>(); }};
+          false, false, {}, [](const OptionValues&) { return std::make_unique<ZBuffer>(); }};
 }
 
 }  // namespace cgw
