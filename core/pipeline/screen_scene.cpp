@@ -10,11 +10,12 @@ namespace cgw {
 namespace {
 
 // Newell's method: a robust normal for a planar polygon (any vertex order, concave too).
+// Vertices are taken relative to the first one, so far-from-origin polygons keep their digits.
 glm::dvec3 newell_normal(const std::vector<glm::dvec3>& v) {
   glm::dvec3 n{0.0};
   for (std::size_t k = 0; k < v.size(); ++k) {
-    const glm::dvec3& a = v[k];
-    const glm::dvec3& b = v[(k + 1) % v.size()];
+    const glm::dvec3 a = v[k] - v[0];
+    const glm::dvec3 b = v[(k + 1) % v.size()] - v[0];
     n.x += (a.y - b.y) * (a.z + b.z);
     n.y += (a.z - b.z) * (a.x + b.x);
     n.z += (a.x - b.x) * (a.y + b.y);
@@ -70,14 +71,12 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
   out.counts.polygons_in = scene.polygons.size();
   out.polygons.reserve(scene.polygons.size());
 
-  std::vector<glm::dvec3> eye;
+  const glm::dmat3 rotation(vt.view);
   std::vector<glm::dvec4> clip;
   for (const Polygon& poly : scene.polygons) {
-    eye.clear();
     clip.clear();
     for (const glm::dvec3& p : poly.vertices) {
       const glm::dvec4 e = vt.view * glm::dvec4(p, 1.0);
-      eye.emplace_back(e);
       clip.push_back(vt.projection * e);
     }
     const ClipOutcome outcome = clip_polygon(clip);
@@ -88,12 +87,14 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
     ScreenPolygon sp;
     sp.id = poly.id;
     sp.clipped = outcome == ClipOutcome::clipped;
-    const glm::dvec3 raw_normal = newell_normal(eye);
-    sp.eye_normal = raw_normal / glm::length(raw_normal);
-    glm::dvec3 centroid{0.0};
-    for (const glm::dvec3& e : eye) centroid += e;
-    centroid /= static_cast<double>(eye.size());
-    sp.eye_offset = glm::dot(sp.eye_normal, centroid);
+    // The plane is found in world space and then moved to eye space, so polygons that lie in
+    // the same world plane get bit-identical eye planes and depth planes: their depths tie
+    // exactly and the lower id wins in every algorithm, instead of rounding noise deciding.
+    const glm::dvec3 raw_normal = newell_normal(poly.vertices);
+    const glm::dvec3 world_normal = raw_normal / glm::length(raw_normal);
+    // v0 - eye is exact when both are large and close (Sterbenz), so 1e6 offsets cost nothing.
+    sp.eye_normal = rotation * world_normal;
+    sp.eye_offset = glm::dot(world_normal, poly.vertices[0] - scene.camera.eye);
 
     sp.z_min = std::numeric_limits<double>::infinity();
     sp.z_max = -sp.z_min;

@@ -126,7 +126,7 @@ std::size_t read_obj_mesh(const JsonReader& reader, const Json& value, const std
   const ObjGeometry obj = parse_obj(text, reader.source(), location);
 
   // Faces are numbered from 1 in file order, as OBJ numbers its vertices.
-  const std::string origin_prefix = path + " (" + shorten(written) + ") face ";
+  const std::string origin_prefix = path + " (" + written + ") face ";
   std::size_t first_corner = 0;
   for (std::size_t f = 0; f < obj.face_sizes.size(); ++f) {
     const std::string origin = origin_prefix + std::to_string(f + 1);
@@ -137,9 +137,7 @@ std::size_t read_obj_mesh(const JsonReader& reader, const Json& value, const std
     polygon.origin = origin;
     polygon.vertices =
         obj_attribute(reader, obj.positions, corners, &ObjCorner::position, "vertex", origin);
-    if (polygon.vertices.empty()) {
-      reader.fail(origin, "a corner has no vertex index");
-    }
+    if (polygon.vertices.empty()) reader.fail(origin, "a corner refers to no existing vertex");
     polygon.normals =
         obj_attribute(reader, obj.normals, corners, &ObjCorner::normal, "normal", origin);
     polygon.uvs =
@@ -154,10 +152,12 @@ MeshStyle read_style(const JsonReader& reader, const Json& mesh, const std::stri
   if (const Json* t = find_member(mesh, kTransform)) {
     style.transform = read_mesh_transform(reader, *t, key_path(path, kTransform));
   }
-  if (const Json* c = find_member(mesh, kColor))
+  if (const Json* c = find_member(mesh, kColor)) {
     style.color = reader.color(*c, key_path(path, kColor));
-  if (const Json* n = find_member(mesh, kName))
+  }
+  if (const Json* n = find_member(mesh, kName)) {
     style.name = reader.string(*n, key_path(path, kName));
+  }
   return style;
 }
 
