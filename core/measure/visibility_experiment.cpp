@@ -10,49 +10,95 @@ bool declares(const VisibilityAlgorithmInfo& info, const std::string& option) {
                      [&](const OptionSpec& o) { return o.name == option; });
 }
 
+std::vector<std::string> split(const std::string& text, char separator) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t end = std::min(text.find(separator, start), text.size());
+    out.push_back(text.substr(start, end - start));
+    start = end + 1;
+  }
+  return out;
+}
+
 }  // namespace
 
-std::vector<const VisibilityAlgorithmInfo*> select_visibility_algorithms(const std::string& list) {
+std::vector<VisibilityChoice> parse_visibility_choices(const std::string& list) {
   const VisibilityRegistry& registry = VisibilityRegistry::instance();
-  std::vector<const VisibilityAlgorithmInfo*> out;
+  std::vector<VisibilityChoice> out;
   if (list.empty() || list == "all") {
-    for (const VisibilityAlgorithmInfo& info : registry.all()) out.push_back(&info);
+    for (const VisibilityAlgorithmInfo& info : registry.all()) out.push_back({&info, {}, info.name});
     return out;
   }
-  std::size_t start = 0;
-  while (start <= list.size()) {
-    const std::size_t comma = std::min(list.find(',', start), list.size());
-    if (comma > start) {
-      const VisibilityAlgorithmInfo& info = registry.get(list.substr(start, comma - start));
-      if (std::find(out.begin(), out.end(), &info) == out.end()) out.push_back(&info);
+  for (const std::string& item : split(list, ',')) {
+    if (item.empty()) continue;
+    const std::vector<std::string> parts = split(item, ':');
+    VisibilityChoice choice{&registry.get(parts[0]), {}, item};
+    for (std::size_t k = 1; k < parts.size(); ++k) {
+      const auto eq = parts[k].find('=');
+      if (eq == std::string::npos) {
+        throw UsageError("'" + item + "': expected NAME:OPTION=VALUE, got '" + parts[k] + "'");
+      }
+      choice.options[parts[k].substr(0, eq)] = parts[k].substr(eq + 1);
     }
-    start = comma + 1;
+    resolve_options(choice.info->name, choice.info->options, choice.options);  // validates
+    const bool repeated = std::any_of(out.begin(), out.end(),
+                                      [&](const VisibilityChoice& c) { return c.label == item; });
+    if (!repeated) out.push_back(std::move(choice));
   }
   if (out.empty()) throw UsageError("no algorithm named in '" + list + "'");
   return out;
 }
 
+std::vector<const VisibilityAlgorithmInfo*> select_visibility_algorithms(const std::string& list) {
+  std::vector<const VisibilityAlgorithmInfo*> out;
+  for (const VisibilityChoice& c : parse_visibility_choices(list)) {
+    if (std::find(out.begin(), out.end(), c.info) == out.end()) out.push_back(c.info);
+  }
+  return out;
+}
+
+std::string label_to_file_stem(const std::string& label) {
+  std::string stem = label;
+  for (char& ch : stem) {
+    if (ch == ':') ch = '_';
+    if (ch == '=' || ch == '/' || ch == ' ') ch = '-';
+  }
+  return stem;
+}
+
 VisibilityExperiment run_visibility_experiment(
     const ScreenScene& scene, const std::vector<const VisibilityAlgorithmInfo*>& algorithms,
     const OptionValues& given, int repeat) {
+  std::vector<VisibilityChoice> choices;
+  for (const VisibilityAlgorithmInfo* info : algorithms) choices.push_back({info, {}, info->name});
+  return run_visibility_experiment(scene, choices, given, repeat);
+}
+
+VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
+                                               const std::vector<VisibilityChoice>& choices,
+                                               const OptionValues& given, int repeat) {
   for (const auto& [name, value] : given) {
-    const bool used = std::any_of(algorithms.begin(), algorithms.end(),
-                                  [&](const VisibilityAlgorithmInfo* a) { return declares(*a, name); });
+    const bool used = std::any_of(choices.begin(), choices.end(),
+                                  [&](const VisibilityChoice& c) { return declares(*c.info, name); });
     if (!used) throw UsageError("none of the chosen algorithms has an option --" + name);
   }
   VisibilityExperiment experiment;
   const VisibilityAlgorithmInfo& reference = VisibilityRegistry::instance().reference();
   experiment.reference_name = reference.name;
-  for (const VisibilityAlgorithmInfo* info : algorithms) {
+  for (const VisibilityChoice& choice : choices) {
     OptionValues own;
     for (const auto& [name, value] : given) {
-      if (declares(*info, name)) own[name] = value;
+      if (declares(*choice.info, name)) own[name] = value;
     }
-    experiment.results.push_back({run_visibility(*info, own, scene, repeat), {}});
+    for (const auto& [name, value] : choice.options) own[name] = value;
+    VisibilityResult result{run_visibility(*choice.info, own, scene, repeat), {}};
+    result.run.label = choice.label;
+    experiment.results.push_back(std::move(result));
   }
   auto reference_result = std::find_if(
       experiment.results.begin(), experiment.results.end(),
-      [&](const VisibilityResult& r) { return r.run.algorithm == reference.name; });
+      [&](const VisibilityResult& r) { return r.run.label == reference.name; });
   experiment.reference = reference_result != experiment.results.end()
                              ? reference_result->run.frame
                              : run_visibility(reference, {}, scene, 1).frame;

@@ -9,6 +9,7 @@ VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionVa
                              const ScreenScene& scene, int repeat, Trace* trace) {
   VisibilityRun result;
   result.algorithm = info.name;
+  result.label = info.name;
   result.options = resolve_options(info.name, info.options, given);
   const std::unique_ptr<VisibilityAlgorithm> algorithm = info.create(result.options);
   std::vector<double> samples;

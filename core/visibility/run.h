@@ -12,6 +12,7 @@ namespace cgw {
 
 struct VisibilityRun {
   std::string algorithm;
+  std::string label;     // how the run was asked for; the algorithm's name unless a variant
   OptionValues options;  // complete, defaults included
   VisibilityFrame frame;
   TimingStats time;      // of VisibilityAlgorithm::run() alone, the pipeline excluded

@@ -18,7 +18,7 @@ SheetColumn column_for(const VisibilityResult& r, const VisibilityExperiment& ex
                        const Scene& scene, const Image8& reference_image,
                        std::uint32_t max_complexity) {
   SheetColumn c;
-  c.title = r.run.algorithm + (r.run.algorithm == experiment.reference_name ? " (reference)" : "");
+  c.title = r.run.label + (r.run.label == experiment.reference_name ? " (reference)" : "");
   c.lines.push_back("time " + format_ms(r.run.time.median_ms) + " ms (median of " +
                     std::to_string(r.run.time.repeat) + ")");
   for (const Counter& k : key_counters(r.run)) {
@@ -38,7 +38,7 @@ SheetColumn column_for(const VisibilityResult& r, const VisibilityExperiment& ex
 int run_compare(const Args& args) {
   const Scene scene = load_cli_scene(args);
   const std::filesystem::path dir = args.require("out");
-  const auto algorithms = select_visibility_algorithms(args.get("algo").value_or("all"));
+  const auto algorithms = parse_visibility_choices(args.get("algo").value_or("all"));
   const int repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
   const ScreenScene screen = build_screen_scene(scene);
   const VisibilityExperiment experiment =
@@ -54,9 +54,10 @@ int run_compare(const Args& args) {
   for (const VisibilityResult& r : experiment.results) {
     columns.push_back(column_for(r, experiment, scene, reference_image, max_complexity));
     const SheetColumn& c = columns.back();
-    write_png(dir / (r.run.algorithm + ".png"), c.image);
-    write_png(dir / ("complexity_" + r.run.algorithm + ".png"), c.depth_complexity);
-    write_png(dir / ("diff_" + r.run.algorithm + ".png"), c.difference);
+    const std::string stem = label_to_file_stem(r.run.label);
+    write_png(dir / (stem + ".png"), c.image);
+    write_png(dir / ("complexity_" + stem + ".png"), c.depth_complexity);
+    write_png(dir / ("diff_" + stem + ".png"), c.difference);
   }
   const std::string heading = scene.source + "  " + std::to_string(screen.width()) + "x" +
                               std::to_string(screen.height()) + ", " +
@@ -78,7 +79,9 @@ Command compare_command() {
            "--scene F --out DIR [--algo all|A,B] [--repeat N] [--size WxH]",
            {scene_flag(),
             {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
-            {"algo", "LIST", "'all' (default) or a comma-separated list of algorithms"},
+            {"algo", "LIST",
+             "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
+             "e.g. zbuffer,zbuffer:depth-format=fixed16"},
             repeat_flag(),
             size_flag()},
            true},

@@ -10,7 +10,7 @@ namespace {
 int run_stats(const Args& args) {
   const Scene scene = load_cli_scene(args);
   const std::string json_path = args.require("json");
-  const auto algorithms = select_visibility_algorithms(args.get("algo").value_or("all"));
+  const auto algorithms = parse_visibility_choices(args.get("algo").value_or("all"));
   const ScreenScene screen = build_screen_scene(scene);
   const int repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
   const VisibilityExperiment experiment =
@@ -29,7 +29,9 @@ Command stats_command() {
            "--scene F --json out.json [--algo all|A,B] [--repeat N] [--size WxH]",
            {scene_flag(),
             {"json", "FILE", "where to write the stats JSON (docs/stats-format.md)"},
-            {"algo", "LIST", "'all' (default) or a comma-separated list of algorithms"},
+            {"algo", "LIST",
+             "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
+             "e.g. zbuffer,zbuffer:depth-format=fixed16"},
             repeat_flag(),
             size_flag()},
            true},

@@ -27,6 +27,7 @@ nlohmann::ordered_json stats_json(const Scene& scene, const ScreenScene& screen,
     nlohmann::ordered_json item;
     item["family"] = "visibility";
     item["algorithm"] = r.run.algorithm;
+    item["label"] = r.run.label;
     item["options"] = nlohmann::ordered_json::object();
     for (const auto& [k, v] : r.run.options) item["options"][k] = v;
     item["time_ms"] = {{"median", r.run.time.median_ms},

@@ -45,7 +45,7 @@ std::vector<Counter> key_counters(const VisibilityRun& run) {
 
 void print_table(std::ostream& out, const VisibilityExperiment& experiment) {
   char line[512];
-  std::snprintf(line, sizeof line, "%-18s %12s %12s %14s %10s  %s\n", "algorithm", "median ms",
+  std::snprintf(line, sizeof line, "%-30s %12s %12s %14s %10s  %s\n", "algorithm", "median ms",
                 "min ms", "px differing", "fraction", "counters");
   out << line;
   for (const VisibilityResult& r : experiment.results) {
@@ -53,7 +53,7 @@ void print_table(std::ostream& out, const VisibilityExperiment& experiment) {
     for (const Counter& c : key_counters(r.run)) {
       counters += short_counter_name(c.name) + "=" + format_value(c.value) + " ";
     }
-    std::snprintf(line, sizeof line, "%-18s %12s %12s %14llu %10.6f  ", r.run.algorithm.c_str(),
+    std::snprintf(line, sizeof line, "%-30s %12s %12s %14llu %10.6f  ", r.run.label.c_str(),
                   format_ms(r.run.time.median_ms).c_str(), format_ms(r.run.time.min_ms).c_str(),
                   static_cast<unsigned long long>(r.error.pixels_differing), r.error.fraction);
     out << line << counters << "\n";
