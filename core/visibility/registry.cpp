@@ -8,6 +8,10 @@ VisibilityRegistry::VisibilityRegistry() {
   // One line per algorithm. The reference comes first.
   add(raycast_info());
   add(zbuffer_info());
+  add(scanline_zbuffer_info());
+  add(scanline_info());
+  add(painter_info());
+  add(warnock_info());
 }
 
 VisibilityRegistry& VisibilityRegistry::instance() {
@@ -15,10 +19,20 @@ VisibilityRegistry& VisibilityRegistry::instance() {
   return registry;
 }
 
+const OptionSpec& cull_option() {
+  static const OptionSpec spec{"cull",
+                               "drop polygons before the algorithm runs: none, or back "
+                               "(back faces, by their signed area on screen)",
+                               "none",
+                               {"none", "back"}};
+  return spec;
+}
+
 void VisibilityRegistry::add(VisibilityAlgorithmInfo info) {
   if (find(info.name) != nullptr) {
     throw std::logic_error("visibility algorithm registered twice: " + info.name);
   }
+  info.options.push_back(cull_option());  // every algorithm can be culled the same way
   algorithms_.push_back(std::move(info));
 }
 

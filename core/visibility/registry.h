@@ -28,8 +28,15 @@ class VisibilityRegistry {
   std::vector<VisibilityAlgorithmInfo> algorithms_;
 };
 
+// The options every visibility algorithm has; run_visibility() applies them.
+const OptionSpec& cull_option();
+
 // One factory per algorithm file.
 VisibilityAlgorithmInfo zbuffer_info();
 VisibilityAlgorithmInfo raycast_info();
+VisibilityAlgorithmInfo scanline_zbuffer_info();
+VisibilityAlgorithmInfo scanline_info();
+VisibilityAlgorithmInfo painter_info();
+VisibilityAlgorithmInfo warnock_info();
 
 }  // namespace cgw

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
+
+#include "pipeline/backface_cull.h"
 
 namespace cgw {
 
@@ -12,12 +15,20 @@ VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionVa
   result.label = info.name;
   result.options = resolve_options(info.name, info.options, given);
   const std::unique_ptr<VisibilityAlgorithm> algorithm = info.create(result.options);
+  // Culling happens before the algorithm and outside its timing, as a pipeline stage would.
+  std::optional<ScreenScene> culled;
+  std::size_t culled_back = 0;
+  if (cull_mode_from_string(result.options.at(cull_option().name)) == CullMode::back) {
+    culled = scene;
+    culled_back = cull_back_faces(*culled);
+  }
+  const ScreenScene& input = culled ? *culled : scene;
   std::vector<double> samples;
   const int runs = std::max(repeat, 1);
   for (int k = 0; k < runs; ++k) {
     Trace* this_trace = k + 1 == runs ? trace : nullptr;
     const auto start = std::chrono::steady_clock::now();
-    result.frame = algorithm->run(scene, this_trace);
+    result.frame = algorithm->run(input, this_trace);
     const auto stop = std::chrono::steady_clock::now();
     samples.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
   }
@@ -29,6 +40,7 @@ VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionVa
   shared.set("visibility/polygons_outside", static_cast<double>(scene.counts.polygons_outside));
   shared.set("visibility/polygons_degenerate",
              static_cast<double>(scene.counts.polygons_degenerate));
+  shared.set("visibility/polygons_culled_back", static_cast<double>(culled_back));
   const auto covered = std::count_if(result.frame.ids.begin(), result.frame.ids.end(),
                                      [](PolygonId id) { return id != kBackgroundId; });
   shared.set("visibility/pixels_covered", static_cast<double>(covered));

@@ -1,0 +1,31 @@
+// Back-face culling: a polygon whose front side faces away from the eye cannot be seen (in a
+// closed solid a nearer front face always hides it), so it is dropped before any other work.
+//
+// Front faces are counter-clockwise as seen from the eye (OpenGL's default). The test is the
+// sign of the polygon's area on screen, after projection. A world-space test of the normal
+// against the camera's view DIRECTION is wrong under perspective: the eye sees a polygon off to
+// the side along the ray from the eye to it, not along the view direction (docs/visibility.md
+// shows a polygon the direction test wrongly culls; tests/backface_cull_test.cpp pins it).
+#pragma once
+
+#include <cstddef>
+#include <optional>
+#include <string_view>
+
+#include "pipeline/screen_scene.h"
+
+namespace cgw {
+
+enum class CullMode { none, back };
+
+std::string_view to_string(CullMode mode);
+std::optional<CullMode> cull_mode_from_string(std::string_view name);
+
+// Counter-clockwise on screen as the viewer sees it. Window y points down, which flips the sign
+// of the shoelace area: a front face has a negative twice_signed_area.
+inline bool is_front_facing(const ScreenPolygon& p) { return p.twice_signed_area < 0; }
+
+// Removes the back-facing polygons from `scene`; returns how many.
+std::size_t cull_back_faces(ScreenScene& scene);
+
+}  // namespace cgw
