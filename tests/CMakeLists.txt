@@ -1,7 +1,7 @@
 include(GoogleTest)
 file(GLOB CGW_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_test.cpp)
 add_executable(cgw_tests ${CGW_TEST_SOURCES})
-target_link_libraries(cgw_tests PRIVATE cgw_core GTest::gtest GTest::gtest_main PkgConfig::OIIO)
+target_link_libraries(cgw_tests PRIVATE cgw_core cgw_workbench GTest::gtest GTest::gtest_main PkgConfig::OIIO)
 target_compile_definitions(cgw_tests PRIVATE
   CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGW_WORKBENCH_EXE="$<TARGET_FILE:workbench>")

@@ -138,15 +138,23 @@ TEST_F(WorkbenchCli, StatsDumpsCountersTimesAndErrorsInTheDocumentedShape) {
 TEST_F(WorkbenchCli, CompareWritesOnePngPerAlgorithmASheetDiffsAndStats) {
   const Outcome o = run("compare --scene " + scene("default.json") + " --out " + path("out"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  for (const std::string algo : {"zbuffer", "raycast"}) {
+  const auto listed = nlohmann::json::parse(run("list --json").output)["families"][0]["algorithms"];
+  std::vector<std::string> algorithms;
+  for (const auto& a : listed) algorithms.push_back(a["name"]);
+  ASSERT_GE(algorithms.size(), 3u) << "raycast, zbuffer and the gl peer at least";
+  for (const std::string& algo : algorithms) {
     EXPECT_TRUE(fs::exists(dir_ / "out" / (algo + ".png"))) << algo;
     EXPECT_TRUE(fs::exists(dir_ / "out" / ("diff_" + algo + ".png"))) << algo;
     EXPECT_TRUE(fs::exists(dir_ / "out" / ("complexity_" + algo + ".png"))) << algo;
   }
   const cgw::Image8 sheet = cgw::read_png(dir_ / "out" / "contact_sheet.png");
-  EXPECT_GT(sheet.width, 2 * 480) << "two images side by side";
+  EXPECT_GT(sheet.width, static_cast<int>(algorithms.size()) * 480) << "images side by side";
   EXPECT_GT(sheet.height, 3 * 360) << "image, heat map and difference rows";
-  EXPECT_EQ(read_json("out/stats.json")["results"].size(), 2u);
+  const auto stats = read_json("out/stats.json");
+  ASSERT_EQ(stats["results"].size(), algorithms.size());
+  for (const auto& r : stats["results"]) {
+    EXPECT_EQ(r["error"]["pixels_differing"], 0) << r["algorithm"] << " on the default scene";
+  }
 }
 
 TEST_F(WorkbenchCli, UnknownAlgorithmExitsTwoAndListsTheValidOnes) {

@@ -41,11 +41,21 @@ std::uint32_t max_complexity(const VisibilityFrame& f) {
 
 TEST(ShippedScenes, ThereAreScenesToTest) { EXPECT_GE(shipped_scenes().size(), 6u); }
 
+// The depth-precision scenes are built to make low-precision depth fail: there only exact
+// algorithms owe the reference's ids (depth_format_test.cpp measures the others).
+bool is_precision_demo(const std::filesystem::path& scene) {
+  return scene.filename().string().rfind("depth_precision_", 0) == 0;
+}
+
 TEST(ShippedScenes, EveryAlgorithmMatchesTheReferenceIdBufferOnEveryScene) {
   for (const auto& path : shipped_scenes()) {
     const VisibilityExperiment e = run_all(load_scene(path));
     for (const VisibilityResult& r : e.results) {
-      EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.algorithm << " on " << path.filename();
+      const bool owed = VisibilityRegistry::instance().get(r.run.algorithm).exact ||
+                        !is_precision_demo(path);
+      if (owed) {
+        EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.algorithm << " on " << path.filename();
+      }
     }
   }
 }

@@ -1,5 +1,10 @@
-# The workbench executable: CLI sub-commands now; the window and the GL peer join later.
+# The workbench: a library with the CLI commands, reports and the GL side (OSMesa), and the
+# executable. Tests link the library too, so the GL peer is tested like any algorithm.
 file(GLOB_RECURSE CGW_WORKBENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
-add_executable(workbench ${CGW_WORKBENCH_SOURCES})
-target_include_directories(workbench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(workbench PRIVATE cgw_core PkgConfig::IMGUI)
+list(REMOVE_ITEM CGW_WORKBENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
+add_library(cgw_workbench STATIC ${CGW_WORKBENCH_SOURCES})
+target_include_directories(cgw_workbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(cgw_workbench PUBLIC cgw_core PkgConfig::IMGUI PkgConfig::OSMESA)
+
+add_executable(workbench main.cpp)
+target_link_libraries(workbench PRIVATE cgw_workbench)

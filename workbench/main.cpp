@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "gl/gl_peer.h"
 #include "scene/scene_loader.h"
 
 namespace {
@@ -24,6 +25,7 @@ void print_usage(const std::vector<Command>& commands) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  cgw::gl::register_gl_peer();
   const std::vector<Command> commands = all_commands();
   const std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {

@@ -73,11 +73,15 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
 
   const glm::dmat3 rotation(vt.view);
   std::vector<glm::dvec4> clip;
+  std::vector<glm::dvec3> eye;
   for (const Polygon& poly : scene.polygons) {
     clip.clear();
+    eye.clear();
     for (const glm::dvec3& p : poly.vertices) {
-      const glm::dvec4 e = vt.view * glm::dvec4(p, 1.0);
-      clip.push_back(vt.projection * e);
+      // p - eye first: exact for large, nearby coordinates (Sterbenz), so 1e6 offsets are free.
+      const glm::dvec3 e = rotation * (p - scene.camera.eye);
+      eye.push_back(e);
+      clip.push_back(vt.projection * glm::dvec4(e, 1.0));
     }
     const ClipOutcome outcome = clip_polygon(clip);
     if (outcome == ClipOutcome::outside) {
@@ -86,6 +90,7 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
     }
     ScreenPolygon sp;
     sp.id = poly.id;
+    sp.eye_vertices = eye;
     sp.clipped = outcome == ClipOutcome::clipped;
     // The plane is found in world space and then moved to eye space, so polygons that lie in
     // the same world plane get bit-identical eye planes and depth planes: their depths tie

@@ -30,6 +30,7 @@ struct DepthPlane {
 
 struct ScreenPolygon {
   PolygonId id = kBackgroundId;
+  std::vector<glm::dvec3> eye_vertices;  // the whole polygon in eye space, before clipping
   std::vector<glm::dvec3> window;       // clipped vertices: window x, y (pixels) and z_w
   std::vector<FixedPoint> fixed;        // the same x, y snapped to the sampling grid
   std::vector<RasterEdge> edges;        // non-horizontal edges of `fixed`

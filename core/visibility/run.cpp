@@ -24,6 +24,7 @@ VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionVa
   }
   const ScreenScene& input = culled ? *culled : scene;
   std::vector<double> samples;
+  algorithm->prepare(input);
   const int runs = std::max(repeat, 1);
   for (int k = 0; k < runs; ++k) {
     Trace* this_trace = k + 1 == runs ? trace : nullptr;

@@ -23,6 +23,9 @@ class VisibilityAlgorithm {
   // sampling rule (raster/sampling.h). The pipeline's counts are added by run_visibility().
   // `trace` is null unless a trace was asked for; then the algorithm records its steps in it.
   virtual VisibilityFrame run(const ScreenScene& scene, Trace* trace) const = 0;
+  // One-time set-up that should not be timed (a GL context, JIT-compiled shaders), called by
+  // run_visibility() before the timed runs.
+  virtual void prepare(const ScreenScene& /*scene*/) const {}
 };
 
 // An algorithm stopped because it hit one of its explicit limits (max splits, max recursion...)

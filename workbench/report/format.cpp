@@ -22,7 +22,7 @@ std::string format_ms(double ms) {
 }
 
 std::string short_counter_name(const std::string& name) {
-  const auto slash = name.rfind('/');
+  const auto slash = name.find('/');
   return slash == std::string::npos ? name : name.substr(slash + 1);
 }
 

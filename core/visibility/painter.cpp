@@ -1,0 +1,388 @@
+// Painter's algorithm: the depth sort of Newell, Newell and Sancha (1972), in the steps of the
+// course notes (整体排序 — 画家算法, 建立深度优先级表):
+//  1. Put all polygons in a list L, pre-sorted by depth: farthest first (the largest z_max in
+//     window depth, where larger is farther; ties by id).
+//  2. Take P, the head of L. For each Q in L−{P} whose depth range overlaps P's
+//     (z_max(Q) > z_min(P)), run the tests in order, stopping at the first that passes
+//     (painter_order.h): (a) the projected extents do not overlap; (b) P lies wholly behind
+//     Q's plane; (c) Q lies wholly in front of P's plane; (d) the projections do not overlap, or
+//     where they do, P is behind Q. If every Q passes, draw P — write its id into every sample
+//     it covers, with no depth test: painting over — and remove it from L. If some Q fails,
+//     swap: Q moves before P and becomes the new P.
+//  3. A pair swapped a second time is a cycle (or interpenetration). Newell's mark: the chain
+//     of swaps since the last draw (chain_) holds the pieces that were moved to the head on the
+//     way to P, each of which must be drawn before the one it displaced. When the Q that P
+//     fails against is on it, moving Q again would undo an earlier swap: the chain from Q to P
+//     is a cycle, and no order of its members can be right. `--painter-cycles split` (the
+//     default) splits P by Q's plane and puts both pieces back into L in P's place;
+//     `--painter-cycles error` stops with an AlgorithmError naming P and Q.
+//
+// Exactness. Pieces are sets of their polygon's samples (painter_piece.h), and test (d) and
+// the plane cuts compare depths at the pixel centre exactly as the reference does (ties to the
+// lower id), so the painted image equals raycast's on every scene, not only on tidy ones.
+// Splitting P by Q's plane can leave P wholly on one side (a cycle of three or more polygons
+// whose planes do not cut each other): then another pair of the cycle is split, and when no
+// plane cuts any member, the largest member is cut in half on screen. Every split divides a
+// piece into two non-empty sets of samples, so the sort always ends; `--painter-max-splits`
+// bounds the work explicitly. (Only where depth is undefined — a plane that is not a number,
+// which the scene loader never lets through — can nothing be split; P is then drawn as it is
+// and counted in visibility/forced_draws.)
+//
+// Trace: "compare" (p, q, settled_by, p_piece, q_piece), "swap" (p, q), "cycle" (p, q, ids on
+// the chain), "split" (p, by, pieces, piece, into: the new piece numbers), "draw" (id, piece),
+// and finally "order" (the ids in drawing order). Piece 0 is a whole polygon.
+#include <algorithm>
+#include <array>
+#include <cassert>
+#include <charconv>
+#include <cstdint>
+#include <iterator>
+#include <list>
+#include <memory>
+#include <string>
+
+#include "visibility/painter_order.h"
+#include "visibility/registry.h"
+
+namespace cgw {
+namespace {
+
+using painter::Cut;
+using painter::Piece;
+using painter::SampleWalker;
+using painter::Settled;
+
+enum class CycleMode { split, error };
+
+CycleMode parse_cycle_mode(const std::string& name) {
+  if (name == "split") return CycleMode::split;
+  if (name == "error") return CycleMode::error;
+  throw UsageError("painter-cycles: unknown mode '" + name + "'; valid: split, error");
+}
+
+// Enough for every shipped scene many times over; a scene that needs more is almost surely a
+// mistake (or a stress test, which can raise it).
+constexpr std::uint64_t kDefaultMaxSplits = 100'000;
+
+std::uint64_t parse_max_splits(const std::string& text) {
+  std::uint64_t value = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
+  if (text.empty() || ec != std::errc{} || ptr != end) {
+    throw UsageError("painter-max-splits: expected a whole number >= 0, got '" + text + "'");
+  }
+  return value;
+}
+
+struct PainterOptions {
+  CycleMode cycles = CycleMode::split;
+  std::uint64_t max_splits = kDefaultMaxSplits;
+};
+
+struct PainterCounts {
+  std::uint64_t pairs_tested = 0, swaps = 0, cycles = 0, splits = 0, polygons_drawn = 0;
+  std::uint64_t fragments = 0, forced_draws = 0;
+  std::array<std::uint64_t, static_cast<std::size_t>(Settled::failed) + 1> settled{};  // by kind
+};
+
+// One run of the depth sort: the list L, its pieces, the chain of swaps, the frame painted.
+class DepthSort {
+ public:
+  DepthSort(const ScreenScene& scene, const PainterOptions& options, Trace* trace)
+      : scene_(scene),
+        options_(options),
+        trace_(trace),
+        walker_(scene),
+        frame_(scene.width(), scene.height()) {}
+
+  VisibilityFrame run() {
+    make_list();
+    while (!list_.empty()) {
+      const std::size_t p = list_.front();
+      if (chain_.empty()) push_chain(p);
+      assert(chain_.back() == p);
+      const auto failed = first_failing_q(p);
+      if (failed == list_.end()) {
+        draw(p);
+        list_.pop_front();
+        pop_chain();
+      } else if (!on_chain_[*failed]) {
+        swap(p, failed);
+      } else {
+        resolve_cycle(p, *failed);
+      }
+    }
+    if (trace_ != nullptr) trace_->record({{"step", "order"}, {"ids", drawn_ids_}});
+    publish_counters();
+    return std::move(frame_);
+  }
+
+ private:
+  PolygonId id_of(std::size_t piece) const { return scene_.polygons[pieces_[piece].poly].id; }
+
+  std::size_t add_piece(Piece piece) {
+    pieces_.push_back(std::move(piece));
+    on_chain_.push_back(0);
+    return pieces_.size() - 1;
+  }
+
+  // Step 1.
+  void make_list() {
+    const std::size_t n = scene_.polygons.size();
+    for (std::size_t k = 0; k < n; ++k) add_piece(painter::whole_polygon(scene_, k, walker_));
+    next_piece_number_.assign(n, 1);
+    std::vector<std::size_t> sorted(n);
+    for (std::size_t k = 0; k < n; ++k) sorted[k] = k;
+    std::sort(sorted.begin(), sorted.end(), [&](std::size_t a, std::size_t b) {
+      const ScreenPolygon& pa = scene_.polygons[a];
+      const ScreenPolygon& pb = scene_.polygons[b];
+      return pa.z_max != pb.z_max ? pa.z_max > pb.z_max : pa.id < pb.id;
+    });
+    list_.assign(sorted.begin(), sorted.end());
+  }
+
+  // Step 2: the first Q (in list order) that P is not known to be drawable before.
+  std::list<std::size_t>::iterator first_failing_q(std::size_t p) {
+    for (auto it = std::next(list_.begin()); it != list_.end(); ++it) {
+      if (!painter::depth_ranges_overlap(pieces_[p], pieces_[*it])) continue;
+      ++counts_.pairs_tested;
+      const Settled s = painter::compare(scene_, pieces_[p], pieces_[*it], walker_);
+      ++counts_.settled[static_cast<std::size_t>(s)];
+      if (trace_ != nullptr) {
+        trace_->record({{"step", "compare"},
+                        {"p", id_of(p)},
+                        {"q", id_of(*it)},
+                        {"settled_by", painter::to_string(s)},
+                        {"p_piece", pieces_[p].number},
+                        {"q_piece", pieces_[*it].number}});
+      }
+      if (s == Settled::failed) return it;
+    }
+    return list_.end();
+  }
+
+  void draw(std::size_t p) {
+    const Piece& piece = pieces_[p];
+    const ScreenPolygon& poly = scene_.polygons[piece.poly];
+    walker_.walk<false>(piece, piece.box, [&](int i, int j, const EyeRay&) {
+      const std::size_t at = frame_.index(i, j);
+      frame_.ids[at] = poly.id;
+      frame_.depth[at] = static_cast<float>(poly.depth.at_pixel_centre(i, j));
+      ++frame_.depth_complexity[at];
+      ++counts_.fragments;
+      return true;
+    });
+    ++counts_.polygons_drawn;
+    drawn_ids_.push_back(poly.id);
+    if (trace_ != nullptr) {
+      trace_->record({{"step", "draw"}, {"id", poly.id}, {"piece", piece.number}});
+    }
+  }
+
+  void swap(std::size_t p, std::list<std::size_t>::iterator q) {
+    const std::size_t moved = *q;
+    list_.erase(q);
+    list_.push_front(moved);
+    push_chain(moved);
+    ++counts_.swaps;
+    if (trace_ != nullptr) {
+      trace_->record({{"step", "swap"}, {"p", id_of(p)}, {"q", id_of(moved)}});
+    }
+  }
+
+  // The chain holds the pieces moved to the head since the last draw, in order; list_ starts
+  // with the chain reversed, and each piece on it must be drawn before the one it displaced.
+  void push_chain(std::size_t piece) {
+    chain_.push_back(piece);
+    on_chain_[piece] = 1;
+  }
+  void pop_chain() {
+    on_chain_[chain_.back()] = 0;
+    chain_.pop_back();
+  }
+  void clear_chain() {
+    for (std::size_t piece : chain_) on_chain_[piece] = 0;
+    chain_.clear();
+  }
+
+  // Step 3. P failed against Q, which is on the chain: the chain from Q to P is a cycle.
+  void resolve_cycle(std::size_t p, std::size_t q) {
+    ++counts_.cycles;
+    const auto from = std::find(chain_.begin(), chain_.end(), q);
+    const std::vector<std::size_t> cycle(from, chain_.end());
+    if (trace_ != nullptr) {
+      nlohmann::ordered_json ids = nlohmann::ordered_json::array();
+      for (std::size_t piece : cycle) ids.push_back(id_of(piece));
+      trace_->record({{"step", "cycle"}, {"p", id_of(p)}, {"q", id_of(q)}, {"ids", ids}});
+    }
+    if (options_.cycles == CycleMode::error) {
+      throw AlgorithmError("painter: polygons " + std::to_string(id_of(p)) + " and " +
+                           std::to_string(id_of(q)) +
+                           " overlap in a cycle or interpenetrate (swapped a second time; "
+                           "polygons on the cycle: " +
+                           cycle_ids(cycle) +
+                           "), so no drawing order paints them right; --painter-cycles split "
+                           "(the default) splits them");
+    }
+    if (counts_.splits >= options_.max_splits) {
+      throw AlgorithmError("painter: more than " + std::to_string(options_.max_splits) +
+                           " splits needed (polygons on the current cycle: " + cycle_ids(cycle) +
+                           "); raise --painter-max-splits or use --painter-cycles error");
+    }
+    if (!split_cycle(cycle)) {
+      // No cut separates anything: depth order is undefined on these samples (a plane that is
+      // not a number; the scene loader never lets one through). Draw P and go on.
+      ++counts_.forced_draws;
+      draw(p);
+      list_.pop_front();
+    }
+    clear_chain();
+  }
+
+  std::string cycle_ids(const std::vector<std::size_t>& cycle) const {
+    std::vector<std::string> ids;
+    for (std::size_t piece : cycle) ids.push_back(std::to_string(id_of(piece)));
+    return join(ids, ", ");
+  }
+
+  // P by Q's plane first (the textbook's split); failing that, any member of the cycle by the
+  // plane of another; failing that, the largest member in half on screen. False when nothing
+  // could be split.
+  bool split_cycle(const std::vector<std::size_t>& cycle) {
+    const std::size_t p = cycle.back(), q = cycle.front();
+    std::vector<std::pair<std::size_t, std::size_t>> tries{{p, q}, {q, p}};
+    for (std::size_t x : cycle) {
+      for (std::size_t y : cycle) tries.emplace_back(x, y);
+    }
+    for (const auto& [x, y] : tries) {
+      if (!may_split_by_plane(x, y)) continue;
+      const Cut cut{Cut::Kind::plane, pieces_[y].poly, 0, true};
+      if (auto halves = painter::split(scene_, pieces_[x], cut, walker_)) {
+        replace(x, std::move(*halves), {{"by", id_of(y)}});
+        return true;
+      }
+    }
+    std::size_t largest = cycle.front();
+    for (std::size_t x : cycle) {
+      if (pieces_[x].samples > pieces_[largest].samples) largest = x;
+    }
+    const painter::PixelBox& box = pieces_[largest].box;
+    const bool by_column = box.columns() >= box.rows();
+    const int at = by_column ? box.col_begin + box.columns() / 2 : box.row_begin + box.rows() / 2;
+    const Cut cut{by_column ? Cut::Kind::column : Cut::Kind::row, 0, at, true};
+    if (auto halves = painter::split(scene_, pieces_[largest], cut, walker_)) {
+      replace(largest, std::move(*halves), {{"by", by_column ? "column" : "row"}, {"at", at}});
+      return true;
+    }
+    // With finite depths this cannot happen: pieces on one sample only are totally ordered
+    // there, so a cycle has a member with two samples, which the screen cut separates.
+    return false;
+  }
+
+  bool may_split_by_plane(std::size_t x, std::size_t y) const {
+    const Piece& px = pieces_[x];
+    const std::size_t plane = pieces_[y].poly;
+    if (px.poly == plane) return false;
+    for (const Cut& c : px.cuts) {
+      if (c.kind == Cut::Kind::plane && c.other == plane) return false;  // already one side
+    }
+    return true;
+  }
+
+  void replace(std::size_t x, std::pair<Piece, Piece> halves, nlohmann::ordered_json by) {
+    const PolygonId id = id_of(x);
+    const int parent = pieces_[x].number;
+    int& number = next_piece_number_[pieces_[x].poly];
+    halves.first.number = number++;
+    halves.second.number = number++;
+    const std::size_t first = add_piece(std::move(halves.first));
+    const std::size_t second = add_piece(std::move(halves.second));
+    const auto at = std::find(list_.begin(), list_.end(), x);
+    list_.insert(at, first);
+    list_.insert(at, second);
+    list_.erase(at);
+    ++counts_.splits;
+    if (trace_ != nullptr) {
+      nlohmann::ordered_json event{{"step", "split"}, {"p", id}};
+      for (const auto& item : by.items()) event[item.key()] = item.value();
+      event["pieces"] = 2;
+      event["piece"] = parent;
+      event["into"] = {pieces_[first].number, pieces_[second].number};
+      trace_->record(std::move(event));
+    }
+  }
+
+  void publish_counters() {
+    std::uint64_t covered = 0;
+    for (PolygonId id : frame_.ids) covered += id != kBackgroundId;
+    CounterSet& c = frame_.counters;
+    c.set("visibility/pairs_tested", static_cast<double>(counts_.pairs_tested));
+    const auto settled = [&](Settled s) {
+      return static_cast<double>(counts_.settled[static_cast<std::size_t>(s)]);
+    };
+    c.set("visibility/settled_by_extents", settled(Settled::extents));
+    c.set("visibility/settled_by_p_behind_q_plane", settled(Settled::p_behind_q_plane));
+    c.set("visibility/settled_by_q_in_front_of_p_plane", settled(Settled::q_in_front_of_p_plane));
+    c.set("visibility/settled_by_projection", settled(Settled::projection));
+    c.set("visibility/swaps", static_cast<double>(counts_.swaps));
+    c.set("visibility/cycles", static_cast<double>(counts_.cycles));
+    c.set("visibility/splits", static_cast<double>(counts_.splits));
+    c.set("visibility/polygons_drawn", static_cast<double>(counts_.polygons_drawn));
+    c.set("visibility/forced_draws", static_cast<double>(counts_.forced_draws));
+    c.set("visibility/fragments", static_cast<double>(counts_.fragments));
+    c.set(
+        "visibility/overdraw",
+        covered > 0 ? static_cast<double>(counts_.fragments) / static_cast<double>(covered) : 0.0);
+  }
+
+  const ScreenScene& scene_;
+  const PainterOptions& options_;
+  Trace* trace_;
+  SampleWalker walker_;
+  VisibilityFrame frame_;
+  std::vector<Piece> pieces_;           // every piece ever made; list_ holds indices into it
+  std::list<std::size_t> list_;         // L: the pieces still to draw, head first
+  std::vector<std::size_t> chain_;      // the swaps since the last draw (see push_chain)
+  std::vector<char> on_chain_;          // by piece
+  std::vector<int> next_piece_number_;  // by polygon
+  std::vector<PolygonId> drawn_ids_;
+  PainterCounts counts_;
+};
+
+class Painter final : public VisibilityAlgorithm {
+ public:
+  explicit Painter(PainterOptions options) : options_(options) {}
+  VisibilityFrame run(const ScreenScene& scene, Trace* trace) const override {
+    return DepthSort(scene, options_, trace).run();
+  }
+
+ private:
+  PainterOptions options_;
+};
+
+}  // namespace
+
+VisibilityAlgorithmInfo painter_info() {
+  return {"painter",
+          "painter's algorithm (Newell-Newell-Sancha depth sort): far to near with the four "
+          "ordering tests, swaps, cycles split by planes",
+          false,
+          true,
+          {OptionSpec{"painter-cycles",
+                      "what to do when polygons overlap in a cycle or interpenetrate: split P by "
+                      "Q's plane and go on, or stop with an error naming them",
+                      "split",
+                      {"split", "error"}},
+           OptionSpec{"painter-max-splits",
+                      "stop with an error once this many splits were needed (a whole number)",
+                      std::to_string(kDefaultMaxSplits),
+                      {}}},
+          [](const OptionValues& values) {
+            PainterOptions options;
+            options.cycles = parse_cycle_mode(values.at("painter-cycles"));
+            options.max_splits = parse_max_splits(values.at("painter-max-splits"));
+            return std::make_unique<Painter>(options);
+          }};
+}
+
+}  // namespace cgw

@@ -1,0 +1,211 @@
+#include "visibility/scanline_tables.h"
+
+#include <algorithm>
+#include <cassert>
+#include <cmath>
+#include <limits>
+
+namespace cgw {
+namespace {
+
+// floor(a / b) for b > 0 (C++ division truncates toward zero).
+std::int64_t floor_div(std::int64_t a, std::int64_t b) {
+  std::int64_t q = a / b;
+  if ((a % b != 0) && (a < 0)) --q;
+  return q;
+}
+
+// The first sample row at or below the fixed-point y (sample rows are at j S + S/2).
+int first_row_at_or_below(std::int64_t y) {
+  return static_cast<int>(-floor_div(-(y - kSubpixelSteps / 2), kSubpixelSteps));
+}
+
+// Depth evaluations round a handful of times: the anchor (two products, two sums), each step
+// (one sum), and the direct evaluation every other algorithm makes. The bound counts every
+// rounding of an operand as large as the plane's largest term, and doubles it for safety.
+constexpr double kRoundingsPerEvaluation = 4.0;
+constexpr double kSafetyFactor = 2.0;
+// Window depths lie in [0, 1], and the plane's coefficients come from subtracting terms of that
+// size (depth_plane_from_eye_plane(): z0 = s0 / (n.z (far - near)) - near / (far - near)), so
+// a plane whose coefficients are all tiny still carries rounding of that size.
+constexpr double kDepthRangeSize = 1.0;
+
+}  // namespace
+
+EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
+  const std::int64_t row_y = sample_row_y(j);
+  const std::int64_t dy = edge.bottom.y - edge.top.y;
+  const std::int64_t dx = edge.bottom.x - edge.top.x;
+  assert(dy > 0 && "horizontal edges have no crossings");
+  EdgeCrossing c;
+  c.denominator_ = kSubpixelSteps * dy;
+  // The same numerator as RasterEdge::first_pixel_right_of(), whose answer is ceil(N / D).
+  const std::int64_t numerator =
+      edge.top.x * dy + (row_y - edge.top.y) * dx - (kSubpixelSteps / 2) * dy;
+  c.first_pixel_ = edge.first_pixel_right_of(row_y);
+  c.remainder_ = c.first_pixel_ * c.denominator_ - numerator;
+  const std::int64_t numerator_step = kSubpixelSteps * dx;
+  c.step_whole_ = floor_div(numerator_step, c.denominator_);
+  c.step_remainder_ = numerator_step - c.step_whole_ * c.denominator_;
+  return c;
+}
+
+void EdgeCrossing::step_to_next_row() {
+  // N' = N + step_whole D + step_remainder, so with r'' = r - step_remainder in (-D, D):
+  // first' D - r' = (first + step_whole) D - r'', and r' is brought back into [0, D).
+  first_pixel_ += step_whole_;
+  remainder_ -= step_remainder_;
+  if (remainder_ < 0) {
+    remainder_ += denominator_;
+    ++first_pixel_;
+  }
+}
+
+RowRange rows_spanned(const RasterEdge& edge, int height) {
+  // Rows j with top.y <= sample_row_y(j) < bottom.y, clipped to [0, height).
+  const int begin = std::max(first_row_at_or_below(edge.top.y), 0);
+  const int end = std::min(first_row_at_or_below(edge.bottom.y), height);
+  return {begin, std::max(begin, end)};
+}
+
+template <typename Record>
+ScanlineBuckets<Record>::ScanlineBuckets(std::vector<Record> records, int height)
+    : records_(std::move(records)), offsets_(static_cast<std::size_t>(height) + 1, 0) {
+  // By first row, stably, so within a bucket records keep their scene order.
+  std::stable_sort(records_.begin(), records_.end(),
+                   [](const Record& a, const Record& b) { return a.rows.begin < b.rows.begin; });
+  for (const Record& r : records_) ++offsets_[static_cast<std::size_t>(r.rows.begin) + 1];
+  for (std::size_t j = 1; j < offsets_.size(); ++j) offsets_[j] += offsets_[j - 1];
+}
+
+template class ScanlineBuckets<EdgeRecord>;
+template class ScanlineBuckets<PolygonRecord>;
+
+namespace {
+
+std::vector<EdgeRecord> classify_edges(const ScreenScene& scene) {
+  std::vector<EdgeRecord> records;
+  for (std::size_t p = 0; p < scene.polygons.size(); ++p) {
+    const std::vector<RasterEdge>& edges = scene.polygons[p].edges;
+    for (std::size_t e = 0; e < edges.size(); ++e) {
+      // Horizontal edges are not among RasterEdges at all; an edge between two sample rows
+      // would never be active, so neither enters the table.
+      const RowRange rows = rows_spanned(edges[e], scene.height());
+      if (rows.empty()) continue;
+      records.push_back({static_cast<std::uint32_t>(p), static_cast<std::uint32_t>(e), rows,
+                         EdgeCrossing::at_row(edges[e], rows.begin)});
+    }
+  }
+  return records;
+}
+
+std::vector<PolygonRecord> classify_polygons(const ScreenScene& scene,
+                                             const EdgeClassificationTable& edges) {
+  constexpr int kNoRow = std::numeric_limits<int>::max();
+  std::vector<RowRange> rows(scene.polygons.size(), RowRange{kNoRow, 0});
+  for (const EdgeRecord& e : edges.all()) {
+    rows[e.polygon].begin = std::min(rows[e.polygon].begin, e.rows.begin);
+    rows[e.polygon].end = std::max(rows[e.polygon].end, e.rows.end);
+  }
+  // A closed outline crosses every sample row between its top and bottom, so the rows with an
+  // active edge are one run: [first edge row, last edge row].
+  std::vector<PolygonRecord> records;
+  for (std::size_t p = 0; p < rows.size(); ++p) {
+    if (rows[p].begin == kNoRow) continue;
+    records.push_back({static_cast<std::uint32_t>(p), scene.polygons[p].id, rows[p]});
+  }
+  return records;
+}
+
+}  // namespace
+
+EdgeClassificationTable::EdgeClassificationTable(const ScreenScene& scene)
+    : buckets_(classify_edges(scene), scene.height()) {}
+
+PolygonClassificationTable::PolygonClassificationTable(const ScreenScene& scene,
+                                                       const EdgeClassificationTable& edges)
+    : buckets_(classify_polygons(scene, edges), scene.height()) {}
+
+void ActivePolygonTable::update(int j, const PolygonClassificationTable& table) {
+  std::erase_if(entries_, [j](const PolygonRecord& p) { return p.rows.end <= j; });
+  const std::span<const PolygonRecord> starting = table.starting_at(j);
+  entries_.insert(entries_.end(), starting.begin(), starting.end());
+}
+
+void ActiveEdgeTable::update(int j, const EdgeClassificationTable& table) {
+  assert((row_ < 0 || j == row_ + 1) && "the active edge table steps one row at a time");
+  std::erase_if(entries_, [j](const ActiveEdge& e) { return e.row_end <= j; });
+  for (ActiveEdge& e : entries_) e.crossing.step_to_next_row();
+  for (const EdgeRecord& r : table.starting_at(j)) {
+    entries_.push_back({r.polygon, r.edge, r.rows.end, r.crossing});
+  }
+  row_ = j;
+}
+
+void ActiveEdgeTable::sort_by_crossing() {
+  std::sort(entries_.begin(), entries_.end(), [](const ActiveEdge& a, const ActiveEdge& b) {
+    return a.crossing.first_pixel() < b.crossing.first_pixel();
+  });
+}
+
+void ActiveEdgeTable::sort_by_polygon_then_crossing() {
+  std::sort(entries_.begin(), entries_.end(), [](const ActiveEdge& a, const ActiveEdge& b) {
+    if (a.polygon != b.polygon) return a.polygon < b.polygon;
+    return a.crossing.first_pixel() < b.crossing.first_pixel();
+  });
+}
+
+void pair_crossings(std::span<const ActiveEdge> polygon_edges, int width,
+                    std::vector<PixelSpan>& spans) {
+  for (std::size_t k = 0; k + 1 < polygon_edges.size(); k += 2) {
+    const std::int64_t begin = std::max<std::int64_t>(polygon_edges[k].crossing.first_pixel(), 0);
+    const std::int64_t end =
+        std::min<std::int64_t>(polygon_edges[k + 1].crossing.first_pixel(), width);
+    if (begin < end) spans.push_back({static_cast<int>(begin), static_cast<int>(end)});
+  }
+}
+
+double depth_error_bound(const DepthPlane& plane, int width, int height) {
+  const double largest_term = std::abs(plane.dzdx) * (width + 1.0) +
+                              std::abs(plane.dzdy) * (height + 1.0) + std::abs(plane.z0) +
+                              kDepthRangeSize;
+  return kSafetyFactor * std::numeric_limits<double>::epsilon() *
+         (width + kRoundingsPerEvaluation) * largest_term;
+}
+
+bool reference_depth_wins(const ScreenScene& scene, const ScreenPolygon& a, const ScreenPolygon& b,
+                          int i, int j) {
+  // The same expression as raycast.cpp's, so the same bits.
+  const EyeRay ray = eye_ray_through(scene.view, i + 0.5, j + 0.5);
+  const double s_a =
+      (a.eye_offset - glm::dot(a.eye_normal, ray.origin)) / glm::dot(a.eye_normal, ray.direction);
+  const double s_b =
+      (b.eye_offset - glm::dot(b.eye_normal, ray.origin)) / glm::dot(b.eye_normal, ray.direction);
+  return depth_wins(s_a, a.id, s_b, b.id);
+}
+
+void record_scanline_step(const ScreenScene& scene, const ScanlineTables& tables, int j,
+                          Trace& trace) {
+  const std::int64_t row_y = sample_row_y(j);
+  const std::span<const ActiveEdge> edges = tables.active_edges.entries();
+  const std::span<const PolygonRecord> polygons = tables.active_polygons.entries();
+  nlohmann::ordered_json edge_list = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < std::min(edges.size(), kTraceListCap); ++k) {
+    const ScreenPolygon& poly = scene.polygons[edges[k].polygon];
+    edge_list.push_back({{"id", poly.id},
+                         {"x", poly.edges[edges[k].edge].crossing_x(row_y)},
+                         {"first_pixel", edges[k].crossing.first_pixel()}});
+  }
+  nlohmann::ordered_json polygon_list = nlohmann::ordered_json::array();
+  for (std::size_t k = 0; k < std::min(polygons.size(), kTraceListCap); ++k) {
+    polygon_list.push_back(polygons[k].id);
+  }
+  trace.record({{"step", "scanline"},
+                {"y", j},
+                {"active_edges", std::move(edge_list)},
+                {"active_polygons", std::move(polygon_list)},
+                {"active_edge_count", edges.size()},
+                {"active_polygon_count", polygons.size()}});
+}
+
+}  // namespace cgw

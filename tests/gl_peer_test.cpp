@@ -1,0 +1,99 @@
+// The OpenGL peer (llvmpipe through OSMesa) against our reference: where it must agree, and the
+// two measured ways it differs (24-bit depth, and its fill convention on edges through sample
+// rows).
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "gl/gl_peer.h"
+#include "measure/visibility_experiment.h"
+#include "scene/scene_loader.h"
+
+namespace cgw {
+namespace {
+
+const std::filesystem::path kScenes = std::filesystem::path(CGW_SOURCE_DIR) / "scenes";
+
+// Scenes with no edge through a sample row and no near-tie in 24-bit depth: GL must agree.
+const std::vector<std::string> kMustMatch{
+    "default.json",           "concave.json",           "near_plane_crossing.json",
+    "huge_coordinates.json",  "backface_perspective.json", "diagonal_split.json",
+    "depth_precision_1e1.json", "depth_precision_1e2.json", "depth_precision_1e3.json",
+    "depth_precision_1e4.json"};
+
+bool is_deep_precision_demo(const std::string& name) {
+  return name == "depth_precision_1e5.json" || name == "depth_precision_1e6.json";
+}
+
+VisibilityExperiment run(const std::filesystem::path& scene, const std::string& algorithms) {
+  gl::register_gl_peer();
+  return run_visibility_experiment(build_screen_scene(load_scene(scene)),
+                                   parse_visibility_choices(algorithms), {}, 1);
+}
+
+TEST(GlPeer, IsRegisteredOnceAndIsNotExact) {
+  gl::register_gl_peer();
+  gl::register_gl_peer();
+  const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get("gl");
+  EXPECT_FALSE(info.exact);
+  EXPECT_FALSE(info.is_reference);
+}
+
+TEST(GlPeer, MatchesTheReferenceWhereNoEdgeRunsThroughASampleRow) {
+  for (const std::string& name : kMustMatch) {
+    const VisibilityExperiment e = run(kScenes / name, "gl");
+    EXPECT_EQ(e.results[0].error.pixels_differing, 0u) << name;
+  }
+}
+
+TEST(GlPeer, ItsTwentyFourBitDepthZFightsExactlyWhereOurFixed24Does) {
+  for (const std::string name : {"depth_precision_1e5.json", "depth_precision_1e6.json"}) {
+    const VisibilityExperiment e = run(kScenes / name, "gl,zbuffer:depth-format=fixed24");
+    EXPECT_GT(e.results[0].error.pixels_differing, 0u) << name;
+    EXPECT_EQ(e.results[0].error.pixels_differing, e.results[1].error.pixels_differing) << name;
+  }
+}
+
+TEST(GlPeer, CountsFragmentsThroughItsStencilLikeOurRasteriser) {
+  const VisibilityExperiment e = run(kScenes / "default.json", "gl,zbuffer");
+  EXPECT_EQ(e.results[0].run.frame.counters.get("visibility/fragments"),
+            e.results[1].run.frame.counters.get("visibility/fragments"));
+  EXPECT_EQ(e.results[0].run.frame.depth_complexity, e.results[1].run.frame.depth_complexity);
+}
+
+TEST(GlPeer, ItsFillConventionShowsWhereEdgesRunThroughPixelCentres) {
+  // The fan's shared vertex sits on a pixel centre and its edges cross sample points.
+  EXPECT_GT(run(kScenes / "triangle_fan.json", "gl").results[0].error.pixels_differing, 0u);
+}
+
+TEST(GlPeer, DiffersOnlyOnPolygonBoundariesOnEveryShippedScene) {
+  for (const auto& entry : std::filesystem::directory_iterator(kScenes)) {
+    const std::string name = entry.path().filename().string();
+    if (entry.path().extension() != ".json" || is_deep_precision_demo(name)) continue;
+    const VisibilityExperiment e = run(entry.path(), "gl");
+    const IdDifference& d = e.results[0].error;
+    // Every differing pixel lies on a boundary of the reference image: a 4-neighbour shows
+    // another id. Nothing differs inside a polygon.
+    const VisibilityFrame& ref = e.reference;
+    for (int j = 0; j < ref.height; ++j) {
+      for (int i = 0; i < ref.width; ++i) {
+        if (d.mask[ref.index(i, j)] == 0) continue;
+        const PolygonId id = ref.ids[ref.index(i, j)];
+        bool on_boundary = false;
+        for (const auto& [di, dj] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          const int x = i + di, y = j + dj;
+          if (x >= 0 && y >= 0 && x < ref.width && y < ref.height) {
+            on_boundary |= ref.ids[ref.index(x, y)] != id;
+          }
+        }
+        EXPECT_TRUE(on_boundary) << name << " pixel " << i << "," << j;
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace cgw
