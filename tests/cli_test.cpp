@@ -157,6 +157,39 @@ TEST_F(WorkbenchCli, CompareWritesOnePngPerAlgorithmASheetDiffsAndStats) {
   }
 }
 
+TEST_F(WorkbenchCli, QuickBenchWritesJsonCsvAndSvgWithEveryAlgorithmOnEveryScene) {
+  const Outcome o = run("bench --quick --scenes " + scene("concave.json") + " --out " + path("b"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("zbuffer / llvmpipe fragment rate"), std::string::npos) << o.output;
+  const auto b = read_json("b/bench.json");
+  const auto listed = nlohmann::json::parse(run("list --json").output)["families"][0]["algorithms"];
+  // One scene file plus 3 sizes x 2 depth-complexity series.
+  EXPECT_EQ(b["rows"].size(), 7 * listed.size());
+  for (const auto& r : b["rows"]) {
+    ASSERT_TRUE(r["ran"].get<bool>()) << r.dump();
+    EXPECT_GT(r["time_ms"]["median"].get<double>(), 0.0);
+    if (r["algorithm"] != "gl") {
+      EXPECT_EQ(r["error"]["pixels_differing"], 0) << r.dump();
+    }
+  }
+  EXPECT_TRUE(fs::exists(dir_ / "b" / "bench.csv"));
+  std::ifstream svg(dir_ / "b" / "bench.svg");
+  const std::string text((std::istreambuf_iterator<char>(svg)), std::istreambuf_iterator<char>());
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("polyline"), std::string::npos) << "the Pareto front is drawn";
+}
+
+TEST_F(WorkbenchCli, BenchSkipsRunsPredictedOverItsBudget) {
+  const Outcome o = run("bench --quick --algo raycast,zbuffer --sizes 10,1000 --budget-ms 1 --scenes " +
+                        scene("diagonal_split.json") + " --out " + path("b"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  bool skipped = false;
+  for (const auto& r : read_json("b/bench.json")["rows"]) {
+    skipped |= r["algorithm"] == "raycast" && !r["ran"].get<bool>();
+  }
+  EXPECT_TRUE(skipped) << o.output;
+}
+
 TEST_F(WorkbenchCli, UnknownAlgorithmExitsTwoAndListsTheValidOnes) {
   const Outcome o = run("render --scene " + scene("default.json") + " --algo zbufer --out " + path("x.png"));
   EXPECT_EQ(o.exit_code, 2);

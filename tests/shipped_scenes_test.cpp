@@ -51,8 +51,9 @@ TEST(ShippedScenes, EveryAlgorithmMatchesTheReferenceIdBufferOnEveryScene) {
   for (const auto& path : shipped_scenes()) {
     const VisibilityExperiment e = run_all(load_scene(path));
     for (const VisibilityResult& r : e.results) {
-      const bool owed = VisibilityRegistry::instance().get(r.run.algorithm).exact ||
-                        !is_precision_demo(path);
+      const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get(r.run.algorithm);
+      if (info.independent_peer) continue;  // gl_peer_test.cpp measures its differences
+      const bool owed = info.exact || !is_precision_demo(path);
       if (owed) {
         EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.algorithm << " on " << path.filename();
       }

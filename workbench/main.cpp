@@ -14,7 +14,7 @@ using cgw::cli::Command;
 
 std::vector<Command> all_commands() {
   return {cgw::cli::list_command(), cgw::cli::render_command(), cgw::cli::stats_command(),
-          cgw::cli::compare_command()};
+          cgw::cli::compare_command(), cgw::cli::bench_command()};
 }
 
 void print_usage(const std::vector<Command>& commands) {

@@ -119,6 +119,7 @@ template <bool kWithRay, typename Visit>
 bool SampleWalker::walk(const Piece& piece, const PixelBox& within, Visit&& visit) {
   const PixelBox box = intersect(piece.box, within);
   const ScreenPolygon& poly = scene_.polygons[piece.poly];
+  const bool has_cuts = !piece.cuts.empty();
   const bool make_rays = kWithRay || has_plane_cut(piece);
   EyeRay ray{};
   for (int j = box.row_begin; j < box.row_end; ++j) {
@@ -129,7 +130,7 @@ bool SampleWalker::walk(const Piece& piece, const PixelBox& within, Visit&& visi
       const int end = std::min(span.end, box.col_end);
       for (int i = begin; i < end; ++i) {
         if (make_rays) ray = ray_through_sample(scene_.view, i, j);
-        if (!passes_cuts(piece, i, j, ray)) continue;
+        if (has_cuts && !passes_cuts(piece, i, j, ray)) continue;
         if (!visit(i, j, ray)) return false;
       }
     }

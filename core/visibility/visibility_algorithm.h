@@ -48,6 +48,9 @@ struct VisibilityAlgorithmInfo {
   std::vector<OptionSpec> options;
   // Receives options already checked and completed with defaults by resolve_options().
   std::function<std::unique_ptr<VisibilityAlgorithm>(const OptionValues&)> create;
+  // An outside implementation (OpenGL) run for comparison: it follows its own conventions, so
+  // its differences are measured and documented, never owed.
+  bool independent_peer = false;
 };
 
 }  // namespace cgw

@@ -23,6 +23,7 @@ Command list_command();
 Command render_command();
 Command stats_command();
 Command compare_command();
+Command bench_command();
 
 // Shared by the commands.
 inline constexpr int kExitOk = 0;

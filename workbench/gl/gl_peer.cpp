@@ -133,6 +133,7 @@ VisibilityAlgorithmInfo gl_peer_info() {
   info.summary = "OpenGL through OSMesa (llvmpipe): flat colour = id, 24-bit depth test; the "
                  "independent peer";
   info.exact = false;
+  info.independent_peer = true;
   info.create = [](const OptionValues&) { return std::make_unique<GlPeer>(); };
   return info;
 }

@@ -1,0 +1,198 @@
+// workbench bench: speed against error, per algorithm and scene, and how time grows with N.
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <map>
+
+#include "commands/commands.h"
+#include "measure/triangle_soup.h"
+#include "measure/visibility_experiment.h"
+#include "report/bench_report.h"
+#include "report/format.h"
+#include "scene/scene_loader.h"
+
+namespace cgw::cli {
+namespace {
+
+constexpr double kDefaultBudgetMs = 20'000.0;
+constexpr double kDepthComplexity = 10.0;      // "about 10 everywhere"
+constexpr double kPixelsPerTriangle = 300.0;   // "about 300 pixels per triangle"
+
+struct BenchScene {
+  std::string series;  // "file", "dc10", "px300"
+  std::filesystem::path file;
+  TriangleSoupSpec soup;
+};
+
+std::vector<std::size_t> parse_sizes(const std::string& text) {
+  std::vector<std::size_t> out;
+  for (const std::string& s : split_list(text)) {
+    try {
+      const double v = std::stod(s);
+      if (v < 1 || v > 1e7) throw std::out_of_range(s);
+      out.push_back(static_cast<std::size_t>(v));
+    } catch (const std::exception&) {
+      throw UsageError("--sizes: '" + s + "' is not a triangle count in [1, 1e7]");
+    }
+  }
+  return out;
+}
+
+Scene load_bench_scene(const BenchScene& b) {
+  return b.series == "file" ? load_scene(b.file) : make_triangle_soup(b.soup);
+}
+
+// The reference for a scene: the family's reference if it ran, else the first exact algorithm
+// that ran (reported as such), else none.
+const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, VisibilityRun>>& runs,
+                                    std::string& name) {
+  const VisibilityRun* fallback = nullptr;
+  for (const auto& [row, run] : runs) {
+    const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get(run.algorithm);
+    if (run.label != info.name) continue;  // a variant with options is not a reference
+    if (info.is_reference) {
+      name = run.label;
+      return &run;
+    }
+    if (info.exact && fallback == nullptr) fallback = &run;
+  }
+  if (fallback != nullptr) name = fallback->label + " (exact; reference over budget)";
+  return fallback;
+}
+
+int run_bench(const Args& args) {
+  const std::string family = args.get("family").value_or("visibility");
+  if (family != "visibility") {
+    throw UsageError("--family " + family + ": only 'visibility' has algorithms so far");
+  }
+  const std::filesystem::path dir = args.require("out");
+  const bool quick = args.has("quick");
+  const int repeat = args.get_int("repeat", quick ? 1 : 3, 1, kMaxRepeat);
+  const double budget_ms = args.get_int("budget-ms", static_cast<int>(kDefaultBudgetMs), 1, 3'600'000);
+  const auto [width, height] = parse_size(args.get("size").value_or(quick ? "256x192" : "1024x768"));
+  const auto choices = parse_visibility_choices(args.get("algo").value_or("all"));
+  const std::vector<std::size_t> sizes =
+      parse_sizes(args.get("sizes").value_or(quick ? "10,100,1000" : "10,100,1000,10000,100000,1000000"));
+
+  std::vector<BenchScene> scenes;
+  for (const std::string& f : split_list(args.get("scenes").value_or("scenes/default.json"))) {
+    scenes.push_back({"file", f, {}});
+  }
+  for (const std::string series : {"dc10", "px300"}) {
+    for (std::size_t n : sizes) {
+      TriangleSoupSpec spec;
+      spec.triangles = n;
+      spec.width = width;
+      spec.height = height;
+      spec.depth_complexity = series == std::string("dc10") ? kDepthComplexity : 0.0;
+      spec.pixels_per_triangle = series == std::string("px300") ? kPixelsPerTriangle : 0.0;
+      scenes.push_back({series, {}, spec});
+    }
+  }
+
+  std::vector<BenchRow> rows;
+  // Per series and label, the last (triangles, time) that ran: runs predicted over budget are
+  // skipped, assuming at least linear growth in N.
+  std::map<std::pair<std::string, std::string>, std::pair<double, double>> last;
+  for (const BenchScene& b : scenes) {
+    const Scene scene = load_bench_scene(b);
+    const auto t0 = std::chrono::steady_clock::now();
+    const ScreenScene screen = build_screen_scene(scene);
+    const double pipeline_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    std::vector<std::pair<std::size_t, VisibilityRun>> runs;
+    for (const VisibilityChoice& choice : choices) {
+      BenchRow row;
+      row.scene = scene.source;
+      row.series = b.series;
+      row.triangles = scene.polygons.size();
+      row.width = screen.width();
+      row.height = screen.height();
+      row.label = choice.label;
+      row.pipeline_ms = pipeline_ms;
+      const auto key = std::make_pair(b.series, choice.label);
+      if (b.series != "file" && last.count(key) > 0) {
+        const auto [n, ms] = last[key];
+        const double predicted = ms * static_cast<double>(row.triangles) / n * repeat;
+        if (predicted > budget_ms) {
+          row.skipped = "predicted " + format_ms(predicted) + " ms > --budget-ms";
+          rows.push_back(row);
+          continue;
+        }
+      }
+      std::cerr << "bench: " << scene.source << " " << choice.label << "\n";
+      try {
+        VisibilityRun run = run_visibility(*choice.info, choice.options, screen, repeat);
+        run.label = choice.label;
+        row.ran = true;
+        row.time = run.time;
+        row.counters = run.frame.counters;
+        last[key] = {static_cast<double>(std::max<std::size_t>(row.triangles, 1)), run.time.median_ms};
+        runs.emplace_back(rows.size(), std::move(run));
+      } catch (const AlgorithmError& e) {
+        row.skipped = std::string("stopped at its limit: ") + e.what();
+      }
+      rows.push_back(row);
+    }
+    std::string reference_name;
+    if (const VisibilityRun* reference = pick_reference(runs, reference_name)) {
+      for (auto& [index, run] : runs) {
+        const IdDifference d = compare_ids(run.frame, reference->frame);
+        rows[index].reference = reference_name;
+        rows[index].pixels_differing = d.pixels_differing;
+        rows[index].fraction = d.fraction;
+      }
+    }
+  }
+
+  std::filesystem::create_directories(dir);
+  write_json_file(dir / "bench.json", bench_json(rows));
+  write_bench_csv(dir / "bench.csv", rows);
+  write_bench_svg(dir / "bench.svg", rows);
+  print_bench_table(std::cout, rows);
+  for (const std::string series : {"dc10", "px300"}) {
+    std::cout << "time ~ N^b, " << series << " series (N >= 1000):";
+    for (const auto& [label, b] : fit_time_exponents(rows, series, 1000)) {
+      std::cout << " " << label << "=" << format_value(std::round(b * 100) / 100);
+    }
+    std::cout << "\n";
+  }
+  // zbuffer against llvmpipe: fragments per second on the same scenes, same machine, same run.
+  for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+    if (rows[k].label != "zbuffer" || !rows[k].ran || rows[k].series == "file") continue;
+    for (const BenchRow& other : rows) {
+      if (other.scene == rows[k].scene && other.label == "gl" && other.ran) {
+        const double ours = rows[k].counters.get("visibility/fragments") / rows[k].time.median_ms;
+        const double theirs = other.counters.get("visibility/fragments") / other.time.median_ms;
+        std::cout << "zbuffer / llvmpipe fragment rate on " << rows[k].scene << ": "
+                  << format_value(std::round(100 * ours / theirs) / 100) << "\n";
+      }
+    }
+  }
+  std::cout << "wrote " << (dir / "bench.json").string() << ", bench.csv, bench.svg\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command bench_command() {
+  return {{"bench",
+           "Time every algorithm on scene files and on generated triangle soups from 10 to 1e6 "
+           "triangles at two depth complexities; report time against error, the growth of time "
+           "with N, and zbuffer's fragment rate against llvmpipe's.",
+           "--out DIR [--family visibility] [--algo LIST] [--scenes F,G] [--sizes 10,100,...] "
+           "[--size WxH] [--repeat N] [--budget-ms MS] [--quick]",
+           {{"out", "DIR", "where bench.json, bench.csv and bench.svg go"},
+            {"family", "NAME", "algorithm family (visibility)"},
+            {"algo", "LIST", "'all' (default) or NAME / NAME:OPTION=VALUE variants"},
+            {"scenes", "FILES", "scene files to time besides the soups (default scenes/default.json)"},
+            {"sizes", "LIST", "triangle counts of the soups (default 10,100,...,1000000)"},
+            {"size", "WxH", "image size of the soups (default 1024x768)"},
+            repeat_flag(),
+            {"budget-ms", "MS", "skip a run predicted to take longer (default 20000)"},
+            {"quick", "", "small sizes at 256x192, one repeat: a smoke test"}},
+           false},
+          run_bench};
+}
+
+}  // namespace cgw::cli
