@@ -184,7 +184,8 @@ TEST_F(WorkbenchCli, BenchSkipsRunsPredictedOverItsBudget) {
                         scene("diagonal_split.json") + " --out " + path("b"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   bool skipped = false;
-  for (const auto& r : read_json("b/bench.json")["rows"]) {
+  const auto bench = read_json("b/bench.json");  // a named object: rows must not dangle
+  for (const auto& r : bench["rows"]) {
     skipped |= r["algorithm"] == "raycast" && !r["ran"].get<bool>();
   }
   EXPECT_TRUE(skipped) << o.output;
