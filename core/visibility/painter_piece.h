@@ -15,6 +15,7 @@
 #include <utility>
 #include <vector>
 
+#include "pipeline/ray_depth.h"
 #include "pipeline/screen_scene.h"
 
 namespace cgw::painter {
@@ -24,20 +25,10 @@ namespace cgw::painter {
 // which is always safe (it leads to the exact per-sample test, a swap or a split).
 inline constexpr double kDepthTolerance = 1e-9;
 
-// The eye ray's parameter where it meets the polygon's plane: the expression of raycast.cpp,
+// Is `a` seen in front of `b` along the ray? The reference's own rule (pipeline/ray_depth.h),
 // so the two make bit-identical depth decisions.
-inline double ray_depth(const ScreenPolygon& poly, const EyeRay& ray) {
-  return (poly.eye_offset - glm::dot(poly.eye_normal, ray.origin)) /
-         glm::dot(poly.eye_normal, ray.direction);
-}
-
-// Is `a` seen in front of `b` along the ray? Nearer wins; an exact tie goes to the lower id.
 inline bool in_front_at(const ScreenPolygon& a, const ScreenPolygon& b, const EyeRay& ray) {
-  return depth_wins(ray_depth(a, ray), a.id, ray_depth(b, ray), b.id);
-}
-
-inline EyeRay ray_through_sample(const ViewTransform& vt, int i, int j) {
-  return eye_ray_through(vt, i + 0.5, j + 0.5);
+  return ray_depth_wins(a, b, ray);
 }
 
 // Pixels [col_begin, col_end) x [row_begin, row_end).
@@ -129,7 +120,7 @@ bool SampleWalker::walk(const Piece& piece, const PixelBox& within, Visit&& visi
       const int begin = std::max(span.begin, box.col_begin);
       const int end = std::min(span.end, box.col_end);
       for (int i = begin; i < end; ++i) {
-        if (make_rays) ray = ray_through_sample(scene_.view, i, j);
+        if (make_rays) ray = sample_ray(scene_.view, i, j);
         if (has_cuts && !passes_cuts(piece, i, j, ray)) continue;
         if (!visit(i, j, ray)) return false;
       }
@@ -155,7 +146,7 @@ bool SampleWalker::walk_shared(const Piece& a, const Piece& b, Visit&& visit) {
       const int begin = std::max({spans_[u].begin, other_spans_[v].begin, box.col_begin});
       const int end = std::min({spans_[u].end, other_spans_[v].end, box.col_end});
       for (int i = begin; i < end; ++i) {
-        const EyeRay ray = ray_through_sample(scene_.view, i, j);
+        const EyeRay ray = sample_ray(scene_.view, i, j);
         if (!passes_cuts(a, i, j, ray) || !passes_cuts(b, i, j, ray)) continue;
         if (!visit(i, j, ray)) return false;
       }

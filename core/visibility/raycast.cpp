@@ -7,6 +7,7 @@
 // Trace: one step per ray, with its number of hits and the id it found.
 #include <limits>
 
+#include "pipeline/ray_depth.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -20,7 +21,7 @@ class RayCast final : public VisibilityAlgorithm {
     std::uint64_t rays = 0, tests = 0, hits = 0;
     for (int j = 0; j < frame.height; ++j) {
       for (int i = 0; i < frame.width; ++i) {
-        const EyeRay ray = eye_ray_through(vt, i + 0.5, j + 0.5);
+        const EyeRay ray = sample_ray(vt, i, j);
         ++rays;
         double best = std::numeric_limits<double>::infinity();
         PolygonId best_id = kBackgroundId;
@@ -32,8 +33,7 @@ class RayCast final : public VisibilityAlgorithm {
             continue;
           }
           if (!covers_sample(poly.edges, i, j)) continue;
-          const double s = (poly.eye_offset - glm::dot(poly.eye_normal, ray.origin)) /
-                           glm::dot(poly.eye_normal, ray.direction);
+          const double s = ray_depth(poly, ray);
           ++hit_count;
           if (best_id == kBackgroundId || depth_wins(s, poly.id, best, best_id)) {
             best = s;

@@ -1,5 +1,7 @@
 #include "visibility/warnock_depth.h"
 
+#include "pipeline/ray_depth.h"
+
 #include <array>
 #include <cmath>
 #include <limits>
@@ -30,14 +32,6 @@ double margin(double units, const DepthPlane& a, const DepthPlane& b, double x, 
   return units * kUnitRoundoff * (magnitude(a, x, y) + magnitude(b, x, y));
 }
 
-// The reference's depth along the ray through pixel (i, j): the same expression as
-// raycast.cpp's, so the same bits.
-double reference_ray_depth(const ScreenScene& scene, const ScreenPolygon& p, int i, int j) {
-  const EyeRay ray = eye_ray_through(scene.view, i + 0.5, j + 0.5);
-  return (p.eye_offset - glm::dot(p.eye_normal, ray.origin)) /
-         glm::dot(p.eye_normal, ray.direction);
-}
-
 bool same_eye_plane(const ScreenPolygon& a, const ScreenPolygon& b) {
   return a.eye_normal == b.eye_normal && a.eye_offset == b.eye_offset;
 }
@@ -50,8 +44,7 @@ bool wins_at_sample(const ScreenScene& scene, const ScreenPolygon& a, double za,
   const double x = i + 0.5, y = j + 0.5;
   if (std::abs(za - zb) > margin(kTieUnits, a.depth, b.depth, x, y)) return za < zb;
   ++reference_decisions;
-  return depth_wins(reference_ray_depth(scene, a, i, j), a.id, reference_ray_depth(scene, b, i, j),
-                    b.id);
+  return ray_depth_wins(a, b, sample_ray(scene.view, i, j));
 }
 
 bool in_front_everywhere(const ScreenPolygon& front, const ScreenPolygon& back,
