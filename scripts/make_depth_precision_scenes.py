@@ -2,7 +2,8 @@
 """Writes scenes/depth_precision_1eN.json for N = 1..6: far/near = 10^N.
 
 Each scene has six tiles at distances spread geometrically from the near to the far plane. A tile
-is a back quad and, over its left part, a front quad 1e-4 of the distance nearer: a depth format
+is a back quad, turned 25 degrees about its vertical axis so that depth varies across it, and,
+over its left part, a parallel front quad 1e-4 of the distance nearer: a depth format
 whose step at that distance is coarser than the gap draws the back quad there (z-fighting; the
 front quad has the higher id, so an exact tie shows the back one). A seventh pair of quads lies
 in one plane (exactly coplanar): every format and the reference must give it to the lower id.
@@ -18,8 +19,16 @@ FOVY = 40.0
 NEAR = 1.0
 
 
-def quad(cx, cy, z, hw, hh):
-    return [[cx - hw, cy - hh, z], [cx + hw, cy - hh, z], [cx + hw, cy + hh, z], [cx - hw, cy + hh, z]]
+TILT = math.tan(math.radians(25))  # tiles turn about their vertical axis: depth varies across
+
+
+def quad(cx, cy, z, hw, hh, tilt=0.0, pivot=None):
+    """A quad in the plane depth = z + tilt * (x - pivot): parallel quads share tilt and pivot."""
+    pivot = cx if pivot is None else pivot
+    def depth(x):
+        return z + tilt * (x - pivot)
+    return [[cx - hw, cy - hh, depth(cx - hw)], [cx + hw, cy - hh, depth(cx + hw)],
+            [cx + hw, cy + hh, depth(cx + hw)], [cx - hw, cy + hh, depth(cx - hw)]]
 
 
 def r(v):
@@ -38,11 +47,10 @@ def scene(exponent):
         cx, cy = x_ndc * tan_x * s, 0.3 * tan_y * s
         hw, hh = 0.13 * tan_x * s, 0.45 * tan_y * s
         polygons.append({"name": f"tile {k} back (s = {s:.4g})", "color": [0.25, 0.3, 0.8],
-                         "vertices": r(quad(cx, cy, -s, hw, hh))})
+                         "vertices": r(quad(cx, cy, -s, hw, hh, TILT))})
         front = s * (1 - RELATIVE_GAP)
         polygons.append({"name": f"tile {k} front, {RELATIVE_GAP:g} nearer", "color": [0.95, 0.75, 0.2],
-                         "vertices": r(quad(cx - 0.3 * hw * front / s, cy, -front, 0.6 * hw * front / s,
-                                            0.8 * hh * front / s))})
+                         "vertices": r(quad(cx - 0.3 * hw, cy, -front, 0.6 * hw, 0.8 * hh, TILT, cx))})
     s = math.sqrt(lo * hi)
     hh = 0.18 * tan_y * s
     cy = -0.7 * tan_y * s

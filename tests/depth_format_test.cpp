@@ -87,14 +87,14 @@ TEST(DepthFormat, ErrorsGrowWithFarOverNearAndReversedZNeverLosesTheGap) {
     EXPECT_GE(e.fixed16, e.float32) << "16 bits are never better than float32 here";
     EXPECT_GE(e.fixed16, previous_fixed16) << "a larger range never helps";
     previous_fixed16 = e.fixed16;
-    if (exponent <= 4) {
+    // float32's step near z = 1 (2^-24) is 4.8e-5 of the distance at 0.8 far for far/near =
+    // 1e3, and 4.8e-4 at 1e4: the 1e-4 gap is lost from 1e4 on (docs/visibility.md).
+    if (exponent <= 3) {
       EXPECT_EQ(e.float32, 0u);
     } else {
       EXPECT_GT(e.float32, 0u) << "the far tiles z-fight in float32";
     }
-    if (exponent >= 2) {
-      EXPECT_GT(e.fixed16, 0u);
-    }
+    EXPECT_GT(e.fixed16, 0u) << "16 bits lose a 1e-4 gap even at far/near = 10";
   }
 }
 

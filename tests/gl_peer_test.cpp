@@ -21,11 +21,12 @@ const std::filesystem::path kScenes = std::filesystem::path(CGW_SOURCE_DIR) / "s
 const std::vector<std::string> kMustMatch{
     "default.json",           "concave.json",           "near_plane_crossing.json",
     "huge_coordinates.json",  "backface_perspective.json", "diagonal_split.json",
-    "depth_precision_1e1.json", "depth_precision_1e2.json", "depth_precision_1e3.json",
-    "depth_precision_1e4.json"};
+    "depth_precision_1e1.json", "depth_precision_1e2.json", "depth_precision_1e3.json"};
 
+// Where 24 bits of depth cannot hold the scene's gaps: errors inside polygons are owed there.
 bool is_deep_precision_demo(const std::string& name) {
-  return name == "depth_precision_1e5.json" || name == "depth_precision_1e6.json";
+  return name == "depth_precision_1e4.json" || name == "depth_precision_1e5.json" ||
+         name == "depth_precision_1e6.json";
 }
 
 VisibilityExperiment run(const std::filesystem::path& scene, const std::string& algorithms) {
@@ -49,11 +50,20 @@ TEST(GlPeer, MatchesTheReferenceWhereNoEdgeRunsThroughASampleRow) {
   }
 }
 
-TEST(GlPeer, ItsTwentyFourBitDepthZFightsExactlyWhereOurFixed24Does) {
-  for (const std::string name : {"depth_precision_1e5.json", "depth_precision_1e6.json"}) {
+TEST(GlPeer, ItsTwentyFourBitDepthZFightsWhereOurFixed24Does) {
+  // GL interpolates its own (single-precision) depth, so the pixels are not the same ones, but
+  // it loses the gap at the same distances and by a similar amount.
+  for (int exponent = 1; exponent <= 6; ++exponent) {
+    const std::string name = "depth_precision_1e" + std::to_string(exponent) + ".json";
     const VisibilityExperiment e = run(kScenes / name, "gl,zbuffer:depth-format=fixed24");
-    EXPECT_GT(e.results[0].error.pixels_differing, 0u) << name;
-    EXPECT_EQ(e.results[0].error.pixels_differing, e.results[1].error.pixels_differing) << name;
+    const double gl = static_cast<double>(e.results[0].error.pixels_differing);
+    const double ours = static_cast<double>(e.results[1].error.pixels_differing);
+    if (ours == 0.0) {
+      EXPECT_EQ(gl, 0.0) << name;
+    } else {
+      EXPECT_GT(gl, 0.6 * ours) << name;
+      EXPECT_LT(gl, 1.4 * ours) << name;
+    }
   }
 }
 
