@@ -16,7 +16,7 @@
 //        their depth difference crosses zero and decide each part again by step c.
 // Exactness: the answer at every pixel centre is "least DepthPlane::at_pixel_centre() among
 // the covering polygons, tie to the lower id", where two depths within rounding of each other
-// are ordered as the reference orders them (reference_depth_wins()). A part is filled without
+// are ordered as the reference orders them (ray_depth_wins()). A part is filled without
 // looking at its inner pixels only when every other polygon is behind P at both ends by more
 // than depths_may_tie() allows; otherwise it is split, down to single pixels where depths tie,
 // so a rounded crossing position can cost a split but never a wrong pixel.
@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "pipeline/ray_depth.h"
 #include "visibility/registry.h"
 #include "visibility/scanline_tables.h"
 
@@ -130,7 +131,7 @@ class Scanline final : public VisibilityAlgorithm {
       ++n.depth_comparisons;
       const bool nearer =
           depths_may_tie(z[k], z[best], bounds[p] + bounds[q])
-              ? reference_depth_wins(scene, scene.polygons[p], scene.polygons[q], i, j)
+              ? ray_depth_wins(scene.polygons[p], scene.polygons[q], sample_ray(scene.view, i, j))
               : z[k] < z[best];
       if (nearer) best = k;
     }

@@ -173,17 +173,6 @@ double depth_error_bound(const DepthPlane& plane, int width, int height) {
          (width + kRoundingsPerEvaluation) * largest_term;
 }
 
-bool reference_depth_wins(const ScreenScene& scene, const ScreenPolygon& a, const ScreenPolygon& b,
-                          int i, int j) {
-  // The same expression as raycast.cpp's, so the same bits.
-  const EyeRay ray = eye_ray_through(scene.view, i + 0.5, j + 0.5);
-  const double s_a =
-      (a.eye_offset - glm::dot(a.eye_normal, ray.origin)) / glm::dot(a.eye_normal, ray.direction);
-  const double s_b =
-      (b.eye_offset - glm::dot(b.eye_normal, ray.origin)) / glm::dot(b.eye_normal, ray.direction);
-  return depth_wins(s_a, a.id, s_b, b.id);
-}
-
 void record_scanline_step(const ScreenScene& scene, const ScanlineTables& tables, int j,
                           Trace& trace) {
   const std::int64_t row_y = sample_row_y(j);

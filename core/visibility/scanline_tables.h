@@ -204,19 +204,12 @@ double depth_error_bound(const DepthPlane& plane, int width, int height);
 
 // Two depths, each within its bound of its exact value: could their order differ from that of
 // the exact values, of at_pixel_centre()'s values, or of the reference's ray distances (each
-// also within its bound)? Only then must the pair be decided by reference_depth_wins().
+// also within its bound)? Only then must the pair be decided by the reference's rule,
+// ray_depth_wins() (pipeline/ray_depth.h): two planes meeting at a pixel centre have window
+// depths that differ there only by rounding, and DepthPlane's rounding is not the ray's.
 inline bool depths_may_tie(double a, double b, double bound_sum) {
   return std::abs(a - b) <= 2.0 * bound_sum;
 }
-
-// The order of two polygons at pixel (i, j) as the reference (raycast.cpp) decides it: the
-// distance along the eye ray through the pixel centre to each eye-space plane, in double, tie
-// to the lower id (depth_wins()). Two planes that meet at a pixel centre have window depths
-// that differ only by rounding there, and the rounding of DepthPlane and of the ray distance
-// differ; deciding such near ties the way the reference does is what keeps the id buffer
-// equal to the reference's (scenes/warnock_surrounder.json has one, at pixel (33, 33)).
-bool reference_depth_wins(const ScreenScene& scene, const ScreenPolygon& a, const ScreenPolygon& b,
-                          int i, int j);
 
 // The trace step both algorithms record once per scanline, after the tables were advanced:
 // {"step": "scanline", "y": j, "active_edges": [{"id", "x", "first_pixel"}...],

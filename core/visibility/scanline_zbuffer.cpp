@@ -15,13 +15,14 @@
 //     e. copy the scanline's buffers into the frame.
 // Exactness: the stepped depth is within depth_error_bound() of the plane's value, so it decides
 // every comparison whose two depths are further apart than the bounds; the rare closer ones
-// (polygons meeting at the pixel) are decided by reference_depth_wins(), in double at the pixel
+// (polygons meeting at the pixel) are decided by ray_depth_wins(), in double at the pixel
 // centre, tie to the lower id, as the reference decides them. Re-anchoring at each span start
 // (rather than also stepping from line to line) is what keeps that bound at a few roundings.
 // Trace: one step per scanline with its active edges and active polygons.
 #include <cstdint>
 #include <limits>
 
+#include "pipeline/ray_depth.h"
 #include "visibility/registry.h"
 #include "visibility/scanline_tables.h"
 
@@ -109,7 +110,7 @@ class ScanlineZBuffer final : public VisibilityAlgorithm {
       if (!wins && depths_may_tie(depth.z(), line_z[at], bounds[p] + bounds[q])) {
         ++n.near_ties;
         n.depth_evaluations += 2;
-        wins = reference_depth_wins(scene, poly, scene.polygons[q], i, j);
+        wins = ray_depth_wins(poly, scene.polygons[q], sample_ray(scene.view, i, j));
       } else if (!wins) {
         wins = depth.z() < line_z[at];
       }
