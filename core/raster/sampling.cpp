@@ -3,19 +3,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "raster/integer_math.h"
+
 namespace cgw {
-namespace {
-
-// floor(a / b) for b > 0.
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  std::int64_t q = a / b;
-  if ((a % b != 0) && (a < 0)) --q;
-  return q;
-}
-
-std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
-
-}  // namespace
 
 FixedPoint snap_to_grid(double x, double y) {
   const double s = static_cast<double>(kSubpixelSteps);

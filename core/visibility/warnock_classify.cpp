@@ -1,19 +1,13 @@
 #include "visibility/warnock_classify.h"
 
+#include "raster/integer_math.h"
+
 #include <algorithm>
 #include <array>
 #include <limits>
 
 namespace cgw::warnock {
 namespace {
-
-// floor(a / b) and ceil(a / b) for b > 0 (integer division truncates towards zero).
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  std::int64_t q = a / b;
-  if ((a % b != 0) && (a < 0)) --q;
-  return q;
-}
-std::int64_t ceil_div(std::int64_t a, std::int64_t b) { return -floor_div(-a, b); }
 
 // The fixed-point coordinate of the sample of pixel column (or row) i.
 std::int64_t sample_coordinate(int i) { return i * kSubpixelSteps + kSubpixelSteps / 2; }
