@@ -40,6 +40,7 @@ pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
 
 add_subdirectory(core)
 add_subdirectory(workbench)
+add_subdirectory(benchmarks)
 
 enable_testing()
 add_subdirectory(tests)

@@ -5,19 +5,14 @@
 #include <cmath>
 #include <limits>
 
+#include "raster/integer_math.h"
+
 namespace cgw {
 namespace {
 
-// floor(a / b) for b > 0 (C++ division truncates toward zero).
-std::int64_t floor_div(std::int64_t a, std::int64_t b) {
-  std::int64_t q = a / b;
-  if ((a % b != 0) && (a < 0)) --q;
-  return q;
-}
-
 // The first sample row at or below the fixed-point y (sample rows are at j S + S/2).
 int first_row_at_or_below(std::int64_t y) {
-  return static_cast<int>(-floor_div(-(y - kSubpixelSteps / 2), kSubpixelSteps));
+  return static_cast<int>(ceil_div(y - kSubpixelSteps / 2, kSubpixelSteps));
 }
 
 // Depth evaluations round a handful of times: the anchor (two products, two sums), each step
