@@ -109,3 +109,34 @@ TEST(DepthFormat, UnknownFormatIsAUsageErrorListingTheValidOnes) {
 
 }  // namespace
 }  // namespace cgw
+
+namespace cgw {
+namespace {
+
+TEST(ZBuffer, AnyThreadCountGivesTheSameIdsDepthsAndCounters) {
+  const Scene scene = load_scene(kScenes / "default.json");
+  const auto choices = parse_visibility_choices("zbuffer:threads=1,zbuffer:threads=2,zbuffer:threads=8");
+  const VisibilityExperiment e = run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
+  for (std::size_t k = 1; k < e.results.size(); ++k) {
+    EXPECT_EQ(e.results[k].run.frame.ids, e.results[0].run.frame.ids);
+    EXPECT_EQ(e.results[k].run.frame.depth, e.results[0].run.frame.depth);
+    EXPECT_EQ(e.results[k].run.frame.depth_complexity, e.results[0].run.frame.depth_complexity);
+    EXPECT_EQ(e.results[k].run.frame.counters.get("visibility/depth_writes"),
+              e.results[0].run.frame.counters.get("visibility/depth_writes"));
+  }
+}
+
+TEST(ViewPipeline, APolygonWithoutAPlaneIsDegenerateNotDrawn) {
+  Scene s;
+  s.image = {32, 32, {}};
+  Polygon bowtie;  // a figure eight whose two lobes cancel: Newell's normal is zero
+  bowtie.id = 1;
+  bowtie.vertices = {{-1, -1, 0}, {1, 1, 0}, {1, -1, 0}, {-1, 1, 0}};
+  s.polygons.push_back(bowtie);
+  const ScreenScene screen = build_screen_scene(s);
+  EXPECT_TRUE(screen.polygons.empty());
+  EXPECT_EQ(screen.counts.polygons_degenerate, 1u);
+}
+
+}  // namespace
+}  // namespace cgw

@@ -96,7 +96,14 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
     // the same world plane get bit-identical eye planes and depth planes: their depths tie
     // exactly and the lower id wins in every algorithm, instead of rounding noise deciding.
     const glm::dvec3 raw_normal = newell_normal(poly.vertices);
-    const glm::dvec3 world_normal = raw_normal / glm::length(raw_normal);
+    const double normal_length = glm::length(raw_normal);
+    if (!(normal_length > 0.0) || !std::isfinite(normal_length)) {
+      // No plane (a self-crossing outline whose signed areas cancel, built in code: the loader
+      // drops these as zero-area): it has no depth to compare, so it is not drawn.
+      ++out.counts.polygons_degenerate;
+      continue;
+    }
+    const glm::dvec3 world_normal = raw_normal / normal_length;
     // v0 - eye is exact when both are large and close (Sterbenz), so 1e6 offsets cost nothing.
     sp.eye_normal = rotation * world_normal;
     sp.eye_offset = glm::dot(world_normal, poly.vertices[0] - scene.camera.eye);

@@ -7,8 +7,10 @@
 // (raster/depth_format.h); low-precision formats lose depth order where surfaces are closer
 // than one depth step, which is the measured z-fighting of docs/visibility.md.
 // Trace: every fragment in drawing order, with its stored depth and whether it was written.
+#include <algorithm>
 #include <array>
 #include <limits>
+#include <thread>
 
 #include "raster/depth_format.h"
 #include "visibility/registry.h"
@@ -16,31 +18,38 @@
 namespace cgw {
 namespace {
 
-template <typename Format>
-VisibilityFrame draw_polygons(const ScreenScene& scene, Trace* trace) {
-  using Key = typename Format::Key;
-  VisibilityFrame frame(scene.width(), scene.height());
-  std::vector<Key> depth(frame.pixel_count(), std::numeric_limits<Key>::max());
+struct DrawCounts {
   std::uint64_t fragments = 0, depth_writes = 0, depth_ties = 0;
+};
+
+// Steps 2 and 3 for the rows [row_lo, row_hi): every polygon in id order, so a band of rows
+// gets the same answer whichever thread draws it.
+template <typename Format>
+DrawCounts draw_rows(const ScreenScene& scene, int row_lo, int row_hi, VisibilityFrame& frame,
+                     std::vector<typename Format::Key>& depth, Trace* trace) {
+  using Key = typename Format::Key;
+  DrawCounts n;
   std::vector<PixelSpan> spans;
   std::vector<std::int64_t> scratch;
   for (const ScreenPolygon& poly : scene.polygons) {
-    for (int j = poly.row_begin; j < poly.row_end; ++j) {
+    const int j_end = std::min(poly.row_end, row_hi);
+    for (int j = std::max(poly.row_begin, row_lo); j < j_end; ++j) {
       spans.clear();
       covered_spans(poly.edges, j, scene.width(), spans, scratch);
+      const double row_depth = poly.depth.dzdy * (j + 0.5) + poly.depth.z0;
       for (const PixelSpan& span : spans) {
         for (int i = span.begin; i < span.end; ++i) {
           const std::size_t at = frame.index(i, j);
-          const Key z = Format::encode(poly.depth.at_pixel_centre(i, j));
-          ++fragments;
+          // The plane at the pixel centre, as DepthPlane::at_pixel_centre (same terms, same order).
+          const Key z = Format::encode(poly.depth.dzdx * (i + 0.5) + row_depth);
+          ++n.fragments;
           ++frame.depth_complexity[at];
-          const bool empty = frame.ids[at] == kBackgroundId;
-          depth_ties += !empty && z == depth[at];
-          const bool wins = empty || depth_wins(z, poly.id, depth[at], frame.ids[at]);
+          n.depth_ties += z == depth[at];  // the cleared value is never a fragment's depth
+          const bool wins = depth_wins(z, poly.id, depth[at], frame.ids[at]);
           if (wins) {
             depth[at] = z;
             frame.ids[at] = poly.id;
-            ++depth_writes;
+            ++n.depth_writes;
           }
           if (trace != nullptr) [[unlikely]] {
             trace->record({{"step", "fragment"}, {"id", poly.id}, {"x", i}, {"y", j},
@@ -49,6 +58,36 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, Trace* trace) {
         }
       }
     }
+  }
+  return n;
+}
+
+template <typename Format>
+VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trace) {
+  using Key = typename Format::Key;
+  VisibilityFrame frame(scene.width(), scene.height());
+  // Cleared to the largest key with the background id: every fragment is nearer than that.
+  std::vector<Key> depth(frame.pixel_count(), std::numeric_limits<Key>::max());
+  // A trace is one sequence of steps, so it is drawn by one thread.
+  const int bands = trace != nullptr ? 1 : std::clamp(threads, 1, std::max(frame.height, 1));
+  std::vector<DrawCounts> counts(static_cast<std::size_t>(bands));
+  {
+    std::vector<std::jthread> workers;
+    for (int b = 0; b < bands; ++b) {
+      const int lo = frame.height * b / bands, hi = frame.height * (b + 1) / bands;
+      auto work = [&, b, lo, hi] {
+        counts[static_cast<std::size_t>(b)] = draw_rows<Format>(scene, lo, hi, frame, depth, trace);
+      };
+      if (b + 1 == bands) {
+        work();  // the calling thread draws the last band
+      } else {
+        workers.emplace_back(work);
+      }
+    }
+  }
+  std::uint64_t fragments = 0, depth_writes = 0, depth_ties = 0;
+  for (const DrawCounts& n : counts) {
+    fragments += n.fragments, depth_writes += n.depth_writes, depth_ties += n.depth_ties;
   }
   for (std::size_t k = 0; k < frame.pixel_count(); ++k) {
     if (frame.ids[k] != kBackgroundId) frame.depth[k] = Format::decode(depth[k]);
@@ -70,19 +109,20 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, Trace* trace) {
 
 class ZBuffer final : public VisibilityAlgorithm {
  public:
-  explicit ZBuffer(DepthFormat format) : format_(format) {}
+  ZBuffer(DepthFormat format, int threads) : format_(format), threads_(threads) {}
   VisibilityFrame run(const ScreenScene& scene, Trace* trace) const override {
     switch (format_) {
-      case DepthFormat::fixed24: return draw_polygons<FixedDepth<24>>(scene, trace);
-      case DepthFormat::fixed16: return draw_polygons<FixedDepth<16>>(scene, trace);
-      case DepthFormat::reversed: return draw_polygons<ReversedFloat32Depth>(scene, trace);
+      case DepthFormat::fixed24: return draw_polygons<FixedDepth<24>>(scene, threads_, trace);
+      case DepthFormat::fixed16: return draw_polygons<FixedDepth<16>>(scene, threads_, trace);
+      case DepthFormat::reversed: return draw_polygons<ReversedFloat32Depth>(scene, threads_, trace);
       case DepthFormat::float32: break;
     }
-    return draw_polygons<Float32Depth>(scene, trace);
+    return draw_polygons<Float32Depth>(scene, threads_, trace);
   }
 
  private:
   DepthFormat format_;
+  int threads_;
 };
 
 }  // namespace
@@ -97,9 +137,14 @@ VisibilityAlgorithmInfo zbuffer_info() {
                    "how depth is stored: float32, fixed24/fixed16 (unsigned normalised integers), "
                    "reversed-z (1 - z as float32)",
                    "float32",
-                   {"float32", "fixed24", "fixed16", "reversed-z"}}};
+                   {"float32", "fixed24", "fixed16", "reversed-z"}},
+                  {"threads",
+                   "threads drawing horizontal bands of the image (same image for any count)",
+                   "1",
+                   {"1", "2", "4", "8"}}};
   info.create = [](const OptionValues& options) {
-    return std::make_unique<ZBuffer>(*depth_format_from_string(options.at("depth-format")));
+    return std::make_unique<ZBuffer>(*depth_format_from_string(options.at("depth-format")),
+                                     std::stoi(options.at("threads")));
   };
   return info;
 }
