@@ -4,6 +4,7 @@
 #include <random>
 
 #include "pipeline/screen_scene.h"
+#include "raster/edge_stepper.h"
 #include "raster/sampling.h"
 #include "test_scenes.h"
 #include "visibility/registry.h"
@@ -111,6 +112,37 @@ TEST(FillRule, TriangleFanAroundAnInteriorPointWritesEveryPixelExactlyOnce) {
     std::uint64_t ring_covered = 0;
     for (std::uint32_t c : ring_run.frame.depth_complexity) ring_covered += c;
     EXPECT_EQ(covered, ring_covered) << info.name;
+  }
+}
+
+}  // namespace
+}  // namespace cgw
+
+namespace cgw {
+namespace {
+
+TEST(FillRule, SpanWalkerStepsToTheSameSpansAsCoveredSpansFromAnyFirstRow) {
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> coord(-5.0, 45.0);
+  std::vector<PixelSpan> walked, direct;
+  std::vector<std::int64_t> scratch;
+  for (int trial = 0; trial < 300; ++trial) {
+    std::vector<FixedPoint> poly;
+    for (int k = 0; k < 3 + trial % 7; ++k) poly.push_back(snap_to_grid(coord(rng), coord(rng)));
+    const auto edges = make_raster_edges(poly);
+    const int first_row = trial % 13;
+    PolygonSpanWalker walker(edges, first_row, 40);
+    for (int j = first_row; j < 40; ++j) {
+      walked.clear();
+      direct.clear();
+      walker.next_row(j, 40, walked);
+      covered_spans(edges, j, 40, direct, scratch);
+      ASSERT_EQ(walked.size(), direct.size()) << "trial " << trial << " row " << j;
+      for (std::size_t k = 0; k < walked.size(); ++k) {
+        ASSERT_EQ(walked[k].begin, direct[k].begin);
+        ASSERT_EQ(walked[k].end, direct[k].end);
+      }
+    }
   }
 }
 

@@ -1,4 +1,6 @@
 // workbench: the CG Workbench command line. `workbench help` lists the sub-commands.
+#include <malloc.h>
+
 #include <exception>
 #include <iostream>
 #include <string>
@@ -11,6 +13,17 @@
 namespace {
 
 using cgw::cli::Command;
+
+// Each run allocates its frame (ids, depth, counters per pixel). By default glibc hands large
+// blocks back to the kernel when they are freed, so the next run page-faults them in again; on
+// the virtual machines this runs on a fault costs microseconds, which made a 1 ms z-buffer frame
+// take 7 ms. Keeping freed memory for reuse times the algorithms, not the kernel.
+void keep_freed_memory_for_reuse() {
+  constexpr int kMmapThreshold = 32 << 20;  // glibc's maximum on 64-bit
+  constexpr int kTrimThreshold = 1 << 30;
+  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
+  mallopt(M_TRIM_THRESHOLD, kTrimThreshold);
+}
 
 std::vector<Command> all_commands() {
   return {cgw::cli::list_command(), cgw::cli::render_command(), cgw::cli::stats_command(),
@@ -25,6 +38,7 @@ void print_usage(const std::vector<Command>& commands) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  keep_freed_memory_for_reuse();
   cgw::gl::register_gl_peer();
   const std::vector<Command> commands = all_commands();
   const std::vector<std::string> args(argv + 1, argv + argc);

@@ -10,11 +10,6 @@
 namespace cgw {
 namespace {
 
-// The first sample row at or below the fixed-point y (sample rows are at j S + S/2).
-int first_row_at_or_below(std::int64_t y) {
-  return static_cast<int>(ceil_div(y - kSubpixelSteps / 2, kSubpixelSteps));
-}
-
 // Depth evaluations round a handful of times: the anchor (two products, two sums), each step
 // (one sum), and the direct evaluation every other algorithm makes. The bound counts every
 // rounding of an operand as large as the plane's largest term, and doubles it for safety.
@@ -26,42 +21,6 @@ constexpr double kSafetyFactor = 2.0;
 constexpr double kDepthRangeSize = 1.0;
 
 }  // namespace
-
-EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
-  const std::int64_t row_y = sample_row_y(j);
-  const std::int64_t dy = edge.bottom.y - edge.top.y;
-  const std::int64_t dx = edge.bottom.x - edge.top.x;
-  assert(dy > 0 && "horizontal edges have no crossings");
-  EdgeCrossing c;
-  c.denominator_ = kSubpixelSteps * dy;
-  // The same numerator as RasterEdge::first_pixel_right_of(), whose answer is ceil(N / D).
-  const std::int64_t numerator =
-      edge.top.x * dy + (row_y - edge.top.y) * dx - (kSubpixelSteps / 2) * dy;
-  c.first_pixel_ = edge.first_pixel_right_of(row_y);
-  c.remainder_ = c.first_pixel_ * c.denominator_ - numerator;
-  const std::int64_t numerator_step = kSubpixelSteps * dx;
-  c.step_whole_ = floor_div(numerator_step, c.denominator_);
-  c.step_remainder_ = numerator_step - c.step_whole_ * c.denominator_;
-  return c;
-}
-
-void EdgeCrossing::step_to_next_row() {
-  // N' = N + step_whole D + step_remainder, so with r'' = r - step_remainder in (-D, D):
-  // first' D - r' = (first + step_whole) D - r'', and r' is brought back into [0, D).
-  first_pixel_ += step_whole_;
-  remainder_ -= step_remainder_;
-  if (remainder_ < 0) {
-    remainder_ += denominator_;
-    ++first_pixel_;
-  }
-}
-
-RowRange rows_spanned(const RasterEdge& edge, int height) {
-  // Rows j with top.y <= sample_row_y(j) < bottom.y, clipped to [0, height).
-  const int begin = std::max(first_row_at_or_below(edge.top.y), 0);
-  const int end = std::min(first_row_at_or_below(edge.bottom.y), height);
-  return {begin, std::max(begin, end)};
-}
 
 template <typename Record>
 ScanlineBuckets<Record>::ScanlineBuckets(std::vector<Record> records, int height)

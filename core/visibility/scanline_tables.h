@@ -21,43 +21,11 @@
 #include <vector>
 
 #include "pipeline/screen_scene.h"
+#include "raster/edge_stepper.h"
 #include "raster/sampling.h"
 #include "visibility/trace.h"
 
 namespace cgw {
-
-// The crossing of one edge with successive sample rows, stepped exactly (a DDA on the
-// fixed-point grid, like Bresenham's). With dy = bottom.y - top.y, dx = bottom.x - top.x,
-// D = S dy and N(j) = top.x dy + (sample_row_y(j) - top.y) dx - (S/2) dy (sampling.cpp), the
-// crossing pixel is ceil(N / D). The state keeps it as an integer pixel plus a remainder:
-//   first_pixel * D - N(j) == remainder,  0 <= remainder < D,
-// and N grows by S dx = step_whole D + step_remainder per row, so a step is one add and one
-// compare, never a division, and never a rounding.
-class EdgeCrossing {
- public:
-  EdgeCrossing() = default;
-  // The state on row j (one exact division, as the notes' table stores x at the top).
-  static EdgeCrossing at_row(const RasterEdge& edge, int j);
-  void step_to_next_row();
-  std::int64_t first_pixel() const { return first_pixel_; }
-  std::int64_t remainder() const { return remainder_; }
-
- private:
-  std::int64_t first_pixel_ = 0;
-  std::int64_t remainder_ = 0;
-  std::int64_t denominator_ = 1;
-  std::int64_t step_whole_ = 0;
-  std::int64_t step_remainder_ = 0;
-};
-
-// Sample rows [begin, end) of the image that an edge spans (sampling rule 4: y_top <= row_y <
-// y_bottom). Empty for an edge that ends between two sample rows.
-struct RowRange {
-  int begin = 0;
-  int end = 0;
-  bool empty() const { return begin >= end; }
-};
-RowRange rows_spanned(const RasterEdge& edge, int height);
 
 // One entry of the edge classification table (边分类表).
 struct EdgeRecord {

@@ -13,6 +13,7 @@
 #include <thread>
 
 #include "raster/depth_format.h"
+#include "raster/edge_stepper.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -30,12 +31,15 @@ DrawCounts draw_rows(const ScreenScene& scene, int row_lo, int row_hi, Visibilit
   using Key = typename Format::Key;
   DrawCounts n;
   std::vector<PixelSpan> spans;
-  std::vector<std::int64_t> scratch;
   for (const ScreenPolygon& poly : scene.polygons) {
+    const int j_begin = std::max(poly.row_begin, row_lo);
     const int j_end = std::min(poly.row_end, row_hi);
-    for (int j = std::max(poly.row_begin, row_lo); j < j_end; ++j) {
+    if (j_begin >= j_end) continue;
+    // Crossings stepped exactly from row to row: the spans of covered_spans(), no division.
+    PolygonSpanWalker walker(poly.edges, j_begin, scene.height());
+    for (int j = j_begin; j < j_end; ++j) {
       spans.clear();
-      covered_spans(poly.edges, j, scene.width(), spans, scratch);
+      walker.next_row(j, scene.width(), spans);
       const double row_depth = poly.depth.dzdy * (j + 0.5) + poly.depth.z0;
       for (const PixelSpan& span : spans) {
         for (int i = span.begin; i < span.end; ++i) {

@@ -1,0 +1,81 @@
+#include "raster/edge_stepper.h"
+
+#include <algorithm>
+#include <cassert>
+
+#include "raster/integer_math.h"
+
+namespace cgw {
+namespace {
+
+// The first sample row at or below the fixed-point y (sample rows are at j S + S/2).
+int first_row_at_or_below(std::int64_t y) {
+  return static_cast<int>(ceil_div(y - kSubpixelSteps / 2, kSubpixelSteps));
+}
+
+}  // namespace
+
+EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
+  const std::int64_t row_y = sample_row_y(j);
+  const std::int64_t dy = edge.bottom.y - edge.top.y;
+  const std::int64_t dx = edge.bottom.x - edge.top.x;
+  assert(dy > 0 && "horizontal edges have no crossings");
+  EdgeCrossing c;
+  c.denominator_ = kSubpixelSteps * dy;
+  // The same numerator as RasterEdge::first_pixel_right_of(), whose answer is ceil(N / D).
+  const std::int64_t numerator =
+      edge.top.x * dy + (row_y - edge.top.y) * dx - (kSubpixelSteps / 2) * dy;
+  c.first_pixel_ = edge.first_pixel_right_of(row_y);
+  c.remainder_ = c.first_pixel_ * c.denominator_ - numerator;
+  const std::int64_t numerator_step = kSubpixelSteps * dx;
+  c.step_whole_ = floor_div(numerator_step, c.denominator_);
+  c.step_remainder_ = numerator_step - c.step_whole_ * c.denominator_;
+  return c;
+}
+
+void EdgeCrossing::step_to_next_row() {
+  // N' = N + step_whole D + step_remainder, so with r'' = r - step_remainder in (-D, D):
+  // first' D - r' = (first + step_whole) D - r'', and r' is brought back into [0, D).
+  first_pixel_ += step_whole_;
+  remainder_ -= step_remainder_;
+  if (remainder_ < 0) {
+    remainder_ += denominator_;
+    ++first_pixel_;
+  }
+}
+
+RowRange rows_spanned(const RasterEdge& edge, int height) {
+  // Rows j with top.y <= sample_row_y(j) < bottom.y, clipped to [0, height).
+  const int begin = std::max(first_row_at_or_below(edge.top.y), 0);
+  const int end = std::min(first_row_at_or_below(edge.bottom.y), height);
+  return {begin, std::max(begin, end)};
+}
+
+PolygonSpanWalker::PolygonSpanWalker(const std::vector<RasterEdge>& edges, int first_row,
+                                     int height) {
+  edges_.reserve(edges.size());
+  for (const RasterEdge& e : edges) {
+    RowRange rows = rows_spanned(e, height);
+    rows.begin = std::max(rows.begin, first_row);
+    if (rows.empty()) continue;
+    edges_.push_back({rows, EdgeCrossing::at_row(e, rows.begin)});
+  }
+}
+
+void PolygonSpanWalker::next_row(int j, int width, std::vector<PixelSpan>& spans) {
+  crossings_.clear();
+  for (Active& a : edges_) {
+    if (j < a.rows.begin || j >= a.rows.end) continue;
+    crossings_.push_back(a.crossing.first_pixel());
+    a.crossing.step_to_next_row();
+  }
+  std::sort(crossings_.begin(), crossings_.end());
+  // Even-odd pairing, as covered_spans().
+  for (std::size_t k = 0; k + 1 < crossings_.size(); k += 2) {
+    const std::int64_t begin = std::max<std::int64_t>(crossings_[k], 0);
+    const std::int64_t end = std::min<std::int64_t>(crossings_[k + 1], width);
+    if (begin < end) spans.push_back({static_cast<int>(begin), static_cast<int>(end)});
+  }
+}
+
+}  // namespace cgw

@@ -1,0 +1,64 @@
+// Stepping an edge's crossing from one sample row to the next, exactly: the incremental form of
+// RasterEdge::first_pixel_right_of(). Scanline algorithms keep one per active edge; the z-buffer
+// walks each polygon's rows with them (PolygonSpanWalker), so no row costs a division.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "raster/sampling.h"
+
+namespace cgw {
+
+// The crossing of one edge with successive sample rows, stepped exactly (a DDA on the
+// fixed-point grid, like Bresenham's). With dy = bottom.y - top.y, dx = bottom.x - top.x,
+// D = S dy and N(j) = top.x dy + (sample_row_y(j) - top.y) dx - (S/2) dy (sampling.cpp), the
+// crossing pixel is ceil(N / D). The state keeps it as an integer pixel plus a remainder:
+//   first_pixel * D - N(j) == remainder,  0 <= remainder < D,
+// and N grows by S dx = step_whole D + step_remainder per row, so a step is one add and one
+// compare, never a division, and never a rounding.
+class EdgeCrossing {
+ public:
+  EdgeCrossing() = default;
+  // The state on row j (one exact division, as the notes' table stores x at the top).
+  static EdgeCrossing at_row(const RasterEdge& edge, int j);
+  void step_to_next_row();
+  std::int64_t first_pixel() const { return first_pixel_; }
+  std::int64_t remainder() const { return remainder_; }
+
+ private:
+  std::int64_t first_pixel_ = 0;
+  std::int64_t remainder_ = 0;
+  std::int64_t denominator_ = 1;
+  std::int64_t step_whole_ = 0;
+  std::int64_t step_remainder_ = 0;
+};
+
+// Sample rows [begin, end) of the image that an edge spans (sampling rule 4: y_top <= row_y <
+// y_bottom). Empty for an edge that ends between two sample rows.
+struct RowRange {
+  int begin = 0;
+  int end = 0;
+  bool empty() const { return begin >= end; }
+};
+RowRange rows_spanned(const RasterEdge& edge, int height);
+
+// One polygon's covered spans, row after row from `first_row`, from exactly stepped crossings.
+// Row for row it gives what covered_spans() gives (the same integers, paired the same way).
+class PolygonSpanWalker {
+ public:
+  PolygonSpanWalker(const std::vector<RasterEdge>& edges, int first_row, int height);
+  // Appends row j's spans, clipped to [0, width), then steps to row j + 1. Rows must be asked
+  // for in order, starting at first_row.
+  void next_row(int j, int width, std::vector<PixelSpan>& spans);
+
+ private:
+  struct Active {
+    RowRange rows;
+    EdgeCrossing crossing;
+  };
+  std::vector<Active> edges_;
+  std::vector<std::int64_t> crossings_;
+};
+
+}  // namespace cgw
