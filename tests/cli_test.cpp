@@ -160,7 +160,8 @@ TEST_F(WorkbenchCli, CompareWritesOnePngPerAlgorithmASheetDiffsAndStats) {
 TEST_F(WorkbenchCli, QuickBenchWritesJsonCsvAndSvgWithEveryAlgorithmOnEveryScene) {
   const Outcome o = run("bench --quick --scenes " + scene("concave.json") + " --out " + path("b"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  EXPECT_NE(o.output.find("zbuffer / llvmpipe fragment rate"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("zbuffer / llvmpipe fragment rate on soup-1000-dc10"), std::string::npos)
+      << o.output;
   const auto b = read_json("b/bench.json");
   const auto listed = nlohmann::json::parse(run("list --json").output)["families"][0]["algorithms"];
   // One scene file plus 3 sizes x 2 depth-complexity series.

@@ -32,6 +32,14 @@ std::vector<VisibilityChoice> parse_visibility_choices(const std::string& list) 
   }
   for (const std::string& item : split(list, ',')) {
     if (item.empty()) continue;
+    if (item == "all") {  // every registered algorithm, e.g. "all,zbuffer:threads=2"
+      for (const VisibilityAlgorithmInfo& info : registry.all()) {
+        const bool listed = std::any_of(out.begin(), out.end(),
+                                        [&](const VisibilityChoice& c) { return c.label == info.name; });
+        if (!listed) out.push_back({&info, {}, info.name});
+      }
+      continue;
+    }
     const std::vector<std::string> parts = split(item, ':');
     VisibilityChoice choice{&registry.get(parts[0]), {}, item};
     for (std::size_t k = 1; k < parts.size(); ++k) {

@@ -40,7 +40,7 @@ VisibilityExperiment run_visibility_experiment(
     const ScreenScene& scene, const std::vector<const VisibilityAlgorithmInfo*>& algorithms,
     const OptionValues& given, int repeat);
 
-// "all" (or empty) -> every registered algorithm; otherwise a comma-separated list of
+// "all" (or empty) -> every registered algorithm; otherwise a comma-separated list of "all",
 // NAME or NAME:OPTION=VALUE[:OPTION=VALUE...]. Unknown names and options are UsageErrors.
 std::vector<VisibilityChoice> parse_visibility_choices(const std::string& list);
 std::vector<const VisibilityAlgorithmInfo*> select_visibility_algorithms(const std::string& list);

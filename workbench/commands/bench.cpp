@@ -159,12 +159,12 @@ int run_bench(const Args& args) {
   }
   // zbuffer against llvmpipe: fragments per second on the same scenes, same machine, same run.
   for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
-    if (rows[k].label != "zbuffer" || !rows[k].ran || rows[k].series == "file") continue;
+    if (rows[k].label.rfind("zbuffer", 0) != 0 || !rows[k].ran || rows[k].series == "file") continue;
     for (const BenchRow& other : rows) {
       if (other.scene == rows[k].scene && other.label == "gl" && other.ran) {
         const double ours = rows[k].counters.get("visibility/fragments") / rows[k].time.median_ms;
         const double theirs = other.counters.get("visibility/fragments") / other.time.median_ms;
-        std::cout << "zbuffer / llvmpipe fragment rate on " << rows[k].scene << ": "
+        std::cout << rows[k].label << " / llvmpipe fragment rate on " << rows[k].scene << ": "
                   << format_value(std::round(100 * ours / theirs) / 100) << "\n";
       }
     }
