@@ -158,7 +158,7 @@ int run_bench(const Args& args) {
     std::cout << "\n";
   }
   // zbuffer against llvmpipe: fragments per second on the same scenes, same machine, same run.
-  for (std::size_t k = 0; k + 1 < rows.size(); ++k) {
+  for (std::size_t k = 0; k < rows.size(); ++k) {
     if (rows[k].label.rfind("zbuffer", 0) != 0 || !rows[k].ran || rows[k].series == "file") continue;
     for (const BenchRow& other : rows) {
       if (other.scene == rows[k].scene && other.label == "gl" && other.ran) {
