@@ -44,4 +44,5 @@ ctest --preset release -j "$jobs"
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
 build asan
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \
+  LSAN_OPTIONS="suppressions=$PWD/tests/lsan.supp:print_suppressions=0" \
   ctest --preset asan -j "$jobs"

@@ -25,7 +25,9 @@ struct DrawCounts {
 
 // Steps 2 and 3 for the rows [row_lo, row_hi): every polygon in id order, so a band of rows
 // gets the same answer whichever thread draws it.
-template <typename Format>
+// kTraced is a template parameter so that the untraced loop has no trace code in it at all:
+// recording off costs nothing.
+template <typename Format, bool kTraced>
 DrawCounts draw_rows(const ScreenScene& scene, int row_lo, int row_hi, VisibilityFrame& frame,
                      std::vector<typename Format::Key>& depth, Trace* trace) {
   using Key = typename Format::Key;
@@ -55,7 +57,7 @@ DrawCounts draw_rows(const ScreenScene& scene, int row_lo, int row_hi, Visibilit
             frame.ids[at] = poly.id;
             ++n.depth_writes;
           }
-          if (trace != nullptr) [[unlikely]] {
+          if constexpr (kTraced) {
             trace->record({{"step", "fragment"}, {"id", poly.id}, {"x", i}, {"y", j},
                            {"z", Format::decode(z)}, {"written", wins}});
           }
@@ -80,7 +82,9 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
     for (int b = 0; b < bands; ++b) {
       const int lo = frame.height * b / bands, hi = frame.height * (b + 1) / bands;
       auto work = [&, b, lo, hi] {
-        counts[static_cast<std::size_t>(b)] = draw_rows<Format>(scene, lo, hi, frame, depth, trace);
+        counts[static_cast<std::size_t>(b)] =
+            trace != nullptr ? draw_rows<Format, true>(scene, lo, hi, frame, depth, trace)
+                             : draw_rows<Format, false>(scene, lo, hi, frame, depth, nullptr);
       };
       if (b + 1 == bands) {
         work();  // the calling thread draws the last band
