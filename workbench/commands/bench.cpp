@@ -67,7 +67,7 @@ int run_bench(const Args& args) {
   }
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
-  const int repeat = args.get_int("repeat", quick ? 1 : 3, 1, kMaxRepeat);
+  const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
   const double budget_ms = args.get_int("budget-ms", static_cast<int>(kDefaultBudgetMs), 1, 3'600'000);
   const auto [width, height] = parse_size(args.get("size").value_or(quick ? "256x192" : "1024x768"));
   const auto choices = parse_visibility_choices(args.get("algo").value_or("all"));
@@ -188,7 +188,7 @@ Command bench_command() {
             {"scenes", "FILES", "scene files to time besides the soups (default scenes/default.json)"},
             {"sizes", "LIST", "triangle counts of the soups (default 10,100,...,1000000)"},
             {"size", "WxH", "image size of the soups (default 1024x768)"},
-            repeat_flag(),
+            repeat_flag(kDefaultRepeat),
             {"budget-ms", "MS", "skip a run predicted to take longer (default 20000)"},
             {"quick", "", "small sizes at 256x192, one repeat: a smoke test"}},
            false},

@@ -36,7 +36,9 @@ inline constexpr int kMaxTraceEvents = 10'000'000;
 Scene load_cli_scene(const Args& args);
 FlagSpec scene_flag();
 FlagSpec size_flag();
-FlagSpec repeat_flag();
+// The median of a few runs hides the first run's cold caches and page faults.
+inline constexpr int kDefaultRepeat = 3;
+FlagSpec repeat_flag(int default_repeat);
 void write_json_file(const std::filesystem::path& path, const nlohmann::ordered_json& doc);
 
 }  // namespace cgw::cli

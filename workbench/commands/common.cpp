@@ -8,8 +8,10 @@ namespace cgw::cli {
 
 FlagSpec scene_flag() { return {"scene", "FILE", "scene file (JSON, see docs/scene-format.md)"}; }
 FlagSpec size_flag() { return {"size", "WxH", "image size, overriding the scene's"}; }
-FlagSpec repeat_flag() {
-  return {"repeat", "N", "run each algorithm N times; times are median, min, max (default 1)"};
+FlagSpec repeat_flag(int default_repeat) {
+  return {"repeat", "N",
+          "run each algorithm N times; times are median, min, max (default " +
+              std::to_string(default_repeat) + ")"};
 }
 
 Scene load_cli_scene(const Args& args) {

@@ -39,7 +39,7 @@ int run_compare(const Args& args) {
   const Scene scene = load_cli_scene(args);
   const std::filesystem::path dir = args.require("out");
   const auto algorithms = parse_visibility_choices(args.get("algo").value_or("all"));
-  const int repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
+  const int repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
   const ScreenScene screen = build_screen_scene(scene);
   const VisibilityExperiment experiment =
       run_visibility_experiment(screen, algorithms, args.algorithm_options(), repeat);
@@ -82,7 +82,7 @@ Command compare_command() {
             {"algo", "LIST",
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
              "e.g. zbuffer,zbuffer:depth-format=fixed16"},
-            repeat_flag(),
+            repeat_flag(kDefaultRepeat),
             size_flag()},
            true},
           run_compare};

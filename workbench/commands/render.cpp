@@ -63,7 +63,7 @@ Command render_command() {
             {"stats", "FILE", "stats JSON with the error against the reference"},
             {"trace", "FILE", "the algorithm's steps as JSON (bounded, see --trace-limit)"},
             {"trace-limit", "N", "at most N trace steps are kept (default 100000)"},
-            repeat_flag()},
+            repeat_flag(1)},
            true},
           run_render};
 }

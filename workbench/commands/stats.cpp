@@ -12,7 +12,7 @@ int run_stats(const Args& args) {
   const std::string json_path = args.require("json");
   const auto algorithms = parse_visibility_choices(args.get("algo").value_or("all"));
   const ScreenScene screen = build_screen_scene(scene);
-  const int repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
+  const int repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
   const VisibilityExperiment experiment =
       run_visibility_experiment(screen, algorithms, args.algorithm_options(), repeat);
   write_json_file(json_path, stats_json(scene, screen, experiment));
@@ -32,7 +32,7 @@ Command stats_command() {
             {"algo", "LIST",
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
              "e.g. zbuffer,zbuffer:depth-format=fixed16"},
-            repeat_flag(),
+            repeat_flag(kDefaultRepeat),
             size_flag()},
            true},
           run_stats};
