@@ -54,12 +54,14 @@ void register_all() {
   for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
     benchmark::RegisterBenchmark(("default/" + info.name).c_str(), run_algorithm, &info,
                                  &default_scene())
-        ->Unit(benchmark::kMillisecond);
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();  // gl draws on llvmpipe's own threads: wall time is what compares
     if (info.name == "raycast") continue;  // brute force: seconds per frame at these sizes
     for (std::size_t n : {1000u, 10000u}) {
       benchmark::RegisterBenchmark(("soup-" + std::to_string(n) + "-dc10/" + info.name).c_str(),
                                    run_algorithm, &info, &soup(n))
-          ->Unit(benchmark::kMillisecond);
+          ->Unit(benchmark::kMillisecond)
+          ->UseRealTime();
     }
   }
 }

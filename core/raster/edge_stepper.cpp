@@ -51,9 +51,8 @@ RowRange rows_spanned(const RasterEdge& edge, int height) {
   return {begin, std::max(begin, end)};
 }
 
-PolygonSpanWalker::PolygonSpanWalker(const std::vector<RasterEdge>& edges, int first_row,
-                                     int height) {
-  edges_.reserve(edges.size());
+void PolygonSpanWalker::reset(const std::vector<RasterEdge>& edges, int first_row, int height) {
+  edges_.clear();
   for (const RasterEdge& e : edges) {
     RowRange rows = rows_spanned(e, height);
     rows.begin = std::max(rows.begin, first_row);

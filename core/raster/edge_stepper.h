@@ -47,7 +47,12 @@ RowRange rows_spanned(const RasterEdge& edge, int height);
 // Row for row it gives what covered_spans() gives (the same integers, paired the same way).
 class PolygonSpanWalker {
  public:
-  PolygonSpanWalker(const std::vector<RasterEdge>& edges, int first_row, int height);
+  PolygonSpanWalker() = default;
+  PolygonSpanWalker(const std::vector<RasterEdge>& edges, int first_row, int height) {
+    reset(edges, first_row, height);
+  }
+  // Starts over on another polygon, reusing the storage (no allocation per polygon).
+  void reset(const std::vector<RasterEdge>& edges, int first_row, int height);
   // Appends row j's spans, clipped to [0, width), then steps to row j + 1. Rows must be asked
   // for in order, starting at first_row.
   void next_row(int j, int width, std::vector<PixelSpan>& spans);

@@ -33,32 +33,39 @@ DrawCounts draw_rows(const ScreenScene& scene, int row_lo, int row_hi, Visibilit
   using Key = typename Format::Key;
   DrawCounts n;
   std::vector<PixelSpan> spans;
+  PolygonSpanWalker walker;
+  const std::size_t width = static_cast<std::size_t>(scene.width());
   for (const ScreenPolygon& poly : scene.polygons) {
     const int j_begin = std::max(poly.row_begin, row_lo);
     const int j_end = std::min(poly.row_end, row_hi);
     if (j_begin >= j_end) continue;
     // Crossings stepped exactly from row to row: the spans of covered_spans(), no division.
-    PolygonSpanWalker walker(poly.edges, j_begin, scene.height());
+    walker.reset(poly.edges, j_begin, scene.height());
+    const PolygonId id = poly.id;
     for (int j = j_begin; j < j_end; ++j) {
       spans.clear();
       walker.next_row(j, scene.width(), spans);
       const double row_depth = poly.depth.dzdy * (j + 0.5) + poly.depth.z0;
+      const std::size_t row = static_cast<std::size_t>(j) * width;
+      Key* const depth_row = depth.data() + row;
+      PolygonId* const id_row = frame.ids.data() + row;
+      std::uint32_t* const complexity_row = frame.depth_complexity.data() + row;
       for (const PixelSpan& span : spans) {
+        n.fragments += static_cast<std::uint64_t>(span.end - span.begin);
         for (int i = span.begin; i < span.end; ++i) {
-          const std::size_t at = frame.index(i, j);
           // The plane at the pixel centre, as DepthPlane::at_pixel_centre (same terms, same order).
           const Key z = Format::encode(poly.depth.dzdx * (i + 0.5) + row_depth);
-          ++n.fragments;
-          ++frame.depth_complexity[at];
-          n.depth_ties += z == depth[at];  // the cleared value is never a fragment's depth
-          const bool wins = depth_wins(z, poly.id, depth[at], frame.ids[at]);
+          ++complexity_row[i];
+          const Key stored = depth_row[i];
+          n.depth_ties += z == stored;  // the cleared value is never a fragment's depth
+          const bool wins = depth_wins(z, id, stored, id_row[i]);
           if (wins) {
-            depth[at] = z;
-            frame.ids[at] = poly.id;
+            depth_row[i] = z;
+            id_row[i] = id;
             ++n.depth_writes;
           }
           if constexpr (kTraced) {
-            trace->record({{"step", "fragment"}, {"id", poly.id}, {"x", i}, {"y", j},
+            trace->record({{"step", "fragment"}, {"id", id}, {"x", i}, {"y", j},
                            {"z", Format::decode(z)}, {"written", wins}});
           }
         }
