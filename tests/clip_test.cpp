@@ -92,5 +92,17 @@ TEST(ViewPipeline, EdgeOnPolygonIsCountedAsDegenerate) {
   EXPECT_EQ(screen.counts.polygons_degenerate, 1u);
 }
 
+TEST(ViewPipeline, APolygonWithoutAPlaneIsDegenerateNotDrawn) {
+  Scene s;
+  s.image = {32, 32, {}};
+  Polygon bowtie;  // a figure eight whose two lobes cancel: Newell's normal is zero
+  bowtie.id = 1;
+  bowtie.vertices = {{-1, -1, 0}, {1, 1, 0}, {1, -1, 0}, {-1, 1, 0}};
+  s.polygons.push_back(bowtie);
+  const ScreenScene screen = build_screen_scene(s);
+  EXPECT_TRUE(screen.polygons.empty());
+  EXPECT_EQ(screen.counts.polygons_degenerate, 1u);
+}
+
 }  // namespace
 }  // namespace cgw
