@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cassert>
+#include <utility>
 
 #include "raster/integer_math.h"
 
@@ -68,7 +69,11 @@ void PolygonSpanWalker::next_row(int j, int width, std::vector<PixelSpan>& spans
     crossings_.push_back(a.crossing.first_pixel());
     a.crossing.step_to_next_row();
   }
-  std::sort(crossings_.begin(), crossings_.end());
+  if (crossings_.size() == 2) {  // a convex polygon's row: no sort needed
+    if (crossings_[1] < crossings_[0]) std::swap(crossings_[0], crossings_[1]);
+  } else {
+    std::sort(crossings_.begin(), crossings_.end());
+  }
   // Even-odd pairing, as covered_spans().
   for (std::size_t k = 0; k + 1 < crossings_.size(); k += 2) {
     const std::int64_t begin = std::max<std::int64_t>(crossings_[k], 0);
