@@ -74,11 +74,8 @@ void PolygonSpanWalker::next_row(int j, int width, std::vector<PixelSpan>& spans
   } else {
     std::sort(crossings_.begin(), crossings_.end());
   }
-  // Even-odd pairing, as covered_spans().
   for (std::size_t k = 0; k + 1 < crossings_.size(); k += 2) {
-    const std::int64_t begin = std::max<std::int64_t>(crossings_[k], 0);
-    const std::int64_t end = std::min<std::int64_t>(crossings_[k + 1], width);
-    if (begin < end) spans.push_back({static_cast<int>(begin), static_cast<int>(end)});
+    append_even_odd_span(crossings_[k], crossings_[k + 1], width, spans);
   }
 }
 

@@ -58,9 +58,7 @@ void covered_spans(const std::vector<RasterEdge>& edges, int j, int width,
   std::sort(scratch.begin(), scratch.end());
   // Even-odd: the samples between the 1st and 2nd crossing, 3rd and 4th, ... are inside.
   for (std::size_t k = 0; k + 1 < scratch.size(); k += 2) {
-    const std::int64_t begin = std::max<std::int64_t>(scratch[k], 0);
-    const std::int64_t end = std::min<std::int64_t>(scratch[k + 1], width);
-    if (begin < end) spans.push_back({static_cast<int>(begin), static_cast<int>(end)});
+    append_even_odd_span(scratch[k], scratch[k + 1], width, spans);
   }
 }
 

@@ -61,6 +61,17 @@ struct PixelSpan {
   int end = 0;
 };
 
+// The even-odd rule for one pair of sorted crossings (the 1st and 2nd, 3rd and 4th, ...): the
+// samples [first, second) are inside; clipped to [0, width) and appended when not empty. Every
+// span-wise form of the rule (covered_spans, the span walker, the scanline tables) pairs through
+// this one function.
+inline void append_even_odd_span(std::int64_t first, std::int64_t second, int width,
+                                 std::vector<PixelSpan>& spans) {
+  const std::int64_t begin = first > 0 ? first : 0;
+  const std::int64_t end = second < width ? second : width;
+  if (begin < end) spans.push_back({static_cast<int>(begin), static_cast<int>(end)});
+}
+
 // Appends to `spans` the covered runs of row j, clipped to [0, width), left to right.
 // `scratch` avoids an allocation per row.
 void covered_spans(const std::vector<RasterEdge>& edges, int j, int width,

@@ -112,10 +112,8 @@ void ActiveEdgeTable::sort_by_polygon_then_crossing() {
 void pair_crossings(std::span<const ActiveEdge> polygon_edges, int width,
                     std::vector<PixelSpan>& spans) {
   for (std::size_t k = 0; k + 1 < polygon_edges.size(); k += 2) {
-    const std::int64_t begin = std::max<std::int64_t>(polygon_edges[k].crossing.first_pixel(), 0);
-    const std::int64_t end =
-        std::min<std::int64_t>(polygon_edges[k + 1].crossing.first_pixel(), width);
-    if (begin < end) spans.push_back({static_cast<int>(begin), static_cast<int>(end)});
+    append_even_odd_span(polygon_edges[k].crossing.first_pixel(),
+                         polygon_edges[k + 1].crossing.first_pixel(), width, spans);
   }
 }
 
