@@ -1,4 +1,5 @@
 // End to end: runs the built `workbench` and checks its files, its output and its exit codes.
+#include <algorithm>
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -131,8 +132,10 @@ TEST_F(WorkbenchCli, StatsDumpsCountersTimesAndErrorsInTheDocumentedShape) {
     EXPECT_EQ(r["error"]["pixels_differing"], 0);
     EXPECT_EQ(r["error"]["fraction"], 0.0);
   }
-  EXPECT_TRUE(s["results"][1]["counters"].contains("visibility/depth_tests") ||
-              s["results"][0]["counters"].contains("visibility/depth_tests"));
+  const auto& results = s["results"];
+  EXPECT_TRUE(std::any_of(results.begin(), results.end(), [](const auto& r) {
+    return r["algorithm"] == "zbuffer" && r["counters"].contains("visibility/depth_tests");
+  })) << "the z-buffer's own counters are dumped beside the shared ones";
 }
 
 TEST_F(WorkbenchCli, CompareWritesOnePngPerAlgorithmASheetDiffsAndStats) {

@@ -4,11 +4,17 @@
 
 namespace cgw {
 
-std::string_view to_string(CullMode mode) { return mode == CullMode::back ? "back" : "none"; }
+std::string to_string(CullMode mode) {
+  if (mode.back && mode.frustum) return "back+frustum";
+  if (mode.back) return "back";
+  return mode.frustum ? "frustum" : "none";
+}
 
 std::optional<CullMode> cull_mode_from_string(std::string_view name) {
-  if (name == "none") return CullMode::none;
-  if (name == "back") return CullMode::back;
+  for (const CullMode mode : {CullMode{false, false}, CullMode{true, false}, CullMode{false, true},
+                              CullMode{true, true}}) {
+    if (to_string(mode) == name) return mode;
+  }
   return std::nullopt;
 }
 

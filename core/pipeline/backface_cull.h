@@ -10,15 +10,21 @@
 
 #include <cstddef>
 #include <optional>
+#include <string>
 #include <string_view>
 
 #include "pipeline/screen_scene.h"
 
 namespace cgw {
 
-enum class CullMode { none, back };
+// What the `cull` option of every algorithm asks for: "none", "back", "frustum" (whole objects
+// outside the view frustum, accel/frustum.h) or "back+frustum".
+struct CullMode {
+  bool back = false;
+  bool frustum = false;
+};
 
-std::string_view to_string(CullMode mode);
+std::string to_string(CullMode mode);
 std::optional<CullMode> cull_mode_from_string(std::string_view name);
 
 // Counter-clockwise on screen as the viewer sees it. Window y points down, which flips the sign

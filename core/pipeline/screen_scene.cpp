@@ -1,9 +1,11 @@
 #include "pipeline/screen_scene.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 
+#include "accel/frustum.h"
 #include "pipeline/clip.h"
 
 namespace cgw {
@@ -62,19 +64,62 @@ int clamp_to(double v, int lo, int hi) {
   return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi)));
 }
 
+// Each polygon's object's side of the frustum. An object is a mesh (Polygon::object > 0) or a
+// lone polygon; its box is tested once.
+std::vector<FrustumSide> classify_objects(const Scene& scene, const ViewTransform& vt,
+                                          PipelineCounts& counts) {
+  const Frustum frustum(vt);
+  std::uint32_t objects = 0;
+  for (const Polygon& p : scene.polygons) objects = std::max(objects, p.object);
+  std::vector<Aabb> mesh_boxes(objects + 1);
+  for (const Polygon& p : scene.polygons) {
+    if (p.object != 0) mesh_boxes[p.object].extend(bounds_of(p.vertices));
+  }
+  FrustumTestCounts tests;
+  std::vector<FrustumSide> mesh_sides(objects + 1, FrustumSide::intersecting);
+  for (std::uint32_t m = 1; m <= objects; ++m) {
+    if (!mesh_boxes[m].empty()) mesh_sides[m] = frustum.classify(mesh_boxes[m], &tests);
+  }
+  std::vector<FrustumSide> sides;
+  sides.reserve(scene.polygons.size());
+  for (const Polygon& p : scene.polygons) {
+    sides.push_back(p.object != 0 ? mesh_sides[p.object]
+                                  : frustum.classify(bounds_of(p.vertices), &tests));
+  }
+  counts.objects_tested = tests.boxes;
+  counts.objects_outside = tests.outside;
+  counts.objects_inside = tests.inside;
+  counts.objects_intersecting = tests.intersecting;
+  counts.frustum_plane_tests = tests.plane_tests;
+  return sides;
+}
+
 }  // namespace
 
-ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
+ScreenScene build_screen_scene(const Scene& scene, int width, int height,
+                               const PipelineOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
   ScreenScene out;
+  out.world = &scene;
+  out.options = options;
   out.view = make_view_transform(scene.camera, width, height);
   const ViewTransform& vt = out.view;
   out.counts.polygons_in = scene.polygons.size();
   out.polygons.reserve(scene.polygons.size());
+  const std::vector<FrustumSide> sides =
+      options.frustum_cull ? classify_objects(scene, vt, out.counts) : std::vector<FrustumSide>{};
 
   const glm::dmat3 rotation(vt.view);
   std::vector<glm::dvec4> clip;
   std::vector<glm::dvec3> eye;
-  for (const Polygon& poly : scene.polygons) {
+  for (std::size_t index = 0; index < scene.polygons.size(); ++index) {
+    const Polygon& poly = scene.polygons[index];
+    const FrustumSide side = sides.empty() ? FrustumSide::intersecting : sides[index];
+    if (side == FrustumSide::outside) {
+      ++out.counts.polygons_outside;
+      ++out.counts.polygons_culled_frustum;
+      continue;
+    }
     clip.clear();
     eye.clear();
     for (const glm::dvec3& p : poly.vertices) {
@@ -83,7 +128,12 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
       eye.push_back(e);
       clip.push_back(vt.projection * glm::dvec4(e, 1.0));
     }
-    const ClipOutcome outcome = clip_polygon(clip);
+    ClipOutcome outcome = ClipOutcome::inside;
+    if (side == FrustumSide::inside) {
+      ++out.counts.polygons_clip_skipped;
+    } else {
+      outcome = clip_polygon(clip);
+    }
     if (outcome == ClipOutcome::outside) {
       ++out.counts.polygons_outside;
       continue;
@@ -135,6 +185,8 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height) {
     sp.row_end = clamp_to(std::ceil(y_hi) + 1, 0, height);
     out.polygons.push_back(std::move(sp));
   }
+  out.counts.build_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   return out;
 }
 

@@ -49,9 +49,29 @@ struct PipelineCounts {
   std::uint64_t polygons_clipped = 0;   // cut by a view-volume plane (and kept)
   std::uint64_t polygons_outside = 0;   // wholly outside the view volume
   std::uint64_t polygons_degenerate = 0;  // no area left on the sampling grid (edge-on, tiny)
+  // Frustum culling of whole objects (PipelineOptions::frustum_cull), before any clipping:
+  std::uint64_t objects_tested = 0;       // meshes and lone polygons whose box was tested
+  std::uint64_t objects_outside = 0;      // dropped with all their polygons
+  std::uint64_t objects_inside = 0;       // their polygons skip clipping
+  std::uint64_t objects_intersecting = 0; // clipped polygon by polygon, as without culling
+  std::uint64_t frustum_plane_tests = 0;
+  std::uint64_t polygons_culled_frustum = 0;  // in outside objects (also in polygons_outside)
+  std::uint64_t polygons_clip_skipped = 0;    // in inside objects
+  double build_ms = 0.0;                      // time build_screen_scene() took
+};
+
+struct PipelineOptions {
+  // Test each object's bounding box against the view frustum first (accel/frustum.h): outside
+  // objects are dropped unseen, inside ones are not clipped. The polygons that come out are
+  // the same as without it (tests/frustum_test.cpp); only the work differs.
+  bool frustum_cull = false;
 };
 
 struct ScreenScene {
+  // The world scene it was built from, for stages that go back to it (frustum culling asked for
+  // by an algorithm's `cull` option); null when built from a temporary.
+  const Scene* world = nullptr;
+  PipelineOptions options;
   ViewTransform view;
   std::vector<ScreenPolygon> polygons;  // in id order
   PipelineCounts counts;
@@ -59,9 +79,16 @@ struct ScreenScene {
   int height() const { return view.height; }
 };
 
-ScreenScene build_screen_scene(const Scene& scene, int width, int height);
+ScreenScene build_screen_scene(const Scene& scene, int width, int height,
+                               const PipelineOptions& options = {});
 inline ScreenScene build_screen_scene(const Scene& scene) {
   return build_screen_scene(scene, scene.image.width, scene.image.height);
+}
+// A temporary scene cannot be pointed to afterwards: `world` stays null.
+inline ScreenScene build_screen_scene(Scene&& scene) {
+  ScreenScene out = build_screen_scene(scene, scene.image.width, scene.image.height);
+  out.world = nullptr;
+  return out;
 }
 
 }  // namespace cgw

@@ -29,6 +29,7 @@ struct MeshStyle {
   MeshTransform transform;
   std::optional<glm::vec3> color;
   std::string name;
+  std::uint32_t object = 0;  // Polygon::object of every face
 };
 
 void emit(Polygon polygon, const MeshStyle& style, PolygonCollector& collector) {
@@ -36,6 +37,7 @@ void emit(Polygon polygon, const MeshStyle& style, PolygonCollector& collector) 
   for (glm::dvec3& n : polygon.normals) n = style.transform.apply_to_normal(n);
   if (style.color) polygon.color = *style.color;
   polygon.name = style.name;
+  polygon.object = style.object;
   collector.add(std::move(polygon), style.color.has_value());
 }
 
@@ -192,7 +194,8 @@ void read_meshes(const JsonReader& reader, const Json& value, const std::filesys
     const std::string path = index_path(section, m);
     reader.expect_object(mesh, path, kMeshKeys);
     check_one_source(reader, mesh, path);
-    const MeshStyle style = read_style(reader, mesh, path);
+    MeshStyle style = read_style(reader, mesh, path);
+    style.object = static_cast<std::uint32_t>(m + 1);
     std::size_t faces = 0;
     if (const Json* obj = find_member(mesh, kObj)) {
       faces = read_obj_mesh(reader, *obj, path, base_dir, limits, style, collector);

@@ -48,6 +48,9 @@ struct Polygon {
   std::vector<glm::dvec3> normals;
   std::string origin;  // where it came from, e.g. "polygons[3]", "meshes[0].triangles[5]"
   std::string name;    // the polygon's or its mesh's "name" from the file; may be empty
+  // The scene object it belongs to, for culling whole objects: 0 = a lone polygon (its own
+  // object), m + 1 = a face of meshes[m].
+  std::uint32_t object = 0;
 };
 
 // The colour of a polygon whose file gives none: a fixed palette indexed by id (golden-ratio hue

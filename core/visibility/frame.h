@@ -3,12 +3,20 @@
 #pragma once
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "measure/counters.h"
 #include "scene/scene.h"
 
 namespace cgw {
+
+// A per-pixel counter an algorithm keeps beside depth complexity (kd-tree nodes visited...),
+// for heat maps. Named like its counter without the family prefix.
+struct PixelCounterImage {
+  std::string name;
+  std::vector<std::uint32_t> values;  // row-major, like ids
+};
 
 struct VisibilityFrame {
   int width = 0;
@@ -17,6 +25,7 @@ struct VisibilityFrame {
   std::vector<float> depth;                     // window depth of the visible sample; 1 = background
   std::vector<std::uint32_t> depth_complexity;  // polygons whose area contains the sample
   CounterSet counters;
+  std::vector<PixelCounterImage> pixel_counters;  // optional, algorithm-specific
 
   VisibilityFrame() = default;
   VisibilityFrame(int w, int h)

@@ -7,6 +7,7 @@ namespace cgw {
 VisibilityRegistry::VisibilityRegistry() {
   // One line per algorithm. The reference comes first.
   add(raycast_info());
+  add(raycast_kdtree_info());
   add(zbuffer_info());
   add(scanline_zbuffer_info());
   add(scanline_info());
@@ -21,10 +22,12 @@ VisibilityRegistry& VisibilityRegistry::instance() {
 
 const OptionSpec& cull_option() {
   static const OptionSpec spec{"cull",
-                               "drop polygons before the algorithm runs: none, or back "
-                               "(back faces, by their signed area on screen)",
+                               "drop polygons before the algorithm runs: none; back (back "
+                               "faces, by their signed area on screen); frustum (whole objects "
+                               "whose box is outside the view frustum, before clipping); or "
+                               "back+frustum",
                                "none",
-                               {"none", "back"}};
+                               {"none", "back", "frustum", "back+frustum"}};
   return spec;
 }
 

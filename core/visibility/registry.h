@@ -34,6 +34,7 @@ const OptionSpec& cull_option();
 // One factory per algorithm file.
 VisibilityAlgorithmInfo zbuffer_info();
 VisibilityAlgorithmInfo raycast_info();
+VisibilityAlgorithmInfo raycast_kdtree_info();
 VisibilityAlgorithmInfo scanline_zbuffer_info();
 VisibilityAlgorithmInfo scanline_info();
 VisibilityAlgorithmInfo painter_info();
