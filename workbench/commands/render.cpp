@@ -10,6 +10,18 @@
 namespace cgw::cli {
 namespace {
 
+// The per-pixel counter a heat map shows: depth complexity, which every algorithm keeps, or
+// one the algorithm adds (kd-tree nodes visited...).
+const std::vector<std::uint32_t>& pixel_counter(const VisibilityFrame& frame, const std::string& name) {
+  if (name == "depth_complexity") return frame.depth_complexity;
+  std::vector<std::string> known = {"depth_complexity"};
+  for (const PixelCounterImage& image : frame.pixel_counters) {
+    if (image.name == name) return image.values;
+    known.push_back(image.name);
+  }
+  throw UsageError("--heat-counter " + name + ": this algorithm keeps per pixel: " + join(known, ", "));
+}
+
 int run_render(const Args& args) {
   const Scene scene = load_cli_scene(args);
   const std::string out = args.require("out");
@@ -36,7 +48,10 @@ int run_render(const Args& args) {
   if (auto ids = args.get("ids")) write_uint32_image(*ids, frame.width, frame.height, frame.ids);
   if (auto depth = args.get("depth")) write_float_image(*depth, frame.width, frame.height, frame.depth);
   if (auto heat = args.get("heat")) {
-    write_png(*heat, heat_map(frame.depth_complexity, frame.width, frame.height));
+    write_png(*heat, heat_map(pixel_counter(frame, args.get("heat-counter").value_or("depth_complexity")),
+                              frame.width, frame.height));
+  } else if (args.has("heat-counter")) {
+    throw UsageError("--heat-counter chooses what --heat shows; give --heat FILE too");
   }
   if (auto stats = args.get("stats")) write_json_file(*stats, stats_json(scene, screen, experiment));
   if (trace) write_json_file(*args.get("trace"), trace_json(info.name, *trace));
@@ -52,14 +67,17 @@ Command render_command() {
            "Render a scene with one visibility algorithm and write its image (and optionally its "
            "ids, depth, depth-complexity heat map and stats).",
            "--scene F --algo NAME --out color.png [--size WxH] [--ids ids.tif] [--depth d.exr] "
-           "[--heat complexity.png] [--stats s.json]",
+           "[--heat complexity.png [--heat-counter NAME]] [--stats s.json]",
            {scene_flag(),
             {"algo", "NAME", "visibility algorithm (see workbench list)"},
             {"out", "FILE", "colour image (PNG)"},
             size_flag(),
             {"ids", "FILE", "polygon ids, one 32-bit unsigned channel (TIFF); 0 = background"},
             {"depth", "FILE", "window depth in [0,1], one float channel (EXR); 1 = background"},
-            {"heat", "FILE", "depth-complexity heat map (PNG)"},
+            {"heat", "FILE", "heat map of a per-pixel counter, depth complexity by default (PNG)"},
+            {"heat-counter", "NAME",
+             "the counter --heat shows: depth_complexity, or one the algorithm keeps "
+             "(raycast-kdtree: nodes_visited, primitives_tested)"},
             {"stats", "FILE", "stats JSON with the error against the reference"},
             {"trace", "FILE", "the algorithm's steps as JSON (bounded, see --trace-limit)"},
             {"trace-limit", "N", "at most N trace steps are kept (default 100000)"},

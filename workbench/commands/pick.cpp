@@ -1,0 +1,85 @@
+// workbench pick: what is under one pixel, found by the kd-tree ray caster the GUI uses too.
+#include <iostream>
+
+#include "accel/screen_ray_caster.h"
+#include "commands/commands.h"
+#include "report/format.h"
+
+namespace cgw::cli {
+namespace {
+
+std::pair<int, int> parse_pixel(const std::string& text, int width, int height) {
+  const std::vector<std::string> parts = split_list(text);
+  auto bad = [&] {
+    return UsageError("--pixel " + text + ": expected X,Y with 0 <= X < " + std::to_string(width) +
+                      " and 0 <= Y < " + std::to_string(height) + " (row 0 at the top)");
+  };
+  if (parts.size() != 2) throw bad();
+  int xy[2] = {0, 0};
+  for (int k = 0; k < 2; ++k) {
+    std::size_t used = 0;
+    try {
+      xy[k] = std::stoi(parts[static_cast<std::size_t>(k)], &used);
+    } catch (const std::exception&) {
+      throw bad();
+    }
+    if (used != parts[static_cast<std::size_t>(k)].size()) throw bad();
+  }
+  if (xy[0] < 0 || xy[0] >= width || xy[1] < 0 || xy[1] >= height) throw bad();
+  return {xy[0], xy[1]};
+}
+
+int run_pick(const Args& args) {
+  const Scene scene = load_cli_scene(args);
+  const ScreenScene screen = build_screen_scene(scene);
+  const auto [x, y] = parse_pixel(args.require("pixel"), screen.width(), screen.height());
+  const ScreenRayCaster caster(screen);
+  const PickResult p = pick(caster, x, y);
+  nlohmann::ordered_json doc;
+  doc["scene"] = scene.source;
+  doc["pixel"] = {x, y};
+  doc["id"] = p.hit.id;
+  if (p.hit.id != kBackgroundId) {
+    const Polygon& poly = scene.polygons[p.hit.id - 1];
+    doc["name"] = poly.name;
+    doc["origin"] = poly.origin;
+    doc["point"] = {p.world_point.x, p.world_point.y, p.world_point.z};
+    doc["distance"] = p.distance;
+    doc["eye_depth"] = p.hit.eye_depth;
+  }
+  doc["polygons_under_pixel"] = p.hit.hits;
+  doc["nodes_visited"] = p.work.nodes_visited;
+  doc["polygons_tested"] = p.work.primitives_tested;
+  if (args.has("json")) {
+    std::cout << doc.dump(2) << "\n";
+    return kExitOk;
+  }
+  std::cout << "pixel " << x << "," << y << ": ";
+  if (p.hit.id == kBackgroundId) {
+    std::cout << "background";
+  } else {
+    std::cout << "polygon " << p.hit.id;
+    if (!doc["name"].get<std::string>().empty()) std::cout << " \"" << doc["name"].get<std::string>() << "\"";
+    std::cout << " (" << doc["origin"].get<std::string>() << ") at (" << format_value(p.world_point.x)
+              << ", " << format_value(p.world_point.y) << ", " << format_value(p.world_point.z)
+              << "), distance " << format_value(p.distance);
+  }
+  std::cout << "; " << p.hit.hits << " polygon(s) under the pixel, " << p.work.nodes_visited
+            << " kd-tree nodes visited, " << p.work.primitives_tested << " polygons tested\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command pick_command() {
+  return {{"pick",
+           "Print the polygon under a pixel (its id, the world point and its distance from the "
+           "eye), found by kd-tree ray casting.",
+           "--scene F --pixel X,Y [--size WxH] [--json]",
+           {scene_flag(), size_flag(),
+            {"pixel", "X,Y", "the pixel, column X and row Y (row 0 at the top)"},
+            {"json", "", "print the answer as JSON"}}},
+          run_pick};
+}
+
+}  // namespace cgw::cli
