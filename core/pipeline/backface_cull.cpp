@@ -5,15 +5,35 @@
 namespace cgw {
 
 std::string to_string(CullMode mode) {
-  if (mode.back && mode.frustum) return "back+frustum";
-  if (mode.back) return "back";
-  return mode.frustum ? "frustum" : "none";
+  std::string out;
+  auto add = [&](bool on, const char* name) {
+    if (!on) return;
+    if (!out.empty()) out += '+';
+    out += name;
+  };
+  add(mode.back, "back");
+  add(mode.frustum, "frustum");
+  add(mode.region_pvs, "region-pvs");
+  add(mode.point_pvs, "point-pvs");
+  return out.empty() ? "none" : out;
+}
+
+std::vector<std::string> all_cull_mode_names() {
+  std::vector<std::string> names;
+  for (int pvs = 0; pvs < 3; ++pvs) {
+    for (int bits = 0; bits < 4; ++bits) {
+      names.push_back(to_string({(bits & 1) != 0, (bits & 2) != 0, pvs == 1, pvs == 2}));
+    }
+  }
+  return names;
 }
 
 std::optional<CullMode> cull_mode_from_string(std::string_view name) {
-  for (const CullMode mode : {CullMode{false, false}, CullMode{true, false}, CullMode{false, true},
-                              CullMode{true, true}}) {
-    if (to_string(mode) == name) return mode;
+  for (int pvs = 0; pvs < 3; ++pvs) {
+    for (int bits = 0; bits < 4; ++bits) {
+      const CullMode mode{(bits & 1) != 0, (bits & 2) != 0, pvs == 1, pvs == 2};
+      if (to_string(mode) == name) return mode;
+    }
   }
   return std::nullopt;
 }

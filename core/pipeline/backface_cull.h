@@ -12,20 +12,26 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "pipeline/screen_scene.h"
 
 namespace cgw {
 
-// What the `cull` option of every algorithm asks for: "none", "back", "frustum" (whole objects
-// outside the view frustum, accel/frustum.h) or "back+frustum".
+// What the `cull` option of every algorithm asks for: "none", or stages joined by '+' in this
+// order: back (back faces), frustum (whole objects outside the view frustum, accel/frustum.h),
+// and at most one potentially visible set: region-pvs (the camera's cell's precomputed set,
+// accel/region_pvs.h) or point-pvs (computed for this viewpoint, accel/point_pvs.h).
 struct CullMode {
   bool back = false;
   bool frustum = false;
+  bool region_pvs = false;
+  bool point_pvs = false;
 };
 
 std::string to_string(CullMode mode);
 std::optional<CullMode> cull_mode_from_string(std::string_view name);
+std::vector<std::string> all_cull_mode_names();  // every valid value, "none" first
 
 // Counter-clockwise on screen as the viewer sees it. Window y points down, which flips the sign
 // of the shoelace area: a front face has a negative twice_signed_area.

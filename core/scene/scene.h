@@ -58,12 +58,31 @@ struct Polygon {
 // Channels lie in [0.25, 0.95].
 glm::vec3 default_polygon_color(PolygonId id);
 
+// From-region visibility (docs/acceleration.md): a scene may be divided into cells (rooms, as
+// boxes whose interiors do not overlap) joined by portals (doorways: flat rectangles in the
+// wall two cells share). y is up; walls are vertical, so a portal is flat in x or in z.
+struct Cell {
+  std::string name;
+  glm::dvec3 lo{0.0}, hi{0.0};
+  // Its potentially visible set, computed ahead of time by precompute_region_pvs()
+  // (accel/region_pvs.h): the cells, and the polygons, that may be seen from anywhere in it.
+  std::vector<std::size_t> pvs_cells;
+  std::vector<PolygonId> pvs_polygons;
+};
+struct Portal {
+  std::size_t from = 0, to = 0;  // indices into Scene::cells
+  glm::dvec3 lo{0.0}, hi{0.0};   // the opening, flat along one horizontal axis
+  std::string origin;            // "portals[2]", for messages
+};
+
 struct Scene {
   std::string source;       // file name (or a label for in-memory scenes)
   std::string description;  // free text from the file's "description", shown to users
   ImageSpec image;
   Camera camera;
   std::vector<Polygon> polygons;      // polygons[i].id == i + 1
+  std::vector<Cell> cells;            // empty unless the file divides the scene into cells
+  std::vector<Portal> portals;
   std::vector<std::string> warnings;  // non-fatal findings, e.g. dropped zero-area polygons
   int dropped_zero_area = 0;
 };

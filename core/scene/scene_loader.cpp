@@ -5,6 +5,7 @@
 //        image, camera                                view_reader.cpp
 //        polygons                                     polygon_reader.cpp
 //        meshes (expanded into polygons)              mesh_reader.cpp, obj_import.cpp
+//        cells and portals                            cell_reader.cpp
 //   4. check each polygon, number and colour them     polygon_collector.cpp
 #include "scene/scene_loader.h"
 
@@ -28,14 +29,16 @@ constexpr std::string_view kImage = "image";
 constexpr std::string_view kCamera = "camera";
 constexpr std::string_view kPolygons = "polygons";
 constexpr std::string_view kMeshes = "meshes";
+constexpr std::string_view kCells = "cells";
+constexpr std::string_view kPortals = "portals";
 // Sections later versions will read. Accepting them now lets newer files load in this version,
 // with a warning that their content has no effect.
 constexpr std::string_view kTextures = "textures";
 constexpr std::string_view kMaterials = "materials";
 constexpr std::string_view kLights = "lights";
 constexpr std::array<std::string_view, 3> kReservedKeys = {kTextures, kMaterials, kLights};
-constexpr std::array<std::string_view, 8> kTopLevelKeys = {
-    kDescription, kImage, kCamera, kPolygons, kMeshes, kTextures, kMaterials, kLights};
+constexpr std::array<std::string_view, 10> kTopLevelKeys = {
+    kDescription, kImage, kCamera, kPolygons, kMeshes, kCells, kPortals, kTextures, kMaterials, kLights};
 
 bool is_reserved(std::string_view key) {
   return std::find(kReservedKeys.begin(), kReservedKeys.end(), key) != kReservedKeys.end();
@@ -58,6 +61,7 @@ Scene read_document(const Json& document, const std::string& source,
   Scene scene;
   scene.source = source;
   scene_io::PolygonCollector collector(reader, limits, scene.warnings);
+  const Json* portals = nullptr;
   // File order matters: polygons and meshes get their ids in the order they are written.
   for (const auto& member : document.items()) {
     const std::string& key = member.key();
@@ -72,12 +76,17 @@ Scene read_document(const Json& document, const std::string& source,
       scene_io::read_polygons(reader, value, collector);
     } else if (key == kMeshes) {
       scene_io::read_meshes(reader, value, base_dir, limits, collector);
+    } else if (key == kCells) {
+      scene.cells = scene_io::read_cells(reader, value);
+    } else if (key == kPortals) {
+      portals = &value;
     } else if (is_reserved(key)) {
       collector.warn(key +
                      ": reserved for a later version of the scene format; ignored in this "
                      "version");
     }
   }
+  if (portals != nullptr) scene.portals = scene_io::read_portals(reader, *portals, scene.cells);
   collector.finish(scene);
   return scene;
 }

@@ -17,4 +17,10 @@ void read_polygons(const JsonReader& reader, const Json& value, PolygonCollector
 void read_meshes(const JsonReader& reader, const Json& value, const std::filesystem::path& base_dir,
                  const SceneLimits& limits, PolygonCollector& collector);
 
+// "cells" and "portals" (from-region visibility). Portals name their cells, so they are read
+// once all cells are known.
+std::vector<Cell> read_cells(const JsonReader& reader, const Json& value);
+std::vector<Portal> read_portals(const JsonReader& reader, const Json& value,
+                                 const std::vector<Cell>& cells);
+
 }  // namespace cgw::scene_io

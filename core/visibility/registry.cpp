@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "pipeline/backface_cull.h"
+
 namespace cgw {
 
 VisibilityRegistry::VisibilityRegistry() {
@@ -22,12 +24,13 @@ VisibilityRegistry& VisibilityRegistry::instance() {
 
 const OptionSpec& cull_option() {
   static const OptionSpec spec{"cull",
-                               "drop polygons before the algorithm runs: none; back (back "
-                               "faces, by their signed area on screen); frustum (whole objects "
-                               "whose box is outside the view frustum, before clipping); or "
-                               "back+frustum",
-                               "none",
-                               {"none", "back", "frustum", "back+frustum"}};
+                               "drop polygons before the algorithm runs: none, or stages joined "
+                               "by '+': back (back faces, by their signed area on screen); "
+                               "frustum (whole objects whose box is outside the view frustum, "
+                               "before clipping); region-pvs (the camera cell's precomputed "
+                               "visible set) or point-pvs (a visible set found for this "
+                               "viewpoint by occlusion tests)",
+                               "none", all_cull_mode_names()};
   return spec;
 }
 

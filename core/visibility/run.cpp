@@ -4,9 +4,60 @@
 #include <chrono>
 #include <optional>
 
+#include "accel/point_pvs.h"
+#include "accel/region_pvs.h"
 #include "pipeline/backface_cull.h"
 
 namespace cgw {
+namespace {
+
+void keep_only(ScreenScene& scene, const std::vector<PolygonId>& sorted_ids) {
+  std::erase_if(scene.polygons, [&](const ScreenPolygon& p) {
+    return !std::binary_search(sorted_ids.begin(), sorted_ids.end(), p.id);
+  });
+}
+
+// The camera's cell indexes its precomputed set; a camera in no cell culls nothing.
+CounterSet cull_to_region_pvs(ScreenScene& scene) {
+  if (scene.world == nullptr || scene.world->cells.empty()) {
+    throw AlgorithmError("cull=region-pvs needs a scene divided into cells and portals (see "
+                         "scenes/rooms.json and docs/acceleration.md)");
+  }
+  const Scene& world = *scene.world;
+  CounterSet c;
+  const std::size_t before = scene.polygons.size();
+  const std::optional<std::size_t> cell = cell_containing(world, world.camera.eye);
+  c.set("visibility/pvs_cell", cell ? static_cast<double>(*cell) : -1.0);
+  if (cell) {
+    const Cell& home = world.cells[*cell];
+    if (home.pvs_polygons.empty() && !world.polygons.empty()) {
+      throw AlgorithmError("cull=region-pvs: the cells' visible sets were not computed "
+                           "(precompute_region_pvs)");
+    }
+    keep_only(scene, home.pvs_polygons);
+    c.set("visibility/pvs_cells", static_cast<double>(home.pvs_cells.size()));
+  }
+  c.set("visibility/pvs_polygons", static_cast<double>(scene.polygons.size()));
+  c.set("visibility/polygons_culled_pvs", static_cast<double>(before - scene.polygons.size()));
+  return c;
+}
+
+CounterSet cull_to_point_pvs(ScreenScene& scene) {
+  const PointPvs pvs = compute_point_pvs(scene);
+  const std::size_t before = scene.polygons.size();
+  keep_only(scene, pvs.polygons);
+  CounterSet c;
+  c.set("visibility/pvs_ms", pvs.build_ms);
+  c.set("visibility/pvs_polygons", static_cast<double>(scene.polygons.size()));
+  c.set("visibility/polygons_culled_pvs", static_cast<double>(before - scene.polygons.size()));
+  c.set("visibility/pvs_nodes_visited", static_cast<double>(pvs.nodes_visited));
+  c.set("visibility/pvs_nodes_occluded", static_cast<double>(pvs.nodes_occluded));
+  c.set("visibility/pvs_polygons_occluded", static_cast<double>(pvs.polygons_occluded));
+  c.set("visibility/pvs_occlusion_samples", static_cast<double>(pvs.occlusion_samples));
+  return c;
+}
+
+}  // namespace
 
 VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionValues& given,
                              const ScreenScene& scene, int repeat, Trace* trace) {
@@ -31,6 +82,11 @@ VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionVa
   if (cull.back) {
     if (!culled) culled = scene;
     culled_back = cull_back_faces(*culled);
+  }
+  CounterSet pvs_counters;
+  if (cull.region_pvs || cull.point_pvs) {
+    if (!culled) culled = scene;
+    pvs_counters = cull.region_pvs ? cull_to_region_pvs(*culled) : cull_to_point_pvs(*culled);
   }
   const ScreenScene& input = culled ? *culled : scene;
   std::vector<double> samples;
@@ -67,6 +123,7 @@ VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionVa
   const auto covered = std::count_if(result.frame.ids.begin(), result.frame.ids.end(),
                                      [](PolygonId id) { return id != kBackgroundId; });
   shared.set("visibility/pixels_covered", static_cast<double>(covered));
+  for (const Counter& c : pvs_counters.all()) shared.set(c.name, c.value);
   for (const Counter& c : result.frame.counters.all()) shared.set(c.name, c.value);
   result.frame.counters = std::move(shared);
   return result;

@@ -1,6 +1,7 @@
 #include <fstream>
 #include <iostream>
 
+#include "accel/region_pvs.h"
 #include "commands/commands.h"
 #include "scene/scene_loader.h"
 
@@ -27,6 +28,8 @@ Scene load_cli_scene(const Args& args) {
     scene.image.height = h;
   }
   for (const std::string& w : scene.warnings) std::cerr << "warning: " << w << "\n";
+  // A scene divided into cells gets its cells' visible sets ahead of any frame (cull=region-pvs).
+  precompute_region_pvs(scene);
   return scene;
 }
 
