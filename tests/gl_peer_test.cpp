@@ -79,11 +79,32 @@ TEST(GlPeer, ItsFillConventionShowsWhereEdgesRunThroughPixelCentres) {
   EXPECT_GT(run(kScenes / "triangle_fan.json", "gl").results[0].error.pixels_differing, 0u);
 }
 
-TEST(GlPeer, DiffersOnlyOnPolygonBoundariesOnEveryShippedScene) {
+// Two faces in one plane (a wall's two sides): their depths tie exactly for us (lower id wins),
+// but GL interpolates each triangle's depth in single precision, so the twins z-fight.
+bool coplanar(const ScreenScene& screen, PolygonId a, PolygonId b) {
+  const ScreenPolygon* pa = nullptr;
+  const ScreenPolygon* pb = nullptr;
+  for (const ScreenPolygon& p : screen.polygons) {
+    if (p.id == a) pa = &p;
+    if (p.id == b) pb = &p;
+  }
+  if (pa == nullptr || pb == nullptr) return false;
+  const double same_way = glm::dot(pa->eye_normal, pb->eye_normal);
+  return std::abs(std::abs(same_way) - 1.0) < 1e-12 &&
+         std::abs(pa->eye_offset - (same_way > 0 ? pb->eye_offset : -pb->eye_offset)) < 1e-9;
+}
+
+TEST(GlPeer, DiffersOnlyOnPolygonBoundariesOrBetweenCoplanarTwinsOnEveryShippedScene) {
+  gl::register_gl_peer();
+  std::size_t coplanar_pixels = 0;
   for (const auto& entry : std::filesystem::directory_iterator(kScenes)) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() != ".json" || is_deep_precision_demo(name)) continue;
-    const VisibilityExperiment e = run(entry.path(), "gl");
+    const Scene scene = load_scene(entry.path());
+    const ScreenScene screen = build_screen_scene(scene);
+    const VisibilityExperiment e =
+        run_visibility_experiment(screen, parse_visibility_choices("gl"), {}, 1);
+    const std::vector<PolygonId>& gl_ids = e.results[0].run.frame.ids;
     const IdDifference& d = e.results[0].error;
     // Every differing pixel lies on a boundary of the reference image: a 4-neighbour shows
     // another id. Nothing differs inside a polygon.
@@ -99,10 +120,15 @@ TEST(GlPeer, DiffersOnlyOnPolygonBoundariesOnEveryShippedScene) {
             on_boundary |= ref.ids[ref.index(x, y)] != id;
           }
         }
+        if (!on_boundary && coplanar(screen, id, gl_ids[ref.index(i, j)])) {
+          ++coplanar_pixels;
+          continue;
+        }
         EXPECT_TRUE(on_boundary) << name << " pixel " << i << "," << j;
       }
     }
   }
+  EXPECT_GT(coplanar_pixels, 0u) << "rooms.json's two-sided walls z-fight in GL";
 }
 
 }  // namespace

@@ -25,6 +25,7 @@ Command stats_command();
 Command compare_command();
 Command bench_command();
 Command pick_command();
+Command pvs_command();
 
 // Shared by the commands.
 inline constexpr int kExitOk = 0;
