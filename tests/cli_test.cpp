@@ -12,6 +12,7 @@
 #include <nlohmann/json.hpp>
 
 #include "io/image_io.h"
+#include "workbench_runner.h"
 
 namespace {
 
@@ -20,41 +21,10 @@ namespace fs = std::filesystem;
 const std::string kWorkbench = CGW_WORKBENCH_EXE;
 const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;  // stdout and stderr together
-};
+using cgw::test::Outcome;
+Outcome run(const std::string& arguments) { return cgw::test::run_workbench(arguments); }
 
-Outcome run(const std::string& arguments) {
-  Outcome o;
-  const std::string command = "'" + kWorkbench + "' " + arguments + " 2>&1";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) return o;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
-    o.output += buffer.data();
-  }
-  const int status = pclose(pipe);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
-
-class WorkbenchCli : public ::testing::Test {
- protected:
-  void SetUp() override {
-    dir_ = fs::temp_directory_path() /
-           ("cgw_cli_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
-    fs::create_directories(dir_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-  std::string path(const std::string& name) const { return "'" + (dir_ / name).string() + "'"; }
-  nlohmann::json read_json(const std::string& name) const {
-    std::ifstream in(dir_ / name);
-    return nlohmann::json::parse(in);
-  }
-  fs::path dir_;
-};
+class WorkbenchCli : public cgw::test::WorkbenchTest {};
 
 std::string scene(const std::string& name) { return "'" + (kScenes / name).string() + "'"; }
 

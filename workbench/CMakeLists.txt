@@ -8,3 +8,13 @@ target_link_libraries(cgw_workbench PUBLIC cgw_core PkgConfig::IMGUI PkgConfig::
 
 add_executable(workbench main.cpp)
 target_link_libraries(workbench PRIVATE cgw_workbench)
+
+# Embree 3 is a peer for the ray-casting bench only; without it the bench says so.
+find_package(embree 3 CONFIG QUIET)
+if(embree_FOUND)
+  target_compile_definitions(cgw_workbench PUBLIC CGW_HAVE_EMBREE=1)
+  target_link_libraries(cgw_workbench PUBLIC embree)
+  message(STATUS "Embree ${embree_VERSION}: the ray bench times it beside raycast-kdtree")
+else()
+  message(STATUS "Embree not found: the ray bench runs without its peer")
+endif()

@@ -41,7 +41,7 @@ struct KdTree::Build {
     if (!(area > 0.0)) return best;
     for (int axis = 0; axis < 3; ++axis) {
       const double lo = node.lo[axis], width = node.extent()[axis];
-      if (!(width > 0.0)) continue;
+      if (!(width > 0.0) || width < options.min_split_extent[axis]) continue;
       std::array<std::uint32_t, kBins> starts{}, ends{};
       auto bin_of = [&](double x) {
         return std::clamp(static_cast<int>((x - lo) / width * kBins), 0, kBins - 1);
@@ -70,7 +70,12 @@ struct KdTree::Build {
   }
 
   SplitChoice median_split(const Aabb& node, const std::vector<std::uint32_t>& prims) const {
-    const int axis = node.longest_axis();
+    int axis = -1;
+    for (int a = 0; a < 3; ++a) {
+      const double w = node.extent()[a];
+      if (w > 0.0 && w >= options.min_split_extent[a] && (axis < 0 || w > node.extent()[axis])) axis = a;
+    }
+    if (axis < 0) return {};
     std::vector<double> centres;
     centres.reserve(prims.size());
     for (std::uint32_t p : prims) centres.push_back(boxes[p].centre()[axis]);

@@ -31,6 +31,10 @@ struct KdTreeOptions {
   int leaf_size = 2;           // a node with this many primitives or fewer becomes a leaf
   double traversal_cost = 1.0; // SAH: cost of visiting a node, relative to...
   double intersection_cost = 1.5;  // ...testing one primitive
+  // No split across an axis along which the node is narrower than this. Rays sampled on a
+  // grid (pixel centres, one pixel apart) gain nothing from cells finer than the grid, and
+  // overlapping primitives would be copied into ever more of them.
+  glm::dvec3 min_split_extent{0.0};
 };
 inline constexpr int kMaxKdDepth = 64;
 

@@ -36,7 +36,10 @@ Aabb window_box(const ScreenPolygon& polygon) {
 ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const KdTreeOptions& options)
     : scene_(scene) {
   const std::vector<Aabb> boxes = window_boxes(scene);
-  tree_.build(boxes, options);
+  KdTreeOptions o = options;
+  // Rays sit one pixel apart in x and y: no cell narrower than that along them.
+  o.min_split_extent = glm::max(o.min_split_extent, glm::dvec3(1.0, 1.0, 0.0));
+  tree_.build(boxes, o);
 }
 
 ScreenHit ScreenRayCaster::cast(int i, int j, std::vector<std::uint32_t>& mailbox,

@@ -4,6 +4,7 @@
 #include <iostream>
 #include <map>
 
+#include "commands/bench_families.h"
 #include "commands/commands.h"
 #include "measure/triangle_soup.h"
 #include "measure/visibility_experiment.h"
@@ -62,8 +63,8 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
 
 int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
-  if (family != "visibility") {
-    throw UsageError("--family " + family + ": only 'visibility' has algorithms so far");
+  if (family != "visibility" && family != "rays") {
+    throw UsageError("--family " + family + ": the families are visibility and rays");
   }
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
@@ -73,6 +74,10 @@ int run_bench(const Args& args) {
   const auto choices = parse_visibility_choices(args.get("algo").value_or("all"));
   const std::vector<std::size_t> sizes =
       parse_sizes(args.get("sizes").value_or(quick ? "10,100,1000" : "10,100,1000,10000,100000,1000000"));
+  if (family == "rays") {
+    std::filesystem::create_directories(dir);
+    return run_ray_bench(args, sizes, width, height, repeat, dir);
+  }
 
   std::vector<BenchScene> scenes;
   for (const std::string& f : split_list(args.get("scenes").value_or("scenes/default.json"))) {
@@ -183,7 +188,8 @@ Command bench_command() {
            "--out DIR [--family visibility] [--algo LIST] [--scenes F,G] [--sizes 10,100,...] "
            "[--size WxH] [--repeat N] [--budget-ms MS] [--quick]",
            {{"out", "DIR", "where bench.json, bench.csv and bench.svg go"},
-            {"family", "NAME", "algorithm family (visibility)"},
+            {"family", "NAME",
+             "visibility (default), or rays: raycast-kdtree against Embree (build, rays/s, hits)"},
             {"algo", "LIST", "'all' (default) or NAME / NAME:OPTION=VALUE variants"},
             {"scenes", "FILES", "scene files to time besides the soups (default scenes/default.json)"},
             {"sizes", "LIST", "triangle counts of the soups (default 10,100,...,1000000)"},

@@ -1,0 +1,62 @@
+// Running the built `workbench` from end-to-end tests: its exit code and its output, and a
+// fresh temporary folder per test for the files it writes.
+#pragma once
+
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace cgw::test {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;  // stdout and stderr together
+};
+
+inline Outcome run_workbench(const std::string& arguments) {
+  Outcome o;
+  const std::string command = std::string("'") + CGW_WORKBENCH_EXE + "' " + arguments + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) return o;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) {
+    o.output += buffer.data();
+  }
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+// A shipped scene's path, quoted for the shell.
+inline std::string shipped_scene(const std::string& name) {
+  return "'" + (std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / name).string() + "'";
+}
+
+class WorkbenchTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    dir_ = std::filesystem::temp_directory_path() /
+           ("cgw_" + std::string(::testing::UnitTest::GetInstance()->current_test_suite()->name()) + "_" +
+            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    std::filesystem::remove_all(dir_);
+    std::filesystem::create_directories(dir_);
+  }
+  void TearDown() override { std::filesystem::remove_all(dir_); }
+  // A file in the test's folder, quoted for the shell.
+  std::string path(const std::string& name) const { return "'" + (dir_ / name).string() + "'"; }
+  nlohmann::json read_json(const std::string& name) const {
+    std::ifstream in(dir_ / name);
+    return nlohmann::json::parse(in);
+  }
+  std::filesystem::path dir_;
+};
+
+}  // namespace cgw::test
