@@ -23,33 +23,61 @@ def quad(a, b, c, d, colour, label):
     return {"name": label, "color": colour, "vertices": [a, b, c, d]}
 
 
-def both_sides(quads):
-    """Each wall quad once per side (reversed winding behind), so every polygon faces the room
-    it is seen from and back-face culling is exact here."""
+T = 0.1  # thickness of the walls between rooms
+
+
+def flip(q):
+    return {**q, "vertices": q["vertices"][::-1]}
+
+
+def facing(q, direction):
+    """q wound so that its front (counter-clockwise as seen) looks along `direction`."""
+    v = q["vertices"]
+    n = [0.0, 0.0, 0.0]  # Newell's normal
+    for k in range(len(v)):
+        a, b = v[k], v[(k + 1) % len(v)]
+        n[0] += (a[1] - b[1]) * (a[2] + b[2])
+        n[1] += (a[2] - b[2]) * (a[0] + b[0])
+        n[2] += (a[0] - b[0]) * (a[1] + b[1])
+    return q if sum(x * y for x, y in zip(n, direction)) > 0 else flip(q)
+
+
+def wall(axis, at, lo, hi, door, colour, label, thick):
+    """A wall across `axis` (0: the plane x = at, running along z; 2: z = at, along x) from lo to
+    hi, with an optional doorway centred at lo + door. An outer wall is one face looking +axis;
+    a wall between rooms is a slab of thickness T with a face towards each room and, in the
+    doorway, the jambs and the lintel's underside, so every polygon faces where it is seen from
+    and back-face culling is exact."""
+    def p(a, y, b):  # a across the wall, b along it
+        return [a, y, b] if axis == 0 else [b, y, a]
+
+    def face(a, b0, b1, y0, y1, name):  # a quad in the wall's plane at `a`, facing +axis
+        q = quad(p(a, y0, b1), p(a, y0, b0), p(a, y1, b0), p(a, y1, b1), colour, name)
+        return q if axis == 0 else flip(q)
+
+    pieces = [(lo, hi, 0, H, "")] if door is None else [
+        (lo, lo + door - DOOR_W / 2, 0, H, " left"), (lo + door + DOOR_W / 2, hi, 0, H, " right"),
+        (lo + door - DOOR_W / 2, lo + door + DOOR_W / 2, DOOR_H, H, " lintel")]
     out = []
-    for q in quads:
-        out.append(q)
-        out.append({**q, "name": q["name"] + " (back)", "vertices": q["vertices"][::-1]})
+    for b0, b1, y0, y1, part in pieces:
+        if not thick:
+            out.append(face(at, b0, b1, y0, y1, label + part))
+            continue
+        out.append(face(at + T / 2, b0, b1, y0, y1, label + part + " (+)"))
+        out.append(flip(face(at - T / 2, b0, b1, y0, y1, label + part + " (-)")))
+    if thick and door is not None:
+        a, b = lo + door - DOOR_W / 2, lo + door + DOOR_W / 2
+
+        def jamb(at_b, name):
+            return quad(p(at - T / 2, 0, at_b), p(at + T / 2, 0, at_b),
+                        p(at + T / 2, DOOR_H, at_b), p(at - T / 2, DOOR_H, at_b), colour, name)
+
+        along = p(0, 0, 1)  # the direction along the wall
+        out.append(facing(jamb(a, label + " jamb a"), along))  # both look into the doorway
+        out.append(facing(jamb(b, label + " jamb b"), [-x for x in along]))
+        out.append(facing(quad(p(at - T / 2, DOOR_H, a), p(at - T / 2, DOOR_H, b), p(at + T / 2, DOOR_H, b),
+                               p(at + T / 2, DOOR_H, a), colour, label + " lintel underside"), [0, -1, 0]))
     return out
-
-
-def wall_x(x, z0, z1, door, colour, label):
-    """A wall in the plane x = const from z0 to z1, with an optional doorway centred at z0+door."""
-    if door is None:
-        return [quad([x, 0, z0], [x, 0, z1], [x, H, z1], [x, H, z0], colour, label)]
-    a, b = z0 + door - DOOR_W / 2, z0 + door + DOOR_W / 2
-    return [quad([x, 0, z0], [x, 0, a], [x, H, a], [x, H, z0], colour, label + " left"),
-            quad([x, 0, b], [x, 0, z1], [x, H, z1], [x, H, b], colour, label + " right"),
-            quad([x, DOOR_H, a], [x, DOOR_H, b], [x, H, b], [x, H, a], colour, label + " lintel")]
-
-
-def wall_z(z, x0, x1, door, colour, label):
-    if door is None:
-        return [quad([x0, 0, z], [x1, 0, z], [x1, H, z], [x0, H, z], colour, label)]
-    a, b = x0 + door - DOOR_W / 2, x0 + door + DOOR_W / 2
-    return [quad([x0, 0, z], [a, 0, z], [a, H, z], [x0, H, z], colour, label + " left"),
-            quad([b, 0, z], [x1, 0, z], [x1, H, z], [b, H, z], colour, label + " right"),
-            quad([a, DOOR_H, z], [b, DOOR_H, z], [b, H, z], [a, H, z], colour, label + " lintel")]
 
 
 def crate(cx, cz, s, h, colour, label):
@@ -77,24 +105,24 @@ def main():
                                 f"{name(i, j)} crate"))
     for j in range(NZ):
         for i in range(NX + 1):
-            wall = [0.45 + 0.1 * i, 0.6 - 0.08 * j, 0.5 + 0.05 * ((i + j) % 3)]
+            colour = [0.45 + 0.1 * i, 0.6 - 0.08 * j, 0.5 + 0.05 * ((i + j) % 3)]
             door = X_DOORS.get((i - 1, j)) if 0 < i < NX else None
-            quads = wall_x(i * W, j * D, (j + 1) * D, door, wall, f"wall x{i} z{j}")
-            if i == 0:
-                quads = [{**q, "vertices": q["vertices"][::-1]} for q in quads]  # face +x, inwards
-            polygons += both_sides(quads) if 0 < i < NX else quads
+            quads = wall(0, i * W, j * D, (j + 1) * D, door, colour, f"wall x{i} z{j}", 0 < i < NX)
+            if i == NX:
+                quads = [flip(q) for q in quads]  # the outer wall at the far end faces -x, inwards
+            polygons += quads
             if door is not None:
                 zc = j * D + door
                 portals.append({"between": [name(i - 1, j), name(i, j)],
                                 "min": [i * W, 0, zc - DOOR_W / 2], "max": [i * W, DOOR_H, zc + DOOR_W / 2]})
     for j in range(NZ + 1):
         for i in range(NX):
+            colour = [0.35 + 0.05 * i, 0.45 + 0.12 * j, 0.7 - 0.05 * i]
             door = Z_DOORS.get((i, j - 1)) if 0 < j < NZ else None
-            quads = wall_z(j * D, i * W, (i + 1) * W, door,
-                           [0.35 + 0.05 * i, 0.45 + 0.12 * j, 0.7 - 0.05 * i], f"wall z{j} x{i}")
+            quads = wall(2, j * D, i * W, (i + 1) * W, door, colour, f"wall z{j} x{i}", 0 < j < NZ)
             if j == NZ:
-                quads = [{**q, "vertices": q["vertices"][::-1]} for q in quads]  # face -z, inwards
-            polygons += both_sides(quads) if 0 < j < NZ else quads
+                quads = [flip(q) for q in quads]  # faces -z, inwards
+            polygons += quads
             if door is not None:
                 xc = i * W + door
                 portals.append({"between": [name(i, j - 1), name(i, j)],

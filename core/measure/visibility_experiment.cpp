@@ -104,12 +104,31 @@ VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
     result.run.label = choice.label;
     experiment.results.push_back(std::move(result));
   }
-  auto reference_result = std::find_if(
-      experiment.results.begin(), experiment.results.end(),
-      [&](const VisibilityResult& r) { return r.run.label == reference.name; });
-  experiment.reference = reference_result != experiment.results.end()
-                             ? reference_result->run.frame
-                             : run_visibility(reference, {}, scene, 1).frame;
+  // The reference is the truth: a result counts as the reference only if it ran with the
+  // defaults (a culled or otherwise varied raycast is just another result).
+  const OptionValues defaults = resolve_options(reference.name, reference.options, {});
+  auto ran_with_defaults = [&](const VisibilityResult& r, const VisibilityAlgorithmInfo& info) {
+    return r.run.algorithm == info.name && r.run.options == resolve_options(info.name, info.options, {});
+  };
+  auto reference_result = std::find_if(experiment.results.begin(), experiment.results.end(),
+                                       [&](const VisibilityResult& r) { return ran_with_defaults(r, reference); });
+  // On large scenes brute force takes minutes; raycast-kdtree gives the same id buffer (it is
+  // exact and tested to match everywhere), so it stands in, and the name says so.
+  const VisibilityAlgorithmInfo* stand_in = VisibilityRegistry::instance().find(kReferenceStandIn);
+  if (reference_result == experiment.results.end() && stand_in != nullptr) {
+    const auto ran = std::find_if(experiment.results.begin(), experiment.results.end(),
+                                  [&](const VisibilityResult& r) { return ran_with_defaults(r, *stand_in); });
+    if (ran != experiment.results.end() || scene.polygons.size() > kBruteForceReferenceLimit) {
+      experiment.reference_name = std::string(kReferenceStandIn) + " (standing in for " + reference.name + ")";
+      experiment.reference = ran != experiment.results.end() ? ran->run.frame
+                                                             : run_visibility(*stand_in, {}, scene, 1).frame;
+    }
+  }
+  if (experiment.reference.pixel_count() == 0) {
+    experiment.reference = reference_result != experiment.results.end()
+                               ? reference_result->run.frame
+                               : run_visibility(reference, defaults, scene, 1).frame;
+  }
   for (VisibilityResult& r : experiment.results) {
     r.error = compare_ids(r.run.frame, experiment.reference);
   }

@@ -30,6 +30,11 @@ struct VisibilityChoice {
   std::string label;     // the text that named it: "zbuffer" or "zbuffer:depth-format=fixed16"
 };
 
+// The exact algorithm that stands in for the reference when the reference did not run with its
+// defaults but it did, or when the scene has more polygons than brute force handles quickly.
+inline constexpr const char* kReferenceStandIn = "raycast-kdtree";
+inline constexpr std::size_t kBruteForceReferenceLimit = 20'000;
+
 // `given` holds experiment-wide options by name; each algorithm receives those it declares. An
 // option that none of the algorithms declares is a UsageError. The reference is run once more
 // only when it is not among the choices with its default options.
