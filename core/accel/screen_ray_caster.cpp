@@ -53,6 +53,8 @@ ScreenHit ScreenRayCaster::cast(int i, int j, std::vector<std::uint32_t>& mailbo
       mailbox[k] = ray_number;
       ++work.primitives_tested;
       const ScreenPolygon& poly = scene_.polygons[k];
+      // The pixel bounds reject cheaply; they never change covers_sample()'s answer.
+      if (i < poly.col_begin || i >= poly.col_end || j < poly.row_begin || j >= poly.row_end) continue;
       if (!covers_sample(poly.edges, i, j)) continue;
       ++best.hits;
       const double s = ray_depth(poly, ray);
