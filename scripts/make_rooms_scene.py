@@ -55,9 +55,13 @@ def wall(axis, at, lo, hi, door, colour, label, thick):
         q = quad(p(a, y0, b1), p(a, y0, b0), p(a, y1, b0), p(a, y1, b1), colour, name)
         return q if axis == 0 else flip(q)
 
+    # Beside a door the wall is cut at the lintel's height too, so that every edge is shared
+    # whole by its neighbour: a T-junction would leave sub-pixel cracks after snapping.
+    a, b = (0, 0) if door is None else (lo + door - DOOR_W / 2, lo + door + DOOR_W / 2)
     pieces = [(lo, hi, 0, H, "")] if door is None else [
-        (lo, lo + door - DOOR_W / 2, 0, H, " left"), (lo + door + DOOR_W / 2, hi, 0, H, " right"),
-        (lo + door - DOOR_W / 2, lo + door + DOOR_W / 2, DOOR_H, H, " lintel")]
+        (lo, a, 0, DOOR_H, " left"), (lo, a, DOOR_H, H, " left top"),
+        (b, hi, 0, DOOR_H, " right"), (b, hi, DOOR_H, H, " right top"),
+        (a, b, DOOR_H, H, " lintel")]
     out = []
     for b0, b1, y0, y1, part in pieces:
         if not thick:
@@ -66,7 +70,6 @@ def wall(axis, at, lo, hi, door, colour, label, thick):
         out.append(face(at + T / 2, b0, b1, y0, y1, label + part + " (+)"))
         out.append(flip(face(at - T / 2, b0, b1, y0, y1, label + part + " (-)")))
     if thick and door is not None:
-        a, b = lo + door - DOOR_W / 2, lo + door + DOOR_W / 2
 
         def jamb(at_b, name):
             return quad(p(at - T / 2, 0, at_b), p(at + T / 2, 0, at_b),
