@@ -650,13 +650,13 @@ TEST(SceneLoader, LoadsSceneFileResolvingObjPathsAgainstItsDirectory) {
 }
 
 TEST(SceneLoader, WarnsAboutReservedKeysAndIgnoresThem) {
-  const Scene scene = parse(R"({"textures": [{"file": "brick.png"}], "materials": {},
+  const Scene scene = parse(R"({"textures": [{"name": "b", "file": "brick.png"}], "materials": {},
                                 "lights": 3, "polygons": []})");
-  ASSERT_EQ(scene.warnings.size(), 3u);
+  ASSERT_EQ(scene.warnings.size(), 2u);
   EXPECT_EQ(scene.warnings[0],
-            "textures: reserved for a later version of the scene format; ignored in this version");
-  EXPECT_TRUE(Contains(scene.warnings[1], "materials: reserved"));
-  EXPECT_TRUE(Contains(scene.warnings[2], "lights: reserved"));
+            "materials: reserved for a later version of the scene format; ignored in this version");
+  EXPECT_TRUE(Contains(scene.warnings[1], "lights: reserved"));
+  ASSERT_EQ(scene.textures.size(), 1u);  // textures are read now (texture_test.cpp)
   EXPECT_TRUE(scene.polygons.empty());
 }
 

@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "scene/texture_desc.h"
+
 namespace cgw {
 
 using PolygonId = std::uint32_t;
@@ -48,6 +50,12 @@ struct Polygon {
   std::vector<glm::dvec3> normals;
   std::string origin;  // where it came from, e.g. "polygons[3]", "meshes[0].triangles[5]"
   std::string name;    // the polygon's or its mesh's "name" from the file; may be empty
+  // Texturing (polygons only): index into Scene::textures or -1; the filter's registry name
+  // (empty: the caller's choice) and how the texel combines with `color`.
+  std::string texture_name;  // as written; resolved into `texture` after all sections are read
+  int texture = -1;
+  std::string texture_filter;
+  TextureCombine texture_combine = TextureCombine::replace;
 };
 
 // The colour of a polygon whose file gives none: a fixed palette indexed by id (golden-ratio hue
@@ -61,6 +69,7 @@ struct Scene {
   ImageSpec image;
   Camera camera;
   std::vector<Polygon> polygons;      // polygons[i].id == i + 1
+  std::vector<TextureDesc> textures;  // in file order; polygons refer to them by index
   std::vector<std::string> warnings;  // non-fatal findings, e.g. dropped zero-area polygons
   int dropped_zero_area = 0;
 };

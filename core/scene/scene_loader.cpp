@@ -5,7 +5,9 @@
 //        image, camera                                view_reader.cpp
 //        polygons                                     polygon_reader.cpp
 //        meshes (expanded into polygons)              mesh_reader.cpp, obj_import.cpp
+//        textures (descriptions only)                 texture_reader.cpp
 //   4. check each polygon, number and colour them     polygon_collector.cpp
+//   5. resolve polygons' texture names                texture_reader.cpp
 #include "scene/scene_loader.h"
 
 #include <algorithm>
@@ -28,12 +30,12 @@ constexpr std::string_view kImage = "image";
 constexpr std::string_view kCamera = "camera";
 constexpr std::string_view kPolygons = "polygons";
 constexpr std::string_view kMeshes = "meshes";
+constexpr std::string_view kTextures = "textures";
 // Sections later versions will read. Accepting them now lets newer files load in this version,
 // with a warning that their content has no effect.
-constexpr std::string_view kTextures = "textures";
 constexpr std::string_view kMaterials = "materials";
 constexpr std::string_view kLights = "lights";
-constexpr std::array<std::string_view, 3> kReservedKeys = {kTextures, kMaterials, kLights};
+constexpr std::array<std::string_view, 2> kReservedKeys = {kMaterials, kLights};
 constexpr std::array<std::string_view, 8> kTopLevelKeys = {
     kDescription, kImage, kCamera, kPolygons, kMeshes, kTextures, kMaterials, kLights};
 
@@ -72,6 +74,8 @@ Scene read_document(const Json& document, const std::string& source,
       scene_io::read_polygons(reader, value, collector);
     } else if (key == kMeshes) {
       scene_io::read_meshes(reader, value, base_dir, limits, collector);
+    } else if (key == kTextures) {
+      scene.textures = scene_io::read_textures(reader, value, base_dir, limits);
     } else if (is_reserved(key)) {
       collector.warn(key +
                      ": reserved for a later version of the scene format; ignored in this "
@@ -79,6 +83,7 @@ Scene read_document(const Json& document, const std::string& source,
     }
   }
   collector.finish(scene);
+  scene_io::resolve_texture_names(reader, scene);
   return scene;
 }
 }  // namespace

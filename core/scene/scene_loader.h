@@ -20,6 +20,8 @@ struct SceneLimits {
   // A polygon is planar when every vertex lies within this distance of its best-fit plane,
   // relative to the polygon's largest extent.
   double planarity_tolerance = 1e-6;
+  int max_texture_side = 16384;  // texels, width and height each, files and procedural
+  std::size_t max_textures = 256;
 };
 
 // A bad scene. what() is "FILE: LOCATION: MESSAGE" (LOCATION is "line L, column C" for

@@ -17,4 +17,11 @@ void read_polygons(const JsonReader& reader, const Json& value, PolygonCollector
 void read_meshes(const JsonReader& reader, const Json& value, const std::filesystem::path& base_dir,
                  const SceneLimits& limits, PolygonCollector& collector);
 
+// Image files resolve against `base_dir`; the texels themselves are read by core/texture.
+std::vector<TextureDesc> read_textures(const JsonReader& reader, const Json& value,
+                                       const std::filesystem::path& base_dir,
+                                       const SceneLimits& limits);
+// Gives each textured polygon the index of its texture; unknown names fail at the polygon.
+void resolve_texture_names(const JsonReader& reader, Scene& scene);
+
 }  // namespace cgw::scene_io

@@ -1,0 +1,151 @@
+// The "textures" section: named textures, each an image file or a procedural pattern, with its
+// wrap modes and border colour. Polygons refer to them by name (polygon_reader.cpp).
+#include <array>
+#include <string_view>
+
+#include "scene/message_text.h"
+#include "scene/scene_sections.h"
+
+namespace cgw::scene_io {
+
+namespace {
+constexpr std::string_view kName = "name";
+constexpr std::string_view kFile = "file";
+constexpr std::string_view kProcedural = "procedural";
+constexpr std::string_view kSize = "size";
+constexpr std::string_view kCells = "cells";
+constexpr std::string_view kColorA = "color_a";
+constexpr std::string_view kColorB = "color_b";
+constexpr std::string_view kColorSpace = "color_space";
+constexpr std::string_view kWrap = "wrap";
+constexpr std::string_view kWrapS = "wrap_s";
+constexpr std::string_view kWrapT = "wrap_t";
+constexpr std::string_view kBorder = "border";
+constexpr std::array<std::string_view, 12> kTextureKeys = {
+    kName, kFile, kProcedural, kSize, kCells, kColorA, kColorB, kColorSpace, kWrap, kWrapS, kWrapT,
+    kBorder};
+constexpr int kMaxCells = 4096;
+
+template <typename E, typename Parse>
+E read_enum(const JsonReader& reader, const Json& value, const std::string& path, Parse parse,
+            std::string_view valid) {
+  const std::string text = reader.string(value, path);
+  const std::optional<E> parsed = parse(text);
+  if (!parsed) reader.fail(path, "unknown value " + quoted_text(text) + "; valid: " + std::string(valid));
+  return *parsed;
+}
+
+WrapMode read_wrap(const JsonReader& reader, const Json& value, const std::string& path) {
+  return read_enum<WrapMode>(reader, value, path, wrap_mode_from_string,
+                             "repeat, mirrored_repeat, clamp_to_edge, clamp_to_border");
+}
+
+int read_side(const JsonReader& reader, const Json& value, const std::string& path,
+              const SceneLimits& limits) {
+  const std::int64_t side = reader.integer(value, path);
+  if (side < 1 || side > limits.max_texture_side) {
+    reader.fail(path, "expected a texture side from 1 to max_texture_side = " +
+                          std::to_string(limits.max_texture_side) + ", got " + std::to_string(side));
+  }
+  return static_cast<int>(side);
+}
+
+TextureDesc read_texture(const JsonReader& reader, const Json& object, const std::string& path,
+                         const std::filesystem::path& base_dir, const SceneLimits& limits) {
+  reader.expect_object(object, path, kTextureKeys);
+  TextureDesc t;
+  t.origin = path;
+  const Json* name = find_member(object, kName);
+  if (!name) reader.fail(path, "missing required key \"name\"");
+  t.name = reader.string(*name, key_path(path, kName));
+  if (t.name.empty()) reader.fail(key_path(path, kName), "a texture name must not be empty");
+
+  const Json* file = find_member(object, kFile);
+  const Json* procedural = find_member(object, kProcedural);
+  if ((file != nullptr) == (procedural != nullptr)) {
+    reader.fail(path, "give exactly one of \"file\" (an image) or \"procedural\" (a pattern)");
+  }
+  if (file) {
+    const std::filesystem::path relative = reader.string(*file, key_path(path, kFile));
+    t.file = relative.is_absolute() ? relative : base_dir / relative;
+  } else {
+    t.procedural = read_enum<ProceduralKind>(reader, *procedural, key_path(path, kProcedural),
+                                             procedural_from_string,
+                                             "checker, grid, zone_plate, text, mip_levels");
+  }
+  if (const Json* size = find_member(object, kSize)) {
+    const std::string size_path = key_path(path, kSize);
+    reader.expect_array(*size, size_path, "two integers [width, height]");
+    if (size->size() != 2) reader.fail(size_path, "expected [width, height]");
+    if (file) reader.fail(size_path, "an image file has its own size; \"size\" is for procedural textures");
+    t.width = read_side(reader, (*size)[0], index_path(size_path, 0), limits);
+    t.height = read_side(reader, (*size)[1], index_path(size_path, 1), limits);
+  }
+  if (const Json* cells = find_member(object, kCells)) {
+    const std::int64_t n = reader.integer(*cells, key_path(path, kCells));
+    if (n < 1 || n > kMaxCells) {
+      reader.fail(key_path(path, kCells), "expected an integer from 1 to " + std::to_string(kMaxCells));
+    }
+    t.cells = static_cast<int>(n);
+  }
+  if (const Json* a = find_member(object, kColorA)) t.color_a = reader.color(*a, key_path(path, kColorA));
+  if (const Json* b = find_member(object, kColorB)) t.color_b = reader.color(*b, key_path(path, kColorB));
+  if (const Json* space = find_member(object, kColorSpace)) {
+    t.color_space = read_enum<TextureColorSpace>(reader, *space, key_path(path, kColorSpace),
+                                                 color_space_from_string, "srgb, linear");
+  }
+  if (const Json* wrap = find_member(object, kWrap)) {
+    t.sampling.wrap_s = t.sampling.wrap_t = read_wrap(reader, *wrap, key_path(path, kWrap));
+  }
+  if (const Json* s = find_member(object, kWrapS)) t.sampling.wrap_s = read_wrap(reader, *s, key_path(path, kWrapS));
+  if (const Json* w = find_member(object, kWrapT)) t.sampling.wrap_t = read_wrap(reader, *w, key_path(path, kWrapT));
+  if (const Json* border = find_member(object, kBorder)) {
+    t.sampling.border = glm::vec4(reader.color(*border, key_path(path, kBorder)), 1.0f);
+  }
+  return t;
+}
+}  // namespace
+
+std::vector<TextureDesc> read_textures(const JsonReader& reader, const Json& value,
+                                       const std::filesystem::path& base_dir,
+                                       const SceneLimits& limits) {
+  const std::string section = "textures";
+  reader.expect_array(value, section, "texture objects");
+  if (value.size() > limits.max_textures) {
+    reader.fail(section, "has " + std::to_string(value.size()) + " textures, more than max_textures = " +
+                             std::to_string(limits.max_textures));
+  }
+  std::vector<TextureDesc> textures;
+  for (std::size_t k = 0; k < value.size(); ++k) {
+    TextureDesc t = read_texture(reader, value[k], index_path(section, k), base_dir, limits);
+    for (const TextureDesc& earlier : textures) {
+      if (earlier.name == t.name) {
+        reader.fail(key_path(t.origin, kName), "texture " + quoted_text(t.name) + " is already defined at " +
+                                                   earlier.origin);
+      }
+    }
+    textures.push_back(std::move(t));
+  }
+  return textures;
+}
+
+void resolve_texture_names(const JsonReader& reader, Scene& scene) {
+  for (Polygon& polygon : scene.polygons) {
+    if (polygon.texture_name.empty()) continue;
+    for (std::size_t k = 0; k < scene.textures.size(); ++k) {
+      if (scene.textures[k].name == polygon.texture_name) polygon.texture = static_cast<int>(k);
+    }
+    if (polygon.texture < 0) {
+      std::string names;
+      for (const TextureDesc& t : scene.textures) names += (names.empty() ? "" : ", ") + t.name;
+      reader.fail(polygon.origin + ".texture",
+                  "no texture named " + quoted_text(polygon.texture_name) + " in \"textures\"" +
+                      (names.empty() ? std::string(" (the scene has none)") : "; defined: " + names));
+    }
+    if (polygon.uvs.empty()) {
+      reader.fail(polygon.origin, "is textured but has no \"uvs\"; give one [u, v] per vertex");
+    }
+  }
+}
+
+}  // namespace cgw::scene_io

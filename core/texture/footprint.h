@@ -1,0 +1,46 @@
+// What a filter is told about one pixel: the texture coordinate at its centre and the screen
+// derivatives of (u, v), all in normalised texture space (1 = one texture width / height).
+// The level of detail follows OpenGL 4.6 section 8.14.1 (equations 8.4-8.8):
+//   rho = max( |d(u w, v h)/dx|, |d(u w, v h)/dy| )      (lengths in base-level texels)
+//   lambda = clamp(log2(rho) + bias, min_lod, max_lod)
+// and level selection section 8.14.3: nearest mip  d = 0 if lambda <= 1/2, else ceil(lambda + 1/2) - 1;
+// linear mip  d1 = floor(lambda), d2 = d1 + 1, blend by frac(lambda); both clamped to the last level.
+#pragma once
+
+#include <glm/glm.hpp>
+
+namespace cgw {
+
+struct Footprint {
+  glm::dvec2 uv{0.0};
+  glm::dvec2 duv_dx{0.0};  // (du/dx, dv/dx)
+  glm::dvec2 duv_dy{0.0};
+};
+
+// The two screen-axis vectors of the footprint, in texels of a width x height level.
+struct TexelAxes {
+  glm::dvec2 x{0.0};
+  glm::dvec2 y{0.0};
+};
+TexelAxes texel_axes(const Footprint& f, int width, int height);
+
+struct LodOptions {
+  double bias = 0.0;
+  double min_lod = -1000.0;  // OpenGL's defaults
+  double max_lod = 1000.0;
+};
+
+// log2(rho); -infinity for a zero footprint (magnification without limit).
+double unclamped_lod(const Footprint& f, int width, int height);
+double clamp_lod(double lambda_base, const LodOptions& options);
+
+struct LevelChoice {
+  int level0 = 0;
+  int level1 = 0;
+  float weight1 = 0.0f;  // of level1; 0 for a nearest-mip choice
+};
+// `last_level` is the index of the smallest level (q in the spec).
+LevelChoice nearest_level(double lambda, int last_level);
+LevelChoice linear_levels(double lambda, int last_level);
+
+}  // namespace cgw

@@ -1,0 +1,56 @@
+// The four mip-map modes of OpenGL (course ch. 8, "Mipmapping"): the level of detail from the
+// footprint picks one level (nearest mip) or blends the two around it (linear mip, trilinear
+// when the texels are bilinear too). One class, four registered names.
+#include "texture/mip_sampling.h"
+#include "texture/registry.h"
+
+namespace cgw {
+namespace {
+
+class Mipmap final : public TextureFilter {
+ public:
+  Mipmap(const Texture& t, MipMode mode, const MipBuildOptions& build, const LodOptions& lod)
+      : texture_(t), mode_(mode), lod_(lod), levels_(build_mip_levels(t, build)) {}
+  glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
+    const double lambda =
+        clamp_lod(unclamped_lod(f, texture_.base().width, texture_.base().height), lod_);
+    return sample_mip(levels_, texture_.sampling, f.uv, lambda, mode_, c);
+  }
+  std::size_t memory_bytes() const override { return total_bytes(levels_); }
+
+ private:
+  const Texture& texture_;
+  MipMode mode_;
+  LodOptions lod_;
+  std::vector<TextureLevel> levels_;
+};
+
+TextureFilterInfo mipmap_info(std::string name, std::string summary, MipMode mode) {
+  std::vector<OptionSpec> options = mip_build_option_specs();
+  for (OptionSpec& s : lod_option_specs()) options.push_back(std::move(s));
+  return {name, std::move(summary), std::move(options),
+          [name, mode](const OptionValues& v, const Texture& t) {
+            return std::make_unique<Mipmap>(t, mode, parse_mip_build_options(v), parse_lod_options(name, v));
+          }};
+}
+
+}  // namespace
+
+TextureFilterInfo nearest_mip_nearest_info() {
+  return mipmap_info("nearest-mip-nearest", "nearest texel in the nearest level (NEAREST_MIPMAP_NEAREST)",
+                     MipMode::nearest_mip_nearest);
+}
+TextureFilterInfo linear_mip_nearest_info() {
+  return mipmap_info("linear-mip-nearest", "bilinear in the nearest level (LINEAR_MIPMAP_NEAREST)",
+                     MipMode::linear_mip_nearest);
+}
+TextureFilterInfo nearest_mip_linear_info() {
+  return mipmap_info("nearest-mip-linear", "nearest texel in two levels, blended (NEAREST_MIPMAP_LINEAR)",
+                     MipMode::nearest_mip_linear);
+}
+TextureFilterInfo trilinear_info() {
+  return mipmap_info("trilinear", "bilinear in two levels, blended (LINEAR_MIPMAP_LINEAR)",
+                     MipMode::trilinear);
+}
+
+}  // namespace cgw

@@ -1,0 +1,45 @@
+#include "texture/texture_filter.h"
+
+#include <cmath>
+
+namespace cgw {
+
+namespace {
+constexpr double kLodRange = 1000.0;  // OpenGL's default min/max LOD magnitude
+}
+
+std::vector<OptionSpec> lod_option_specs() {
+  return {{"lod-bias", "added to log2(rho) before clamping (OpenGL TEXTURE_LOD_BIAS)", "0", {}},
+          {"min-lod", "lowest level of detail used (OpenGL TEXTURE_MIN_LOD)", "-1000", {}},
+          {"max-lod", "highest level of detail used (OpenGL TEXTURE_MAX_LOD)", "1000", {}}};
+}
+
+LodOptions parse_lod_options(const std::string& owner, const OptionValues& values) {
+  LodOptions o;
+  o.bias = number_option(owner, values, "lod-bias", -kLodRange, kLodRange);
+  o.min_lod = number_option(owner, values, "min-lod", -kLodRange, kLodRange);
+  o.max_lod = number_option(owner, values, "max-lod", -kLodRange, kLodRange);
+  if (o.min_lod > o.max_lod) {
+    throw UsageError(owner + ": --min-lod must not exceed --max-lod");
+  }
+  return o;
+}
+
+double number_option(const std::string& owner, const OptionValues& values, const std::string& name,
+                     double lo, double hi) {
+  const std::string& text = values.at(name);
+  double v = 0.0;
+  std::size_t used = 0;
+  try {
+    v = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || !std::isfinite(v) || v < lo || v > hi) {
+    throw UsageError(owner + ": --" + name + " " + text + ": expected a number in [" +
+                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+  }
+  return v;
+}
+
+}  // namespace cgw

@@ -1,0 +1,52 @@
+// The one interface of the texture-filtering family: given a pixel's footprint in texture space
+// (its centre's (u, v) and their screen derivatives), say what colour the texture has there.
+// A filter is created for one texture and builds what it needs up front (mip levels, ripmap,
+// summed-area table), reports that memory, and counts every texel it reads.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "common/options.h"
+#include "texture/footprint.h"
+#include "texture/texel_sampling.h"
+#include "texture/texture.h"
+
+namespace cgw {
+
+struct SampleCounters {
+  FetchCount fetches;
+  std::uint64_t probes = 0;  // lookups into a level (bilinear/trilinear probes, SAT rectangles)
+  float lod = 0.0f;          // the level of detail the last sample used (0 when none applies)
+};
+
+class TextureFilter {
+ public:
+  virtual ~TextureFilter() = default;
+  // Linear RGBA; wrap modes and border colour come from the texture.
+  virtual glm::vec4 sample(const Footprint& footprint, SampleCounters& counters) const = 0;
+  // Bytes of everything the filter reads (base level included).
+  virtual std::size_t memory_bytes() const = 0;
+};
+
+struct TextureFilterInfo {
+  std::string name;     // registry key, as typed on the command line and in scene files
+  std::string summary;  // one line for `list`
+  std::vector<OptionSpec> options;
+  // Receives options checked and completed with defaults by resolve_options(). The texture must
+  // outlive the filter.
+  std::function<std::unique_ptr<TextureFilter>(const OptionValues&, const Texture&)> create;
+};
+
+// Options shared by the filters that use a level of detail, and their parsing.
+std::vector<OptionSpec> lod_option_specs();
+LodOptions parse_lod_options(const std::string& owner, const OptionValues& values);
+// A numeric option in [lo, hi]; UsageError naming the owner and the option otherwise.
+double number_option(const std::string& owner, const OptionValues& values, const std::string& name,
+                     double lo, double hi);
+
+}  // namespace cgw
