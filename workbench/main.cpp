@@ -27,7 +27,8 @@ void keep_freed_memory_for_reuse() {
 
 std::vector<Command> all_commands() {
   return {cgw::cli::list_command(), cgw::cli::render_command(), cgw::cli::stats_command(),
-          cgw::cli::compare_command(), cgw::cli::bench_command()};
+          cgw::cli::compare_command(), cgw::cli::bench_command(),
+          cgw::cli::texture_command()};
 }
 
 void print_usage(const std::vector<Command>& commands) {

@@ -24,6 +24,7 @@ Command render_command();
 Command stats_command();
 Command compare_command();
 Command bench_command();
+Command texture_command();
 
 // Shared by the commands.
 inline constexpr int kExitOk = 0;

@@ -1,0 +1,59 @@
+#include "texture/supersampled_truth.h"
+
+#include <chrono>
+
+#include "common/options.h"
+
+namespace cgw {
+
+TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
+                                 const std::vector<Texture>& textures, int per_axis) {
+  if (per_axis < 1 || per_axis > kMaxSupersample) {
+    throw UsageError("supersample: " + std::to_string(per_axis) + " sub-samples per axis; expected 1 to " +
+                     std::to_string(kMaxSupersample));
+  }
+  TexturedFrame f;
+  f.width = visible.width;
+  f.height = visible.height;
+  const std::size_t n = visible.pixel_count();
+  f.color.assign(n, scene.image.background);
+  f.textured.assign(n, 0);
+  f.fetches.assign(n, 0);
+  f.lod.assign(n, 0.0f);
+  const auto mappings = surface_mappings(scene, screen);
+  const auto t_start = std::chrono::steady_clock::now();
+  std::uint64_t fetches = 0, samples = 0;
+  for (int j = 0; j < f.height; ++j) {
+    for (int i = 0; i < f.width; ++i) {
+      const std::size_t k = f.index(i, j);
+      const PolygonId id = visible.ids[k];
+      if (id == kBackgroundId || !mappings[id] || !mappings[id]->at(i + 0.5, j + 0.5)) continue;
+      const Polygon& p = scene.polygons[id - 1];
+      const Texture& t = textures[static_cast<std::size_t>(p.texture)];
+      FetchCount count;
+      glm::vec4 sum(0.0f);
+      int used = 0;
+      for (int b = 0; b < per_axis; ++b) {
+        for (int a = 0; a < per_axis; ++a) {
+          const auto uv = mappings[id]->uv_at(i + (a + 0.5) / per_axis, j + (b + 0.5) / per_axis);
+          if (!uv) continue;
+          sum += sample_bilinear(t.base(), t.sampling, *uv, count);
+          ++used;
+        }
+      }
+      if (used == 0) continue;
+      f.color[k] = combine(p.texture_combine, p.color, sum / static_cast<float>(used));
+      f.textured[k] = 1;
+      f.fetches[k] = static_cast<std::uint32_t>(count.texels);
+      fetches += count.texels;
+      ++samples;
+    }
+  }
+  f.sample_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+  f.counters.set("texture/samples", static_cast<double>(samples));
+  f.counters.set("texture/texel_fetches", static_cast<double>(fetches));
+  f.counters.set("texture/supersample_per_axis", per_axis);
+  return f;
+}
+
+}  // namespace cgw

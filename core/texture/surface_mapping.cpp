@@ -1,0 +1,72 @@
+#include "texture/surface_mapping.h"
+
+#include <cmath>
+
+namespace cgw {
+
+namespace {
+constexpr double kParallelEpsilon = 1e-15;  // |n.d| below this: the ray runs along the plane
+}
+
+SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& screen)
+    : normal_(screen.eye_normal), offset_(screen.eye_offset) {
+  const EyeRay r0 = eye_ray_through(view, 0, 0), rx = eye_ray_through(view, 1, 0), ry = eye_ray_through(view, 0, 1);
+  o0_ = r0.origin, ox_ = rx.origin - r0.origin, oy_ = ry.origin - r0.origin;
+  d0_ = r0.direction, dx_ = rx.direction - r0.direction, dy_ = ry.direction - r0.direction;
+
+  const std::vector<glm::dvec3>& p = screen.eye_vertices;
+  p0_ = p[0];
+  const glm::dvec3 n = glm::normalize(normal_);
+  const glm::dvec3 helper = std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0);
+  e1_ = glm::normalize(glm::cross(n, helper));
+  e2_ = glm::cross(n, e1_);
+  // Least squares uv = K (a, b, 1): normal equations (X^T X) K^T = X^T UV.
+  glm::dmat3 xtx(0.0);
+  glm::dmat3x2 xtuv(0.0);  // columns: for a, b, 1
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const glm::dvec3 row(glm::dot(p[i] - p0_, e1_), glm::dot(p[i] - p0_, e2_), 1.0);
+    xtx += glm::outerProduct(row, row);
+    for (int c = 0; c < 3; ++c) xtuv[c] += row[c] * polygon.uvs[i];
+  }
+  const glm::dmat3 inv = glm::inverse(xtx);
+  // K^T = inv * X^T UV, i.e. K's column c = sum_r inv[r][c] * xtuv[r] (xtx is symmetric).
+  for (int c = 0; c < 3; ++c) {
+    glm::dvec2 col(0.0);
+    for (int r = 0; r < 3; ++r) col += inv[r][c] * xtuv[r];
+    k_[c] = col;
+  }
+}
+
+glm::dvec2 SurfaceMapping::uv_of(const glm::dvec3& p) const {
+  const glm::dvec3 q = p - p0_;
+  return k_[0] * glm::dot(q, e1_) + k_[1] * glm::dot(q, e2_) + k_[2];
+}
+
+glm::dvec2 SurfaceMapping::duv_of(const glm::dvec3& dp) const {
+  return k_[0] * glm::dot(dp, e1_) + k_[1] * glm::dot(dp, e2_);
+}
+
+std::optional<glm::dvec2> SurfaceMapping::uv_at(double x, double y) const {
+  const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
+  const double nd = glm::dot(normal_, d);
+  if (std::abs(nd) < kParallelEpsilon) return std::nullopt;
+  const double s = (offset_ - glm::dot(normal_, o)) / nd;
+  if (!(s > 0)) return std::nullopt;
+  return uv_of(o + s * d);
+}
+
+std::optional<Footprint> SurfaceMapping::at(double x, double y) const {
+  const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
+  const double nd = glm::dot(normal_, d);
+  if (std::abs(nd) < kParallelEpsilon) return std::nullopt;
+  const double num = offset_ - glm::dot(normal_, o);
+  const double s = num / nd;
+  if (!(s > 0)) return std::nullopt;
+  const auto step = [&](const glm::dvec3& o_step, const glm::dvec3& d_step) {
+    const double s_step = (-glm::dot(normal_, o_step) * nd - num * glm::dot(normal_, d_step)) / (nd * nd);
+    return duv_of(o_step + s_step * d + s * d_step);
+  };
+  return Footprint{uv_of(o + s * d), step(ox_, dx_), step(oy_, dy_)};
+}
+
+}  // namespace cgw

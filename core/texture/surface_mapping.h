@@ -1,0 +1,44 @@
+// Per-pixel texture coordinates and their screen derivatives, exact and perspective-correct by
+// construction (ARCHITECTURE: "computed exactly from the polygon's plane and the pixel position"):
+//   1. uv is an affine function of the point on the polygon's plane, fitted once per polygon to
+//      its vertices' uvs (exact for triangles and for any polygon whose uvs are affine),
+//   2. the eye ray through window point (x, y) meets the eye-space plane n.P = offset at
+//      P = o + s d, s = (offset - n.o) / (n.d); o and d are affine in x and y,
+//   3. d(uv)/dx, d(uv)/dy follow from dP/dx = o_x + s_x d + s d_x in closed form,
+//      s_x = -((n.o_x)(n.d) + (offset - n.o)(n.d_x)) / (n.d)^2; no finite differences, so the
+//      derivatives do not depend on neighbouring pixels or on the polygon's edges.
+#pragma once
+
+#include <optional>
+
+#include <glm/glm.hpp>
+
+#include "pipeline/screen_scene.h"
+#include "scene/scene.h"
+#include "texture/footprint.h"
+
+namespace cgw {
+
+class SurfaceMapping {
+ public:
+  // `polygon` must have uvs; `screen` is the same polygon after the view pipeline.
+  SurfaceMapping(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& screen);
+  // The footprint at window point (x, y); nullopt where the ray misses the plane (behind the
+  // eye, or parallel to it).
+  std::optional<Footprint> at(double x, double y) const;
+  // uv alone, for supersampling.
+  std::optional<glm::dvec2> uv_at(double x, double y) const;
+
+ private:
+  glm::dvec2 uv_of(const glm::dvec3& p) const;
+  glm::dvec2 duv_of(const glm::dvec3& dp) const;
+
+  glm::dvec3 normal_{0.0};
+  double offset_ = 0.0;
+  glm::dvec3 o0_{0.0}, ox_{0.0}, oy_{0.0};  // ray origin at window (0,0) and its x, y steps
+  glm::dvec3 d0_{0.0}, dx_{0.0}, dy_{0.0};  // ray direction likewise
+  glm::dvec3 p0_{0.0}, e1_{0.0}, e2_{0.0};  // plane basis
+  glm::dmat3x2 k_{0.0};                     // uv = k * (a, b, 1), (a, b) plane coordinates
+};
+
+}  // namespace cgw

@@ -1,0 +1,48 @@
+// A texture-filtering experiment on one scene, run the same way by the CLI, the bench and the
+// tests:
+//   1. view pipeline, then visibility by the z-buffer (every exact algorithm gives the same ids),
+//   2. the scene's textures made (files read, patterns generated),
+//   3. the supersampled truth,
+//   4. each chosen filter over every textured pixel, `repeat` times (time: median of the
+//      sampling loops), and its error against the truth.
+#pragma once
+
+#include <string>
+#include <vector>
+
+#include "measure/image_error.h"
+#include "measure/timing.h"
+#include "texture/supersampled_truth.h"
+
+namespace cgw {
+
+struct TextureChoice {
+  std::string filter;    // registry name
+  OptionValues options;  // fixed by the choice
+  std::string label;     // "trilinear" or "trilinear:mip-kernel=lanczos"
+};
+
+// "all" or a comma-separated list of NAME or NAME:OPTION=VALUE[:OPTION=VALUE]; options are
+// checked here (UsageError).
+std::vector<TextureChoice> parse_texture_choices(const std::string& list);
+
+struct TextureResult {
+  TextureChoice choice;
+  TexturedFrame frame;
+  TimingStats time;   // of the sampling loop
+  ImageError error;   // against the truth, over the textured pixels
+  double ns_per_sample = 0.0;
+};
+
+struct TextureExperiment {
+  ScreenScene screen;
+  VisibilityFrame visible;
+  std::vector<Texture> textures;
+  TexturedFrame truth;
+  std::vector<TextureResult> results;
+};
+
+TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
+                                         int supersample = kDefaultSupersample, int repeat = 1);
+
+}  // namespace cgw

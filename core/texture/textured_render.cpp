@@ -1,0 +1,125 @@
+#include "texture/textured_render.h"
+
+#include <chrono>
+#include <map>
+#include <memory>
+
+#include "scene/scene_loader.h"
+
+namespace cgw {
+
+std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, const ScreenScene& screen) {
+  std::vector<std::optional<SurfaceMapping>> out(scene.polygons.size() + 1);
+  for (const ScreenPolygon& sp : screen.polygons) {
+    const Polygon& p = scene.polygons[sp.id - 1];
+    if (p.texture >= 0 && !p.uvs.empty()) out[sp.id].emplace(screen.view, p, sp);
+  }
+  return out;
+}
+
+glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel) {
+  switch (mode) {
+    case TextureCombine::replace:
+      return glm::vec3(texel);
+    case TextureCombine::modulate:
+      return surface * glm::vec3(texel);
+    case TextureCombine::decal:
+      return glm::mix(surface, glm::vec3(texel), texel.a);
+  }
+  return glm::vec3(texel);
+}
+
+namespace {
+
+// One filter instance per (texture, filter name): mip levels and tables are built once.
+class FilterCache {
+ public:
+  FilterCache(const Scene& scene, const std::vector<Texture>& textures, const FilterChoice& choice)
+      : scene_(scene), textures_(textures), choice_(choice) {}
+
+  const TextureFilter& for_polygon(const Polygon& p) {
+    std::string name = choice_.filter;
+    OptionValues given = choice_.options;
+    if (name.empty()) {
+      name = p.texture_filter.empty() ? choice_.fallback : p.texture_filter;
+      given.clear();
+      if (TextureFilterRegistry::instance().find(name) == nullptr) {
+        throw SceneError(scene_.source, p.origin + ".filter",
+                         "unknown texture filter '" + name + "'; valid: " +
+                             join(TextureFilterRegistry::instance().names(), ", "));
+      }
+    }
+    auto& slot = filters_[{p.texture, name}];
+    if (!slot) {
+      const TextureFilterInfo& info = TextureFilterRegistry::instance().get(name);
+      slot = info.create(resolve_options(info.name, info.options, given),
+                         textures_[static_cast<std::size_t>(p.texture)]);
+      memory_ += slot->memory_bytes();
+    }
+    return *slot;
+  }
+  std::size_t memory() const { return memory_; }
+
+ private:
+  const Scene& scene_;
+  const std::vector<Texture>& textures_;
+  const FilterChoice& choice_;
+  std::map<std::pair<int, std::string>, std::unique_ptr<TextureFilter>> filters_;
+  std::size_t memory_ = 0;
+};
+
+}  // namespace
+
+TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
+                              const std::vector<Texture>& textures, const FilterChoice& choice) {
+  TexturedFrame f;
+  f.width = visible.width;
+  f.height = visible.height;
+  const std::size_t n = visible.pixel_count();
+  f.color.assign(n, scene.image.background);
+  f.textured.assign(n, 0);
+  f.fetches.assign(n, 0);
+  f.lod.assign(n, 0.0f);
+  const auto mappings = surface_mappings(scene, screen);
+
+  // Filters are created (levels built) before the clock starts.
+  const auto t_prepare = std::chrono::steady_clock::now();
+  FilterCache cache(scene, textures, choice);
+  std::vector<const TextureFilter*> filter_of(scene.polygons.size() + 1, nullptr);
+  for (const ScreenPolygon& sp : screen.polygons) {
+    if (mappings[sp.id]) filter_of[sp.id] = &cache.for_polygon(scene.polygons[sp.id - 1]);
+  }
+  const auto t_start = std::chrono::steady_clock::now();
+  std::uint64_t samples = 0, fetches = 0, probes = 0;
+  for (int j = 0; j < f.height; ++j) {
+    for (int i = 0; i < f.width; ++i) {
+      const std::size_t k = f.index(i, j);
+      const PolygonId id = visible.ids[k];
+      if (id == kBackgroundId || !filter_of[id]) continue;
+      const std::optional<Footprint> fp = mappings[id]->at(i + 0.5, j + 0.5);
+      if (!fp) continue;
+      SampleCounters c;
+      const glm::vec4 texel = filter_of[id]->sample(*fp, c);
+      const Polygon& p = scene.polygons[id - 1];
+      f.color[k] = combine(p.texture_combine, p.color, texel);
+      f.textured[k] = 1;
+      f.fetches[k] = static_cast<std::uint32_t>(c.fetches.texels);
+      f.lod[k] = c.lod;
+      ++samples;
+      fetches += c.fetches.texels;
+      probes += c.probes;
+    }
+  }
+  const auto t_end = std::chrono::steady_clock::now();
+  f.sample_ms = std::chrono::duration<double, std::milli>(t_end - t_start).count();
+  const double prepare_ms = std::chrono::duration<double, std::milli>(t_start - t_prepare).count();
+  f.counters.set("texture/samples", static_cast<double>(samples));
+  f.counters.set("texture/texel_fetches", static_cast<double>(fetches));
+  f.counters.set("texture/texel_fetches_per_sample", samples ? static_cast<double>(fetches) / static_cast<double>(samples) : 0.0);
+  f.counters.set("texture/probes", static_cast<double>(probes));
+  f.counters.set("texture/memory_bytes", static_cast<double>(cache.memory()));
+  f.counters.set("texture/prepare_ms", prepare_ms);
+  return f;
+}
+
+}  // namespace cgw

@@ -1,0 +1,54 @@
+// Colouring the visible pixels of a scene with its textures, the same way for every filter:
+//   1. visibility (any algorithm; its id buffer) says which polygon each pixel sees,
+//   2. the polygon's SurfaceMapping gives uv and its derivatives at the pixel centre,
+//   3. the filter samples the polygon's texture (timed: only this step),
+//   4. the texel combines with the polygon's colour (replace, decal, modulate).
+// The truth (supersampled_truth.h) follows steps 1, 2 and 4 with its own step 3.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "measure/counters.h"
+#include "pipeline/screen_scene.h"
+#include "scene/scene.h"
+#include "texture/registry.h"
+#include "texture/surface_mapping.h"
+#include "texture/texture.h"
+#include "visibility/frame.h"
+
+namespace cgw {
+
+struct TexturedFrame {
+  int width = 0, height = 0;
+  std::vector<glm::vec3> color;        // linear RGB; background where nothing is textured
+  std::vector<std::uint8_t> textured;  // 1 where a textured polygon is seen
+  std::vector<std::uint32_t> fetches;  // texels read for the pixel
+  std::vector<float> lod;              // level of detail used (0 where none)
+  CounterSet counters;                 // texture/samples, texture/texel_fetches, ...
+  double sample_ms = 0.0;              // the filtering loop alone
+  std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
+};
+
+// What to filter with: `filter` set overrides every polygon's choice (a side-by-side run);
+// empty uses each polygon's "filter" from the scene, else `fallback`.
+struct FilterChoice {
+  std::string filter;
+  OptionValues options;
+  std::string fallback = "trilinear";
+};
+
+// The per-polygon mappings, indexed by polygon id (empty for untextured or unseen polygons).
+std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, const ScreenScene& screen);
+
+glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel);
+
+// Throws SceneError naming the polygon when its scene filter is unknown, UsageError for bad
+// options given by the caller.
+TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
+                              const std::vector<Texture>& textures, const FilterChoice& choice);
+
+}  // namespace cgw
