@@ -32,6 +32,10 @@ struct LodOptions {
 
 // log2(rho); -infinity for a zero footprint (magnification without limit).
 double unclamped_lod(const Footprint& f, int width, int height);
+// The approximation Mesa's llvmpipe makes (the spec allows approximating lambda):
+// lambda = log2(rho^2) / 2 with log2(m 2^e) taken as e + (m - 1), m in [1, 2): piecewise linear,
+// up to 0.043 below the exact value. Used to compare with that GL; never a default.
+double piecewise_linear_lod(const Footprint& f, int width, int height);
 double clamp_lod(double lambda_base, const LodOptions& options);
 
 struct LevelChoice {

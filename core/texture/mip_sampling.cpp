@@ -3,10 +3,11 @@
 namespace cgw {
 
 glm::vec4 sample_mip(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                     glm::dvec2 uv, double lambda, MipMode mode, SampleCounters& counters) {
+                     glm::dvec2 uv, double lambda, MipMode mode, SampleCounters& counters,
+                     MagSwitch mag_switch) {
   const bool nearest_texel = mode == MipMode::nearest_mip_nearest || mode == MipMode::nearest_mip_linear;
   const bool linear_mip = mode == MipMode::nearest_mip_linear || mode == MipMode::trilinear;
-  const double c = nearest_texel ? 0.5 : 0.0;
+  const double c = nearest_texel && mag_switch == MagSwitch::spec ? 0.5 : 0.0;
   counters.lod = static_cast<float>(lambda);
   ++counters.probes;
   if (lambda <= c) return sample_bilinear(levels[0], sampling, uv, counters.fetches);

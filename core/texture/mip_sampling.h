@@ -19,9 +19,12 @@
 namespace cgw {
 
 enum class MipMode { nearest_mip_nearest, linear_mip_nearest, nearest_mip_linear, trilinear };
+// spec: c as above; zero: c = 0 for every mode, as Mesa's llvmpipe does (to compare with it).
+enum class MagSwitch { spec, zero };
 
 glm::vec4 sample_mip(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                     glm::dvec2 uv, double lambda, MipMode mode, SampleCounters& counters);
+                     glm::dvec2 uv, double lambda, MipMode mode, SampleCounters& counters,
+                     MagSwitch mag_switch = MagSwitch::spec);
 
 // --mip-kernel box|gauss|lanczos and --gamma correct|ignore, for every filter that builds levels.
 std::vector<OptionSpec> mip_build_option_specs();

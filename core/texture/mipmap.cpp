@@ -9,12 +9,15 @@ namespace {
 
 class Mipmap final : public TextureFilter {
  public:
-  Mipmap(const Texture& t, MipMode mode, const MipBuildOptions& build, const LodOptions& lod)
-      : texture_(t), mode_(mode), lod_(lod), levels_(build_mip_levels(t, build)) {}
+  Mipmap(const Texture& t, MipMode mode, const MipBuildOptions& build, const LodOptions& lod, bool approximate,
+         MagSwitch mag_switch)
+      : texture_(t), mode_(mode), lod_(lod), approximate_(approximate), mag_switch_(mag_switch),
+        levels_(build_mip_levels(t, build)) {}
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
+    const int w = texture_.base().width, h = texture_.base().height;
     const double lambda =
-        clamp_lod(unclamped_lod(f, texture_.base().width, texture_.base().height), lod_);
-    return sample_mip(levels_, texture_.sampling, f.uv, lambda, mode_, c);
+        clamp_lod(approximate_ ? piecewise_linear_lod(f, w, h) : unclamped_lod(f, w, h), lod_);
+    return sample_mip(levels_, texture_.sampling, f.uv, lambda, mode_, c, mag_switch_);
   }
   std::size_t memory_bytes() const override { return total_bytes(levels_); }
 
@@ -22,15 +25,29 @@ class Mipmap final : public TextureFilter {
   const Texture& texture_;
   MipMode mode_;
   LodOptions lod_;
+  bool approximate_;
+  MagSwitch mag_switch_;
   std::vector<TextureLevel> levels_;
 };
 
 TextureFilterInfo mipmap_info(std::string name, std::string summary, MipMode mode) {
   std::vector<OptionSpec> options = mip_build_option_specs();
   for (OptionSpec& s : lod_option_specs()) options.push_back(std::move(s));
+  options.push_back({"lod-log2",
+                     "exact: lambda = log2(rho); llvmpipe: Mesa llvmpipe's piecewise-linear log2 of rho^2 "
+                     "(to compare with that GL)",
+                     "exact",
+                     {"exact", "llvmpipe"}});
+  options.push_back({"mag-switch",
+                     "spec: magnification below c = 1/2 for NEAREST_MIPMAP_* (OpenGL 4.6 8.14.2); "
+                     "zero: c = 0 always, as llvmpipe does",
+                     "spec",
+                     {"spec", "zero"}});
   return {name, std::move(summary), std::move(options),
           [name, mode](const OptionValues& v, const Texture& t) {
-            return std::make_unique<Mipmap>(t, mode, parse_mip_build_options(v), parse_lod_options(name, v));
+            return std::make_unique<Mipmap>(t, mode, parse_mip_build_options(v), parse_lod_options(name, v),
+                                            v.at("lod-log2") == "llvmpipe",
+                                            v.at("mag-switch") == "zero" ? MagSwitch::zero : MagSwitch::spec);
           }};
 }
 

@@ -3,6 +3,8 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <optional>
+#include <string_view>
 
 #include "scene/scene_loader.h"
 
@@ -27,6 +29,35 @@ glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4
       return glm::mix(surface, glm::vec3(texel), texel.a);
   }
   return glm::vec3(texel);
+}
+
+std::string_view to_string(Derivatives d) {
+  switch (d) {
+    case Derivatives::analytic: return "analytic";
+    case Derivatives::quad_fine: return "quad_fine";
+    case Derivatives::quad_coarse: return "quad_coarse";
+  }
+  return "?";
+}
+
+std::optional<Derivatives> derivatives_from_string(std::string_view name) {
+  for (Derivatives d : {Derivatives::analytic, Derivatives::quad_fine, Derivatives::quad_coarse}) {
+    if (to_string(d) == name) return d;
+  }
+  return std::nullopt;
+}
+
+std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, Derivatives d) {
+  std::optional<Footprint> f = m.at(i + 0.5, j + 0.5);
+  if (!f || d == Derivatives::analytic) return f;
+  const int qx = i & ~1, qy = j & ~1;
+  const int row = d == Derivatives::quad_fine ? j : qy, column = d == Derivatives::quad_fine ? i : qx;
+  const auto left = m.uv_at(qx + 0.5, row + 0.5), right = m.uv_at(qx + 1.5, row + 0.5);
+  const auto top = m.uv_at(column + 0.5, qy + 0.5), bottom = m.uv_at(column + 0.5, qy + 1.5);
+  if (!left || !right || !top || !bottom) return f;  // a quad across the horizon: keep the exact ones
+  f->duv_dx = *right - *left;
+  f->duv_dy = *bottom - *top;
+  return f;
 }
 
 namespace {
@@ -96,7 +127,7 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
       const std::size_t k = f.index(i, j);
       const PolygonId id = visible.ids[k];
       if (id == kBackgroundId || !filter_of[id]) continue;
-      const std::optional<Footprint> fp = mappings[id]->at(i + 0.5, j + 0.5);
+      const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, choice.derivatives);
       if (!fp) continue;
       SampleCounters c;
       const glm::vec4 texel = filter_of[id]->sample(*fp, c);

@@ -33,18 +33,30 @@ struct TexturedFrame {
   std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
 };
 
+// Where the derivatives come from: exact at the pixel centre (ours), or differences across the
+// pixel's 2x2 quad as GPUs take them (quads start at even window rows and columns): `quad_fine`
+// takes d/dx along the pixel's own row of the quad and d/dy along its own column, `quad_coarse`
+// takes both from the quad's top-left pixel. The quad forms exist to compare with OpenGL.
+enum class Derivatives { analytic, quad_fine, quad_coarse };
+std::string_view to_string(Derivatives d);
+std::optional<Derivatives> derivatives_from_string(std::string_view name);
+
 // What to filter with: `filter` set overrides every polygon's choice (a side-by-side run);
 // empty uses each polygon's "filter" from the scene, else `fallback`.
 struct FilterChoice {
   std::string filter;
   OptionValues options;
   std::string fallback = "trilinear";
+  Derivatives derivatives = Derivatives::analytic;
 };
 
 // The per-polygon mappings, indexed by polygon id (empty for untextured or unseen polygons).
 std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, const ScreenScene& screen);
 
 glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel);
+
+// The footprint at pixel (i, j) by the chosen derivatives; nullopt where the ray misses.
+std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, Derivatives d);
 
 // Throws SceneError naming the polygon when its scene filter is unknown, UsageError for bad
 // options given by the caller.
