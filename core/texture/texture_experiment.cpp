@@ -42,7 +42,7 @@ std::vector<TextureChoice> parse_texture_choices(const std::string& list) {
 }
 
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
-                                         int supersample, int repeat) {
+                                         int supersample, int repeat, Derivatives derivatives) {
   TextureExperiment e;
   e.screen = build_screen_scene(scene);
   e.visible = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, e.screen).frame;
@@ -53,7 +53,7 @@ TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<T
     r.choice = choice;
     std::vector<double> times;
     for (int k = 0; k < repeat; ++k) {
-      r.frame = render_textured(scene, e.screen, e.visible, e.textures, {choice.filter, choice.options});
+      r.frame = render_textured(scene, e.screen, e.visible, e.textures, {choice.filter, choice.options, "", derivatives});
       times.push_back(r.frame.sample_ms);
     }
     r.time = summarize_times(times);

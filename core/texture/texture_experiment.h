@@ -43,6 +43,7 @@ struct TextureExperiment {
 };
 
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
-                                         int supersample = kDefaultSupersample, int repeat = 1);
+                                         int supersample = kDefaultSupersample, int repeat = 1,
+                                         Derivatives derivatives = Derivatives::analytic);
 
 }  // namespace cgw

@@ -62,9 +62,8 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
 
 int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
-  if (family != "visibility") {
-    throw UsageError("--family " + family + ": only 'visibility' has algorithms so far");
-  }
+  if (family == "texture") return run_texture_bench(args);
+  if (family != "visibility") throw UsageError("--family " + family + ": expected visibility or texture");
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
   const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
@@ -183,7 +182,7 @@ Command bench_command() {
            "--out DIR [--family visibility] [--algo LIST] [--scenes F,G] [--sizes 10,100,...] "
            "[--size WxH] [--repeat N] [--budget-ms MS] [--quick]",
            {{"out", "DIR", "where bench.json, bench.csv and bench.svg go"},
-            {"family", "NAME", "algorithm family (visibility)"},
+            {"family", "NAME", "algorithm family: visibility (default) or texture (filters on scenes/texture_*.json)"},
             {"algo", "LIST", "'all' (default) or NAME / NAME:OPTION=VALUE variants"},
             {"scenes", "FILES", "scene files to time besides the soups (default scenes/default.json)"},
             {"sizes", "LIST", "triangle counts of the soups (default 10,100,...,1000000)"},

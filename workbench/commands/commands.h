@@ -25,6 +25,8 @@ Command stats_command();
 Command compare_command();
 Command bench_command();
 Command texture_command();
+// bench --family texture (texture_bench.cpp).
+int run_texture_bench(const Args& args);
 
 // Shared by the commands.
 inline constexpr int kExitOk = 0;

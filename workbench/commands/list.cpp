@@ -1,24 +1,40 @@
 #include <iostream>
 
 #include "commands/commands.h"
+#include "texture/registry.h"
 #include "visibility/registry.h"
 
 namespace cgw::cli {
 namespace {
 
+nlohmann::ordered_json options_json(const std::vector<OptionSpec>& specs) {
+  nlohmann::ordered_json options = nlohmann::ordered_json::array();
+  for (const OptionSpec& o : specs) {
+    options.push_back({{"name", o.name}, {"help", o.help}, {"default", o.default_value}, {"choices", o.choices}});
+  }
+  return options;
+}
+
+void print_options(const std::vector<OptionSpec>& specs) {
+  for (const OptionSpec& o : specs) {
+    std::cout << "      --" << o.name << " " << (o.choices.empty() ? "VALUE" : join(o.choices, "|"))
+              << "  (default " << o.default_value << ") " << o.help << "\n";
+  }
+}
+
 nlohmann::ordered_json registry_json() {
   nlohmann::ordered_json families = nlohmann::ordered_json::array();
   nlohmann::ordered_json algorithms = nlohmann::ordered_json::array();
   for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
-    nlohmann::ordered_json options = nlohmann::ordered_json::array();
-    for (const OptionSpec& o : info.options) {
-      options.push_back({{"name", o.name}, {"help", o.help}, {"default", o.default_value},
-                         {"choices", o.choices}});
-    }
     algorithms.push_back({{"name", info.name}, {"summary", info.summary},
-                          {"reference", info.is_reference}, {"options", options}});
+                          {"reference", info.is_reference}, {"options", options_json(info.options)}});
   }
   families.push_back({{"family", "visibility"}, {"algorithms", algorithms}});
+  nlohmann::ordered_json filters = nlohmann::ordered_json::array();
+  for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
+    filters.push_back({{"name", info.name}, {"summary", info.summary}, {"options", options_json(info.options)}});
+  }
+  families.push_back({{"family", "texture"}, {"algorithms", filters}});
   return {{"families", families}};
 }
 
@@ -31,10 +47,12 @@ int run_list(const Args& args) {
   for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
     std::cout << "  " << info.name << (info.is_reference ? " (reference)" : "") << "\n      "
               << info.summary << "\n";
-    for (const OptionSpec& o : info.options) {
-      std::cout << "      --" << o.name << " " << (o.choices.empty() ? "VALUE" : join(o.choices, "|"))
-                << "  (default " << o.default_value << ") " << o.help << "\n";
-    }
+    print_options(info.options);
+  }
+  std::cout << "texture (filters; options as NAME:OPTION=VALUE in `texture --filter`):\n";
+  for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
+    std::cout << "  " << info.name << "\n      " << info.summary << "\n";
+    print_options(info.options);
   }
   return kExitOk;
 }

@@ -1,7 +1,6 @@
 // workbench texture: texture filters side by side on a scene, against the supersampled truth.
 #include <cmath>
 #include <filesystem>
-#include <iomanip>
 #include <iostream>
 
 #include "commands/commands.h"
@@ -10,6 +9,7 @@
 #include "measure/visualize.h"
 #include "report/format.h"
 #include "report/summary.h"
+#include "report/texture_report.h"
 #include "texture/texture_experiment.h"
 
 namespace cgw::cli {
@@ -26,51 +26,18 @@ std::vector<std::uint32_t> lod_codes(const TexturedFrame& f) {
   return out;
 }
 
-nlohmann::ordered_json counters_json(const CounterSet& counters) {
-  nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (const Counter& c : counters.all()) out[c.name] = c.value;
-  return out;
-}
-
-nlohmann::ordered_json result_json(const TextureResult& r) {
-  nlohmann::ordered_json j;
-  j["label"] = r.choice.label;
-  j["filter"] = r.choice.filter;
-  j["options"] = r.choice.options;
-  j["time_ms"] = {{"median", r.time.median_ms}, {"min", r.time.min_ms}, {"max", r.time.max_ms},
-                  {"repeat", r.time.repeat}};
-  j["ns_per_sample"] = r.ns_per_sample;
-  j["error"] = {{"pixels", r.error.pixels}, {"rmse", r.error.rmse},
-                {"psnr_db", std::isfinite(r.error.psnr_db) ? nlohmann::ordered_json(r.error.psnr_db) : nullptr},
-                {"max", r.error.max_error}, {"ssim", r.error.ssim},
-                {"within_one_8bit_step", r.error.within_one_step}};
-  j["counters"] = counters_json(r.frame.counters);
-  return j;
-}
-
-void print_texture_table(std::ostream& out, const TextureExperiment& e) {
-  out << std::left << std::setw(34) << "filter" << std::right << std::setw(10) << "ns/sample" << std::setw(10)
-      << "fetches" << std::setw(12) << "memory KiB" << std::setw(9) << "RMSE" << std::setw(9) << "PSNR"
-      << std::setw(8) << "max" << std::setw(8) << "SSIM" << "\n";
-  out << std::fixed;
-  for (const TextureResult& r : e.results) {
-    out << std::left << std::setw(34) << r.choice.label << std::right << std::setprecision(1) << std::setw(10)
-        << r.ns_per_sample << std::setw(10) << r.frame.counters.get("texture/texel_fetches_per_sample")
-        << std::setprecision(0) << std::setw(12) << r.frame.counters.get("texture/memory_bytes") / 1024.0
-        << std::setprecision(4) << std::setw(9) << r.error.rmse << std::setprecision(2) << std::setw(9)
-        << r.error.psnr_db << std::setprecision(3) << std::setw(8) << r.error.max_error << std::setw(8)
-        << r.error.ssim << "\n";
-  }
-  out << std::defaultfloat;
-}
-
 int run_texture(const Args& args) {
   const Scene scene = load_cli_scene(args);
   const std::filesystem::path dir = args.require("out");
   const int repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
   const int supersample = args.get_int("supersample", kDefaultSupersample, 1, kMaxSupersample);
   const auto choices = parse_texture_choices(args.get("filter").value_or("all"));
-  const TextureExperiment e = run_texture_experiment(scene, choices, supersample, repeat);
+  const std::string derivatives_name = args.get("derivatives").value_or("analytic");
+  const std::optional<Derivatives> derivatives = derivatives_from_string(derivatives_name);
+  if (!derivatives) {
+    throw UsageError("--derivatives " + derivatives_name + ": expected analytic, quad_fine or quad_coarse");
+  }
+  const TextureExperiment e = run_texture_experiment(scene, choices, supersample, repeat, *derivatives);
 
   std::filesystem::create_directories(dir);
   const Image8 truth = encode_srgb(e.truth.color, e.truth.width, e.truth.height);
@@ -114,7 +81,7 @@ int run_texture(const Args& args) {
   doc["filters"] = nlohmann::ordered_json::array();
   for (const TextureResult& r : e.results) doc["filters"].push_back(result_json(r));
   write_json_file(dir / "stats.json", doc);
-  print_texture_table(std::cout, e);
+  print_texture_table(std::cout, e.results);
   std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", " << (dir / "stats.json").string()
             << ", truth.png and per filter: image, error_*, fetches_*, lod_*\n";
   return kExitOk;
@@ -126,13 +93,15 @@ Command texture_command() {
   return {{"texture",
            "Texture filters side by side on a textured scene: one PNG per filter, error images "
            "against the supersampled truth, texel-fetch and LOD heat maps, a contact sheet and stats.json.",
-           "--scene F --out DIR [--filter all|A,B] [--supersample N] [--repeat N] [--size WxH]",
+           "--scene F --out DIR [--filter all|A,B] [--supersample N] [--derivatives MODE] [--repeat N] [--size WxH]",
            {scene_flag(),
             {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
             {"filter", "LIST",
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE, "
              "e.g. trilinear,aniso:max-aniso=4"},
             {"supersample", "N", "truth sub-samples per pixel axis, 1 to 64 (default 16)"},
+            {"derivatives", "MODE",
+             "analytic (default, exact at the pixel centre), quad_fine or quad_coarse (2x2-quad differences, as GPUs)"},
             repeat_flag(kDefaultRepeat),
             size_flag()},
            false},

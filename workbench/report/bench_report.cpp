@@ -86,7 +86,8 @@ void write_bench_csv(const std::filesystem::path& path, const std::vector<BenchR
   if (!out) throw std::runtime_error(path.string() + ": cannot write file");
 }
 
-void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchRow>& rows) {
+void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchRow>& rows,
+                     const std::string& error_caption) {
   double t_lo = 1e300, t_hi = 0;
   std::vector<std::string> labels;
   for (const BenchRow& r : rows) {
@@ -110,7 +111,7 @@ void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchR
       << kPlotHeight << "' font-family='sans-serif' font-size='11'>\n"
       << "<rect width='100%' height='100%' fill='white'/>\n"
       << "<text x='" << kPlotMargin << "' y='20' font-size='14'>time against error (log-log; "
-         "error = fraction of pixels whose id differs from the reference)</text>\n";
+      << error_caption << ")</text>\n";
   for (double d = lx0; d <= lx1; d += 1) {
     const double x = px(std::pow(10.0, d));
     out << "<line x1='" << x << "' y1='" << kPlotMargin << "' x2='" << x << "' y2='"

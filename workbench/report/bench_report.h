@@ -38,7 +38,10 @@ std::map<std::string, double> fit_time_exponents(const std::vector<BenchRow>& ro
 
 nlohmann::ordered_json bench_json(const std::vector<BenchRow>& rows);
 void write_bench_csv(const std::filesystem::path& path, const std::vector<BenchRow>& rows);
-void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchRow>& rows);
+// `error_caption` says what the rows' `fraction` measures (the y axis).
+void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchRow>& rows,
+                     const std::string& error_caption =
+                         "error = fraction of pixels whose id differs from the reference");
 void print_bench_table(std::ostream& out, const std::vector<BenchRow>& rows);
 
 }  // namespace cgw
