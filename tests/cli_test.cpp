@@ -237,4 +237,41 @@ TEST_F(WorkbenchCli, UnwritableOutputFailsWithoutCrashing) {
   EXPECT_NE(o.output.find("/nonexistent-dir/c.png"), std::string::npos) << o.output;
 }
 
+TEST_F(WorkbenchCli, TextureWritesImagesErrorsAndStatsPerFilter) {
+  const Outcome o = run("texture --scene " + scene("texture_checker_horizon.json") +
+                        " --filter trilinear,sat:precision=float32 --supersample 2 --repeat 1 --size 64x48 --out " +
+                        path("t"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* f : {"truth.png", "trilinear.png", "error_trilinear.png", "fetches_trilinear.png",
+                        "lod_trilinear.png", "sat_precision-float32.png", "contact_sheet.png"}) {
+    EXPECT_TRUE(fs::exists(dir_ / "t" / f)) << f;
+  }
+  std::ifstream in(dir_ / "t" / "stats.json");
+  const nlohmann::json doc = nlohmann::json::parse(in);
+  ASSERT_EQ(doc["filters"].size(), 2u);
+  EXPECT_EQ(doc["filters"][0]["filter"], "trilinear");
+  EXPECT_GT(doc["filters"][0]["counters"]["texture/texel_fetches"].get<double>(), 0.0);
+  EXPECT_GT(doc["filters"][0]["error"]["rmse"].get<double>(), 0.0);
+  EXPECT_EQ(doc["filters"][1]["options"]["precision"], "float32");
+}
+
+TEST_F(WorkbenchCli, TextureRefusesBadFiltersAndLimits) {
+  const std::string base = "texture --scene " + scene("texture_zone_plate.json") + " --out " + path("t");
+  Outcome o = run(base + " --filter bicubic");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("valid: nearest, bilinear"), std::string::npos) << o.output;
+  EXPECT_EQ(run(base + " --supersample 65").exit_code, 2);
+  EXPECT_EQ(run(base + " --filter aniso:max-aniso=1000").exit_code, 2);
+  o = run("list --json");
+  EXPECT_NE(o.output.find("\"family\": \"texture\""), std::string::npos);
+}
+
+TEST_F(WorkbenchCli, BenchTextureFamilyWritesTheSpeedErrorFiles) {
+  const Outcome o = run("bench --family texture --quick --algo bilinear,trilinear --size 48x36 --scenes " +
+                        scene("texture_checker_horizon.json") + " --out " + path("b"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  for (const char* f : {"bench.json", "bench.csv", "bench.svg"}) EXPECT_TRUE(fs::exists(dir_ / "b" / f)) << f;
+  EXPECT_NE(o.output.find("trilinear"), std::string::npos);
+}
+
 }  // namespace
