@@ -49,11 +49,10 @@ class Anisotropic final : public TextureFilter {
 }  // namespace
 
 TextureFilterInfo anisotropic_info() {
-  std::vector<OptionSpec> options = mip_build_option_specs();
-  for (OptionSpec& s : lod_option_specs()) options.push_back(std::move(s));
-  options.push_back({"max-aniso", "most trilinear probes per sample (OpenGL MAX_ANISOTROPY), 1 to 256", "16", {}});
   return {"aniso", "trilinear probes along the footprint's major axis, level from the minor axis",
-          std::move(options), [](const OptionValues& v, const Texture& t) {
+          mip_filter_option_specs(
+              {{"max-aniso", "most trilinear probes per sample (OpenGL MAX_ANISOTROPY), 1 to 256", "16", {}}}),
+          [](const OptionValues& v, const Texture& t) {
             const int max_aniso = static_cast<int>(number_option("aniso", v, "max-aniso", 1, kMaxAnisoLimit));
             return std::make_unique<Anisotropic>(t, parse_mip_build_options(v), parse_lod_options("aniso", v),
                                                  max_aniso);

@@ -107,11 +107,12 @@ class Ewa final : public TextureFilter {
 }  // namespace
 
 TextureFilterInfo ewa_info() {
-  std::vector<OptionSpec> options = mip_build_option_specs();
-  for (OptionSpec& s : lod_option_specs()) options.push_back(std::move(s));
-  options.push_back({"max-aniso", "largest ellipse eccentricity before the minor axis is lengthened, 1 to 256", "16", {}});
   return {"ewa", "elliptical weighted average with a Gaussian weight table (the quality reference)",
-          std::move(options), [](const OptionValues& v, const Texture& t) {
+          mip_filter_option_specs({{"max-aniso",
+                                    "largest ellipse eccentricity before the minor axis is lengthened, 1 to 256",
+                                    "16",
+                                    {}}}),
+          [](const OptionValues& v, const Texture& t) {
             return std::make_unique<Ewa>(t, parse_mip_build_options(v), parse_lod_options("ewa", v),
                                          number_option("ewa", v, "max-aniso", 1, kMaxAnisoLimit));
           }};

@@ -28,6 +28,9 @@ glm::vec4 sample_mip(const std::vector<TextureLevel>& levels, const TextureSampl
 
 // --mip-kernel box|gauss|lanczos and --gamma correct|ignore, for every filter that builds levels.
 std::vector<OptionSpec> mip_build_option_specs();
+// mip_build_option_specs() and lod_option_specs(), then `extra`: the options of a filter that
+// builds levels and picks them by LOD.
+std::vector<OptionSpec> mip_filter_option_specs(std::vector<OptionSpec> extra = {});
 MipBuildOptions parse_mip_build_options(const OptionValues& values);
 
 }  // namespace cgw

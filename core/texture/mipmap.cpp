@@ -31,18 +31,15 @@ class Mipmap final : public TextureFilter {
 };
 
 TextureFilterInfo mipmap_info(std::string name, std::string summary, MipMode mode) {
-  std::vector<OptionSpec> options = mip_build_option_specs();
-  for (OptionSpec& s : lod_option_specs()) options.push_back(std::move(s));
-  options.push_back({"lod-log2",
-                     "exact: lambda = log2(rho); llvmpipe: Mesa llvmpipe's piecewise-linear log2 of rho^2 "
-                     "(to compare with that GL)",
-                     "exact",
-                     {"exact", "llvmpipe"}});
-  options.push_back({"mag-switch",
-                     "spec: magnification below c = 1/2 for NEAREST_MIPMAP_* (OpenGL 4.6 8.14.2); "
-                     "zero: c = 0 always, as llvmpipe does",
-                     "spec",
-                     {"spec", "zero"}});
+  std::vector<OptionSpec> options = mip_filter_option_specs(
+      {{"lod-log2",
+        "exact: lambda = log2(rho); llvmpipe: Mesa llvmpipe's piecewise-linear log2 of rho^2 (to compare with that GL)",
+        "exact",
+        {"exact", "llvmpipe"}},
+       {"mag-switch",
+        "spec: magnification below c = 1/2 for NEAREST_MIPMAP_* (OpenGL 4.6 8.14.2); zero: c = 0 always, as llvmpipe does",
+        "spec",
+        {"spec", "zero"}}});
   return {name, std::move(summary), std::move(options),
           [name, mode](const OptionValues& v, const Texture& t) {
             return std::make_unique<Mipmap>(t, mode, parse_mip_build_options(v), parse_lod_options(name, v),

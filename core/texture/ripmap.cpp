@@ -70,8 +70,8 @@ class Ripmap final : public TextureFilter {
 }  // namespace
 
 TextureFilterInfo ripmap_info() {
-  std::vector<OptionSpec> options{mip_build_option_specs().front()};  // the kernel; always linear light
-  for (OptionSpec& s : lod_option_specs()) options.push_back(std::move(s));
+  std::vector<OptionSpec> options = mip_filter_option_specs();
+  std::erase_if(options, [](const OptionSpec& o) { return o.name == "gamma"; });  // always linear light
   return {"ripmap", "u and v downsampled separately; four bilinear lookups blended", std::move(options),
           [](const OptionValues& v, const Texture& t) {
             return std::make_unique<Ripmap>(t, parse_mip_build_options(v), parse_lod_options("ripmap", v));

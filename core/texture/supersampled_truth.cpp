@@ -12,14 +12,7 @@ TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen, 
     throw UsageError("supersample: " + std::to_string(per_axis) + " sub-samples per axis; expected 1 to " +
                      std::to_string(kMaxSupersample));
   }
-  TexturedFrame f;
-  f.width = visible.width;
-  f.height = visible.height;
-  const std::size_t n = visible.pixel_count();
-  f.color.assign(n, scene.image.background);
-  f.textured.assign(n, 0);
-  f.fetches.assign(n, 0);
-  f.lod.assign(n, 0.0f);
+  TexturedFrame f = blank_textured_frame(scene, visible);
   const auto mappings = surface_mappings(scene, screen);
   const auto t_start = std::chrono::steady_clock::now();
   std::uint64_t fetches = 0, samples = 0;

@@ -19,6 +19,18 @@ std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, 
   return out;
 }
 
+TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& visible) {
+  TexturedFrame f;
+  f.width = visible.width;
+  f.height = visible.height;
+  const std::size_t n = visible.pixel_count();
+  f.color.assign(n, scene.image.background);
+  f.textured.assign(n, 0);
+  f.fetches.assign(n, 0);
+  f.lod.assign(n, 0.0f);
+  return f;
+}
+
 glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel) {
   switch (mode) {
     case TextureCombine::replace:
@@ -103,14 +115,7 @@ class FilterCache {
 
 TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
                               const std::vector<Texture>& textures, const FilterChoice& choice) {
-  TexturedFrame f;
-  f.width = visible.width;
-  f.height = visible.height;
-  const std::size_t n = visible.pixel_count();
-  f.color.assign(n, scene.image.background);
-  f.textured.assign(n, 0);
-  f.fetches.assign(n, 0);
-  f.lod.assign(n, 0.0f);
+  TexturedFrame f = blank_textured_frame(scene, visible);
   const auto mappings = surface_mappings(scene, screen);
 
   // Filters are created (levels built) before the clock starts.

@@ -53,6 +53,9 @@ struct FilterChoice {
 // The per-polygon mappings, indexed by polygon id (empty for untextured or unseen polygons).
 std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, const ScreenScene& screen);
 
+// A frame of the visibility frame's size: background colour, nothing textured, no counts.
+TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& visible);
+
 glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel);
 
 // The footprint at pixel (i, j) by the chosen derivatives; nullopt where the ray misses.
