@@ -136,5 +136,33 @@ TEST(GlTexture, OurSpecLodDiffersFromLlvmpipesApproximationMeasurably) {
   EXPECT_LT(spec.fraction(), 0.9);
 }
 
+// GL's anisotropic filter is its own footprint assembly: not owed to match ours pixel for pixel,
+// but measured against the same truth, and it must beat GL's own trilinear there as ours does.
+// Disabled by default: llvmpipe's anisotropic path took about 4 minutes for this 320x240 frame
+// on the development VM. Run with --gtest_also_run_disabled_tests --gtest_filter='GlTexture.DISABLED_*'.
+double gl_rmse_against_truth(const TextureExperiment& e, const Scene& scene, const std::string& filter) {
+  const TextureFilterInfo& info = TextureFilterRegistry::instance().get(filter);
+  const OptionValues options = resolve_options(info.name, info.options, {});
+  const gl::GlTexturedImage theirs = gl::draw_textured_gl(scene, e.screen, e.textures, filter, options);
+  std::vector<glm::vec3> linear(theirs.rgb.size());
+  std::vector<std::uint8_t> mask(theirs.rgb.size());
+  for (std::size_t k = 0; k < linear.size(); ++k) {
+    linear[k] = glm::vec3(theirs.rgb[k]) / 255.0f;
+    mask[k] = e.truth.textured[k] && theirs.covered[k];
+  }
+  return image_error(linear, e.truth.color, mask, e.truth.width, e.truth.height).rmse;
+}
+
+TEST(GlTexture, DISABLED_OpenGLsAnisotropicFilterBeatsItsTrilinearAgainstOurTruth) {
+  const Scene scene = shipped("texture_checker_horizon.json");
+  const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("trilinear,aniso"), 8, 1);
+  const double gl_trilinear = gl_rmse_against_truth(e, scene, "trilinear");
+  const double gl_aniso = gl_rmse_against_truth(e, scene, "aniso");
+  std::printf("horizon RMSE vs truth: ours trilinear %.4f aniso %.4f; llvmpipe trilinear %.4f aniso %.4f\n",
+              e.results[0].error.rmse, e.results[1].error.rmse, gl_trilinear, gl_aniso);
+  EXPECT_LT(gl_aniso, gl_trilinear);
+  EXPECT_NEAR(gl_trilinear, e.results[0].error.rmse, 0.01);  // the same filter, up to LOD details
+}
+
 }  // namespace
 }  // namespace cgw
