@@ -74,8 +74,7 @@ TEST(TextureScene, UnknownFilterOnAPolygonIsNamedWhenRendering) {
       "camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
       "polygons": [{)") + kQuad + R"(, "texture": "c", "filter": "cubic"}]})");
   try {
-    const TextureExperiment e = run_texture_experiment(s, {}, 1, 1);
-    render_textured(s, e.screen, e.visible, e.textures, {});
+    run_texture_experiment(s, parse_texture_choices("scene"), 1, 1);
     ADD_FAILURE() << "expected a SceneError";
   } catch (const SceneError& e) {
     EXPECT_EQ(e.location(), "polygons[0].filter");
@@ -108,6 +107,28 @@ TEST(TextureScene, TheRegistryListsEveryFilterOnce) {
   EXPECT_THROW(parse_texture_choices("trilinear:colour=red"), UsageError);
   EXPECT_THROW(parse_texture_choices("bicubic"), UsageError);
   EXPECT_EQ(parse_texture_choices("all,sat:precision=float32").size(), expected.size() + 1);
+  const std::vector<TextureChoice> scene_choice = parse_texture_choices("scene");
+  ASSERT_EQ(scene_choice.size(), 1u);
+  EXPECT_EQ(scene_choice[0].filter, "");  // render_textured then reads each polygon's "filter"
+}
+
+}  // namespace
+}  // namespace cgw
+
+namespace cgw {
+namespace {
+
+TEST(TextureScene, TheSceneChoiceUsesEachPolygonsFilter) {
+  const auto run_with = [](const std::string& filter_key) {
+    const Scene s = parse(std::string(R"({"textures": [{"name": "c", "procedural": "checker"}],
+        "camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
+        "polygons": [{)") + kQuad + R"(, "texture": "c")" + filter_key + "}]}");
+    const TextureExperiment e = run_texture_experiment(s, parse_texture_choices("scene"), 1, 1);
+    return e.results[0].frame.counters.get("texture/texel_fetches_per_sample");
+  };
+  EXPECT_EQ(run_with(R"(, "filter": "nearest")"), 1.0);
+  EXPECT_EQ(run_with(R"(, "filter": "bilinear")"), 4.0);
+  EXPECT_GE(run_with(""), 4.0);  // trilinear when the polygon names none
 }
 
 }  // namespace

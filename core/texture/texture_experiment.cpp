@@ -27,6 +27,10 @@ std::vector<TextureChoice> parse_texture_choices(const std::string& list) {
       for (const std::string& name : registry.names()) out.push_back({name, {}, name});
       continue;
     }
+    if (item == "scene") {  // each polygon's own "filter", else trilinear
+      out.push_back({"", {}, "scene"});
+      continue;
+    }
     const std::vector<std::string> parts = split(item, ':');
     TextureChoice choice{registry.get(parts[0]).name, {}, item};
     for (std::size_t k = 1; k < parts.size(); ++k) {
@@ -53,7 +57,7 @@ TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<T
     r.choice = choice;
     std::vector<double> times;
     for (int k = 0; k < repeat; ++k) {
-      r.frame = render_textured(scene, e.screen, e.visible, e.textures, {choice.filter, choice.options, "", derivatives});
+      r.frame = render_textured(scene, e.screen, e.visible, e.textures, {choice.filter, choice.options, FilterChoice{}.fallback, derivatives});
       times.push_back(r.frame.sample_ms);
     }
     r.time = summarize_times(times);

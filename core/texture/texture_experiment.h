@@ -17,13 +17,13 @@
 namespace cgw {
 
 struct TextureChoice {
-  std::string filter;    // registry name
+  std::string filter;    // registry name; empty: each polygon's scene choice
   OptionValues options;  // fixed by the choice
   std::string label;     // "trilinear" or "trilinear:mip-kernel=lanczos"
 };
 
-// "all" or a comma-separated list of NAME or NAME:OPTION=VALUE[:OPTION=VALUE]; options are
-// checked here (UsageError).
+// "all" or a comma-separated list of NAME or NAME:OPTION=VALUE[:OPTION=VALUE], or "scene" (the
+// polygons' own "filter" keys); options are checked here (UsageError).
 std::vector<TextureChoice> parse_texture_choices(const std::string& list);
 
 struct TextureResult {

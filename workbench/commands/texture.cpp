@@ -98,7 +98,7 @@ Command texture_command() {
             {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
             {"filter", "LIST",
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE, "
-             "e.g. trilinear,aniso:max-aniso=4"},
+             "e.g. trilinear,aniso:max-aniso=4; 'scene' uses each polygon's \"filter\" (else trilinear)"},
             {"supersample", "N", "truth sub-samples per pixel axis, 1 to 64 (default 16)"},
             {"derivatives", "MODE",
              "analytic (default, exact at the pixel centre), quad_fine or quad_coarse (2x2-quad differences, as GPUs)"},
