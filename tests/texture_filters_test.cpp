@@ -262,3 +262,63 @@ TEST(TextureFilters, EveryFilterRunsOnEveryShippedTextureSceneAndCountsItsFetche
 
 }  // namespace
 }  // namespace cgw
+
+namespace cgw {
+namespace {
+
+// The checker's texels are 0.5 + 0.5 s(i) s(j) with s = +-1 per square, and bilinear
+// reconstruction is separable and linear, so the reconstructed image is 0.5 + 0.5 S(x) S(y) with
+// S the piecewise-linear interpolation of s between texel centres. Its integral over a pixel's
+// axis-aligned footprint is a product of two exact 1D integrals: a closed-form truth.
+double integral_of_s(double a, double b, int texels_per_square, int size) {
+  const auto s = [&](int k) {
+    const int wrapped = ((k % size) + size) % size;
+    return (wrapped / texels_per_square) % 2 == 0 ? 1.0 : -1.0;
+  };
+  double sum = 0;
+  for (int k = static_cast<int>(std::floor(a - 0.5)); k + 0.5 < b; ++k) {
+    const double lo = std::max(a, k + 0.5), hi = std::min(b, k + 1.5);
+    if (hi <= lo) continue;
+    const auto at = [&](double x) { return s(k) + (s(k + 1) - s(k)) * (x - (k + 0.5)); };
+    sum += (hi - lo) * (at(lo) + at(hi)) / 2;  // trapezoid: exact for a linear piece
+  }
+  return sum;
+}
+
+TEST(TextureTruth, SupersamplingConvergesToTheClosedFormFilteredChecker) {
+  constexpr int kSize = 64, kCells = 16, kSquare = kSize / kCells, kPixels = 24;
+  constexpr double kRatio = 3.7, kOffset = 1.3;  // texels per pixel, texel offset of pixel 0
+  Scene scene = test::pixel_scene(kPixels, kPixels);
+  TextureDesc d;
+  d.name = "c";
+  d.procedural = ProceduralKind::checker;
+  d.width = d.height = kSize;
+  d.cells = kCells;
+  scene.textures.push_back(d);
+  test::add_window_polygon(scene, {{0, 0}, {kPixels, 0}, {kPixels, kPixels}, {0, kPixels}});
+  Polygon& p = scene.polygons.back();
+  const auto uv = [&](double x, double y) {
+    return glm::dvec2((kOffset + x * kRatio) / kSize, (kOffset + y * kRatio) / kSize);
+  };
+  p.uvs = {uv(0, 0), uv(kPixels, 0), uv(kPixels, kPixels), uv(0, kPixels)};
+  p.texture = 0;
+  double worst16 = 0, worst64 = 0;
+  for (int n : {16, 64}) {
+    const TextureExperiment e = run_texture_experiment(scene, {}, n, 1);
+    for (int j = 0; j < kPixels; ++j) {
+      for (int i = 0; i < kPixels; ++i) {
+        const double iu = integral_of_s(kOffset + i * kRatio, kOffset + (i + 1) * kRatio, kSquare, kSize);
+        const double iv = integral_of_s(kOffset + j * kRatio, kOffset + (j + 1) * kRatio, kSquare, kSize);
+        const double exact = 0.5 + 0.5 * iu * iv / (kRatio * kRatio);
+        const double got = e.truth.color[e.truth.index(i, j)].g;
+        (n == 16 ? worst16 : worst64) = std::max(n == 16 ? worst16 : worst64, std::abs(got - exact));
+      }
+    }
+  }
+  EXPECT_LT(worst16, 0.01);
+  EXPECT_LT(worst64, 0.003);
+  EXPECT_LT(worst64, worst16);
+}
+
+}  // namespace
+}  // namespace cgw
