@@ -322,3 +322,19 @@ TEST(TextureTruth, SupersamplingConvergesToTheClosedFormFilteredChecker) {
 
 }  // namespace
 }  // namespace cgw
+
+namespace cgw {
+namespace {
+
+TEST(TextureFilters, EwaBoundsItsWorkWhenMaxLodHoldsAHugeFootprintOnTheBase) {
+  const Texture t = checker(1024, 16);
+  const auto ewa = make("ewa", t, {{"max-lod", "0"}});
+  SampleCounters c;
+  // 300 texels by 300 texels on level 0 would be ~70,000 texels; the limit moves it coarser.
+  const glm::vec4 v = ewa->sample({{0.5, 0.5}, {300.0 / 1024, 0.0}, {0.0, 300.0 / 1024}}, c);
+  EXPECT_LE(c.fetches.texels, 65536u);
+  EXPECT_NEAR(v.r, 0.5f, 0.05f);
+}
+
+}  // namespace
+}  // namespace cgw

@@ -21,6 +21,9 @@ namespace {
 constexpr int kWeights = 128;
 constexpr double kGaussAlpha = 2.0;  // exp(-alpha r^2) - exp(-alpha): falls to 0 at r = 1
 constexpr double kMaxAnisoLimit = 256.0;
+// Texels one ellipse may scan; beyond it (a max-lod clamp holding a huge footprint on a fine
+// level) the next coarser level is used instead.
+constexpr double kMaxTexelsPerEllipse = 65536.0;
 
 const std::array<float, kWeights>& weight_table() {
   static const std::array<float, kWeights> table = [] {
@@ -78,6 +81,11 @@ class Ewa final : public TextureFilter {
     const double det = -B * B + 4 * A * C;
     const double inv_det = 1 / det;
     const double half_s = 2 * inv_det * std::sqrt(det * C), half_t = 2 * inv_det * std::sqrt(A * det);
+    const bool coarser_exists = index + 1 < static_cast<int>(levels_.size());
+    if ((2 * half_s + 1) * (2 * half_t + 1) > kMaxTexelsPerEllipse && coarser_exists) {
+      --c.probes;
+      return in_level(index + 1, uv, d0 / size, d1 / size, c);
+    }
     const int s0 = static_cast<int>(std::ceil(st.x - half_s)), s1 = static_cast<int>(std::floor(st.x + half_s));
     const int t0 = static_cast<int>(std::ceil(st.y - half_t)), t1 = static_cast<int>(std::floor(st.y + half_t));
     const auto& weights = weight_table();
