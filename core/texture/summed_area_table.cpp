@@ -1,7 +1,8 @@
 // sat: the footprint's axis-aligned bounding rectangle, averaged exactly from a summed-area
 // table (summed_area_table.h), on the base level:
 //   1. centre (u w, v h); half-extents from the derivatives: (|du/dx| + |du/dy|) w / 2, likewise
-//      for v; at least half a texel, at most kMaxPeriods texture sizes,
+//      for v; both at most half a texel is magnification: bilinear instead; otherwise at least
+//      half a texel, at most kMaxPeriods texture sizes,
 //   2. corners rounded to whole texels (a rectangle of at least one texel),
 //   3. repeat: the table is extended periodically, so a rectangle may cross the edge any number
 //      of times; clamp_to_border: the part outside weighs the border colour; clamp_to_edge and
@@ -20,6 +21,7 @@ namespace {
 
 constexpr int kChannels = 4;
 constexpr double kMaxPeriods = 32.0;  // keeps periodic sums inside 64-bit range
+constexpr double kMagnificationHalfExtent = 0.5;  // texels
 
 std::int64_t floor_div(std::int64_t a, std::int64_t n) {
   const std::int64_t q = a / n;
@@ -39,6 +41,13 @@ class Sat final : public TextureFilter {
     ++c.probes;
     const int w = table_.width(), h = table_.height();
     const double cx = f.uv.x * w, cy = f.uv.y * h;
+    const double raw_hx = (std::abs(f.duv_dx.x) + std::abs(f.duv_dy.x)) * w / 2;
+    const double raw_hy = (std::abs(f.duv_dx.y) + std::abs(f.duv_dy.y)) * h / 2;
+    // Magnification (the rectangle within one texel both ways): the bilinear magnification
+    // filter, as OpenGL pairs every minification filter with one.
+    if (raw_hx <= kMagnificationHalfExtent && raw_hy <= kMagnificationHalfExtent) {
+      return sample_bilinear(texture_.base(), texture_.sampling, f.uv, c.fetches);
+    }
     const double hx = std::clamp((std::abs(f.duv_dx.x) + std::abs(f.duv_dy.x)) * w / 2, 0.5, kMaxPeriods * w);
     const double hy = std::clamp((std::abs(f.duv_dx.y) + std::abs(f.duv_dy.y)) * h / 2, 0.5, kMaxPeriods * h);
     auto x0 = static_cast<std::int64_t>(std::lround(cx - hx)), x1 = static_cast<std::int64_t>(std::lround(cx + hx));

@@ -47,10 +47,15 @@ int run_texture(const Args& args) {
     for (std::uint32_t v : r.frame.fetches) max_fetches = std::max(max_fetches, v);
   }
   std::vector<SheetColumn> columns;
-  columns.push_back({"truth (" + std::to_string(supersample) + "x" + std::to_string(supersample) + " samples)",
-                     {"time " + format_ms(e.truth.sample_ms) + " ms"}, truth,
-                     heat_map(e.truth.fetches, e.truth.width, e.truth.height), Image8(e.truth.width, e.truth.height),
-                     "no error"});
+  SheetColumn truth_column;
+  truth_column.title = "truth (" + std::to_string(supersample) + "x" + std::to_string(supersample) + " samples)";
+  truth_column.lines = {"time " + format_ms(e.truth.sample_ms) + " ms"};
+  truth_column.image = truth;
+  truth_column.depth_complexity = heat_map(e.truth.fetches, e.truth.width, e.truth.height);
+  truth_column.depth_complexity_caption = "texels fetched (own scale)";
+  truth_column.difference = Image8(e.truth.width, e.truth.height);
+  truth_column.difference_caption = "no error";
+  columns.push_back(std::move(truth_column));
   for (const TextureResult& r : e.results) {
     SheetColumn c;
     c.title = r.choice.label;
@@ -59,6 +64,7 @@ int run_texture(const Args& args) {
                "RMSE " + format_value(r.error.rmse) + "  SSIM " + format_value(r.error.ssim)};
     c.image = encode_srgb(r.frame.color, r.frame.width, r.frame.height);
     c.depth_complexity = heat_map(r.frame.fetches, r.frame.width, r.frame.height, max_fetches);
+    c.depth_complexity_caption = "texels fetched (scale 0.." + std::to_string(max_fetches) + ")";
     c.difference = error_heat_map(r.frame.color, e.truth.color, r.frame.width, r.frame.height, kErrorFullScale);
     c.difference_caption = "error vs truth (full scale 0.25)";
     const std::string stem = label_to_file_stem(r.choice.label);

@@ -96,7 +96,7 @@ Image8 make_contact_sheet(const std::string& heading, const std::vector<SheetCol
       y += lh;
     }
     y = top + tile_h + label_h;
-    text.draw(sheet, x, y, "depth complexity", kCaptionColor);
+    text.draw(sheet, x, y, c.depth_complexity_caption, kCaptionColor);
     blit(sheet, c.depth_complexity, x, y + caption_h);
     y += caption_h + tile_h + kGap;
     text.draw(sheet, x, y, c.difference_caption, kCaptionColor);

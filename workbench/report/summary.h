@@ -20,7 +20,8 @@ struct SheetColumn {
   std::string title;
   std::vector<std::string> lines;  // printed under the image
   Image8 image;                    // the result
-  Image8 depth_complexity;         // heat map
+  Image8 depth_complexity;         // heat map (or another per-pixel count, captioned)
+  std::string depth_complexity_caption = "depth complexity";
   Image8 difference;               // against the reference
   std::string difference_caption;
 };
