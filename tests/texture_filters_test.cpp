@@ -25,7 +25,6 @@ std::uint32_t code_at(int i, int j) {
   return (x ^ (x >> 15)) & 255U;
 }
 
-template <typename Sum>
 double brute_sum(int x0, int y0, int x1, int y1) {
   double s = 0;
   for (int j = y0; j < y1; ++j) {
@@ -41,7 +40,7 @@ TEST(TextureSat, IntegerTableIsExactFor8BitTexturesOf8192Squared) {
   });
   // Small rectangles far from the origin: the corner sums there are ~8.6e9.
   for (const auto& [x0, y0] : {std::pair{8185, 8180}, std::pair{4000, 8190}, std::pair{0, 0}}) {
-    const double expected = brute_sum<std::uint64_t>(x0, y0, x0 + 3, y0 + 2);
+    const double expected = brute_sum(x0, y0, x0 + 3, y0 + 2);
     EXPECT_EQ(static_cast<double>(sat.rectangle_sum(x0, y0, x0 + 3, y0 + 2, 0)), expected) << x0 << "," << y0;
   }
   EXPECT_EQ(static_cast<double>(sat.rectangle_sum(0, 0, kSide, kSide, 0)),
@@ -56,7 +55,7 @@ TEST(TextureSat, Float32TableIsNotEnoughAt4096Squared) {
   double worst = 0;
   for (int k = 0; k < 16; ++k) {
     const int x0 = kSide - 40 + k, y0 = kSide - 20;
-    const double exact = brute_sum<float>(x0, y0, x0 + 2, y0 + 2) / 4;
+    const double exact = brute_sum(x0, y0, x0 + 2, y0 + 2) / 4;
     const double from_float = static_cast<double>(sat.at(x0 + 2, y0 + 2, 0) - sat.at(x0, y0 + 2, 0) -
                                                   sat.at(x0 + 2, y0, 0) + sat.at(x0, y0, 0)) / 4;
     worst = std::max(worst, std::abs(from_float - exact));
