@@ -96,6 +96,13 @@ TEST(TextureScene, ImageFilesLoadThroughOiioAsSrgbAndNpotSizesWork) {
   EXPECT_NEAR(t[0].base().at(0, 0).r, 0.5029f, 1e-4);
   EXPECT_NEAR(t[1].base().at(0, 0).r, 188.0f / 255.0f, 1e-6);
   EXPECT_EQ(t[0].base().at(4, 2), glm::vec4(1, 0, 0, 1));
+  // A float file is linear: 0.25 stays 0.25 (sRGB decoding would give 0.0508).
+  write_float_image(dir / "f.exr", 3, 7, std::vector<float>(21, 0.25f));
+  const Scene f = parse_scene(R"({"textures": [{"name": "f", "file": "f.exr"}]})", "s.json", dir);
+  const Texture exr = make_texture(f.textures[0], f.source);
+  EXPECT_EQ(exr.color_space, TextureColorSpace::linear);
+  EXPECT_EQ(exr.base().width, 3);
+  EXPECT_FLOAT_EQ(exr.base().at(2, 6).g, 0.25f);
   std::filesystem::remove_all(dir);
 }
 
