@@ -10,6 +10,8 @@
 #include <string_view>
 #include <vector>
 
+#include "scene/texture_desc.h"
+
 namespace cgw {
 
 using PolygonId = std::uint32_t;
@@ -51,6 +53,12 @@ struct Polygon {
   // The scene object it belongs to, for culling whole objects: 0 = a lone polygon (its own
   // object), m + 1 = a face of meshes[m].
   std::uint32_t object = 0;
+  // Texturing (polygons only): index into Scene::textures or -1; the filter's registry name
+  // (empty: the caller's choice) and how the texel combines with `color`.
+  std::string texture_name;  // as written; resolved into `texture` after all sections are read
+  int texture = -1;
+  std::string texture_filter;
+  TextureCombine texture_combine = TextureCombine::replace;
 };
 
 // The colour of a polygon whose file gives none: a fixed palette indexed by id (golden-ratio hue
@@ -83,6 +91,7 @@ struct Scene {
   std::vector<Polygon> polygons;      // polygons[i].id == i + 1
   std::vector<Cell> cells;            // empty unless the file divides the scene into cells
   std::vector<Portal> portals;
+  std::vector<TextureDesc> textures;  // in file order; polygons refer to them by index
   std::vector<std::string> warnings;  // non-fatal findings, e.g. dropped zero-area polygons
   int dropped_zero_area = 0;
 };

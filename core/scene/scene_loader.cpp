@@ -6,7 +6,9 @@
 //        polygons                                     polygon_reader.cpp
 //        meshes (expanded into polygons)              mesh_reader.cpp, obj_import.cpp
 //        cells and portals                            cell_reader.cpp
+//        textures (descriptions only)                 texture_reader.cpp
 //   4. check each polygon, number and colour them     polygon_collector.cpp
+//   5. resolve polygons' texture names                texture_reader.cpp
 #include "scene/scene_loader.h"
 
 #include <algorithm>
@@ -31,12 +33,12 @@ constexpr std::string_view kPolygons = "polygons";
 constexpr std::string_view kMeshes = "meshes";
 constexpr std::string_view kCells = "cells";
 constexpr std::string_view kPortals = "portals";
+constexpr std::string_view kTextures = "textures";
 // Sections later versions will read. Accepting them now lets newer files load in this version,
 // with a warning that their content has no effect.
-constexpr std::string_view kTextures = "textures";
 constexpr std::string_view kMaterials = "materials";
 constexpr std::string_view kLights = "lights";
-constexpr std::array<std::string_view, 3> kReservedKeys = {kTextures, kMaterials, kLights};
+constexpr std::array<std::string_view, 2> kReservedKeys = {kMaterials, kLights};
 constexpr std::array<std::string_view, 10> kTopLevelKeys = {
     kDescription, kImage, kCamera, kPolygons, kMeshes, kCells, kPortals, kTextures, kMaterials, kLights};
 
@@ -80,6 +82,8 @@ Scene read_document(const Json& document, const std::string& source,
       scene.cells = scene_io::read_cells(reader, value);
     } else if (key == kPortals) {
       portals = &value;
+    } else if (key == kTextures) {
+      scene.textures = scene_io::read_textures(reader, value, base_dir, limits);
     } else if (is_reserved(key)) {
       collector.warn(key +
                      ": reserved for a later version of the scene format; ignored in this "
@@ -88,6 +92,7 @@ Scene read_document(const Json& document, const std::string& source,
   }
   if (portals != nullptr) scene.portals = scene_io::read_portals(reader, *portals, scene.cells);
   collector.finish(scene);
+  scene_io::resolve_texture_names(reader, scene);
   return scene;
 }
 }  // namespace

@@ -22,5 +22,11 @@ void read_meshes(const JsonReader& reader, const Json& value, const std::filesys
 std::vector<Cell> read_cells(const JsonReader& reader, const Json& value);
 std::vector<Portal> read_portals(const JsonReader& reader, const Json& value,
                                  const std::vector<Cell>& cells);
+// Image files resolve against `base_dir`; the texels themselves are read by core/texture.
+std::vector<TextureDesc> read_textures(const JsonReader& reader, const Json& value,
+                                       const std::filesystem::path& base_dir,
+                                       const SceneLimits& limits);
+// Gives each textured polygon the index of its texture; unknown names fail at the polygon.
+void resolve_texture_names(const JsonReader& reader, Scene& scene);
 
 }  // namespace cgw::scene_io

@@ -63,8 +63,9 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
 
 int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
+  if (family == "texture") return run_texture_bench(args);
   if (family != "visibility" && family != "rays") {
-    throw UsageError("--family " + family + ": the families are visibility and rays");
+    throw UsageError("--family " + family + ": expected visibility, texture or rays");
   }
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
@@ -189,7 +190,8 @@ Command bench_command() {
            "[--size WxH] [--repeat N] [--budget-ms MS] [--quick]",
            {{"out", "DIR", "where bench.json, bench.csv and bench.svg go"},
             {"family", "NAME",
-             "visibility (default), or rays: raycast-kdtree against Embree (build, rays/s, hits)"},
+             "visibility (default); texture (filters on scenes/texture_*.json); rays "
+             "(raycast-kdtree against Embree: build, rays/s, hits)"},
             {"algo", "LIST", "'all' (default) or NAME / NAME:OPTION=VALUE variants"},
             {"scenes", "FILES", "scene files to time besides the soups (default scenes/default.json)"},
             {"sizes", "LIST", "triangle counts of the soups (default 10,100,...,1000000)"},

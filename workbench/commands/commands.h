@@ -26,6 +26,9 @@ Command compare_command();
 Command bench_command();
 Command pick_command();
 Command pvs_command();
+Command texture_command();
+// bench --family texture (texture_bench.cpp).
+int run_texture_bench(const Args& args);
 
 // Shared by the commands.
 inline constexpr int kExitOk = 0;

@@ -1,0 +1,70 @@
+// The four mip-map modes of OpenGL (course ch. 8, "Mipmapping"): the level of detail from the
+// footprint picks one level (nearest mip) or blends the two around it (linear mip, trilinear
+// when the texels are bilinear too). One class, four registered names.
+#include "texture/mip_sampling.h"
+#include "texture/registry.h"
+
+namespace cgw {
+namespace {
+
+class Mipmap final : public TextureFilter {
+ public:
+  Mipmap(const Texture& t, MipMode mode, const MipBuildOptions& build, const LodOptions& lod, bool approximate,
+         MagSwitch mag_switch)
+      : texture_(t), mode_(mode), lod_(lod), approximate_(approximate), mag_switch_(mag_switch),
+        levels_(build_mip_levels(t, build)) {}
+  glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
+    const int w = texture_.base().width, h = texture_.base().height;
+    const double lambda =
+        clamp_lod(approximate_ ? piecewise_linear_lod(f, w, h) : unclamped_lod(f, w, h), lod_);
+    return sample_mip(levels_, texture_.sampling, f.uv, lambda, mode_, c, mag_switch_);
+  }
+  std::size_t memory_bytes() const override { return total_bytes(levels_); }
+
+ private:
+  const Texture& texture_;
+  MipMode mode_;
+  LodOptions lod_;
+  bool approximate_;
+  MagSwitch mag_switch_;
+  std::vector<TextureLevel> levels_;
+};
+
+TextureFilterInfo mipmap_info(std::string name, std::string summary, MipMode mode) {
+  std::vector<OptionSpec> options = mip_filter_option_specs(
+      {{"lod-log2",
+        "exact: lambda = log2(rho); llvmpipe: Mesa llvmpipe's piecewise-linear log2 of rho^2 (to compare with that GL)",
+        "exact",
+        {"exact", "llvmpipe"}},
+       {"mag-switch",
+        "spec: magnification below c = 1/2 for NEAREST_MIPMAP_* (OpenGL 4.6 8.14.2); zero: c = 0 always, as llvmpipe does",
+        "spec",
+        {"spec", "zero"}}});
+  return {name, std::move(summary), std::move(options),
+          [name, mode](const OptionValues& v, const Texture& t) {
+            return std::make_unique<Mipmap>(t, mode, parse_mip_build_options(v), parse_lod_options(name, v),
+                                            v.at("lod-log2") == "llvmpipe",
+                                            v.at("mag-switch") == "zero" ? MagSwitch::zero : MagSwitch::spec);
+          }};
+}
+
+}  // namespace
+
+TextureFilterInfo nearest_mip_nearest_info() {
+  return mipmap_info("nearest-mip-nearest", "nearest texel in the nearest level (NEAREST_MIPMAP_NEAREST)",
+                     MipMode::nearest_mip_nearest);
+}
+TextureFilterInfo linear_mip_nearest_info() {
+  return mipmap_info("linear-mip-nearest", "bilinear in the nearest level (LINEAR_MIPMAP_NEAREST)",
+                     MipMode::linear_mip_nearest);
+}
+TextureFilterInfo nearest_mip_linear_info() {
+  return mipmap_info("nearest-mip-linear", "nearest texel in two levels, blended (NEAREST_MIPMAP_LINEAR)",
+                     MipMode::nearest_mip_linear);
+}
+TextureFilterInfo trilinear_info() {
+  return mipmap_info("trilinear", "bilinear in two levels, blended (LINEAR_MIPMAP_LINEAR)",
+                     MipMode::trilinear);
+}
+
+}  // namespace cgw
