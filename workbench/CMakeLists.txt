@@ -4,7 +4,9 @@ file(GLOB_RECURSE CGW_WORKBENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE
 list(REMOVE_ITEM CGW_WORKBENCH_SOURCES ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 add_library(cgw_workbench STATIC ${CGW_WORKBENCH_SOURCES})
 target_include_directories(cgw_workbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(cgw_workbench PUBLIC cgw_core PkgConfig::IMGUI PkgConfig::OSMESA)
+# glfw: the GUI's window. Its GL calls go through a table of function pointers (gui/gl_functions.h),
+# because every gl* symbol called directly binds to libOSMesa.
+target_link_libraries(cgw_workbench PUBLIC cgw_core PkgConfig::IMGUI PkgConfig::OSMESA glfw)
 
 add_executable(workbench main.cpp)
 target_link_libraries(workbench PRIVATE cgw_workbench)

@@ -1,6 +1,7 @@
 // workbench: the CG Workbench command line. `workbench help` lists the sub-commands.
 #include <malloc.h>
 
+#include <cstdlib>
 #include <exception>
 #include <iostream>
 #include <string>
@@ -27,7 +28,8 @@ void keep_freed_memory_for_reuse() {
 
 std::vector<Command> all_commands() {
   return {cgw::cli::list_command(), cgw::cli::render_command(), cgw::cli::stats_command(),
-          cgw::cli::compare_command(), cgw::cli::bench_command()};
+          cgw::cli::compare_command(), cgw::cli::bench_command(), cgw::cli::gui_command(),
+          cgw::cli::screenshot_command()};
 }
 
 void print_usage(const std::vector<Command>& commands) {
@@ -41,7 +43,10 @@ int main(int argc, char** argv) {
   keep_freed_memory_for_reuse();
   cgw::gl::register_gl_peer();
   const std::vector<Command> commands = all_commands();
-  const std::vector<std::string> args(argv + 1, argv + argc);
+  std::vector<std::string> args(argv + 1, argv + argc);
+  // With a display and nothing asked, the workbench is its window.
+  const char* display = std::getenv("DISPLAY");
+  if (args.empty() && display != nullptr && *display != '\0') args.push_back("gui");
   if (args.empty() || args[0] == "help" || args[0] == "--help" || args[0] == "-h") {
     print_usage(commands);
     return args.empty() ? cgw::cli::kExitBadInput : cgw::cli::kExitOk;

@@ -24,6 +24,8 @@ Command render_command();
 Command stats_command();
 Command compare_command();
 Command bench_command();
+Command gui_command();         // workbench/gui/gui_commands.cpp
+Command screenshot_command();
 
 // Shared by the commands.
 inline constexpr int kExitOk = 0;

@@ -1,0 +1,115 @@
+// The workbench window's content, independent of where it is drawn: a GLFW window (window.cpp)
+// or an OSMesa buffer for screenshots (headless.cpp) run this same frame() code.
+//
+// One frame:
+//  1. pick up finished runs from the worker thread; poll the scene file's modification time;
+//  2. if a pane's inputs changed (scene, camera, size, algorithm, options), queue a new batch;
+//  3. draw the toolbar (scene, size, panes, camera, progress), the panes side by side (image or
+//     view, pixel probe, trace player, counters), the summary table and the speed/error plot.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "gui/background_runner.h"
+#include "gui/gl_functions.h"
+#include "gui/pane.h"
+#include "gui/scatter_plot.h"
+
+namespace cgw::gui {
+
+inline constexpr int kMaxPanes = 4;
+
+struct GuiOptions {
+  std::filesystem::path scene;       // empty: the first scene of scenes_dir
+  std::filesystem::path scenes_dir;  // the picker lists its *.json; empty: the scene's folder
+  std::vector<std::string> panes;    // pane specs (parse_pane_spec); empty: two default panes
+  std::optional<std::pair<int, int>> image_size;  // overrides the scene's
+  ViewMode view = ViewMode::image;
+  std::filesystem::path bench_json;  // shown in the scatter plot
+  int repeat = 1;
+  std::optional<std::size_t> trace_step;  // replay every pane's trace, at this step
+  std::optional<std::pair<int, int>> probe;  // a pixel to describe, as if hovered
+};
+
+// The scene files the picker offers: DIR's *.json, sorted.
+std::vector<std::filesystem::path> list_scene_files(const std::filesystem::path& dir);
+
+class WorkbenchApp {
+ public:
+  // Throws UsageError for bad pane specs. A bad scene file is not an error: it is shown.
+  WorkbenchApp(const GuiOptions& options, const GlFunctions& gl);
+  ~WorkbenchApp();
+  WorkbenchApp(const WorkbenchApp&) = delete;
+  WorkbenchApp& operator=(const WorkbenchApp&) = delete;
+
+  // Builds the frame's windows; call between ImGui::NewFrame() and ImGui::Render().
+  void frame();
+  // Every pane has its result and nothing is queued or running.
+  bool results_ready() const;
+  // Queues what needs running and blocks until it is done (headless use).
+  void wait_for_results();
+
+  const std::string& scene_error() const { return scene_error_; }
+  const std::optional<Scene>& scene() const { return scene_; }
+  int pane_count() const { return static_cast<int>(panes_.size()); }
+  const Pane& pane(int k) const { return panes_[static_cast<std::size_t>(k)]; }
+  const std::vector<ScatterPoint>& bench_points() const { return bench_points_; }
+
+ private:
+  void load_scene_file(const std::filesystem::path& path);
+  void poll_scene_file();
+  void collect_results();
+  void launch_runs();
+  void mark_all_panes();
+  Scene scene_for(const Pane& pane) const;
+  std::uint64_t version_for(const Pane& pane) const;
+  void add_pane(const PaneSpec& spec);
+  void load_bench(const std::filesystem::path& path);
+
+  void draw_toolbar();
+  void draw_pane(int k, float width, float image_height);
+  void draw_pane_controls(Pane& pane, int k);
+  void draw_pane_image(Pane& pane, int k, float width, float image_height);
+  void draw_pane_details(Pane& pane);
+  void draw_bottom();
+  void update_texture(Pane& pane, int k);
+  void move_camera(Pane& pane, float image_height);
+  Camera& camera_of(Pane& pane) { return cameras_linked_ ? shared_camera_ : pane.camera; }
+
+  const GlFunctions& gl_;
+  GuiOptions options_;
+  std::filesystem::path scene_path_;
+  std::filesystem::path scenes_dir_;
+  std::vector<std::filesystem::path> scene_files_;
+  std::optional<Scene> scene_;
+  std::string scene_error_;
+  std::filesystem::file_time_type scene_mtime_{};
+  std::chrono::steady_clock::time_point last_poll_{};
+  int image_size_[2] = {0, 0};  // 0: the scene's
+
+  Camera home_camera_;
+  Camera shared_camera_;
+  bool cameras_linked_ = true;
+  std::uint64_t next_version_ = 1;
+  std::uint64_t shared_version_ = 0;
+
+  std::vector<Pane> panes_;
+  std::pair<int, int> hovered_{-1, -1};       // image pixel under the mouse, last frame
+  std::pair<int, int> hovered_next_{-1, -1};  // found while drawing this frame
+  int repeat_ = 1;
+
+  std::string bench_path_text_;
+  std::string bench_error_;
+  std::vector<ScatterPoint> bench_points_;
+  std::string bench_scene_;  // shown bench rows: this scene's ("" = all)
+
+  BackgroundRunner runner_;
+};
+
+}  // namespace cgw::gui

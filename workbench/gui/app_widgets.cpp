@@ -1,0 +1,423 @@
+// The widgets of WorkbenchApp's frame: toolbar, panes, summary and plot (app.cpp holds its state
+// and the runs).
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <imgui.h>
+
+#include "gui/app.h"
+#include "gui/camera_control.h"
+#include "gui/summary_table.h"
+#include "report/format.h"
+#include "scene/scene_loader.h"
+
+namespace cgw::gui {
+namespace {
+
+constexpr double kOrbitRadiansPerPixel = 0.01;
+constexpr double kDollyPerWheelStep = 0.1;
+constexpr float kPlotShare = 0.5f;  // of the bottom row's width
+constexpr int kMaxRepeatInWindow = 9;
+constexpr float kSceneComboWidth = 220.0f;
+constexpr float kFamilyComboWidth = 90.0f;
+constexpr float kMinCountersHeight = 90.0f;
+constexpr float kMinFieldWidth = 40.0f;
+const int kMaxImageSide = SceneLimits{}.max_image_side;
+constexpr ImU32 kProbeMark = IM_COL32(255, 255, 255, 255);
+
+bool combo(const char* label, const std::vector<std::string>& items, std::string& value,
+           const std::vector<std::string>& tooltips = {}) {
+  bool changed = false;
+  if (ImGui::BeginCombo(label, value.c_str())) {
+    for (std::size_t k = 0; k < items.size(); ++k) {
+      const bool selected = items[k] == value;
+      if (ImGui::Selectable(items[k].c_str(), selected) && !selected) {
+        value = items[k];
+        changed = true;
+      }
+      if (k < tooltips.size() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltips[k].c_str());
+    }
+    ImGui::EndCombo();
+  }
+  return changed;
+}
+
+std::vector<std::uint8_t> to_rgb(const Image8& image) {
+  std::vector<std::uint8_t> rgb;
+  rgb.reserve(image.pixels.size() * 3);
+  for (const Rgb8& p : image.pixels) {
+    rgb.push_back(p.r);
+    rgb.push_back(p.g);
+    rgb.push_back(p.b);
+  }
+  return rgb;
+}
+
+}  // namespace
+
+void WorkbenchApp::draw_toolbar() {
+  std::string scene_name = scene_path_.filename().string();
+  ImGui::SetNextItemWidth(kSceneComboWidth);
+  if (ImGui::BeginCombo("scene", scene_name.c_str(), ImGuiComboFlags_HeightLarge)) {
+    scene_files_ = list_scene_files(scenes_dir_);
+    for (const auto& f : scene_files_) {
+      if (ImGui::Selectable(f.filename().string().c_str(), f == scene_path_)) load_scene_file(f);
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered() && scene_ && !scene_->description.empty()) {
+    ImGui::SetTooltip("%s", scene_->description.c_str());
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(120.0f);
+  int size[2] = {image_size_[0], image_size_[1]};
+  if (size[0] <= 0 && scene_) {
+    size[0] = scene_->image.width;
+    size[1] = scene_->image.height;
+  }
+  ImGui::InputInt2("size", size);
+  if (ImGui::IsItemDeactivatedAfterEdit() && size[0] > 0 && size[1] > 0 && size[0] <= kMaxImageSide &&
+      size[1] <= kMaxImageSide) {
+    image_size_[0] = size[0];
+    image_size_[1] = size[1];
+    mark_all_panes();
+    shared_version_ = next_version_++;
+  }
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(80.0f);
+  if (ImGui::SliderInt("runs", &repeat_, 1, kMaxRepeatInWindow)) mark_all_panes();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("timed runs per pane; the time shown is their median");
+  ImGui::SameLine();
+  if (ImGui::Button("+ pane") && pane_count() < kMaxPanes) {
+    const Pane& last = panes_.back();
+    add_pane({last.family, last.algorithm, last.options});
+    panes_.back().needs_run = true;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("- pane") && pane_count() > 1) panes_.pop_back();
+  ImGui::SameLine();
+  if (ImGui::Checkbox("link cameras", &cameras_linked_)) {
+    if (!cameras_linked_) {
+      for (Pane& p : panes_) p.camera = shared_camera_;
+    }
+    mark_all_panes();
+  }
+  ImGui::SameLine();
+  if (ImGui::Button("reset camera")) {
+    shared_camera_ = home_camera_;
+    for (Pane& p : panes_) p.camera = home_camera_;
+    shared_version_ = next_version_++;
+    mark_all_panes();
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("on an image: drag to orbit, right-drag to pan, wheel to dolly");
+  const RunnerStatus status = runner_.status();
+  if (status.busy) {
+    ImGui::SameLine();
+    const float fraction = status.total > 0 ? float(status.done) / float(status.total) : 0.0f;
+    const std::string text = status.running + " (" + std::to_string(status.done) + "/" +
+                             std::to_string(status.total) + ")";
+    ImGui::ProgressBar(fraction, {180.0f, 0.0f}, text.c_str());
+    ImGui::SameLine();
+    if (ImGui::Button("cancel")) {
+      runner_.cancel();
+      for (Pane& p : panes_) {
+        if (!p.output) p.output = failed_output(p.label(), "cancelled; change anything to run again");
+      }
+    }
+  }
+}
+
+void WorkbenchApp::draw_pane(int k, float width, float image_height) {
+  Pane& pane = panes_[static_cast<std::size_t>(k)];
+  draw_pane_controls(pane, k);
+  if (!pane.output) {
+    ImGui::TextDisabled("running %s ...", pane.label().c_str());
+    return;
+  }
+  if (!pane.output->failure.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, IM_COL32(255, 110, 110, 255));
+    ImGui::TextWrapped("%s: %s", pane.output->label.c_str(), pane.output->failure.c_str());
+    ImGui::PopStyleColor();
+    return;
+  }
+  draw_pane_image(pane, k, width, image_height);
+  draw_pane_details(pane);
+}
+
+void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
+  ImGui::SetNextItemWidth(kFamilyComboWidth);
+  std::vector<std::string> family_names;
+  for (const PaneFamily* f : pane_families()) family_names.push_back(f->name());
+  std::string family = pane.family->name();
+  if (combo("##family", family_names, family)) {
+    pane.family = find_pane_family(family);
+    const std::vector<AlgorithmEntry> first = pane.family->algorithms();
+    pane.algorithm = first.empty() ? "" : first.front().name;
+    pane.options = first.empty() ? OptionValues{} : resolve_options(pane.algorithm, first.front().options, {});
+    pane.needs_run = true;
+  }
+  const std::vector<AlgorithmEntry> algorithms = pane.family->algorithms();
+  std::vector<std::string> names, summaries;
+  for (const AlgorithmEntry& a : algorithms) {
+    names.push_back(a.name + (a.is_reference ? " (reference)" : ""));
+    summaries.push_back(a.summary);
+  }
+  const AlgorithmEntry* entry = pane.entry(algorithms);
+  std::string shown = entry == nullptr ? pane.algorithm : names[std::size_t(entry - algorithms.data())];
+  ImGui::SameLine();
+  ImGui::SetNextItemWidth(-FLT_MIN);
+  if (combo("##algorithm", names, shown, summaries)) {
+    const auto at = std::find(names.begin(), names.end(), shown) - names.begin();
+    pane.algorithm = algorithms[std::size_t(at)].name;
+    pane.options = resolve_options(pane.algorithm, algorithms[std::size_t(at)].options, {});
+    pane.needs_run = true;
+    entry = &algorithms[std::size_t(at)];
+  }
+  if (entry != nullptr) {
+    // Two options a line: the panes are narrow and the image matters more. The option's name is
+    // in the field's text, its help in the tooltip.
+    const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+    for (std::size_t n = 0; n < entry->options.size(); ++n) {
+      const OptionSpec& o = entry->options[n];
+      std::string value = pane.options[o.name];
+      if (n % 2 == 1) ImGui::SameLine();
+      ImGui::PushID(o.name.c_str());
+      if (!o.choices.empty()) {
+        ImGui::SetNextItemWidth(half);
+        const std::string preview = o.name + ": " + value;
+        if (ImGui::BeginCombo("##choice", preview.c_str())) {
+          for (const std::string& choice : o.choices) {
+            if (ImGui::Selectable(choice.c_str(), choice == value) && choice != value) {
+              pane.options[o.name] = choice;
+              pane.needs_run = true;
+            }
+          }
+          ImGui::EndCombo();
+        }
+      } else {
+        char buffer[64];
+        std::snprintf(buffer, sizeof buffer, "%s", value.c_str());
+        ImGui::TextUnformatted(o.name.c_str());
+        ImGui::SameLine();
+        const float label = ImGui::CalcTextSize(o.name.c_str()).x + ImGui::GetStyle().ItemSpacing.x;
+        ImGui::SetNextItemWidth(std::max(half - label, kMinFieldWidth));
+        ImGui::InputText("##text", buffer, sizeof buffer);
+        if (ImGui::IsItemDeactivatedAfterEdit()) {
+          OptionValues edited = pane.options;
+          edited[o.name] = buffer;
+          try {
+            pane.options = resolve_options(pane.algorithm, entry->options, edited);
+            pane.needs_run = true;
+          } catch (const UsageError&) {
+            // resolve_options() says what is valid; the field keeps its old value.
+          }
+        }
+      }
+      ImGui::PopID();
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", o.name.c_str(), o.help.c_str());
+    }
+  }
+  for (ViewMode m : kViewModes) {
+    if (ImGui::RadioButton(std::string(to_string(m)).c_str(), pane.view == m)) pane.view = m;
+    ImGui::SameLine();
+  }
+  ImGui::NewLine();
+  if (pane.view == ViewMode::heat && pane.output) {
+    std::vector<std::string> layers;
+    for (const PixelLayer& l : pane.output->layers) layers.push_back(l.name);
+    std::string layer = pane.layer.empty() && !layers.empty() ? layers.front() : pane.layer;
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (combo("##layer", layers, layer)) pane.layer = layer;
+  }
+  if (pane.view == ViewMode::diff) {
+    std::vector<std::string> others;
+    for (int j = 0; j < pane_count(); ++j) {
+      if (j != k) others.push_back(std::to_string(j + 1) + ": " + panes_[std::size_t(j)].label());
+    }
+    const int other = pane.diff_with >= 0 && pane.diff_with != k ? pane.diff_with : (k + 1) % pane_count();
+    std::string chosen = std::to_string(other + 1) + ": " + panes_[std::size_t(other)].label();
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (combo("##diff", others, chosen)) pane.diff_with = std::stoi(chosen) - 1;
+  }
+}
+
+void WorkbenchApp::update_texture(Pane& pane, int k) {
+  ViewRequest request;
+  request.mode = pane.view;
+  request.layer = pane.layer;
+  // One scale for all panes, so equal colours mean equal values across the panes.
+  for (const Pane& p : panes_) {
+    if (!p.output || !p.output->failure.empty()) continue;
+    request.heat_max = std::max(request.heat_max, layer_max(*p.output, pane.layer));
+    request.error_max = std::max(request.error_max, error_max(*p.output));
+  }
+  if (pane.view == ViewMode::diff && pane_count() > 1) {
+    const int other = pane.diff_with >= 0 && pane.diff_with != k && pane.diff_with < pane_count()
+                          ? pane.diff_with
+                          : (k + 1) % pane_count();
+    request.other = panes_[std::size_t(other)].output.get();
+  }
+  const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(pane.output.get())) + "|" +
+                          std::string(to_string(request.mode)) + "|" + request.layer + "|" +
+                          std::to_string(request.heat_max) + "|" + std::to_string(request.error_max) + "|" +
+                          std::to_string(reinterpret_cast<std::uintptr_t>(request.other));
+  if (key == pane.texture_key) return;
+  pane.view_shown = make_view(*pane.output, request);
+  pane.texture->upload(pane.view_shown.image.width, pane.view_shown.image.height, to_rgb(pane.view_shown.image));
+  pane.texture_key = key;
+}
+
+void WorkbenchApp::move_camera(Pane& pane, float image_height) {
+  const ImGuiIO& io = ImGui::GetIO();
+  Camera& camera = camera_of(pane);
+  const Camera before = camera;
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
+    camera = orbit(camera, -io.MouseDelta.x * kOrbitRadiansPerPixel, io.MouseDelta.y * kOrbitRadiansPerPixel);
+  }
+  if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
+    camera = pan(camera, -io.MouseDelta.x / image_height, io.MouseDelta.y / image_height);
+  }
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) camera = dolly(camera, io.MouseWheel * kDollyPerWheelStep);
+  if (same_camera(before, camera)) return;
+  if (cameras_linked_) {
+    shared_version_ = next_version_++;
+    for (Pane& p : panes_) p.needs_run = true;
+  } else {
+    pane.camera_version = next_version_++;
+    pane.needs_run = true;
+  }
+}
+
+void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_height) {
+  const PaneOutput& out = *pane.output;
+  update_texture(pane, k);
+  const float scale = std::min(width / float(out.width), image_height / float(out.height));
+  const ImVec2 size{float(out.width) * scale, float(out.height) * scale};
+  ImGui::InvisibleButton("image", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  const ImVec2 origin = ImGui::GetItemRectMin();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(pane.texture->id())), origin,
+                 {origin.x + size.x, origin.y + size.y});
+  if (ImGui::IsItemHovered()) {
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    hovered_next_ = {std::clamp(int((mouse.x - origin.x) / scale), 0, out.width - 1),
+                     std::clamp(int((mouse.y - origin.y) / scale), 0, out.height - 1)};
+  }
+  move_camera(pane, size.y);
+  const ImageCanvas canvas{draw, origin, scale};
+  if (pane.show_trace && out.trace_steps() > 0) {
+    if (hovered_.second >= 0 && !pane.player.playing()) {
+      if (const auto step = out.step_for_row(hovered_.second)) pane.player.set_step(*step);
+    }
+    draw->PushClipRect(origin, {origin.x + size.x, origin.y + size.y}, true);
+    out.draw_trace(canvas, pane.player.step(), hovered_.second);
+    draw->PopClipRect();
+  }
+  const auto [hx, hy] = hovered_;
+  if (hx >= 0 && hx < out.width && hy >= 0 && hy < out.height) {
+    // The same pixel is marked in every pane.
+    draw->AddRect(canvas.at(hx - 1, hy - 1), canvas.at(hx + 2, hy + 2), kProbeMark, 0.0f, 0, 2.0f);
+  }
+  ImGui::TextWrapped("%s", pane.view_shown.caption.c_str());
+}
+
+void WorkbenchApp::draw_pane_details(Pane& pane) {
+  const PaneOutput& out = *pane.output;
+  const auto [hx, hy] = hovered_;
+  if (hx >= 0 && hx < out.width && hy >= 0 && hy < out.height) {
+    std::string text = "pixel (" + std::to_string(hx) + ", " + std::to_string(hy) + ")";
+    for (const std::string& line : out.probe(hx, hy)) text += "\n  " + line;
+    ImGui::TextUnformatted(text.c_str());
+  } else {
+    ImGui::TextDisabled("hover an image to probe a pixel");
+  }
+  if (out.trace_steps() > 0) {
+    ImGui::Checkbox("replay steps", &pane.show_trace);
+    if (pane.show_trace) {
+      ImGui::SameLine();
+      if (ImGui::Button(pane.player.playing() ? "pause" : "play")) {
+        if (pane.player.playing()) {
+          pane.player.pause();
+        } else {
+          if (pane.player.step() + 1 >= pane.player.steps()) pane.player.set_step(0);
+          pane.player.play();
+        }
+      }
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(-FLT_MIN);
+      float speed = static_cast<float>(pane.player.steps_per_second);
+      if (ImGui::SliderFloat("##speed", &speed, 1.0f, 10000.0f, "%.0f steps/s", ImGuiSliderFlags_Logarithmic)) {
+        pane.player.steps_per_second = speed;
+      }
+      int step = static_cast<int>(pane.player.step());
+      ImGui::SetNextItemWidth(-FLT_MIN);
+      if (ImGui::SliderInt("##step", &step, 0, static_cast<int>(pane.player.steps()) - 1, "step %d")) {
+        pane.player.set_step(static_cast<std::size_t>(step));
+      }
+      ImGui::TextWrapped("%s", out.describe_step(pane.player.step()).c_str());
+    }
+    ImGui::TextDisabled("%s", out.trace_note().c_str());
+  }
+  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersOuter;
+  const float height = std::max(ImGui::GetContentRegionAvail().y, kMinCountersHeight);
+  if (ImGui::BeginTable("counters", 2, flags, {0.0f, height})) {
+    const auto row = [](const std::string& name, const std::string& value) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(name.c_str());
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(value.c_str());
+    };
+    row("time", format_ms(out.time.median_ms) + " ms (median of " + std::to_string(out.time.repeat) + ")");
+    row("differs from " + out.reference, std::to_string(out.pixels_differing) + " px");
+    for (const Counter& c : out.counters.all()) row(short_counter_name(c.name), format_value(c.value));
+    ImGui::EndTable();
+  }
+}
+
+void WorkbenchApp::draw_bottom() {
+  const float width = ImGui::GetContentRegionAvail().x;
+  std::vector<const PaneOutput*> outputs;
+  std::vector<ScatterPoint> points;
+  for (const Pane& p : panes_) {
+    outputs.push_back(p.output.get());
+    if (p.output && p.output->failure.empty()) {
+      points.push_back({p.output->label, scene_path_.filename().string(), p.output->time.median_ms,
+                        p.output->fraction_differing, false});
+    }
+  }
+  if (ImGui::BeginChild("summary", {width * (1.0f - kPlotShare), 0.0f}, true)) draw_summary_table(outputs);
+  ImGui::EndChild();
+  ImGui::SameLine();
+  if (ImGui::BeginChild("plot", {0.0f, 0.0f}, true)) {
+    char path[512];
+    std::snprintf(path, sizeof path, "%s", bench_path_text_.c_str());
+    ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
+    if (ImGui::InputTextWithHint("##bench", "bench.json of workbench bench", path, sizeof path,
+                                 ImGuiInputTextFlags_EnterReturnsTrue)) {
+      bench_path_text_ = path;
+      load_bench(bench_path_text_);
+    } else {
+      bench_path_text_ = path;
+    }
+    if (!bench_points_.empty()) {
+      std::vector<std::string> scenes{"(none)"};
+      for (const ScatterPoint& p : bench_points_) {
+        if (std::find(scenes.begin(), scenes.end(), p.scene) == scenes.end()) scenes.push_back(p.scene);
+      }
+      std::string shown = bench_scene_.empty() ? "(none)" : bench_scene_;
+      ImGui::SameLine();
+      ImGui::SetNextItemWidth(-FLT_MIN);
+      if (combo("##bench_scene", scenes, shown)) bench_scene_ = shown == "(none)" ? "" : shown;
+      for (const ScatterPoint& p : bench_points_) {
+        if (p.scene == bench_scene_) points.push_back(p);
+      }
+    }
+    if (!bench_error_.empty()) ImGui::TextColored({1.0f, 0.45f, 0.45f, 1.0f}, "%s", bench_error_.c_str());
+    draw_scatter_plot(points, ImGui::GetContentRegionAvail());
+  }
+  ImGui::EndChild();
+}
+
+}  // namespace cgw::gui

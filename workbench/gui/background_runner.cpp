@@ -1,0 +1,90 @@
+#include "gui/background_runner.h"
+
+#include <exception>
+#include <utility>
+
+namespace cgw::gui {
+
+BackgroundRunner::BackgroundRunner() : thread_([this] { work(); }) {}
+
+BackgroundRunner::~BackgroundRunner() {
+  {
+    const std::lock_guard lock(mutex_);
+    quit_ = true;
+    cancel_ = true;
+  }
+  wake_.notify_all();
+  thread_.join();
+}
+
+void BackgroundRunner::start(std::vector<PaneJob> jobs) {
+  {
+    const std::lock_guard lock(mutex_);
+    pending_ = std::move(jobs);
+    has_pending_ = true;
+    cancel_ = true;  // the running batch stops after its current job
+    finished_.clear();
+    status_.busy = true;
+    status_.done = 0;
+    status_.total = pending_.size();
+  }
+  wake_.notify_all();
+}
+
+void BackgroundRunner::cancel() {
+  const std::lock_guard lock(mutex_);
+  pending_.clear();
+  has_pending_ = false;
+  cancel_ = true;
+}
+
+RunnerStatus BackgroundRunner::status() const {
+  const std::lock_guard lock(mutex_);
+  return status_;
+}
+
+std::vector<PaneResult> BackgroundRunner::take_finished() {
+  const std::lock_guard lock(mutex_);
+  return std::exchange(finished_, {});
+}
+
+void BackgroundRunner::wait_idle() {
+  std::unique_lock lock(mutex_);
+  idle_.wait(lock, [this] { return !status_.busy; });
+}
+
+void BackgroundRunner::work() {
+  std::unique_lock lock(mutex_);
+  while (true) {
+    wake_.wait(lock, [this] { return quit_ || has_pending_; });
+    if (quit_) return;
+    std::vector<PaneJob> jobs = std::move(pending_);
+    pending_.clear();
+    has_pending_ = false;
+    cancel_ = false;
+    const std::uint64_t batch = ++batch_;
+    status_ = {true, 0, jobs.size(), ""};
+    for (PaneJob& job : jobs) {
+      if (cancel_) break;
+      status_.running = job.label;
+      lock.unlock();
+      std::shared_ptr<const PaneOutput> output;
+      try {
+        output = job.family->run(job.scene, job.request, cancel_);
+      } catch (const std::exception& e) {
+        output = failed_output(job.label, e.what());
+      }
+      lock.lock();
+      if (batch != batch_ || cancel_) break;
+      if (output) finished_.push_back({job.pane, std::move(output)});
+      ++status_.done;
+    }
+    status_.running.clear();
+    if (!has_pending_) {
+      status_.busy = false;
+      idle_.notify_all();
+    }
+  }
+}
+
+}  // namespace cgw::gui

@@ -1,0 +1,68 @@
+// Runs the panes' algorithms off the UI thread, one pane after another, so the window keeps
+// drawing. A new batch cancels the one running: its remaining panes are skipped and its results
+// dropped, but an algorithm already running finishes first (they have no cancellation points).
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "gui/pane_family.h"
+
+namespace cgw::gui {
+
+struct PaneJob {
+  int pane = 0;
+  const PaneFamily* family = nullptr;
+  Scene scene;
+  PaneRequest request;
+  std::string label;  // for the progress line
+};
+
+struct PaneResult {
+  int pane = 0;
+  std::shared_ptr<const PaneOutput> output;
+};
+
+struct RunnerStatus {
+  bool busy = false;
+  std::size_t done = 0, total = 0;
+  std::string running;  // label of the job being run
+};
+
+class BackgroundRunner {
+ public:
+  BackgroundRunner();
+  ~BackgroundRunner();
+  BackgroundRunner(const BackgroundRunner&) = delete;
+  BackgroundRunner& operator=(const BackgroundRunner&) = delete;
+
+  void start(std::vector<PaneJob> jobs);
+  void cancel();
+  RunnerStatus status() const;
+  // Results finished since the last call, of the latest batch only.
+  std::vector<PaneResult> take_finished();
+  // Blocks until no batch is queued or running.
+  void wait_idle();
+
+ private:
+  void work();
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable idle_;
+  std::vector<PaneJob> pending_;
+  bool has_pending_ = false;
+  bool quit_ = false;
+  std::atomic<bool> cancel_{false};
+  std::uint64_t batch_ = 0;  // of the batch being run
+  RunnerStatus status_;
+  std::vector<PaneResult> finished_;
+  std::thread thread_;
+};
+
+}  // namespace cgw::gui

@@ -1,0 +1,75 @@
+#include "gui/gl_functions.h"
+
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include <GL/gl.h>
+
+namespace cgw::gui {
+namespace {
+
+template <typename Fn>
+void load_one(GlFunctions::ProcLoader loader, const char* name, Fn& slot) {
+  void* address = loader(name);
+  if (address == nullptr) throw std::runtime_error(std::string("OpenGL: no function ") + name);
+  slot = reinterpret_cast<Fn>(address);
+}
+
+}  // namespace
+
+GlFunctions GlFunctions::load(ProcLoader loader) {
+  GlFunctions gl;
+  load_one(loader, "glGenTextures", gl.GenTextures);
+  load_one(loader, "glDeleteTextures", gl.DeleteTextures);
+  load_one(loader, "glBindTexture", gl.BindTexture);
+  load_one(loader, "glTexParameteri", gl.TexParameteri);
+  load_one(loader, "glTexImage2D", gl.TexImage2D);
+  load_one(loader, "glPixelStorei", gl.PixelStorei);
+  load_one(loader, "glReadPixels", gl.ReadPixels);
+  load_one(loader, "glReadBuffer", gl.ReadBuffer);
+  load_one(loader, "glViewport", gl.Viewport);
+  load_one(loader, "glClearColor", gl.ClearColor);
+  load_one(loader, "glClear", gl.Clear);
+  load_one(loader, "glFinish", gl.Finish);
+  return gl;
+}
+
+GlTexture::~GlTexture() {
+  if (id_ != 0) gl_->DeleteTextures(1, &id_);
+}
+
+void GlTexture::upload(int width, int height, const std::vector<std::uint8_t>& rgb) {
+  if (id_ == 0) {
+    gl_->GenTextures(1, &id_);
+    gl_->BindTexture(GL_TEXTURE_2D, id_);
+    gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    gl_->TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+  }
+  gl_->BindTexture(GL_TEXTURE_2D, id_);
+  gl_->PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // RGB rows are not 4-byte multiples
+  gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+}
+
+std::vector<std::uint8_t> read_back_rgb(const GlFunctions& gl, int width, int height) {
+  const std::size_t row = std::size_t(width) * 3;
+  std::vector<std::uint8_t> bottom_up(row * std::size_t(height));
+  gl.Finish();
+  gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  gl.ReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
+  std::vector<std::uint8_t> top_down(bottom_up.size());
+  for (int y = 0; y < height; ++y) {
+    std::memcpy(&top_down[std::size_t(y) * row], &bottom_up[std::size_t(height - 1 - y) * row], row);
+  }
+  return top_down;
+}
+
+void begin_gl_frame(const GlFunctions& gl, int width, int height, float r, float g, float b) {
+  gl.Viewport(0, 0, width, height);
+  gl.ClearColor(r, g, b, 1.0f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+}
+
+}  // namespace cgw::gui

@@ -1,0 +1,110 @@
+// `workbench gui` (the window) and `workbench screenshot` (the same frame, headless).
+#include <iostream>
+
+#include "commands/commands.h"
+#include "gui/headless.h"
+#include "gui/window.h"
+#include "io/image_io.h"
+#include "report/format.h"
+#include "scene/scene_loader.h"
+
+namespace cgw::cli {
+namespace {
+
+constexpr int kMaxWindowSide = 8192;
+constexpr int kMaxFrames = 100'000;
+constexpr int kDefaultScreenshotFrames = 3;
+constexpr int kMaxTraceStep = 100'000'000;
+
+std::pair<int, int> checked_size(const Args& args, const std::string& flag, int max_side, std::pair<int, int> fallback) {
+  const auto text = args.get(flag);
+  if (!text) return fallback;
+  const auto [w, h] = parse_size(*text);
+  if (w < 1 || h < 1 || w > max_side || h > max_side) {
+    throw UsageError("--" + flag + " " + *text + ": each side must be in [1, " + std::to_string(max_side) + "]");
+  }
+  return {w, h};
+}
+
+gui::GuiOptions gui_options(const Args& args) {
+  gui::GuiOptions o;
+  if (auto scene = args.get("scene")) o.scene = *scene;
+  if (auto dir = args.get("scenes")) o.scenes_dir = *dir;
+  if (auto panes = args.get("panes")) o.panes = split_list(*panes);
+  if (args.has("image-size")) o.image_size = checked_size(args, "image-size", SceneLimits{}.max_image_side, {0, 0});
+  if (auto view = args.get("view")) {
+    const auto mode = gui::view_mode_from_string(*view);
+    if (!mode) throw UsageError("--view " + *view + ": expected image, heat, error or diff");
+    o.view = *mode;
+  }
+  if (auto bench = args.get("bench")) o.bench_json = *bench;
+  o.repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
+  if (args.has("trace-step")) o.trace_step = static_cast<std::size_t>(args.get_int("trace-step", 0, 0, kMaxTraceStep));
+  if (args.has("probe")) o.probe = parse_size(args.require("probe"));  // "XxY", as sizes are written
+  return o;
+}
+
+std::vector<FlagSpec> shared_flags() {
+  return {{"scene", "FILE", "scene file (default: the first *.json of --scenes)"},
+          {"scenes", "DIR", "folder the scene picker lists (default: the scene's folder)"},
+          {"panes", "LIST", "1 to 4 comma-separated panes: [FAMILY/]ALGORITHM[:OPTION=VALUE...], "
+                            "e.g. zbuffer,zbuffer:depth-format=fixed16,painter (default: the first two)"},
+          {"image-size", "WxH", "the algorithms' image size, overriding the scene's"},
+          {"view", "MODE", "every pane's view: image (default), heat, error or diff"},
+          {"bench", "FILE", "a bench.json of `workbench bench`, shown in the speed/error plot"},
+          {"repeat", "N", "timed runs per pane (default 1)"},
+          {"trace-step", "K", "replay every pane's trace, showing step K"},
+          {"probe", "XxY", "describe this pixel in every pane, as if hovered"}};
+}
+
+int run_gui(const Args& args) {
+  gui::WindowOptions w;
+  std::tie(w.width, w.height) = checked_size(args, "size", kMaxWindowSide, {w.width, w.height});
+  w.frames = args.get_int("frames", 0, 0, kMaxFrames);
+  if (auto capture = args.get("capture")) w.capture = *capture;
+  if (!w.capture.empty() && w.frames == 0) w.frames = 1;
+  return gui::run_window(gui_options(args), w);
+}
+
+int run_screenshot(const Args& args) {
+  const std::filesystem::path out = args.require("out");
+  const auto [width, height] = checked_size(args, "size", kMaxWindowSide, {1280, 800});
+  const int frames = args.get_int("frames", kDefaultScreenshotFrames, 1, kMaxFrames);
+  const gui::HeadlessFrame frame = gui::render_headless(gui_options(args), width, height, frames);
+  write_png(out, frame.image);
+  if (!frame.scene_error.empty()) std::cerr << "warning: the window shows a scene error: " << frame.scene_error << "\n";
+  std::cout << "wrote " << out.string() << " (" << width << "x" << height << "), " << frames << " frames, "
+            << format_ms(frame.ms_per_frame) << " ms per frame headless\n";
+  return kExitOk;
+}
+
+}  // namespace
+
+Command gui_command() {
+  std::vector<FlagSpec> flags = shared_flags();
+  flags.push_back({"size", "WxH", "window size (default 1400x900)"});
+  flags.push_back({"frames", "N", "quit after N frames with every pane's result in (default: run until closed)"});
+  flags.push_back({"capture", "FILE", "write the last frame's pixels to this PNG (with --frames)"});
+  return {{"gui",
+           "The workbench window: 1 to 4 panes side by side, each an algorithm with its options and "
+           "view (image, heat map, error, difference), one camera, counters, a summary table, "
+           "step-through of traces and a speed/error plot. `workbench` alone opens it when DISPLAY is set.",
+           "[--scene F] [--panes A,B,...] [--size WxH] [--frames N --capture out.png]",
+           std::move(flags)},
+          run_gui};
+}
+
+Command screenshot_command() {
+  std::vector<FlagSpec> flags = shared_flags();
+  flags.push_back({"out", "FILE", "the PNG to write"});
+  flags.push_back({"size", "WxH", "the picture's size, as a window of that size (default 1280x800)"});
+  flags.push_back({"frames", "N", "frames drawn before the picture is taken (default 3)"});
+  return {{"screenshot",
+           "Draws the window's frame headless (the same ImGui code, into an OSMesa buffer) and writes it "
+           "as a PNG.",
+           "--out gui.png [--scene F] [--panes A,B] [--size WxH] [--view image|heat|error|diff]",
+           std::move(flags)},
+          run_screenshot};
+}
+
+}  // namespace cgw::cli

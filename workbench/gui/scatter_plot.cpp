@@ -1,0 +1,139 @@
+#include "gui/scatter_plot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <numeric>
+#include <stdexcept>
+
+#include <nlohmann/json.hpp>
+
+namespace cgw::gui {
+namespace {
+
+constexpr float kMargin = 44.0f;      // room for the axis labels
+constexpr double kMinTimeMs = 1e-4;   // log axis: times below this are drawn at it
+constexpr std::size_t kMaxLabels = 24;
+constexpr double kMinDecades = 0.5;   // narrowest time axis
+constexpr ImU32 kPaneColor = IM_COL32(255, 200, 40, 255);
+constexpr ImU32 kBenchColor = IM_COL32(90, 160, 255, 220);
+constexpr ImU32 kFrontColor = IM_COL32(255, 90, 90, 255);
+constexpr ImU32 kAxisColor = IM_COL32(200, 200, 200, 255);
+
+}  // namespace
+
+std::vector<ScatterPoint> load_bench_points(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw std::runtime_error(path.string() + ": cannot read file");
+  nlohmann::json doc;
+  try {
+    doc = nlohmann::json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw std::runtime_error(path.string() + ": not JSON (" + e.what() + ")");
+  }
+  if (!doc.contains("rows") || !doc["rows"].is_array()) {
+    throw std::runtime_error(path.string() + ": no \"rows\" array; is it a bench.json?");
+  }
+  std::vector<ScatterPoint> points;
+  for (const auto& row : doc["rows"]) {
+    if (!row.value("ran", false) || !row.contains("time_ms") || !row.contains("error")) continue;
+    points.push_back({row.value("algorithm", std::string("?")), row.value("scene", std::string("?")),
+                      row["time_ms"].value("median", 0.0), row["error"].value("fraction", 0.0), true});
+  }
+  return points;
+}
+
+std::vector<std::size_t> pareto_front(const std::vector<ScatterPoint>& points) {
+  std::vector<std::size_t> order(points.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
+    if (points[a].time_ms != points[b].time_ms) return points[a].time_ms < points[b].time_ms;
+    return points[a].error_fraction < points[b].error_fraction;
+  });
+  std::vector<std::size_t> front;
+  for (std::size_t k : order) {
+    if (front.empty() || points[k].error_fraction < points[front.back()].error_fraction) front.push_back(k);
+  }
+  return front;
+}
+
+void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size) {
+  ImGui::InvisibleButton("scatter", size);
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  const ImVec2 p0 = ImGui::GetItemRectMin(), p1 = ImGui::GetItemRectMax();
+  const ImVec2 a{p0.x + kMargin, p0.y + 8.0f}, b{p1.x - 8.0f, p1.y - kMargin};
+  draw->AddRect(a, b, kAxisColor);
+  if (points.empty()) {
+    draw->AddText({a.x + 8.0f, a.y + 8.0f}, kAxisColor, "no results yet");
+    return;
+  }
+  double t_lo = 1e300, t_hi = -1e300, e_hi = 0.0;
+  for (const ScatterPoint& p : points) {
+    const double t = std::log10(std::max(p.time_ms, kMinTimeMs));
+    t_lo = std::min(t_lo, t);
+    t_hi = std::max(t_hi, t);
+    e_hi = std::max(e_hi, p.error_fraction);
+  }
+  // Padded so that no point sits on the frame; at least kMinDecades wide.
+  const double pad = std::max((t_hi - t_lo) * 0.1, (kMinDecades - (t_hi - t_lo)) / 2.0);
+  t_lo -= pad;
+  t_hi += pad;
+  if (e_hi <= 0.0) e_hi = 0.01;
+  e_hi *= 1.1;
+  const auto to_screen = [&](const ScatterPoint& p) {
+    const double t = std::log10(std::max(p.time_ms, kMinTimeMs));
+    const double u = (t - t_lo) / (t_hi - t_lo), v = p.error_fraction / e_hi;
+    return ImVec2{a.x + static_cast<float>(u) * (b.x - a.x), b.y - static_cast<float>(v) * (b.y - a.y)};
+  };
+  char text[64];
+  // Ticks at 1, 2 and 5 times each power of ten inside the range.
+  for (double decade = std::floor(t_lo); decade <= t_hi; decade += 1.0) {
+    for (const double mantissa : {1.0, 2.0, 5.0}) {
+      const double t = decade + std::log10(mantissa);
+      if (t < t_lo || t > t_hi) continue;
+      const float x = a.x + static_cast<float>((t - t_lo) / (t_hi - t_lo)) * (b.x - a.x);
+      draw->AddLine({x, b.y}, {x, b.y + 4.0f}, kAxisColor);
+      std::snprintf(text, sizeof text, "%g", std::pow(10.0, t));
+      draw->AddText({x - 8.0f, b.y + 6.0f}, kAxisColor, text);
+    }
+  }
+  std::snprintf(text, sizeof text, "%.2g%%", e_hi * 100.0);
+  draw->AddText({p0.x + 2.0f, a.y}, kAxisColor, text);
+  draw->AddText({p0.x + 2.0f, b.y - 14.0f}, kAxisColor, "0%");
+  draw->AddText({a.x + 4.0f, b.y + 22.0f}, kAxisColor, "time per frame (ms, log)  vs  pixels differing from the reference");
+
+  // One front for the panes and one for the bench rows: they are different experiments.
+  for (const bool bench : {false, true}) {
+    std::vector<ScatterPoint> subset;
+    for (const ScatterPoint& p : points) {
+      if (p.from_bench == bench) subset.push_back(p);
+    }
+    const std::vector<std::size_t> front = pareto_front(subset);
+    for (std::size_t k = 1; k < front.size(); ++k) {
+      draw->AddLine(to_screen(subset[front[k - 1]]), to_screen(subset[front[k]]), kFrontColor, 2.0f);
+    }
+  }
+  std::size_t labels = 0;
+  for (const ScatterPoint& p : points) {
+    const ImVec2 at = to_screen(p);
+    draw->AddCircleFilled(at, p.from_bench ? 3.0f : 5.0f, p.from_bench ? kBenchColor : kPaneColor);
+    if (!p.from_bench || labels < kMaxLabels) {
+      draw->AddText({at.x + 6.0f, at.y - 7.0f}, p.from_bench ? kBenchColor : kPaneColor, p.label.c_str());
+      labels += p.from_bench;
+    }
+  }
+  if (ImGui::IsItemHovered()) {
+    const ImVec2 mouse = ImGui::GetIO().MousePos;
+    for (const ScatterPoint& p : points) {
+      const ImVec2 at = to_screen(p);
+      if (std::abs(at.x - mouse.x) < 5.0f && std::abs(at.y - mouse.y) < 5.0f) {
+        ImGui::SetTooltip("%s (%s)\n%.4g ms, %.4g%% differing", p.label.c_str(), p.scene.c_str(), p.time_ms,
+                          p.error_fraction * 100.0);
+        break;
+      }
+    }
+  }
+}
+
+}  // namespace cgw::gui

@@ -1,0 +1,86 @@
+#include "gui/summary_table.h"
+
+#include <algorithm>
+
+#include <imgui.h>
+
+#include "report/format.h"
+
+namespace cgw::gui {
+namespace {
+
+constexpr ImU32 kBestCell = IM_COL32(40, 120, 40, 255);
+
+std::string cell_text(const std::string& row, double value) {
+  return row == "time (ms, median)" ? format_ms(value) : format_value(value);
+}
+
+}  // namespace
+
+std::vector<bool> lowest_values(const std::vector<std::optional<double>>& values) {
+  std::vector<bool> best(values.size(), false);
+  std::vector<double> present;
+  for (const auto& v : values) {
+    if (v) present.push_back(*v);
+  }
+  if (present.size() < 2) return best;
+  const auto [low, high] = std::minmax_element(present.begin(), present.end());
+  if (*low == *high) return best;
+  for (std::size_t k = 0; k < values.size(); ++k) best[k] = values[k] && *values[k] == *low;
+  return best;
+}
+
+std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes) {
+  std::vector<SummaryRow> rows;
+  const auto add = [&](const std::string& name, auto value_of) {
+    SummaryRow row{name, {}, {}};
+    for (const PaneOutput* p : panes) {
+      row.values.push_back(p != nullptr && p->failure.empty() ? value_of(*p) : std::nullopt);
+    }
+    row.best = lowest_values(row.values);
+    rows.push_back(std::move(row));
+  };
+  add("time (ms, median)", [](const PaneOutput& p) { return std::optional<double>(p.time.median_ms); });
+  add("pixels differing", [](const PaneOutput& p) { return std::optional<double>(double(p.pixels_differing)); });
+  std::vector<std::string> names;  // every pane's counters, in first-seen order
+  for (const PaneOutput* p : panes) {
+    if (p == nullptr) continue;
+    for (const Counter& c : p->counters.all()) {
+      if (std::find(names.begin(), names.end(), c.name) == names.end()) names.push_back(c.name);
+    }
+  }
+  for (const std::string& name : names) {
+    add(name, [&](const PaneOutput& p) {
+      return p.counters.has(name) ? std::optional<double>(p.counters.get(name)) : std::nullopt;
+    });
+  }
+  return rows;
+}
+
+void draw_summary_table(const std::vector<const PaneOutput*>& panes) {
+  const std::vector<SummaryRow> rows = summary_rows(panes);
+  const int columns = static_cast<int>(panes.size()) + 1;
+  const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
+                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
+  if (!ImGui::BeginTable("summary", columns, flags)) return;
+  ImGui::TableSetupScrollFreeze(1, 1);
+  ImGui::TableSetupColumn("measure (best: green)");
+  for (std::size_t k = 0; k < panes.size(); ++k) {
+    const std::string title = panes[k] != nullptr ? panes[k]->label : "(running)";
+    ImGui::TableSetupColumn((title + "##" + std::to_string(k)).c_str());
+  }
+  ImGui::TableHeadersRow();
+  for (const SummaryRow& row : rows) {
+    ImGui::TableNextRow();
+    ImGui::TableNextColumn();
+    ImGui::TextUnformatted(short_counter_name(row.name).c_str());
+    for (std::size_t k = 0; k < row.values.size(); ++k) {
+      ImGui::TableNextColumn();
+      if (row.best[k]) ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, kBestCell);
+      ImGui::TextUnformatted(row.values[k] ? cell_text(row.name, *row.values[k]).c_str() : "-");
+    }
+  }
+  ImGui::EndTable();
+}
+
+}  // namespace cgw::gui

@@ -1,0 +1,113 @@
+#include "gui/views.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include "measure/visualize.h"
+
+namespace cgw::gui {
+namespace {
+
+constexpr double kErrorRampStart = 0.25;  // the ramp's dark blue, still visible on the dimmed image
+constexpr int kDimDivisor = 4;
+
+std::uint8_t dim(std::uint8_t v) { return static_cast<std::uint8_t>(v / kDimDivisor); }
+
+View heat_view(const PaneOutput& out, const ViewRequest& request) {
+  const PixelLayer* layer = find_layer(out, request.layer);
+  if (layer == nullptr) return {Image8(out.width, out.height), "no per-pixel counter '" + request.layer + "'", 0};
+  const std::uint32_t max = request.heat_max != 0 ? request.heat_max : layer_max(out, layer->name);
+  return {heat_map(layer->values, out.width, out.height, max),
+          layer->name + ": black 0, white " + std::to_string(std::max(max, 1u)), 0};
+}
+
+View error_view(const PaneOutput& out, const ViewRequest& request) {
+  float max = request.error_max > 0.0f ? request.error_max : error_max(out);
+  if (max <= 0.0f) max = 1.0f;  // no error anywhere: nothing to scale
+  // The pane's own image, dark, so one sees where the errors are; each error on the heat ramp,
+  // starting above black so that the smallest one still shows.
+  Image8 image(out.width, out.height);
+  for (std::size_t k = 0; k < image.pixels.size(); ++k) {
+    const float e = out.error[k];
+    if (e > 0.0f) {
+      image.pixels[k] = heat_color(kErrorRampStart + (1.0 - kErrorRampStart) * std::min(e / max, 1.0f));
+    } else {
+      const Rgb8 p = out.image.pixels[k];
+      image.pixels[k] = {dim(p.r), dim(p.g), dim(p.b)};
+    }
+  }
+  char scale[32];
+  std::snprintf(scale, sizeof scale, "%.3g", static_cast<double>(max));
+  return {std::move(image),
+          out.error_meaning + " (white " + scale + "): " + std::to_string(out.pixels_differing) + " px",
+          out.pixels_differing};
+}
+
+View diff_view(const PaneOutput& out, const ViewRequest& request) {
+  const PaneOutput* other = request.other;
+  if (other == nullptr || !other->failure.empty()) return {Image8(out.width, out.height), "no other pane to compare with", 0};
+  if (other->width != out.width || other->height != out.height || other->identity.size() != out.identity.size()) {
+    return {Image8(out.width, out.height), "sizes differ: cannot compare", 0};
+  }
+  std::vector<std::uint8_t> mask(out.identity.size(), 0);
+  std::uint64_t differing = 0;
+  for (std::size_t k = 0; k < mask.size(); ++k) {
+    mask[k] = out.identity[k] != other->identity[k];
+    differing += mask[k];
+  }
+  return {difference_image(out.image, mask),
+          "magenta: differs from " + other->label + " (" + std::to_string(differing) + " px)", differing};
+}
+
+}  // namespace
+
+std::string_view to_string(ViewMode mode) {
+  switch (mode) {
+    case ViewMode::image: return "image";
+    case ViewMode::heat: return "heat";
+    case ViewMode::error: return "error";
+    case ViewMode::diff: return "diff";
+  }
+  return "image";
+}
+
+std::optional<ViewMode> view_mode_from_string(std::string_view name) {
+  for (ViewMode m : kViewModes) {
+    if (to_string(m) == name) return m;
+  }
+  return std::nullopt;
+}
+
+const PixelLayer* find_layer(const PaneOutput& out, const std::string& layer) {
+  if (out.layers.empty()) return nullptr;
+  if (layer.empty()) return &out.layers.front();
+  for (const PixelLayer& l : out.layers) {
+    if (l.name == layer) return &l;
+  }
+  return nullptr;
+}
+
+std::uint32_t layer_max(const PaneOutput& out, const std::string& layer) {
+  const PixelLayer* l = find_layer(out, layer);
+  if (l == nullptr || l->values.empty()) return 0;
+  return *std::max_element(l->values.begin(), l->values.end());
+}
+
+float error_max(const PaneOutput& out) {
+  float max = 0.0f;
+  for (float e : out.error) max = std::max(max, e);
+  return max;
+}
+
+View make_view(const PaneOutput& out, const ViewRequest& request) {
+  switch (request.mode) {
+    case ViewMode::image: return {out.image, "the algorithm's image", 0};
+    case ViewMode::heat: return heat_view(out, request);
+    case ViewMode::error: return error_view(out, request);
+    case ViewMode::diff: return diff_view(out, request);
+  }
+  return {out.image, "", 0};
+}
+
+}  // namespace cgw::gui

@@ -1,0 +1,43 @@
+// What a pane's image area shows: the algorithm's image, a per-pixel counter as a heat map, the
+// error against the family's reference as a heat map, or where it differs from another pane.
+#pragma once
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "gui/pane_family.h"
+#include "io/image.h"
+
+namespace cgw::gui {
+
+enum class ViewMode { image, heat, error, diff };
+inline constexpr ViewMode kViewModes[] = {ViewMode::image, ViewMode::heat, ViewMode::error, ViewMode::diff};
+
+std::string_view to_string(ViewMode mode);
+std::optional<ViewMode> view_mode_from_string(std::string_view name);
+
+struct ViewRequest {
+  ViewMode mode = ViewMode::image;
+  std::string layer;                   // heat: the per-pixel counter by name (empty: the first)
+  std::uint32_t heat_max = 0;          // one scale for every pane showing this layer; 0: own max
+  float error_max = 0.0f;              // one scale for every pane's error; 0: own max
+  const PaneOutput* other = nullptr;   // diff: the pane compared with
+};
+
+struct View {
+  Image8 image;
+  std::string caption;  // what the colours mean
+  std::uint64_t pixels_marked = 0;  // error/diff: pixels that differ
+};
+
+View make_view(const PaneOutput& out, const ViewRequest& request);
+
+// Largest value of a layer over several panes (for a shared heat scale).
+std::uint32_t layer_max(const PaneOutput& out, const std::string& layer);
+float error_max(const PaneOutput& out);
+const PixelLayer* find_layer(const PaneOutput& out, const std::string& layer);
+
+}  // namespace cgw::gui
