@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 
@@ -213,6 +214,7 @@ TEST_F(WorkbenchCli, BadSceneExitsTwoNamingTheFileAndPlace) {
 
 TEST_F(WorkbenchCli, UsageErrorsExitTwoAndHelpExitsZero) {
   EXPECT_EQ(run("frobnicate").exit_code, 2);
+  unsetenv("DISPLAY");  // with a display, `workbench` alone opens the window
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("stats --scene " + scene("default.json")).exit_code, 2) << "--json is required";
   EXPECT_EQ(run("stats --scene " + scene("default.json") + " --json " + path("s.json") + " --repeat 0")

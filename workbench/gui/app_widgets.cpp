@@ -43,17 +43,6 @@ bool combo(const char* label, const std::vector<std::string>& items, std::string
   return changed;
 }
 
-std::vector<std::uint8_t> to_rgb(const Image8& image) {
-  std::vector<std::uint8_t> rgb;
-  rgb.reserve(image.pixels.size() * 3);
-  for (const Rgb8& p : image.pixels) {
-    rgb.push_back(p.r);
-    rgb.push_back(p.g);
-    rgb.push_back(p.b);
-  }
-  return rgb;
-}
-
 }  // namespace
 
 void WorkbenchApp::draw_toolbar() {
@@ -264,7 +253,7 @@ void WorkbenchApp::update_texture(Pane& pane, int k) {
                           std::to_string(reinterpret_cast<std::uintptr_t>(request.other));
   if (key == pane.texture_key) return;
   pane.view_shown = make_view(*pane.output, request);
-  pane.texture->upload(pane.view_shown.image.width, pane.view_shown.image.height, to_rgb(pane.view_shown.image));
+  pane.texture->upload(pane.view_shown.image);
   pane.texture_key = key;
 }
 

@@ -39,7 +39,8 @@ GlTexture::~GlTexture() {
   if (id_ != 0) gl_->DeleteTextures(1, &id_);
 }
 
-void GlTexture::upload(int width, int height, const std::vector<std::uint8_t>& rgb) {
+void GlTexture::upload(const Image8& image) {
+  static_assert(sizeof(Rgb8) == 3, "Image8 pixels are tightly packed RGB");
   if (id_ == 0) {
     gl_->GenTextures(1, &id_);
     gl_->BindTexture(GL_TEXTURE_2D, id_);
@@ -50,18 +51,19 @@ void GlTexture::upload(int width, int height, const std::vector<std::uint8_t>& r
   }
   gl_->BindTexture(GL_TEXTURE_2D, id_);
   gl_->PixelStorei(GL_UNPACK_ALIGNMENT, 1);  // RGB rows are not 4-byte multiples
-  gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, width, height, 0, GL_RGB, GL_UNSIGNED_BYTE, rgb.data());
+  gl_->TexImage2D(GL_TEXTURE_2D, 0, GL_RGB8, image.width, image.height, 0, GL_RGB, GL_UNSIGNED_BYTE,
+                  image.pixels.data());
 }
 
-std::vector<std::uint8_t> read_back_rgb(const GlFunctions& gl, int width, int height) {
-  const std::size_t row = std::size_t(width) * 3;
-  std::vector<std::uint8_t> bottom_up(row * std::size_t(height));
+Image8 read_back(const GlFunctions& gl, int width, int height) {
+  Image8 bottom_up(width, height);
   gl.Finish();
   gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
-  gl.ReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.data());
-  std::vector<std::uint8_t> top_down(bottom_up.size());
+  gl.ReadPixels(0, 0, width, height, GL_RGB, GL_UNSIGNED_BYTE, bottom_up.pixels.data());
+  Image8 top_down(width, height);
+  const std::size_t row = std::size_t(width) * sizeof(Rgb8);
   for (int y = 0; y < height; ++y) {
-    std::memcpy(&top_down[std::size_t(y) * row], &bottom_up[std::size_t(height - 1 - y) * row], row);
+    std::memcpy(&top_down.at(0, y), &bottom_up.at(0, height - 1 - y), row);
   }
   return top_down;
 }

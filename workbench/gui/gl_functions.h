@@ -5,8 +5,7 @@
 // headless frames, and the same code draws the pane images in both.
 #pragma once
 
-#include <cstdint>
-#include <vector>
+#include "io/image.h"
 
 namespace cgw::gui {
 
@@ -40,8 +39,8 @@ class GlTexture {
   GlTexture(const GlTexture&) = delete;
   GlTexture& operator=(const GlTexture&) = delete;
 
-  // RGB8 pixels, row 0 at the top; sampled nearest so magnified pixels stay square.
-  void upload(int width, int height, const std::vector<std::uint8_t>& rgb);
+  // Sampled nearest, so magnified pixels stay square.
+  void upload(const Image8& image);
   unsigned id() const { return id_; }
 
  private:
@@ -49,8 +48,8 @@ class GlTexture {
   unsigned id_ = 0;
 };
 
-// The current read framebuffer as RGB8, row 0 at the top (GL's row 0 is the bottom).
-std::vector<std::uint8_t> read_back_rgb(const GlFunctions& gl, int width, int height);
+// The current read framebuffer, row 0 at the top (GL's row 0 is the bottom).
+Image8 read_back(const GlFunctions& gl, int width, int height);
 
 // The back buffer is cleared and sized before ImGui draws into it.
 void begin_gl_frame(const GlFunctions& gl, int width, int height, float r, float g, float b);

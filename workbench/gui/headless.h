@@ -3,10 +3,31 @@
 // then read back. `workbench screenshot` and the tests use it.
 #pragma once
 
+#include <memory>
+
 #include "gui/app.h"
 #include "io/image.h"
 
 namespace cgw::gui {
+
+// An off-screen buffer with its own ImGui context and the OpenGL2 backend. One at a time per
+// thread (ImGui's current context is global).
+class HeadlessCanvas {
+ public:
+  HeadlessCanvas(int width, int height);
+  ~HeadlessCanvas();
+  HeadlessCanvas(const HeadlessCanvas&) = delete;
+  HeadlessCanvas& operator=(const HeadlessCanvas&) = delete;
+
+  const GlFunctions& gl() const;
+  // Draws one frame of `app` (ImGui frame, OpenGL2 backend) and reads it back.
+  Image8 draw(WorkbenchApp& app);
+
+ private:
+  struct Parts;
+  std::unique_ptr<Parts> parts_;
+  int width_, height_;
+};
 
 struct HeadlessFrame {
   Image8 image;

@@ -73,10 +73,7 @@ class Backends {
 
 void write_capture(const GlFunctions& gl, int width, int height, const std::filesystem::path& path) {
   gl.ReadBuffer(kBackBuffer);
-  const std::vector<std::uint8_t> rgb = read_back_rgb(gl, width, height);
-  Image8 image(width, height);
-  for (std::size_t k = 0; k < image.pixels.size(); ++k) image.pixels[k] = {rgb[3 * k], rgb[3 * k + 1], rgb[3 * k + 2]};
-  write_png(path, image);
+  write_png(path, read_back(gl, width, height));
 }
 
 }  // namespace

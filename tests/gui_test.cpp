@@ -1,0 +1,362 @@
+// The window's parts, in-process: pane specs, the visibility adapter against run_visibility(),
+// views, the summary's best values, the scatter plot's Pareto front and bench loading, camera
+// moves, the trace player, the worker thread, and the app itself drawn headless.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <set>
+#include <thread>
+
+#include "gui/app.h"
+#include "gui/background_runner.h"
+#include "gui/camera_control.h"
+#include "gui/headless.h"
+#include "gui/scatter_plot.h"
+#include "gui/summary_table.h"
+#include "gui/trace_player.h"
+#include "gui/views.h"
+#include "gui/visibility_family.h"
+#include "gui/visibility_output.h"
+#include "report/bench_report.h"
+#include "scene/scene_loader.h"
+#include "visibility/registry.h"
+#include "visibility/run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace cgw;
+using namespace cgw::gui;
+
+const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
+
+std::shared_ptr<const VisibilityOutput> run_pane(const std::string& spec_text, const Scene& scene,
+                                                 std::uint64_t version, bool trace = true) {
+  const PaneSpec spec = parse_pane_spec(spec_text);
+  PaneRequest request;
+  request.algorithm = spec.algorithm;
+  request.options = spec.options;
+  request.scene_version = version;
+  request.record_trace = trace;
+  const std::atomic<bool> cancel{false};
+  auto out = std::dynamic_pointer_cast<const VisibilityOutput>(spec.family->run(scene, request, cancel));
+  if (!out) throw std::runtime_error("not a visibility output");
+  return out;
+}
+
+TEST(GuiPaneSpec, ParsesFamilyAlgorithmAndOptionsAndFillsDefaults) {
+  const PaneSpec spec = parse_pane_spec("visibility/zbuffer:depth-format=fixed16");
+  EXPECT_EQ(spec.family, &visibility_family());
+  EXPECT_EQ(spec.algorithm, "zbuffer");
+  EXPECT_EQ(spec.options.at("depth-format"), "fixed16");
+  EXPECT_EQ(spec.options.at("cull"), "none");  // a default every visibility algorithm has
+  EXPECT_EQ(parse_pane_spec("painter").family, &visibility_family());
+  EXPECT_THROW(parse_pane_spec("nosuch"), UsageError);
+  EXPECT_THROW(parse_pane_spec("texture-x/zbuffer"), UsageError);
+  EXPECT_THROW(parse_pane_spec("zbuffer:depth-format=fixed3"), UsageError);
+  EXPECT_THROW(parse_pane_spec("zbuffer:depth-format"), UsageError);
+}
+
+TEST(GuiVisibilityFamily, OffersEveryRegisteredAlgorithmWithItsOptions) {
+  const std::vector<AlgorithmEntry> entries = visibility_family().algorithms();
+  const auto& registered = VisibilityRegistry::instance().all();
+  ASSERT_EQ(entries.size(), registered.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    EXPECT_EQ(entries[k].name, registered[k].name);
+    EXPECT_EQ(entries[k].options.size(), registered[k].options.size());
+    EXPECT_EQ(entries[k].is_reference, registered[k].is_reference);
+  }
+}
+
+TEST(GuiVisibilityFamily, PaneShowsWhatRunVisibilityComputes) {
+  const Scene scene = load_scene(kScenes / "default.json");
+  const auto out = run_pane("painter", scene, 1001);
+  const ScreenScene screen = build_screen_scene(scene);
+  const VisibilityRun direct = run_visibility(VisibilityRegistry::instance().get("painter"), {}, screen);
+  ASSERT_EQ(out->width, scene.image.width);
+  ASSERT_EQ(out->identity.size(), direct.frame.ids.size());
+  EXPECT_TRUE(std::equal(direct.frame.ids.begin(), direct.frame.ids.end(), out->identity.begin()));
+  EXPECT_EQ(out->pixels_differing, 0u);
+  EXPECT_EQ(out->counters.get("visibility/swaps"), direct.frame.counters.get("visibility/swaps"));
+  ASSERT_FALSE(out->layers.empty());
+  EXPECT_EQ(out->layers[0].values, direct.frame.depth_complexity);
+  // The probe names the polygon seen at the pixel.
+  const int x = scene.image.width / 2, y = scene.image.height / 2;
+  const PolygonId id = direct.frame.ids[direct.frame.index(x, y)];
+  ASSERT_NE(id, kBackgroundId);
+  const std::vector<std::string> lines = out->probe(x, y);
+  ASSERT_FALSE(lines.empty());
+  EXPECT_EQ(lines[0].rfind("id " + std::to_string(id), 0), 0u) << lines[0];
+  EXPECT_GT(out->trace_steps(), 0u);
+}
+
+TEST(GuiVisibilityFamily, ErrorIsNonZeroExactlyWhereTheIdDiffersFromRayCasting) {
+  const Scene scene = load_scene(kScenes / "depth_precision_1e4.json");
+  const auto out = run_pane("zbuffer:depth-format=fixed16", scene, 1002, false);
+  const ScreenScene screen = build_screen_scene(scene);
+  const VisibilityRun reference = run_visibility(VisibilityRegistry::instance().get("raycast"), {}, screen);
+  std::uint64_t differing = 0;
+  for (std::size_t k = 0; k < out->identity.size(); ++k) {
+    const bool differs = out->identity[k] != reference.frame.ids[k];
+    differing += differs;
+    if (differs != (out->error[k] > 0.0f)) {
+      ADD_FAILURE() << "pixel " << k << ": differs " << differs << ", error " << out->error[k];
+      break;
+    }
+  }
+  EXPECT_GT(differing, 0u) << "fixed16 is coarser than this scene's gaps";
+  EXPECT_EQ(out->pixels_differing, differing);
+  const View view = make_view(*out, {ViewMode::error, "", 0, 0.0f, nullptr});
+  EXPECT_EQ(view.pixels_marked, differing);
+}
+
+TEST(GuiViews, DiffMarksThePixelsWhereTwoPanesSeeDifferentPolygons) {
+  PaneOutput a, b;
+  a.label = "a";
+  b.label = "b";
+  a.width = b.width = 3;
+  a.height = b.height = 2;
+  a.image = Image8(3, 2, {10, 200, 30});
+  b.image = a.image;
+  a.identity = {1, 2, 3, 4, 5, 6};
+  b.identity = {1, 2, 9, 4, 9, 6};
+  const View view = make_view(a, {ViewMode::diff, "", 0, 0.0f, &b});
+  EXPECT_EQ(view.pixels_marked, 2u);
+  EXPECT_EQ(view.image.at(2, 0), view.image.at(1, 1));  // both differing pixels look alike
+  EXPECT_NE(view.image.at(2, 0), view.image.at(0, 0));  // and unlike an agreeing one
+  b.width = 4;
+  EXPECT_EQ(make_view(a, {ViewMode::diff, "", 0, 0.0f, &b}).pixels_marked, 0u);
+}
+
+TEST(GuiViews, HeatViewUsesTheSharedScale) {
+  PaneOutput a;
+  a.width = 2;
+  a.height = 1;
+  a.layers.push_back({"depth complexity", {1, 2}});
+  const View own = make_view(a, {ViewMode::heat, "", 0, 0.0f, nullptr});
+  const View shared = make_view(a, {ViewMode::heat, "depth complexity", 4, 0.0f, nullptr});
+  EXPECT_EQ(own.image.at(1, 0), Rgb8(255, 255, 255)) << "2 is its own maximum";
+  EXPECT_NE(shared.image.at(1, 0), own.image.at(1, 0)) << "2 of 4 is not the top of the ramp";
+  EXPECT_EQ(view_mode_from_string("heat"), ViewMode::heat);
+  EXPECT_FALSE(view_mode_from_string("nope").has_value());
+}
+
+TEST(GuiSummary, HighlightsTheLowestValueOnlyWhenValuesDiffer) {
+  EXPECT_EQ(lowest_values({3.0, 1.0, 2.0}), (std::vector<bool>{false, true, false}));
+  EXPECT_EQ(lowest_values({1.0, 1.0, 2.0}), (std::vector<bool>{true, true, false}));
+  EXPECT_EQ(lowest_values({2.0, 2.0}), (std::vector<bool>{false, false}));
+  EXPECT_EQ(lowest_values({std::nullopt, 5.0}), (std::vector<bool>{false, false}));
+  EXPECT_EQ(lowest_values({std::nullopt, 5.0, 4.0}), (std::vector<bool>{false, false, true}));
+}
+
+TEST(GuiSummary, RowsCoverTimeErrorAndEveryPanesCounters) {
+  PaneOutput a, b;
+  a.time.median_ms = 2.0;
+  b.time.median_ms = 1.0;
+  a.counters.set("visibility/swaps", 4);
+  b.counters.set("visibility/windows", 9);
+  const std::vector<SummaryRow> rows = summary_rows({&a, &b});
+  ASSERT_EQ(rows.size(), 4u);
+  EXPECT_EQ(rows[0].best, (std::vector<bool>{false, true}));
+  EXPECT_EQ(rows[2].name, "visibility/swaps");
+  EXPECT_FALSE(rows[2].values[1].has_value());
+  EXPECT_EQ(rows[3].values[1], 9.0);
+}
+
+TEST(GuiScatter, ParetoFrontKeepsOnlyPointsNothingElseBeatsOnBothAxes) {
+  const std::vector<ScatterPoint> points = {
+      {"slow exact", "s", 10.0, 0.0, false}, {"fast rough", "s", 1.0, 0.2, false},
+      {"dominated", "s", 5.0, 0.3, false},   {"middle", "s", 3.0, 0.05, false},
+      {"same time, worse", "s", 3.0, 0.1, false}};
+  EXPECT_EQ(pareto_front(points), (std::vector<std::size_t>{1, 3, 0}));
+}
+
+TEST(GuiScatter, LoadsTheRowsThatRanFromBenchJson) {
+  BenchRow ran;
+  ran.scene = "scenes/default.json";
+  ran.label = "zbuffer:depth-format=fixed16";
+  ran.ran = true;
+  ran.time.median_ms = 1.5;
+  ran.fraction = 0.25;
+  BenchRow skipped = ran;
+  skipped.ran = false;
+  skipped.skipped = "budget";
+  const fs::path path = fs::temp_directory_path() / "cgw_gui_bench.json";
+  std::ofstream(path) << bench_json({ran, skipped}).dump();
+  const std::vector<ScatterPoint> points = load_bench_points(path);
+  ASSERT_EQ(points.size(), 1u);
+  EXPECT_EQ(points[0].label, ran.label);
+  EXPECT_EQ(points[0].scene, ran.scene);
+  EXPECT_DOUBLE_EQ(points[0].time_ms, 1.5);
+  EXPECT_DOUBLE_EQ(points[0].error_fraction, 0.25);
+  EXPECT_TRUE(points[0].from_bench);
+  std::ofstream(path) << "{\"not\": 1}";
+  EXPECT_THROW(load_bench_points(path), std::runtime_error);
+  fs::remove(path);
+}
+
+TEST(GuiCamera, OrbitKeepsTheDistanceAndTurnsByTheAngleAsked) {
+  Camera c;
+  c.eye = {0, 0, 5};
+  c.target = {0, 0, 0};
+  const Camera yawed = orbit(c, glm::radians(90.0), 0.0);
+  EXPECT_NEAR(glm::length(yawed.eye - yawed.target), 5.0, 1e-9);
+  EXPECT_NEAR(yawed.eye.x, 5.0, 1e-9);  // a quarter turn about +y takes +z to +x
+  const Camera pitched = orbit(c, 0.0, glm::radians(30.0));
+  EXPECT_NEAR(glm::length(pitched.eye), 5.0, 1e-9);
+  EXPECT_NEAR(pitched.eye.y, 5.0 * std::sin(glm::radians(30.0)), 1e-9);  // up, towards the pole
+  const Camera over = orbit(c, 0.0, glm::radians(120.0));
+  EXPECT_LT(glm::length(glm::cross(glm::normalize(over.eye), c.up)), 1.0);
+  EXPECT_GT(glm::length(glm::cross(glm::normalize(over.eye), c.up)), 0.0) << "stops short of the pole";
+}
+
+TEST(GuiCamera, PanMovesEyeAndTargetTogetherAndDollyApproaches) {
+  Camera c;
+  const Camera panned = pan(c, 0.5, 0.0);
+  EXPECT_GT(panned.target.x, 0.0);
+  EXPECT_NEAR(glm::length((panned.eye - panned.target) - (c.eye - c.target)), 0.0, 1e-12);
+  const Camera closer = dolly(c, 0.2);
+  EXPECT_NEAR(glm::length(closer.eye - closer.target), 0.8 * glm::length(c.eye - c.target), 1e-12);
+  EXPECT_TRUE(same_camera(c, c));
+  EXPECT_FALSE(same_camera(c, closer));
+}
+
+TEST(GuiTracePlayer, AdvancesAtItsSpeedAndPausesOnTheLastStep) {
+  TracePlayer p;
+  p.reset(100);
+  p.steps_per_second = 10.0;
+  p.advance(1.0);
+  EXPECT_EQ(p.step(), 0u) << "paused until played";
+  p.play();
+  p.advance(0.25);
+  p.advance(0.25);
+  EXPECT_EQ(p.step(), 5u) << "fractions of a step carry over";
+  p.advance(100.0);
+  EXPECT_EQ(p.step(), 99u);
+  EXPECT_FALSE(p.playing());
+  p.set_step(1000);
+  EXPECT_EQ(p.step(), 99u);
+}
+
+TEST(GuiTrace, WarnockLevelLayerHoldsEachDecidingWindowsLevel) {
+  const Scene scene = load_scene(kScenes / "default.json");
+  const auto out = run_pane("warnock", scene, 1003);
+  ASSERT_TRUE(out->trace && !out->trace->truncated());
+  const PixelLayer* level = find_layer(*out, "subdivision level");
+  ASSERT_NE(level, nullptr);
+  std::size_t leaves = 0;
+  for (const auto& e : out->trace->events()) {
+    if (e.value("rule", "") == "subdivide") continue;
+    ++leaves;
+    const int x = e["x0"], y = e["y0"];  // leaves do not overlap: the corner is decided here
+    EXPECT_EQ(level->values[std::size_t(y) * out->width + x], e["level"].get<std::uint32_t>() + 1u) << e.dump();
+  }
+  EXPECT_GT(leaves, 10u);
+}
+
+TEST(GuiTrace, ScanlineStepOfARowIsThatRowsActiveEdgeTable) {
+  const Scene scene = load_scene(kScenes / "default.json");
+  const auto out = run_pane("scanline-zbuffer", scene, 1004);
+  const int row = scene.image.height / 2;
+  const auto step = out->step_for_row(row);
+  ASSERT_TRUE(step.has_value());
+  const auto& e = out->trace->events()[*step];
+  EXPECT_EQ(e["step"], "scanline");
+  EXPECT_EQ(e["y"], row);
+  EXPECT_FALSE(e["active_edges"].empty());
+  EXPECT_FALSE(out->step_for_row(-1).has_value());
+}
+
+// A family whose runs take a moment, to see the worker drop a replaced batch.
+class SlowFamily final : public PaneFamily {
+ public:
+  std::string name() const override { return "slow"; }
+  std::vector<AlgorithmEntry> algorithms() const override { return {{"wait", "", {}, false}}; }
+  std::shared_ptr<const PaneOutput> run(const Scene&, const PaneRequest& request,
+                                        const std::atomic<bool>&) const override {
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    auto out = std::make_shared<PaneOutput>();
+    out->label = request.algorithm;
+    return out;
+  }
+};
+
+TEST(GuiBackgroundRunner, ANewBatchReplacesTheRunningOne) {
+  const SlowFamily family;
+  BackgroundRunner runner;
+  const auto batch = [&](const std::string& tag) {
+    std::vector<PaneJob> jobs;
+    for (int k = 0; k < 4; ++k) jobs.push_back({k, &family, Scene{}, {tag, {}, 0, 1, false, 0}, tag});
+    return jobs;
+  };
+  runner.start(batch("old"));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  EXPECT_TRUE(runner.status().busy);
+  runner.start(batch("new"));
+  runner.wait_idle();
+  const std::vector<PaneResult> results = runner.take_finished();
+  ASSERT_EQ(results.size(), 4u);
+  for (const PaneResult& r : results) EXPECT_EQ(r.output->label, "new");
+  EXPECT_FALSE(runner.status().busy);
+}
+
+TEST(GuiBackgroundRunner, CancelStopsBeforeTheNextJob) {
+  const SlowFamily family;
+  BackgroundRunner runner;
+  std::vector<PaneJob> jobs;
+  for (int k = 0; k < 20; ++k) jobs.push_back({k, &family, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"});
+  const auto start = std::chrono::steady_clock::now();
+  runner.start(std::move(jobs));
+  std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  runner.cancel();
+  runner.wait_idle();
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(500)) << "20 jobs take 1 s";
+}
+
+void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
+
+TEST(GuiApp, ShowsAnErrorInTheSceneFileAndReloadsWhenTheFileChanges) {
+  const fs::path dir = fs::temp_directory_path() / "cgw_gui_reload";
+  fs::create_directories(dir);
+  const fs::path file = dir / "scene.json";
+  const std::string good = R"({"image": {"width": 32, "height": 24},
+    "polygons": [{"vertices": [[-1, -1, 0], [1, -1, 0], [0, 1, 0]]}]})";
+  write_text(file, good);
+  HeadlessCanvas canvas(640, 480);
+  GuiOptions options;
+  options.scene = file;
+  options.panes = {"zbuffer"};
+  WorkbenchApp app(options, canvas.gl());
+  app.wait_for_results();
+  ASSERT_TRUE(app.scene_error().empty()) << app.scene_error();
+  ASSERT_TRUE(app.pane(0).output);
+  canvas.draw(app);
+
+  write_text(file, "{\"polygons\": [ {\"vertices\": 3} ]}");
+  fs::last_write_time(file, fs::last_write_time(file) + std::chrono::seconds(2));
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));  // past the poll interval
+  canvas.draw(app);
+  EXPECT_NE(app.scene_error().find("scene.json"), std::string::npos) << app.scene_error();
+  EXPECT_TRUE(app.pane(0).output) << "the last good result stays";
+
+  write_text(file, good);
+  fs::last_write_time(file, fs::last_write_time(file) + std::chrono::seconds(4));
+  std::this_thread::sleep_for(std::chrono::milliseconds(600));
+  canvas.draw(app);
+  EXPECT_TRUE(app.scene_error().empty()) << app.scene_error();
+  app.wait_for_results();
+  EXPECT_TRUE(app.results_ready());
+  fs::remove_all(dir);
+}
+
+TEST(GuiApp, RejectsMoreThanFourPanes) {
+  HeadlessCanvas canvas(64, 64);
+  GuiOptions options;
+  options.scene = kScenes / "default.json";
+  options.panes = {"zbuffer", "zbuffer", "zbuffer", "zbuffer", "zbuffer"};
+  EXPECT_THROW(WorkbenchApp(options, canvas.gl()), UsageError);
+}
+
+}  // namespace

@@ -1,0 +1,153 @@
+// End to end: `workbench screenshot` (headless, OSMesa) and `workbench gui` in a real window under
+// Xvfb both draw the panes; the pictures are checked for their size and for each pane's image,
+// found by the exact colours of the scene's polygons in the pane's column.
+#include <gtest/gtest.h>
+
+#include <sys/wait.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <set>
+
+#include "io/image_io.h"
+#include "measure/visualize.h"
+#include "scene/scene_loader.h"
+#include "visibility/registry.h"
+#include "visibility/run.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace cgw;
+
+const std::string kWorkbench = CGW_WORKBENCH_EXE;
+const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
+// A pane's image, even scaled down into a column, covers many thousand pixels.
+constexpr std::size_t kMinPanePixels = 3000;
+
+struct Outcome {
+  int exit_code = -1;
+  std::string output;
+};
+
+Outcome run_shell(const std::string& command) {
+  Outcome o;
+  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
+  if (pipe == nullptr) return o;
+  std::array<char, 4096> buffer{};
+  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) o.output += buffer.data();
+  const int status = pclose(pipe);
+  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+  return o;
+}
+
+Outcome workbench(const std::string& arguments) { return run_shell("'" + kWorkbench + "' " + arguments); }
+
+std::set<std::uint32_t> packed(const std::vector<Rgb8>& colours) {
+  std::set<std::uint32_t> out;
+  for (const Rgb8& c : colours) out.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
+  return out;
+}
+
+// Pixels of `image` in columns [x0, x1) whose colour is one of `colours`.
+std::size_t count_colours(const Image8& image, int x0, int x1, const std::set<std::uint32_t>& colours) {
+  std::size_t n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = x0; x < x1; ++x) {
+      const Rgb8 c = image.at(x, y);
+      n += colours.count(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
+    }
+  }
+  return n;
+}
+
+std::set<std::uint32_t> polygon_colours(const fs::path& scene_file) {
+  const Scene scene = load_scene(scene_file);
+  std::vector<Rgb8> colours;
+  for (const Polygon& p : scene.polygons) colours.push_back(linear_to_srgb8(p.color));
+  return packed(colours);
+}
+
+class Screenshot : public ::testing::Test {
+ protected:
+  fs::path dir = fs::temp_directory_path() / ("cgw_screenshot_" + std::to_string(::getpid()));
+  void SetUp() override { fs::create_directories(dir); }
+  void TearDown() override { fs::remove_all(dir); }
+};
+
+TEST_F(Screenshot, DrawsEachPanesImageInItsOwnColumn) {
+  const fs::path out = dir / "gui.png";
+  const fs::path scene = kScenes / "default.json";
+  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --panes zbuffer,painter --out '" +
+                              out.string() + "' --size 1000x700");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("ms per frame headless"), std::string::npos) << o.output;
+  const Image8 image = read_png(out);
+  ASSERT_EQ(image.width, 1000);
+  ASSERT_EQ(image.height, 700);
+  const std::set<std::uint32_t> colours = polygon_colours(scene);
+  EXPECT_GT(count_colours(image, 0, 500, colours), kMinPanePixels) << "left pane (zbuffer)";
+  EXPECT_GT(count_colours(image, 500, 1000, colours), kMinPanePixels) << "right pane (painter)";
+  std::set<std::uint32_t> distinct;
+  for (const Rgb8& p : image.pixels) distinct.insert(std::uint32_t(p.r) << 16 | std::uint32_t(p.g) << 8 | p.b);
+  EXPECT_GT(distinct.size(), 40u) << "not blank: text, widgets, images";
+}
+
+TEST_F(Screenshot, HeatViewShowsTheHeatRampInsteadOfThePolygons) {
+  const fs::path image_png = dir / "image.png", heat_png = dir / "heat.png";
+  const fs::path scene = kScenes / "default.json";
+  const std::string common = "screenshot --scene '" + scene.string() + "' --panes zbuffer --size 800x600 --out ";
+  ASSERT_EQ(workbench(common + "'" + image_png.string() + "'").exit_code, 0);
+  const Outcome o = workbench(common + "'" + heat_png.string() + "' --view heat");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  // The heat map of the pane's depth complexity, as the CLI draws it, must be on screen.
+  const Scene loaded = load_scene(scene);
+  const ScreenScene screen = build_screen_scene(loaded);
+  const VisibilityRun run = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, screen);
+  const Image8 expected = heat_map(run.frame.depth_complexity, run.frame.width, run.frame.height);
+  std::set<std::uint32_t> heat = packed(expected.pixels);
+  heat.erase(0);  // black is everywhere in a dark window
+  const std::set<std::uint32_t> flat = polygon_colours(scene);
+  const Image8 image = read_png(image_png), heat_image = read_png(heat_png);
+  EXPECT_GT(count_colours(heat_image, 0, 800, heat), kMinPanePixels);
+  EXPECT_GT(count_colours(image, 0, 800, flat), 10 * count_colours(heat_image, 0, 800, flat));
+}
+
+TEST_F(Screenshot, ABrokenSceneIsShownInTheWindowNotACrash) {
+  const fs::path scene = dir / "broken.json";
+  std::ofstream(scene) << "{\"polygons\": [ {\"vertices\": [[0, 0, 0], [1, 0, 0]]} ]}";
+  const fs::path out = dir / "broken.png";
+  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --out '" + out.string() + "' --size 640x400");
+  EXPECT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("broken.json"), std::string::npos) << o.output;
+  EXPECT_TRUE(fs::exists(out));
+}
+
+TEST_F(Screenshot, UnknownPaneAlgorithmIsAUsageError) {
+  const Outcome o = workbench("screenshot --scene '" + (kScenes / "default.json").string() +
+                              "' --panes zbuffer,nosuch --out '" + (dir / "x.png").string() + "'");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("nosuch"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("warnock"), std::string::npos) << "lists the valid ones: " << o.output;
+}
+
+TEST_F(Screenshot, GuiWindowUnderXvfbDrawsThePanesAndQuits) {
+  if (run_shell("command -v xvfb-run").exit_code != 0) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  const fs::path out = dir / "window.png";
+  const fs::path scene = kScenes / "default.json";
+  const Outcome o = run_shell("timeout 120 xvfb-run -a -s '-screen 0 1280x1024x24' '" + kWorkbench +
+                              "' gui --scene '" + scene.string() + "' --panes zbuffer,warnock --size 1000x700" +
+                              " --frames 5 --capture '" + out.string() + "'");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("drew 5 frames"), std::string::npos) << o.output;
+  const Image8 image = read_png(out);
+  ASSERT_EQ(image.width, 1000);
+  ASSERT_EQ(image.height, 700);
+  const std::set<std::uint32_t> colours = polygon_colours(scene);
+  EXPECT_GT(count_colours(image, 0, 500, colours), kMinPanePixels) << "left pane (zbuffer)";
+  EXPECT_GT(count_colours(image, 500, 1000, colours), kMinPanePixels) << "right pane (warnock)";
+}
+
+}  // namespace
