@@ -15,7 +15,8 @@ esac
 
 packages=(cmake ninja-build g++ pkg-config
           libglfw3-dev libosmesa6-dev libimgui-dev libglm-dev libopenimageio-dev
-          libgtest-dev libbenchmark-dev nlohmann-json3-dev libtinyobjloader-dev)
+          libgtest-dev libbenchmark-dev nlohmann-json3-dev libtinyobjloader-dev
+          xvfb xauth)  # xvfb-run: the test that opens the GUI in a real window
 missing=()
 for p in "${packages[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")

@@ -9,6 +9,8 @@
 #include <set>
 #include <thread>
 
+#include <imgui.h>
+
 #include "gui/app.h"
 #include "gui/background_runner.h"
 #include "gui/camera_control.h"
@@ -349,6 +351,41 @@ TEST(GuiApp, ShowsAnErrorInTheSceneFileAndReloadsWhenTheFileChanges) {
   app.wait_for_results();
   EXPECT_TRUE(app.results_ready());
   fs::remove_all(dir);
+}
+
+TEST(GuiApp, DraggingOnAnImageOrbitsTheSharedCameraAndRerunsEveryPane) {
+  HeadlessCanvas canvas(900, 700);
+  GuiOptions options;
+  options.scene = kScenes / "default.json";
+  options.panes = {"zbuffer", "painter"};
+  WorkbenchApp app(options, canvas.gl());
+  app.wait_for_results();
+  canvas.draw(app);
+  const std::shared_ptr<const PaneOutput> before = app.pane(0).output;
+  ImGuiIO& io = ImGui::GetIO();
+  bool on_image = false;
+  for (float y = 40.0f; y < 650.0f && !on_image; y += 8.0f) {  // down the first pane to its image
+    io.MousePos = {120.0f, y};
+    canvas.draw(app);
+    on_image = app.hovered_pixel().first >= 0;
+  }
+  ASSERT_TRUE(on_image);
+  const Camera camera = app.shared_camera();
+  io.MouseDown[0] = true;
+  canvas.draw(app);
+  for (int k = 0; k < 3; ++k) {
+    io.MousePos.x += 30.0f;
+    canvas.draw(app);
+  }
+  io.MouseDown[0] = false;
+  canvas.draw(app);
+  ASSERT_FALSE(same_camera(camera, app.shared_camera()));
+  EXPECT_NEAR(glm::length(app.shared_camera().eye - app.shared_camera().target),
+              glm::length(camera.eye - camera.target), 1e-9);
+  app.wait_for_results();
+  ASSERT_TRUE(app.pane(0).output && app.pane(1).output);
+  EXPECT_NE(app.pane(0).output->identity, before->identity) << "the view turned";
+  EXPECT_EQ(app.pane(0).output->identity, app.pane(1).output->identity) << "both panes use the one camera";
 }
 
 TEST(GuiApp, RejectsMoreThanFourPanes) {

@@ -60,6 +60,8 @@ class WorkbenchApp {
   int pane_count() const { return static_cast<int>(panes_.size()); }
   const Pane& pane(int k) const { return panes_[static_cast<std::size_t>(k)]; }
   const std::vector<ScatterPoint>& bench_points() const { return bench_points_; }
+  std::pair<int, int> hovered_pixel() const { return hovered_; }  // (-1, -1): none
+  const Camera& shared_camera() const { return shared_camera_; }
 
  private:
   void load_scene_file(const std::filesystem::path& path);

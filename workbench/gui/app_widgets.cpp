@@ -121,7 +121,11 @@ void WorkbenchApp::draw_pane(int k, float width, float image_height) {
   Pane& pane = panes_[static_cast<std::size_t>(k)];
   draw_pane_controls(pane, k);
   if (!pane.output) {
-    ImGui::TextDisabled("running %s ...", pane.label().c_str());
+    if (scene_) {
+      ImGui::TextDisabled("running %s ...", pane.label().c_str());
+    } else {
+      ImGui::TextDisabled("no scene loaded");
+    }
     return;
   }
   if (!pane.output->failure.empty()) {

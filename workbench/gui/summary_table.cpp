@@ -66,7 +66,7 @@ void draw_summary_table(const std::vector<const PaneOutput*>& panes) {
   ImGui::TableSetupScrollFreeze(1, 1);
   ImGui::TableSetupColumn("measure (best: green)");
   for (std::size_t k = 0; k < panes.size(); ++k) {
-    const std::string title = panes[k] != nullptr ? panes[k]->label : "(running)";
+    const std::string title = panes[k] != nullptr ? panes[k]->label : "-";
     ImGui::TableSetupColumn((title + "##" + std::to_string(k)).c_str());
   }
   ImGui::TableHeadersRow();
