@@ -59,6 +59,8 @@ TEST(GuiPaneSpec, ParsesFamilyAlgorithmAndOptionsAndFillsDefaults) {
   EXPECT_THROW(parse_pane_spec("texture-x/zbuffer"), UsageError);
   EXPECT_THROW(parse_pane_spec("zbuffer:depth-format=fixed3"), UsageError);
   EXPECT_THROW(parse_pane_spec("zbuffer:depth-format"), UsageError);
+  EXPECT_EQ(short_label("zbuffer:depth-format=fixed16:cull=back"), "zbuffer fixed16 back");
+  EXPECT_EQ(short_label("painter"), "painter");
 }
 
 TEST(GuiVisibilityFamily, OffersEveryRegisteredAlgorithmWithItsOptions) {

@@ -23,7 +23,10 @@ constexpr float kSceneComboWidth = 220.0f;
 constexpr float kFamilyComboWidth = 90.0f;
 constexpr float kMinCountersHeight = 90.0f;
 constexpr float kMinFieldWidth = 40.0f;
+constexpr float kControlRows = 6.0f;  // heading, algorithm, two rows of options, views, layer
+constexpr float kCounterNameWeight = 1.5f;  // names are longer than values
 const int kMaxImageSide = SceneLimits{}.max_image_side;
+const ImVec4 kPaneHeading{1.0f, 0.85f, 0.4f, 1.0f};
 constexpr ImU32 kProbeMark = IM_COL32(255, 255, 255, 255);
 
 bool combo(const char* label, const std::vector<std::string>& items, std::string& value,
@@ -119,7 +122,10 @@ void WorkbenchApp::draw_toolbar() {
 
 void WorkbenchApp::draw_pane(int k, float width, float image_height) {
   Pane& pane = panes_[static_cast<std::size_t>(k)];
-  draw_pane_controls(pane, k);
+  // Controls in a box of one height, so the images of all panes start on one line.
+  const float controls_height = kControlRows * ImGui::GetFrameHeightWithSpacing();
+  if (ImGui::BeginChild("controls", {0.0f, controls_height}, false)) draw_pane_controls(pane, k);
+  ImGui::EndChild();
   if (!pane.output) {
     if (scene_) {
       ImGui::TextDisabled("running %s ...", pane.label().c_str());
@@ -139,6 +145,8 @@ void WorkbenchApp::draw_pane(int k, float width, float image_height) {
 }
 
 void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
+  // The number ties the pane to its column in the summary table.
+  ImGui::TextColored(kPaneHeading, "%d: %s", k + 1, pane.label().c_str());
   ImGui::SetNextItemWidth(kFamilyComboWidth);
   std::vector<std::string> family_names;
   for (const PaneFamily* f : pane_families()) family_names.push_back(f->name());
@@ -355,6 +363,8 @@ void WorkbenchApp::draw_pane_details(Pane& pane) {
   const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersOuter;
   const float height = std::max(ImGui::GetContentRegionAvail().y, kMinCountersHeight);
   if (ImGui::BeginTable("counters", 2, flags, {0.0f, height})) {
+    ImGui::TableSetupColumn("counter", ImGuiTableColumnFlags_WidthStretch, kCounterNameWeight);
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.0f);
     const auto row = [](const std::string& name, const std::string& value) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
@@ -376,7 +386,7 @@ void WorkbenchApp::draw_bottom() {
   for (const Pane& p : panes_) {
     outputs.push_back(p.output.get());
     if (p.output && p.output->failure.empty()) {
-      points.push_back({p.output->label, scene_path_.filename().string(), p.output->time.median_ms,
+      points.push_back({short_label(p.output->label), scene_path_.filename().string(), p.output->time.median_ms,
                         p.output->fraction_differing, false});
     }
   }

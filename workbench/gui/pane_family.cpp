@@ -83,4 +83,17 @@ std::string pane_label(const std::string& algorithm, const OptionValues& options
   return label;
 }
 
+std::string short_label(const std::string& label) {
+  std::string out;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t colon = label.find(':', start);
+    const std::string part = label.substr(start, colon - start);
+    const std::size_t eq = part.find('=');
+    out += (out.empty() ? "" : " ") + (eq == std::string::npos ? part : part.substr(eq + 1));
+    if (colon == std::string::npos) return out;
+    start = colon + 1;
+  }
+}
+
 }  // namespace cgw::gui

@@ -115,5 +115,7 @@ struct PaneSpec {
 PaneSpec parse_pane_spec(const std::string& text);
 std::string pane_label(const std::string& algorithm, const OptionValues& options,
                        const std::vector<OptionSpec>& specs);
+// For narrow places (table headers, plot points): "zbuffer:depth-format=fixed16" -> "zbuffer fixed16".
+std::string short_label(const std::string& label);
 
 }  // namespace cgw::gui

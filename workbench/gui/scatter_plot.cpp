@@ -114,13 +114,23 @@ void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size) {
       draw->AddLine(to_screen(subset[front[k - 1]]), to_screen(subset[front[k]]), kFrontColor, 2.0f);
     }
   }
-  std::size_t labels = 0;
-  for (const ScatterPoint& p : points) {
-    const ImVec2 at = to_screen(p);
-    draw->AddCircleFilled(at, p.from_bench ? 3.0f : 5.0f, p.from_bench ? kBenchColor : kPaneColor);
-    if (!p.from_bench || labels < kMaxLabels) {
-      draw->AddText({at.x + 6.0f, at.y - 7.0f}, p.from_bench ? kBenchColor : kPaneColor, p.label.c_str());
-      labels += p.from_bench;
+  // Panes first, so their labels win over the bench's; a label that would overlap one already
+  // drawn is left to the tooltip.
+  std::vector<ImVec4> taken;
+  for (const bool bench : {false, true}) {
+    for (const ScatterPoint& p : points) {
+      if (p.from_bench != bench) continue;
+      const ImVec2 at = to_screen(p);
+      const ImU32 color = bench ? kBenchColor : kPaneColor;
+      draw->AddCircleFilled(at, bench ? 3.0f : 5.0f, color);
+      const ImVec2 text_size = ImGui::CalcTextSize(p.label.c_str());
+      const ImVec4 box{at.x + 6.0f, at.y - 7.0f, at.x + 6.0f + text_size.x, at.y - 7.0f + text_size.y};
+      const bool overlaps = std::any_of(taken.begin(), taken.end(), [&](const ImVec4& t) {
+        return box.x < t.z && t.x < box.z && box.y < t.w && t.y < box.w;
+      });
+      if (overlaps || taken.size() >= kMaxLabels) continue;
+      taken.push_back(box);
+      draw->AddText({box.x, box.y}, color, p.label.c_str());
     }
   }
   if (ImGui::IsItemHovered()) {

@@ -61,12 +61,12 @@ void draw_summary_table(const std::vector<const PaneOutput*>& panes) {
   const std::vector<SummaryRow> rows = summary_rows(panes);
   const int columns = static_cast<int>(panes.size()) + 1;
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
-                                ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
+                                ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("summary", columns, flags)) return;
   ImGui::TableSetupScrollFreeze(1, 1);
   ImGui::TableSetupColumn("measure (best: green)");
   for (std::size_t k = 0; k < panes.size(); ++k) {
-    const std::string title = panes[k] != nullptr ? panes[k]->label : "-";
+    const std::string title = std::to_string(k + 1) + ": " + (panes[k] != nullptr ? short_label(panes[k]->label) : "-");
     ImGui::TableSetupColumn((title + "##" + std::to_string(k)).c_str());
   }
   ImGui::TableHeadersRow();
