@@ -71,6 +71,7 @@ void WorkbenchApp::add_pane(const PaneSpec& spec) {
   pane.algorithm = spec.algorithm;
   pane.options = spec.options;
   pane.view = options_.view;
+  pane.layer = options_.layer;
   pane.diff_with = -1;
   pane.show_trace = options_.trace_step.has_value();
   pane.camera = shared_camera_;

@@ -31,8 +31,9 @@ struct GuiOptions {
   std::vector<std::string> panes;    // pane specs (parse_pane_spec); empty: two default panes
   std::optional<std::pair<int, int>> image_size;  // overrides the scene's
   ViewMode view = ViewMode::image;
+  std::string layer;                 // heat view: the per-pixel counter (empty: each pane's first)
   std::filesystem::path bench_json;  // shown in the scatter plot
-  int repeat = 1;
+  int repeat = 3;  // timed runs per pane: the median hides the first run's cold caches
   std::optional<std::size_t> trace_step;  // replay every pane's trace, at this step
   std::optional<std::pair<int, int>> probe;  // a pixel to describe, as if hovered
 };

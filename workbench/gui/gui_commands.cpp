@@ -37,8 +37,9 @@ gui::GuiOptions gui_options(const Args& args) {
     if (!mode) throw UsageError("--view " + *view + ": expected image, heat, error or diff");
     o.view = *mode;
   }
+  if (auto layer = args.get("layer")) o.layer = *layer;
   if (auto bench = args.get("bench")) o.bench_json = *bench;
-  o.repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
+  o.repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
   if (args.has("trace-step")) o.trace_step = static_cast<std::size_t>(args.get_int("trace-step", 0, 0, kMaxTraceStep));
   if (args.has("probe")) o.probe = parse_size(args.require("probe"));  // "XxY", as sizes are written
   return o;
@@ -51,8 +52,9 @@ std::vector<FlagSpec> shared_flags() {
                             "e.g. zbuffer,zbuffer:depth-format=fixed16,painter (default: the first two)"},
           {"image-size", "WxH", "the algorithms' image size, overriding the scene's"},
           {"view", "MODE", "every pane's view: image (default), heat, error or diff"},
+          {"layer", "NAME", "heat view: the per-pixel counter, e.g. 'subdivision level' (default: each pane's first)"},
           {"bench", "FILE", "a bench.json of `workbench bench`, shown in the speed/error plot"},
-          {"repeat", "N", "timed runs per pane (default 1)"},
+          repeat_flag(kDefaultRepeat),
           {"trace-step", "K", "replay every pane's trace, showing step K"},
           {"probe", "XxY", "describe this pixel in every pane, as if hovered"}};
 }

@@ -124,7 +124,9 @@ void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size) {
       const ImU32 color = bench ? kBenchColor : kPaneColor;
       draw->AddCircleFilled(at, bench ? 3.0f : 5.0f, color);
       const ImVec2 text_size = ImGui::CalcTextSize(p.label.c_str());
-      const ImVec4 box{at.x + 6.0f, at.y - 7.0f, at.x + 6.0f + text_size.x, at.y - 7.0f + text_size.y};
+      // Right of the point, or left of it where the frame would cut the label.
+      const float left = at.x + 6.0f + text_size.x > b.x ? at.x - 6.0f - text_size.x : at.x + 6.0f;
+      const ImVec4 box{left, at.y - 7.0f, left + text_size.x, at.y - 7.0f + text_size.y};
       const bool overlaps = std::any_of(taken.begin(), taken.end(), [&](const ImVec4& t) {
         return box.x < t.z && t.x < box.z && box.y < t.w && t.y < box.w;
       });

@@ -16,10 +16,17 @@ std::uint8_t dim(std::uint8_t v) { return static_cast<std::uint8_t>(v / kDimDivi
 
 View heat_view(const PaneOutput& out, const ViewRequest& request) {
   const PixelLayer* layer = find_layer(out, request.layer);
-  if (layer == nullptr) return {Image8(out.width, out.height), "no per-pixel counter '" + request.layer + "'", 0};
-  const std::uint32_t max = request.heat_max != 0 ? request.heat_max : layer_max(out, layer->name);
+  std::string note;
+  if (layer == nullptr) {  // this algorithm lacks the counter asked for: show its first one
+    layer = find_layer(out, "");
+    note = "(no " + request.layer + " here) ";
+  }
+  if (layer == nullptr) return {Image8(out.width, out.height), "no per-pixel counters", 0};
+  const std::uint32_t max = layer == find_layer(out, request.layer) && request.heat_max != 0
+                                ? request.heat_max
+                                : layer_max(out, layer->name);
   return {heat_map(layer->values, out.width, out.height, max),
-          layer->name + ": black 0, white " + std::to_string(std::max(max, 1u)), 0};
+          note + layer->name + ": black 0, white " + std::to_string(std::max(max, 1u)), 0};
 }
 
 View error_view(const PaneOutput& out, const ViewRequest& request) {
