@@ -70,6 +70,15 @@ std::set<std::uint32_t> polygon_colours(const fs::path& scene_file) {
   return packed(colours);
 }
 
+// A 1000x700 picture of two panes: each half holds many pixels of the scene's polygon colours.
+void expect_two_panes(const Image8& image, const fs::path& scene) {
+  ASSERT_EQ(image.width, 1000);
+  ASSERT_EQ(image.height, 700);
+  const std::set<std::uint32_t> colours = polygon_colours(scene);
+  EXPECT_GT(count_colours(image, 0, 500, colours), kMinPanePixels) << "left pane";
+  EXPECT_GT(count_colours(image, 500, 1000, colours), kMinPanePixels) << "right pane";
+}
+
 class Screenshot : public ::testing::Test {
  protected:
   fs::path dir = fs::temp_directory_path() / ("cgw_screenshot_" + std::to_string(::getpid()));
@@ -85,11 +94,7 @@ TEST_F(Screenshot, DrawsEachPanesImageInItsOwnColumn) {
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("ms per frame headless"), std::string::npos) << o.output;
   const Image8 image = read_png(out);
-  ASSERT_EQ(image.width, 1000);
-  ASSERT_EQ(image.height, 700);
-  const std::set<std::uint32_t> colours = polygon_colours(scene);
-  EXPECT_GT(count_colours(image, 0, 500, colours), kMinPanePixels) << "left pane (zbuffer)";
-  EXPECT_GT(count_colours(image, 500, 1000, colours), kMinPanePixels) << "right pane (painter)";
+  expect_two_panes(image, scene);
   std::set<std::uint32_t> distinct;
   for (const Rgb8& p : image.pixels) distinct.insert(std::uint32_t(p.r) << 16 | std::uint32_t(p.g) << 8 | p.b);
   EXPECT_GT(distinct.size(), 40u) << "not blank: text, widgets, images";
@@ -142,12 +147,7 @@ TEST_F(Screenshot, GuiWindowUnderXvfbDrawsThePanesAndQuits) {
                               " --frames 5 --capture '" + out.string() + "'");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("drew 5 frames"), std::string::npos) << o.output;
-  const Image8 image = read_png(out);
-  ASSERT_EQ(image.width, 1000);
-  ASSERT_EQ(image.height, 700);
-  const std::set<std::uint32_t> colours = polygon_colours(scene);
-  EXPECT_GT(count_colours(image, 0, 500, colours), kMinPanePixels) << "left pane (zbuffer)";
-  EXPECT_GT(count_colours(image, 500, 1000, colours), kMinPanePixels) << "right pane (warnock)";
+  expect_two_panes(read_png(out), scene);
 }
 
 }  // namespace

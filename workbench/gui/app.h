@@ -83,6 +83,8 @@ class WorkbenchApp {
   void draw_bottom();
   void update_texture(Pane& pane, int k);
   void move_camera(Pane& pane, float image_height);
+  // The pane a diff view compares with: the one chosen, else the next; -1 with one pane only.
+  int diff_partner(const Pane& pane, int k) const;
   Camera& camera_of(Pane& pane) { return cameras_linked_ ? shared_camera_ : pane.camera; }
 
   const GlFunctions& gl_;

@@ -232,14 +232,18 @@ void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
     if (combo("##layer", layers, layer)) pane.layer = layer;
   }
   if (pane.view == ViewMode::diff) {
-    std::vector<std::string> others;
-    for (int j = 0; j < pane_count(); ++j) {
-      if (j != k) others.push_back(std::to_string(j + 1) + ": " + panes_[std::size_t(j)].label());
+    const int other = diff_partner(pane, k);
+    if (other < 0) {
+      ImGui::TextDisabled("a diff needs a second pane");
+    } else {
+      std::vector<std::string> others;
+      for (int j = 0; j < pane_count(); ++j) {
+        if (j != k) others.push_back(std::to_string(j + 1) + ": " + panes_[std::size_t(j)].label());
+      }
+      std::string chosen = std::to_string(other + 1) + ": " + panes_[std::size_t(other)].label();
+      ImGui::SetNextItemWidth(-FLT_MIN);
+      if (combo("##diff", others, chosen)) pane.diff_with = std::stoi(chosen) - 1;
     }
-    const int other = pane.diff_with >= 0 && pane.diff_with != k ? pane.diff_with : (k + 1) % pane_count();
-    std::string chosen = std::to_string(other + 1) + ": " + panes_[std::size_t(other)].label();
-    ImGui::SetNextItemWidth(-FLT_MIN);
-    if (combo("##diff", others, chosen)) pane.diff_with = std::stoi(chosen) - 1;
   }
 }
 
@@ -253,10 +257,7 @@ void WorkbenchApp::update_texture(Pane& pane, int k) {
     request.heat_max = std::max(request.heat_max, layer_max(*p.output, pane.layer));
     request.error_max = std::max(request.error_max, error_max(*p.output));
   }
-  if (pane.view == ViewMode::diff && pane_count() > 1) {
-    const int other = pane.diff_with >= 0 && pane.diff_with != k && pane.diff_with < pane_count()
-                          ? pane.diff_with
-                          : (k + 1) % pane_count();
+  if (const int other = diff_partner(pane, k); pane.view == ViewMode::diff && other >= 0) {
     request.other = panes_[std::size_t(other)].output.get();
   }
   const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(pane.output.get())) + "|" +
@@ -267,6 +268,12 @@ void WorkbenchApp::update_texture(Pane& pane, int k) {
   pane.view_shown = make_view(*pane.output, request);
   pane.texture->upload(pane.view_shown.image);
   pane.texture_key = key;
+}
+
+int WorkbenchApp::diff_partner(const Pane& pane, int k) const {
+  if (pane_count() < 2) return -1;
+  if (pane.diff_with >= 0 && pane.diff_with != k && pane.diff_with < pane_count()) return pane.diff_with;
+  return (k + 1) % pane_count();
 }
 
 void WorkbenchApp::move_camera(Pane& pane, float image_height) {

@@ -1,5 +1,6 @@
 #include "gui/window.h"
 
+#include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <stdexcept>
@@ -86,6 +87,7 @@ int run_window(const GuiOptions& options, const WindowOptions& window_options) {
   WorkbenchApp app(options, gl);
 
   const auto start = std::chrono::steady_clock::now();
+  auto first_with_results = start;
   int frames_with_results = 0;
   while (glfwWindowShouldClose(window.get()) == GLFW_FALSE) {
     glfwWaitEventsTimeout(window_options.frames > 0 ? 0.0 : kIdleWaitSeconds);
@@ -99,7 +101,7 @@ int run_window(const GuiOptions& options, const WindowOptions& window_options) {
     begin_gl_frame(gl, width, height, kClearColor[0], kClearColor[1], kClearColor[2]);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (window_options.frames > 0) {
-      if (app.results_ready()) ++frames_with_results;
+      if (app.results_ready() && frames_with_results++ == 0) first_with_results = std::chrono::steady_clock::now();
       const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const bool timed_out = waited > window_options.max_wait_seconds;
       if (frames_with_results >= window_options.frames || timed_out) {
@@ -108,7 +110,10 @@ int run_window(const GuiOptions& options, const WindowOptions& window_options) {
           std::cerr << "error: the panes' results did not arrive within " << window_options.max_wait_seconds << " s\n";
           return 1;
         }
-        std::cout << "drew " << frames_with_results << " frames with results at " << width << "x" << height
+        // From the first frame with results to the last: frames drawn, swaps included.
+        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - first_with_results).count();
+        std::cout << "drew " << frames_with_results << " frames with results at " << width << "x" << height << ", "
+                  << ms / std::max(frames_with_results - 1, 1) << " ms per frame"
                   << (window_options.capture.empty() ? "" : ", wrote " + window_options.capture.string()) << "\n";
         return 0;
       }
