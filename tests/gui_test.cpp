@@ -319,6 +319,20 @@ TEST(GuiBackgroundRunner, CancelStopsBeforeTheNextJob) {
   EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(500)) << "20 jobs take 1 s";
 }
 
+TEST(GuiBackgroundRunner, CancellingAQueuedBatchLeavesTheRunnerIdle) {
+  const SlowFamily family;
+  BackgroundRunner runner;
+  for (int attempt = 0; attempt < 20; ++attempt) {  // sometimes before the worker picks it up
+    runner.start({{0, &family, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"}});
+    runner.cancel();
+    const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
+    while (runner.status().busy && std::chrono::steady_clock::now() < deadline) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    }
+    ASSERT_FALSE(runner.status().busy) << "attempt " << attempt;
+  }
+}
+
 void write_text(const fs::path& path, const std::string& text) { std::ofstream(path) << text; }
 
 TEST(GuiApp, ShowsAnErrorInTheSceneFileAndReloadsWhenTheFileChanges) {

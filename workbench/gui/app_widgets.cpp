@@ -23,6 +23,7 @@ constexpr float kSceneComboWidth = 220.0f;
 constexpr float kFamilyComboWidth = 90.0f;
 constexpr float kMinCountersHeight = 90.0f;
 constexpr float kMinFieldWidth = 40.0f;
+constexpr float kMinScale = 0.05f;  // a very narrow pane still has an image to hover
 constexpr float kControlRows = 6.0f;  // heading, algorithm, two rows of options, views, layer
 constexpr float kCounterNameWeight = 1.5f;  // names are longer than values
 const int kMaxImageSide = SceneLimits{}.max_image_side;
@@ -300,7 +301,7 @@ void WorkbenchApp::move_camera(Pane& pane, float image_height) {
 void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_height) {
   const PaneOutput& out = *pane.output;
   update_texture(pane, k);
-  const float scale = std::min(width / float(out.width), image_height / float(out.height));
+  const float scale = std::max(std::min(width / float(out.width), image_height / float(out.height)), kMinScale);
   const ImVec2 size{float(out.width) * scale, float(out.height) * scale};
   ImGui::InvisibleButton("image", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   const ImVec2 origin = ImGui::GetItemRectMin();

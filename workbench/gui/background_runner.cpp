@@ -36,6 +36,10 @@ void BackgroundRunner::cancel() {
   pending_.clear();
   has_pending_ = false;
   cancel_ = true;
+  if (!running_batch_) {  // a batch queued but not picked up: nobody else would end it
+    status_ = {};
+    idle_.notify_all();
+  }
 }
 
 RunnerStatus BackgroundRunner::status() const {
@@ -64,6 +68,7 @@ void BackgroundRunner::work() {
     cancel_ = false;
     const std::uint64_t batch = ++batch_;
     status_ = {true, 0, jobs.size(), ""};
+    running_batch_ = true;
     for (PaneJob& job : jobs) {
       if (cancel_) break;
       status_.running = job.label;
@@ -80,6 +85,7 @@ void BackgroundRunner::work() {
       ++status_.done;
     }
     status_.running.clear();
+    running_batch_ = false;
     if (!has_pending_) {
       status_.busy = false;
       idle_.notify_all();

@@ -58,6 +58,7 @@ class BackgroundRunner {
   std::vector<PaneJob> pending_;
   bool has_pending_ = false;
   bool quit_ = false;
+  bool running_batch_ = false;  // the worker is inside a batch (it resets busy when done)
   std::atomic<bool> cancel_{false};
   std::uint64_t batch_ = 0;  // of the batch being run
   RunnerStatus status_;

@@ -90,7 +90,11 @@ int run_window(const GuiOptions& options, const WindowOptions& window_options) {
   auto first_with_results = start;
   int frames_with_results = 0;
   while (glfwWindowShouldClose(window.get()) == GLFW_FALSE) {
-    glfwWaitEventsTimeout(window_options.frames > 0 ? 0.0 : kIdleWaitSeconds);
+    if (window_options.frames > 0) {
+      glfwPollEvents();  // scripted: as fast as it draws
+    } else {
+      glfwWaitEventsTimeout(kIdleWaitSeconds);
+    }
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
