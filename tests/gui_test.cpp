@@ -287,12 +287,12 @@ class SlowFamily final : public PaneFamily {
   }
 };
 
-TEST(GuiBackgroundRunner, ANewBatchReplacesTheRunningOne) {
+TEST(GuiBackgroundRunner, ANewBatchReplacesTheRunningOneAfterItsCurrentJob) {
   const SlowFamily family;
   BackgroundRunner runner;
   const auto batch = [&](const std::string& tag) {
     std::vector<PaneJob> jobs;
-    for (int k = 0; k < 4; ++k) jobs.push_back({k, &family, Scene{}, {tag, {}, 0, 1, false, 0}, tag});
+    for (int k = 0; k < 4; ++k) jobs.push_back({k, 0, &family, Scene{}, {tag, {}, 0, 1, false, 0}, tag});
     return jobs;
   };
   runner.start(batch("old"));
@@ -301,8 +301,12 @@ TEST(GuiBackgroundRunner, ANewBatchReplacesTheRunningOne) {
   runner.start(batch("new"));
   runner.wait_idle();
   const std::vector<PaneResult> results = runner.take_finished();
-  ASSERT_EQ(results.size(), 4u);
-  for (const PaneResult& r : results) EXPECT_EQ(r.output->label, "new");
+  // The old batch's job that was running (if the worker had picked it up) is delivered first;
+  // the rest of that batch is skipped.
+  ASSERT_GE(results.size(), 4u);
+  ASSERT_LE(results.size(), 5u);
+  const std::size_t old = results.size() - 4;
+  for (std::size_t k = 0; k < results.size(); ++k) EXPECT_EQ(results[k].output->label, k < old ? "old" : "new");
   EXPECT_FALSE(runner.status().busy);
 }
 
@@ -310,7 +314,7 @@ TEST(GuiBackgroundRunner, CancelStopsBeforeTheNextJob) {
   const SlowFamily family;
   BackgroundRunner runner;
   std::vector<PaneJob> jobs;
-  for (int k = 0; k < 20; ++k) jobs.push_back({k, &family, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"});
+  for (int k = 0; k < 20; ++k) jobs.push_back({k, 0, &family, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"});
   const auto start = std::chrono::steady_clock::now();
   runner.start(std::move(jobs));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -323,7 +327,7 @@ TEST(GuiBackgroundRunner, CancellingAQueuedBatchLeavesTheRunnerIdle) {
   const SlowFamily family;
   BackgroundRunner runner;
   for (int attempt = 0; attempt < 20; ++attempt) {  // sometimes before the worker picks it up
-    runner.start({{0, &family, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"}});
+    runner.start({{0, 0, &family, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"}});
     runner.cancel();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (runner.status().busy && std::chrono::steady_clock::now() < deadline) {

@@ -63,7 +63,7 @@ WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
   bench_path_text_ = options.bench_json.string();
 }
 
-WorkbenchApp::~WorkbenchApp() { runner_.cancel(); }
+WorkbenchApp::~WorkbenchApp() { runner_.cancel(); }  // the worker ends after its current job
 
 void WorkbenchApp::add_pane(const PaneSpec& spec) {
   Pane pane;
@@ -143,11 +143,11 @@ void WorkbenchApp::launch_runs() {
   std::vector<PaneJob> jobs;
   for (std::size_t k = 0; k < panes_.size(); ++k) {
     Pane& p = panes_[k];
-    if (!p.needs_run && p.output) continue;
+    if (!p.needs_run && p.waiting_for == 0 && p.output) continue;
     PaneRequest request{p.algorithm, p.options, version_for(p), repeat_, true, PaneRequest{}.trace_limit};
-    jobs.push_back({static_cast<int>(k), p.family, scene_for(p), std::move(request), p.label()});
+    p.waiting_for = next_ticket_++;
     p.needs_run = false;
-    p.output.reset();
+    jobs.push_back({static_cast<int>(k), p.waiting_for, p.family, scene_for(p), std::move(request), p.label()});
   }
   runner_.start(std::move(jobs));
 }
@@ -156,16 +156,28 @@ void WorkbenchApp::collect_results() {
   for (PaneResult& r : runner_.take_finished()) {
     if (r.pane < 0 || r.pane >= pane_count()) continue;
     Pane& p = panes_[static_cast<std::size_t>(r.pane)];
+    if (r.ticket <= p.shown) continue;  // older than what the pane shows
+    p.shown = r.ticket;
+    if (r.ticket == p.waiting_for) p.waiting_for = 0;
     p.output = std::move(r.output);
     p.player.reset(p.output->trace_steps());
     if (options_.trace_step) p.player.set_step(*options_.trace_step);
   }
 }
 
+void WorkbenchApp::cancel_runs() {
+  runner_.cancel();
+  for (Pane& p : panes_) {
+    p.waiting_for = 0;
+    if (!p.output) p.output = failed_output(p.label(), "cancelled; change anything to run again");
+  }
+}
+
 bool WorkbenchApp::results_ready() const {
   if (!scene_) return true;  // nothing to run: what is shown is the error
   if (runner_.status().busy) return false;
-  return std::all_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.output && !p.needs_run; });
+  return std::all_of(panes_.begin(), panes_.end(),
+                     [](const Pane& p) { return p.output && !p.needs_run && p.waiting_for == 0; });
 }
 
 void WorkbenchApp::wait_for_results() {

@@ -69,6 +69,7 @@ class WorkbenchApp {
   void poll_scene_file();
   void collect_results();
   void launch_runs();
+  void cancel_runs();
   void mark_all_panes();
   Scene scene_for(const Pane& pane) const;
   std::uint64_t version_for(const Pane& pane) const;
@@ -103,6 +104,7 @@ class WorkbenchApp {
   bool cameras_linked_ = true;
   std::uint64_t next_version_ = 1;
   std::uint64_t shared_version_ = 0;
+  std::uint64_t next_ticket_ = 1;
 
   std::vector<Pane> panes_;
   std::pair<int, int> hovered_{-1, -1};       // image pixel under the mouse, last frame

@@ -112,12 +112,7 @@ void WorkbenchApp::draw_toolbar() {
                              std::to_string(status.total) + ")";
     ImGui::ProgressBar(fraction, {180.0f, 0.0f}, text.c_str());
     ImGui::SameLine();
-    if (ImGui::Button("cancel")) {
-      runner_.cancel();
-      for (Pane& p : panes_) {
-        if (!p.output) p.output = failed_output(p.label(), "cancelled; change anything to run again");
-      }
-    }
+    if (ImGui::Button("cancel")) cancel_runs();
   }
 }
 
@@ -148,6 +143,10 @@ void WorkbenchApp::draw_pane(int k, float width, float image_height) {
 void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
   // The number ties the pane to its column in the summary table.
   ImGui::TextColored(kPaneHeading, "%d: %s", k + 1, pane.label().c_str());
+  if (pane.waiting_for != 0 && pane.output) {
+    ImGui::SameLine();
+    ImGui::TextDisabled("(updating)");
+  }
   ImGui::SetNextItemWidth(kFamilyComboWidth);
   std::vector<std::string> family_names;
   for (const PaneFamily* f : pane_families()) family_names.push_back(f->name());

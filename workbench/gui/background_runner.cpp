@@ -23,7 +23,6 @@ void BackgroundRunner::start(std::vector<PaneJob> jobs) {
     pending_ = std::move(jobs);
     has_pending_ = true;
     cancel_ = true;  // the running batch stops after its current job
-    finished_.clear();
     status_.busy = true;
     status_.done = 0;
     status_.total = pending_.size();
@@ -66,7 +65,6 @@ void BackgroundRunner::work() {
     pending_.clear();
     has_pending_ = false;
     cancel_ = false;
-    const std::uint64_t batch = ++batch_;
     status_ = {true, 0, jobs.size(), ""};
     running_batch_ = true;
     for (PaneJob& job : jobs) {
@@ -80,9 +78,9 @@ void BackgroundRunner::work() {
         output = failed_output(job.label, e.what());
       }
       lock.lock();
-      if (batch != batch_ || cancel_) break;
-      if (output) finished_.push_back({job.pane, std::move(output)});
+      if (output) finished_.push_back({job.pane, job.ticket, std::move(output)});
       ++status_.done;
+      if (cancel_) break;
     }
     status_.running.clear();
     running_batch_ = false;

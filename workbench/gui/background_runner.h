@@ -1,6 +1,7 @@
 // Runs the panes' algorithms off the UI thread, one pane after another, so the window keeps
-// drawing. A new batch cancels the one running: its remaining panes are skipped and its results
-// dropped, but an algorithm already running finishes first (they have no cancellation points).
+// drawing. A new batch replaces the one running: that one stops after its current job (the
+// algorithms have no cancellation points) and the rest of it is skipped. The current job's result
+// is still delivered: it is newer than what its pane shows, so a pane follows a camera drag.
 #pragma once
 
 #include <atomic>
@@ -17,6 +18,7 @@ namespace cgw::gui {
 
 struct PaneJob {
   int pane = 0;
+  std::uint64_t ticket = 0;  // handed back with the result
   const PaneFamily* family = nullptr;
   Scene scene;
   PaneRequest request;
@@ -25,6 +27,7 @@ struct PaneJob {
 
 struct PaneResult {
   int pane = 0;
+  std::uint64_t ticket = 0;
   std::shared_ptr<const PaneOutput> output;
 };
 
@@ -44,7 +47,7 @@ class BackgroundRunner {
   void start(std::vector<PaneJob> jobs);
   void cancel();
   RunnerStatus status() const;
-  // Results finished since the last call, of the latest batch only.
+  // Results finished since the last call, in the order they finished.
   std::vector<PaneResult> take_finished();
   // Blocks until no batch is queued or running.
   void wait_idle();
@@ -60,7 +63,6 @@ class BackgroundRunner {
   bool quit_ = false;
   bool running_batch_ = false;  // the worker is inside a batch (it resets busy when done)
   std::atomic<bool> cancel_{false};
-  std::uint64_t batch_ = 0;  // of the batch being run
   RunnerStatus status_;
   std::vector<PaneResult> finished_;
   std::thread thread_;

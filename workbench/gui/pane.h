@@ -24,7 +24,9 @@ struct Pane {
   Camera camera;
   std::uint64_t camera_version = 0;  // of the own camera, when unlinked
   bool needs_run = true;
-  std::shared_ptr<const PaneOutput> output;
+  std::uint64_t waiting_for = 0;  // ticket of the run whose result the pane waits for; 0: none
+  std::uint64_t shown = 0;        // ticket of the run it shows
+  std::shared_ptr<const PaneOutput> output;  // kept while a newer run is on its way
 
   bool show_trace = false;
   TracePlayer player;
