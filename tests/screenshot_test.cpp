@@ -150,4 +150,17 @@ TEST_F(Screenshot, GuiWindowUnderXvfbDrawsThePanesAndQuits) {
   expect_two_panes(read_png(out), scene);
 }
 
+TEST_F(Screenshot, GuiWithoutADisplayExitsOneAndSaysWhy) {
+  const Outcome o = run_shell("env -u DISPLAY -u WAYLAND_DISPLAY '" + kWorkbench + "' gui --frames 1");
+  EXPECT_EQ(o.exit_code, 1) << o.output;
+  EXPECT_NE(o.output.find("DISPLAY"), std::string::npos) << o.output;
+}
+
+TEST_F(Screenshot, BareWorkbenchWithADisplayOpensTheWindow) {
+  if (run_shell("command -v xvfb-run").exit_code != 0) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  // Still running when the timeout ends it (124), instead of printing its usage (exit 2).
+  const Outcome o = run_shell("cd '" + kScenes.parent_path().string() + "' && xvfb-run -a timeout 5 '" + kWorkbench + "'");
+  EXPECT_EQ(o.exit_code, 124) << o.output;
+}
+
 }  // namespace

@@ -38,7 +38,9 @@ struct PaneRequest {
   std::uint64_t scene_version = 0;
   int repeat = 1;             // timed runs; the time shown is their median
   bool record_trace = true;   // one more, untimed run records the steps
-  std::size_t trace_limit = 200'000;
+  // Steps kept. A step is a small JSON object (some 300 bytes), so this bounds a pane's trace to
+  // a few tens of MB; it is `workbench render --trace`'s default too.
+  std::size_t trace_limit = 100'000;
 };
 
 // A per-pixel counter as an image of counts (shown as a heat map).
