@@ -142,8 +142,12 @@ TEST_F(Screenshot, GuiWindowUnderXvfbDrawsThePanesAndQuits) {
   if (run_shell("command -v xvfb-run").exit_code != 0) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
   const fs::path out = dir / "window.png";
   const fs::path scene = kScenes / "default.json";
-  const Outcome o = run_shell("timeout 120 xvfb-run -a -s '-screen 0 1280x1024x24' '" + kWorkbench +
-                              "' gui --scene '" + scene.string() + "' --panes zbuffer,warnock --size 1000x700" +
+  // Under AddressSanitizer, leak checking is off for this one process: Mesa's GLX driver keeps
+  // allocations that glfwTerminate's dlclose leaves without symbols, so tests/lsan.supp cannot name
+  // them (with dlclose disabled they are all suppressed as Mesa's). The same frame code is
+  // leak-checked headless by the other tests.
+  const Outcome o = run_shell("ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" timeout 120 xvfb-run -a -s '-screen 0 1280x1024x24' '" +
+                              kWorkbench + "' gui --scene '" + scene.string() + "' --panes zbuffer,warnock --size 1000x700" +
                               " --frames 5 --capture '" + out.string() + "'");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("drew 5 frames"), std::string::npos) << o.output;
