@@ -408,6 +408,23 @@ TEST(GuiApp, DraggingOnAnImageOrbitsTheSharedCameraAndRerunsEveryPane) {
   EXPECT_EQ(app.pane(0).output->identity, app.pane(1).output->identity) << "both panes use the one camera";
 }
 
+TEST(GuiApp, ImageSizeOverridesTheScenesForEveryPane) {
+  HeadlessCanvas canvas(640, 480);
+  GuiOptions options;
+  options.scene = kScenes / "default.json";
+  options.panes = {"zbuffer", "visibility/warnock"};
+  options.image_size = std::pair{64, 48};
+  WorkbenchApp app(options, canvas.gl());
+  app.wait_for_results();
+  for (int k = 0; k < app.pane_count(); ++k) {
+    ASSERT_TRUE(app.pane(k).output);
+    EXPECT_EQ(app.pane(k).output->width, 64);
+    EXPECT_EQ(app.pane(k).output->height, 48);
+    EXPECT_EQ(app.pane(k).output->image.pixels.size(), 64u * 48u);
+  }
+  EXPECT_EQ(app.pane(1).output->label, "warnock");
+}
+
 TEST(GuiApp, RejectsMoreThanFourPanes) {
   HeadlessCanvas canvas(64, 64);
   GuiOptions options;
