@@ -76,7 +76,7 @@ TEST(GuiVisibilityFamily, OffersEveryRegisteredAlgorithmWithItsOptions) {
 
 TEST(GuiVisibilityFamily, PaneShowsWhatRunVisibilityComputes) {
   const Scene scene = load_scene(kScenes / "default.json");
-  const auto out = run_pane("painter", scene, 1001);
+  const auto out = run_pane("painter", scene, new_scene_version());
   const ScreenScene screen = build_screen_scene(scene);
   const VisibilityRun direct = run_visibility(VisibilityRegistry::instance().get("painter"), {}, screen);
   ASSERT_EQ(out->width, scene.image.width);
@@ -98,7 +98,7 @@ TEST(GuiVisibilityFamily, PaneShowsWhatRunVisibilityComputes) {
 
 TEST(GuiVisibilityFamily, ErrorIsNonZeroExactlyWhereTheIdDiffersFromRayCasting) {
   const Scene scene = load_scene(kScenes / "depth_precision_1e4.json");
-  const auto out = run_pane("zbuffer:depth-format=fixed16", scene, 1002, false);
+  const auto out = run_pane("zbuffer:depth-format=fixed16", scene, new_scene_version(), false);
   const ScreenScene screen = build_screen_scene(scene);
   const VisibilityRun reference = run_visibility(VisibilityRegistry::instance().get("raycast"), {}, screen);
   std::uint64_t differing = 0;
@@ -246,7 +246,7 @@ TEST(GuiTracePlayer, AdvancesAtItsSpeedAndPausesOnTheLastStep) {
 
 TEST(GuiTrace, WarnockLevelLayerHoldsEachDecidingWindowsLevel) {
   const Scene scene = load_scene(kScenes / "default.json");
-  const auto out = run_pane("warnock", scene, 1003);
+  const auto out = run_pane("warnock", scene, new_scene_version());
   ASSERT_TRUE(out->trace && !out->trace->truncated());
   const PixelLayer* level = find_layer(*out, "subdivision level");
   ASSERT_NE(level, nullptr);
@@ -262,7 +262,7 @@ TEST(GuiTrace, WarnockLevelLayerHoldsEachDecidingWindowsLevel) {
 
 TEST(GuiTrace, ScanlineStepOfARowIsThatRowsActiveEdgeTable) {
   const Scene scene = load_scene(kScenes / "default.json");
-  const auto out = run_pane("scanline-zbuffer", scene, 1004);
+  const auto out = run_pane("scanline-zbuffer", scene, new_scene_version());
   const int row = scene.image.height / 2;
   const auto step = out->step_for_row(row);
   ASSERT_TRUE(step.has_value());

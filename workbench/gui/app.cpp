@@ -15,6 +15,7 @@ namespace fs = std::filesystem;
 
 constexpr auto kScenePollInterval = std::chrono::milliseconds(500);
 constexpr std::size_t kDefaultPanes = 2;
+constexpr const char* kDefaultSceneName = "default.json";
 constexpr float kPanesShare = 0.66f;  // of the window's height; the rest: summary and plot
 constexpr float kImageShare = 0.45f;  // of the panes' height, at most, for the image
 
@@ -51,9 +52,12 @@ WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
   }
   for (const std::string& s : specs) add_pane(parse_pane_spec(s));
   if (options.probe) hovered_ = *options.probe;
-  const fs::path first = !options.scene.empty()   ? options.scene
-                         : !scene_files_.empty() ? scene_files_.front()
-                                                 : fs::path();
+  // Without --scene: the folder's default.json where there is one, else its first scene.
+  const auto default_scene = std::find(scene_files_.begin(), scene_files_.end(), scenes_dir_ / kDefaultSceneName);
+  const fs::path first = !options.scene.empty()                ? options.scene
+                         : default_scene != scene_files_.end() ? *default_scene
+                         : !scene_files_.empty()              ? scene_files_.front()
+                                                              : fs::path();
   if (first.empty()) {
     scene_error_ = "no scene: give --scene FILE or put *.json files in " + scenes_dir_.string();
   } else {
@@ -89,15 +93,15 @@ void WorkbenchApp::load_scene_file(const fs::path& path) {
     if (!same_file || !scene_ || !same_camera(loaded.camera, home_camera_)) {
       home_camera_ = loaded.camera;
       shared_camera_ = loaded.camera;
-      shared_version_ = next_version_++;
+      shared_version_ = new_scene_version();
       for (Pane& p : panes_) {
         p.camera = loaded.camera;
-        p.camera_version = next_version_++;
+        p.camera_version = new_scene_version();
       }
     }
     scene_ = std::move(loaded);
     scene_error_.clear();
-    shared_version_ = next_version_++;  // the polygons may have changed even if the camera did not
+    shared_version_ = new_scene_version();  // the polygons may have changed even if the camera did not
     mark_all_panes();
   } catch (const std::exception& e) {
     // Shown in the window; the panes keep the last good scene's results.
@@ -117,7 +121,7 @@ void WorkbenchApp::poll_scene_file() {
 void WorkbenchApp::mark_all_panes() {
   for (Pane& p : panes_) {
     p.needs_run = true;
-    p.camera_version = next_version_++;
+    p.camera_version = new_scene_version();
   }
 }
 

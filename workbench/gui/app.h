@@ -26,7 +26,7 @@ namespace cgw::gui {
 inline constexpr int kMaxPanes = 4;
 
 struct GuiOptions {
-  std::filesystem::path scene;       // empty: the first scene of scenes_dir
+  std::filesystem::path scene;       // empty: scenes_dir's default.json, else its first scene
   std::filesystem::path scenes_dir;  // the picker lists its *.json; empty: the scene's folder
   std::vector<std::string> panes;    // pane specs (parse_pane_spec); empty: two default panes
   std::optional<std::pair<int, int>> image_size;  // overrides the scene's
@@ -102,7 +102,6 @@ class WorkbenchApp {
   Camera home_camera_;
   Camera shared_camera_;
   bool cameras_linked_ = true;
-  std::uint64_t next_version_ = 1;
   std::uint64_t shared_version_ = 0;
   std::uint64_t next_ticket_ = 1;
 

@@ -75,7 +75,7 @@ void WorkbenchApp::draw_toolbar() {
     image_size_[0] = size[0];
     image_size_[1] = size[1];
     mark_all_panes();
-    shared_version_ = next_version_++;
+    shared_version_ = new_scene_version();
   }
   ImGui::SameLine();
   ImGui::SetNextItemWidth(80.0f);
@@ -100,7 +100,7 @@ void WorkbenchApp::draw_toolbar() {
   if (ImGui::Button("reset camera")) {
     shared_camera_ = home_camera_;
     for (Pane& p : panes_) p.camera = home_camera_;
-    shared_version_ = next_version_++;
+    shared_version_ = new_scene_version();
     mark_all_panes();
   }
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("on an image: drag to orbit, right-drag to pan, wheel to dolly");
@@ -289,10 +289,10 @@ void WorkbenchApp::move_camera(Pane& pane, float image_height) {
   if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) camera = dolly(camera, io.MouseWheel * kDollyPerWheelStep);
   if (same_camera(before, camera)) return;
   if (cameras_linked_) {
-    shared_version_ = next_version_++;
+    shared_version_ = new_scene_version();
     for (Pane& p : panes_) p.needs_run = true;
   } else {
-    pane.camera_version = next_version_++;
+    pane.camera_version = new_scene_version();
     pane.needs_run = true;
   }
 }

@@ -46,7 +46,7 @@ gui::GuiOptions gui_options(const Args& args) {
 }
 
 std::vector<FlagSpec> shared_flags() {
-  return {{"scene", "FILE", "scene file (default: the first *.json of --scenes)"},
+  return {{"scene", "FILE", "scene file (default: default.json of --scenes, else its first *.json)"},
           {"scenes", "DIR", "folder the scene picker lists (default: the scene's folder)"},
           {"panes", "LIST", "1 to 4 comma-separated panes: [FAMILY/]ALGORITHM[:OPTION=VALUE...], "
                             "e.g. zbuffer,zbuffer:depth-format=fixed16,painter (default: the first two)"},

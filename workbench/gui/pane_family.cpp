@@ -6,6 +6,11 @@
 
 namespace cgw::gui {
 
+std::uint64_t new_scene_version() {
+  static std::atomic<std::uint64_t> next{1};
+  return next++;
+}
+
 std::vector<std::string> PaneOutput::probe(int /*x*/, int /*y*/) const { return {}; }
 
 std::shared_ptr<const PaneOutput> failed_output(const std::string& label, const std::string& message) {

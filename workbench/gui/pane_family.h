@@ -32,6 +32,9 @@ struct AlgorithmEntry {
 
 // One pane's job. `scene_version` changes whenever the scene, its camera or its size changes,
 // so a family may cache what depends only on the scene (its reference) under it.
+// A scene version never handed out before in this process (families are shared by all apps).
+std::uint64_t new_scene_version();
+
 struct PaneRequest {
   std::string algorithm;
   OptionValues options;

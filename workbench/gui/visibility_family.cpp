@@ -63,7 +63,10 @@ class VisibilityFamily final : public PaneFamily {
                                                        const ScreenScene& screen) const {
     {
       const std::lock_guard lock(mutex_);
-      if (const auto it = references_.find(version); it != references_.end()) return it->second;
+      const auto it = references_.find(version);
+      if (it != references_.end() && it->second->width == screen.width() && it->second->height == screen.height()) {
+        return it->second;
+      }
     }
     auto frame = std::make_shared<const VisibilityFrame>(
         run_visibility(VisibilityRegistry::instance().reference(), {}, screen).frame);
