@@ -29,6 +29,8 @@ Command pvs_command();
 Command texture_command();
 // bench --family texture (texture_bench.cpp).
 int run_texture_bench(const Args& args);
+Command gui_command();         // workbench/gui/gui_commands.cpp
+Command screenshot_command();
 
 // Shared by the commands.
 inline constexpr int kExitOk = 0;

@@ -1,0 +1,71 @@
+// Runs the panes' algorithms off the UI thread, one pane after another, so the window keeps
+// drawing. A new batch replaces the one running: that one stops after its current job (the
+// algorithms have no cancellation points) and the rest of it is skipped. The current job's result
+// is still delivered: it is newer than what its pane shows, so a pane follows a camera drag.
+#pragma once
+
+#include <atomic>
+#include <condition_variable>
+#include <memory>
+#include <mutex>
+#include <string>
+#include <thread>
+#include <vector>
+
+#include "gui/pane_family.h"
+
+namespace cgw::gui {
+
+struct PaneJob {
+  int pane = 0;
+  std::uint64_t ticket = 0;  // handed back with the result
+  const PaneFamily* family = nullptr;
+  Scene scene;
+  PaneRequest request;
+  std::string label;  // for the progress line
+};
+
+struct PaneResult {
+  int pane = 0;
+  std::uint64_t ticket = 0;
+  std::shared_ptr<const PaneOutput> output;
+};
+
+struct RunnerStatus {
+  bool busy = false;
+  std::size_t done = 0, total = 0;
+  std::string running;  // label of the job being run
+};
+
+class BackgroundRunner {
+ public:
+  BackgroundRunner();
+  ~BackgroundRunner();
+  BackgroundRunner(const BackgroundRunner&) = delete;
+  BackgroundRunner& operator=(const BackgroundRunner&) = delete;
+
+  void start(std::vector<PaneJob> jobs);
+  void cancel();
+  RunnerStatus status() const;
+  // Results finished since the last call, in the order they finished.
+  std::vector<PaneResult> take_finished();
+  // Blocks until no batch is queued or running.
+  void wait_idle();
+
+ private:
+  void work();
+
+  mutable std::mutex mutex_;
+  std::condition_variable wake_;
+  std::condition_variable idle_;
+  std::vector<PaneJob> pending_;
+  bool has_pending_ = false;
+  bool quit_ = false;
+  bool running_batch_ = false;  // the worker is inside a batch (it resets busy when done)
+  std::atomic<bool> cancel_{false};
+  RunnerStatus status_;
+  std::vector<PaneResult> finished_;
+  std::thread thread_;
+};
+
+}  // namespace cgw::gui
