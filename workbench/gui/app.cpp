@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include "accel/region_pvs.h"
 #include "gui/camera_control.h"
 #include "scene/scene_loader.h"
 
@@ -90,6 +91,7 @@ void WorkbenchApp::load_scene_file(const fs::path& path) {
   scene_mtime_ = fs::last_write_time(path, ec);
   try {
     Scene loaded = load_scene(path);
+    precompute_region_pvs(loaded);  // a scene with cells: their visible sets, for cull=region-pvs
     if (!same_file || !scene_ || !same_camera(loaded.camera, home_camera_)) {
       home_camera_ = loaded.camera;
       shared_camera_ = loaded.camera;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include "gui/visibility_family.h"
 
 #include <cmath>
@@ -86,6 +87,11 @@ class VisibilityFamily final : public PaneFamily {
       out.polygon_names.push_back(p.name.empty() ? p.origin : p.name);
     }
     out.layers.push_back({"depth complexity", f.depth_complexity});
+    for (const PixelCounterImage& counter : f.pixel_counters) {  // kd-tree nodes visited...
+      std::string name = counter.name;
+      std::replace(name.begin(), name.end(), '_', ' ');
+      out.layers.push_back({name, counter.values});
+    }
     if (out.trace) {
       for (PixelLayer& layer : layers_from_trace(*out.trace, f.width, f.height)) {
         out.layers.push_back(std::move(layer));

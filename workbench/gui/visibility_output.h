@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "gui/pane_family.h"
+#include "accel/screen_ray_caster.h"
 #include "pipeline/screen_scene.h"
 #include "visibility/frame.h"
 #include "visibility/trace.h"
@@ -22,6 +23,9 @@ class VisibilityOutput final : public PaneOutput {
   std::vector<std::string> polygon_names;     // by id - 1: the file's name, else its origin
   std::vector<std::size_t> row_steps;         // by image row: first scanline step there, or npos
   std::optional<Trace> trace;
+  // Built on the first probe: what is under the hovered pixel in world terms, by the same
+  // pick() as `workbench pick`.
+  mutable std::shared_ptr<const ScreenRayCaster> picker;
 
   std::vector<std::string> probe(int x, int y) const override;
   std::size_t trace_steps() const override { return trace ? trace->events().size() : 0; }

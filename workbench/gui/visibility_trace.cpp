@@ -170,6 +170,14 @@ std::vector<std::string> VisibilityOutput::probe(int x, int y) const {
     char depth[48];
     std::snprintf(depth, sizeof depth, "depth %.6f", static_cast<double>(frame.depth[at]));
     lines.push_back(depth);
+    if (screen) {
+      if (!picker) picker = std::make_shared<const ScreenRayCaster>(*screen);
+      const PickResult hit = pick(*picker, x, y);
+      char where[128];
+      std::snprintf(where, sizeof where, "point (%.3f, %.3f, %.3f), distance %.3f", hit.world_point.x,
+                    hit.world_point.y, hit.world_point.z, hit.distance);
+      lines.push_back(where);
+    }
   }
   for (const PixelLayer& layer : layers) lines.push_back(layer.name + " " + std::to_string(layer.values[at]));
   if (reference_frame && reference_frame->ids[at] != id) {
