@@ -5,6 +5,7 @@
 
 #include "pipeline/screen_scene.h"
 #include "raster/edge_stepper.h"
+#include "raster/integer_math.h"
 #include "raster/sampling.h"
 #include "test_scenes.h"
 #include "visibility/registry.h"
@@ -144,6 +145,43 @@ TEST(FillRule, SpanWalkerStepsToTheSameSpansAsCoveredSpansFromAnyFirstRow) {
       }
     }
   }
+}
+
+}  // namespace
+}  // namespace cgw
+
+namespace cgw {
+namespace {
+
+TEST(Sampling, ThePerSampleEdgeTestEqualsTheCrossingIndexEverywhere) {
+  // covers_sample() decides each sample with a multiplication, the span forms with the exact
+  // crossing index (a division); the two must agree on every edge, sample and row, including
+  // edges through sample centres and long edges across an 8192-pixel image.
+  std::mt19937 rng(99);
+  std::uniform_int_distribution<std::int64_t> coord(-64, 8192 * kSubpixelSteps);
+  std::uniform_int_distribution<int> near(-3, 3);
+  int checked = 0;
+  for (int k = 0; k < 20000; ++k) {
+    RasterEdge e{{coord(rng), coord(rng)}, {coord(rng), coord(rng)}};
+    if (k % 4 == 0) {  // on the sample grid: ties on the edge
+      e.top = {(e.top.x / kSubpixelSteps) * kSubpixelSteps + kSubpixelSteps / 2,
+               (e.top.y / kSubpixelSteps) * kSubpixelSteps + kSubpixelSteps / 2};
+      e.bottom = {e.top.x + near(rng) * kSubpixelSteps, e.top.y + (1 + near(rng) + 3) * kSubpixelSteps};
+    }
+    if (e.top.y > e.bottom.y) std::swap(e.top, e.bottom);
+    if (e.top.y == e.bottom.y) continue;
+    for (int r = 0; r < 4; ++r) {
+      const int j = static_cast<int>(floor_div(e.top.y, kSubpixelSteps)) + r;
+      const std::int64_t row_y = sample_row_y(j);
+      if (!e.spans_row(row_y)) continue;
+      const std::int64_t first = e.first_pixel_right_of(row_y);
+      for (std::int64_t i = first - 2; i <= first + 2; ++i) {
+        ASSERT_EQ(e.sample_left_of_crossing(row_y, static_cast<int>(i)), i < first) << k;
+        ++checked;
+      }
+    }
+  }
+  EXPECT_GT(checked, 20000);
 }
 
 }  // namespace

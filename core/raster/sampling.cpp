@@ -43,7 +43,7 @@ bool covers_sample(const std::vector<RasterEdge>& edges, int i, int j) {
   const std::int64_t row_y = sample_row_y(j);
   bool inside = false;
   for (const RasterEdge& e : edges) {
-    if (e.spans_row(row_y) && i < e.first_pixel_right_of(row_y)) inside = !inside;
+    if (e.spans_row(row_y) && e.sample_left_of_crossing(row_y, i)) inside = !inside;
   }
   return inside;
 }

@@ -44,6 +44,13 @@ struct RasterEdge {
   // Index of the first pixel whose centre is at or right of where the edge crosses the row:
   // samples i < first_pixel_right_of() lie left of the edge. Exact. Requires spans_row().
   std::int64_t first_pixel_right_of(std::int64_t row_y) const;
+  // The same decision for one sample, without the division: is the centre of pixel i left of
+  // where the edge crosses the row? Equal to i < first_pixel_right_of(row_y).
+  bool sample_left_of_crossing(std::int64_t row_y, int i) const {
+    const std::int64_t dy = bottom.y - top.y;
+    const std::int64_t sample_x = i * kSubpixelSteps + kSubpixelSteps / 2;
+    return (sample_x - top.x) * dy < (row_y - top.y) * (bottom.x - top.x);
+  }
   // The crossing's x in pixels (for display and sorting; not used for coverage decisions).
   double crossing_x(std::int64_t row_y) const;
 };
