@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "accel/frustum.h"
+#include "common/cancel.h"
 #include "pipeline/clip.h"
 
 namespace cgw {
@@ -113,6 +114,7 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height,
   std::vector<glm::dvec4> clip;
   std::vector<glm::dvec3> eye;
   for (std::size_t index = 0; index < scene.polygons.size(); ++index) {
+    if (index % 1024 == 0) throw_if_cancelled();
     const Polygon& poly = scene.polygons[index];
     const FrustumSide side = sides.empty() ? FrustumSide::intersecting : sides[index];
     if (side == FrustumSide::outside) {

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "common/cancel.h"
 #include "common/options.h"
 
 namespace cgw {
@@ -17,6 +18,7 @@ TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen, 
   const auto t_start = std::chrono::steady_clock::now();
   std::uint64_t fetches = 0, samples = 0;
   for (int j = 0; j < f.height; ++j) {
+    throw_if_cancelled();
     for (int i = 0; i < f.width; ++i) {
       const std::size_t k = f.index(i, j);
       const PolygonId id = visible.ids[k];

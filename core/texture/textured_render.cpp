@@ -6,6 +6,7 @@
 #include <optional>
 #include <string_view>
 
+#include "common/cancel.h"
 #include "scene/scene_loader.h"
 
 namespace cgw {
@@ -128,6 +129,7 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
   const auto t_start = std::chrono::steady_clock::now();
   std::uint64_t samples = 0, fetches = 0, probes = 0;
   for (int j = 0; j < f.height; ++j) {
+    throw_if_cancelled();
     for (int i = 0; i < f.width; ++i) {
       const std::size_t k = f.index(i, j);
       const PolygonId id = visible.ids[k];

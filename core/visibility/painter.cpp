@@ -41,6 +41,7 @@
 #include <memory>
 #include <string>
 
+#include "common/cancel.h"
 #include "visibility/painter_order.h"
 #include "visibility/registry.h"
 
@@ -98,6 +99,7 @@ class DepthSort {
   VisibilityFrame run() {
     make_list();
     while (!list_.empty()) {
+      throw_if_cancelled();
       const std::size_t p = list_.front();
       if (chain_.empty()) push_chain(p);
       assert(chain_.back() == p);

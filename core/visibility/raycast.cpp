@@ -7,6 +7,7 @@
 // Trace: one step per ray, with its number of hits and the id it found.
 #include <limits>
 
+#include "common/cancel.h"
 #include "pipeline/ray_depth.h"
 #include "visibility/registry.h"
 
@@ -20,6 +21,7 @@ class RayCast final : public VisibilityAlgorithm {
     const ViewTransform& vt = scene.view;
     std::uint64_t rays = 0, tests = 0, hits = 0;
     for (int j = 0; j < frame.height; ++j) {
+      throw_if_cancelled();
       for (int i = 0; i < frame.width; ++i) {
         const EyeRay ray = sample_ray(vt, i, j);
         ++rays;

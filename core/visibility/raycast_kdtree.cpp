@@ -8,6 +8,7 @@
 #include <thread>
 
 #include "accel/screen_ray_caster.h"
+#include "common/cancel.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -30,6 +31,7 @@ class RayCastKdTree final : public VisibilityAlgorithm {
       std::vector<std::uint32_t> mailbox(scene.polygons.size(), 0);
       std::uint32_t ray = 0;
       for (int j = lo; j < hi; ++j) {
+        throw_if_cancelled();
         for (int i = 0; i < frame.width; ++i) {
           RayWork work;
           const ScreenHit hit = caster.cast(i, j, mailbox, ++ray, work);

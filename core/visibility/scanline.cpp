@@ -27,6 +27,7 @@
 #include <cmath>
 #include <cstdint>
 
+#include "common/cancel.h"
 #include "pipeline/ray_depth.h"
 #include "visibility/registry.h"
 #include "visibility/scanline_tables.h"
@@ -71,6 +72,7 @@ class Scanline final : public VisibilityAlgorithm {
     row.inside.assign(scene.polygons.size(), 0);
     Counts n;
     for (int j = 0; j < scene.height(); ++j) {
+      throw_if_cancelled();
       tables.advance_to(j);  // 3a
       if (trace != nullptr) [[unlikely]] {
         record_scanline_step(scene, tables, j, *trace);

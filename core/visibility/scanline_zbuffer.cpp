@@ -22,6 +22,7 @@
 #include <cstdint>
 #include <limits>
 
+#include "common/cancel.h"
 #include "pipeline/ray_depth.h"
 #include "visibility/registry.h"
 #include "visibility/scanline_tables.h"
@@ -52,6 +53,7 @@ class ScanlineZBuffer final : public VisibilityAlgorithm {
     std::vector<PixelSpan> spans;
     Counts n;
     for (int j = 0; j < scene.height(); ++j) {
+      throw_if_cancelled();
       std::fill(line_z.begin(), line_z.end(), std::numeric_limits<double>::infinity());  // 2a
       std::fill(line_polygon.begin(), line_polygon.end(), kNoPolygon);
       tables.advance_to(j);  // 2b

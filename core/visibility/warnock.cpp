@@ -26,6 +26,7 @@
 #include <deque>
 #include <string>
 
+#include "common/cancel.h"
 #include "visibility/registry.h"
 #include "visibility/warnock_classify.h"
 #include "visibility/warnock_depth.h"
@@ -126,6 +127,7 @@ class Subdivision {
   const ScreenPolygon& polygon(const Entry& e) const { return scene_.polygons[e.index]; }
 
   void visit(const Window& w, int level, const std::vector<Entry>& parent) {
+    throw_if_cancelled();
     count_window(level);
     std::vector<Entry>& list = list_for(level);
     classify_all(w, parent, list);

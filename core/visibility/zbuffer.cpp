@@ -12,6 +12,7 @@
 #include <limits>
 #include <thread>
 
+#include "common/cancel.h"
 #include "raster/depth_format.h"
 #include "raster/edge_stepper.h"
 #include "visibility/registry.h"
@@ -36,6 +37,7 @@ DrawCounts draw_rows(const ScreenScene& scene, int row_lo, int row_hi, Visibilit
   PolygonSpanWalker walker;
   const std::size_t width = static_cast<std::size_t>(scene.width());
   for (const ScreenPolygon& poly : scene.polygons) {
+    throw_if_cancelled();
     const int j_begin = std::max(poly.row_begin, row_lo);
     const int j_end = std::min(poly.row_end, row_hi);
     if (j_begin >= j_end) continue;

@@ -3,6 +3,8 @@
 #include <exception>
 #include <utility>
 
+#include "common/cancel.h"
+
 namespace cgw::gui {
 
 BackgroundRunner::BackgroundRunner() : thread_([this] { work(); }) {}
@@ -12,6 +14,7 @@ BackgroundRunner::~BackgroundRunner() {
     const std::lock_guard lock(mutex_);
     quit_ = true;
     cancel_ = true;
+    stop_now_ = true;
   }
   wake_.notify_all();
   thread_.join();
@@ -35,6 +38,7 @@ void BackgroundRunner::cancel() {
   pending_.clear();
   has_pending_ = false;
   cancel_ = true;
+  stop_now_ = true;
   if (!running_batch_) {  // a batch queued but not picked up: nobody else would end it
     status_ = {};
     idle_.notify_all();
@@ -65,6 +69,7 @@ void BackgroundRunner::work() {
     pending_.clear();
     has_pending_ = false;
     cancel_ = false;
+    stop_now_ = false;
     status_ = {true, 0, jobs.size(), ""};
     running_batch_ = true;
     for (PaneJob& job : jobs) {
@@ -73,7 +78,10 @@ void BackgroundRunner::work() {
       lock.unlock();
       std::shared_ptr<const PaneOutput> output;
       try {
+        const CancelScope stoppable(stop_now_);
         output = job.family->run(job.scene, job.request, cancel_);
+      } catch (const Cancelled&) {
+        output = nullptr;  // stopped midway: nothing to show
       } catch (const std::exception& e) {
         output = failed_output(job.label, e.what());
       }

@@ -1,7 +1,8 @@
 // Runs the panes' algorithms off the UI thread, one pane after another, so the window keeps
-// drawing. A new batch replaces the one running: that one stops after its current job (the
-// algorithms have no cancellation points) and the rest of it is skipped. The current job's result
-// is still delivered: it is newer than what its pane shows, so a pane follows a camera drag.
+// drawing. A new batch replaces the one running: that one stops after its current job and the
+// rest of it is skipped; the current job's result is still delivered (it is newer than what its
+// pane shows, so a pane follows a camera drag). cancel() stops the running job itself, within a
+// row or scanline of its algorithm (common/cancel.h), and delivers nothing for it.
 #pragma once
 
 #include <atomic>
@@ -62,7 +63,8 @@ class BackgroundRunner {
   bool has_pending_ = false;
   bool quit_ = false;
   bool running_batch_ = false;  // the worker is inside a batch (it resets busy when done)
-  std::atomic<bool> cancel_{false};
+  std::atomic<bool> cancel_{false};  // the batch: no further jobs
+  std::atomic<bool> stop_now_{false};  // the running job too, through its cancellation points
   RunnerStatus status_;
   std::vector<PaneResult> finished_;
   std::thread thread_;
