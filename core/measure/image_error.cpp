@@ -69,12 +69,21 @@ ImageError image_error(const std::vector<glm::vec3>& linear, const std::vector<g
   return e;
 }
 
+std::vector<float> pixel_errors(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference) {
+  std::vector<float> out(std::min(linear.size(), reference.size()), 0.0f);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    const glm::dvec3 d = glm::abs(encoded(linear[k]) - encoded(reference[k]));
+    out[k] = static_cast<float>(std::max({d.r, d.g, d.b}));
+  }
+  return out;
+}
+
 Image8 error_heat_map(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference,
                       int width, int height, double full_scale) {
   Image8 out(width, height);
-  for (std::size_t k = 0; k < out.pixels.size(); ++k) {
-    const glm::dvec3 d = glm::abs(encoded(linear[k]) - encoded(reference[k]));
-    const double m = std::max({d.r, d.g, d.b});
+  const std::vector<float> errors = pixel_errors(linear, reference);
+  for (std::size_t k = 0; k < out.pixels.size() && k < errors.size(); ++k) {
+    const double m = errors[k];
     out.pixels[k] = m > 0 ? heat_color(std::min(1.0, m / full_scale)) : Rgb8{};
   }
   return out;

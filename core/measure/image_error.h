@@ -26,6 +26,9 @@ struct ImageError {
 ImageError image_error(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference_linear,
                        const std::vector<std::uint8_t>& mask, int width, int height);
 
+// |error| per pixel: the largest channel's, both encoded to [0, 1] (0 where they agree).
+std::vector<float> pixel_errors(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference_linear);
+
 // |error| per pixel (largest channel, encoded) as a heat map, full scale at `full_scale`.
 Image8 error_heat_map(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference_linear,
                       int width, int height, double full_scale);

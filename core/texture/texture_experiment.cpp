@@ -45,27 +45,35 @@ std::vector<TextureChoice> parse_texture_choices(const std::string& list) {
   return out;
 }
 
-TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
-                                         int supersample, int repeat, Derivatives derivatives) {
+TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample) {
   TextureExperiment e;
   e.screen = build_screen_scene(scene);
   e.visible = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, e.screen).frame;
   e.textures = make_scene_textures(scene);
   e.truth = supersampled_truth(scene, e.screen, e.visible, e.textures, supersample);
-  for (const TextureChoice& choice : choices) {
-    TextureResult r;
-    r.choice = choice;
-    std::vector<double> times;
-    for (int k = 0; k < repeat; ++k) {
-      r.frame = render_textured(scene, e.screen, e.visible, e.textures, {choice.filter, choice.options, FilterChoice{}.fallback, derivatives});
-      times.push_back(r.frame.sample_ms);
-    }
-    r.time = summarize_times(times);
-    r.error = image_error(r.frame.color, e.truth.color, e.truth.textured, e.truth.width, e.truth.height);
-    const double samples = r.frame.counters.get("texture/samples");
-    r.ns_per_sample = samples > 0 ? r.time.median_ms * 1e6 / samples : 0.0;
-    e.results.push_back(std::move(r));
+  return e;
+}
+
+TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e, const TextureChoice& choice,
+                                 int repeat, Derivatives derivatives) {
+  TextureResult r;
+  r.choice = choice;
+  std::vector<double> times;
+  for (int k = 0; k < repeat; ++k) {
+    r.frame = render_textured(scene, e.screen, e.visible, e.textures, {choice.filter, choice.options, FilterChoice{}.fallback, derivatives});
+    times.push_back(r.frame.sample_ms);
   }
+  r.time = summarize_times(times);
+  r.error = image_error(r.frame.color, e.truth.color, e.truth.textured, e.truth.width, e.truth.height);
+  const double samples = r.frame.counters.get("texture/samples");
+  r.ns_per_sample = samples > 0 ? r.time.median_ms * 1e6 / samples : 0.0;
+  return r;
+}
+
+TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
+                                         int supersample, int repeat, Derivatives derivatives) {
+  TextureExperiment e = prepare_texture_experiment(scene, supersample);
+  for (const TextureChoice& choice : choices) e.results.push_back(run_texture_choice(scene, e, choice, repeat, derivatives));
   return e;
 }
 

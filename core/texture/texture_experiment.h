@@ -42,6 +42,13 @@ struct TextureExperiment {
   std::vector<TextureResult> results;
 };
 
+// Steps 1 to 3: what every filter of the experiment shares (no results yet).
+TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample = kDefaultSupersample);
+// Step 4 for one choice on a prepared experiment.
+TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& prepared, const TextureChoice& choice,
+                                 int repeat = 1, Derivatives derivatives = Derivatives::analytic);
+
+// Steps 1 to 4.
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
                                          int supersample = kDefaultSupersample, int repeat = 1,
                                          Derivatives derivatives = Derivatives::analytic);

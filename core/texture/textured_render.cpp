@@ -1,6 +1,8 @@
 #include "texture/textured_render.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <map>
 #include <memory>
 #include <optional>
@@ -156,6 +158,14 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
   f.counters.set("texture/memory_bytes", static_cast<double>(cache.memory()));
   f.counters.set("texture/prepare_ms", prepare_ms);
   return f;
+}
+
+std::vector<std::uint32_t> lod_codes(const TexturedFrame& f) {
+  std::vector<std::uint32_t> out(f.lod.size(), 0);
+  for (std::size_t k = 0; k < out.size(); ++k) {
+    if (f.textured[k]) out[k] = 1 + static_cast<std::uint32_t>(std::lround(10.0 * std::max(0.0f, f.lod[k])));
+  }
+  return out;
 }
 
 }  // namespace cgw

@@ -33,6 +33,10 @@ struct TexturedFrame {
   std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
 };
 
+// The level of detail per pixel as counts for a heat map: tenths of a level, 1 added so that
+// level 0 is not black (0: the pixel is not textured).
+std::vector<std::uint32_t> lod_codes(const TexturedFrame& f);
+
 // Where the derivatives come from: exact at the pixel centre (ours), or differences across the
 // pixel's 2x2 quad as GPUs take them (quads start at even window rows and columns): `quad_fine`
 // takes d/dx along the pixel's own row of the quad and d/dy along its own column, `quad_coarse`

@@ -17,15 +17,6 @@ namespace {
 
 constexpr double kErrorFullScale = 0.25;  // error heat maps: full scale at a quarter of the range
 
-std::vector<std::uint32_t> lod_codes(const TexturedFrame& f) {
-  // Level of detail in tenths, 1 added so that level 0 is not black (black = no sample).
-  std::vector<std::uint32_t> out(f.lod.size(), 0);
-  for (std::size_t k = 0; k < out.size(); ++k) {
-    if (f.textured[k]) out[k] = 1 + static_cast<std::uint32_t>(std::lround(10.0 * std::max(0.0f, f.lod[k])));
-  }
-  return out;
-}
-
 int run_texture(const Args& args) {
   const Scene scene = load_cli_scene(args);
   const std::filesystem::path dir = args.require("out");
