@@ -24,7 +24,8 @@ constexpr float kFamilyComboWidth = 90.0f;
 constexpr float kMinCountersHeight = 90.0f;
 constexpr float kMinFieldWidth = 40.0f;
 constexpr float kMinScale = 0.05f;  // a very narrow pane still has an image to hover
-constexpr float kControlRows = 6.0f;  // heading, algorithm, two rows of options, views, layer
+constexpr float kControlRows = 4.0f;  // heading, algorithm, views, layer; and the options' rows
+constexpr std::size_t kMinOptionRows = 2;
 constexpr float kCounterNameWeight = 1.5f;  // names are longer than values
 const int kMaxImageSide = SceneLimits{}.max_image_side;
 const ImVec4 kPaneHeading{1.0f, 0.85f, 0.4f, 1.0f};
@@ -118,8 +119,16 @@ void WorkbenchApp::draw_toolbar() {
 
 void WorkbenchApp::draw_pane(int k, float width, float image_height) {
   Pane& pane = panes_[static_cast<std::size_t>(k)];
-  // Controls in a box of one height, so the images of all panes start on one line.
-  const float controls_height = kControlRows * ImGui::GetFrameHeightWithSpacing();
+  // Controls in a box of one height, so the images of all panes start on one line: as high as
+  // the pane with the most options needs (two options a row).
+  std::size_t option_rows = kMinOptionRows;
+  for (const Pane& p : panes_) {
+    const std::vector<AlgorithmEntry> algorithms = p.family->algorithms();
+    if (const AlgorithmEntry* e = p.entry(algorithms); e != nullptr) {
+      option_rows = std::max(option_rows, (e->options.size() + 1) / 2);
+    }
+  }
+  const float controls_height = (kControlRows + static_cast<float>(option_rows)) * ImGui::GetFrameHeightWithSpacing();
   if (ImGui::BeginChild("controls", {0.0f, controls_height}, false)) draw_pane_controls(pane, k);
   ImGui::EndChild();
   if (!pane.output) {

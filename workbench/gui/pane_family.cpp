@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "gui/texture_family.h"
 #include "gui/visibility_family.h"
 
 namespace cgw::gui {
@@ -22,7 +23,7 @@ std::shared_ptr<const PaneOutput> failed_output(const std::string& label, const 
 
 const std::vector<const PaneFamily*>& pane_families() {
   // One line per family.
-  static const std::vector<const PaneFamily*> families = {&visibility_family()};
+  static const std::vector<const PaneFamily*> families = {&visibility_family(), &texture_family()};
   return families;
 }
 

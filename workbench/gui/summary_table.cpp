@@ -1,6 +1,7 @@
 #include "gui/summary_table.h"
 
 #include <algorithm>
+#include <string_view>
 
 #include <imgui.h>
 
@@ -13,6 +14,14 @@ constexpr ImU32 kBestCell = IM_COL32(40, 120, 40, 255);
 
 std::string cell_text(const std::string& row, double value) {
   return row == "time (ms, median)" ? format_ms(value) : format_value(value);
+}
+
+// Measures where more is better (the texture family's PSNR and SSIM against its truth).
+bool higher_is_better(const std::string& row) {
+  const auto ends_with = [&](std::string_view suffix) {
+    return row.size() >= suffix.size() && row.compare(row.size() - suffix.size(), suffix.size(), suffix) == 0;
+  };
+  return ends_with("psnr_db") || ends_with("ssim");
 }
 
 }  // namespace
@@ -37,7 +46,13 @@ std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes
     for (const PaneOutput* p : panes) {
       row.values.push_back(p != nullptr && p->failure.empty() ? value_of(*p) : std::nullopt);
     }
-    row.best = lowest_values(row.values);
+    if (higher_is_better(name)) {
+      std::vector<std::optional<double>> negated;
+      for (const auto& v : row.values) negated.push_back(v ? std::optional<double>(-*v) : std::nullopt);
+      row.best = lowest_values(negated);
+    } else {
+      row.best = lowest_values(row.values);
+    }
     rows.push_back(std::move(row));
   };
   add("time (ms, median)", [](const PaneOutput& p) { return std::optional<double>(p.time.median_ms); });

@@ -1,6 +1,7 @@
 // The table that compares every pane: one row per measure (time, error, each counter), one
-// column per pane, the best value of each row highlighted. Lower is better for all of them:
-// less time, fewer differing pixels, less work.
+// column per pane, the best value of each row highlighted. Lower is better for nearly all of
+// them: less time, fewer differing pixels, less work; higher for PSNR and SSIM ("..psnr_db",
+// "..ssim").
 #pragma once
 
 #include <optional>

@@ -1,0 +1,197 @@
+// The texture family in a pane: its filters are the texture registry's, its image, counters and
+// error are what run_texture_experiment() gives for the same scene and filter, its views, a
+// scene without textures, and `workbench screenshot` with texture panes.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <set>
+
+#include "gui/summary_table.h"
+#include "gui/texture_family.h"
+#include "gui/views.h"
+#include "io/image_io.h"
+#include "scene/scene_loader.h"
+#include "texture/registry.h"
+#include "texture/texture_experiment.h"
+#include "workbench_runner.h"
+
+namespace {
+
+namespace fs = std::filesystem;
+using namespace cgw;
+using namespace cgw::gui;
+
+const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
+constexpr std::size_t kMinPanePixels = 3000;
+constexpr std::uint32_t kDarkest = 96;  // channel values below this are also the window's own
+
+std::shared_ptr<const PaneOutput> run_pane(const std::string& spec_text, const Scene& scene, std::uint64_t version,
+                                           int repeat = 1) {
+  const PaneSpec spec = parse_pane_spec(spec_text);
+  PaneRequest request;
+  request.algorithm = spec.algorithm;
+  request.options = spec.options;
+  request.scene_version = version;
+  request.repeat = repeat;
+  const std::atomic<bool> cancel{false};
+  return spec.family->run(scene, request, cancel);
+}
+
+std::shared_ptr<const TextureOutput> run_texture_pane(const std::string& spec, const Scene& scene,
+                                                      std::uint64_t version) {
+  auto out = std::dynamic_pointer_cast<const TextureOutput>(run_pane(spec, scene, version));
+  if (!out) throw std::runtime_error("not a texture output: " + spec);
+  return out;
+}
+
+std::uint32_t pack(const Rgb8& c) { return std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b; }
+
+TEST(GuiTextureFamily, OffersEveryRegisteredFilterWithItsOptions) {
+  const PaneFamily* family = find_pane_family("texture");
+  ASSERT_NE(family, nullptr);
+  EXPECT_EQ(family, &texture_family());
+  const std::vector<AlgorithmEntry> entries = family->algorithms();
+  const auto& registered = TextureFilterRegistry::instance().all();
+  ASSERT_EQ(entries.size(), registered.size());
+  for (std::size_t k = 0; k < entries.size(); ++k) {
+    EXPECT_EQ(entries[k].name, registered[k].name);
+    EXPECT_EQ(entries[k].summary, registered[k].summary);
+    ASSERT_EQ(entries[k].options.size(), registered[k].options.size());
+    for (std::size_t o = 0; o < entries[k].options.size(); ++o) {
+      EXPECT_EQ(entries[k].options[o].name, registered[k].options[o].name);
+    }
+    EXPECT_FALSE(entries[k].is_reference) << "the truth is the reference, not a filter";
+  }
+}
+
+TEST(GuiTextureFamily, PaneSpecsNameTheFamilyFilterAndOptions) {
+  const PaneSpec spec = parse_pane_spec("texture/aniso:max-aniso=4");
+  EXPECT_EQ(spec.family, &texture_family());
+  EXPECT_EQ(spec.algorithm, "aniso");
+  EXPECT_EQ(spec.options.at("max-aniso"), "4");
+  EXPECT_EQ(parse_pane_spec("texture/trilinear").family, &texture_family());
+  EXPECT_THROW(parse_pane_spec("texture/zbuffer"), UsageError);
+  EXPECT_THROW(parse_pane_spec("texture/aniso:no-such-option=1"), UsageError);
+}
+
+TEST(GuiTextureFamily, PaneShowsWhatTheTextureExperimentComputes) {
+  const Scene scene = load_scene(kScenes / "texture_checker_horizon.json");
+  const std::uint64_t version = new_scene_version();
+  for (const std::string filter : {"trilinear", "aniso:max-aniso=4", "ewa"}) {
+    SCOPED_TRACE(filter);
+    const auto out = run_texture_pane("texture/" + filter, scene, version);
+    ASSERT_TRUE(out->failure.empty()) << out->failure;
+    const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices(filter));
+    ASSERT_EQ(e.results.size(), 1u);
+    const TextureResult& r = e.results.front();
+    EXPECT_EQ(out->label, filter);
+    ASSERT_EQ(out->width, e.truth.width);
+    ASSERT_EQ(out->height, e.truth.height);
+    EXPECT_EQ(out->image.pixels, encode_srgb(r.frame.color, r.frame.width, r.frame.height).pixels);
+    EXPECT_EQ(out->layers.at(0).values, r.frame.fetches);
+    EXPECT_EQ(out->layers.at(1).values, lod_codes(r.frame));
+    // The error: the experiment's measures in the table, its per-pixel error in the error view.
+    EXPECT_DOUBLE_EQ(out->counters.get("error/rmse"), r.error.rmse);
+    EXPECT_DOUBLE_EQ(out->counters.get("error/psnr_db"), r.error.psnr_db);
+    EXPECT_DOUBLE_EQ(out->counters.get("error/ssim"), r.error.ssim);
+    EXPECT_DOUBLE_EQ(out->counters.get("texture/texel_fetches_per_sample"),
+                     r.frame.counters.get("texture/texel_fetches_per_sample"));
+    EXPECT_DOUBLE_EQ(out->counters.get("texture/memory_bytes"), r.frame.counters.get("texture/memory_bytes"));
+    std::vector<float> expected = pixel_errors(r.frame.color, e.truth.color);
+    float largest = 0.0f;
+    for (std::size_t k = 0; k < expected.size(); ++k) {
+      if (!e.truth.textured[k]) expected[k] = 0.0f;
+      largest = std::max(largest, expected[k]);
+    }
+    EXPECT_EQ(out->error, expected);
+    EXPECT_FLOAT_EQ(error_max(*out), static_cast<float>(r.error.max_error));
+    EXPECT_EQ(out->reference, "supersampled truth");
+    EXPECT_GT(out->pixels_differing, 0u) << "no filter matches the truth at the horizon";
+    const View error = make_view(*out, {ViewMode::error, "", 0, 0.0f, nullptr});
+    EXPECT_EQ(error.pixels_marked, out->pixels_differing);
+    EXPECT_EQ(error.image.width, out->width);
+  }
+}
+
+TEST(GuiTextureFamily, HeatAndDiffViewsWork) {
+  const Scene scene = load_scene(kScenes / "texture_checker_horizon.json");
+  const std::uint64_t version = new_scene_version();
+  const auto nearest = run_texture_pane("texture/nearest", scene, version);
+  const auto ewa = run_texture_pane("texture/ewa", scene, version);
+  EXPECT_EQ(nearest->prepared, ewa->prepared) << "one truth per scene version";
+  const View heat = make_view(*ewa, {ViewMode::heat, "level of detail (tenths, +1)", 0, 0.0f, nullptr});
+  EXPECT_NE(heat.caption.find("level of detail"), std::string::npos) << heat.caption;
+  const View diff = make_view(*nearest, {ViewMode::diff, "", 0, 0.0f, ewa.get()});
+  EXPECT_GT(diff.pixels_marked, 0u) << diff.caption;
+  const View same = make_view(*nearest, {ViewMode::diff, "", 0, 0.0f, nearest.get()});
+  EXPECT_EQ(same.pixels_marked, 0u);
+  EXPECT_FALSE(nearest->probe(10, 10).empty());
+  EXPECT_TRUE(nearest->probe(-1, 10).empty());
+}
+
+TEST(GuiTextureFamily, SummaryMarksTheHighestPsnrAndSsimAndTheLowestRmse) {
+  const Scene scene = load_scene(kScenes / "texture_checker_horizon.json");
+  const std::uint64_t version = new_scene_version();
+  const auto nearest = run_texture_pane("texture/nearest", scene, version);
+  const auto ewa = run_texture_pane("texture/ewa", scene, version);
+  ASSERT_LT(ewa->counters.get("error/rmse"), nearest->counters.get("error/rmse"));
+  const std::vector<SummaryRow> rows = summary_rows({nearest.get(), ewa.get()});
+  int checked = 0;
+  for (const SummaryRow& row : rows) {
+    if (row.name == "error/rmse" || row.name == "error/psnr_db" || row.name == "error/ssim") {
+      EXPECT_EQ(row.best, (std::vector<bool>{false, true})) << row.name;
+      ++checked;
+    }
+  }
+  EXPECT_EQ(checked, 3);
+}
+
+TEST(GuiTextureFamily, SceneWithoutTexturesGivesAMessageNotACrash) {
+  const Scene scene = load_scene(kScenes / "default.json");
+  const auto out = run_pane("texture/trilinear", scene, new_scene_version());
+  ASSERT_NE(out, nullptr);
+  EXPECT_EQ(out->failure, kNoTexturesMessage);
+  EXPECT_EQ(out->label, "trilinear");
+}
+
+// `workbench screenshot` with two texture panes, found by the colours of their own images.
+std::size_t count_colours(const Image8& image, int x0, int x1, const std::set<std::uint32_t>& colours) {
+  std::size_t n = 0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = x0; x < x1; ++x) n += colours.count(pack(image.at(x, y)));
+  }
+  return n;
+}
+
+class GuiTextureScreenshot : public cgw::test::WorkbenchTest {};
+
+TEST_F(GuiTextureScreenshot, DrawsBothTexturePanes) {
+  const fs::path scene_file = kScenes / "texture_checker_horizon.json";
+  const cgw::test::Outcome o =
+      cgw::test::run_workbench("screenshot --scene " + cgw::test::shipped_scene("texture_checker_horizon.json") +
+                               " --panes texture/nearest,texture/ewa --out " + path("texture.png") + " --size 1000x700");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const Image8 image = read_png(dir_ / "texture.png");
+  ASSERT_EQ(image.width, 1000);
+  ASSERT_EQ(image.height, 700);
+  const Scene scene = load_scene(scene_file);
+  const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("nearest,ewa"));
+  std::set<std::uint32_t> nearest, ewa;
+  for (std::size_t k = 0; k < e.truth.textured.size(); ++k) {
+    if (!e.truth.textured[k]) continue;  // the sky is the same in both
+    nearest.insert(pack(linear_to_srgb8(e.results[0].frame.color[k])));
+    ewa.insert(pack(linear_to_srgb8(e.results[1].frame.color[k])));
+  }
+  // EWA's greys that nearest never gives; dark ones left out, they are the window's colours too.
+  std::set<std::uint32_t> ewa_only;
+  for (std::uint32_t c : ewa) {
+    const bool dark = ((c >> 16) & 0xFFu) < kDarkest && ((c >> 8) & 0xFFu) < kDarkest && (c & 0xFFu) < kDarkest;
+    if (nearest.count(c) == 0 && !dark) ewa_only.insert(c);
+  }
+  EXPECT_GT(count_colours(image, 0, 500, nearest), kMinPanePixels) << "left pane: nearest";
+  EXPECT_GT(count_colours(image, 500, 1000, ewa_only), kMinPanePixels) << "right pane: ewa's own colours";
+  EXPECT_GT(count_colours(image, 500, 1000, ewa_only), 4 * count_colours(image, 0, 500, ewa_only))
+      << "ewa's filtered greys are in its own pane";
+}
+
+}  // namespace
