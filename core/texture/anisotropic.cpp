@@ -15,7 +15,7 @@
 namespace cgw {
 namespace {
 
-constexpr double kMaxAnisoLimit = 256.0;
+constexpr std::int64_t kMaxAnisoLimit = 256;
 
 class Anisotropic final : public TextureFilter {
  public:
@@ -53,7 +53,7 @@ TextureFilterInfo anisotropic_info() {
           mip_filter_option_specs(
               {{"max-aniso", "most trilinear probes per sample (OpenGL MAX_ANISOTROPY), 1 to 256", "16", {}}}),
           [](const OptionValues& v, const Texture& t) {
-            const int max_aniso = static_cast<int>(number_option("aniso", v, "max-aniso", 1, kMaxAnisoLimit));
+            const int max_aniso = static_cast<int>(whole_number_option("aniso", v, "max-aniso", 1, kMaxAnisoLimit));
             return std::make_unique<Anisotropic>(t, parse_mip_build_options(v), parse_lod_options("aniso", v),
                                                  max_aniso);
           }};

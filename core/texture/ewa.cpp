@@ -20,7 +20,7 @@ namespace {
 
 constexpr int kWeights = 128;
 constexpr double kGaussAlpha = 2.0;  // exp(-alpha r^2) - exp(-alpha): falls to 0 at r = 1
-constexpr double kMaxAnisoLimit = 256.0;
+constexpr std::int64_t kMaxAnisoLimit = 256;
 // Texels one ellipse may scan; beyond it (a max-lod clamp holding a huge footprint on a fine
 // level) the next coarser level is used instead.
 constexpr double kMaxTexelsPerEllipse = 65536.0;
@@ -122,7 +122,7 @@ TextureFilterInfo ewa_info() {
                                     {}}}),
           [](const OptionValues& v, const Texture& t) {
             return std::make_unique<Ewa>(t, parse_mip_build_options(v), parse_lod_options("ewa", v),
-                                         number_option("ewa", v, "max-aniso", 1, kMaxAnisoLimit));
+                                         static_cast<double>(whole_number_option("ewa", v, "max-aniso", 1, kMaxAnisoLimit)));
           }};
 }
 

@@ -25,21 +25,4 @@ LodOptions parse_lod_options(const std::string& owner, const OptionValues& value
   return o;
 }
 
-double number_option(const std::string& owner, const OptionValues& values, const std::string& name,
-                     double lo, double hi) {
-  const std::string& text = values.at(name);
-  double v = 0.0;
-  std::size_t used = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v) || v < lo || v > hi) {
-    throw UsageError(owner + ": --" + name + " " + text + ": expected a number in [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return v;
-}
-
 }  // namespace cgw

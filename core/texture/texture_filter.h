@@ -45,8 +45,5 @@ struct TextureFilterInfo {
 // Options shared by the filters that use a level of detail, and their parsing.
 std::vector<OptionSpec> lod_option_specs();
 LodOptions parse_lod_options(const std::string& owner, const OptionValues& values);
-// A numeric option in [lo, hi]; UsageError naming the owner and the option otherwise.
-double number_option(const std::string& owner, const OptionValues& values, const std::string& name,
-                     double lo, double hi);
 
 }  // namespace cgw

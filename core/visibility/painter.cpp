@@ -34,7 +34,7 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
-#include <charconv>
+#include <limits>
 #include <cstdint>
 #include <iterator>
 #include <list>
@@ -64,16 +64,6 @@ CycleMode parse_cycle_mode(const std::string& name) {
 // Enough for every shipped scene many times over; a scene that needs more is almost surely a
 // mistake (or a stress test, which can raise it).
 constexpr std::uint64_t kDefaultMaxSplits = 100'000;
-
-std::uint64_t parse_max_splits(const std::string& text) {
-  std::uint64_t value = 0;
-  const char* end = text.data() + text.size();
-  const auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (text.empty() || ec != std::errc{} || ptr != end) {
-    throw UsageError("painter-max-splits: expected a whole number >= 0, got '" + text + "'");
-  }
-  return value;
-}
 
 struct PainterOptions {
   CycleMode cycles = CycleMode::split;
@@ -382,7 +372,8 @@ VisibilityAlgorithmInfo painter_info() {
           [](const OptionValues& values) {
             PainterOptions options;
             options.cycles = parse_cycle_mode(values.at("painter-cycles"));
-            options.max_splits = parse_max_splits(values.at("painter-max-splits"));
+            options.max_splits = static_cast<std::uint64_t>(whole_number_option(
+                "painter", values, "painter-max-splits", 0, std::numeric_limits<std::int64_t>::max()));
             return std::make_unique<Painter>(options);
           }};
 }

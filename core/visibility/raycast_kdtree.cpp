@@ -5,9 +5,9 @@
 // Trace: one step per ray, with the nodes it visited, the polygons it tested and its id.
 #include <algorithm>
 #include <string>
-#include <thread>
 
 #include "accel/screen_ray_caster.h"
+#include "common/bands.h"
 #include "common/cancel.h"
 #include "visibility/registry.h"
 
@@ -55,18 +55,9 @@ class RayCastKdTree final : public VisibilityAlgorithm {
     // A trace is one sequence of steps, so it is cast by one thread.
     const int bands = trace != nullptr ? 1 : std::clamp(threads_, 1, std::max(frame.height, 1));
     std::vector<RowCounts> counts(static_cast<std::size_t>(bands));
-    {
-      std::vector<std::jthread> workers;
-      for (int b = 0; b < bands; ++b) {
-        const int lo = frame.height * b / bands, hi = frame.height * (b + 1) / bands;
-        auto work = [&, b, lo, hi] { counts[static_cast<std::size_t>(b)] = cast_rows(lo, hi, trace); };
-        if (b + 1 == bands) {
-          work();
-        } else {
-          workers.emplace_back(work);
-        }
-      }
-    }
+    run_in_bands(frame.height, bands, [&](int b, int lo, int hi) {
+      counts[static_cast<std::size_t>(b)] = cast_rows(lo, hi, trace);
+    });
     RowCounts total;
     for (const RowCounts& n : counts) total.nodes += n.nodes, total.tests += n.tests, total.hits += n.hits;
     const double rays = static_cast<double>(frame.pixel_count());
@@ -100,22 +91,6 @@ class RayCastKdTree final : public VisibilityAlgorithm {
   int threads_;
 };
 
-int parse_count(const OptionValues& options, const std::string& name, int lo, int hi) {
-  const std::string& text = options.at(name);
-  std::size_t used = 0;
-  int value = 0;
-  try {
-    value = std::stoi(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || value < lo || value > hi) {
-    throw UsageError("raycast-kdtree: " + name + "=" + text + " is not a whole number in [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return value;
-}
-
 }  // namespace
 
 VisibilityAlgorithmInfo raycast_kdtree_info() {
@@ -131,8 +106,8 @@ VisibilityAlgorithmInfo raycast_kdtree_info() {
   info.create = [](const OptionValues& options) {
     KdTreeOptions tree;
     tree.split = options.at("split") == "median" ? KdSplit::median : KdSplit::sah;
-    tree.max_depth = parse_count(options, "max-depth", 0, kMaxKdDepth);
-    tree.leaf_size = parse_count(options, "leaf-size", 1, 64);
+    tree.max_depth = static_cast<int>(whole_number_option("raycast-kdtree", options, "max-depth", 0, kMaxKdDepth));
+    tree.leaf_size = static_cast<int>(whole_number_option("raycast-kdtree", options, "leaf-size", 1, 64));
     return std::make_unique<RayCastKdTree>(tree, std::stoi(options.at("threads")));
   };
   return info;

@@ -22,8 +22,8 @@
 // its rectangle, level, rule, the polygon it was painted with (0 if none) and its relevant
 // polygons with their relations (the list cut at kTracePolygonsPerEvent).
 #include <algorithm>
-#include <charconv>
 #include <deque>
+#include <limits>
 #include <string>
 
 #include "common/cancel.h"
@@ -56,13 +56,8 @@ struct WarnockOptions {
 };
 
 std::uint64_t parse_count(const OptionValues& values, const std::string& name) {
-  const std::string& text = values.at(name);
-  std::uint64_t v = 0;
-  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), v);
-  if (ec != std::errc{} || end != text.data() + text.size()) {
-    throw UsageError("--" + name + " " + text + ": expected a non-negative integer");
-  }
-  return v;
+  return static_cast<std::uint64_t>(
+      whole_number_option("warnock", values, name, 0, std::numeric_limits<std::int64_t>::max()));
 }
 
 WarnockOptions parse_options(const OptionValues& values) {

@@ -10,8 +10,8 @@
 #include <algorithm>
 #include <array>
 #include <limits>
-#include <thread>
 
+#include "common/bands.h"
 #include "common/cancel.h"
 #include "raster/depth_format.h"
 #include "raster/edge_stepper.h"
@@ -86,22 +86,11 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   // A trace is one sequence of steps, so it is drawn by one thread.
   const int bands = trace != nullptr ? 1 : std::clamp(threads, 1, std::max(frame.height, 1));
   std::vector<DrawCounts> counts(static_cast<std::size_t>(bands));
-  {
-    std::vector<std::jthread> workers;
-    for (int b = 0; b < bands; ++b) {
-      const int lo = frame.height * b / bands, hi = frame.height * (b + 1) / bands;
-      auto work = [&, b, lo, hi] {
-        counts[static_cast<std::size_t>(b)] =
-            trace != nullptr ? draw_rows<Format, true>(scene, lo, hi, frame, depth, trace)
-                             : draw_rows<Format, false>(scene, lo, hi, frame, depth, nullptr);
-      };
-      if (b + 1 == bands) {
-        work();  // the calling thread draws the last band
-      } else {
-        workers.emplace_back(work);
-      }
-    }
-  }
+  run_in_bands(frame.height, bands, [&](int b, int lo, int hi) {
+    counts[static_cast<std::size_t>(b)] =
+        trace != nullptr ? draw_rows<Format, true>(scene, lo, hi, frame, depth, trace)
+                         : draw_rows<Format, false>(scene, lo, hi, frame, depth, nullptr);
+  });
   std::uint64_t fragments = 0, depth_writes = 0, depth_ties = 0;
   for (const DrawCounts& n : counts) {
     fragments += n.fragments, depth_writes += n.depth_writes, depth_ties += n.depth_ties;

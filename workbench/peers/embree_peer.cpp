@@ -8,8 +8,8 @@
 #include <chrono>
 #include <limits>
 #include <stdexcept>
-#include <thread>
 
+#include "common/bands.h"
 #include "geometry/triangulate.h"
 #include "pipeline/ray_depth.h"
 
@@ -112,14 +112,7 @@ std::optional<EmbreeCast> embree_cast(const Scene& scene, int width, int height,
     }
   };
   start = std::chrono::steady_clock::now();
-  {
-    const int bands = std::clamp(threads, 1, std::max(height, 1));
-    std::vector<std::jthread> workers;
-    for (int b = 0; b + 1 < bands; ++b) {
-      workers.emplace_back(trace_rows, height * b / bands, height * (b + 1) / bands);
-    }
-    trace_rows(height * (bands - 1) / bands, height);
-  }
+  run_in_bands(height, threads, [&](int, int lo, int hi) { trace_rows(lo, hi); });
   out.trace_ms = ms_since(start);
   return out;
 }
