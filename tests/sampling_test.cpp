@@ -153,6 +153,49 @@ TEST(FillRule, SpanWalkerStepsToTheSameSpansAsCoveredSpansFromAnyFirstRow) {
 namespace cgw {
 namespace {
 
+TEST(FillRule, SmallPolygonWalkerGivesTheGeneralWalkersSpansOnTrianglesAndSnappedSlivers) {
+  // Triangles (three edges, or two with a horizontal one), slivers on the grid, vertices on
+  // sample rows and partly outside the image; the one-span walker must give exactly the list
+  // walker's single span on every row, from any first row.
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> coord(-5.0, 45.0);
+  std::uniform_int_distribution<int> whole(-3, 43);
+  std::vector<PixelSpan> walked;
+  int rows_with_span = 0, horizontal_edged = 0;
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<FixedPoint> tri;
+    for (int k = 0; k < 3; ++k) {
+      // A third on pixel-centre rows (ties), a third with a shared y (a horizontal edge).
+      const double y = trial % 3 == 0 ? whole(rng) + 0.5 : coord(rng);
+      tri.push_back(snap_to_grid(coord(rng), y));
+    }
+    if (trial % 3 == 1) tri[1].y = tri[0].y;
+    if (trial % 5 == 0) tri[2] = {tri[0].x + 1, tri[0].y + 40 * kSubpixelSteps};  // a sliver
+    const auto edges = make_raster_edges(tri);
+    ASSERT_LE(edges.size(), SmallPolygonSpanWalker::kMaxEdges);
+    horizontal_edged += edges.size() == 2;
+    const int first_row = trial % 11;
+    PolygonSpanWalker general(edges, first_row, 40);
+    SmallPolygonSpanWalker small;
+    small.reset(edges.data(), edges.size(), first_row, 40);
+    for (int j = first_row; j < 40; ++j) {
+      walked.clear();
+      general.next_row(j, 40, walked);
+      const PixelSpan span = small.next_row(j, 40);
+      ASSERT_LE(walked.size(), 1u) << "trial " << trial << " row " << j;
+      if (walked.empty()) {
+        ASSERT_TRUE(span.empty()) << "trial " << trial << " row " << j;
+      } else {
+        ASSERT_EQ(span.begin, walked[0].begin) << "trial " << trial << " row " << j;
+        ASSERT_EQ(span.end, walked[0].end) << "trial " << trial << " row " << j;
+        ++rows_with_span;
+      }
+    }
+  }
+  EXPECT_GT(rows_with_span, 10000);
+  EXPECT_GT(horizontal_edged, 500);
+}
+
 TEST(Sampling, ThePerSampleEdgeTestEqualsTheCrossingIndexEverywhere) {
   // covers_sample() decides each sample with a multiplication, the span forms with the exact
   // crossing index (a division); the two must agree on every edge, sample and row, including

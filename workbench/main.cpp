@@ -1,6 +1,4 @@
 // workbench: the CG Workbench command line. `workbench help` lists the sub-commands.
-#include <malloc.h>
-
 #include <cstdlib>
 #include <exception>
 #include <iostream>
@@ -8,23 +6,13 @@
 #include <vector>
 
 #include "commands/commands.h"
+#include "common/freed_memory.h"
 #include "gl/gl_peer.h"
 #include "scene/scene_loader.h"
 
 namespace {
 
 using cgw::cli::Command;
-
-// Each run allocates its frame (ids, depth, counters per pixel). By default glibc hands large
-// blocks back to the kernel when they are freed, so the next run page-faults them in again; on
-// the virtual machines this runs on a fault costs microseconds, which made a 1 ms z-buffer frame
-// take 7 ms. Keeping freed memory for reuse times the algorithms, not the kernel.
-void keep_freed_memory_for_reuse() {
-  constexpr int kMmapThreshold = 32 << 20;  // glibc's maximum on 64-bit
-  constexpr int kTrimThreshold = 1 << 30;
-  mallopt(M_MMAP_THRESHOLD, kMmapThreshold);
-  mallopt(M_TRIM_THRESHOLD, kTrimThreshold);
-}
 
 std::vector<Command> all_commands() {
   return {cgw::cli::list_command(), cgw::cli::render_command(), cgw::cli::stats_command(),
@@ -41,7 +29,7 @@ void print_usage(const std::vector<Command>& commands) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  keep_freed_memory_for_reuse();
+  cgw::keep_freed_memory_for_reuse();
   cgw::gl::register_gl_peer();
   const std::vector<Command> commands = all_commands();
   std::vector<std::string> args(argv + 1, argv + argc);

@@ -34,17 +34,6 @@ EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
   return c;
 }
 
-void EdgeCrossing::step_to_next_row() {
-  // N' = N + step_whole D + step_remainder, so with r'' = r - step_remainder in (-D, D):
-  // first' D - r' = (first + step_whole) D - r'', and r' is brought back into [0, D).
-  first_pixel_ += step_whole_;
-  remainder_ -= step_remainder_;
-  if (remainder_ < 0) {
-    remainder_ += denominator_;
-    ++first_pixel_;
-  }
-}
-
 RowRange rows_spanned(const RasterEdge& edge, int height) {
   // Rows j with top.y <= sample_row_y(j) < bottom.y, clipped to [0, height).
   const int begin = std::max(first_row_at_or_below(edge.top.y), 0);
@@ -76,6 +65,18 @@ void PolygonSpanWalker::next_row(int j, int width, std::vector<PixelSpan>& spans
   }
   for (std::size_t k = 0; k + 1 < crossings_.size(); k += 2) {
     append_even_odd_span(crossings_[k], crossings_[k + 1], width, spans);
+  }
+}
+
+void SmallPolygonSpanWalker::reset(const RasterEdge* edges, std::size_t count, int first_row,
+                                   int height) {
+  assert(count <= kMaxEdges);
+  count_ = 0;
+  for (std::size_t k = 0; k < count; ++k) {
+    RowRange rows = rows_spanned(edges[k], height);
+    rows.begin = std::max(rows.begin, first_row);
+    if (rows.empty()) continue;
+    edges_[count_++] = {rows, EdgeCrossing::at_row(edges[k], rows.begin)};
   }
 }
 

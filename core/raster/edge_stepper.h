@@ -66,4 +66,52 @@ class PolygonSpanWalker {
   std::vector<std::int64_t> crossings_;
 };
 
+// The same walk for a polygon with at most three non-horizontal edges (every triangle): a
+// closed polygon's row crosses an even number of them, so each row has no span or exactly one,
+// between the two active crossings. No list, no sort: the z-buffer's walker for triangles.
+// Row for row it gives what PolygonSpanWalker gives.
+class SmallPolygonSpanWalker {
+ public:
+  static constexpr std::size_t kMaxEdges = 3;
+  // Requires edges.size() <= kMaxEdges.
+  void reset(const RasterEdge* edges, std::size_t count, int first_row, int height);
+  // Row j's span clipped to [0, width) (empty when nothing is covered), then steps to row j + 1.
+  // Rows must be asked for in order, starting at first_row.
+  PixelSpan next_row(int j, int width);
+
+ private:
+  struct Active {
+    RowRange rows;
+    EdgeCrossing crossing;
+  };
+  Active edges_[kMaxEdges];
+  std::size_t count_ = 0;
+};
+
+// Inline: called once per active edge per row by every scanline algorithm.
+inline void EdgeCrossing::step_to_next_row() {
+  // N' = N + step_whole D + step_remainder, so with r'' = r - step_remainder in (-D, D):
+  // first' D - r' = (first + step_whole) D - r'', and r' is brought back into [0, D).
+  first_pixel_ += step_whole_;
+  remainder_ -= step_remainder_;
+  if (remainder_ < 0) {
+    remainder_ += denominator_;
+    ++first_pixel_;
+  }
+}
+
+inline PixelSpan SmallPolygonSpanWalker::next_row(int j, int width) {
+  std::int64_t crossing[kMaxEdges];
+  std::size_t n = 0;
+  for (std::size_t k = 0; k < count_; ++k) {
+    Active& a = edges_[k];
+    if (j < a.rows.begin || j >= a.rows.end) continue;
+    crossing[n++] = a.crossing.first_pixel();
+    a.crossing.step_to_next_row();
+  }
+  if (n != 2) return {};  // 0 on rows the polygon does not reach
+  return crossing[0] < crossing[1] ? even_odd_span(crossing[0], crossing[1], width)
+                                   : even_odd_span(crossing[1], crossing[0], width);
+}
+
 }  // namespace cgw

@@ -66,17 +66,22 @@ bool covers_sample(const std::vector<RasterEdge>& edges, int i, int j);
 struct PixelSpan {
   int begin = 0;
   int end = 0;
+  bool empty() const { return begin >= end; }
 };
 
 // The even-odd rule for one pair of sorted crossings (the 1st and 2nd, 3rd and 4th, ...): the
 // samples [first, second) are inside; clipped to [0, width) and appended when not empty. Every
 // span-wise form of the rule (covered_spans, the span walker, the scanline tables) pairs through
-// this one function.
-inline void append_even_odd_span(std::int64_t first, std::int64_t second, int width,
-                                 std::vector<PixelSpan>& spans) {
+// this one function (even_odd_span is the same for one pair, returned; empty when clipped away).
+inline PixelSpan even_odd_span(std::int64_t first, std::int64_t second, int width) {
   const std::int64_t begin = first > 0 ? first : 0;
   const std::int64_t end = second < width ? second : width;
-  if (begin < end) spans.push_back({static_cast<int>(begin), static_cast<int>(end)});
+  return begin < end ? PixelSpan{static_cast<int>(begin), static_cast<int>(end)} : PixelSpan{};
+}
+inline void append_even_odd_span(std::int64_t first, std::int64_t second, int width,
+                                 std::vector<PixelSpan>& spans) {
+  const PixelSpan span = even_odd_span(first, second, width);
+  if (span.begin < span.end) spans.push_back(span);
 }
 
 // Appends to `spans` the covered runs of row j, clipped to [0, width), left to right.

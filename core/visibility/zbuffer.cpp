@@ -9,12 +9,17 @@
 // Trace: every fragment in drawing order, with its stored depth and whether it was written.
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <limits>
+#include <memory>
+#include <type_traits>
 
 #include "common/bands.h"
 #include "common/cancel.h"
+#include "common/vector_clones.h"
 #include "raster/depth_format.h"
 #include "raster/edge_stepper.h"
+#include "visibility/zbuffer_bins.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -24,49 +29,97 @@ struct DrawCounts {
   std::uint64_t fragments = 0, depth_writes = 0, depth_ties = 0;
 };
 
-// Steps 2 and 3 for the rows [row_lo, row_hi): every polygon in id order, so a band of rows
-// gets the same answer whichever thread draws it.
+// The depth test along one span [begin, end) of one row, without a branch, so that the compiler
+// turns it into vector code: the AVX2 clone runs where the CPU has AVX2 (chosen once, when the
+// program loads), the SSE2 one elsewhere. Exactly the scalar test: the plane at each pixel
+// centre as DepthPlane::at_pixel_centre (same terms, same order; no fused multiply-add, since
+// "avx2" does not enable FMA), rounded once, then depth_wins.
+template <typename Format>
+CGW_VECTOR_CLONES void test_span(double dzdx, double row_depth, int begin, int end, PolygonId id,
+                                 typename Format::Key* depth_row, PolygonId* id_row,
+                                 std::uint32_t* complexity_row, DrawCounts& n) {
+  using Key = typename Format::Key;
+  std::uint32_t writes = 0, ties = 0;  // 32 bits: a span is shorter than 2^31, and wider lanes halve the vector
+  for (int i = begin; i < end; ++i) {
+    const Key z = Format::encode(dzdx * (i + 0.5) + row_depth);
+    const Key stored = depth_row[i];
+    const PolygonId stored_id = id_row[i];
+    ++complexity_row[i];
+    ties += z == stored;  // the cleared value is never a fragment's depth
+    const bool wins = z < stored || (z == stored && id < stored_id);  // depth_wins, unbranched
+    depth_row[i] = wins ? z : stored;
+    id_row[i] = wins ? id : stored_id;
+    writes += wins;
+  }
+  n.fragments += static_cast<std::uint64_t>(end - begin);
+  n.depth_writes += writes;
+  n.depth_ties += ties;
+}
+
+// A band is at most this much depth, ids and counts (zbuffer_bins.h says why).
+constexpr std::size_t kBandBytes = 192 * 1024;
+
+template <typename Format>
+using DepthKey = typename Format::Key;
+
+// Steps 2 and 3 for band b of the bins: its polygons in id order, so a band gets the same
+// answer whichever thread draws it and in whatever order the bands are drawn.
 // kTraced is a template parameter so that the untraced loop has no trace code in it at all:
 // recording off costs nothing.
 template <typename Format, bool kTraced>
-DrawCounts draw_rows(const ScreenScene& scene, int row_lo, int row_hi, VisibilityFrame& frame,
-                     std::vector<typename Format::Key>& depth, Trace* trace) {
-  using Key = typename Format::Key;
-  DrawCounts n;
-  std::vector<PixelSpan> spans;
-  PolygonSpanWalker walker;
+void draw_band(const ScreenScene& scene, const BandBins& bins, int b, VisibilityFrame& frame,
+               DepthKey<Format>* depth, Trace* trace, DrawCounts& n) {
+  using Key = DepthKey<Format>;
+  const int row_lo = bins.row_begin(b);
+  const int row_hi = bins.row_end(b);
   const std::size_t width = static_cast<std::size_t>(scene.width());
-  for (const ScreenPolygon& poly : scene.polygons) {
+  SmallPolygonSpanWalker small;
+  PolygonSpanWalker general;
+  std::vector<PixelSpan> spans;
+  for (const BandPolygon* poly = bins.band(b).data(), *end = poly + bins.band(b).size();
+       poly != end; ++poly) {
     throw_if_cancelled();
-    const int j_begin = std::max(poly.row_begin, row_lo);
-    const int j_end = std::min(poly.row_end, row_hi);
-    if (j_begin >= j_end) continue;
+    const int j_begin = std::max(poly->row_begin, row_lo);
+    const int j_end = std::min(poly->row_end, row_hi);
     // Crossings stepped exactly from row to row: the spans of covered_spans(), no division.
-    walker.reset(poly.edges, j_begin, scene.height());
-    const PolygonId id = poly.id;
+    const bool is_small = poly->many_edges == nullptr;
+    if (is_small) {
+      small.reset(poly->edges, poly->edge_count, j_begin, scene.height());
+    } else {
+      general.reset(*poly->many_edges, j_begin, scene.height());
+    }
+    const PolygonId id = poly->id;
+    const DepthPlane& plane = poly->depth;
     for (int j = j_begin; j < j_end; ++j) {
       spans.clear();
-      walker.next_row(j, scene.width(), spans);
-      const double row_depth = poly.depth.dzdy * (j + 0.5) + poly.depth.z0;
+      if (is_small) {
+        const PixelSpan span = small.next_row(j, scene.width());
+        if (span.empty()) continue;
+        spans.push_back(span);
+      } else {
+        general.next_row(j, scene.width(), spans);
+      }
+      const double row_depth = plane.dzdy * (j + 0.5) + plane.z0;
       const std::size_t row = static_cast<std::size_t>(j) * width;
-      Key* const depth_row = depth.data() + row;
+      Key* const depth_row = depth + row;
       PolygonId* const id_row = frame.ids.data() + row;
       std::uint32_t* const complexity_row = frame.depth_complexity.data() + row;
       for (const PixelSpan& span : spans) {
-        n.fragments += static_cast<std::uint64_t>(span.end - span.begin);
-        for (int i = span.begin; i < span.end; ++i) {
-          // The plane at the pixel centre, as DepthPlane::at_pixel_centre (same terms, same order).
-          const Key z = Format::encode(poly.depth.dzdx * (i + 0.5) + row_depth);
-          ++complexity_row[i];
-          const Key stored = depth_row[i];
-          n.depth_ties += z == stored;  // the cleared value is never a fragment's depth
-          const bool wins = depth_wins(z, id, stored, id_row[i]);
-          if (wins) {
-            depth_row[i] = z;
-            id_row[i] = id;
-            ++n.depth_writes;
-          }
-          if constexpr (kTraced) {
+        if constexpr (!kTraced) {
+          test_span<Format>(plane.dzdx, row_depth, span.begin, span.end, id, depth_row, id_row,
+                            complexity_row, n);
+        } else {
+          for (int i = span.begin; i < span.end; ++i) {
+            const Key z = Format::encode(plane.dzdx * (i + 0.5) + row_depth);
+            ++complexity_row[i];
+            ++n.fragments;
+            n.depth_ties += z == depth_row[i];
+            const bool wins = depth_wins(z, id, depth_row[i], id_row[i]);
+            if (wins) {
+              depth_row[i] = z;
+              id_row[i] = id;
+              ++n.depth_writes;
+            }
             trace->record({{"step", "fragment"}, {"id", id}, {"x", i}, {"y", j},
                            {"z", Format::decode(z)}, {"written", wins}});
           }
@@ -74,32 +127,59 @@ DrawCounts draw_rows(const ScreenScene& scene, int row_lo, int row_hi, Visibilit
       }
     }
   }
-  return n;
 }
 
 template <typename Format>
 VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trace) {
   using Key = typename Format::Key;
   VisibilityFrame frame(scene.width(), scene.height());
-  // Cleared to the largest key with the background id: every fragment is nearer than that.
-  std::vector<Key> depth(frame.pixel_count(), std::numeric_limits<Key>::max());
-  // A trace is one sequence of steps, so it is drawn by one thread.
-  const int bands = trace != nullptr ? 1 : std::clamp(threads, 1, std::max(frame.height, 1));
-  std::vector<DrawCounts> counts(static_cast<std::size_t>(bands));
-  run_in_bands(frame.height, bands, [&](int b, int lo, int hi) {
-    counts[static_cast<std::size_t>(b)] =
-        trace != nullptr ? draw_rows<Format, true>(scene, lo, hi, frame, depth, trace)
-                         : draw_rows<Format, false>(scene, lo, hi, frame, depth, nullptr);
-  });
+  // Float32 keys are the frame's own depths, so they are tested in place; other formats keep a
+  // buffer of keys and decode it at the end. Either is cleared to the largest key with the
+  // background id: every fragment is nearer than that.
+  constexpr bool kInPlace = std::is_same_v<Format, Float32Depth>;
+  std::vector<Key> keys(kInPlace ? 0 : frame.pixel_count(), std::numeric_limits<Key>::max());
+  Key* depth = nullptr;
+  if constexpr (kInPlace) {
+    std::fill(frame.depth.begin(), frame.depth.end(), std::numeric_limits<float>::max());
+    depth = frame.depth.data();
+  } else {
+    depth = keys.data();
+  }
+  // A trace is one sequence of steps, polygon after polygon: one band, one thread.
+  const std::size_t row_bytes = static_cast<std::size_t>(std::max(frame.width, 1)) *
+                                (sizeof(Key) + sizeof(PolygonId) + sizeof(std::uint32_t));
+  const int band_rows = trace != nullptr ? frame.height
+                                         : static_cast<int>(std::max<std::size_t>(kBandBytes / row_bytes, 1));
+  BandBins bins(frame.height, band_rows);
+  const int workers = trace != nullptr ? 1 : std::clamp(threads, 1, std::max(bins.bands(), 1));
+  std::vector<DrawCounts> counts(static_cast<std::size_t>(workers));
+  // Chunk after chunk: bin, then draw the bands, handed out as threads come free.
+  for (std::size_t next = 0; next < scene.polygons.size();) {
+    next = bins.fill(scene, next);
+    std::atomic<int> next_band{0};
+    run_on_threads(workers, [&](int t) {
+      DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
+      for (int b = next_band++; b < bins.bands(); b = next_band++) {
+        if (trace != nullptr) {
+          draw_band<Format, true>(scene, bins, b, frame, depth, trace, n);
+        } else {
+          draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, n);
+        }
+      }
+      DrawCounts& total = counts[static_cast<std::size_t>(t)];
+      total.fragments += n.fragments, total.depth_writes += n.depth_writes, total.depth_ties += n.depth_ties;
+    });
+  }
   std::uint64_t fragments = 0, depth_writes = 0, depth_ties = 0;
   for (const DrawCounts& n : counts) {
     fragments += n.fragments, depth_writes += n.depth_writes, depth_ties += n.depth_ties;
   }
-  for (std::size_t k = 0; k < frame.pixel_count(); ++k) {
-    if (frame.ids[k] != kBackgroundId) frame.depth[k] = Format::decode(depth[k]);
-  }
   std::uint64_t covered = 0;
-  for (PolygonId id : frame.ids) covered += id != kBackgroundId;
+  for (std::size_t k = 0; k < frame.pixel_count(); ++k) {
+    const bool hit = frame.ids[k] != kBackgroundId;
+    covered += hit;
+    frame.depth[k] = hit ? Format::decode(depth[k]) : 1.0f;  // the frame's background depth
+  }
   const double per_pixel = covered > 0 ? 1.0 / static_cast<double>(covered) : 0.0;
   CounterSet& c = frame.counters;
   c.set("visibility/fragments", static_cast<double>(fragments));

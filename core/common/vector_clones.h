@@ -1,0 +1,11 @@
+// CGW_VECTOR_CLONES before a function with a loop the compiler vectorises: it is compiled twice,
+// for AVX2 and for the x86-64 baseline (SSE2), and the loader picks the one the CPU runs
+// (GCC/Clang function multi-versioning through an ifunc). "avx2" does not enable FMA, so
+// a * b + c is still rounded twice and both clones give the same bits. Elsewhere it is empty.
+#pragma once
+
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(CGW_NO_VECTOR_CLONES)
+#define CGW_VECTOR_CLONES __attribute__((target_clones("avx2", "default")))
+#else
+#define CGW_VECTOR_CLONES
+#endif

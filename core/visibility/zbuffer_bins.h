@@ -1,0 +1,54 @@
+// The z-buffer's polygons sorted into bands of rows (the binning step of tiled rasterisers such
+// as llvmpipe, with bands of whole rows instead of tiles).
+//
+// Why: a band's depth, ids and counts are small enough to stay in the core's cache while every
+// polygon over it is drawn. Drawn in one sweep over the image, polygons land at random places
+// and each row of each one misses the cache; on a million triangles that was most of the time.
+// Each band's polygons are copied into its bin with what the row walk needs, so that a band
+// also reads its polygons in one sequential sweep. Bins take the scene a chunk at a time
+// (kChunkEntries copies at most) and keep their storage from chunk to chunk, so memory stays
+// bounded and is not page-faulted in again for every chunk.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "pipeline/screen_scene.h"
+#include "raster/edge_stepper.h"
+
+namespace cgw {
+
+struct BandPolygon {
+  PolygonId id = kBackgroundId;
+  int row_begin = 0, row_end = 0;  // the polygon's rows, not clipped to the band
+  std::uint32_t edge_count = 0;
+  DepthPlane depth;
+  // A triangle's edges, copied; a polygon with more edges walks the scene's own.
+  RasterEdge edges[SmallPolygonSpanWalker::kMaxEdges];
+  const std::vector<RasterEdge>* many_edges = nullptr;
+};
+
+class BandBins {
+ public:
+  static constexpr std::size_t kChunkEntries = 1 << 17;  // copies per chunk (about 19 MB)
+
+  BandBins(int height, int band_rows);
+  int bands() const { return bands_; }
+  int band_rows() const { return band_rows_; }
+  int row_begin(int band) const { return band * band_rows_; }
+  int row_end(int band) const;
+  // Empties the bins, keeping their storage, and bins the scene's polygons from index `first`
+  // on, in order, until kChunkEntries copies are made (a polygon is never split between
+  // chunks). Returns the index of the first polygon not taken: polygons.size() when all were.
+  std::size_t fill(const ScreenScene& scene, std::size_t first);
+  // Band b's polygons of the current chunk, in scene (id) order.
+  const std::vector<BandPolygon>& band(int b) const { return bins_[static_cast<std::size_t>(b)]; }
+
+ private:
+  int height_ = 0;
+  int band_rows_ = 1;
+  int bands_ = 0;
+  std::vector<std::vector<BandPolygon>> bins_;
+};
+
+}  // namespace cgw
