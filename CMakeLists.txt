@@ -12,12 +12,17 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(CGW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(CGW_WERROR "Treat warnings as errors" ON)
+# Only for measuring what trace sites cost when no trace is asked for (scripts/measure_trace_cost.sh).
+option(CGW_COMPILE_OUT_TRACES "Compile every algorithm's trace recording out" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # g++ 12 at -O3 reports std::string concatenations as overlapping memcpy (GCC bug 105329).
 add_compile_options(-Wno-restrict)
 if(CGW_WERROR)
   add_compile_options(-Werror)
+endif()
+if(CGW_COMPILE_OUT_TRACES)
+  add_compile_definitions(CGW_NO_TRACES)
 endif()
 if(CGW_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)

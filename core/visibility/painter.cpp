@@ -104,7 +104,7 @@ class DepthSort {
         resolve_cycle(p, *failed);
       }
     }
-    if (trace_ != nullptr) trace_->record({{"step", "order"}, {"ids", drawn_ids_}});
+    if (tracing(trace_)) trace_->record({{"step", "order"}, {"ids", drawn_ids_}});
     publish_counters();
     return std::move(frame_);
   }
@@ -140,7 +140,7 @@ class DepthSort {
       ++counts_.pairs_tested;
       const Settled s = painter::compare(scene_, pieces_[p], pieces_[*it], walker_);
       ++counts_.settled[static_cast<std::size_t>(s)];
-      if (trace_ != nullptr) {
+      if (tracing(trace_)) {
         trace_->record({{"step", "compare"},
                         {"p", id_of(p)},
                         {"q", id_of(*it)},
@@ -166,7 +166,7 @@ class DepthSort {
     });
     ++counts_.polygons_drawn;
     drawn_ids_.push_back(poly.id);
-    if (trace_ != nullptr) {
+    if (tracing(trace_)) {
       trace_->record({{"step", "draw"}, {"id", poly.id}, {"piece", piece.number}});
     }
   }
@@ -177,7 +177,7 @@ class DepthSort {
     list_.push_front(moved);
     push_chain(moved);
     ++counts_.swaps;
-    if (trace_ != nullptr) {
+    if (tracing(trace_)) {
       trace_->record({{"step", "swap"}, {"p", id_of(p)}, {"q", id_of(moved)}});
     }
   }
@@ -202,7 +202,7 @@ class DepthSort {
     ++counts_.cycles;
     const auto from = std::find(chain_.begin(), chain_.end(), q);
     const std::vector<std::size_t> cycle(from, chain_.end());
-    if (trace_ != nullptr) {
+    if (tracing(trace_)) {
       nlohmann::ordered_json ids = nlohmann::ordered_json::array();
       for (std::size_t piece : cycle) ids.push_back(id_of(piece));
       trace_->record({{"step", "cycle"}, {"p", id_of(p)}, {"q", id_of(q)}, {"ids", ids}});
@@ -294,7 +294,7 @@ class DepthSort {
     list_.insert(at, second);
     list_.erase(at);
     ++counts_.splits;
-    if (trace_ != nullptr) {
+    if (tracing(trace_)) {
       nlohmann::ordered_json event{{"step", "split"}, {"p", id}};
       for (const auto& item : by.items()) event[item.key()] = item.value();
       event["pieces"] = 2;

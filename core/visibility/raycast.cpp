@@ -49,7 +49,7 @@ class RayCast final : public VisibilityAlgorithm {
         if (best_id != kBackgroundId) {
           frame.depth[at] = static_cast<float>(eye_depth_to_window(vt, best));
         }
-        if (trace != nullptr) [[unlikely]] {
+        if (tracing(trace)) [[unlikely]] {
           trace->record({{"step", "ray"}, {"x", i}, {"y", j}, {"hits", hit_count}, {"id", best_id}});
         }
       }

@@ -44,7 +44,7 @@ class RayCastKdTree final : public VisibilityAlgorithm {
           nodes_image[at] = work.nodes_visited;
           tests_image[at] = work.primitives_tested;
           n.nodes += work.nodes_visited, n.tests += work.primitives_tested, n.hits += hit.hits;
-          if (t != nullptr) [[unlikely]] {
+          if (tracing(t)) [[unlikely]] {
             t->record({{"step", "ray"}, {"x", i}, {"y", j}, {"nodes", work.nodes_visited},
                        {"tested", work.primitives_tested}, {"id", hit.id}});
           }
@@ -53,7 +53,7 @@ class RayCastKdTree final : public VisibilityAlgorithm {
       return n;
     };
     // A trace is one sequence of steps, so it is cast by one thread.
-    const int bands = trace != nullptr ? 1 : std::clamp(threads_, 1, std::max(frame.height, 1));
+    const int bands = tracing(trace) ? 1 : std::clamp(threads_, 1, std::max(frame.height, 1));
     std::vector<RowCounts> counts(static_cast<std::size_t>(bands));
     run_in_bands(frame.height, bands, [&](int b, int lo, int hi) {
       counts[static_cast<std::size_t>(b)] = cast_rows(lo, hi, trace);

@@ -74,7 +74,7 @@ class Scanline final : public VisibilityAlgorithm {
     for (int j = 0; j < scene.height(); ++j) {
       throw_if_cancelled();
       tables.advance_to(j);  // 3a
-      if (trace != nullptr) [[unlikely]] {
+      if (tracing(trace)) [[unlikely]] {
         record_scanline_step(scene, tables, j, *trace);
       }
       tables.active_edges.sort_by_crossing();
@@ -192,7 +192,7 @@ class Scanline final : public VisibilityAlgorithm {
       frame.depth[at] = static_cast<float>(depth.z());
       frame.depth_complexity[at] = static_cast<std::uint32_t>(row.covering.size());
     }
-    if (trace != nullptr) [[unlikely]] {
+    if (tracing(trace)) [[unlikely]] {
       nlohmann::ordered_json covering = nlohmann::ordered_json::array();
       for (std::size_t k = 0; k < std::min(row.covering.size(), kTraceListCap); ++k) {
         covering.push_back(scene.polygons[row.covering[k]].id);

@@ -57,7 +57,7 @@ class ScanlineZBuffer final : public VisibilityAlgorithm {
       std::fill(line_z.begin(), line_z.end(), std::numeric_limits<double>::infinity());  // 2a
       std::fill(line_polygon.begin(), line_polygon.end(), kNoPolygon);
       tables.advance_to(j);  // 2b
-      if (trace != nullptr) [[unlikely]] {
+      if (tracing(trace)) [[unlikely]] {
         record_scanline_step(scene, tables, j, *trace);
       }
       tables.active_edges.sort_by_polygon_then_crossing();

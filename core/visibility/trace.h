@@ -1,6 +1,11 @@
 // A bounded record of an algorithm's steps, for teaching: the GUI replays it and
 // `workbench render --trace` writes it. Algorithms receive a Trace* that is null when nobody
-// asked, so recording off costs one pointer test per step.
+// asked and test it with tracing(), so recording off costs one predictable branch per step.
+// That it costs nothing measurable is measured, not assumed: a build with
+// -DCGW_COMPILE_OUT_TRACES=ON turns tracing() into a constant false, the compiler removes every
+// trace site, and scripts/measure_trace_cost.sh times the same benchmarks in both builds
+// (docs/visibility.md has the table). The z-buffer's per-fragment loop has no test at all: its
+// untraced loop is a separate instantiation.
 #pragma once
 
 #include <cstddef>
@@ -10,6 +15,16 @@
 #include <nlohmann/json.hpp>
 
 namespace cgw {
+
+#ifdef CGW_NO_TRACES
+inline constexpr bool kTracesCompiledIn = false;
+#else
+inline constexpr bool kTracesCompiledIn = true;
+#endif
+
+class Trace;
+// Whether this run records its steps: every trace site asks this, nothing else.
+inline bool tracing(const Trace* trace) { return kTracesCompiledIn && trace != nullptr; }
 
 class Trace {
  public:

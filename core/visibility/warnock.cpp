@@ -143,7 +143,7 @@ class Subdivision {
     ++windows_by_rule_[static_cast<std::size_t>(rule)];
     if (rule != Rule::subdivide) pixels_by_rule_[static_cast<std::size_t>(rule)] += w.pixel_count();
     if (rule == Rule::surrounder) hidden_by_surrounder_ += list.size() - 1;
-    if (trace_ != nullptr) [[unlikely]] {
+    if (tracing(trace_)) [[unlikely]] {
       const Entry* painter = rule == Rule::single ? &list[0] : front;
       record(w, level, rule, list, painter != nullptr ? polygon(*painter).id : kBackgroundId);
     }

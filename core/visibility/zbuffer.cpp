@@ -148,10 +148,10 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   // A trace is one sequence of steps, polygon after polygon: one band, one thread.
   const std::size_t row_bytes = static_cast<std::size_t>(std::max(frame.width, 1)) *
                                 (sizeof(Key) + sizeof(PolygonId) + sizeof(std::uint32_t));
-  const int band_rows = trace != nullptr ? frame.height
+  const int band_rows = tracing(trace) ? frame.height
                                          : static_cast<int>(std::max<std::size_t>(kBandBytes / row_bytes, 1));
   BandBins bins(frame.height, band_rows);
-  const int workers = trace != nullptr ? 1 : std::clamp(threads, 1, std::max(bins.bands(), 1));
+  const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(bins.bands(), 1));
   std::vector<DrawCounts> counts(static_cast<std::size_t>(workers));
   // Chunk after chunk: bin, then draw the bands, handed out as threads come free.
   for (std::size_t next = 0; next < scene.polygons.size();) {
@@ -160,7 +160,7 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
     run_on_threads(workers, [&](int t) {
       DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
       for (int b = next_band++; b < bins.bands(); b = next_band++) {
-        if (trace != nullptr) {
+        if (tracing(trace)) {
           draw_band<Format, true>(scene, bins, b, frame, depth, trace, n);
         } else {
           draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, n);
