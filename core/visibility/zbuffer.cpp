@@ -30,16 +30,17 @@ struct DrawCounts {
 };
 
 // The depth test along one span [begin, end) of one row, without a branch, so that the compiler
-// turns it into vector code: the AVX2 clone runs where the CPU has AVX2 (chosen once, when the
-// program loads), the SSE2 one elsewhere. Exactly the scalar test: the plane at each pixel
-// centre as DepthPlane::at_pixel_centre (same terms, same order; no fused multiply-add, since
-// "avx2" does not enable FMA), rounded once, then depth_wins.
+// turns it into vector code (inlined into draw_band, which is compiled for AVX2 and for the
+// baseline). Exactly the scalar test: the plane at each pixel centre as the rows compute it (no
+// fused multiply-add, since "avx2" does not enable FMA), rounded once, then depth_wins.
 template <typename Format>
-CGW_VECTOR_CLONES void test_span(double dzdx, double row_depth, int begin, int end, PolygonId id,
-                                 typename Format::Key* depth_row, PolygonId* id_row,
-                                 std::uint32_t* complexity_row, DrawCounts& n) {
+[[gnu::always_inline]] inline void test_span(double dzdx, double row_depth, int begin, int end,
+                                            PolygonId id, typename Format::Key* depth_row,
+                                            PolygonId* id_row, std::uint32_t* complexity_row,
+                                            DrawCounts& n) {
   using Key = typename Format::Key;
-  std::uint32_t writes = 0, ties = 0;  // 32 bits: a span is shorter than 2^31, and wider lanes halve the vector
+  // 32-bit sums: a span is shorter than 2^31, and 64-bit lanes would halve the vector.
+  std::uint32_t writes = 0, ties = 0;
   for (int i = begin; i < end; ++i) {
     const Key z = Format::encode(dzdx * (i + 0.5) + row_depth);
     const Key stored = depth_row[i];
@@ -64,11 +65,13 @@ using DepthKey = typename Format::Key;
 
 // Steps 2 and 3 for band b of the bins: its polygons in id order, so a band gets the same
 // answer whichever thread draws it and in whatever order the bands are drawn.
-// kTraced is a template parameter so that the untraced loop has no trace code in it at all:
-// recording off costs nothing.
+// kTraced is a template parameter so that the untraced loop has no trace code in it at all.
+// The AVX2 clone runs where the CPU has AVX2 (chosen once, when the program loads), the SSE2
+// one elsewhere.
 template <typename Format, bool kTraced>
-void draw_band(const ScreenScene& scene, const BandBins& bins, int b, VisibilityFrame& frame,
-               DepthKey<Format>* depth, Trace* trace, DrawCounts& n) {
+CGW_VECTOR_CLONES void draw_band(const ScreenScene& scene, const BandBins& bins, int b,
+                                 VisibilityFrame& frame, DepthKey<Format>* depth, Trace* trace,
+                                 DrawCounts& n) {
   using Key = DepthKey<Format>;
   const int row_lo = bins.row_begin(b);
   const int row_hi = bins.row_end(b);
