@@ -17,44 +17,47 @@ TEST(ZBufferBins, EachPolygonLandsInTheBandsItsRowsReachInOrderChunkByChunk) {
       {.triangles = BandBins::kChunkEntries + 30000, .width = 96, .height = 72,
        .depth_complexity = 40, .seed = 3}));
   constexpr int kBandRows = 10;  // 72 rows: 7 full bands and a last one of 2 rows
-  BandBins bins(scene.height(), kBandRows);
-  ASSERT_EQ(bins.bands(), 8);
-  EXPECT_EQ(bins.row_end(7), 72);
-  // Expected: polygon index -> the bands it must be in.
-  std::map<PolygonId, int> seen_per_polygon;
-  std::size_t chunks = 0;
-  for (std::size_t next = 0; next < scene.polygons.size();) {
-    const std::size_t first = next;
-    next = bins.fill(scene, next);
-    ASSERT_GT(next, first) << "a chunk takes at least one polygon";
-    ++chunks;
-    std::size_t entries = 0;
-    for (int b = 0; b < bins.bands(); ++b) {
-      PolygonId previous = kBackgroundId;
-      for (const BandPolygon& p : bins.band(b)) {
-        ++entries;
-        EXPECT_GT(p.id, previous) << "band " << b << " keeps scene (id) order";
-        previous = p.id;
-        EXPECT_LT(p.row_begin, bins.row_end(b));
-        EXPECT_GT(p.row_end, bins.row_begin(b));
-        ++seen_per_polygon[p.id];
+  for (int parts : {1, 3}) {  // one thread binning, or three binning consecutive shares
+    BandBins bins(scene.height(), kBandRows, parts);
+    ASSERT_EQ(bins.bands(), 8);
+    EXPECT_EQ(bins.row_end(7), 72);
+    std::map<PolygonId, int> seen_per_polygon;  // polygon -> bands it was found in
+    std::size_t chunks = 0;
+    for (std::size_t next = 0; next < scene.polygons.size();) {
+      const std::size_t first = next;
+      next = bins.fill(scene, next);
+      ASSERT_GT(next, first) << "a chunk takes at least one polygon";
+      ++chunks;
+      std::size_t entries = 0;
+      for (int b = 0; b < bins.bands(); ++b) {
+        PolygonId previous = kBackgroundId;
+        for (int part = 0; part < bins.parts(); ++part) {
+          for (const BandPolygon& p : bins.band(part, b)) {
+            ++entries;
+            EXPECT_GT(p.id, previous) << "band " << b << " keeps scene (id) order across parts";
+            previous = p.id;
+            EXPECT_LT(p.row_begin, bins.row_end(b));
+            EXPECT_GT(p.row_end, bins.row_begin(b));
+            ++seen_per_polygon[p.id];
+          }
+        }
       }
+      // Within the bound, give or take the bands of the polygon that crossed it in each part.
+      EXPECT_LE(entries, BandBins::kChunkEntries + static_cast<std::size_t>(parts * bins.bands()));
     }
-    // Within the bound, give or take the bands of the polygon that crossed it.
-    EXPECT_LE(entries, BandBins::kChunkEntries + static_cast<std::size_t>(bins.bands()));
-  }
-  EXPECT_GE(chunks, 2u);
-  std::size_t with_rows = 0;
-  for (const ScreenPolygon& p : scene.polygons) {
-    if (p.row_end <= p.row_begin) {
-      EXPECT_EQ(seen_per_polygon.count(p.id), 0u);
-      continue;
+    EXPECT_GE(chunks, 2u) << parts;
+    std::size_t with_rows = 0;
+    for (const ScreenPolygon& p : scene.polygons) {
+      if (p.row_end <= p.row_begin) {
+        EXPECT_EQ(seen_per_polygon.count(p.id), 0u);
+        continue;
+      }
+      ++with_rows;
+      const int expected = (p.row_end - 1) / kBandRows - p.row_begin / kBandRows + 1;
+      EXPECT_EQ(seen_per_polygon[p.id], expected) << "polygon " << p.id << ", parts " << parts;
     }
-    ++with_rows;
-    const int expected = (p.row_end - 1) / kBandRows - p.row_begin / kBandRows + 1;
-    EXPECT_EQ(seen_per_polygon[p.id], expected) << "polygon " << p.id;
+    EXPECT_EQ(seen_per_polygon.size(), with_rows);
   }
-  EXPECT_EQ(seen_per_polygon.size(), with_rows);
 }
 
 TEST(ZBufferBins, ManyChunksAndBandsCoverPixelsAsTheScanlineZBufferAndFindTheExactIds) {

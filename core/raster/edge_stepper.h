@@ -89,7 +89,7 @@ class SmallPolygonSpanWalker {
 };
 
 // Inline: called once per active edge per row by every scanline algorithm.
-inline void EdgeCrossing::step_to_next_row() {
+[[gnu::always_inline]] inline void EdgeCrossing::step_to_next_row() {
   // N' = N + step_whole D + step_remainder, so with r'' = r - step_remainder in (-D, D):
   // first' D - r' = (first + step_whole) D - r'', and r' is brought back into [0, D).
   first_pixel_ += step_whole_;
@@ -100,7 +100,7 @@ inline void EdgeCrossing::step_to_next_row() {
   }
 }
 
-inline PixelSpan SmallPolygonSpanWalker::next_row(int j, int width) {
+[[gnu::always_inline]] inline PixelSpan SmallPolygonSpanWalker::next_row(int j, int width) {
   std::int64_t crossing[kMaxEdges];
   std::size_t n = 0;
   for (std::size_t k = 0; k < count_; ++k) {

@@ -63,71 +63,82 @@ constexpr std::size_t kBandBytes = 192 * 1024;
 template <typename Format>
 using DepthKey = typename Format::Key;
 
-// Steps 2 and 3 for band b of the bins: its polygons in id order, so a band gets the same
-// answer whichever thread draws it and in whatever order the bands are drawn.
+// The walkers and span list one thread reuses from polygon to polygon.
+struct RowWalk {
+  SmallPolygonSpanWalker small;
+  PolygonSpanWalker general;
+  std::vector<PixelSpan> spans;
+};
+
+// Steps 2 and 3 for one polygon on the rows [row_lo, row_hi) of its band.
 // kTraced is a template parameter so that the untraced loop has no trace code in it at all.
-// The AVX2 clone runs where the CPU has AVX2 (chosen once, when the program loads), the SSE2
-// one elsewhere.
+template <typename Format, bool kTraced>
+[[gnu::always_inline]] inline void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi,
+                                                     const ScreenScene& scene, VisibilityFrame& frame,
+                                                     DepthKey<Format>* depth, Trace* trace,
+                                                     RowWalk& walk, DrawCounts& n) {
+  using Key = DepthKey<Format>;
+  const int j_begin = std::max(poly.row_begin, row_lo);
+  const int j_end = std::min(poly.row_end, row_hi);
+  // Crossings stepped exactly from row to row: the spans of covered_spans(), no division.
+  const bool is_small = poly.many_edges == nullptr;
+  if (is_small) {
+    walk.small.reset(poly.edges, poly.edge_count, j_begin, scene.height());
+  } else {
+    walk.general.reset(*poly.many_edges, j_begin, scene.height());
+  }
+  const std::size_t width = static_cast<std::size_t>(scene.width());
+  for (int j = j_begin; j < j_end; ++j) {
+    walk.spans.clear();
+    if (is_small) {
+      const PixelSpan span = walk.small.next_row(j, scene.width());
+      if (span.empty()) continue;
+      walk.spans.push_back(span);
+    } else {
+      walk.general.next_row(j, scene.width(), walk.spans);
+    }
+    const double row_depth = poly.depth.dzdy * (j + 0.5) + poly.depth.z0;
+    const std::size_t row = static_cast<std::size_t>(j) * width;
+    Key* const depth_row = depth + row;
+    PolygonId* const id_row = frame.ids.data() + row;
+    std::uint32_t* const complexity_row = frame.depth_complexity.data() + row;
+    for (const PixelSpan& span : walk.spans) {
+      if constexpr (!kTraced) {
+        test_span<Format>(poly.depth.dzdx, row_depth, span.begin, span.end, poly.id, depth_row,
+                          id_row, complexity_row, n);
+      } else {
+        for (int i = span.begin; i < span.end; ++i) {
+          const Key z = Format::encode(poly.depth.dzdx * (i + 0.5) + row_depth);
+          ++complexity_row[i];
+          ++n.fragments;
+          n.depth_ties += z == depth_row[i];
+          const bool wins = depth_wins(z, poly.id, depth_row[i], id_row[i]);
+          if (wins) {
+            depth_row[i] = z;
+            id_row[i] = poly.id;
+            ++n.depth_writes;
+          }
+          trace->record({{"step", "fragment"}, {"id", poly.id}, {"x", i}, {"y", j},
+                         {"z", Format::decode(z)}, {"written", wins}});
+        }
+      }
+    }
+  }
+}
+
+// Band b of the current chunk: its polygons in id order, so a band gets the same answer
+// whichever thread draws it and in whatever order the bands are drawn. The AVX2 clone runs
+// where the CPU has AVX2 (chosen once, when the program loads), the SSE2 one elsewhere.
 template <typename Format, bool kTraced>
 CGW_VECTOR_CLONES void draw_band(const ScreenScene& scene, const BandBins& bins, int b,
                                  VisibilityFrame& frame, DepthKey<Format>* depth, Trace* trace,
                                  DrawCounts& n) {
-  using Key = DepthKey<Format>;
-  const int row_lo = bins.row_begin(b);
-  const int row_hi = bins.row_end(b);
-  const std::size_t width = static_cast<std::size_t>(scene.width());
-  SmallPolygonSpanWalker small;
-  PolygonSpanWalker general;
-  std::vector<PixelSpan> spans;
-  for (const BandPolygon* poly = bins.band(b).data(), *end = poly + bins.band(b).size();
-       poly != end; ++poly) {
-    throw_if_cancelled();
-    const int j_begin = std::max(poly->row_begin, row_lo);
-    const int j_end = std::min(poly->row_end, row_hi);
-    // Crossings stepped exactly from row to row: the spans of covered_spans(), no division.
-    const bool is_small = poly->many_edges == nullptr;
-    if (is_small) {
-      small.reset(poly->edges, poly->edge_count, j_begin, scene.height());
-    } else {
-      general.reset(*poly->many_edges, j_begin, scene.height());
-    }
-    const PolygonId id = poly->id;
-    const DepthPlane& plane = poly->depth;
-    for (int j = j_begin; j < j_end; ++j) {
-      spans.clear();
-      if (is_small) {
-        const PixelSpan span = small.next_row(j, scene.width());
-        if (span.empty()) continue;
-        spans.push_back(span);
-      } else {
-        general.next_row(j, scene.width(), spans);
-      }
-      const double row_depth = plane.dzdy * (j + 0.5) + plane.z0;
-      const std::size_t row = static_cast<std::size_t>(j) * width;
-      Key* const depth_row = depth + row;
-      PolygonId* const id_row = frame.ids.data() + row;
-      std::uint32_t* const complexity_row = frame.depth_complexity.data() + row;
-      for (const PixelSpan& span : spans) {
-        if constexpr (!kTraced) {
-          test_span<Format>(plane.dzdx, row_depth, span.begin, span.end, id, depth_row, id_row,
-                            complexity_row, n);
-        } else {
-          for (int i = span.begin; i < span.end; ++i) {
-            const Key z = Format::encode(plane.dzdx * (i + 0.5) + row_depth);
-            ++complexity_row[i];
-            ++n.fragments;
-            n.depth_ties += z == depth_row[i];
-            const bool wins = depth_wins(z, id, depth_row[i], id_row[i]);
-            if (wins) {
-              depth_row[i] = z;
-              id_row[i] = id;
-              ++n.depth_writes;
-            }
-            trace->record({{"step", "fragment"}, {"id", id}, {"x", i}, {"y", j},
-                           {"z", Format::decode(z)}, {"written", wins}});
-          }
-        }
-      }
+  RowWalk walk;
+  for (int part = 0; part < bins.parts(); ++part) {
+    for (const BandPolygon& poly : bins.band(part, b)) {
+      throw_if_cancelled();
+      draw_polygon_rows<Format, kTraced>(poly, bins.row_begin(b), bins.row_end(b), scene, frame,
+                                         depth, trace, walk, n);
     }
   }
 }
@@ -153,10 +164,11 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
                                 (sizeof(Key) + sizeof(PolygonId) + sizeof(std::uint32_t));
   const int band_rows = tracing(trace) ? frame.height
                                          : static_cast<int>(std::max<std::size_t>(kBandBytes / row_bytes, 1));
-  BandBins bins(frame.height, band_rows);
-  const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(bins.bands(), 1));
+  const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(frame.height, 1));
+  BandBins bins(frame.height, band_rows, workers);
   std::vector<DrawCounts> counts(static_cast<std::size_t>(workers));
-  // Chunk after chunk: bin, then draw the bands, handed out as threads come free.
+  // Chunk after chunk: bin (each thread a share), then draw the bands, handed out as threads
+  // come free.
   for (std::size_t next = 0; next < scene.polygons.size();) {
     next = bins.fill(scene, next);
     std::atomic<int> next_band{0};

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "common/bands.h"
+
 namespace cgw {
 namespace {
 
@@ -22,32 +24,74 @@ BandPolygon copy_for_band(const ScreenPolygon& p) {
 
 }  // namespace
 
-BandBins::BandBins(int height, int band_rows)
+BandBins::BandBins(int height, int band_rows, int parts)
     : height_(std::max(height, 0)),
       band_rows_(std::max(band_rows, 1)),
       bands_((height_ + band_rows_ - 1) / band_rows_),
-      bins_(static_cast<std::size_t>(bands_)) {
+      bins_(static_cast<std::size_t>(std::max(parts, 1)),
+            std::vector<std::vector<BandPolygon>>(static_cast<std::size_t>(bands_))) {
   // Room for twice a band's even share of a chunk: few bins grow, and pages left untouched are
   // never faulted in.
-  for (std::vector<BandPolygon>& bin : bins_) bin.reserve(2 * kChunkEntries / bins_.size());
+  const std::size_t share = 2 * kChunkEntries / bins_.size() / std::max<std::size_t>(bands_, 1);
+  for (auto& part : bins_) {
+    for (std::vector<BandPolygon>& bin : part) bin.reserve(share);
+  }
 }
 
 int BandBins::row_end(int band) const { return std::min(row_begin(band) + band_rows_, height_); }
 
-std::size_t BandBins::fill(const ScreenScene& scene, std::size_t first) {
-  for (std::vector<BandPolygon>& bin : bins_) bin.clear();
-  std::size_t entries = 0;
+std::size_t BandBins::fill_part(int p, const ScreenScene& scene, std::size_t first,
+                                std::size_t last, std::size_t budget) {
+  std::vector<std::vector<BandPolygon>>& bins = bins_[static_cast<std::size_t>(p)];
+  for (std::vector<BandPolygon>& bin : bins) bin.clear();
+  std::size_t copies = 0;
   std::size_t k = first;
-  for (; k < scene.polygons.size() && entries < kChunkEntries; ++k) {
-    const ScreenPolygon& p = scene.polygons[k];
-    if (p.row_end <= p.row_begin) continue;
-    const int lo = p.row_begin / band_rows_;
-    const int hi = std::min((p.row_end - 1) / band_rows_ + 1, bands_);
-    const BandPolygon copy = copy_for_band(p);
-    for (int b = lo; b < hi; ++b) bins_[static_cast<std::size_t>(b)].push_back(copy);
-    entries += static_cast<std::size_t>(std::max(hi - lo, 0));
+  for (; k < last && copies < budget; ++k) {
+    const ScreenPolygon& poly = scene.polygons[k];
+    if (poly.row_end <= poly.row_begin) continue;
+    const int lo = poly.row_begin / band_rows_;
+    const int hi = std::min((poly.row_end - 1) / band_rows_ + 1, bands_);
+    const BandPolygon copy = copy_for_band(poly);
+    for (int b = lo; b < hi; ++b) bins[static_cast<std::size_t>(b)].push_back(copy);
+    copies += static_cast<std::size_t>(std::max(hi - lo, 0));
   }
   return k;
+}
+
+std::size_t BandBins::fill(const ScreenScene& scene, std::size_t first) {
+  const std::size_t total = scene.polygons.size();
+  const std::size_t parts = bins_.size();
+  const std::size_t budget = kChunkEntries / parts;  // per part
+  if (parts == 1 || total - first < 2 * parts) {  // one share: no estimate, no threads
+    used_parts_ = 1;
+    return fill_part(0, scene, first, total, kChunkEntries);
+  }
+  // Share sizes from the copies per polygon of the last chunk (the first chunk guesses one
+  // band each). A share that reaches its budget early ends the chunk there: later shares are
+  // dropped and binned again next time, so the order and the bound always hold.
+  const double per_polygon = copies_per_polygon_ > 0 ? copies_per_polygon_ : 1.0;
+  const std::size_t share = std::clamp<std::size_t>(
+      static_cast<std::size_t>(static_cast<double>(budget) / per_polygon), 1,
+      (total - first + parts - 1) / parts);
+  std::vector<std::size_t> begin(parts), end(parts), stopped(parts);
+  for (std::size_t p = 0; p < parts; ++p) {
+    begin[p] = std::min(first + p * share, total);
+    end[p] = std::min(begin[p] + share, total);
+  }
+  run_on_threads(static_cast<int>(parts), [&](int p) {
+    const std::size_t q = static_cast<std::size_t>(p);
+    stopped[q] = fill_part(p, scene, begin[q], end[q], budget);
+  });
+  used_parts_ = 0;
+  std::size_t copies = 0;
+  for (std::size_t p = 0; p < parts; ++p) {
+    ++used_parts_;
+    for (const std::vector<BandPolygon>& bin : bins_[p]) copies += bin.size();
+    if (stopped[p] < end[p]) break;  // this share filled its budget: the chunk ends here
+  }
+  const std::size_t next = stopped[static_cast<std::size_t>(used_parts_) - 1];
+  copies_per_polygon_ = next > first ? static_cast<double>(copies) / static_cast<double>(next - first) : 1.0;
+  return next;
 }
 
 }  // namespace cgw

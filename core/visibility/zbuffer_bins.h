@@ -7,7 +7,8 @@
 // Each band's polygons are copied into its bin with what the row walk needs, so that a band
 // also reads its polygons in one sequential sweep. Bins take the scene a chunk at a time
 // (kChunkEntries copies at most) and keep their storage from chunk to chunk, so memory stays
-// bounded and is not page-faulted in again for every chunk.
+// bounded and is not page-faulted in again for every chunk. With several threads, each bins a
+// consecutive share of the chunk, so binning is not a serial step.
 #pragma once
 
 #include <cstddef>
@@ -32,23 +33,36 @@ class BandBins {
  public:
   static constexpr std::size_t kChunkEntries = 1 << 17;  // copies per chunk (about 19 MB)
 
-  BandBins(int height, int band_rows);
+  // `parts` threads fill the bins of a chunk, each its own share of the polygons (parts >= 1).
+  BandBins(int height, int band_rows, int parts = 1);
   int bands() const { return bands_; }
   int band_rows() const { return band_rows_; }
   int row_begin(int band) const { return band * band_rows_; }
   int row_end(int band) const;
-  // Empties the bins, keeping their storage, and bins the scene's polygons from index `first`
-  // on, in order, until kChunkEntries copies are made (a polygon is never split between
-  // chunks). Returns the index of the first polygon not taken: polygons.size() when all were.
+  // Empties the bins, keeping their storage, and bins the next chunk of the scene's polygons
+  // from index `first` on: at most kChunkEntries copies (plus the bands of the polygon that
+  // crossed the bound), in order; a polygon is never split between chunks. The chunk is cut
+  // into `parts` consecutive shares binned in parallel. Returns the index of the first polygon
+  // not taken: polygons.size() when all were.
   std::size_t fill(const ScreenScene& scene, std::size_t first);
-  // Band b's polygons of the current chunk, in scene (id) order.
-  const std::vector<BandPolygon>& band(int b) const { return bins_[static_cast<std::size_t>(b)]; }
+  // Band b's polygons of the current chunk in scene (id) order: part 0's, then part 1's, ...
+  int parts() const { return used_parts_; }
+  const std::vector<BandPolygon>& band(int part, int b) const {
+    return bins_[static_cast<std::size_t>(part)][static_cast<std::size_t>(b)];
+  }
 
  private:
+  // Bins scene polygons [first, last) into part p's bins until `budget` copies; returns where
+  // it stopped (last when it took them all).
+  std::size_t fill_part(int p, const ScreenScene& scene, std::size_t first, std::size_t last,
+                        std::size_t budget);
+
   int height_ = 0;
   int band_rows_ = 1;
   int bands_ = 0;
-  std::vector<std::vector<BandPolygon>> bins_;
+  int used_parts_ = 0;
+  double copies_per_polygon_ = 0.0;  // measured on the last chunk; sizes the next one
+  std::vector<std::vector<std::vector<BandPolygon>>> bins_;  // [part][band]
 };
 
 }  // namespace cgw
