@@ -3,7 +3,8 @@
 # normal Release build and in one built with -DCGW_COMPILE_OUT_TRACES=ON (every tracing() test
 # a constant false, so the compiler removes the sites), alternating the two binaries ROUNDS
 # times so that the machine's drift hits both alike. Prints, per benchmark, the median time of
-# each and the ratio (with checks / compiled out).
+# each and the ratio (with checks / compiled out). `gl` and `zbuffer` (whose untraced loop has
+# no trace test in it) are controls: their ratio is the noise.
 #   scripts/measure_trace_cost.sh [ROUNDS] [FILTER]
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -15,7 +16,10 @@ cmake -S . -B build-notrace -G Ninja -DCMAKE_BUILD_TYPE=Release -DCGW_COMPILE_OU
 cmake --build build-notrace --target cgw_benchmarks
 out="$(mktemp -d)"
 for r in $(seq "$rounds"); do
-  for b in build build-notrace; do
+  # ABBA: the binary that runs second in a round is slower on this machine, so the order flips.
+  order="build build-notrace"
+  [ $((r % 2)) -eq 0 ] && order="build-notrace build"
+  for b in $order; do
     "$b/bin/cgw_benchmarks" --benchmark_filter="$filter" --benchmark_min_time=0.3 \
       --benchmark_format=json > "$out/$b-$r.json" 2>/dev/null
   done

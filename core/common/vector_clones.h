@@ -2,6 +2,11 @@
 // for AVX2 and for the x86-64 baseline (SSE2), and the loader picks the one the CPU runs
 // (GCC/Clang function multi-versioning through an ifunc). "avx2" does not enable FMA, so
 // a * b + c is still rounded twice and both clones give the same bits. Elsewhere it is empty.
+//
+// A cloned function must not throw: GCC 12 treats a call through the clone dispatcher as
+// nothrow, so an exception thrown inside (or through) a clone calls std::terminate (checked with
+// a two-file program). Mark clones noexcept and keep cancellation checks, allocation and
+// tracing outside them.
 #pragma once
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(CGW_NO_VECTOR_CLONES)

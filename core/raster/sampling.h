@@ -91,9 +91,11 @@ void covered_spans(const std::vector<RasterEdge>& edges, int j, int width,
 
 // The deterministic depth test: does a sample at depth `z` from polygon `id` beat the stored
 // (stored_z, stored_id)? Nearer wins (smaller z); an exact tie goes to the lower id.
+// Bitwise, not short-circuit: no branch, so a vectorised caller (the z-buffer's span test)
+// turns it into compares and selects.
 template <typename Depth>
 inline bool depth_wins(Depth z, PolygonId id, Depth stored_z, PolygonId stored_id) {
-  return z < stored_z || (z == stored_z && id < stored_id);
+  return (z < stored_z) | ((z == stored_z) & (id < stored_id));
 }
 
 }  // namespace cgw

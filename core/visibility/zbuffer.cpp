@@ -30,7 +30,7 @@ struct DrawCounts {
 };
 
 // The depth test along one span [begin, end) of one row, without a branch, so that the compiler
-// turns it into vector code (inlined into draw_band, which is compiled for AVX2 and for the
+// turns it into vector code (inlined into the functions compiled for AVX2 and for the
 // baseline). Exactly the scalar test: the plane at each pixel centre as the rows compute it (no
 // fused multiply-add, since "avx2" does not enable FMA), rounded once, then depth_wins.
 template <typename Format>
@@ -47,7 +47,7 @@ template <typename Format>
     const PolygonId stored_id = id_row[i];
     ++complexity_row[i];
     ties += z == stored;  // the cleared value is never a fragment's depth
-    const bool wins = z < stored || (z == stored && id < stored_id);  // depth_wins, unbranched
+    const bool wins = depth_wins(z, id, stored, stored_id);  // the shared rule, if-converted
     depth_row[i] = wins ? z : stored;
     id_row[i] = wins ? id : stored_id;
     writes += wins;
@@ -63,59 +63,78 @@ constexpr std::size_t kBandBytes = 192 * 1024;
 template <typename Format>
 using DepthKey = typename Format::Key;
 
-// The walkers and span list one thread reuses from polygon to polygon.
-struct RowWalk {
-  SmallPolygonSpanWalker small;
-  PolygonSpanWalker general;
-  std::vector<PixelSpan> spans;
+// Pointers to row j of the three per-pixel arrays.
+template <typename Key>
+struct Rows {
+  Key* depth;
+  PolygonId* ids;
+  std::uint32_t* complexity;
 };
 
-// Steps 2 and 3 for one polygon on the rows [row_lo, row_hi) of its band.
-// kTraced is a template parameter so that the untraced loop has no trace code in it at all.
-template <typename Format, bool kTraced>
-[[gnu::always_inline]] inline void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi,
-                                                     const ScreenScene& scene, VisibilityFrame& frame,
-                                                     DepthKey<Format>* depth, Trace* trace,
-                                                     RowWalk& walk, DrawCounts& n) {
-  using Key = DepthKey<Format>;
+template <typename Key>
+Rows<Key> rows_at(int j, int width, Key* depth, VisibilityFrame& frame) {
+  const std::size_t row = static_cast<std::size_t>(j) * static_cast<std::size_t>(width);
+  return {depth + row, frame.ids.data() + row, frame.depth_complexity.data() + row};
+}
+
+// Steps 2 and 3 for a polygon of at most three edges (every triangle) on the rows
+// [row_lo, row_hi) of its band: one span per row, nothing allocated, nothing thrown, so the
+// whole walk is one vectorised function (vector_clones.h says why it must not throw).
+template <typename Format>
+CGW_VECTOR_CLONES void draw_small_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi,
+                                               int width, int height, DepthKey<Format>* depth,
+                                               VisibilityFrame& frame, DrawCounts& n) noexcept {
   const int j_begin = std::max(poly.row_begin, row_lo);
   const int j_end = std::min(poly.row_end, row_hi);
   // Crossings stepped exactly from row to row: the spans of covered_spans(), no division.
-  const bool is_small = poly.many_edges == nullptr;
-  if (is_small) {
-    walk.small.reset(poly.edges, poly.edge_count, j_begin, scene.height());
-  } else {
-    walk.general.reset(*poly.many_edges, j_begin, scene.height());
-  }
-  const std::size_t width = static_cast<std::size_t>(scene.width());
+  SmallPolygonSpanWalker walker;
+  walker.reset(poly.edges, poly.edge_count, j_begin, height);
   for (int j = j_begin; j < j_end; ++j) {
-    walk.spans.clear();
-    if (is_small) {
-      const PixelSpan span = walk.small.next_row(j, scene.width());
-      if (span.empty()) continue;
-      walk.spans.push_back(span);
-    } else {
-      walk.general.next_row(j, scene.width(), walk.spans);
-    }
+    const PixelSpan span = walker.next_row(j, width);
+    if (span.empty()) continue;
+    const Rows<DepthKey<Format>> r = rows_at(j, width, depth, frame);
+    test_span<Format>(poly.depth.dzdx, poly.depth.dzdy * (j + 0.5) + poly.depth.z0, span.begin,
+                      span.end, poly.id, r.depth, r.ids, r.complexity, n);
+  }
+}
+
+// One span of a polygon with more edges, vectorised the same way.
+template <typename Format>
+CGW_VECTOR_CLONES void draw_span(const DepthPlane& plane, double row_depth, PixelSpan span,
+                                 PolygonId id, Rows<DepthKey<Format>> r, DrawCounts& n) noexcept {
+  test_span<Format>(plane.dzdx, row_depth, span.begin, span.end, id, r.depth, r.ids,
+                    r.complexity, n);
+}
+
+// Steps 2 and 3 for any polygon on the rows [row_lo, row_hi) of its band, with the general
+// walker (any number of edges, several spans per row); traced, fragment by fragment in order.
+template <typename Format, bool kTraced>
+void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi, const ScreenScene& scene,
+                       VisibilityFrame& frame, DepthKey<Format>* depth, Trace* trace,
+                       PolygonSpanWalker& walker, std::vector<PixelSpan>& spans, DrawCounts& n) {
+  using Key = DepthKey<Format>;
+  const int j_begin = std::max(poly.row_begin, row_lo);
+  const int j_end = std::min(poly.row_end, row_hi);
+  const std::vector<RasterEdge> small_edges(poly.edges, poly.edges + (poly.many_edges ? 0 : poly.edge_count));
+  walker.reset(poly.many_edges != nullptr ? *poly.many_edges : small_edges, j_begin, scene.height());
+  for (int j = j_begin; j < j_end; ++j) {
+    spans.clear();
+    walker.next_row(j, scene.width(), spans);
     const double row_depth = poly.depth.dzdy * (j + 0.5) + poly.depth.z0;
-    const std::size_t row = static_cast<std::size_t>(j) * width;
-    Key* const depth_row = depth + row;
-    PolygonId* const id_row = frame.ids.data() + row;
-    std::uint32_t* const complexity_row = frame.depth_complexity.data() + row;
-    for (const PixelSpan& span : walk.spans) {
+    const Rows<Key> r = rows_at(j, scene.width(), depth, frame);
+    for (const PixelSpan& span : spans) {
       if constexpr (!kTraced) {
-        test_span<Format>(poly.depth.dzdx, row_depth, span.begin, span.end, poly.id, depth_row,
-                          id_row, complexity_row, n);
+        draw_span<Format>(poly.depth, row_depth, span, poly.id, r, n);
       } else {
         for (int i = span.begin; i < span.end; ++i) {
           const Key z = Format::encode(poly.depth.dzdx * (i + 0.5) + row_depth);
-          ++complexity_row[i];
+          ++r.complexity[i];
           ++n.fragments;
-          n.depth_ties += z == depth_row[i];
-          const bool wins = depth_wins(z, poly.id, depth_row[i], id_row[i]);
+          n.depth_ties += z == r.depth[i];
+          const bool wins = depth_wins(z, poly.id, r.depth[i], r.ids[i]);
           if (wins) {
-            depth_row[i] = z;
-            id_row[i] = poly.id;
+            r.depth[i] = z;
+            r.ids[i] = poly.id;
             ++n.depth_writes;
           }
           trace->record({{"step", "fragment"}, {"id", poly.id}, {"x", i}, {"y", j},
@@ -127,18 +146,24 @@ template <typename Format, bool kTraced>
 }
 
 // Band b of the current chunk: its polygons in id order, so a band gets the same answer
-// whichever thread draws it and in whatever order the bands are drawn. The AVX2 clone runs
-// where the CPU has AVX2 (chosen once, when the program loads), the SSE2 one elsewhere.
+// whichever thread draws it and in whatever order the bands are drawn.
+// kTraced is a template parameter so that the untraced loop has no trace code in it at all.
 template <typename Format, bool kTraced>
-CGW_VECTOR_CLONES void draw_band(const ScreenScene& scene, const BandBins& bins, int b,
-                                 VisibilityFrame& frame, DepthKey<Format>* depth, Trace* trace,
-                                 DrawCounts& n) {
-  RowWalk walk;
+void draw_band(const ScreenScene& scene, const BandBins& bins, int b, VisibilityFrame& frame,
+               DepthKey<Format>* depth, Trace* trace, DrawCounts& n) {
+  PolygonSpanWalker walker;
+  std::vector<PixelSpan> spans;
+  const int row_lo = bins.row_begin(b), row_hi = bins.row_end(b);
   for (int part = 0; part < bins.parts(); ++part) {
     for (const BandPolygon& poly : bins.band(part, b)) {
       throw_if_cancelled();
-      draw_polygon_rows<Format, kTraced>(poly, bins.row_begin(b), bins.row_end(b), scene, frame,
-                                         depth, trace, walk, n);
+      if (!kTraced && poly.many_edges == nullptr) {
+        draw_small_polygon_rows<Format>(poly, row_lo, row_hi, scene.width(), scene.height(),
+                                        depth, frame, n);
+      } else {
+        draw_polygon_rows<Format, kTraced>(poly, row_lo, row_hi, scene, frame, depth, trace,
+                                           walker, spans, n);
+      }
     }
   }
 }
