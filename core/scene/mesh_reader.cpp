@@ -1,5 +1,7 @@
 // The "meshes" section: many polygons from one source (an OBJ file, inline triangles, or
-// indexed faces), optionally transformed, each face becoming one Polygon.
+// indexed faces), optionally transformed and textured, each face becoming one Polygon. Texture
+// coordinates come from the OBJ file's vt, or from "uvs": one [u, v] per entry of "vertices",
+// or three per entry of "triangles".
 #include <array>
 #include <optional>
 #include <string_view>
@@ -17,11 +19,13 @@ constexpr std::string_view kObj = "obj";
 constexpr std::string_view kTriangles = "triangles";
 constexpr std::string_view kVertices = "vertices";
 constexpr std::string_view kFaces = "faces";
+constexpr std::string_view kUvs = "uvs";
 constexpr std::string_view kTransform = "transform";
 constexpr std::string_view kColor = "color";
 constexpr std::string_view kName = "name";
-constexpr std::array<std::string_view, 7> kMeshKeys = {kObj,       kTriangles, kVertices, kFaces,
-                                                       kTransform, kColor,     kName};
+constexpr std::array<std::string_view, 11> kMeshKeys = {kObj,   kTriangles, kVertices,  kFaces,     kUvs,
+                                                        kTransform, kColor, kName, kTextureKey, kFilterKey,
+                                                        kCombineKey};
 constexpr std::size_t kTriangleCorners = 3;
 
 // What a mesh gives all of its faces.
@@ -30,6 +34,7 @@ struct MeshStyle {
   std::optional<glm::vec3> color;
   std::string name;
   std::uint32_t object = 0;  // Polygon::object of every face
+  TextureBinding binding;
 };
 
 void emit(Polygon polygon, const MeshStyle& style, PolygonCollector& collector) {
@@ -38,13 +43,32 @@ void emit(Polygon polygon, const MeshStyle& style, PolygonCollector& collector) 
   if (style.color) polygon.color = *style.color;
   polygon.name = style.name;
   polygon.object = style.object;
+  apply_texture_binding(style.binding, polygon);
   collector.add(std::move(polygon), style.color.has_value());
 }
 
-// Each reader returns the number of faces it read.
-std::size_t read_triangles(const JsonReader& reader, const Json& value, const std::string& path,
-                           const MeshStyle& style, PolygonCollector& collector) {
+// "uvs" must have one entry (`entry`) per vertex or triangle of the mesh's `count`.
+struct UvUnit {
+  std::string_view one, many, entry;
+};
+constexpr UvUnit kPerVertex{"vertex", "vertices", "[u, v]"};
+constexpr UvUnit kPerTriangle{"triangle", "triangles", "[[u, v], [u, v], [u, v]]"};
+
+void expect_uv_count(const JsonReader& reader, const Json& uvs, const std::string& uvs_path, std::size_t count,
+                     const UvUnit& unit) {
+  reader.expect_array(uvs, uvs_path, unit.entry);
+  if (uvs.size() != count) {
+    reader.fail(uvs_path, "has " + std::to_string(uvs.size()) + " entries, but the mesh has " +
+                              std::to_string(count) + " " + std::string(count == 1 ? unit.one : unit.many) + "; give one " +
+                              std::string(unit.entry) + " per " + std::string(unit.one));
+  }
+}
+
+// Each reader returns the number of faces it read. `uvs` is the mesh's "uvs" or nullptr.
+std::size_t read_triangles(const JsonReader& reader, const Json& value, const Json* uvs, const std::string& path,
+                           const std::string& uvs_path, const MeshStyle& style, PolygonCollector& collector) {
   reader.expect_array(value, path, "triangles [[x, y, z], [x, y, z], [x, y, z]]");
+  if (uvs) expect_uv_count(reader, *uvs, uvs_path, value.size(), kPerTriangle);
   for (std::size_t t = 0; t < value.size(); ++t) {
     const Json& triangle = value[t];
     const std::string triangle_path = index_path(path, t);
@@ -57,20 +81,36 @@ std::size_t read_triangles(const JsonReader& reader, const Json& value, const st
     for (std::size_t i = 0; i < kTriangleCorners; ++i) {
       polygon.vertices.push_back(reader.point(triangle[i], index_path(triangle_path, i)));
     }
+    if (uvs) {
+      const Json& corners = (*uvs)[t];
+      const std::string corners_path = index_path(uvs_path, t);
+      if (!corners.is_array() || corners.size() != kTriangleCorners) {
+        reader.fail(corners_path, "expected the texture coordinates of the triangle's 3 corners, "
+                                  "[[u, v], [u, v], [u, v]], got " + describe(corners));
+      }
+      for (std::size_t i = 0; i < kTriangleCorners; ++i) {
+        polygon.uvs.push_back(reader.uv(corners[i], index_path(corners_path, i)));
+      }
+    }
     emit(std::move(polygon), style, collector);
   }
   return value.size();
 }
 
-std::size_t read_indexed(const JsonReader& reader, const Json& vertices, const Json& faces,
-                         const std::string& path, const MeshStyle& style,
-                         PolygonCollector& collector) {
+std::size_t read_indexed(const JsonReader& reader, const Json& vertices, const Json& faces, const Json* uvs,
+                         const std::string& path, const MeshStyle& style, PolygonCollector& collector) {
   const std::string vertices_path = key_path(path, kVertices);
   reader.expect_array(vertices, vertices_path, "vertices [x, y, z]");
   std::vector<glm::dvec3> points;
   points.reserve(vertices.size());
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     points.push_back(reader.point(vertices[i], index_path(vertices_path, i)));
+  }
+  std::vector<glm::dvec2> vertex_uvs;
+  if (uvs) {
+    const std::string uvs_path = key_path(path, kUvs);
+    expect_uv_count(reader, *uvs, uvs_path, points.size(), kPerVertex);
+    for (std::size_t i = 0; i < uvs->size(); ++i) vertex_uvs.push_back(reader.uv((*uvs)[i], index_path(uvs_path, i)));
   }
 
   const std::string faces_path = key_path(path, kFaces);
@@ -90,6 +130,7 @@ std::size_t read_indexed(const JsonReader& reader, const Json& vertices, const J
                                    std::to_string(points.size()) + " vertices, numbered from 0");
       }
       polygon.vertices.push_back(points[static_cast<std::size_t>(index)]);
+      if (!vertex_uvs.empty()) polygon.uvs.push_back(vertex_uvs[static_cast<std::size_t>(index)]);
     }
     emit(std::move(polygon), style, collector);
   }
@@ -144,6 +185,11 @@ std::size_t read_obj_mesh(const JsonReader& reader, const Json& value, const std
         obj_attribute(reader, obj.normals, corners, &ObjCorner::normal, "normal", origin);
     polygon.uvs =
         obj_attribute(reader, obj.uvs, corners, &ObjCorner::uv, "texture coordinate", origin);
+    if (style.binding.textured() && polygon.uvs.empty()) {
+      reader.fail(origin, "is textured (" + key_path(style.binding.origin, kTextureKey) +
+                              ") but not every corner has a texture coordinate; write its corners as "
+                              "v/vt or v/vt/vn");
+    }
     emit(std::move(polygon), style, collector);
   }
   return obj.face_sizes.size();
@@ -160,6 +206,7 @@ MeshStyle read_style(const JsonReader& reader, const Json& mesh, const std::stri
   if (const Json* n = find_member(mesh, kName)) {
     style.name = reader.string(*n, key_path(path, kName));
   }
+  style.binding = read_texture_binding(reader, mesh, path);
   return style;
 }
 
@@ -183,6 +230,26 @@ void check_one_source(const JsonReader& reader, const Json& mesh, const std::str
                                : "\"faces\" needs the \"vertices\" they index");
   }
 }
+
+// Where texture coordinates come from, and that a textured mesh has them (OBJ faces are checked
+// one by one as they are read).
+void check_uvs(const JsonReader& reader, const Json& mesh, const std::string& path, const TextureBinding& binding) {
+  const bool obj = find_member(mesh, kObj), triangles = find_member(mesh, kTriangles);
+  const bool uvs = find_member(mesh, kUvs);
+  if (uvs && obj) {
+    reader.fail(key_path(path, kUvs),
+                "an OBJ mesh takes its texture coordinates from the file's vt lines; \"uvs\" is for "
+                "\"triangles\" and \"vertices\" meshes");
+  }
+  if (uvs && !binding.textured()) {
+    reader.fail(key_path(path, kUvs), "texture coordinates need a \"texture\" to apply them to");
+  }
+  if (binding.textured() && !obj && !uvs) {
+    const UvUnit& unit = triangles ? kPerTriangle : kPerVertex;
+    reader.fail(path, "is textured but has no \"uvs\"; give one " + std::string(unit.entry) + " per " +
+                          std::string(unit.one));
+  }
+}
 }  // namespace
 
 void read_meshes(const JsonReader& reader, const Json& value, const std::filesystem::path& base_dir,
@@ -196,14 +263,17 @@ void read_meshes(const JsonReader& reader, const Json& value, const std::filesys
     check_one_source(reader, mesh, path);
     MeshStyle style = read_style(reader, mesh, path);
     style.object = static_cast<std::uint32_t>(m + 1);
+    check_uvs(reader, mesh, path, style.binding);
+    const Json* uvs = find_member(mesh, kUvs);
     std::size_t faces = 0;
     if (const Json* obj = find_member(mesh, kObj)) {
       faces = read_obj_mesh(reader, *obj, path, base_dir, limits, style, collector);
     } else if (const Json* triangles = find_member(mesh, kTriangles)) {
-      faces = read_triangles(reader, *triangles, key_path(path, kTriangles), style, collector);
+      faces = read_triangles(reader, *triangles, uvs, key_path(path, kTriangles), key_path(path, kUvs), style,
+                             collector);
     } else {
-      faces = read_indexed(reader, *find_member(mesh, kVertices), *find_member(mesh, kFaces), path,
-                           style, collector);
+      faces = read_indexed(reader, *find_member(mesh, kVertices), *find_member(mesh, kFaces), uvs, path, style,
+                           collector);
     }
     if (faces == 0) collector.warn(path + ": the mesh has no faces");
   }

@@ -14,11 +14,8 @@ constexpr std::string_view kVertexColors = "vertex_colors";
 constexpr std::string_view kUvs = "uvs";
 constexpr std::string_view kNormals = "normals";
 constexpr std::string_view kName = "name";
-constexpr std::string_view kTexture = "texture";
-constexpr std::string_view kFilter = "filter";
-constexpr std::string_view kCombine = "combine";
 constexpr std::array<std::string_view, 9> kPolygonKeys = {
-    kVertices, kColor, kVertexColors, kUvs, kNormals, kName, kTexture, kFilter, kCombine};
+    kVertices, kColor, kVertexColors, kUvs, kNormals, kName, kTextureKey, kFilterKey, kCombineKey};
 
 // Reads an optional per-vertex attribute array, which must have one entry per vertex.
 template <typename T, typename ReadOne>
@@ -82,28 +79,7 @@ void read_polygons(const JsonReader& reader, const Json& value, PolygonCollector
     if (const Json* name = find_member(object, kName)) {
       polygon.name = reader.string(*name, key_path(path, kName));
     }
-    // Texture names resolve once every section is read; filter names are checked by the
-    // texture family, which the scene does not know.
-    if (const Json* texture = find_member(object, kTexture)) {
-      polygon.texture_name = reader.string(*texture, key_path(path, kTexture));
-    }
-    if (const Json* filter = find_member(object, kFilter)) {
-      polygon.texture_filter = reader.string(*filter, key_path(path, kFilter));
-    }
-    if (const Json* combine = find_member(object, kCombine)) {
-      const std::string text = reader.string(*combine, key_path(path, kCombine));
-      const std::optional<TextureCombine> parsed = combine_from_string(text);
-      if (!parsed) {
-        reader.fail(key_path(path, kCombine),
-                    "unknown combine function " + quoted_text(text) + "; valid: replace, decal, modulate");
-      }
-      polygon.texture_combine = *parsed;
-    }
-    if (!polygon.texture_name.empty() || find_member(object, kFilter) || find_member(object, kCombine)) {
-      if (polygon.texture_name.empty()) {
-        reader.fail(path, "\"filter\" and \"combine\" need a \"texture\"");
-      }
-    }
+    apply_texture_binding(read_texture_binding(reader, object, path), polygon);
     collector.add(std::move(polygon), color != nullptr);
   }
 }

@@ -53,9 +53,12 @@ struct Polygon {
   // The scene object it belongs to, for culling whole objects: 0 = a lone polygon (its own
   // object), m + 1 = a face of meshes[m].
   std::uint32_t object = 0;
-  // Texturing (polygons only): index into Scene::textures or -1; the filter's registry name
-  // (empty: the caller's choice) and how the texel combines with `color`.
+  // Texturing: index into Scene::textures or -1; the filter's registry name (empty: the
+  // caller's choice) and how the texel combines with `color`. A mesh gives all its faces the
+  // same; `texture_origin` is the object that wrote the keys ("polygons[3]", "meshes[0]"), which
+  // errors about the texture or the filter name.
   std::string texture_name;  // as written; resolved into `texture` after all sections are read
+  std::string texture_origin;
   int texture = -1;
   std::string texture_filter;
   TextureCombine texture_combine = TextureCombine::replace;

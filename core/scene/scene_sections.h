@@ -2,6 +2,8 @@
 #pragma once
 
 #include <filesystem>
+#include <string>
+#include <string_view>
 
 #include "scene/json_reader.h"
 #include "scene/polygon_collector.h"
@@ -9,6 +11,23 @@
 #include "scene/scene_loader.h"
 
 namespace cgw::scene_io {
+
+// The keys that give polygons a texture, shared by "polygons" and "meshes" entries.
+inline constexpr std::string_view kTextureKey = "texture";
+inline constexpr std::string_view kFilterKey = "filter";
+inline constexpr std::string_view kCombineKey = "combine";
+
+struct TextureBinding {
+  std::string origin;        // the object that wrote the keys: "polygons[3]", "meshes[0]"
+  std::string texture_name;  // empty: untextured
+  std::string filter;        // empty: the caller's choice
+  TextureCombine combine = TextureCombine::replace;
+  bool textured() const { return !texture_name.empty(); }
+};
+// Reads the three keys of `object` at `path` (texture_binding.cpp); "filter" or "combine"
+// without "texture" is an error.
+TextureBinding read_texture_binding(const JsonReader& reader, const Json& object, const std::string& path);
+void apply_texture_binding(const TextureBinding& binding, Polygon& polygon);
 
 ImageSpec read_image(const JsonReader& reader, const Json& value, const SceneLimits& limits);
 Camera read_camera(const JsonReader& reader, const Json& value);

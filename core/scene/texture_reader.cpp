@@ -138,7 +138,7 @@ void resolve_texture_names(const JsonReader& reader, Scene& scene) {
     if (polygon.texture < 0) {
       std::string names;
       for (const TextureDesc& t : scene.textures) names += (names.empty() ? "" : ", ") + t.name;
-      reader.fail(polygon.origin + ".texture",
+      reader.fail(key_path(polygon.texture_origin, kTextureKey),
                   "no texture named " + quoted_text(polygon.texture_name) + " in \"textures\"" +
                       (names.empty() ? std::string(" (the scene has none)") : "; defined: " + names));
     }

@@ -90,7 +90,7 @@ class FilterCache {
       name = p.texture_filter.empty() ? choice_.fallback : p.texture_filter;
       given.clear();
       if (TextureFilterRegistry::instance().find(name) == nullptr) {
-        throw SceneError(scene_.source, p.origin + ".filter",
+        throw SceneError(scene_.source, (p.texture_origin.empty() ? p.origin : p.texture_origin) + ".filter",
                          "unknown texture filter '" + name + "'; valid: " +
                              join(TextureFilterRegistry::instance().names(), ", "));
       }
