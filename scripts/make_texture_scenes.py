@@ -85,7 +85,7 @@ SIGN_T = [[[1.5, 0.25, -2.0], [3.5, 0.25, -2.5], [3.5, 2.25, -2.5]],
 SIGN_UV = [[[0, 1], [1, 1], [1, 0]], [[0, 1], [1, 0], [0, 0]]]
 MESH_TEXTURES = [
     {"name": "floor", "procedural": "checker", "size": [256, 256], "cells": 8, "wrap": "repeat"},
-    {"name": "crate", "procedural": "grid", "size": [128, 128], "cells": 4, "color_a": [0.25, 0.15, 0.05],
+    {"name": "crate", "procedural": "grid", "size": [32, 32], "cells": 4, "color_a": [0.25, 0.15, 0.05],
      "color_b": [1, 1, 1]},
     {"name": "sign", "procedural": "text", "size": [256, 256], "cells": 10, "wrap": "clamp_to_border",
      "border": [1, 1, 1], "color_a": [0.02, 0.02, 0.02], "color_b": [0.95, 0.93, 0.85]}]

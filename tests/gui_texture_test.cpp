@@ -105,7 +105,7 @@ TEST(GuiTextureFamily, PaneShowsWhatTheTextureExperimentComputes) {
     }
     EXPECT_EQ(out->error, expected);
     EXPECT_FLOAT_EQ(error_max(*out), static_cast<float>(r.error.max_error));
-    EXPECT_EQ(out->reference, "supersampled truth");
+    EXPECT_EQ(out->reference, "truth: closed-form checker");
     EXPECT_GT(out->pixels_differing, 0u) << "no filter matches the truth at the horizon";
     const View error = make_view(*out, {ViewMode::error, "", 0, 0.0f, nullptr});
     EXPECT_EQ(error.pixels_marked, out->pixels_differing);

@@ -232,17 +232,19 @@ TEST(TextureFilters, ErrorOrderingOnTheHorizonPlaneFollowsTheTheory) {
 TEST(TextureFilters, RipmapAndSatLoseTheirEdgeWhenThePlaneIsRolled45Degrees) {
   const auto flat = rmse_on("texture_checker_horizon.json", 12);
   const auto rolled = rmse_on("texture_checker_roll45.json", 12);
-  // Axis-aligned anisotropy helps on the flat view and not when rolled; aniso keeps its lead.
+  // Axis-aligned anisotropy helps on the flat view and not when rolled; aniso keeps a smaller
+  // lead (0.81x trilinear against the closed-form truth, 0.33x on the flat view).
   EXPECT_LT(flat.at("ripmap") / flat.at("trilinear"), rolled.at("ripmap") / rolled.at("trilinear"));
   EXPECT_GT(rolled.at("ripmap"), 0.75 * rolled.at("trilinear"));
   EXPECT_GT(rolled.at("sat"), rolled.at("aniso"));
-  EXPECT_LT(rolled.at("aniso"), 0.8 * rolled.at("trilinear"));
+  EXPECT_LT(rolled.at("aniso"), 0.9 * rolled.at("trilinear"));
+  EXPECT_LT(flat.at("aniso") / flat.at("trilinear"), rolled.at("aniso") / rolled.at("trilinear"));
 }
 
 TEST(TextureFilters, EveryFilterRunsOnEveryShippedTextureSceneAndCountsItsFetches) {
   for (const char* file : {"texture_checker_horizon.json", "texture_checker_roll225.json",
                            "texture_checker_roll45.json", "texture_mip_levels.json", "texture_zone_plate.json",
-                           "texture_text_page.json"}) {
+                           "texture_text_page.json", "texture_mesh.json"}) {
     const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / file);
     const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("all"), 2, 1);
     // The colour-coded levels differ from the base level (the truth) on purpose.
@@ -309,7 +311,7 @@ TEST(TextureTruth, SupersamplingConvergesToTheClosedFormFilteredChecker) {
         const double iu = integral_of_s(kOffset + i * kRatio, kOffset + (i + 1) * kRatio, kSquare, kSize);
         const double iv = integral_of_s(kOffset + j * kRatio, kOffset + (j + 1) * kRatio, kSquare, kSize);
         const double exact = 0.5 + 0.5 * iu * iv / (kRatio * kRatio);
-        const double got = e.truth.color[e.truth.index(i, j)].g;
+        const double got = e.supersampled.color[e.supersampled.index(i, j)].g;
         (n == 16 ? worst16 : worst64) = std::max(n == 16 ? worst16 : worst64, std::abs(got - exact));
       }
     }

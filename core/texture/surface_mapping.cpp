@@ -1,5 +1,6 @@
 #include "texture/surface_mapping.h"
 
+#include <array>
 #include <cmath>
 
 namespace cgw {
@@ -67,6 +68,30 @@ std::optional<Footprint> SurfaceMapping::at(double x, double y) const {
     return duv_of(o_step + s_step * d + s * d_step);
   };
   return Footprint{uv_of(o + s * d), step(ox_, dx_), step(oy_, dy_)};
+}
+
+ProjectiveUv SurfaceMapping::projective_uv() const {
+  // The ray o + s d meets the plane at s = N / D, N = offset - n.o, D = n.d, and
+  // uv = L(o + (N / D) d) = (L(o) D + N L_lin(d)) / D for the affine uv = L(P). With o fixed
+  // (perspective) or d fixed (orthographic) numerator and denominator are affine in (x, y), so
+  // their values at three window points give the coefficients exactly.
+  const bool perspective = ox_ == glm::dvec3(0.0) && oy_ == glm::dvec3(0.0);
+  const auto at = [&](double x, double y) {
+    const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
+    const double n = offset_ - glm::dot(normal_, o), den = glm::dot(normal_, d);
+    const glm::dvec2 uv = uv_of(o) * den + n * duv_of(d);
+    return std::array<double, 4>{uv.x, uv.y, den, n};
+  };
+  const std::array<double, 4> a = at(0, 0), bx = at(1, 0), by = at(0, 1);
+  const auto row = [&](std::size_t k) { return glm::dvec3(bx[k] - a[k], by[k] - a[k], a[k]); };
+  ProjectiveUv p{row(0), row(1), row(2), glm::dvec3(0.0)};
+  // Hit where s = N / D > 0: perspective N is constant, orthographic D is.
+  const double sign = (perspective ? a[3] : a[2]) < 0 ? -1.0 : 1.0;
+  p.u *= sign;
+  p.v *= sign;
+  p.w *= sign;
+  p.front = perspective ? p.w : sign * row(3);
+  return p;
 }
 
 }  // namespace cgw

@@ -19,6 +19,16 @@
 
 namespace cgw {
 
+// The same mapping in homogeneous form, for closed forms over a pixel's exact footprint: a plane
+// seen through a pinhole (or along parallel rays) maps the window projectively, so
+//   uv = (U, V) / W,  U, V, W affine in window (x, y): U = u.x x + u.y y + u.z, likewise V, W,
+// and the ray meets the plane in front of its origin where front(x, y) > 0 (front = W for a
+// perspective camera; orthographic rays all run one way, so W is constant there and front is the
+// distance along the ray). W > 0 wherever front > 0.
+struct ProjectiveUv {
+  glm::dvec3 u{0.0}, v{0.0}, w{0.0}, front{0.0};
+};
+
 class SurfaceMapping {
  public:
   // `polygon` must have uvs; `screen` is the same polygon after the view pipeline.
@@ -28,6 +38,7 @@ class SurfaceMapping {
   std::optional<Footprint> at(double x, double y) const;
   // uv alone, for supersampling.
   std::optional<glm::dvec2> uv_at(double x, double y) const;
+  ProjectiveUv projective_uv() const;
 
  private:
   glm::dvec2 uv_of(const glm::dvec3& p) const;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <sstream>
 
+#include "texture/checker_closed_form.h"
 #include "texture/texture_source.h"
 #include "visibility/run.h"
 
@@ -45,13 +46,43 @@ std::vector<TextureChoice> parse_texture_choices(const std::string& list) {
   return out;
 }
 
-TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample) {
+TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample, bool with_gaussian_truth) {
   TextureExperiment e;
   e.screen = build_screen_scene(scene);
   e.visible = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, e.screen).frame;
   e.textures = make_scene_textures(scene);
-  e.truth = supersampled_truth(scene, e.screen, e.visible, e.textures, supersample);
+  e.supersampled = supersampled_truth(scene, e.screen, e.visible, e.textures, supersample);
+  e.closed_form = checker_closed_form_truth(scene, e.screen, e.visible);
+  e.truth = e.supersampled;
+  for (std::size_t k = 0; k < e.truth.color.size(); ++k) {
+    if (!e.closed_form.textured[k]) continue;
+    e.truth.color[k] = e.closed_form.color[k];
+    ++e.closed_form_pixels;
+  }
+  e.truth.sample_ms += e.closed_form.sample_ms;
+  e.truth.counters.set("truth/closed_form_pixels", static_cast<double>(e.closed_form_pixels));
+  e.truth.counters.set("truth/closed_form_squares", e.closed_form.counters.get("texture/closed_form_squares"));
+  if (e.closed_form_pixels > 0) {
+    e.supersampled_vs_closed_form = image_error(e.supersampled.color, e.closed_form.color, e.closed_form.textured,
+                                                e.truth.width, e.truth.height);
+  }
+  if (with_gaussian_truth) {
+    TruthOptions gaussian{supersample};
+    gaussian.weight = TruthWeight::gaussian;
+    e.gaussian_truth = supersampled_truth(scene, e.screen, e.visible, e.textures, gaussian);
+  }
   return e;
+}
+
+std::string TextureExperiment::truth_label() const {
+  const std::size_t textured =
+      static_cast<std::size_t>(std::count(truth.textured.begin(), truth.textured.end(), std::uint8_t{1}));
+  const std::string n = std::to_string(static_cast<int>(supersampled.counters.get("texture/supersample_per_axis")));
+  const std::string sampled = "supersampled " + n + "x" + n;
+  if (closed_form_pixels == 0) return sampled;
+  if (closed_form_pixels >= textured) return "closed-form checker";
+  return "closed-form checker on " + std::to_string(closed_form_pixels) + " of " + std::to_string(textured) +
+         " pixels, " + sampled + " elsewhere";
 }
 
 TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e, const TextureChoice& choice,
@@ -65,14 +96,22 @@ TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e,
   }
   r.time = summarize_times(times);
   r.error = image_error(r.frame.color, e.truth.color, e.truth.textured, e.truth.width, e.truth.height);
+  r.error_supersampled = e.closed_form_pixels == 0 ? r.error
+                                                   : image_error(r.frame.color, e.supersampled.color,
+                                                                 e.supersampled.textured, e.truth.width, e.truth.height);
+  if (e.gaussian_truth) {
+    r.error_gaussian = image_error(r.frame.color, e.gaussian_truth->color, e.gaussian_truth->textured, e.truth.width,
+                                   e.truth.height);
+  }
   const double samples = r.frame.counters.get("texture/samples");
   r.ns_per_sample = samples > 0 ? r.time.median_ms * 1e6 / samples : 0.0;
   return r;
 }
 
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
-                                         int supersample, int repeat, Derivatives derivatives) {
-  TextureExperiment e = prepare_texture_experiment(scene, supersample);
+                                         int supersample, int repeat, Derivatives derivatives,
+                                         bool with_gaussian_truth) {
+  TextureExperiment e = prepare_texture_experiment(scene, supersample, with_gaussian_truth);
   for (const TextureChoice& choice : choices) e.results.push_back(run_texture_choice(scene, e, choice, repeat, derivatives));
   return e;
 }

@@ -2,11 +2,14 @@
 // tests:
 //   1. view pipeline, then visibility by the z-buffer (every exact algorithm gives the same ids),
 //   2. the scene's textures made (files read, patterns generated),
-//   3. the supersampled truth,
+//   3. the truth: the checker's closed form where it exists (checker_closed_form.h), the
+//      supersampled truth elsewhere; both are kept, and how far the supersampled one is from
+//      the closed form is measured,
 //   4. each chosen filter over every textured pixel, `repeat` times (time: median of the
 //      sampling loops), and its error against the truth.
 #pragma once
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -31,6 +34,8 @@ struct TextureResult {
   TexturedFrame frame;
   TimingStats time;   // of the sampling loop
   ImageError error;   // against the truth, over the textured pixels
+  ImageError error_supersampled;  // against the supersampled truth (the same as `error` without a closed form)
+  std::optional<ImageError> error_gaussian;  // against the Gaussian-weighted truth, when it was made
   double ns_per_sample = 0.0;
 };
 
@@ -38,12 +43,21 @@ struct TextureExperiment {
   ScreenScene screen;
   VisibilityFrame visible;
   std::vector<Texture> textures;
-  TexturedFrame truth;
+  TexturedFrame truth;         // what the filters are measured against: closed form, else supersampled
+  TexturedFrame supersampled;  // the supersampled truth at every textured pixel
+  TexturedFrame closed_form;   // textured where the checker's closed form exists
+  std::size_t closed_form_pixels = 0;
+  ImageError supersampled_vs_closed_form;  // over the closed-form pixels (zero when there are none)
+  // Optional: ewa's Gaussian weight (gauss-alpha 6) in place of the pixel's box, supersampled
+  // (bilinear reconstruction), to show what a Gaussian filter is best at.
+  std::optional<TexturedFrame> gaussian_truth;
+  std::string truth_label() const;         // "closed-form checker", "supersampled 16x16", or both with counts
   std::vector<TextureResult> results;
 };
 
 // Steps 1 to 3: what every filter of the experiment shares (no results yet).
-TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample = kDefaultSupersample);
+TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample = kDefaultSupersample,
+                                             bool with_gaussian_truth = false);
 // Step 4 for one choice on a prepared experiment.
 TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& prepared, const TextureChoice& choice,
                                  int repeat = 1, Derivatives derivatives = Derivatives::analytic);
@@ -51,6 +65,7 @@ TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& pr
 // Steps 1 to 4.
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
                                          int supersample = kDefaultSupersample, int repeat = 1,
-                                         Derivatives derivatives = Derivatives::analytic);
+                                         Derivatives derivatives = Derivatives::analytic,
+                                         bool with_gaussian_truth = false);
 
 }  // namespace cgw

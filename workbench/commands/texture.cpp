@@ -1,4 +1,5 @@
-// workbench texture: texture filters side by side on a scene, against the supersampled truth.
+// workbench texture: texture filters side by side on a scene, against the truth (the checker's
+// closed form where it exists, else supersampled), optionally also against a Gaussian-weighted one.
 #include <cmath>
 #include <filesystem>
 #include <iostream>
@@ -28,18 +29,23 @@ int run_texture(const Args& args) {
   if (!derivatives) {
     throw UsageError("--derivatives " + derivatives_name + ": expected analytic, quad_fine or quad_coarse");
   }
-  const TextureExperiment e = run_texture_experiment(scene, choices, supersample, repeat, *derivatives);
+  const bool gaussian = args.has("gaussian-truth");
+  const TextureExperiment e = run_texture_experiment(scene, choices, supersample, repeat, *derivatives, gaussian);
 
   std::filesystem::create_directories(dir);
   const Image8 truth = encode_srgb(e.truth.color, e.truth.width, e.truth.height);
   write_png(dir / "truth.png", truth);
+  if (e.gaussian_truth) {
+    write_png(dir / "gaussian_truth.png",
+              encode_srgb(e.gaussian_truth->color, e.gaussian_truth->width, e.gaussian_truth->height));
+  }
   std::uint32_t max_fetches = 1;
   for (const TextureResult& r : e.results) {
     for (std::uint32_t v : r.frame.fetches) max_fetches = std::max(max_fetches, v);
   }
   std::vector<SheetColumn> columns;
   SheetColumn truth_column;
-  truth_column.title = "truth (" + std::to_string(supersample) + "x" + std::to_string(supersample) + " samples)";
+  truth_column.title = "truth (" + e.truth_label() + ")";
   truth_column.lines = {"time " + format_ms(e.truth.sample_ms) + " ms"};
   truth_column.image = truth;
   truth_column.depth_complexity = heat_map(e.truth.fetches, e.truth.width, e.truth.height);
@@ -73,12 +79,28 @@ int run_texture(const Args& args) {
   doc["scene"] = scene.source;
   doc["width"] = e.truth.width;
   doc["height"] = e.truth.height;
-  doc["truth"] = {{"supersample_per_axis", supersample}, {"time_ms", e.truth.sample_ms},
+  doc["truth"] = {{"kind", e.truth_label()},
+                  {"supersample_per_axis", supersample},
+                  {"time_ms", e.truth.sample_ms},
+                  {"closed_form_pixels", e.closed_form_pixels},
                   {"counters", counters_json(e.truth.counters)}};
+  if (e.closed_form_pixels > 0) doc["truth"]["supersampled_vs_closed_form"] = error_json(e.supersampled_vs_closed_form);
   doc["filters"] = nlohmann::ordered_json::array();
   for (const TextureResult& r : e.results) doc["filters"].push_back(result_json(r));
   write_json_file(dir / "stats.json", doc);
   print_texture_table(std::cout, e.results);
+  std::cout << "truth: " << e.truth_label() << "\n";
+  if (e.closed_form_pixels > 0) {
+    std::cout << "the " << supersample << "x" << supersample << " supersampled truth against the closed form: RMSE "
+              << format_value(e.supersampled_vs_closed_form.rmse) << ", max "
+              << format_value(e.supersampled_vs_closed_form.max_error) << "\n";
+  }
+  if (e.gaussian_truth) {
+    std::cout << "RMSE against the Gaussian-weighted truth (ewa's weight, gauss-alpha 6):\n";
+    for (const TextureResult& r : e.results) {
+      std::cout << "  " << r.choice.label << " " << format_value(r.error_gaussian->rmse) << "\n";
+    }
+  }
   std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", " << (dir / "stats.json").string()
             << ", truth.png and per filter: image, error_*, fetches_*, lod_*\n";
   return kExitOk;
@@ -89,14 +111,18 @@ int run_texture(const Args& args) {
 Command texture_command() {
   return {{"texture",
            "Texture filters side by side on a textured scene: one PNG per filter, error images "
-           "against the supersampled truth, texel-fetch and LOD heat maps, a contact sheet and stats.json.",
-           "--scene F --out DIR [--filter all|A,B] [--supersample N] [--derivatives MODE] [--repeat N] [--size WxH]",
+           "against the truth (a checker's closed form, else supersampled), texel-fetch and LOD heat maps, "
+           "a contact sheet and stats.json.",
+           "--scene F --out DIR [--filter all|A,B] [--supersample N] [--gaussian-truth] [--derivatives MODE] "
+           "[--repeat N] [--size WxH]",
            {scene_flag(),
             {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
             {"filter", "LIST",
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE, "
              "e.g. trilinear,aniso:max-aniso=4; 'scene' uses each polygon's \"filter\" (else trilinear)"},
             {"supersample", "N", "truth sub-samples per pixel axis, 1 to 64 (default 16)"},
+            {"gaussian-truth", "",
+             "also measure every filter against a truth weighted by ewa's Gaussian instead of the pixel's box"},
             {"derivatives", "MODE",
              "analytic (default, exact at the pixel centre), quad_fine or quad_coarse (2x2-quad differences, as GPUs)"},
             repeat_flag(kDefaultRepeat),

@@ -79,7 +79,7 @@ class TextureFamily final : public PaneFamily {
     out.image = encode_srgb(f.color, f.width, f.height);
     out.layers.push_back({"texel fetches", f.fetches});
     out.layers.push_back({"level of detail (tenths, +1)", lod_codes(f)});
-    out.reference = "supersampled truth";
+    out.reference = "truth: " + out.prepared->truth_label();
     out.error = pixel_errors(f.color, truth.color);
     std::uint64_t differing = 0, textured = 0;
     for (std::size_t k = 0; k < out.error.size(); ++k) {

@@ -11,6 +11,13 @@ nlohmann::ordered_json counters_json(const CounterSet& counters) {
   return out;
 }
 
+nlohmann::ordered_json error_json(const ImageError& e) {
+  return {{"pixels", e.pixels}, {"rmse", e.rmse},
+          {"psnr_db", std::isfinite(e.psnr_db) ? nlohmann::ordered_json(e.psnr_db) : nullptr},
+          {"max", e.max_error}, {"ssim", e.ssim},
+          {"within_one_8bit_step", e.within_one_step}};
+}
+
 nlohmann::ordered_json result_json(const TextureResult& r) {
   nlohmann::ordered_json j;
   j["label"] = r.choice.label;
@@ -19,10 +26,9 @@ nlohmann::ordered_json result_json(const TextureResult& r) {
   j["time_ms"] = {{"median", r.time.median_ms}, {"min", r.time.min_ms}, {"max", r.time.max_ms},
                   {"repeat", r.time.repeat}};
   j["ns_per_sample"] = r.ns_per_sample;
-  j["error"] = {{"pixels", r.error.pixels}, {"rmse", r.error.rmse},
-                {"psnr_db", std::isfinite(r.error.psnr_db) ? nlohmann::ordered_json(r.error.psnr_db) : nullptr},
-                {"max", r.error.max_error}, {"ssim", r.error.ssim},
-                {"within_one_8bit_step", r.error.within_one_step}};
+  j["error"] = error_json(r.error);
+  j["error_supersampled"] = error_json(r.error_supersampled);
+  if (r.error_gaussian) j["error_gaussian"] = error_json(*r.error_gaussian);
   j["counters"] = counters_json(r.frame.counters);
   return j;
 }
