@@ -64,3 +64,13 @@ write("texture_text_page.json", scene(
     [{"name": "page", "vertices": [[-1.5, 0, 1], [1.5, 0, 1], [1.5, 0, -5], [-1.5, 0, -5]],
       "uvs": [[0, 1], [1, 1], [1, 0], [0, 0]], "texture": "text"}],
     {"eye": [0, 0.8, 2.2], "target": [0, 0, -1], "fovy": 55}))
+
+# The bench's scale section (`workbench bench --family texture --scale`): the horizon floor with a
+# 2048² checker (32 texels per square, as above) at 1024x768. Not a shipped test scene: it lives
+# with the other big bench scene in scenes/bench/.
+SCALE = scene(
+    "The checkerboard floor at scale: a 2048x2048 texture on the grazing plane at 1024x768, for "
+    "samples per second against llvmpipe and OpenImageIO.",
+    [dict(CHECKER, size=[2048, 2048], cells=64)], [floor("checker")], camera())
+SCALE["image"].update(width=1024, height=768)
+write("bench/texture_scale.json", SCALE)

@@ -249,4 +249,44 @@ TEST_F(WorkbenchCli, BenchTextureFamilyWritesTheSpeedErrorFiles) {
   EXPECT_NE(o.output.find("trilinear"), std::string::npos);
 }
 
+TEST_F(WorkbenchCli, BenchTextureScaleQuickTimesEveryFilterBesideBothPeersAndReportsTheTargets) {
+  const Outcome o = run("bench --family texture --scale --quick --gl-aniso-stride 8 --scenes " +
+                        scene("bench/texture_scale.json") + " --out " + path("s"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const nlohmann::json doc = read_json("s/scale.json");
+  EXPECT_EQ(doc["width"], 128);
+  EXPECT_EQ(doc["texture"][0], 256);
+  ASSERT_EQ(doc["rows"].size(), 10u);  // every registered filter
+  for (const auto& row : doc["rows"]) {
+    const std::string filter = row["filter"];
+    EXPECT_GT(row["ours"]["samples_per_s"].get<double>(), 0.0) << filter;
+    EXPECT_TRUE(row["oiio"]["ran"].get<bool>()) << filter;
+    EXPECT_GT(row["oiio"]["rmse"].get<double>(), 0.0) << filter;
+    const bool gl = filter != "ripmap" && filter != "sat" && filter != "ewa";
+    EXPECT_EQ(row["llvmpipe"]["ran"].get<bool>(), gl) << filter;
+    if (filter == "aniso") {
+      EXPECT_NE(row["llvmpipe"]["note"].get<std::string>().find("one row in 8 (12 of 96 rows"), std::string::npos);
+      EXPECT_TRUE(row.contains("ours_rmse_on_llvmpipe_rows"));
+    }
+  }
+  ASSERT_EQ(doc["targets"].size(), 3u);
+  for (const auto& t : doc["targets"]) EXPECT_FALSE(t["met"].is_null()) << t["target"];
+  EXPECT_NE(o.output.find("target: trilinear >= llvmpipe's trilinear rate: "), std::string::npos) << o.output;
+  EXPECT_TRUE(fs::exists(dir_ / "s" / "scale.csv"));
+  EXPECT_FALSE(fs::exists(dir_ / "s" / "oiio_textures"));  // OIIO's temporary files are gone
+}
+
+TEST_F(WorkbenchCli, BenchTextureScaleRefusesBadInput) {
+  const std::string base = "bench --family texture --scale --quick --out " + path("s");
+  Outcome o = run(base + " --scenes a.json,b.json");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("one scene"), std::string::npos) << o.output;
+  EXPECT_EQ(run(base + " --scenes /nonexistent/scale.json").exit_code, 2);
+  EXPECT_EQ(run(base + " --threads 0").exit_code, 2);
+  EXPECT_EQ(run(base + " --algo scene").exit_code, 2);
+  o = run("bench --family texture --threads 2 --out " + path("s"));
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("--threads belongs to --family texture --scale"), std::string::npos) << o.output;
+}
+
 }  // namespace

@@ -9,6 +9,7 @@
 #include <filesystem>
 
 #include "gl/gl_texture_peer.h"
+#include "gl/gl_texture_timing.h"
 #include "scene/scene_loader.h"
 #include "texture/texture_experiment.h"
 
@@ -134,6 +135,48 @@ TEST(GlTexture, OurSpecLodDiffersFromLlvmpipesApproximationMeasurably) {
   // levels that is visible, which is why the checks above follow llvmpipe's choices.
   const Agreement spec = compare_with_gl(shipped("texture_mip_levels.json"), "trilinear", {}, false);
   EXPECT_LT(spec.fraction(), 0.9);
+}
+
+// The timed draw of the bench's scale section: an sRGB8 framebuffer read back as it is stored,
+// and on every n-th row only when asked.
+TEST(GlTexture, TimedDrawInTheSrgbFramebufferMatchesOurBilinearWithinOneStep) {
+  const Scene scene = shipped("texture_checker_horizon.json");
+  const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("bilinear"), 1, 1);
+  const gl::GlTexturedTiming t = gl::time_textured_gl(scene, e.screen, e.textures, "bilinear", {}, {2, 1});
+  ASSERT_EQ(t.frame_ms.size(), 2u);
+  const TexturedFrame& ours = e.results[0].frame;
+  std::vector<std::uint8_t> both(t.covered.size());
+  for (std::size_t k = 0; k < both.size(); ++k) both[k] = t.covered[k] && ours.textured[k];
+  const ImageError d = image_error(t.linear, ours.color, both, t.width, t.height);
+  std::printf("gl timed bilinear (sRGB8): %.5f within one step (%zu px)\n", d.within_one_step, d.pixels);
+  EXPECT_GT(d.pixels, 30000u);
+  EXPECT_GE(d.within_one_step, kRequiredAgreement);
+  EXPECT_EQ(t.samples, static_cast<std::uint64_t>(ours.counters.get("texture/samples")));
+}
+
+TEST(GlTexture, TimedDrawOnEveryFourthRowDrawsThoseRowsAsTheWholeFrameDoes) {
+  const Scene scene = shipped("texture_checker_horizon.json");
+  const TextureExperiment e = run_texture_experiment(scene, {}, 1, 1);
+  const TextureFilterInfo& info = TextureFilterRegistry::instance().get("trilinear");
+  const OptionValues options = resolve_options(info.name, info.options, {});
+  const gl::GlTexturedTiming whole = gl::time_textured_gl(scene, e.screen, e.textures, "trilinear", options, {1, 1});
+  const gl::GlTexturedTiming rows = gl::time_textured_gl(scene, e.screen, e.textures, "trilinear", options, {1, 4});
+  std::uint64_t expected = 0;
+  for (int j = 0; j < rows.height; ++j) {
+    EXPECT_EQ(rows.row_drawn[std::size_t(j)], j % 4 == 2 ? 1 : 0) << j;
+    for (int i = 0; i < rows.width; ++i) {
+      const std::size_t k = std::size_t(j) * std::size_t(rows.width) + std::size_t(i);
+      if (j % 4 != 2) {
+        EXPECT_EQ(rows.covered[k], 0) << i << "," << j;
+        continue;
+      }
+      expected += whole.covered[k];
+      EXPECT_EQ(rows.covered[k], whole.covered[k]) << i << "," << j;
+      EXPECT_EQ(rows.linear[k], whole.linear[k]) << i << "," << j;
+    }
+  }
+  EXPECT_EQ(rows.samples, expected);
+  EXPECT_GT(expected, 5000u);
 }
 
 // GL's anisotropic filter is its own footprint assembly: not owed to match ours pixel for pixel,

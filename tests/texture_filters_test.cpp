@@ -259,6 +259,22 @@ TEST(TextureFilters, EveryFilterRunsOnEveryShippedTextureSceneAndCountsItsFetche
   }
 }
 
+TEST(TextureFilters, EveryFilterGivesTheSameFrameOnTwoThreadsAsOnOne) {
+  // Threads take rows in chunks; each pixel is still sampled once, by the same code.
+  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "texture_checker_roll225.json");
+  const TextureExperiment e = prepare_texture_experiment(scene, 1);
+  for (const TextureChoice& choice : parse_texture_choices("all")) {
+    const TextureResult one = run_texture_choice(scene, e, choice, 1, Derivatives::analytic, 1);
+    const TextureResult two = run_texture_choice(scene, e, choice, 1, Derivatives::analytic, 2);
+    EXPECT_EQ(one.frame.color, two.frame.color) << choice.label;
+    EXPECT_EQ(one.frame.fetches, two.frame.fetches) << choice.label;
+    EXPECT_EQ(one.frame.lod, two.frame.lod) << choice.label;
+    for (const char* counter : {"texture/samples", "texture/texel_fetches", "texture/probes"}) {
+      EXPECT_EQ(one.frame.counters.get(counter), two.frame.counters.get(counter)) << choice.label << " " << counter;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace cgw
 

@@ -6,7 +6,8 @@ add_library(cgw_workbench STATIC ${CGW_WORKBENCH_SOURCES})
 target_include_directories(cgw_workbench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # glfw: the GUI's window. Its GL calls go through a table of function pointers (gui/gl_functions.h),
 # because every gl* symbol called directly binds to libOSMesa.
-target_link_libraries(cgw_workbench PUBLIC cgw_core PkgConfig::IMGUI PkgConfig::OSMESA glfw)
+# OpenImageIO: its TextureSystem is the texture bench's second peer (peers/oiio_texture_peer).
+target_link_libraries(cgw_workbench PUBLIC cgw_core PkgConfig::IMGUI PkgConfig::OSMESA PkgConfig::OIIO glfw)
 
 add_executable(workbench main.cpp)
 target_link_libraries(workbench PRIVATE cgw_workbench)

@@ -30,10 +30,14 @@ class Anisotropic final : public TextureFilter {
                             : (p_max > 0 ? max_aniso_ : 1);
     const double lambda = clamp_lod(p_max > 0 ? std::log2(p_max / n) : lod_.min_lod, lod_);
     const glm::dvec2 major = px >= py ? f.duv_dx : f.duv_dy;
+    // Every probe has the same lambda: its levels are chosen once.
+    const MipLookup lookup = mip_lookup(static_cast<int>(levels_.size()), lambda, MipMode::trilinear);
+    c.lod = static_cast<float>(lambda);
+    c.probes += static_cast<std::uint64_t>(n);
     glm::vec4 sum(0.0f);
     for (int k = 0; k < n; ++k) {
       const glm::dvec2 uv = f.uv + major * ((k + 0.5) / n - 0.5);
-      sum += sample_mip(levels_, texture_.sampling, uv, lambda, MipMode::trilinear, c);
+      sum += sample_mip_lookup(levels_, texture_.sampling, uv, lookup, c.fetches);
     }
     return sum / static_cast<float>(n);
   }

@@ -7,6 +7,10 @@
 // linear mip  d1 = floor(lambda), d2 = d1 + 1, blend by frac(lambda); both clamped to the last level.
 #pragma once
 
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
 #include <glm/glm.hpp>
 
 namespace cgw {
@@ -22,7 +26,10 @@ struct TexelAxes {
   glm::dvec2 x{0.0};
   glm::dvec2 y{0.0};
 };
-TexelAxes texel_axes(const Footprint& f, int width, int height);
+inline TexelAxes texel_axes(const Footprint& f, int width, int height) {
+  const glm::dvec2 scale(width, height);
+  return {f.duv_dx * scale, f.duv_dy * scale};
+}
 
 struct LodOptions {
   double bias = 0.0;
@@ -31,12 +38,19 @@ struct LodOptions {
 };
 
 // log2(rho); -infinity for a zero footprint (magnification without limit).
-double unclamped_lod(const Footprint& f, int width, int height);
+// This and the level choices below are inline: every filter calls them once or more per sample.
+inline double unclamped_lod(const Footprint& f, int width, int height) {
+  const TexelAxes a = texel_axes(f, width, height);
+  const double rho = std::max(glm::length(a.x), glm::length(a.y));
+  return rho > 0.0 ? std::log2(rho) : -std::numeric_limits<double>::infinity();
+}
 // The approximation Mesa's llvmpipe makes (the spec allows approximating lambda):
 // lambda = log2(rho^2) / 2 with log2(m 2^e) taken as e + (m - 1), m in [1, 2): piecewise linear,
 // up to 0.043 below the exact value. Used to compare with that GL; never a default.
 double piecewise_linear_lod(const Footprint& f, int width, int height);
-double clamp_lod(double lambda_base, const LodOptions& options);
+inline double clamp_lod(double lambda_base, const LodOptions& options) {
+  return std::clamp(lambda_base + options.bias, options.min_lod, options.max_lod);
+}
 
 struct LevelChoice {
   int level0 = 0;
@@ -44,7 +58,17 @@ struct LevelChoice {
   float weight1 = 0.0f;  // of level1; 0 for a nearest-mip choice
 };
 // `last_level` is the index of the smallest level (q in the spec).
-LevelChoice nearest_level(double lambda, int last_level);
-LevelChoice linear_levels(double lambda, int last_level);
+inline LevelChoice nearest_level(double lambda, int last_level) {
+  if (lambda <= 0.5) return {0, 0, 0.0f};
+  const int d = static_cast<int>(std::ceil(lambda + 0.5)) - 1;
+  const int level = std::min(d, last_level);
+  return {level, level, 0.0f};
+}
+inline LevelChoice linear_levels(double lambda, int last_level) {
+  if (lambda <= 0.0) return {0, 0, 0.0f};
+  if (lambda >= last_level) return {last_level, last_level, 0.0f};
+  const int d1 = static_cast<int>(std::floor(lambda));
+  return {d1, d1 + 1, static_cast<float>(lambda - d1)};
+}
 
 }  // namespace cgw

@@ -22,9 +22,43 @@ enum class MipMode { nearest_mip_nearest, linear_mip_nearest, nearest_mip_linear
 // spec: c as above; zero: c = 0 for every mode, as Mesa's llvmpipe does (to compare with it).
 enum class MagSwitch { spec, zero };
 
-glm::vec4 sample_mip(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                     glm::dvec2 uv, double lambda, MipMode mode, SampleCounters& counters,
-                     MagSwitch mag_switch = MagSwitch::spec);
+// sample_mip (below) in its two steps, for filters that probe one level of detail at several points (aniso):
+// the levels and texel filter for lambda, decided once, then a lookup at each point. Counters
+// are the caller's (sample_mip adds one probe and sets the LOD).
+struct MipLookup {
+  bool nearest_texel = false;  // nearest, else bilinear, in the chosen level(s)
+  LevelChoice levels;          // level1 blended in when weight1 > 0
+};
+// Inline, with the lookup below: the inner loop of every mip filter.
+inline MipLookup mip_lookup(int level_count, double lambda, MipMode mode, MagSwitch mag_switch = MagSwitch::spec) {
+  const bool nearest_texel = mode == MipMode::nearest_mip_nearest || mode == MipMode::nearest_mip_linear;
+  const bool linear_mip = mode == MipMode::nearest_mip_linear || mode == MipMode::trilinear;
+  const double c = nearest_texel && mag_switch == MagSwitch::spec ? 0.5 : 0.0;
+  if (lambda <= c) return {false, {0, 0, 0.0f}};  // magnification: bilinear on level 0
+  const int last = level_count - 1;
+  return {nearest_texel, linear_mip ? linear_levels(lambda, last) : nearest_level(lambda, last)};
+}
+
+inline glm::vec4 sample_mip_lookup(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                                   glm::dvec2 uv, const MipLookup& lookup, FetchCount& fetches) {
+  const auto texel = [&](int level) {
+    const TextureLevel& l = levels[static_cast<std::size_t>(level)];
+    return lookup.nearest_texel ? sample_nearest(l, sampling, uv, fetches) : sample_bilinear(l, sampling, uv, fetches);
+  };
+  const LevelChoice& choice = lookup.levels;
+  const glm::vec4 t0 = texel(choice.level0);
+  if (choice.level1 == choice.level0 || choice.weight1 == 0.0f) return t0;
+  return (1.0f - choice.weight1) * t0 + choice.weight1 * texel(choice.level1);
+}
+
+inline glm::vec4 sample_mip(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                            glm::dvec2 uv, double lambda, MipMode mode, SampleCounters& counters,
+                            MagSwitch mag_switch = MagSwitch::spec) {
+  counters.lod = static_cast<float>(lambda);
+  ++counters.probes;
+  const MipLookup lookup = mip_lookup(static_cast<int>(levels.size()), lambda, mode, mag_switch);
+  return sample_mip_lookup(levels, sampling, uv, lookup, counters.fetches);
+}
 
 // --mip-kernel box|gauss|lanczos and --gamma correct|ignore, for every filter that builds levels.
 std::vector<OptionSpec> mip_build_option_specs();

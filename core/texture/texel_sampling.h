@@ -1,13 +1,16 @@
 // Reading one level of a texture: nearest and bilinear lookups (OpenGL 4.6 section 8.14.2,
-// equations 8.9-8.11), with the texture's wrap modes applied to every texel index. These two
+// equations 8.9-8.11), with the texture's wrap modes applied to every texel index. These
 // functions are the only place where texels are read during filtering; each counts its fetches.
+// Inline, like wrap.h: every filter's inner loop is made of them.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #include <glm/glm.hpp>
 
 #include "texture/texture.h"
+#include "texture/wrap.h"
 
 namespace cgw {
 
@@ -15,14 +18,51 @@ struct FetchCount {
   std::uint64_t texels = 0;
 };
 
-glm::vec4 fetch_texel(const TextureLevel& level, const TextureSampling& sampling, int i, int j,
-                      FetchCount& count);
+inline glm::vec4 fetch_texel(const TextureLevel& level, const TextureSampling& sampling, int i, int j,
+                             FetchCount& count) {
+  ++count.texels;
+  const int wi = wrap_texel(i, level.width, sampling.wrap_s);
+  const int wj = wrap_texel(j, level.height, sampling.wrap_t);
+  if (wi == kBorderTexel || wj == kBorderTexel) return sampling.border;
+  return level.at(wi, wj);
+}
+
+namespace texel_detail {
+// An integer texel index from floor(x), kept inside int range: beyond 2^30 texels every wrap
+// mode has long since settled (repeat's phase is lost in the double). NaN goes to the limit.
+inline int clamp_to_int(double floored) {
+  constexpr double kLimit = 1073741824.0;
+  return static_cast<int>(std::fmax(-kLimit, std::fmin(kLimit, floored)));
+}
+}  // namespace texel_detail
 
 // u, v in normalised coordinates: i = floor(u w).
-glm::vec4 sample_nearest(const TextureLevel& level, const TextureSampling& sampling, glm::dvec2 uv,
-                         FetchCount& count);
+inline glm::vec4 sample_nearest(const TextureLevel& level, const TextureSampling& sampling, glm::dvec2 uv,
+                                FetchCount& count) {
+  return fetch_texel(level, sampling, texel_detail::clamp_to_int(std::floor(uv.x * level.width)),
+                     texel_detail::clamp_to_int(std::floor(uv.y * level.height)), count);
+}
+
 // i0 = floor(u w - 1/2), i1 = i0 + 1, weight frac(u w - 1/2); likewise for v.
-glm::vec4 sample_bilinear(const TextureLevel& level, const TextureSampling& sampling,
-                          glm::dvec2 uv, FetchCount& count);
+inline glm::vec4 sample_bilinear(const TextureLevel& level, const TextureSampling& sampling, glm::dvec2 uv,
+                                 FetchCount& count) {
+  const double x = uv.x * level.width - 0.5;
+  const double y = uv.y * level.height - 0.5;
+  const double fx = std::floor(x), fy = std::floor(y);
+  const float a = static_cast<float>(x - fx);
+  const float b = static_cast<float>(y - fy);
+  int i0 = 0, i1 = 0, j0 = 0, j1 = 0;
+  wrap_texel_pair(texel_detail::clamp_to_int(fx), level.width, sampling.wrap_s, i0, i1);
+  wrap_texel_pair(texel_detail::clamp_to_int(fy), level.height, sampling.wrap_t, j0, j1);
+  count.texels += 4;
+  const auto at = [&](int i, int j) -> const glm::vec4& {
+    return i == kBorderTexel || j == kBorderTexel ? sampling.border : level.at(i, j);
+  };
+  const glm::vec4& t00 = at(i0, j0);
+  const glm::vec4& t10 = at(i1, j0);
+  const glm::vec4& t01 = at(i0, j1);
+  const glm::vec4& t11 = at(i1, j1);
+  return (1.0f - a) * (1.0f - b) * t00 + a * (1.0f - b) * t10 + (1.0f - a) * b * t01 + a * b * t11;
+}
 
 }  // namespace cgw

@@ -55,12 +55,13 @@ TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample
 }
 
 TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e, const TextureChoice& choice,
-                                 int repeat, Derivatives derivatives) {
+                                 int repeat, Derivatives derivatives, int threads) {
   TextureResult r;
   r.choice = choice;
   std::vector<double> times;
   for (int k = 0; k < repeat; ++k) {
-    r.frame = render_textured(scene, e.screen, e.visible, e.textures, {choice.filter, choice.options, FilterChoice{}.fallback, derivatives});
+    r.frame = render_textured(scene, e.screen, e.visible, e.textures,
+                              {choice.filter, choice.options, FilterChoice{}.fallback, derivatives, threads});
     times.push_back(r.frame.sample_ms);
   }
   r.time = summarize_times(times);

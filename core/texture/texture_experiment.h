@@ -46,7 +46,8 @@ struct TextureExperiment {
 TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample = kDefaultSupersample);
 // Step 4 for one choice on a prepared experiment.
 TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& prepared, const TextureChoice& choice,
-                                 int repeat = 1, Derivatives derivatives = Derivatives::analytic);
+                                 int repeat = 1, Derivatives derivatives = Derivatives::analytic,
+                                 int threads = 1);
 
 // Steps 1 to 4.
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,

@@ -8,8 +8,8 @@
 #include <optional>
 #include <string_view>
 
-#include "common/cancel.h"
 #include "scene/scene_loader.h"
+#include "texture/textured_pixels.h"
 
 namespace cgw {
 
@@ -128,29 +128,32 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
   for (const ScreenPolygon& sp : screen.polygons) {
     if (mappings[sp.id]) filter_of[sp.id] = &cache.for_polygon(scene.polygons[sp.id - 1]);
   }
+  struct alignas(64) Totals {  // per thread, summed after; a cache line each, not shared
+    std::uint64_t samples = 0, fetches = 0, probes = 0;
+  };
+  std::vector<Totals> totals(static_cast<std::size_t>(std::clamp(choice.threads, 1, kMaxTextureThreads)));
   const auto t_start = std::chrono::steady_clock::now();
-  std::uint64_t samples = 0, fetches = 0, probes = 0;
-  for (int j = 0; j < f.height; ++j) {
-    throw_if_cancelled();
-    for (int i = 0; i < f.width; ++i) {
-      const std::size_t k = f.index(i, j);
-      const PolygonId id = visible.ids[k];
-      if (id == kBackgroundId || !filter_of[id]) continue;
-      const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, choice.derivatives);
-      if (!fp) continue;
-      SampleCounters c;
-      const glm::vec4 texel = filter_of[id]->sample(*fp, c);
-      const Polygon& p = scene.polygons[id - 1];
-      f.color[k] = combine(p.texture_combine, p.color, texel);
-      f.textured[k] = 1;
-      f.fetches[k] = static_cast<std::uint32_t>(c.fetches.texels);
-      f.lod[k] = c.lod;
-      ++samples;
-      fetches += c.fetches.texels;
-      probes += c.probes;
-    }
-  }
+  for_each_textured_pixel(visible, mappings, choice.derivatives, choice.threads,
+                          [&](int t, std::size_t k, PolygonId id, const Footprint& fp) {
+                            SampleCounters c;
+                            const glm::vec4 texel = filter_of[id]->sample(fp, c);
+                            const Polygon& p = scene.polygons[id - 1];
+                            f.color[k] = combine(p.texture_combine, p.color, texel);
+                            f.textured[k] = 1;
+                            f.fetches[k] = static_cast<std::uint32_t>(c.fetches.texels);
+                            f.lod[k] = c.lod;
+                            Totals& sum = totals[static_cast<std::size_t>(t)];
+                            ++sum.samples;
+                            sum.fetches += c.fetches.texels;
+                            sum.probes += c.probes;
+                          });
   const auto t_end = std::chrono::steady_clock::now();
+  std::uint64_t samples = 0, fetches = 0, probes = 0;
+  for (const Totals& t : totals) {
+    samples += t.samples;
+    fetches += t.fetches;
+    probes += t.probes;
+  }
   f.sample_ms = std::chrono::duration<double, std::milli>(t_end - t_start).count();
   const double prepare_ms = std::chrono::duration<double, std::milli>(t_start - t_prepare).count();
   f.counters.set("texture/samples", static_cast<double>(samples));

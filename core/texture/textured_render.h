@@ -52,7 +52,10 @@ struct FilterChoice {
   OptionValues options;
   std::string fallback = "trilinear";
   Derivatives derivatives = Derivatives::analytic;
+  int threads = 1;  // threads sampling rows (handed out in chunks: the horizon's rows cost most)
 };
+
+inline constexpr int kMaxTextureThreads = 64;
 
 // The per-polygon mappings, indexed by polygon id (empty for untextured or unseen polygons).
 std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, const ScreenScene& screen);

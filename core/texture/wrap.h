@@ -5,7 +5,10 @@
 //   mirrored_repeat  (size - 1) - mirror(mod(i, 2 size) - size),  mirror(a) = a >= 0 ? a : -(1 + a)
 //   clamp_to_edge    clamp(i, 0, size - 1)
 //   clamp_to_border  i outside [0, size) reads the border colour
+// Inline: every texel lookup calls it, so it must not cost a call.
 #pragma once
+
+#include <algorithm>
 
 #include "scene/texture_desc.h"
 
@@ -13,6 +16,40 @@ namespace cgw {
 
 inline constexpr int kBorderTexel = -1;  // wrap_texel's answer for "read the border colour"
 
-int wrap_texel(int i, int size, WrapMode mode);
+namespace wrap_detail {
+// mod(a, n) in [0, n): a mask for the power-of-two sizes (two's complement makes it exact for
+// negative a too), a division otherwise.
+inline int floor_mod(int a, int n) {
+  if ((n & (n - 1)) == 0) return a & (n - 1);
+  const int r = a % n;
+  return r < 0 ? r + n : r;
+}
+inline int mirror(int a) { return a >= 0 ? a : -(1 + a); }
+}  // namespace wrap_detail
+
+inline int wrap_texel(int i, int size, WrapMode mode) {
+  switch (mode) {
+    case WrapMode::repeat:
+      return wrap_detail::floor_mod(i, size);
+    case WrapMode::mirrored_repeat:
+      return (size - 1) - wrap_detail::mirror(wrap_detail::floor_mod(i, 2 * size) - size);
+    case WrapMode::clamp_to_edge:
+      return std::clamp(i, 0, size - 1);
+    case WrapMode::clamp_to_border:
+      return (i < 0 || i >= size) ? kBorderTexel : i;
+  }
+  return kBorderTexel;
+}
+
+// wrap_texel of i and of i + 1, the pair a linear lookup reads: one modulo for repeat.
+inline void wrap_texel_pair(int i, int size, WrapMode mode, int& w0, int& w1) {
+  if (mode == WrapMode::repeat) {
+    w0 = wrap_detail::floor_mod(i, size);
+    w1 = w0 + 1 == size ? 0 : w0 + 1;
+    return;
+  }
+  w0 = wrap_texel(i, size, mode);
+  w1 = wrap_texel(i + 1, size, mode);
+}
 
 }  // namespace cgw

@@ -64,6 +64,9 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
 int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
   if (family == "texture") return run_texture_bench(args);
+  for (const char* flag : {"scale", "threads", "supersample", "gl-aniso-stride"}) {
+    if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale");
+  }
   if (family != "visibility" && family != "rays") {
     throw UsageError("--family " + family + ": expected visibility, texture or rays");
   }
@@ -187,7 +190,8 @@ Command bench_command() {
            "triangles at two depth complexities; report time against error, the growth of time "
            "with N, and zbuffer's fragment rate against llvmpipe's.",
            "--out DIR [--family visibility] [--algo LIST] [--scenes F,G] [--sizes 10,100,...] "
-           "[--size WxH] [--repeat N] [--budget-ms MS] [--quick]",
+           "[--size WxH] [--repeat N] [--budget-ms MS] [--quick]; --family texture --scale [--threads N] "
+           "[--supersample N] [--gl-aniso-stride N]",
            {{"out", "DIR", "where bench.json, bench.csv and bench.svg go"},
             {"family", "NAME",
              "visibility (default); texture (filters on scenes/texture_*.json); rays "
@@ -198,7 +202,13 @@ Command bench_command() {
             {"size", "WxH", "image size of the soups (default 1024x768)"},
             repeat_flag(kDefaultRepeat),
             {"budget-ms", "MS", "skip a run predicted to take longer (default 20000)"},
-            {"quick", "", "small sizes at 256x192, one repeat: a smoke test"}},
+            {"quick", "", "small sizes at 256x192, one repeat: a smoke test (--scale: texture and image at 1/8)"},
+            {"scale", "", "--family texture only: a 2048² texture at 1024x768 (scenes/bench/texture_scale.json), "
+                          "every filter's samples/s beside llvmpipe's and OpenImageIO's, RMSE, issue 5's targets"},
+            {"threads", "N", "--scale: threads of our filters and of OpenImageIO (default 2)"},
+            {"supersample", "N", "--scale: the truth's sub-samples per pixel axis (default 16, --quick 4)"},
+            {"gl-aniso-stride", "N",
+             "--scale: llvmpipe's anisotropic filter draws every N-th row only (default 1: whole frames)"}},
            false},
           run_bench};
 }

@@ -27,8 +27,9 @@ Command bench_command();
 Command pick_command();
 Command pvs_command();
 Command texture_command();
-// bench --family texture (texture_bench.cpp).
+// bench --family texture (texture_bench.cpp), and its --scale section (texture_scale_bench.cpp).
 int run_texture_bench(const Args& args);
+int run_texture_scale_bench(const Args& args);
 Command gui_command();         // workbench/gui/gui_commands.cpp
 Command screenshot_command();
 

@@ -55,6 +55,10 @@ BenchRow row_for(const Scene& scene, const TextureExperiment& e, const TextureRe
 }  // namespace
 
 int run_texture_bench(const Args& args) {
+  if (args.has("scale")) return run_texture_scale_bench(args);
+  for (const char* flag : {"threads", "supersample", "gl-aniso-stride"}) {
+    if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale");
+  }
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
   const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);

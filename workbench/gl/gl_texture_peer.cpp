@@ -19,6 +19,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include "geometry/triangulate.h"
+#include "gl/gl_texture_setup.h"
 #include "gl/osmesa_context.h"
 #include "texture/mip_pyramid.h"
 #include "texture/mip_sampling.h"
@@ -32,13 +33,8 @@ constexpr GLenum kUpperLeft = 0x8CA2;         // GL_UPPER_LEFT
 constexpr GLenum kNegativeOneToOne = 0x935E;  // GL_NEGATIVE_ONE_TO_ONE
 constexpr GLenum kMaxAnisotropy = 0x84FE;     // GL_TEXTURE_MAX_ANISOTROPY (GL 4.6 / EXT)
 
-struct GlFilter {
-  GLint min, mag;
-  bool mipmapped;
-};
-
-const std::map<std::string, GlFilter>& gl_filters() {
-  static const std::map<std::string, GlFilter> filters = {
+const std::map<std::string, GlFilterSetup>& gl_filters() {
+  static const std::map<std::string, GlFilterSetup> filters = {
       {"nearest", {GL_NEAREST, GL_NEAREST, false}},
       {"bilinear", {GL_LINEAR, GL_LINEAR, false}},
       {"nearest-mip-nearest", {GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR, true}},
@@ -69,7 +65,7 @@ GLint gl_env(TextureCombine combine) {
   return GL_REPLACE;
 }
 
-GLuint upload(const Texture& t, const GlFilter& f, const std::string& filter, const OptionValues& options) {
+GLuint upload(const Texture& t, const GlFilterSetup& f, const std::string& filter, const OptionValues& options) {
   GLuint name = 0;
   glGenTextures(1, &name);
   glBindTexture(GL_TEXTURE_2D, name);
@@ -102,41 +98,48 @@ GLuint upload(const Texture& t, const GlFilter& f, const std::string& filter, co
 
 }  // namespace
 
-bool gl_has_filter(const std::string& filter) { return gl_filters().count(filter) > 0; }
-
-GlTexturedImage draw_textured_gl(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
-                                 const std::string& filter, const OptionValues& options) {
+const GlFilterSetup* find_gl_filter(const std::string& filter) {
   const auto found = gl_filters().find(filter);
-  if (found == gl_filters().end()) throw std::runtime_error("gl: no GL counterpart for texture filter " + filter);
-  setenv("GALLIVM_PERF", "no_filter_hacks", /*overwrite=*/1);
-  const int w = screen.width(), h = screen.height();
-  OsMesaContext context(w, h);
+  return found == gl_filters().end() ? nullptr : &found->second;
+}
+
+void set_up_textured_state(const ScreenScene& screen) {
   static const auto clip_control = reinterpret_cast<ClipControlFn>(OSMesaGetProcAddress("glClipControl"));
   if (clip_control == nullptr) throw std::runtime_error("gl: this OpenGL lacks glClipControl (GL 4.5)");
   clip_control(kUpperLeft, kNegativeOneToOne);
 
-  glViewport(0, 0, w, h);
+  glViewport(0, 0, screen.width(), screen.height());
   glDisable(GL_DITHER);
   glDisable(GL_CULL_FACE);
   glDisable(GL_LIGHTING);
   glEnable(GL_DEPTH_TEST);
   glDepthFunc(GL_LESS);
   glClearColor(0, 0, 0, 0);  // alpha 0 marks "nothing drawn"
-  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   glMatrixMode(GL_PROJECTION);
   glLoadMatrixd(glm::value_ptr(screen.view.projection));
   glMatrixMode(GL_MODELVIEW);
   glLoadIdentity();
   glHint(GL_PERSPECTIVE_CORRECTION_HINT, GL_NICEST);
   glEnable(GL_TEXTURE_2D);
+}
 
-  std::map<int, GLuint> names;
+std::map<int, unsigned> upload_scene_textures(const Scene& scene, const ScreenScene& screen,
+                                              const std::vector<Texture>& textures, const GlFilterSetup& setup,
+                                              const std::string& filter, const OptionValues& options) {
+  std::map<int, unsigned> names;
+  for (const ScreenPolygon& poly : screen.polygons) {
+    const Polygon& p = scene.polygons[poly.id - 1];
+    if (p.texture < 0 || names.count(p.texture) > 0) continue;
+    names[p.texture] = upload(textures[static_cast<std::size_t>(p.texture)], setup, filter, options);
+  }
+  return names;
+}
+
+void draw_textured_polygons(const Scene& scene, const ScreenScene& screen, const std::map<int, unsigned>& names) {
   for (const ScreenPolygon& poly : screen.polygons) {
     const Polygon& p = scene.polygons[poly.id - 1];
     if (p.texture < 0) continue;
-    GLuint& name = names[p.texture];
-    if (name == 0) name = upload(textures[static_cast<std::size_t>(p.texture)], found->second, filter, options);
-    glBindTexture(GL_TEXTURE_2D, name);
+    glBindTexture(GL_TEXTURE_2D, names.at(p.texture));
     glTexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, gl_env(p.texture_combine));
     glColor4f(p.color.r, p.color.g, p.color.b, 1.0f);
     glBegin(GL_TRIANGLES);
@@ -148,8 +151,27 @@ GlTexturedImage draw_textured_gl(const Scene& scene, const ScreenScene& screen, 
     }
     glEnd();
   }
-  glFinish();
+}
+
+void delete_textures(const std::map<int, unsigned>& names) {
   for (const auto& [texture, name] : names) glDeleteTextures(1, &name);
+}
+
+bool gl_has_filter(const std::string& filter) { return find_gl_filter(filter) != nullptr; }
+
+GlTexturedImage draw_textured_gl(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
+                                 const std::string& filter, const OptionValues& options) {
+  const GlFilterSetup* setup = find_gl_filter(filter);
+  if (setup == nullptr) throw std::runtime_error("gl: no GL counterpart for texture filter " + filter);
+  setenv("GALLIVM_PERF", "no_filter_hacks", /*overwrite=*/1);
+  const int w = screen.width(), h = screen.height();
+  OsMesaContext context(w, h);
+  set_up_textured_state(screen);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const std::map<int, unsigned> names = upload_scene_textures(scene, screen, textures, *setup, filter, options);
+  draw_textured_polygons(scene, screen, names);
+  glFinish();
+  delete_textures(names);
 
   GlTexturedImage out;
   out.width = w;

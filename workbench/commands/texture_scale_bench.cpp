@@ -1,0 +1,203 @@
+// workbench bench --family texture --scale: issue 5's "scale and speed" section. A 2048² texture
+// on the grazing plane at 1024x768 (scenes/bench/texture_scale.json), and for every filter, in
+// one run:
+//   1. the truth once (supersampled, its time reported),
+//   2. ours: the frame's sampling loop, median of --repeat, with --threads threads,
+//   3. OpenImageIO's TextureSystem in its mode for the filter, the same loop and threads,
+//   4. llvmpipe (OSMesa, LP_NUM_THREADS=2, filter hacks off) for the filters GL has, median of
+//      --repeat frames; its anisotropic filter on every --gl-aniso-stride-th row if asked,
+//   5. RMSE of each against the same truth, then the table, the targets and scale.json/.csv.
+// --quick shrinks it to a smoke test: the texture and the image at 1/8 of their sides.
+#include <chrono>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <tuple>
+
+#include "commands/commands.h"
+#include "gl/gl_texture_peer.h"
+#include "gl/gl_texture_timing.h"
+#include "gl/osmesa_context.h"
+#include "peers/oiio_texture_peer.h"
+#include "report/texture_scale_report.h"
+#include "scene/scene_loader.h"
+#include "texture/texture_experiment.h"
+
+namespace cgw::cli {
+namespace {
+
+constexpr const char* kScaleScene = "scenes/bench/texture_scale.json";
+constexpr int kQuickDivisor = 8;          // --quick: texture and image sides / 8
+constexpr int kQuickSupersample = 4;
+constexpr int kLlvmpipeThreads = 2;       // issue 5: "OSMesa/llvmpipe (2 threads)"
+constexpr int kDefaultThreads = 2;        // ours and OIIO's, to match
+// Whole frames: llvmpipe's anisotropic filter was feared to take minutes per frame, but here it
+// takes about 1.5 s at 1024x768 (docs/texture.md); --gl-aniso-stride samples rows where it is slow.
+constexpr int kDefaultAnisoStride = 1;
+constexpr int kMaxStride = 4096;
+
+// OIIO's texture files live here while the bench runs, whatever way it ends. Declared before the
+// peer, so the peer (and its open files) goes first.
+struct TemporaryFolder {
+  std::filesystem::path path;
+  explicit TemporaryFolder(std::filesystem::path p) : path(std::move(p)) {}
+  ~TemporaryFolder() {
+    std::error_code ignored;
+    std::filesystem::remove_all(path, ignored);
+  }
+  TemporaryFolder(const TemporaryFolder&) = delete;
+  TemporaryFolder& operator=(const TemporaryFolder&) = delete;
+};
+
+void shrink_for_quick(Scene& scene) {
+  scene.image.width = std::max(1, scene.image.width / kQuickDivisor);
+  scene.image.height = std::max(1, scene.image.height / kQuickDivisor);
+  for (TextureDesc& t : scene.textures) {
+    if (t.procedural == ProceduralKind::none) continue;
+    t.width = std::max(1, t.width / kQuickDivisor);
+    t.height = std::max(1, t.height / kQuickDivisor);
+    t.cells = std::max(1, t.cells / kQuickDivisor);  // the same texels per square
+  }
+}
+
+double median_ms(std::vector<double> times) { return summarize_times(std::move(times)).median_ms; }
+
+ImageError error_against_truth(const std::vector<glm::vec3>& color, const std::vector<std::uint8_t>& drawn,
+                               const TexturedFrame& truth) {
+  std::vector<std::uint8_t> mask(drawn.size());
+  for (std::size_t k = 0; k < mask.size(); ++k) mask[k] = drawn[k] && truth.textured[k];
+  return image_error(color, truth.color, mask, truth.width, truth.height);
+}
+
+ScaleMeasure measure_ours(const Scene& scene, const TextureExperiment& e, const TextureChoice& choice, int repeat,
+                          int threads, double& fetches_per_sample, TexturedFrame& frame) {
+  const TextureResult r = run_texture_choice(scene, e, choice, repeat, Derivatives::analytic, threads);
+  ScaleMeasure m;
+  m.ran = true;
+  m.median_ms = r.time.median_ms;
+  m.repeat = r.time.repeat;
+  m.samples = r.frame.counters.get("texture/samples");
+  m.error = r.error;
+  fetches_per_sample = r.frame.counters.get("texture/texel_fetches_per_sample");
+  frame = r.frame;
+  return m;
+}
+
+ScaleMeasure measure_oiio(const peers::OiioTexturePeer& peer, const Scene& scene, const TextureExperiment& e,
+                          const std::string& filter, const OptionValues& options, int repeat, int threads) {
+  ScaleMeasure m;
+  m.mode = peers::oiio_mode(filter)->name;
+  std::vector<double> times;
+  TexturedFrame frame;
+  for (int k = 0; k < repeat; ++k) {
+    frame = peer.render(scene, e.screen, e.visible, filter, options, threads);
+    times.push_back(frame.sample_ms);
+  }
+  m.ran = true;
+  m.median_ms = median_ms(times);
+  m.repeat = times.size();
+  m.samples = frame.counters.get("texture/samples");
+  m.error = error_against_truth(frame.color, frame.textured, e.truth);
+  return m;
+}
+
+ScaleMeasure measure_llvmpipe(const Scene& scene, const TextureExperiment& e, const std::string& filter,
+                              const OptionValues& options, int repeat, int stride, const TexturedFrame& ours,
+                              std::optional<ImageError>& ours_on_rows, std::string& renderer) {
+  ScaleMeasure m;
+  m.mode = filter;
+  const gl::GlTexturedTiming t = gl::time_textured_gl(scene, e.screen, e.textures, filter, options, {repeat, stride});
+  renderer = t.renderer;
+  m.ran = true;
+  m.median_ms = median_ms(t.frame_ms);
+  m.repeat = t.frame_ms.size();
+  m.samples = static_cast<double>(t.samples);
+  m.error = error_against_truth(t.linear, t.covered, e.truth);
+  if (stride > 1) {
+    std::vector<std::uint8_t> rows_mask(ours.textured.size());
+    for (std::size_t k = 0; k < rows_mask.size(); ++k) {
+      rows_mask[k] = ours.textured[k] && t.row_drawn[k / std::size_t(t.width)];
+    }
+    ours_on_rows = error_against_truth(ours.color, rows_mask, e.truth);
+    std::size_t drawn = 0;
+    for (std::uint8_t r : t.row_drawn) drawn += r;
+    m.note = "one row in " + std::to_string(stride) + " (" + std::to_string(drawn) + " of " + std::to_string(t.height) +
+             " rows, one scissored pass each), " + std::to_string(t.samples) + " pixels";
+  }
+  return m;
+}
+
+}  // namespace
+
+int run_texture_scale_bench(const Args& args) {
+  const std::filesystem::path dir = args.require("out");
+  const bool quick = args.has("quick");
+  const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
+  const int threads = args.get_int("threads", kDefaultThreads, 1, kMaxTextureThreads);
+  const int supersample =
+      args.get_int("supersample", quick ? kQuickSupersample : kDefaultSupersample, 1, kMaxSupersample);
+  const int aniso_stride = args.get_int("gl-aniso-stride", kDefaultAnisoStride, 1, kMaxStride);
+  const auto choices = parse_texture_choices(args.get("algo").value_or("all"));
+  for (const TextureChoice& c : choices) {
+    if (c.filter.empty()) throw UsageError("--scale: name the filters; 'scene' has no single filter to time");
+  }
+  const std::vector<std::string> files = split_list(args.get("scenes").value_or(kScaleScene));
+  if (files.size() != 1) throw UsageError("--scale: one scene (--scenes F), not " + std::to_string(files.size()));
+  if (!std::filesystem::exists(files[0])) throw UsageError("--scale: no " + files[0] + " here; give --scenes");
+  Scene scene = load_scene(files[0]);
+  if (quick) shrink_for_quick(scene);
+  if (auto size = args.get("size")) std::tie(scene.image.width, scene.image.height) = parse_size(*size);
+  gl::set_llvmpipe_threads(kLlvmpipeThreads);
+
+  std::cerr << "bench scale: truth " << supersample << "x" << supersample << "\n";
+  const auto t_truth = std::chrono::steady_clock::now();
+  const TextureExperiment e = prepare_texture_experiment(scene, supersample);
+  ScaleRun run;
+  run.truth_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_truth).count();
+  run.scene = scene.source;
+  run.width = e.truth.width;
+  run.height = e.truth.height;
+  if (!e.textures.empty()) {
+    run.texture_width = e.textures.front().base().width;
+    run.texture_height = e.textures.front().base().height;
+  }
+  run.supersample = supersample;
+  run.threads = threads;
+  const char* lp = std::getenv("LP_NUM_THREADS");
+  run.llvmpipe_threads = lp != nullptr ? lp : "?";
+
+  std::filesystem::create_directories(dir);
+  const TemporaryFolder oiio_dir(dir / "oiio_textures");
+  const peers::OiioTexturePeer oiio(e.textures, oiio_dir.path);
+  for (const TextureChoice& choice : choices) {
+    const TextureFilterInfo& info = TextureFilterRegistry::instance().get(choice.filter);
+    const OptionValues options = resolve_options(info.name, info.options, choice.options);
+    ScaleRow row;
+    row.label = choice.label;
+    std::cerr << "bench scale: " << choice.label << " ours\n";
+    TexturedFrame ours_frame;
+    row.ours = measure_ours(scene, e, choice, repeat, threads, row.fetches_per_sample, ours_frame);
+    if (const auto mode = peers::oiio_mode(choice.filter)) {
+      std::cerr << "bench scale: " << choice.label << " OpenImageIO " << mode->name << "\n";
+      row.oiio = measure_oiio(oiio, scene, e, choice.filter, options, repeat, threads);
+      row.oiio_matching = mode->matching;
+    }
+    if (gl::gl_has_filter(choice.filter)) {
+      const int stride = choice.filter == "aniso" ? aniso_stride : 1;
+      std::cerr << "bench scale: " << choice.label << " llvmpipe" << (stride > 1 ? " (rows sampled)" : "") << "\n";
+      row.llvmpipe = measure_llvmpipe(scene, e, choice.filter, options, repeat, stride, ours_frame,
+                                      row.ours_on_llvmpipe_rows, run.renderer);
+    }
+    run.rows.push_back(std::move(row));
+  }
+
+  const std::vector<ScaleTarget> targets = scale_targets(run);
+  print_scale_table(std::cout, run);
+  print_scale_targets(std::cout, targets);
+  write_json_file(dir / "scale.json", scale_json(run, targets));
+  write_scale_csv(dir / "scale.csv", run);
+  std::cout << "wrote " << (dir / "scale.json").string() << ", scale.csv\n";
+  return kExitOk;
+}
+
+}  // namespace cgw::cli
