@@ -7,6 +7,7 @@
 //      orientation), centred on the sample point, averaged with equal weights (a box along
 //      the line, like the pixel's own box).
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "texture/mip_sampling.h"
@@ -23,27 +24,50 @@ class Anisotropic final : public TextureFilter {
       : texture_(t), lod_(lod), max_aniso_(max_aniso), levels_(build_mip_levels(t, build)) {}
 
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
+    return probe(f, setup(f, c), c);
+  }
+  // Two passes over batches of the run, as the mip modes do: every setup (its log2), then the probes.
+  void sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
+                  std::span<SampleCounters> counters) const override {
+    std::array<Setup, kBatch> setups;
+    for (std::size_t b = 0; b < footprints.size(); b += kBatch) {
+      const std::size_t n = std::min(kBatch, footprints.size() - b);
+      for (std::size_t k = 0; k < n; ++k) setups[k] = setup(footprints[b + k], counters[b + k]);
+      for (std::size_t k = 0; k < n; ++k) out[b + k] = probe(footprints[b + k], setups[k], counters[b + k]);
+    }
+  }
+  std::size_t memory_bytes() const override { return total_bytes(levels_); }
+
+ private:
+  static constexpr std::size_t kBatch = 32;
+  struct Setup {
+    int n = 1;             // probes
+    glm::dvec2 major{0};   // the line of anisotropy, in uv
+    MipLookup lookup;      // every probe has the same lambda: its levels are chosen once
+  };
+  // Steps 1 and 2.
+  Setup setup(const Footprint& f, SampleCounters& c) const {
     const TexelAxes a = texel_axes(f, texture_.base().width, texture_.base().height);
     const double px = glm::length(a.x), py = glm::length(a.y);
     const double p_max = std::max(px, py), p_min = std::min(px, py);
     const int n = p_min > 0 ? std::clamp(static_cast<int>(std::ceil(p_max / p_min)), 1, max_aniso_)
                             : (p_max > 0 ? max_aniso_ : 1);
     const double lambda = clamp_lod(p_max > 0 ? std::log2(p_max / n) : lod_.min_lod, lod_);
-    const glm::dvec2 major = px >= py ? f.duv_dx : f.duv_dy;
-    // Every probe has the same lambda: its levels are chosen once.
-    const MipLookup lookup = mip_lookup(static_cast<int>(levels_.size()), lambda, MipMode::trilinear);
     c.lod = static_cast<float>(lambda);
     c.probes += static_cast<std::uint64_t>(n);
-    glm::vec4 sum(0.0f);
-    for (int k = 0; k < n; ++k) {
-      const glm::dvec2 uv = f.uv + major * ((k + 0.5) / n - 0.5);
-      sum += sample_mip_lookup(levels_, texture_.sampling, uv, lookup, c.fetches);
-    }
-    return sum / static_cast<float>(n);
+    return {n, px >= py ? f.duv_dx : f.duv_dy,
+            mip_lookup(static_cast<int>(levels_.size()), lambda, MipMode::trilinear)};
   }
-  std::size_t memory_bytes() const override { return total_bytes(levels_); }
+  // Step 3.
+  glm::vec4 probe(const Footprint& f, const Setup& s, SampleCounters& c) const {
+    glm::vec4 sum(0.0f);
+    for (int k = 0; k < s.n; ++k) {
+      const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) / s.n - 0.5);
+      sum += sample_mip_lookup(levels_, texture_.sampling, uv, s.lookup, c.fetches);
+    }
+    return sum / static_cast<float>(s.n);
+  }
 
- private:
   const Texture& texture_;
   LodOptions lod_;
   int max_aniso_;

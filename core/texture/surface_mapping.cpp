@@ -4,10 +4,6 @@
 
 namespace cgw {
 
-namespace {
-constexpr double kParallelEpsilon = 1e-15;  // |n.d| below this: the ray runs along the plane
-}
-
 SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& screen)
     : normal_(screen.eye_normal), offset_(screen.eye_offset) {
   const EyeRay r0 = eye_ray_through(view, 0, 0), rx = eye_ray_through(view, 1, 0), ry = eye_ray_through(view, 0, 1);
@@ -35,38 +31,6 @@ SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon
     for (int r = 0; r < 3; ++r) col += inv[r][c] * xtuv[r];
     k_[c] = col;
   }
-}
-
-glm::dvec2 SurfaceMapping::uv_of(const glm::dvec3& p) const {
-  const glm::dvec3 q = p - p0_;
-  return k_[0] * glm::dot(q, e1_) + k_[1] * glm::dot(q, e2_) + k_[2];
-}
-
-glm::dvec2 SurfaceMapping::duv_of(const glm::dvec3& dp) const {
-  return k_[0] * glm::dot(dp, e1_) + k_[1] * glm::dot(dp, e2_);
-}
-
-std::optional<glm::dvec2> SurfaceMapping::uv_at(double x, double y) const {
-  const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
-  const double nd = glm::dot(normal_, d);
-  if (std::abs(nd) < kParallelEpsilon) return std::nullopt;
-  const double s = (offset_ - glm::dot(normal_, o)) / nd;
-  if (!(s > 0)) return std::nullopt;
-  return uv_of(o + s * d);
-}
-
-std::optional<Footprint> SurfaceMapping::at(double x, double y) const {
-  const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
-  const double nd = glm::dot(normal_, d);
-  if (std::abs(nd) < kParallelEpsilon) return std::nullopt;
-  const double num = offset_ - glm::dot(normal_, o);
-  const double s = num / nd;
-  if (!(s > 0)) return std::nullopt;
-  const auto step = [&](const glm::dvec3& o_step, const glm::dvec3& d_step) {
-    const double s_step = (-glm::dot(normal_, o_step) * nd - num * glm::dot(normal_, d_step)) / (nd * nd);
-    return duv_of(o_step + s_step * d + s * d_step);
-  };
-  return Footprint{uv_of(o + s * d), step(ox_, dx_), step(oy_, dy_)};
 }
 
 }  // namespace cgw

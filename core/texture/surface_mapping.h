@@ -9,6 +9,7 @@
 //      derivatives do not depend on neighbouring pixels or on the polygon's edges.
 #pragma once
 
+#include <cmath>
 #include <optional>
 
 #include <glm/glm.hpp>
@@ -25,13 +26,19 @@ class SurfaceMapping {
   SurfaceMapping(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& screen);
   // The footprint at window point (x, y); nullopt where the ray misses the plane (behind the
   // eye, or parallel to it).
+  // Inline (below), like the other per-sample steps: every textured pixel calls it.
   std::optional<Footprint> at(double x, double y) const;
   // uv alone, for supersampling.
   std::optional<glm::dvec2> uv_at(double x, double y) const;
 
  private:
-  glm::dvec2 uv_of(const glm::dvec3& p) const;
-  glm::dvec2 duv_of(const glm::dvec3& dp) const;
+  static constexpr double kParallelEpsilon = 1e-15;  // |n.d| below this: the ray runs along the plane
+
+  glm::dvec2 uv_of(const glm::dvec3& p) const {
+    const glm::dvec3 q = p - p0_;
+    return k_[0] * glm::dot(q, e1_) + k_[1] * glm::dot(q, e2_) + k_[2];
+  }
+  glm::dvec2 duv_of(const glm::dvec3& dp) const { return k_[0] * glm::dot(dp, e1_) + k_[1] * glm::dot(dp, e2_); }
 
   glm::dvec3 normal_{0.0};
   double offset_ = 0.0;
@@ -40,5 +47,28 @@ class SurfaceMapping {
   glm::dvec3 p0_{0.0}, e1_{0.0}, e2_{0.0};  // plane basis
   glm::dmat3x2 k_{0.0};                     // uv = k * (a, b, 1), (a, b) plane coordinates
 };
+
+inline std::optional<glm::dvec2> SurfaceMapping::uv_at(double x, double y) const {
+  const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
+  const double nd = glm::dot(normal_, d);
+  if (std::abs(nd) < kParallelEpsilon) return std::nullopt;
+  const double s = (offset_ - glm::dot(normal_, o)) / nd;
+  if (!(s > 0)) return std::nullopt;
+  return uv_of(o + s * d);
+}
+
+inline std::optional<Footprint> SurfaceMapping::at(double x, double y) const {
+  const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
+  const double nd = glm::dot(normal_, d);
+  if (std::abs(nd) < kParallelEpsilon) return std::nullopt;
+  const double num = offset_ - glm::dot(normal_, o);
+  const double s = num / nd;
+  if (!(s > 0)) return std::nullopt;
+  const auto step = [&](const glm::dvec3& o_step, const glm::dvec3& d_step) {
+    const double s_step = (-glm::dot(normal_, o_step) * nd - num * glm::dot(normal_, d_step)) / (nd * nd);
+    return duv_of(o_step + s_step * d + s * d_step);
+  };
+  return Footprint{uv_of(o + s * d), step(ox_, dx_), step(oy_, dy_)};
+}
 
 }  // namespace cgw

@@ -30,9 +30,12 @@ inline glm::vec4 fetch_texel(const TextureLevel& level, const TextureSampling& s
 namespace texel_detail {
 // An integer texel index from floor(x), kept inside int range: beyond 2^30 texels every wrap
 // mode has long since settled (repeat's phase is lost in the double). NaN goes to the limit.
+// (Comparisons rather than std::fmin/fmax, which are library calls here.)
 inline int clamp_to_int(double floored) {
   constexpr double kLimit = 1073741824.0;
-  return static_cast<int>(std::fmax(-kLimit, std::fmin(kLimit, floored)));
+  if (!(floored < kLimit)) return static_cast<int>(kLimit);
+  if (floored < -kLimit) return -static_cast<int>(kLimit);
+  return static_cast<int>(floored);
 }
 }  // namespace texel_detail
 

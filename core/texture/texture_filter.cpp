@@ -8,6 +8,11 @@ namespace {
 constexpr double kLodRange = 1000.0;  // OpenGL's default min/max LOD magnitude
 }
 
+void TextureFilter::sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
+                               std::span<SampleCounters> counters) const {
+  for (std::size_t k = 0; k < footprints.size(); ++k) out[k] = sample(footprints[k], counters[k]);
+}
+
 std::vector<OptionSpec> lod_option_specs() {
   return {{"lod-bias", "added to log2(rho) before clamping (OpenGL TEXTURE_LOD_BIAS)", "0", {}},
           {"min-lod", "lowest level of detail used (OpenGL TEXTURE_MIN_LOD)", "-1000", {}},

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -29,6 +30,12 @@ class TextureFilter {
   virtual ~TextureFilter() = default;
   // Linear RGBA; wrap modes and border colour come from the texture.
   virtual glm::vec4 sample(const Footprint& footprint, SampleCounters& counters) const = 0;
+  // sample() for each of a run of footprints (neighbouring pixels), with the same results; the
+  // counters start at zero. The default calls sample(); a filter whose setup per sample ends in a
+  // long dependency chain (log2 for the LOD, then the level's address) overrides it to set up a
+  // batch of samples first and read their texels after, so that the reads overlap.
+  virtual void sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
+                          std::span<SampleCounters> counters) const;
   // Bytes of everything the filter reads (base level included).
   virtual std::size_t memory_bytes() const = 0;
 };

@@ -2,15 +2,19 @@
 // the same work and differ only in the lookup:
 //   1. rows are handed out in chunks from a counter to `threads` threads (the rows near the
 //      horizon cost most, so fixed bands would leave one thread idle),
-//   2. each pixel that sees a textured polygon gets its footprint (pixel_footprint),
-//   3. visit(thread, pixel index, polygon id, footprint) does the lookup and writes the pixel;
-//      each pixel is visited by one thread only.
+//   2. along a row, each run of pixels that see the same textured polygon gets its footprints
+//      (pixel_footprint) into the thread's buffer first,
+//   3. visit(thread, index of the run's first pixel, polygon id, footprints) then looks the run
+//      up and writes its pixels; each pixel is in one run of one thread.
+// Runs let a filter set up all of a run's samples before reading texels, so that the reads of
+// neighbouring samples overlap instead of each waiting on its own LOD (TextureFilter::sample_run).
 // The calling thread checks for cancellation once per chunk and stops the others when asked.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "common/bands.h"
@@ -21,13 +25,16 @@ namespace cgw {
 
 inline constexpr int kTexturedRowsPerChunk = 4;
 
-template <typename Visit>
-void for_each_textured_pixel(const VisibilityFrame& visible, const std::vector<std::optional<SurfaceMapping>>& mappings,
-                             Derivatives derivatives, int threads, Visit&& visit) {
+template <typename VisitRun>
+void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std::optional<SurfaceMapping>>& mappings,
+                           Derivatives derivatives, int threads, VisitRun&& visit) {
   threads = std::clamp(threads, 1, kMaxTextureThreads);
   const int width = visible.width, height = visible.height;
+  std::vector<std::vector<Footprint>> buffers(static_cast<std::size_t>(threads),
+                                              std::vector<Footprint>(static_cast<std::size_t>(width)));
   std::atomic<int> next_row{0};
   run_on_threads(threads, [&](int t) {
+    std::vector<Footprint>& footprints = buffers[static_cast<std::size_t>(t)];
     for (int row0; (row0 = next_row.fetch_add(kTexturedRowsPerChunk)) < height;) {
       if (t == threads - 1) {
         try {
@@ -38,12 +45,23 @@ void for_each_textured_pixel(const VisibilityFrame& visible, const std::vector<s
         }
       }
       for (int j = row0; j < std::min(row0 + kTexturedRowsPerChunk, height); ++j) {
-        for (int i = 0; i < width; ++i) {
-          const std::size_t k = std::size_t(j) * std::size_t(width) + std::size_t(i);
-          const PolygonId id = visible.ids[k];
-          if (id == kBackgroundId || !mappings[id]) continue;
-          const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, derivatives);
-          if (fp) visit(t, k, id, *fp);
+        const std::size_t row = std::size_t(j) * std::size_t(width);
+        for (int i = 0; i < width;) {
+          const PolygonId id = visible.ids[row + std::size_t(i)];
+          if (id == kBackgroundId || !mappings[id]) {
+            ++i;
+            continue;
+          }
+          // The run: pixels from i on that see `id` and have a footprint.
+          const int first = i;
+          std::size_t n = 0;
+          for (; i < width && visible.ids[row + std::size_t(i)] == id; ++i) {
+            const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, derivatives);
+            if (!fp) break;
+            footprints[n++] = *fp;
+          }
+          if (n > 0) visit(t, row + std::size_t(first), id, std::span<const Footprint>(footprints.data(), n));
+          if (i < width && visible.ids[row + std::size_t(i)] == id) ++i;  // the pixel without a footprint
         }
       }
     }

@@ -62,19 +62,6 @@ std::optional<Derivatives> derivatives_from_string(std::string_view name) {
   return std::nullopt;
 }
 
-std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, Derivatives d) {
-  std::optional<Footprint> f = m.at(i + 0.5, j + 0.5);
-  if (!f || d == Derivatives::analytic) return f;
-  const int qx = i & ~1, qy = j & ~1;
-  const int row = d == Derivatives::quad_fine ? j : qy, column = d == Derivatives::quad_fine ? i : qx;
-  const auto left = m.uv_at(qx + 0.5, row + 0.5), right = m.uv_at(qx + 1.5, row + 0.5);
-  const auto top = m.uv_at(column + 0.5, qy + 0.5), bottom = m.uv_at(column + 0.5, qy + 1.5);
-  if (!left || !right || !top || !bottom) return f;  // a quad across the horizon: keep the exact ones
-  f->duv_dx = *right - *left;
-  f->duv_dy = *bottom - *top;
-  return f;
-}
-
 namespace {
 
 // One filter instance per (texture, filter name): mip levels and tables are built once.
@@ -128,28 +115,40 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
   for (const ScreenPolygon& sp : screen.polygons) {
     if (mappings[sp.id]) filter_of[sp.id] = &cache.for_polygon(scene.polygons[sp.id - 1]);
   }
-  struct alignas(64) Totals {  // per thread, summed after; a cache line each, not shared
+  struct alignas(64) ThreadState {  // per thread: the run's results and counts (summed after)
+    std::vector<glm::vec4> texels;
+    std::vector<SampleCounters> counters;
     std::uint64_t samples = 0, fetches = 0, probes = 0;
   };
-  std::vector<Totals> totals(static_cast<std::size_t>(std::clamp(choice.threads, 1, kMaxTextureThreads)));
+  std::vector<ThreadState> threads(static_cast<std::size_t>(std::clamp(choice.threads, 1, kMaxTextureThreads)));
+  for (ThreadState& t : threads) {
+    t.texels.resize(static_cast<std::size_t>(f.width));
+    t.counters.resize(static_cast<std::size_t>(f.width));
+  }
   const auto t_start = std::chrono::steady_clock::now();
-  for_each_textured_pixel(visible, mappings, choice.derivatives, choice.threads,
-                          [&](int t, std::size_t k, PolygonId id, const Footprint& fp) {
-                            SampleCounters c;
-                            const glm::vec4 texel = filter_of[id]->sample(fp, c);
-                            const Polygon& p = scene.polygons[id - 1];
-                            f.color[k] = combine(p.texture_combine, p.color, texel);
+  for_each_textured_run(visible, mappings, choice.derivatives, choice.threads,
+                        [&](int thread, std::size_t first, PolygonId id, std::span<const Footprint> footprints) {
+                          ThreadState& t = threads[static_cast<std::size_t>(thread)];
+                          const std::size_t n = footprints.size();
+                          std::fill_n(t.counters.begin(), n, SampleCounters{});
+                          filter_of[id]->sample_run(footprints, std::span(t.texels.data(), n),
+                                                    std::span(t.counters.data(), n));
+                          const Polygon& p = scene.polygons[id - 1];
+                          for (std::size_t m = 0; m < n; ++m) {
+                            const std::size_t k = first + m;
+                            const SampleCounters& c = t.counters[m];
+                            f.color[k] = combine(p.texture_combine, p.color, t.texels[m]);
                             f.textured[k] = 1;
                             f.fetches[k] = static_cast<std::uint32_t>(c.fetches.texels);
                             f.lod[k] = c.lod;
-                            Totals& sum = totals[static_cast<std::size_t>(t)];
-                            ++sum.samples;
-                            sum.fetches += c.fetches.texels;
-                            sum.probes += c.probes;
-                          });
+                            t.fetches += c.fetches.texels;
+                            t.probes += c.probes;
+                          }
+                          t.samples += n;
+                        });
   const auto t_end = std::chrono::steady_clock::now();
   std::uint64_t samples = 0, fetches = 0, probes = 0;
-  for (const Totals& t : totals) {
+  for (const ThreadState& t : threads) {
     samples += t.samples;
     fetches += t.fetches;
     probes += t.probes;

@@ -65,8 +65,20 @@ TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& vi
 
 glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel);
 
-// The footprint at pixel (i, j) by the chosen derivatives; nullopt where the ray misses.
-std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, Derivatives d);
+// The footprint at pixel (i, j) by the chosen derivatives; nullopt where the ray misses. Inline:
+// the per-pixel step of every textured frame.
+inline std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, Derivatives d) {
+  std::optional<Footprint> f = m.at(i + 0.5, j + 0.5);
+  if (!f || d == Derivatives::analytic) return f;
+  const int qx = i & ~1, qy = j & ~1;
+  const int row = d == Derivatives::quad_fine ? j : qy, column = d == Derivatives::quad_fine ? i : qx;
+  const auto left = m.uv_at(qx + 0.5, row + 0.5), right = m.uv_at(qx + 1.5, row + 0.5);
+  const auto top = m.uv_at(column + 0.5, qy + 0.5), bottom = m.uv_at(column + 0.5, qy + 1.5);
+  if (!left || !right || !top || !bottom) return f;  // a quad across the horizon: keep the exact ones
+  f->duv_dx = *right - *left;
+  f->duv_dy = *bottom - *top;
+  return f;
+}
 
 // Throws SceneError naming the polygon when its scene filter is unknown, UsageError for bad
 // options given by the caller.

@@ -148,23 +148,26 @@ TexturedFrame OiioTexturePeer::render(const Scene& scene, const ScreenScene& scr
   TexturedFrame f = blank_textured_frame(scene, visible);
   const auto mappings = surface_mappings(scene, screen);
   const auto t_start = std::chrono::steady_clock::now();
-  for_each_textured_pixel(visible, mappings, Derivatives::analytic, threads,
-                          [&](int th, std::size_t k, PolygonId id, const Footprint& fp) {
-                            const std::size_t t = static_cast<std::size_t>(th);
-                            const Polygon& p = scene.polygons[id - 1];
-                            const std::size_t tex = static_cast<std::size_t>(p.texture);
-                            glm::vec4 texel(0.0f);
-                            if (!ts.texture(handles[tex], perthread[t], thread_opts[t][tex],
-                                            static_cast<float>(fp.uv.x), static_cast<float>(fp.uv.y),
-                                            static_cast<float>(fp.duv_dx.x), static_cast<float>(fp.duv_dx.y),
-                                            static_cast<float>(fp.duv_dy.x), static_cast<float>(fp.duv_dy.y), 4,
-                                            &texel[0])) {
-                              ++counts[t].failures;
-                            }
-                            f.color[k] = combine(p.texture_combine, p.color, texel);
-                            f.textured[k] = 1;
-                            ++counts[t].samples;
-                          });
+  for_each_textured_run(
+      visible, mappings, Derivatives::analytic, threads,
+      [&](int th, std::size_t first, PolygonId id, std::span<const Footprint> footprints) {
+        const std::size_t t = static_cast<std::size_t>(th);
+        const Polygon& p = scene.polygons[id - 1];
+        const std::size_t tex = static_cast<std::size_t>(p.texture);
+        for (std::size_t m = 0; m < footprints.size(); ++m) {
+          const Footprint& fp = footprints[m];
+          glm::vec4 texel(0.0f);
+          if (!ts.texture(handles[tex], perthread[t], thread_opts[t][tex], static_cast<float>(fp.uv.x),
+                          static_cast<float>(fp.uv.y), static_cast<float>(fp.duv_dx.x),
+                          static_cast<float>(fp.duv_dx.y), static_cast<float>(fp.duv_dy.x),
+                          static_cast<float>(fp.duv_dy.y), 4, &texel[0])) {
+            ++counts[t].failures;
+          }
+          f.color[first + m] = combine(p.texture_combine, p.color, texel);
+          f.textured[first + m] = 1;
+        }
+        counts[t].samples += footprints.size();
+      });
   f.sample_ms =
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   std::uint64_t total = 0, failed = 0;

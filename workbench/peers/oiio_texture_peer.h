@@ -1,6 +1,6 @@
 // OpenImageIO's TextureSystem (Debian's libopenimageio-dev 2.4) as a peer for the texture bench:
 // the same texels, the same per-pixel uv and derivatives, the same loop as our filters
-// (for_each_textured_pixel), with TextureSystem::texture() in place of TextureFilter::sample().
+// (for_each_textured_run), with TextureSystem::texture() in place of TextureFilter::sample().
 //   1. each scene texture is written as a tiled, MIP-mapped float OpenEXR file of the levels
 //      our mip filters build by default (box, linear light), into a temporary folder the caller
 //      names, so the two differ only in how they filter;
