@@ -206,7 +206,7 @@ Command bench_command() {
             {"scale", "", "--family texture only: a 2048² texture at 1024x768 (scenes/bench/texture_scale.json), "
                           "every filter's samples/s beside llvmpipe's and OpenImageIO's, RMSE, issue 5's targets"},
             {"threads", "N", "--scale: threads of our filters and of OpenImageIO (default 2)"},
-            {"supersample", "N", "--scale: the truth's sub-samples per pixel axis (default 16, --quick 4)"},
+            {"supersample", "N", "--scale: the truth's sub-samples per pixel axis (default 32, --quick 4)"},
             {"gl-aniso-stride", "N",
              "--scale: llvmpipe's anisotropic filter draws every N-th row only (default 1: whole frames)"}},
            false},

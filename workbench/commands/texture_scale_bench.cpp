@@ -2,7 +2,7 @@
 // on the grazing plane at 1024x768 (scenes/bench/texture_scale.json), and for every filter, in
 // one run:
 //   1. the truth once (supersampled, its time reported),
-//   2. ours: the frame's sampling loop, median of --repeat, with --threads threads,
+//   2. ours: the frame's sampling loop, median of --repeat (5), with --threads threads (2),
 //   3. OpenImageIO's TextureSystem in its mode for the filter, the same loop and threads,
 //   4. llvmpipe (OSMesa, LP_NUM_THREADS=2, filter hacks off) for the filters GL has, median of
 //      --repeat frames; its anisotropic filter on every --gl-aniso-stride-th row if asked,
@@ -28,11 +28,18 @@ namespace {
 
 constexpr const char* kScaleScene = "scenes/bench/texture_scale.json";
 constexpr int kQuickDivisor = 8;          // --quick: texture and image sides / 8
+// The truth: 32 x 32 sub-samples per pixel, not the texture command's 16 x 16. Near the horizon
+// a pixel covers thousands of texels; 32 x 32 moved every RMSE here by at most 0.003 against
+// 16 x 16 (docs/texture.md) and costs about 12 s, once per run.
+constexpr int kScaleSupersample = 32;
 constexpr int kQuickSupersample = 4;
+constexpr int kScaleRepeat = 5;           // medians of 5: the shared machine is noisy
 constexpr int kLlvmpipeThreads = 2;       // issue 5: "OSMesa/llvmpipe (2 threads)"
 constexpr int kDefaultThreads = 2;        // ours and OIIO's, to match
-// Whole frames: llvmpipe's anisotropic filter was feared to take minutes per frame, but here it
-// takes about 1.5 s at 1024x768 (docs/texture.md); --gl-aniso-stride samples rows where it is slow.
+// Whole frames. llvmpipe's anisotropic filter took minutes per frame when drawn into OSMesa's own
+// buffer with the upper-left origin (the plain peer's setup); into the framebuffer object the
+// timed draw uses it takes a second or two at 1024x768 (docs/texture.md). --gl-aniso-stride
+// samples rows for a machine where it is slow.
 constexpr int kDefaultAnisoStride = 1;
 constexpr int kMaxStride = 4096;
 
@@ -132,10 +139,10 @@ ScaleMeasure measure_llvmpipe(const Scene& scene, const TextureExperiment& e, co
 int run_texture_scale_bench(const Args& args) {
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
-  const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
+  const int repeat = args.get_int("repeat", quick ? 1 : kScaleRepeat, 1, kMaxRepeat);
   const int threads = args.get_int("threads", kDefaultThreads, 1, kMaxTextureThreads);
   const int supersample =
-      args.get_int("supersample", quick ? kQuickSupersample : kDefaultSupersample, 1, kMaxSupersample);
+      args.get_int("supersample", quick ? kQuickSupersample : kScaleSupersample, 1, kMaxSupersample);
   const int aniso_stride = args.get_int("gl-aniso-stride", kDefaultAnisoStride, 1, kMaxStride);
   const auto choices = parse_texture_choices(args.get("algo").value_or("all"));
   for (const TextureChoice& c : choices) {

@@ -1,7 +1,5 @@
 #include "report/texture_scale_report.h"
 
-#include <algorithm>
-#include <cstdio>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -32,6 +30,23 @@ std::string fixed(double v, int decimals) {
 }
 
 std::string mega(double rate) { return fixed(rate / 1e6, rate < 1e6 ? 3 : 2); }
+
+// Table cells, right-aligned; "-" where the implementation did not run.
+std::string rate_cell(const ScaleMeasure& m, int width) {
+  std::ostringstream s;
+  s << std::setw(width) << (m.ran ? mega(m.rate()) : "-");
+  return s.str();
+}
+std::string ratio_cell(double q) {
+  std::ostringstream s;
+  s << std::setw(9) << (q > 0 ? fixed(q, 2) : "-");
+  return s.str();
+}
+std::string rmse_cell(const ScaleMeasure& m, int width) {
+  std::ostringstream s;
+  s << std::setw(width) << (m.ran ? fixed(m.error.rmse, 4) : "-");
+  return s.str();
+}
 
 nlohmann::ordered_json measure_json(const ScaleMeasure& m) {
   nlohmann::ordered_json j;
@@ -94,7 +109,10 @@ std::vector<ScaleTarget> scale_targets(const ScaleRun& run) {
         continue;
       }
       ++compared;
-      if (worst_label.empty() || q < worst) worst = q, worst_label = r.label;
+      if (worst_label.empty() || q < worst) {
+        worst = q;
+        worst_label = r.label;
+      }
       if (q < kOiioTarget) failed.push_back(r.label + " " + fixed(q, 1) + "x");
     }
     if (compared > 0) {
@@ -124,28 +142,13 @@ void print_scale_table(std::ostream& out, const ScaleRun& run) {
       << "fetches" << "  OIIO mode\n";
   std::vector<std::string> notes;
   for (const ScaleRow& r : run.rows) {
-    const auto cell = [](const ScaleMeasure& m, int width) {
-      std::ostringstream s;
-      s << std::setw(width) << (m.ran ? mega(m.rate()) : "-");
-      return s.str();
-    };
-    const auto ratio_cell = [](double q) {
-      std::ostringstream s;
-      s << std::setw(9) << (q > 0 ? fixed(q, 2) : "-");
-      return s.str();
-    };
-    const auto rmse_cell = [](const ScaleMeasure& m, int width) {
-      std::ostringstream s;
-      s << std::setw(width) << (m.ran ? fixed(m.error.rmse, 4) : "-");
-      return s.str();
-    };
-    std::string llvm_mark = r.llvmpipe.note.empty() || !r.llvmpipe.ran ? "" : "*";
-    out << std::left << std::setw(22) << r.label << std::right << cell(r.ours, 9)
-        << cell(r.llvmpipe, 9) << std::setw(1) << (llvm_mark.empty() ? " " : llvm_mark) << cell(r.oiio, 9)
-        << ratio_cell(ratio(r.ours, r.llvmpipe)) << ratio_cell(ratio(r.ours, r.oiio)) << rmse_cell(r.ours, 10)
-        << rmse_cell(r.llvmpipe, 10) << rmse_cell(r.oiio, 9) << std::setw(9) << fixed(r.fetches_per_sample, 1)
-        << "  " << (r.oiio.ran ? r.oiio.mode + (r.oiio_matching ? "" : " (stand-in)") : "-") << "\n";
-    if (!llvm_mark.empty()) {
+    const bool sampled_rows = r.llvmpipe.ran && !r.llvmpipe.note.empty();  // marked *, explained below
+    out << std::left << std::setw(22) << r.label << std::right << rate_cell(r.ours, 9) << rate_cell(r.llvmpipe, 9)
+        << (sampled_rows ? "*" : " ") << rate_cell(r.oiio, 9) << ratio_cell(ratio(r.ours, r.llvmpipe))
+        << ratio_cell(ratio(r.ours, r.oiio)) << rmse_cell(r.ours, 10) << rmse_cell(r.llvmpipe, 10)
+        << rmse_cell(r.oiio, 9) << std::setw(9) << fixed(r.fetches_per_sample, 1) << "  "
+        << (r.oiio.ran ? r.oiio.mode + (r.oiio_matching ? "" : " (stand-in)") : "-") << "\n";
+    if (sampled_rows) {
       std::string note = "* llvmpipe " + r.label + ": " + r.llvmpipe.note;
       if (r.ours_on_llvmpipe_rows) note += "; ours on those rows: RMSE " + fixed(r.ours_on_llvmpipe_rows->rmse, 4);
       notes.push_back(note);
