@@ -51,12 +51,18 @@ inline glm::vec4 sample_mip_lookup(const std::vector<TextureLevel>& levels, cons
   return (1.0f - choice.weight1) * t0 + choice.weight1 * texel(choice.level1);
 }
 
+// mip_lookup for one probe of one sample, counted: the LOD it used and one probe more.
+inline MipLookup counted_mip_lookup(int level_count, double lambda, MipMode mode, MagSwitch mag_switch,
+                                    SampleCounters& counters) {
+  counters.lod = static_cast<float>(lambda);
+  ++counters.probes;
+  return mip_lookup(level_count, lambda, mode, mag_switch);
+}
+
 inline glm::vec4 sample_mip(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                             glm::dvec2 uv, double lambda, MipMode mode, SampleCounters& counters,
                             MagSwitch mag_switch = MagSwitch::spec) {
-  counters.lod = static_cast<float>(lambda);
-  ++counters.probes;
-  const MipLookup lookup = mip_lookup(static_cast<int>(levels.size()), lambda, mode, mag_switch);
+  const MipLookup lookup = counted_mip_lookup(static_cast<int>(levels.size()), lambda, mode, mag_switch, counters);
   return sample_mip_lookup(levels, sampling, uv, lookup, counters.fetches);
 }
 

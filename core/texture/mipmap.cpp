@@ -27,10 +27,8 @@ class Mipmap final : public TextureFilter {
     for (std::size_t b = 0; b < footprints.size(); b += kBatch) {
       const std::size_t n = std::min(kBatch, footprints.size() - b);
       for (std::size_t k = 0; k < n; ++k) {
-        const double lambda = lambda_of(footprints[b + k]);
-        counters[b + k].lod = static_cast<float>(lambda);
-        ++counters[b + k].probes;
-        lookups[k] = mip_lookup(static_cast<int>(levels_.size()), lambda, mode_, mag_switch_);
+        lookups[k] = counted_mip_lookup(static_cast<int>(levels_.size()), lambda_of(footprints[b + k]), mode_,
+                                        mag_switch_, counters[b + k]);
       }
       for (std::size_t k = 0; k < n; ++k) {
         out[b + k] = sample_mip_lookup(levels_, texture_.sampling, footprints[b + k].uv, lookups[k],
