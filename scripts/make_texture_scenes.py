@@ -136,3 +136,13 @@ write_crate_obj()
 write("texture_mesh.json", mesh_scene())
 (OUT.parent / "tests" / "data" / "scenes" / "texture_mesh_as_polygons.json").write_text(
     json.dumps(polygons_scene(), indent=1) + "\n")
+
+# The bench's scale section (`workbench bench --family texture --scale`): the horizon floor with a
+# 2048² checker (32 texels per square, as above) at 1024x768. Not a shipped test scene: it lives
+# with the other big bench scene in scenes/bench/.
+SCALE = scene(
+    "The checkerboard floor at scale: a 2048x2048 texture on the grazing plane at 1024x768, for "
+    "samples per second against llvmpipe and OpenImageIO.",
+    [dict(CHECKER, size=[2048, 2048], cells=64)], [floor("checker")], camera())
+SCALE["image"].update(width=1024, height=768)
+write("bench/texture_scale.json", SCALE)

@@ -60,7 +60,8 @@ TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample
                                              bool with_gaussian_truth = false);
 // Step 4 for one choice on a prepared experiment.
 TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& prepared, const TextureChoice& choice,
-                                 int repeat = 1, Derivatives derivatives = Derivatives::analytic);
+                                 int repeat = 1, Derivatives derivatives = Derivatives::analytic,
+                                 int threads = 1);
 
 // Steps 1 to 4.
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
