@@ -27,6 +27,10 @@ namespace {
 
 struct DrawCounts {
   std::uint64_t fragments = 0, depth_writes = 0, depth_ties = 0;
+  DrawCounts& operator+=(const DrawCounts& o) {
+    fragments += o.fragments, depth_writes += o.depth_writes, depth_ties += o.depth_ties;
+    return *this;
+  }
 };
 
 // The depth test along one span [begin, end) of one row, without a branch, so that the compiler
@@ -206,14 +210,12 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
           draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, n);
         }
       }
-      DrawCounts& total = counts[static_cast<std::size_t>(t)];
-      total.fragments += n.fragments, total.depth_writes += n.depth_writes, total.depth_ties += n.depth_ties;
+      counts[static_cast<std::size_t>(t)] += n;
     });
   }
-  std::uint64_t fragments = 0, depth_writes = 0, depth_ties = 0;
-  for (const DrawCounts& n : counts) {
-    fragments += n.fragments, depth_writes += n.depth_writes, depth_ties += n.depth_ties;
-  }
+  DrawCounts total;
+  for (const DrawCounts& n : counts) total += n;
+  const auto [fragments, depth_writes, depth_ties] = total;
   std::uint64_t covered = 0;
   for (std::size_t k = 0; k < frame.pixel_count(); ++k) {
     const bool hit = frame.ids[k] != kBackgroundId;
@@ -228,8 +230,10 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   c.set("visibility/depth_ties", static_cast<double>(depth_ties));
   c.set("visibility/depth_complexity", static_cast<double>(fragments) * per_pixel);
   c.set("visibility/overdraw", static_cast<double>(depth_writes) * per_pixel);
+  // The depth and id buffers, and the bins' storage (about 2^17 polygon copies at most).
   c.set("visibility/memory_bytes",
-        static_cast<double>(frame.pixel_count() * (sizeof(Key) + sizeof(PolygonId))));
+        static_cast<double>(frame.pixel_count() * (sizeof(Key) + sizeof(PolygonId)) +
+                            bins.storage_bytes()));
   return frame;
 }
 

@@ -38,6 +38,14 @@ BandBins::BandBins(int height, int band_rows, int parts)
   }
 }
 
+std::size_t BandBins::storage_bytes() const {
+  std::size_t bytes = 0;
+  for (const auto& part : bins_) {
+    for (const std::vector<BandPolygon>& bin : part) bytes += bin.capacity() * sizeof(BandPolygon);
+  }
+  return bytes;
+}
+
 int BandBins::row_end(int band) const { return std::min(row_begin(band) + band_rows_, height_); }
 
 std::size_t BandBins::fill_part(int p, const ScreenScene& scene, std::size_t first,

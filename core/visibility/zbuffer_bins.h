@@ -47,6 +47,8 @@ class BandBins {
   std::size_t fill(const ScreenScene& scene, std::size_t first);
   // Band b's polygons of the current chunk in scene (id) order: part 0's, then part 1's, ...
   int parts() const { return used_parts_; }
+  // Bytes the bins hold (their capacity, kept from chunk to chunk).
+  std::size_t storage_bytes() const;
   const std::vector<BandPolygon>& band(int part, int b) const {
     return bins_[static_cast<std::size_t>(part)][static_cast<std::size_t>(b)];
   }
