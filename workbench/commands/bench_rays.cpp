@@ -21,6 +21,7 @@ struct RayRow {
   double rays = 0;
   TimingStats ours_total;  // raycast-kdtree's run: build + trace
   double ours_build_ms = 0, ours_trace_ms = 0;
+  double references_per_triangle = 0, tests_per_ray = 0, nodes_per_ray = 0;
   bool embree = false;
   double embree_build_ms = 0, embree_trace_ms = 0;
   std::uint64_t pixels_differing = 0;
@@ -46,6 +47,10 @@ RayRow bench_one(const Scene& scene, int threads, int repeat) {
     builds.push_back(build);
     traces.push_back(run.time.median_ms - build);
   }
+  const CounterSet& c = run.frame.counters;
+  row.references_per_triangle = c.get("kdtree/references") / std::max<double>(1.0, static_cast<double>(row.triangles));
+  row.tests_per_ray = c.get("visibility/tests_per_ray");
+  row.nodes_per_ray = c.get("visibility/nodes_per_ray");
   row.ours_build_ms = median(builds);
   row.ours_trace_ms = median(traces);
   std::vector<double> e_builds, e_traces;
@@ -88,7 +93,8 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
     }
   }
   std::cout << std::right << std::setw(9) << "triangles" << std::setw(8) << "threads"
-            << std::setw(12) << "build ms" << std::setw(12) << "trace ms" << std::setw(10) << "Mrays/s"
+            << std::setw(12) << "build ms" << std::setw(10) << "refs/tri" << std::setw(10) << "tests/ray"
+            << std::setw(10) << "nodes/ray" << std::setw(12) << "trace ms" << std::setw(10) << "Mrays/s"
             << std::setw(14) << "embree build" << std::setw(12) << "trace ms" << std::setw(10) << "Mrays/s"
             << std::setw(10) << "ours/emb" << std::setw(12) << "px differ\n";
   nlohmann::ordered_json doc;
@@ -97,11 +103,14 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
   doc["height"] = height;
   doc["repeat"] = repeat;
   std::ofstream csv(dir / "rays.csv");
-  csv << "triangles,threads,rays,kdtree_build_ms,kdtree_trace_ms,embree_build_ms,embree_trace_ms,pixels_differing\n";
+  csv << "triangles,threads,rays,kdtree_build_ms,kdtree_trace_ms,references_per_triangle,tests_per_ray,"
+         "nodes_per_ray,embree_build_ms,embree_trace_ms,pixels_differing\n";
   for (const RayRow& r : rows) {
     const double ours = mrays(r.rays, r.ours_trace_ms), theirs = mrays(r.rays, r.embree_trace_ms);
     std::cout << std::setw(9) << r.triangles << std::setw(8) << r.threads << std::setw(12)
-              << format_ms(r.ours_build_ms) << std::setw(12) << format_ms(r.ours_trace_ms) << std::setw(10)
+              << format_ms(r.ours_build_ms) << std::setw(10) << format_value(std::round(r.references_per_triangle * 100) / 100)
+              << std::setw(10) << format_value(std::round(r.tests_per_ray * 100) / 100) << std::setw(10)
+              << format_value(std::round(r.nodes_per_ray * 100) / 100) << std::setw(12) << format_ms(r.ours_trace_ms) << std::setw(10)
               << format_value(std::round(ours * 100) / 100);
     if (r.embree) {
       std::cout << std::setw(14) << format_ms(r.embree_build_ms) << std::setw(12) << format_ms(r.embree_trace_ms)
@@ -110,13 +119,16 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
     }
     std::cout << "\n";
     csv << r.triangles << "," << r.threads << "," << r.rays << "," << r.ours_build_ms << "," << r.ours_trace_ms
-        << "," << r.embree_build_ms << "," << r.embree_trace_ms << "," << r.pixels_differing << "\n";
+        << "," << r.references_per_triangle << "," << r.tests_per_ray << "," << r.nodes_per_ray << "," << r.embree_build_ms << "," << r.embree_trace_ms << "," << r.pixels_differing << "\n";
     nlohmann::ordered_json j;
     j["triangles"] = r.triangles;
     j["threads"] = r.threads;
     j["rays"] = r.rays;
     j["kdtree_build_ms"] = r.ours_build_ms;
     j["kdtree_trace_ms"] = r.ours_trace_ms;
+    j["references_per_triangle"] = r.references_per_triangle;
+    j["tests_per_ray"] = r.tests_per_ray;
+    j["nodes_per_ray"] = r.nodes_per_ray;
     if (r.embree) {
       j["embree_build_ms"] = r.embree_build_ms;
       j["embree_trace_ms"] = r.embree_trace_ms;
