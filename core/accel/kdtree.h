@@ -9,8 +9,11 @@
 //    so rebuilding the tree for a moving object reuses the cells (counted).
 //
 // Primitives whose box straddles a split plane are referenced from both children; a
-// primitive lying in the plane too. Traversal visits leaves front to back along the ray and
-// lets the caller stop once its nearest hit is closer than the next leaf.
+// primitive lying in the plane too. With a KdClipper a straddler is clipped to each child's
+// cell ("perfect splits", Havran 2000; Wald & Havran 2006): deeper levels bin and split its
+// clipped bounds, and a child that the primitive only meets with its box, not with itself,
+// does not get it. Traversal visits leaves front to back along the ray and lets the caller
+// stop once its nearest hit is closer than the next leaf.
 #pragma once
 
 #include <cstdint>
@@ -35,8 +38,35 @@ struct KdTreeOptions {
   // grid (pixel centres, one pixel apart) gain nothing from cells finer than the grid, and
   // overlapping primitives would be copied into ever more of them.
   glm::dvec3 min_split_extent{0.0};
+  // Candidate planes along an axis are rounded to multiples of this (0: anywhere). For rays
+  // on pixel centres, 1 puts every plane between two columns or rows of rays.
+  glm::dvec3 split_grid{0.0};
+  // -1: rays in any direction; the chance that a ray through a node visits a child is the
+  // ratio of their surface areas (SAH). 0, 1 or 2: every ray runs along this axis; the chance
+  // is the ratio of their areas projected along it (projected-area heuristic), and a split
+  // across the axis is visited by every ray through the node on both sides.
+  int ray_axis = -1;
+  // -1: leaf references in build order. 0..2: sorted by the low end of their (clipped) bounds
+  // along this axis, so that a ray along it can stop inside a leaf.
+  int leaf_order_axis = -1;
+  bool keep_reference_bounds = false;  // reference_bounds(): each reference's clipped box
+  // Threads building subtrees side by side (1: all on the caller's thread). The two children
+  // of a node are built in parallel while threads are left and the node is large.
+  int build_threads = 1;
 };
 inline constexpr int kMaxKdDepth = 64;
+inline constexpr int kMaxKdBuildThreads = 16;
+
+// Perfect splits: where a primitive lies inside a cell. Called from several threads when
+// build_threads > 1, so it must not change shared state.
+class KdClipper {
+ public:
+  virtual ~KdClipper() = default;
+  // The bounds of the part of primitive `prim` (bounded so far by `bounds`) inside `cell`;
+  // an empty box when no part of it is. May be larger than the exact part (conservative),
+  // never smaller: a ray that meets the primitive inside the cell must meet the box.
+  virtual Aabb clip(std::uint32_t prim, const Aabb& bounds, const Aabb& cell) const = 0;
+};
 
 // 16 bytes: an interior node's right child and split, or a leaf's range of primitive indices.
 // The left child of interior node k is node k + 1 (depth-first layout).
@@ -58,19 +88,28 @@ struct KdBuildStats {
   double mean_primitives_per_leaf = 0.0;  // over non-empty leaves
   std::uint64_t max_primitives_per_leaf = 0;
   std::uint64_t references = 0;           // primitive entries in leaves (straddlers count twice)
+  std::uint64_t clips = 0;                // KdClipper calls (perfect splits)
+  std::uint64_t clipped_away = 0;         // straddlers a child did not get: box, not primitive
   std::uint64_t pool_cells_reused = 0;    // nodes built into cells kept from the last build
   std::uint64_t pool_cells_new = 0;       // nodes that needed the pool to grow
   std::uint64_t builds = 0;               // how many times this tree has been built
+  int build_threads = 1;                  // threads that built subtrees
 };
 
 class KdTree {
  public:
   // Builds (or rebuilds, recycling the node pool) over `boxes`; primitive k is boxes[k].
-  void build(std::span<const Aabb> boxes, const KdTreeOptions& options = {});
+  // With a clipper, straddling primitives are clipped to each child (perfect splits).
+  void build(std::span<const Aabb> boxes, const KdTreeOptions& options = {},
+             const KdClipper* clipper = nullptr);
 
   const Aabb& bounds() const { return bounds_; }
   std::span<const KdNode> nodes() const { return nodes_; }
   std::span<const std::uint32_t> primitive_indices() const { return indices_; }
+  // Parallel to primitive_indices(): each reference's bounds inside its leaf (empty unless
+  // KdTreeOptions::keep_reference_bounds).
+  std::span<const Aabb> reference_bounds() const { return reference_bounds_; }
+  void release_reference_bounds() { reference_bounds_ = {}; }
   const KdBuildStats& stats() const { return stats_; }
   bool empty() const { return nodes_.empty(); }
 
@@ -87,6 +126,7 @@ class KdTree {
   struct Build;
   std::vector<KdNode> nodes_;
   std::vector<std::uint32_t> indices_;
+  std::vector<Aabb> reference_bounds_;
   Aabb bounds_;
   KdBuildStats stats_;
 };

@@ -1,8 +1,14 @@
 #include "accel/screen_ray_caster.h"
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
+#include "accel/sample_clipper.h"
+#include "common/bands.h"
 #include "pipeline/ray_depth.h"
 
 namespace cgw {
@@ -12,14 +18,66 @@ namespace {
 // leaf order (window depth is rounded; its error is far below this).
 constexpr double kDepthMargin = 1e-9;
 
-std::vector<Aabb> window_boxes(const ScreenScene& scene) {
-  std::vector<Aabb> boxes;
-  boxes.reserve(scene.polygons.size());
-  for (const ScreenPolygon& p : scene.polygons) boxes.push_back(window_box(p));
-  return boxes;
+// Pixel centres c + 0.5 in [lo, hi] clamped to [0, size): [first, last], empty when first > last.
+std::pair<int, int> centres_in(double lo, double hi, int size) {
+  const double limit = static_cast<double>(size);
+  return {std::max(0, static_cast<int>(std::ceil(std::clamp(lo - 0.5, -1.0, limit)))),
+          std::min(size - 1, static_cast<int>(std::floor(std::clamp(hi - 0.5, -1.0, limit))))};
+}
+
+// Is the polygon on the grid convex? Then it covers every pixel centre of a box whose four
+// corner centres it covers: the covered set of a convex polygon under the top-left rule is an
+// intersection of half-planes, open or closed, and so convex. Exact: integers on the grid.
+// Convex means every turn the same way (zero turns ignored) and x changing direction at most
+// twice, which excludes stars whose turns all agree.
+bool convex_on_grid(const std::vector<FixedPoint>& v) {
+  const std::size_t n = v.size();
+  if (n < 3) return false;
+  int turn = 0, x_direction_changes = 0, first_dx = 0, last_dx = 0;
+  for (std::size_t k = 0; k < n; ++k) {
+    const FixedPoint& a = v[k];
+    const FixedPoint& b = v[(k + 1) % n];
+    const FixedPoint& c = v[(k + 2) % n];
+    const std::int64_t cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
+    const int t = (cross > 0) - (cross < 0);
+    if (t != 0 && turn != 0 && t != turn) return false;
+    if (t != 0) turn = t;
+    const int dx = (b.x > a.x) - (b.x < a.x);
+    if (dx == 0) continue;
+    if (last_dx != 0 && dx != last_dx) ++x_direction_changes;
+    if (first_dx == 0) first_dx = dx;
+    last_dx = dx;
+  }
+  if (first_dx != 0 && last_dx != first_dx) ++x_direction_changes;
+  return turn != 0 && x_direction_changes <= 2;
+}
+
+float round_down(double z) {
+  float f = static_cast<float>(z);
+  if (static_cast<double>(f) > z) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+
+double ms_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace
+
+std::string_view to_string(KdCost cost) {
+  return cost == KdCost::projected_area ? "projected-area" : "surface-area";
+}
+std::optional<KdCost> parse_kd_cost(std::string_view name) {
+  if (name == "projected-area") return KdCost::projected_area;
+  if (name == "surface-area") return KdCost::surface_area;
+  return std::nullopt;
+}
+std::string_view to_string(KdClip clip) { return clip == KdClip::samples ? "samples" : "boxes"; }
+std::optional<KdClip> parse_kd_clip(std::string_view name) {
+  if (name == "samples") return KdClip::samples;
+  if (name == "boxes") return KdClip::boxes;
+  return std::nullopt;
+}
 
 Aabb window_box(const ScreenPolygon& polygon) {
   Aabb box;
@@ -33,38 +91,125 @@ Aabb window_box(const ScreenPolygon& polygon) {
   return box;
 }
 
-ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const KdTreeOptions& options)
+ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptions& options)
     : scene_(scene) {
-  const std::vector<Aabb> boxes = window_boxes(scene);
-  KdTreeOptions o = options;
-  // Rays sit one pixel apart in x and y: no cell narrower than that along them.
+  const auto start = std::chrono::steady_clock::now();
+  if (scene.width() > kMaxRayCasterSide || scene.height() > kMaxRayCasterSide) {
+    throw std::length_error("kd-tree ray casting: images up to " + std::to_string(kMaxRayCasterSide) +
+                            " pixels a side, not " + std::to_string(scene.width()) + "x" +
+                            std::to_string(scene.height()));
+  }
+  const bool clipped = options.clip == KdClip::samples;
+  const SampleClipper clipper(scene);
+  const int threads = std::clamp(options.tree.build_threads, 1, kMaxKdBuildThreads);
+  const std::size_t n = scene.polygons.size();
+  std::vector<Aabb> boxes(n);
+  run_on_threads(threads, [&](int t) {
+    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
+    const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+    for (std::size_t k = begin; k < end; ++k) {
+      boxes[k] = clipped ? clipper.samples_bounds(static_cast<std::uint32_t>(k)) : window_box(scene.polygons[k]);
+    }
+  });
+  KdTreeOptions o = options.tree;
+  // Rays sit on pixel centres, one pixel apart in x and y: no cell narrower than that, and
+  // every plane between two rows or columns of rays, never on one.
   o.min_split_extent = glm::max(o.min_split_extent, glm::dvec3(1.0, 1.0, 0.0));
-  tree_.build(boxes, o);
+  o.split_grid = glm::dvec3(1.0, 1.0, 0.0);
+  o.ray_axis = options.cost == KdCost::projected_area ? 2 : -1;
+  o.leaf_order_axis = 2;
+  o.keep_reference_bounds = true;
+  tree_.build(boxes, o, clipped ? &clipper : nullptr);
+  make_leaf_refs(clipped);
+  tree_.release_reference_bounds();
+  planes_.reserve(n);
+  for (const ScreenPolygon& p : scene.polygons) planes_.push_back({p.eye_normal, p.eye_offset, p.depth, p.id});
+  setup_ms_ = ms_since(start);
+}
+
+void ScreenRayCaster::make_leaf_refs(bool clipped) {
+  const std::span<const std::uint32_t> prims = tree_.primitive_indices();
+  const std::span<const Aabb> bounds = tree_.reference_bounds();
+  std::vector<char> convex(scene_.polygons.size());
+  for (std::size_t k = 0; k < convex.size(); ++k) convex[k] = convex_on_grid(scene_.polygons[k].fixed);
+  refs_.resize(prims.size());
+  for (std::size_t r = 0; r < prims.size(); ++r) {
+    const std::uint32_t k = prims[r];
+    const ScreenPolygon& p = scene_.polygons[k];
+    const Aabb& b = bounds[r];
+    auto [c0, c1] = centres_in(b.lo.x, b.hi.x, scene_.width());
+    auto [r0, r1] = centres_in(b.lo.y, b.hi.y, scene_.height());
+    c0 = std::max(c0, p.col_begin), c1 = std::min(c1, p.col_end - 1);
+    r0 = std::max(r0, p.row_begin), r1 = std::min(r1, p.row_end - 1);
+    LeafRef& ref = refs_[r];
+    ref.polygon = k;
+    ref.z_near = round_down(b.lo.z);
+    if (c0 > c1 || r0 > r1) {  // no pixel centre: a last column no image has, so never held
+      ref.col_first = ref.col_last = ref.row_first = ref.row_last = kMaxRayCasterSide;
+      continue;
+    }
+    ref.col_first = static_cast<std::uint16_t>(c0), ref.col_last = static_cast<std::uint16_t>(c1);
+    ref.row_first = static_cast<std::uint16_t>(r0), ref.row_last = static_cast<std::uint16_t>(r1);
+    // Clipped to its samples, a one-pixel box holds a covered pixel centre by construction.
+    const bool covers = (clipped && c0 == c1 && r0 == r1) ||
+                        (convex[k] && covers_sample(p.edges, c0, r0) && covers_sample(p.edges, c1, r0) &&
+                         covers_sample(p.edges, c0, r1) && covers_sample(p.edges, c1, r1));
+    if (covers) ref.polygon |= LeafRef::kCoversBox;
+  }
+}
+
+std::size_t ScreenRayCaster::memory_bytes() const {
+  return tree_.nodes().size_bytes() + tree_.primitive_indices().size_bytes() +
+         refs_.size() * sizeof(LeafRef) + planes_.size() * sizeof(RayPlane);
 }
 
 ScreenHit ScreenRayCaster::cast(int i, int j, std::vector<std::uint32_t>& mailbox,
                                 std::uint32_t ray_number, RayWork& work) const {
-  const EyeRay ray = sample_ray(scene_.view, i, j);
   ScreenHit best;
   double best_window_depth = std::numeric_limits<double>::infinity();
+  EyeRay ray{};
+  bool have_ray = false;
+  // A leaf holds a polygon once, so the first leaf needs no mailbox: it is written, for the
+  // polygons tested there, only when the ray goes on to a second leaf.
+  int leaves = 0;
+  std::size_t first_leaf_begin = 0, first_leaf_end = 0;
+  const std::uint32_t* const base = tree_.primitive_indices().data();
   auto visit = [&](std::span<const std::uint32_t> prims, double, double t1) {
-    for (std::uint32_t k : prims) {
-      if (mailbox[k] == ray_number) continue;
-      mailbox[k] = ray_number;
-      ++work.primitives_tested;
-      const ScreenPolygon& poly = scene_.polygons[k];
-      // The pixel bounds reject cheaply; they never change covers_sample()'s answer.
-      if (i < poly.col_begin || i >= poly.col_end || j < poly.row_begin || j >= poly.row_end) continue;
-      if (!covers_sample(poly.edges, i, j)) continue;
-      ++best.hits;
-      const double s = ray_depth(poly, ray);
-      if (best.id == kBackgroundId || depth_wins(s, poly.id, best.eye_depth, best.id)) {
-        best.id = poly.id;
-        best.polygon = k;
-        best.eye_depth = s;
-        best_window_depth = poly.depth.at_pixel_centre(i, j);
+    const auto begin = static_cast<std::size_t>(prims.data() - base);
+    const std::size_t end = begin + prims.size();
+    if (leaves == 1) {
+      for (std::size_t r = first_leaf_begin; r < first_leaf_end; ++r) {
+        if (refs_[r].holds(i, j)) mailbox[refs_[r].polygon & ~LeafRef::kCoversBox] = ray_number;
       }
     }
+    const bool check_mailbox = leaves > 0;
+    std::size_t r = begin;
+    for (; r < end; ++r) {
+      const LeafRef& ref = refs_[r];
+      // Nearest first: once the best hit is before this reference, it is before the rest.
+      if (best.id != kBackgroundId && static_cast<double>(ref.z_near) > best_window_depth + kDepthMargin) break;
+      ++work.references_read;
+      if (!ref.holds(i, j)) continue;
+      const std::uint32_t k = ref.polygon & ~LeafRef::kCoversBox;
+      if (check_mailbox) {
+        if (mailbox[k] == ray_number) continue;
+        mailbox[k] = ray_number;
+      }
+      ++work.primitives_tested;
+      if ((ref.polygon & LeafRef::kCoversBox) == 0 && !covers_sample(scene_.polygons[k].edges, i, j)) continue;
+      ++best.hits;
+      if (!have_ray) ray = sample_ray(scene_.view, i, j), have_ray = true;
+      const RayPlane& p = planes_[k];
+      const double s = ray_depth(p.eye_normal, p.eye_offset, ray);
+      if (best.id == kBackgroundId || depth_wins(s, p.id, best.eye_depth, best.id)) {
+        best.id = p.id;
+        best.polygon = k;
+        best.eye_depth = s;
+        best_window_depth = p.depth.at_pixel_centre(i, j);
+      }
+    }
+    if (leaves == 0) first_leaf_begin = begin, first_leaf_end = r;
+    ++leaves;
     // Every polygon not yet tested lies in later leaves, at window depth >= t1 (less slack).
     return best.id != kBackgroundId && best_window_depth < t1 - kDepthMargin;
   };

@@ -13,10 +13,14 @@ inline EyeRay sample_ray(const ViewTransform& vt, int i, int j) {
   return eye_ray_through(vt, i + 0.5, j + 0.5);
 }
 
-// The ray's parameter where it meets the polygon's plane: eye-space depth along the ray.
+// The ray's parameter where it meets the plane dot(eye_normal, P) = eye_offset: eye-space
+// depth along the ray.
+inline double ray_depth(const glm::dvec3& eye_normal, double eye_offset, const EyeRay& ray) {
+  return (eye_offset - glm::dot(eye_normal, ray.origin)) / glm::dot(eye_normal, ray.direction);
+}
+// The same for a polygon's plane.
 inline double ray_depth(const ScreenPolygon& poly, const EyeRay& ray) {
-  return (poly.eye_offset - glm::dot(poly.eye_normal, ray.origin)) /
-         glm::dot(poly.eye_normal, ray.direction);
+  return ray_depth(poly.eye_normal, poly.eye_offset, ray);
 }
 
 // Is `a` seen in front of `b` along the ray?

@@ -15,12 +15,12 @@ namespace cgw {
 namespace {
 
 struct RowCounts {
-  std::uint64_t nodes = 0, tests = 0, hits = 0;
+  std::uint64_t nodes = 0, reads = 0, tests = 0, hits = 0;
 };
 
 class RayCastKdTree final : public VisibilityAlgorithm {
  public:
-  RayCastKdTree(KdTreeOptions options, int threads) : options_(options), threads_(threads) {}
+  RayCastKdTree(ScreenTreeOptions options, int threads) : options_(options), threads_(threads) {}
 
   VisibilityFrame run(const ScreenScene& scene, Trace* trace) const override {
     VisibilityFrame frame(scene.width(), scene.height());
@@ -43,7 +43,8 @@ class RayCastKdTree final : public VisibilityAlgorithm {
           }
           nodes_image[at] = work.nodes_visited;
           tests_image[at] = work.primitives_tested;
-          n.nodes += work.nodes_visited, n.tests += work.primitives_tested, n.hits += hit.hits;
+          n.nodes += work.nodes_visited, n.reads += work.references_read;
+          n.tests += work.primitives_tested, n.hits += hit.hits;
           if (t != nullptr) [[unlikely]] {
             t->record({{"step", "ray"}, {"x", i}, {"y", j}, {"nodes", work.nodes_visited},
                        {"tested", work.primitives_tested}, {"id", hit.id}});
@@ -59,7 +60,9 @@ class RayCastKdTree final : public VisibilityAlgorithm {
       counts[static_cast<std::size_t>(b)] = cast_rows(lo, hi, trace);
     });
     RowCounts total;
-    for (const RowCounts& n : counts) total.nodes += n.nodes, total.tests += n.tests, total.hits += n.hits;
+    for (const RowCounts& n : counts) {
+      total.nodes += n.nodes, total.reads += n.reads, total.tests += n.tests, total.hits += n.hits;
+    }
     const double rays = static_cast<double>(frame.pixel_count());
     const KdBuildStats& s = caster.tree().stats();
     CounterSet& c = frame.counters;
@@ -69,7 +72,13 @@ class RayCastKdTree final : public VisibilityAlgorithm {
     c.set("visibility/nodes_visited", static_cast<double>(total.nodes));
     c.set("visibility/nodes_per_ray", rays > 0 ? static_cast<double>(total.nodes) / rays : 0.0);
     c.set("visibility/tests_per_ray", rays > 0 ? static_cast<double>(total.tests) / rays : 0.0);
-    c.set("kdtree/build_ms", s.build_ms);
+    c.set("visibility/references_read", static_cast<double>(total.reads));
+    c.set("visibility/references_per_ray", rays > 0 ? static_cast<double>(total.reads) / rays : 0.0);
+    c.set("kdtree/build_ms", caster.setup_ms());  // bounds, tree and leaf records
+    c.set("kdtree/tree_build_ms", s.build_ms);
+    c.set("kdtree/build_threads", s.build_threads);
+    c.set("kdtree/clips", static_cast<double>(s.clips));
+    c.set("kdtree/clipped_away", static_cast<double>(s.clipped_away));
     c.set("kdtree/nodes", static_cast<double>(s.nodes));
     c.set("kdtree/leaves", static_cast<double>(s.leaves));
     c.set("kdtree/empty_leaves", static_cast<double>(s.empty_leaves));
@@ -79,15 +88,14 @@ class RayCastKdTree final : public VisibilityAlgorithm {
     c.set("kdtree/mean_primitives_per_leaf", s.mean_primitives_per_leaf);
     c.set("kdtree/max_primitives_per_leaf", static_cast<double>(s.max_primitives_per_leaf));
     c.set("kdtree/references", static_cast<double>(s.references));
-    c.set("visibility/memory_bytes",
-          static_cast<double>(s.nodes * sizeof(KdNode) + s.references * sizeof(std::uint32_t)));
+    c.set("visibility/memory_bytes", static_cast<double>(caster.memory_bytes()));
     frame.pixel_counters.push_back({"nodes_visited", std::move(nodes_image)});
     frame.pixel_counters.push_back({"primitives_tested", std::move(tests_image)});
     return frame;
   }
 
  private:
-  KdTreeOptions options_;
+  ScreenTreeOptions options_;
   int threads_;
 };
 
@@ -102,13 +110,23 @@ VisibilityAlgorithmInfo raycast_kdtree_info() {
                    {"sah", "median"}},
                   {"max-depth", "height bound of the tree; 0 = 8 + 1.3 log2 N (at most 64)", "0", {}},
                   {"leaf-size", "a node with this many polygons or fewer is a leaf (1..64)", "2", {}},
-                  {"threads", "threads casting horizontal bands of the image", "1", {"1", "2", "4", "8"}}};
+                  {"cost", "chance model of the split search: projected-area (rays along z) or surface-area",
+                   "projected-area", {"projected-area", "surface-area"}},
+                  {"clip", "a polygon inside a cell: its covered pixel centres (samples) or its box (boxes)",
+                   "samples", {"samples", "boxes"}},
+                  {"threads", "threads casting horizontal bands of the image", "1", {"1", "2", "4", "8"}},
+                  {"build-threads", "threads building the tree (subtrees side by side)", "1", {"1", "2", "4", "8"}}};
   info.create = [](const OptionValues& options) {
-    KdTreeOptions tree;
+    ScreenTreeOptions o;
+    KdTreeOptions& tree = o.tree;
     tree.split = options.at("split") == "median" ? KdSplit::median : KdSplit::sah;
     tree.max_depth = static_cast<int>(whole_number_option("raycast-kdtree", options, "max-depth", 0, kMaxKdDepth));
     tree.leaf_size = static_cast<int>(whole_number_option("raycast-kdtree", options, "leaf-size", 1, 64));
-    return std::make_unique<RayCastKdTree>(tree, std::stoi(options.at("threads")));
+    tree.build_threads =
+        static_cast<int>(whole_number_option("raycast-kdtree", options, "build-threads", 1, kMaxKdBuildThreads));
+    o.cost = parse_kd_cost(options.at("cost")).value_or(KdCost::projected_area);
+    o.clip = parse_kd_clip(options.at("clip")).value_or(KdClip::samples);
+    return std::make_unique<RayCastKdTree>(o, std::stoi(options.at("threads")));
   };
   return info;
 }
