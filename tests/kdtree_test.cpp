@@ -159,6 +159,52 @@ TEST(KdTree, RebuildingForAMovingObjectRecyclesThePool) {
   expect_reaches_every_box_hit(tree, boxes, {-20, 0.1, 0.2}, {1, 0.01, 0.02});
 }
 
+TEST(KdTree, BuildingOnTwoThreadsGivesTheSameTree) {
+  std::mt19937 rng(13);
+  std::vector<Aabb> boxes = random_boxes(rng, 30000, true);
+  for (Aabb& b : boxes) b.hi = b.lo + 0.2 * b.extent();  // less overlap: median splits stay few
+  for (KdSplit split : {KdSplit::sah, KdSplit::median}) {
+    KdTree one, two;
+    one.build(boxes, {.split = split, .leaf_size = 1});
+    two.build(boxes, {.split = split, .leaf_size = 1, .build_threads = 2});
+    EXPECT_EQ(two.stats().build_threads, 2);
+    ASSERT_EQ(one.nodes().size(), two.nodes().size());
+    for (std::size_t k = 0; k < one.nodes().size(); ++k) {
+      const KdNode &a = one.nodes()[k], &b = two.nodes()[k];
+      ASSERT_TRUE(a.split == b.split && a.index == b.index && a.info == b.info) << "node " << k;
+    }
+    EXPECT_TRUE(std::equal(one.primitive_indices().begin(), one.primitive_indices().end(),
+                           two.primitive_indices().begin(), two.primitive_indices().end()));
+    EXPECT_EQ(one.stats().max_depth, two.stats().max_depth);
+    EXPECT_EQ(one.stats().leaves, two.stats().leaves);
+  }
+}
+
+TEST(KdTree, LeavesSortedAlongAnAxisListTheirReferencesNearestFirst) {
+  std::mt19937 rng(17);
+  const std::vector<Aabb> boxes = random_boxes(rng, 2000, false);
+  KdTree tree;
+  tree.build(boxes, {.leaf_size = 8, .leaf_order_axis = 2, .keep_reference_bounds = true});
+  const std::span<const KdBox> bounds = tree.reference_bounds();
+  ASSERT_EQ(bounds.size(), tree.primitive_indices().size());
+  int sorted_leaves = 0;
+  for (const KdNode& n : tree.nodes()) {
+    if (!n.is_leaf() || n.count() < 2) continue;
+    ++sorted_leaves;
+    for (std::uint32_t r = n.index + 1; r < n.index + n.count(); ++r) EXPECT_LE(bounds[r - 1].lo.z, bounds[r].lo.z);
+  }
+  EXPECT_GT(sorted_leaves, 10);
+  // Without a clipper a reference's bounds are its box cut to the leaf's cell (in floats).
+  for (std::size_t r = 0; r < bounds.size(); ++r) {
+    const KdBox whole = KdBox::enclosing(boxes[tree.primitive_indices()[r]]);
+    for (int a = 0; a < 3; ++a) {
+      EXPECT_GE(bounds[r].lo[a], whole.lo[a]);
+      EXPECT_LE(bounds[r].hi[a], whole.hi[a]);
+      EXPECT_LE(bounds[r].lo[a], bounds[r].hi[a]);
+    }
+  }
+}
+
 TEST(KdTree, EmptyAndDegenerateInputsBuildAndTraverse) {
   KdTree tree;
   tree.build(std::vector<Aabb>{});
@@ -180,7 +226,8 @@ VisibilityExperiment kdtree_against_raycast(const Scene& scene, const std::strin
 TEST(RayCastKdTree, MatchesRaycastOnTriangleSoupsInEveryBuildVariant) {
   const std::string variants =
       "raycast-kdtree,raycast-kdtree:split=median,raycast-kdtree:leaf-size=1,"
-      "raycast-kdtree:max-depth=3,raycast-kdtree:threads=2";
+      "raycast-kdtree:max-depth=3,raycast-kdtree:threads=2,raycast-kdtree:cost=surface-area,"
+      "raycast-kdtree:clip=boxes,raycast-kdtree:clip=boxes:cost=surface-area,raycast-kdtree:build-threads=2";
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     for (double dc : {2.0, 12.0}) {
       const Scene soup = make_triangle_soup(
@@ -212,6 +259,74 @@ TEST(RayCastKdTree, TestsFarFewerPolygonsPerRayThanBruteForce) {
   std::uint64_t total = 0;
   for (std::uint32_t v : f.pixel_counters[1].values) total += v;
   EXPECT_EQ(static_cast<double>(total), tree.get("visibility/ray_polygon_tests"));
+}
+
+// Each triangle squashed into a needle across many rows, upright or slanted (`slant` columns
+// per row), thinner than a pixel: cells cut it into pieces that miss every pixel centre.
+Scene needle_soup(std::uint32_t seed, double slant) {
+  Scene needles = make_triangle_soup({.triangles = 400, .width = 96, .height = 72, .pixels_per_triangle = 40, .seed = seed});
+  for (Polygon& p : needles.polygons) {
+    const glm::dvec3 c = (p.vertices[0] + p.vertices[1] + p.vertices[2]) / 3.0;
+    for (glm::dvec3& v : p.vertices) {
+      const double along = 6.0 * (v.y - c.y), across = 0.05 * (v.x - c.x);
+      v = c + glm::dvec3(across + slant * along, along, v.z - c.z);
+    }
+  }
+  return needles;
+}
+
+TEST(RayCastKdTree, MatchesRaycastOnNeedlesAndLargeTriangles) {
+  // Needles over many rows and large triangles are clipped as polygons, not row by row.
+  const std::string variants = "raycast-kdtree,raycast-kdtree:clip=boxes,raycast-kdtree:split=median";
+  for (std::uint32_t seed = 1; seed <= 3; ++seed) {
+    for (const Scene& scene :
+         {needle_soup(seed, 0.0), needle_soup(seed, 1.0), needle_soup(seed, 0.3), make_triangle_soup({.triangles = 60, .width = 96, .height = 72, .pixels_per_triangle = 900,
+                                                 .seed = seed})}) {
+      const VisibilityExperiment e = kdtree_against_raycast(scene, variants);
+      for (const VisibilityResult& r : e.results) {
+        EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label << " seed " << seed << " " << scene.source;
+      }
+    }
+  }
+}
+
+TEST(RayCastKdTree, ABiggerSoupBuiltOnTwoThreadsMatchesRaycast) {
+  // Enough polygons that subtrees and bounds are built on two threads.
+  const Scene soup = make_triangle_soup(
+      {.triangles = 20000, .width = 64, .height = 48, .depth_complexity = 10, .seed = 6});
+  const VisibilityExperiment e = kdtree_against_raycast(soup, "raycast-kdtree:build-threads=2:threads=2");
+  ASSERT_EQ(e.results.size(), 1u);
+  EXPECT_EQ(e.results[0].error.pixels_differing, 0u);
+  EXPECT_EQ(e.results[0].run.frame.counters.get("kdtree/build_threads"), 2.0);
+}
+
+TEST(RayCastKdTree, ClippingToSamplesKeepsFewReferencesPerTriangle) {
+  // 20,000 triangles of about 25 pixels (depth complexity 10 at 256 x 192): a triangle's box
+  // overlaps cells the triangle misses; clipped to its pixel centres it is referenced only
+  // where it covers one.
+  const Scene soup = make_triangle_soup(
+      {.triangles = 20000, .width = 256, .height = 192, .depth_complexity = 10, .seed = 7});
+  const VisibilityExperiment e =
+      kdtree_against_raycast(soup, "raycast-kdtree,raycast-kdtree:clip=boxes,raycast-kdtree:cost=surface-area:clip=boxes");
+  ASSERT_EQ(e.results.size(), 3u);
+  const auto per_triangle = [&](std::size_t k) {
+    return e.results[k].run.frame.counters.get("kdtree/references") / 20000.0;
+  };
+  for (const VisibilityResult& r : e.results) EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label;
+  // Measured: 2.9 clipped to samples; 4.1 with boxes; 36 with boxes and the surface-area cost,
+  // which splits across depth too.
+  EXPECT_LT(per_triangle(0), 3.5);
+  EXPECT_LT(per_triangle(0), per_triangle(1));
+  EXPECT_LT(5 * per_triangle(1), per_triangle(2));
+  const CounterSet& samples = e.results[0].run.frame.counters;
+  EXPECT_GT(samples.get("kdtree/clipped_away"), 0.0);
+  EXPECT_LT(samples.get("visibility/tests_per_ray"), 2.0) << "leaves read nearest first stop at the first hit";
+}
+
+TEST(ScreenRayCaster, RefusesImagesWiderThanItsPixelBoundsHold) {
+  const Scene soup = make_triangle_soup({.triangles = 2, .width = 8, .height = 8, .seed = 1});
+  const ScreenScene wide = build_screen_scene(soup, kMaxRayCasterSide + 1, 1);
+  EXPECT_THROW(ScreenRayCaster{wide}, std::length_error);
 }
 
 TEST(RayCastKdTree, RejectsOptionsThatAreNotCountsInRange) {

@@ -5,8 +5,12 @@
 #include <chrono>
 #include <cmath>
 #include <exception>
+#include <limits>
+#include <memory>
+#include <new>
 #include <stdexcept>
 #include <string>
+#include <span>
 #include <thread>
 
 namespace cgw {
@@ -19,6 +23,12 @@ constexpr int kBins = 32;  // SAH candidates per axis: bin boundaries, not every
 // A node with fewer references than this is built on the thread that reached it: below it a
 // new thread costs more than the subtree.
 constexpr std::size_t kParallelBuildMinimum = 8192;
+// The build's scratch is reserved (not touched) for this many entries per primitive: the
+// root's, then both children's, both grandchildren's... along the path being built, about
+// three times the primitives with the straddlers; growing past it copies it all.
+constexpr std::size_t kArenaPerPrimitive = 4;
+// The leaves' references are reserved (not touched) for this many per primitive.
+constexpr std::size_t kReferencesPerPrimitive = 3;
 
 struct SplitChoice {
   bool found = false;
@@ -27,11 +37,40 @@ struct SplitChoice {
   double cost = 0.0;
 };
 
-// A reference under construction: the primitive and its bounds inside the current cell.
+// A reference under construction: the primitive and its bounds inside the current cell, 28
+// bytes.
 struct Entry {
-  Aabb bounds;
-  std::uint32_t prim = 0;
+  KdBox box;
+  std::uint32_t prim;
 };
+float round_down(double x) {
+  float f = static_cast<float>(x);
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+}
+float round_up(double x) {
+  float f = static_cast<float>(x);
+  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+}
+
+// The scratch grows by resize() without zeroing what is written over at once anyway.
+template <typename T>
+struct UninitialisedAllocator : std::allocator<T> {
+  template <typename U>
+  struct rebind {
+    using other = UninitialisedAllocator<U>;
+  };
+  template <typename U>
+  void construct(U* p) noexcept {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <typename U, typename... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+using Arena = std::vector<Entry, UninitialisedAllocator<Entry>>;
+
+Entry make_entry(const Aabb& b, std::uint32_t prim) { return {KdBox::enclosing(b), prim}; }
 
 // How likely a ray through a cell of this extent is (up to a constant): its surface area for
 // rays in any direction, its area across the rays for rays all along one axis.
@@ -47,7 +86,7 @@ Aabb intersection(const Aabb& a, const Aabb& b) { return {glm::max(a.lo, b.lo), 
 struct Output {
   std::vector<KdNode> nodes;
   std::vector<std::uint32_t> indices;
-  std::vector<Aabb> bounds;
+  std::vector<KdBox> bounds;
   std::uint64_t leaves = 0, empty_leaves = 0, max_primitives_per_leaf = 0, leaf_depth_sum = 0;
   std::uint64_t clips = 0, clipped_away = 0;
   int max_depth = 0;
@@ -76,6 +115,11 @@ struct Output {
 
 }  // namespace
 
+KdBox KdBox::enclosing(const Aabb& b) {
+  return {{round_down(b.lo.x), round_down(b.lo.y), round_down(b.lo.z)},
+          {round_up(b.hi.x), round_up(b.hi.y), round_up(b.hi.z)}};
+}
+
 struct KdTree::Build {
   const KdTreeOptions& options;
   const KdClipper* clipper;
@@ -84,23 +128,25 @@ struct KdTree::Build {
   // Candidate planes along one axis of a cell: boundaries of `count` bins of `width` from
   // `first`, on the split grid when there is one.
   struct Bins {
-    double first = 0.0, width = 0.0;
+    double first = 0.0, width = 0.0, per_width = 0.0;
     int count = 0;
     int of(double x) const {
-      return std::clamp(static_cast<int>(std::floor((x - first) / width)), 0, count - 1);
+      return std::clamp(static_cast<int>(std::floor((x - first) * per_width)), 0, count - 1);
     }
   };
   Bins bins_for(double lo, double hi, double grid) const {
     const double width = hi - lo;
-    if (!(grid > 0.0)) return {lo, width / kBins, kBins};
-    Bins b;
-    b.first = std::floor(lo / grid) * grid;
-    b.width = std::max(grid, std::ceil(width / kBins / grid) * grid);
-    b.count = std::min(kBins, static_cast<int>(std::ceil((hi - b.first) / b.width)));
+    Bins b{lo, width / kBins, 0.0, kBins};
+    if (grid > 0.0) {
+      b.first = std::floor(lo / grid) * grid;
+      b.width = std::max(grid, std::ceil(width / kBins / grid) * grid);
+      b.count = std::min(kBins, static_cast<int>(std::ceil((hi - b.first) / b.width)));
+    }
+    b.per_width = 1.0 / b.width;
     return b;
   }
 
-  SplitChoice sah_split(const Aabb& node, const std::vector<Entry>& entries) const {
+  SplitChoice sah_split(const Aabb& node, std::span<const Entry> entries) const {
     SplitChoice best;
     const glm::dvec3 extent = node.extent();
     const double measure = chance_measure(extent, options.ray_axis);
@@ -110,12 +156,15 @@ struct KdTree::Build {
     for (int axis = 0; axis < 3; ++axis) {
       const double lo = node.lo[axis], hi = node.hi[axis], width = extent[axis];
       if (!(width > 0.0) || width < options.min_split_extent[axis]) continue;
+      // Across the rays' axis a split never pays: both children lie on every ray, and hold
+      // at least the node's primitives between them.
+      if (axis == options.ray_axis) continue;
       const Bins bins = bins_for(lo, hi, options.split_grid[axis]);
       if (bins.count < 2) continue;
       std::array<std::uint32_t, kBins> starts{}, ends{};
       for (const Entry& e : entries) {
-        ++starts[static_cast<std::size_t>(bins.of(std::max(e.bounds.lo[axis], lo)))];
-        ++ends[static_cast<std::size_t>(bins.of(std::min(e.bounds.hi[axis], hi)))];
+        ++starts[static_cast<std::size_t>(bins.of(std::max<double>(e.box.lo[axis], lo)))];
+        ++ends[static_cast<std::size_t>(bins.of(std::min<double>(e.box.hi[axis], hi)))];
       }
       // Boundary b: primitives starting in bins < b go left, those ending in bins >= b right.
       std::uint32_t left = 0, right = static_cast<std::uint32_t>(entries.size());
@@ -127,9 +176,8 @@ struct KdTree::Build {
         glm::dvec3 left_extent = extent, right_extent = extent;
         left_extent[axis] = position - lo;
         right_extent[axis] = hi - position;
-        // Along the rays' axis both children lie on every ray through the node.
-        const double left_chance = axis == options.ray_axis ? 1.0 : chance_measure(left_extent, options.ray_axis) / measure;
-        const double right_chance = axis == options.ray_axis ? 1.0 : chance_measure(right_extent, options.ray_axis) / measure;
+        const double left_chance = chance_measure(left_extent, options.ray_axis) / measure;
+        const double right_chance = chance_measure(right_extent, options.ray_axis) / measure;
         const double cost = options.traversal_cost +
                             options.intersection_cost * (left_chance * left + right_chance * right);
         if (cost < best.cost) best = {true, axis, position, cost};
@@ -138,7 +186,7 @@ struct KdTree::Build {
     return best;
   }
 
-  SplitChoice median_split(const Aabb& node, const std::vector<Entry>& entries) const {
+  SplitChoice median_split(const Aabb& node, std::span<const Entry> entries) const {
     int axis = -1;
     for (int a = 0; a < 3; ++a) {
       const double w = node.extent()[a];
@@ -147,7 +195,7 @@ struct KdTree::Build {
     if (axis < 0) return {};
     std::vector<double> centres;
     centres.reserve(entries.size());
-    for (const Entry& e : entries) centres.push_back(e.bounds.centre()[axis]);
+    for (const Entry& e : entries) centres.push_back(0.5 * (static_cast<double>(e.box.lo[axis]) + e.box.hi[axis]));
     const auto middle = centres.begin() + static_cast<std::ptrdiff_t>(centres.size() / 2);
     std::nth_element(centres.begin(), middle, centres.end());
     double position = std::clamp(*middle, node.lo[axis], node.hi[axis]);
@@ -163,34 +211,45 @@ struct KdTree::Build {
   // their boxes' areas across the rays; on a split grid each box counts one step wider, the
   // pixel centres it spans), not all N.
   bool sorted_along_rays() const { return options.ray_axis >= 0 && options.leaf_order_axis == options.ray_axis; }
-  double across_rays(const Aabb& box) const {
+  template <typename Box>
+  double across_rays(const Box& box) const {
     const int u = (options.ray_axis + 1) % 3, v = (options.ray_axis + 2) % 3;
-    return (box.hi[u] - box.lo[u] + options.split_grid[u]) * (box.hi[v] - box.lo[v] + options.split_grid[v]);
+    return (static_cast<double>(box.hi[u]) - box.lo[u] + options.split_grid[u]) *
+           (static_cast<double>(box.hi[v]) - box.lo[v] + options.split_grid[v]);
   }
-  double sorted_leaf_cost(const std::vector<Entry>& entries, const Aabb& cell) const {
-    const double n = static_cast<double>(entries.size()), area = across_rays(cell);
-    if (entries.empty() || !(area > 0.0)) return options.intersection_cost * n;
-    double covered = 0.0;
-    for (const Entry& e : entries) covered += std::min(1.0, across_rays(e.bounds) / area);
+  // The fraction of `cell` (of area across the rays `area`) that the entry's box covers.
+  double covered_fraction(const Entry& e, double area) const { return std::min(1.0, across_rays(e.box) / area); }
+  double sorted_leaf_cost(std::size_t count, double covered) const {
+    const double n = static_cast<double>(count);
+    if (count == 0) return 0.0;
     const double c = covered / n;
     const double reads = c > 0.0 ? std::min(n, (1.0 - std::pow(1.0 - c, n)) / c) : n;
     return options.intersection_cost * reads;
   }
-  // One level of lookahead with that cost: is splitting cheaper than stopping here?
-  bool split_pays_when_sorted(const std::vector<Entry>& entries, const Aabb& cell, const std::vector<Entry>& left,
-                              const Aabb& left_cell, const std::vector<Entry>& right, const Aabb& right_cell) const {
+  double sorted_leaf_cost(std::span<const Entry> entries, const Aabb& cell) const {
     const double area = across_rays(cell);
-    if (!(area > 0.0)) return true;
-    const double split = options.traversal_cost + across_rays(left_cell) / area * sorted_leaf_cost(left, left_cell) +
-                         across_rays(right_cell) / area * sorted_leaf_cost(right, right_cell);
-    return split < sorted_leaf_cost(entries, cell);
+    if (!(area > 0.0)) return options.intersection_cost * static_cast<double>(entries.size());
+    double covered = 0.0;
+    for (const Entry& e : entries) covered += covered_fraction(e, area);
+    return sorted_leaf_cost(entries.size(), covered);
   }
 
-  void make_leaf(Output& out, std::uint32_t node, std::vector<Entry>& entries, int depth) const {
+  // In the sorted-leaf model (one level of lookahead): is splitting cheaper than stopping?
+  // Always, for leaves that are not sorted along the rays (the split search decided).
+  bool split_pays(const Aabb& cell, const Aabb& left_cell, std::size_t left, double left_covered,
+                  const Aabb& right_cell, std::size_t right, double right_covered, double leaf_cost) const {
+    const double area = across_rays(cell);
+    if (!sorted_along_rays() || !(area > 0.0)) return true;
+    return options.traversal_cost + across_rays(left_cell) / area * sorted_leaf_cost(left, left_covered) +
+               across_rays(right_cell) / area * sorted_leaf_cost(right, right_covered) <
+           leaf_cost;
+  }
+
+  void make_leaf(Output& out, std::uint32_t node, std::span<Entry> entries, int depth) const {
     if (options.leaf_order_axis >= 0) {
       const int a = options.leaf_order_axis;
       std::sort(entries.begin(), entries.end(), [a](const Entry& x, const Entry& y) {
-        return x.bounds.lo[a] < y.bounds.lo[a] || (x.bounds.lo[a] == y.bounds.lo[a] && x.prim < y.prim);
+        return x.box.lo[a] < y.box.lo[a] || (x.box.lo[a] == y.box.lo[a] && x.prim < y.prim);
       });
     }
     KdNode& n = out.nodes[node];
@@ -198,7 +257,7 @@ struct KdTree::Build {
     n.info = static_cast<std::uint32_t>(entries.size() << 2) | 3u;
     for (const Entry& e : entries) {
       out.indices.push_back(e.prim);
-      if (options.keep_reference_bounds) out.bounds.push_back(e.bounds);
+      if (options.keep_reference_bounds) out.bounds.push_back(e.box);
     }
     ++out.leaves;
     if (entries.empty()) ++out.empty_leaves;
@@ -207,79 +266,168 @@ struct KdTree::Build {
     out.leaf_depth_sum += static_cast<std::uint64_t>(depth);
   }
 
-  // Each entry into the children it reaches: a straddler into both, clipped to each cell.
-  void partition(Output& out, const std::vector<Entry>& entries, const SplitChoice& split,
-                 const Aabb& left_cell, const Aabb& right_cell, std::vector<Entry>& left,
-                 std::vector<Entry>& right) const {
+  // What a split would do, from the boxes alone (before any clipping, which only drops
+  // references and shrinks boxes): the children's counts and their covered fractions.
+  struct SplitEstimate {
+    std::size_t left = 0, right = 0;
+    double left_covered = 0.0, right_covered = 0.0;  // sums of covered_fraction()
+  };
+  static std::pair<bool, bool> sides(const KdBox& b, int a, double at) {
+    const bool in_plane = b.lo[a] == at && b.hi[a] == at;
+    return {b.lo[a] < at || in_plane, b.hi[a] > at || in_plane};
+  }
+  SplitEstimate estimate(std::span<const Entry> entries, const SplitChoice& split, const Aabb& left_cell,
+                         const Aabb& right_cell) const {
     const int a = split.axis;
     const double at = split.position;
-    std::size_t left_count = 0, right_count = 0;
-    for (const Entry& e : entries) {
-      const bool in_plane = e.bounds.lo[a] == at && e.bounds.hi[a] == at;
-      left_count += e.bounds.lo[a] < at || in_plane;
-      right_count += e.bounds.hi[a] > at || in_plane;
+    const bool sorted = sorted_along_rays();
+    const double left_area = sorted ? across_rays(left_cell) : 0.0, right_area = sorted ? across_rays(right_cell) : 0.0;
+    SplitEstimate e;
+    for (const Entry& x : entries) {
+      const auto [to_left, to_right] = sides(x.box, a, at);
+      e.left += to_left;
+      e.right += to_right;
+      if (!sorted) continue;
+      KdBox b = x.box;
+      if (to_left) {
+        b.hi[a] = std::min(b.hi[a], static_cast<float>(at));
+        e.left_covered += std::min(1.0, across_rays(b) / left_area);
+      }
+      if (to_right) {
+        b = x.box;
+        b.lo[a] = std::max(b.lo[a], static_cast<float>(at));
+        e.right_covered += std::min(1.0, across_rays(b) / right_area);
+      }
     }
-    left.reserve(left_count);
-    right.reserve(right_count);
-    for (const Entry& e : entries) {
-      const bool in_plane = e.bounds.lo[a] == at && e.bounds.hi[a] == at;
-      const bool to_left = e.bounds.lo[a] < at || in_plane, to_right = e.bounds.hi[a] > at || in_plane;
-      if (!(to_left && to_right) || in_plane) {
-        if (to_left) left.push_back(e);
-        if (to_right) right.push_back(e);
+    return e;
+  }
+
+  struct Children {
+    std::size_t left_end = 0, right_begin = 0;  // the left child's entries end where the right's begin
+    double left_covered = 0.0, right_covered = 0.0;  // sums of covered_fraction(), after clipping
+  };
+
+  // Each entry of arena[begin, end) into the children it reaches, appended to the arena:
+  // first the left child's entries, then the right's; a straddler into both, clipped to each
+  // cell. At most `left_count` go left and `right_count` right.
+  Children partition(Output& out, Arena& arena, std::size_t begin, std::size_t end, std::size_t left_count,
+                     std::size_t right_count, const SplitChoice& split, const Aabb& left_cell,
+                     const Aabb& right_cell) const {
+    const int a = split.axis;
+    const double at = split.position;
+    const bool sorted = sorted_along_rays();
+    const double left_area = sorted ? across_rays(left_cell) : 0.0, right_area = sorted ? across_rays(right_cell) : 0.0;
+    // Room for all of both children first, so that no entry moves while they are written.
+    const std::size_t left_begin = arena.size();
+    arena.resize(left_begin + left_count + right_count);
+    std::size_t l = left_begin, r = left_begin + left_count;
+    const std::size_t right_begin = r;
+    Children c;
+    auto put = [&](std::size_t& slot, const Entry& e, bool left) {
+      arena[slot++] = e;
+      if (sorted) (left ? c.left_covered : c.right_covered) += covered_fraction(e, left ? left_area : right_area);
+    };
+    for (std::size_t k = begin; k < end; ++k) {
+      const Entry& e = arena[k];
+      const auto [to_left, to_right] = sides(e.box, a, at);
+      if (!(to_left && to_right) || e.box.lo[a] == e.box.hi[a]) {
+        if (to_left) put(l, e, true);
+        if (to_right) put(r, e, false);
         continue;
       }
-      for (auto [cell, side] : {std::pair{&left_cell, &left}, std::pair{&right_cell, &right}}) {
-        Aabb b = intersection(e.bounds, *cell);
+      for (const bool left : {true, false}) {
+        const Aabb& cell = left ? left_cell : right_cell;
+        Aabb b = intersection(e.box.aabb(), cell);
         if (clipper != nullptr) {
           ++out.clips;
-          b = intersection(clipper->clip(e.prim, b, *cell), *cell);
+          b = intersection(clipper->clip(e.prim, b, cell), cell);
         }
         if (b.empty()) {
           ++out.clipped_away;
         } else {
-          side->push_back({b, e.prim});
+          put(left ? l : r, make_entry(b, e.prim), left);
         }
       }
     }
+    // Entries clipped away on the left leave a gap before the right child's: close it.
+    const std::size_t gap = right_begin - l;
+    if (gap > 0) std::copy(arena.begin() + static_cast<std::ptrdiff_t>(right_begin),
+                           arena.begin() + static_cast<std::ptrdiff_t>(r), arena.begin() + static_cast<std::ptrdiff_t>(l));
+    arena.resize(r - gap);
+    c.left_end = l;
+    c.right_begin = l;
+    return c;
   }
 
-  void build_node(Output& out, std::uint32_t node, const Aabb& cell, std::vector<Entry> entries,
-                  int depth, int threads) const {
-    if (entries.size() <= static_cast<std::size_t>(options.leaf_size) || depth >= depth_bound) {
-      make_leaf(out, node, entries, depth);
+  // Builds node `node` over arena[begin, end); `leaf_cost` is what stopping here costs in the
+  // sorted-leaf model (when sorted_along_rays()). The arena is scratch shared down the
+  // recursion: children's entries are appended to it and dropped again on return, so that the
+  // build allocates only while the arena grows to its high-water mark.
+  void build_node(Output& out, Arena& arena, std::uint32_t node, const Aabb& cell, std::size_t begin,
+                  std::size_t end, double leaf_cost, int depth, int threads) const {
+    const auto entries = [&arena](std::size_t from, std::size_t to) {
+      return std::span<Entry>(arena.data() + from, to - from);
+    };
+    const std::size_t count = end - begin;
+    if (count <= static_cast<std::size_t>(options.leaf_size) || depth >= depth_bound) {
+      make_leaf(out, node, entries(begin, end), depth);
       return;
     }
-    const SplitChoice split =
-        options.split == KdSplit::sah ? sah_split(cell, entries) : median_split(cell, entries);
+    const SplitChoice split = options.split == KdSplit::sah ? sah_split(cell, entries(begin, end))
+                                                            : median_split(cell, entries(begin, end));
+    if (!split.found) {
+      make_leaf(out, node, entries(begin, end), depth);
+      return;
+    }
     Aabb left_cell = cell, right_cell = cell;
     left_cell.hi[split.axis] = split.position;
     right_cell.lo[split.axis] = split.position;
-    std::vector<Entry> left, right;
-    if (split.found) partition(out, entries, split, left_cell, right_cell, left, right);
-    // A split that leaves every primitive on both sides only adds work.
-    if (!split.found || (left.size() == entries.size() && right.size() == entries.size()) ||
-        (sorted_along_rays() && !split_pays_when_sorted(entries, cell, left, left_cell, right, right_cell))) {
-      make_leaf(out, node, entries, depth);
+    // Boxes alone, before any clipping, say when a split cannot pay: then no clipping is spent
+    // on a node that stays a leaf. (Clipping only drops references and shrinks boxes, which
+    // makes children costlier in the sorted-leaf model, so the guess is the hopeful one.)
+    const SplitEstimate guess = estimate(entries(begin, end), split, left_cell, right_cell);
+    if ((guess.left == count && guess.right == count) ||  // all on both sides only adds work
+        !split_pays(cell, left_cell, guess.left, guess.left_covered, right_cell, guess.right, guess.right_covered,
+                    leaf_cost)) {
+      make_leaf(out, node, entries(begin, end), depth);
       return;
     }
-    const bool parallel = threads > 1 && entries.size() >= kParallelBuildMinimum;
-    entries = {};  // freed before the children grow
+    const std::size_t mark = arena.size();
+    const Children children = partition(out, arena, begin, end, guess.left, guess.right, split, left_cell, right_cell);
+    const std::size_t left_begin = mark, left_end = children.left_end;
+    const std::size_t right_begin = children.right_begin, right_end = arena.size();
+    const std::size_t left_count = left_end - left_begin, right_count = right_end - right_begin;
+    if ((left_count == count && right_count == count) ||
+        !split_pays(cell, left_cell, left_count, children.left_covered, right_cell, right_count,
+                    children.right_covered, leaf_cost)) {
+      arena.resize(mark);
+      make_leaf(out, node, entries(begin, end), depth);
+      return;
+    }
+    const double left_cost = sorted_leaf_cost(left_count, children.left_covered);
+    const double right_cost = sorted_leaf_cost(right_count, children.right_covered);
     std::uint32_t right_node = 0;
-    if (parallel) {
-      // The right subtree on a thread of its own, into its own output, spliced in after the
-      // left one so that the layout stays depth first.
+    if (threads > 1 && count >= kParallelBuildMinimum) {
+      // The right subtree on a thread of its own, from its own arena into its own output,
+      // spliced in after the left one so that the layout stays depth first.
       Output right_out;
+      Arena right_arena;
+      right_arena.reserve(kArenaPerPrimitive * right_count);
+      right_arena.assign(arena.begin() + static_cast<std::ptrdiff_t>(right_begin),
+                         arena.begin() + static_cast<std::ptrdiff_t>(right_end));
+      arena.resize(right_begin);
       std::exception_ptr failure;
       std::thread worker([&] {
         try {
-          build_node(right_out, right_out.new_node(), right_cell, std::move(right), depth + 1, threads / 2);
+          build_node(right_out, right_arena, right_out.new_node(), right_cell, 0, right_count, right_cost, depth + 1,
+                     threads / 2);
         } catch (...) {
           failure = std::current_exception();
         }
       });
       try {
-        build_node(out, out.new_node(), left_cell, std::move(left), depth + 1, threads - threads / 2);
+        build_node(out, arena, out.new_node(), left_cell, left_begin, left_end, left_cost, depth + 1,
+                   threads - threads / 2);
       } catch (...) {
         worker.join();
         throw;
@@ -288,10 +436,11 @@ struct KdTree::Build {
       if (failure) std::rethrow_exception(failure);
       right_node = out.splice(right_out);
     } else {
-      build_node(out, out.new_node(), left_cell, std::move(left), depth + 1, 1);
+      build_node(out, arena, out.new_node(), left_cell, left_begin, left_end, left_cost, depth + 1, 1);
       right_node = out.new_node();
-      build_node(out, right_node, right_cell, std::move(right), depth + 1, 1);
+      build_node(out, arena, right_node, right_cell, right_begin, right_end, right_cost, depth + 1, 1);
     }
+    arena.resize(mark);
     KdNode& n = out.nodes[node];
     n.split = split.position;
     n.index = right_node;
@@ -311,14 +460,15 @@ void KdTree::build(std::span<const Aabb> boxes, const KdTreeOptions& options, co
   stats_.builds = builds + 1;
   stats_.build_threads = std::clamp(options.build_threads, 1, kMaxKdBuildThreads);
   bounds_ = {};
-  std::vector<Entry> all;
-  all.reserve(boxes.size());
+  Arena arena;  // the root's entries first; the recursion's after them
+  arena.reserve(kArenaPerPrimitive * boxes.size());
   for (std::uint32_t k = 0; k < boxes.size(); ++k) {
     if (boxes[k].empty()) continue;  // nothing to hit
     bounds_.extend(boxes[k]);
-    all.push_back({boxes[k], k});
+    arena.push_back(make_entry(boxes[k], k));
   }
-  const double n = static_cast<double>(std::max<std::size_t>(all.size(), 1));
+  const std::size_t primitives = arena.size();
+  const double n = static_cast<double>(std::max<std::size_t>(primitives, 1));
   int bound = options.max_depth > 0 ? options.max_depth
                                     : static_cast<int>(std::lround(8.0 + 1.3 * std::log2(n)));
   bound = std::min(bound, kMaxKdDepth);
@@ -332,7 +482,12 @@ void KdTree::build(std::span<const Aabb> boxes, const KdTreeOptions& options, co
   out.indices.clear();
   out.bounds.clear();
   const Build b{options, clipper, bound};
-  if (!all.empty()) b.build_node(out, out.new_node(), bounds_, std::move(all), 0, stats_.build_threads);
+  if (primitives > 0) {
+    out.indices.reserve(kReferencesPerPrimitive * primitives);
+    if (options.keep_reference_bounds) out.bounds.reserve(kReferencesPerPrimitive * primitives);
+    const double root_cost = b.sorted_along_rays() ? b.sorted_leaf_cost(std::span(arena.data(), primitives), bounds_) : 0.0;
+    b.build_node(out, arena, out.new_node(), bounds_, 0, primitives, root_cost, 0, stats_.build_threads);
+  }
   nodes_ = std::move(out.nodes);
   indices_ = std::move(out.indices);
   reference_bounds_ = std::move(out.bounds);

@@ -68,6 +68,14 @@ class KdClipper {
   virtual Aabb clip(std::uint32_t prim, const Aabb& bounds, const Aabb& cell) const = 0;
 };
 
+// A box in floats, rounded outwards from the box it stands for (it only ever grows, which
+// costs a little precision and never a ray): how the build holds references, 24 bytes.
+struct KdBox {
+  glm::vec3 lo{0.0f}, hi{0.0f};
+  static KdBox enclosing(const Aabb& box);
+  Aabb aabb() const { return {glm::dvec3(lo), glm::dvec3(hi)}; }
+};
+
 // 16 bytes: an interior node's right child and split, or a leaf's range of primitive indices.
 // The left child of interior node k is node k + 1 (depth-first layout).
 struct KdNode {
@@ -108,7 +116,7 @@ class KdTree {
   std::span<const std::uint32_t> primitive_indices() const { return indices_; }
   // Parallel to primitive_indices(): each reference's bounds inside its leaf (empty unless
   // KdTreeOptions::keep_reference_bounds).
-  std::span<const Aabb> reference_bounds() const { return reference_bounds_; }
+  std::span<const KdBox> reference_bounds() const { return reference_bounds_; }
   void release_reference_bounds() { reference_bounds_ = {}; }
   const KdBuildStats& stats() const { return stats_; }
   bool empty() const { return nodes_.empty(); }
@@ -126,7 +134,7 @@ class KdTree {
   struct Build;
   std::vector<KdNode> nodes_;
   std::vector<std::uint32_t> indices_;
-  std::vector<Aabb> reference_bounds_;
+  std::vector<KdBox> reference_bounds_;
   Aabb bounds_;
   KdBuildStats stats_;
 };

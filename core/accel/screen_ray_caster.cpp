@@ -17,39 +17,14 @@ namespace {
 // Window depths of two polygons closer than this are decided by the exact rule, never by the
 // leaf order (window depth is rounded; its error is far below this).
 constexpr double kDepthMargin = 1e-9;
+// Fewer polygons than this get their bounds on one thread: a thread would cost more.
+constexpr std::size_t kParallelBoundsMinimum = 8192;
 
 // Pixel centres c + 0.5 in [lo, hi] clamped to [0, size): [first, last], empty when first > last.
 std::pair<int, int> centres_in(double lo, double hi, int size) {
   const double limit = static_cast<double>(size);
   return {std::max(0, static_cast<int>(std::ceil(std::clamp(lo - 0.5, -1.0, limit)))),
           std::min(size - 1, static_cast<int>(std::floor(std::clamp(hi - 0.5, -1.0, limit))))};
-}
-
-// Is the polygon on the grid convex? Then it covers every pixel centre of a box whose four
-// corner centres it covers: the covered set of a convex polygon under the top-left rule is an
-// intersection of half-planes, open or closed, and so convex. Exact: integers on the grid.
-// Convex means every turn the same way (zero turns ignored) and x changing direction at most
-// twice, which excludes stars whose turns all agree.
-bool convex_on_grid(const std::vector<FixedPoint>& v) {
-  const std::size_t n = v.size();
-  if (n < 3) return false;
-  int turn = 0, x_direction_changes = 0, first_dx = 0, last_dx = 0;
-  for (std::size_t k = 0; k < n; ++k) {
-    const FixedPoint& a = v[k];
-    const FixedPoint& b = v[(k + 1) % n];
-    const FixedPoint& c = v[(k + 2) % n];
-    const std::int64_t cross = (b.x - a.x) * (c.y - b.y) - (b.y - a.y) * (c.x - b.x);
-    const int t = (cross > 0) - (cross < 0);
-    if (t != 0 && turn != 0 && t != turn) return false;
-    if (t != 0) turn = t;
-    const int dx = (b.x > a.x) - (b.x < a.x);
-    if (dx == 0) continue;
-    if (last_dx != 0 && dx != last_dx) ++x_direction_changes;
-    if (first_dx == 0) first_dx = dx;
-    last_dx = dx;
-  }
-  if (first_dx != 0 && last_dx != first_dx) ++x_direction_changes;
-  return turn != 0 && x_direction_changes <= 2;
 }
 
 float round_down(double z) {
@@ -101,8 +76,8 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   }
   const bool clipped = options.clip == KdClip::samples;
   const SampleClipper clipper(scene);
-  const int threads = std::clamp(options.tree.build_threads, 1, kMaxKdBuildThreads);
   const std::size_t n = scene.polygons.size();
+  const int threads = n < kParallelBoundsMinimum ? 1 : std::clamp(options.tree.build_threads, 1, kMaxKdBuildThreads);
   std::vector<Aabb> boxes(n);
   run_on_threads(threads, [&](int t) {
     const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
@@ -120,40 +95,52 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   o.leaf_order_axis = 2;
   o.keep_reference_bounds = true;
   tree_.build(boxes, o, clipped ? &clipper : nullptr);
-  make_leaf_refs(clipped);
+  make_leaf_refs(clipper, clipped);
   tree_.release_reference_bounds();
   planes_.reserve(n);
   for (const ScreenPolygon& p : scene.polygons) planes_.push_back({p.eye_normal, p.eye_offset, p.depth, p.id});
   setup_ms_ = ms_since(start);
 }
 
-void ScreenRayCaster::make_leaf_refs(bool clipped) {
+void ScreenRayCaster::make_leaf_refs(const SampleClipper& clipper, bool clipped) {
   const std::span<const std::uint32_t> prims = tree_.primitive_indices();
-  const std::span<const Aabb> bounds = tree_.reference_bounds();
-  std::vector<char> convex(scene_.polygons.size());
-  for (std::size_t k = 0; k < convex.size(); ++k) convex[k] = convex_on_grid(scene_.polygons[k].fixed);
+  const std::span<const KdBox> bounds = tree_.reference_bounds();
   refs_.resize(prims.size());
   for (std::size_t r = 0; r < prims.size(); ++r) {
     const std::uint32_t k = prims[r];
-    const ScreenPolygon& p = scene_.polygons[k];
-    const Aabb& b = bounds[r];
-    auto [c0, c1] = centres_in(b.lo.x, b.hi.x, scene_.width());
-    auto [r0, r1] = centres_in(b.lo.y, b.hi.y, scene_.height());
-    c0 = std::max(c0, p.col_begin), c1 = std::min(c1, p.col_end - 1);
-    r0 = std::max(r0, p.row_begin), r1 = std::min(r1, p.row_end - 1);
+    const KdBox& b = bounds[r];
     LeafRef& ref = refs_[r];
     ref.polygon = k;
     ref.z_near = round_down(b.lo.z);
+    auto [c0, c1] = centres_in(b.lo.x, b.hi.x, scene_.width());
+    auto [r0, r1] = centres_in(b.lo.y, b.hi.y, scene_.height());
+    // Clipped to its samples, a box lies inside the polygon's pixel bounds already, and a box
+    // of one pixel holds a covered sample (SampleClipper): no need to look at the polygon.
+    if (clipped && c0 == c1 && r0 == r1) {
+      ref.col_first = ref.col_last = static_cast<std::uint16_t>(c0);
+      ref.row_first = ref.row_last = static_cast<std::uint16_t>(r0);
+      ref.polygon |= LeafRef::kCoversBox;
+      continue;
+    }
+    const ScreenPolygon& p = scene_.polygons[k];
+    c0 = std::max(c0, p.col_begin), c1 = std::min(c1, p.col_end - 1);
+    r0 = std::max(r0, p.row_begin), r1 = std::min(r1, p.row_end - 1);
     if (c0 > c1 || r0 > r1) {  // no pixel centre: a last column no image has, so never held
       ref.col_first = ref.col_last = ref.row_first = ref.row_last = kMaxRayCasterSide;
       continue;
     }
     ref.col_first = static_cast<std::uint16_t>(c0), ref.col_last = static_cast<std::uint16_t>(c1);
     ref.row_first = static_cast<std::uint16_t>(r0), ref.row_last = static_cast<std::uint16_t>(r1);
-    // Clipped to its samples, a one-pixel box holds a covered pixel centre by construction.
-    const bool covers = (clipped && c0 == c1 && r0 == r1) ||
-                        (convex[k] && covers_sample(p.edges, c0, r0) && covers_sample(p.edges, c1, r0) &&
-                         covers_sample(p.edges, c0, r1) && covers_sample(p.edges, c1, r1));
+    // A convex polygon that covers the box's corner centres covers all of it
+    // (convex_on_grid()); a box of one row or column has only two corners.
+    const bool one_pixel = c0 == c1 && r0 == r1, line = c0 == c1 || r0 == r1;
+    bool covers = false;
+    if (one_pixel) {
+      covers = covers_sample(p.edges, c0, r0);
+    } else if (clipper.convex(k)) {
+      covers = covers_sample(p.edges, c0, r0) && covers_sample(p.edges, c1, r1) &&
+               (line || (covers_sample(p.edges, c1, r0) && covers_sample(p.edges, c0, r1)));
+    }
     if (covers) ref.polygon |= LeafRef::kCoversBox;
   }
 }

@@ -29,6 +29,8 @@
 
 namespace cgw {
 
+class SampleClipper;
+
 // The chance model of the split search: projected area (rays all along z) or surface area.
 enum class KdCost { projected_area, surface_area };
 std::string_view to_string(KdCost cost);
@@ -102,7 +104,7 @@ class ScreenRayCaster {
     DepthPlane depth;
     PolygonId id = kBackgroundId;
   };
-  void make_leaf_refs(bool clipped);
+  void make_leaf_refs(const SampleClipper& clipper, bool clipped);
 
   const ScreenScene& scene_;
   KdTree tree_;

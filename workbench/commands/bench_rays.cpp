@@ -1,10 +1,13 @@
 // workbench bench --family rays: primary rays through a kd-tree against Embree's BVH on the
 // same triangles and the same rays, in one run: build time, rays per second with one and two
-// threads, and how many pixels the two disagree on.
+// threads, and how many pixels the two disagree on. `--algo` takes raycast-kdtree variants
+// (e.g. raycast-kdtree,raycast-kdtree:clip=boxes) to set build choices side by side; Embree
+// runs once per size and thread count for all of them.
 #include <algorithm>
 #include <fstream>
-#include <iostream>
 #include <iomanip>
+#include <iostream>
+#include <optional>
 
 #include "commands/bench_families.h"
 #include "measure/triangle_soup.h"
@@ -15,15 +18,19 @@
 namespace cgw::cli {
 namespace {
 
+struct EmbreeTimes {
+  double build_ms = 0, trace_ms = 0;
+  std::vector<PolygonId> ids;
+};
+
 struct RayRow {
+  std::string label;
   std::size_t triangles = 0;
   int threads = 1;
   double rays = 0;
-  TimingStats ours_total;  // raycast-kdtree's run: build + trace
   double ours_build_ms = 0, ours_trace_ms = 0;
-  double references_per_triangle = 0, tests_per_ray = 0, nodes_per_ray = 0;
-  bool embree = false;
-  double embree_build_ms = 0, embree_trace_ms = 0;
+  double references_per_triangle = 0, tests_per_ray = 0, reads_per_ray = 0, nodes_per_ray = 0;
+  std::optional<EmbreeTimes> embree;
   std::uint64_t pixels_differing = 0;
 };
 
@@ -32,44 +39,82 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-RayRow bench_one(const Scene& scene, int threads, int repeat) {
+std::optional<EmbreeTimes> time_embree(const Scene& scene, int threads, int repeat) {
+  std::vector<double> builds, traces;
+  EmbreeTimes out;
+  for (int k = 0; k < repeat; ++k) {
+    auto cast = peers::embree_cast(scene, scene.image.width, scene.image.height, threads);
+    if (!cast) return std::nullopt;
+    builds.push_back(cast->build_ms);
+    traces.push_back(cast->trace_ms);
+    if (k == 0) out.ids = std::move(cast->ids);
+  }
+  out.build_ms = median(builds);
+  out.trace_ms = median(traces);
+  return out;
+}
+
+// One variant at one thread count: `threads` casts, and builds unless the variant says.
+// Embree's ids, when given, are compared with those of the last timed run.
+RayRow time_ours(const Scene& scene, const ScreenScene& screen, const VisibilityChoice& choice, int threads,
+                 int repeat, const std::optional<EmbreeTimes>& embree) {
   RayRow row;
+  row.label = choice.label;
   row.triangles = scene.polygons.size();
   row.threads = threads;
   row.rays = static_cast<double>(scene.image.width) * scene.image.height;
-  const ScreenScene screen = build_screen_scene(scene);
-  const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get("raycast-kdtree");
+  OptionValues options{{"threads", std::to_string(threads)}, {"build-threads", std::to_string(threads)}};
+  for (const auto& [name, value] : choice.options) options[name] = value;
   std::vector<double> builds, traces;
   VisibilityRun run;
   for (int k = 0; k < repeat; ++k) {
-    run = run_visibility(info, {{"threads", std::to_string(threads)}}, screen, 1);
+    run = run_visibility(*choice.info, options, screen, 1);
     const double build = run.frame.counters.get("kdtree/build_ms");
     builds.push_back(build);
     traces.push_back(run.time.median_ms - build);
   }
   const CounterSet& c = run.frame.counters;
-  row.references_per_triangle = c.get("kdtree/references") / std::max<double>(1.0, static_cast<double>(row.triangles));
+  row.references_per_triangle = c.get("kdtree/references") / std::max(1.0, static_cast<double>(row.triangles));
   row.tests_per_ray = c.get("visibility/tests_per_ray");
+  row.reads_per_ray = c.get("visibility/references_per_ray");
   row.nodes_per_ray = c.get("visibility/nodes_per_ray");
   row.ours_build_ms = median(builds);
   row.ours_trace_ms = median(traces);
-  std::vector<double> e_builds, e_traces;
-  for (int k = 0; k < repeat; ++k) {
-    const auto cast = peers::embree_cast(scene, scene.image.width, scene.image.height, threads);
-    if (!cast) break;
-    row.embree = true;
-    e_builds.push_back(cast->build_ms);
-    e_traces.push_back(cast->trace_ms);
-    if (k == 0) {
-      for (std::size_t p = 0; p < cast->ids.size(); ++p) row.pixels_differing += cast->ids[p] != run.frame.ids[p];
-    }
+  if (embree) {
+    for (std::size_t p = 0; p < embree->ids.size(); ++p) row.pixels_differing += embree->ids[p] != run.frame.ids[p];
+    row.embree = EmbreeTimes{embree->build_ms, embree->trace_ms, {}};
   }
-  row.embree_build_ms = median(e_builds);
-  row.embree_trace_ms = median(e_traces);
   return row;
 }
 
 double mrays(double rays, double ms) { return ms > 0 ? rays / ms / 1000.0 : 0.0; }
+std::string two_places(double v) { return format_value(std::round(v * 100) / 100); }
+
+void print_rows(const std::vector<RayRow>& rows) {
+  std::size_t label_width = 8;
+  for (const RayRow& r : rows) label_width = std::max(label_width, r.label.size() + 2);
+  std::cout << std::left << std::setw(static_cast<int>(label_width)) << "variant" << std::right << std::setw(9)
+            << "triangles" << std::setw(8) << "threads" << std::setw(11) << "build ms" << std::setw(9) << "refs/tri"
+            << std::setw(10) << "reads/ray" << std::setw(10) << "tests/ray" << std::setw(10) << "nodes/ray"
+            << std::setw(10) << "trace ms" << std::setw(9) << "Mrays/s" << std::setw(13) << "embree build"
+            << std::setw(10) << "trace ms" << std::setw(9) << "Mrays/s" << std::setw(10) << "ours/emb"
+            << std::setw(11) << "px differ" << "\n";
+  for (const RayRow& r : rows) {
+    const double ours = mrays(r.rays, r.ours_trace_ms);
+    std::cout << std::left << std::setw(static_cast<int>(label_width)) << r.label << std::right << std::setw(9)
+              << r.triangles << std::setw(8) << r.threads << std::setw(11) << format_ms(r.ours_build_ms)
+              << std::setw(9) << two_places(r.references_per_triangle) << std::setw(10) << two_places(r.reads_per_ray)
+              << std::setw(10) << two_places(r.tests_per_ray) << std::setw(10) << two_places(r.nodes_per_ray)
+              << std::setw(10) << format_ms(r.ours_trace_ms) << std::setw(9) << two_places(ours);
+    if (r.embree) {
+      const double theirs = mrays(r.rays, r.embree->trace_ms);
+      std::cout << std::setw(13) << format_ms(r.embree->build_ms) << std::setw(10) << format_ms(r.embree->trace_ms)
+                << std::setw(9) << two_places(theirs) << std::setw(10) << two_places(ours / theirs) << std::setw(11)
+                << r.pixels_differing;
+    }
+    std::cout << "\n";
+  }
+}
 
 }  // namespace
 
@@ -78,7 +123,12 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
   if (!peers::embree_available()) {
     std::cout << "Embree was not found at build time (Debian: libembree-dev): timing raycast-kdtree alone\n";
   }
-  (void)args;
+  const std::vector<VisibilityChoice> choices = parse_visibility_choices(args.get("algo").value_or("raycast-kdtree"));
+  for (const VisibilityChoice& c : choices) {
+    if (c.info->name != "raycast-kdtree") {
+      throw UsageError("bench --family rays: --algo takes raycast-kdtree variants, not " + c.label);
+    }
+  }
   std::vector<RayRow> rows;
   for (std::size_t n : sizes) {
     TriangleSoupSpec spec;
@@ -87,57 +137,50 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
     spec.height = height;
     spec.depth_complexity = 10.0;
     const Scene soup = make_triangle_soup(spec);
+    const ScreenScene screen = build_screen_scene(soup);
     for (int threads : {1, 2}) {
       std::cerr << "bench rays: " << soup.source << " threads=" << threads << "\n";
-      rows.push_back(bench_one(soup, threads, repeat));
+      const std::optional<EmbreeTimes> embree = time_embree(soup, threads, repeat);
+      for (const VisibilityChoice& choice : choices) {
+        rows.push_back(time_ours(soup, screen, choice, threads, repeat, embree));
+      }
     }
   }
-  std::cout << std::right << std::setw(9) << "triangles" << std::setw(8) << "threads"
-            << std::setw(12) << "build ms" << std::setw(10) << "refs/tri" << std::setw(10) << "tests/ray"
-            << std::setw(10) << "nodes/ray" << std::setw(12) << "trace ms" << std::setw(10) << "Mrays/s"
-            << std::setw(14) << "embree build" << std::setw(12) << "trace ms" << std::setw(10) << "Mrays/s"
-            << std::setw(10) << "ours/emb" << std::setw(12) << "px differ\n";
+  print_rows(rows);
   nlohmann::ordered_json doc;
   doc["family"] = "rays";
   doc["width"] = width;
   doc["height"] = height;
   doc["repeat"] = repeat;
   std::ofstream csv(dir / "rays.csv");
-  csv << "triangles,threads,rays,kdtree_build_ms,kdtree_trace_ms,references_per_triangle,tests_per_ray,"
-         "nodes_per_ray,embree_build_ms,embree_trace_ms,pixels_differing\n";
+  csv << "variant,triangles,threads,rays,kdtree_build_ms,kdtree_trace_ms,references_per_triangle,references_per_ray,"
+         "tests_per_ray,nodes_per_ray,embree_build_ms,embree_trace_ms,pixels_differing\n";
   for (const RayRow& r : rows) {
-    const double ours = mrays(r.rays, r.ours_trace_ms), theirs = mrays(r.rays, r.embree_trace_ms);
-    std::cout << std::setw(9) << r.triangles << std::setw(8) << r.threads << std::setw(12)
-              << format_ms(r.ours_build_ms) << std::setw(10) << format_value(std::round(r.references_per_triangle * 100) / 100)
-              << std::setw(10) << format_value(std::round(r.tests_per_ray * 100) / 100) << std::setw(10)
-              << format_value(std::round(r.nodes_per_ray * 100) / 100) << std::setw(12) << format_ms(r.ours_trace_ms) << std::setw(10)
-              << format_value(std::round(ours * 100) / 100);
-    if (r.embree) {
-      std::cout << std::setw(14) << format_ms(r.embree_build_ms) << std::setw(12) << format_ms(r.embree_trace_ms)
-                << std::setw(10) << format_value(std::round(theirs * 100) / 100) << std::setw(10)
-                << format_value(std::round(100 * ours / theirs) / 100) << std::setw(11) << r.pixels_differing;
-    }
-    std::cout << "\n";
-    csv << r.triangles << "," << r.threads << "," << r.rays << "," << r.ours_build_ms << "," << r.ours_trace_ms
-        << "," << r.references_per_triangle << "," << r.tests_per_ray << "," << r.nodes_per_ray << "," << r.embree_build_ms << "," << r.embree_trace_ms << "," << r.pixels_differing << "\n";
+    csv << r.label << "," << r.triangles << "," << r.threads << "," << r.rays << "," << r.ours_build_ms << ","
+        << r.ours_trace_ms << "," << r.references_per_triangle << "," << r.reads_per_ray << "," << r.tests_per_ray
+        << "," << r.nodes_per_ray << "," << (r.embree ? r.embree->build_ms : 0.0) << ","
+        << (r.embree ? r.embree->trace_ms : 0.0) << "," << r.pixels_differing << "\n";
     nlohmann::ordered_json j;
+    j["variant"] = r.label;
     j["triangles"] = r.triangles;
     j["threads"] = r.threads;
     j["rays"] = r.rays;
     j["kdtree_build_ms"] = r.ours_build_ms;
     j["kdtree_trace_ms"] = r.ours_trace_ms;
     j["references_per_triangle"] = r.references_per_triangle;
+    j["references_per_ray"] = r.reads_per_ray;
     j["tests_per_ray"] = r.tests_per_ray;
     j["nodes_per_ray"] = r.nodes_per_ray;
     if (r.embree) {
-      j["embree_build_ms"] = r.embree_build_ms;
-      j["embree_trace_ms"] = r.embree_trace_ms;
+      j["embree_build_ms"] = r.embree->build_ms;
+      j["embree_trace_ms"] = r.embree->trace_ms;
       j["pixels_differing"] = r.pixels_differing;
     }
     doc["rows"].push_back(j);
   }
   write_json_file(dir / "rays.json", doc);
-  std::cout << "(trace: primary rays, one per pixel centre, depth complexity 10; ours = raycast-kdtree; "
+  std::cout << "(trace: primary rays, one per pixel centre, depth complexity 10; medians of " << repeat
+            << "; threads: casting and building; reads: leaf records looked at, tests: exact tests; "
                "px differ: pixels whose polygon Embree's float hits and our exact rule disagree on)\n"
             << "wrote " << (dir / "rays.json").string() << ", rays.csv\n";
   return kExitOk;
