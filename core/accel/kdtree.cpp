@@ -449,6 +449,12 @@ struct KdTree::Build {
 };
 
 void KdTree::build(std::span<const Aabb> boxes, const KdTreeOptions& options, const KdClipper* clipper) {
+  std::vector<KdBox> enclosing(boxes.size());
+  for (std::size_t k = 0; k < boxes.size(); ++k) enclosing[k] = KdBox::enclosing(boxes[k]);
+  build(enclosing, options, clipper);
+}
+
+void KdTree::build(std::span<const KdBox> boxes, const KdTreeOptions& options, const KdClipper* clipper) {
   const auto start = std::chrono::steady_clock::now();
   if (boxes.size() >= (std::size_t{1} << 30)) {
     throw std::length_error("kd-tree: " + std::to_string(boxes.size()) +
@@ -463,9 +469,10 @@ void KdTree::build(std::span<const Aabb> boxes, const KdTreeOptions& options, co
   Arena arena;  // the root's entries first; the recursion's after them
   arena.reserve(kArenaPerPrimitive * boxes.size());
   for (std::uint32_t k = 0; k < boxes.size(); ++k) {
-    if (boxes[k].empty()) continue;  // nothing to hit
-    bounds_.extend(boxes[k]);
-    arena.push_back(make_entry(boxes[k], k));
+    const KdBox& b = boxes[k];
+    if (b.lo.x > b.hi.x || b.lo.y > b.hi.y || b.lo.z > b.hi.z) continue;  // nothing to hit
+    bounds_.extend(b.aabb());
+    arena.push_back({b, k});
   }
   const std::size_t primitives = arena.size();
   const double n = static_cast<double>(std::max<std::size_t>(primitives, 1));

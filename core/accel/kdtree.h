@@ -110,6 +110,9 @@ class KdTree {
   // With a clipper, straddling primitives are clipped to each child (perfect splits).
   void build(std::span<const Aabb> boxes, const KdTreeOptions& options = {},
              const KdClipper* clipper = nullptr);
+  // The same from boxes in floats (rounded outwards), as the build holds them.
+  void build(std::span<const KdBox> boxes, const KdTreeOptions& options = {},
+             const KdClipper* clipper = nullptr);
 
   const Aabb& bounds() const { return bounds_; }
   std::span<const KdNode> nodes() const { return nodes_; }

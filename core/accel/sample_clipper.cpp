@@ -82,16 +82,16 @@ bool convex_on_grid(const std::vector<FixedPoint>& v) {
   return turn != 0 && x_direction_changes <= 2;
 }
 
-SampleClipper::SampleClipper(const ScreenScene& scene) : scene_(scene) {
-  depth_pad_.reserve(scene.polygons.size());
-  convex_.reserve(scene.polygons.size());
-  const double w = scene.width() + 1.0, h = scene.height() + 1.0;
-  for (const ScreenPolygon& p : scene.polygons) {
-    const double largest = std::abs(p.depth.dzdx) * w + std::abs(p.depth.dzdy) * h + std::abs(p.depth.z0) + 1.0;
-    depth_pad_.push_back(kDepthMargin + kDepthRoundings * std::numeric_limits<double>::epsilon() * largest);
-    convex_.push_back(convex_on_grid(p.fixed) ? 1 : 0);
-  }
+SampleClipper::SampleClipper(const ScreenScene& scene) : scene_(scene) {}
+
+double SampleClipper::depth_pad(std::uint32_t prim) const {
+  const DepthPlane& d = scene_.polygons[prim].depth;
+  const double largest = std::abs(d.dzdx) * (scene_.width() + 1.0) + std::abs(d.dzdy) * (scene_.height() + 1.0) +
+                         std::abs(d.z0) + 1.0;
+  return kDepthMargin + kDepthRoundings * std::numeric_limits<double>::epsilon() * largest;
 }
+
+bool SampleClipper::convex(std::uint32_t prim) const { return convex_on_grid(scene_.polygons[prim].fixed); }
 
 Aabb SampleClipper::samples_bounds(std::uint32_t prim) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -107,9 +107,9 @@ Aabb SampleClipper::clip(std::uint32_t prim, const Aabb& bounds, const Aabb& cel
   cols = {std::max(cols.first, p.col_begin), std::min(cols.last, p.col_end - 1)};
   rows = {std::max(rows.first, p.row_begin), std::min(rows.last, p.row_end - 1)};
   if (cols.empty() || rows.empty()) return {};
-  const double pad = depth_pad_[prim];
+  const double pad = depth_pad(prim);
   const double z0 = cell.lo.z - pad, z1 = cell.hi.z + pad;
-  if (convex_[prim] != 0 && rows.last - rows.first >= kExactClipRows) {
+  if (rows.last - rows.first >= kExactClipRows && convex(prim)) {
     return clip_polygon(prim, cols.first, cols.last, rows.first, rows.last, z0, z1);
   }
   return clip_rows(prim, cols.first, cols.last, rows.first, rows.last, z0, z1);
@@ -143,7 +143,7 @@ Aabb SampleClipper::clip_rows(std::uint32_t prim, int col0, int col1, int row0, 
   }
   if (out.empty()) return out;
   // Between a run's ends the plane is linear: its depths there are within the pad of the ends'.
-  const double pad = depth_pad_[prim];
+  const double pad = depth_pad(prim);
   out.lo.z = z_min - pad;
   out.hi.z = z_max + pad;
   return out;
@@ -185,7 +185,7 @@ Aabb SampleClipper::clip_polygon(std::uint32_t prim, int col0, int col1, int row
   if (cols.first == cols.last && rows.first == rows.last && !covers_sample(p.edges, cols.first, rows.first)) return {};
   // Over the clipped polygon the plane's depths lie between those at its vertices; the depth
   // slab was cut with the pad already, and the pad covers the vertices' rounding.
-  const double pad = depth_pad_[prim];
+  const double pad = depth_pad(prim);
   return {{cols.first + 0.5, rows.first + 0.5, z_min - pad}, {cols.last + 0.5, rows.last + 0.5, z_max + pad}};
 }
 

@@ -36,15 +36,15 @@ class SampleClipper final : public KdClipper {
   Aabb clip(std::uint32_t prim, const Aabb& bounds, const Aabb& cell) const override;
   // The bounds of all of the polygon's samples in the image; empty when it covers none.
   Aabb samples_bounds(std::uint32_t prim) const;
-  bool convex(std::uint32_t prim) const { return convex_[prim] != 0; }
+  bool convex(std::uint32_t prim) const;  // convex_on_grid() of the polygon
 
  private:
   Aabb clip_rows(std::uint32_t prim, int col0, int col1, int row0, int row1, double z0, double z1) const;
   Aabb clip_polygon(std::uint32_t prim, int col0, int col1, int row0, int row1, double z0, double z1) const;
 
+  double depth_pad(std::uint32_t prim) const;  // window-depth rounding, plus a margin
+
   const ScreenScene& scene_;
-  std::vector<double> depth_pad_;  // per polygon: window-depth rounding, plus a margin
-  std::vector<char> convex_;       // per polygon: convex_on_grid()
 };
 
 // Is the polygon, as snapped to the grid, convex? Then the pixel centres it covers are the

@@ -17,8 +17,18 @@ namespace {
 // Window depths of two polygons closer than this are decided by the exact rule, never by the
 // leaf order (window depth is rounded; its error is far below this).
 constexpr double kDepthMargin = 1e-9;
-// Fewer polygons than this get their bounds on one thread: a thread would cost more.
-constexpr std::size_t kParallelBoundsMinimum = 8192;
+// Fewer items than this are set up on one thread: a thread would cost more.
+constexpr std::size_t kParallelSetupMinimum = 8192;
+
+// work(begin, end) over [0, n) in contiguous chunks, one per thread (one thread for few items).
+template <typename Work>
+void in_chunks(int threads, std::size_t n, Work&& work) {
+  const auto t = static_cast<std::size_t>(n < kParallelSetupMinimum ? 1 : threads);
+  run_on_threads(static_cast<int>(t), [&](int k) {
+    const auto c = static_cast<std::size_t>(k);
+    work(n * c / t, n * (c + 1) / t);
+  });
+}
 
 // Pixel centres c + 0.5 in [lo, hi] clamped to [0, size): [first, last], empty when first > last.
 std::pair<int, int> centres_in(double lo, double hi, int size) {
@@ -77,13 +87,12 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   const bool clipped = options.clip == KdClip::samples;
   const SampleClipper clipper(scene);
   const std::size_t n = scene.polygons.size();
-  const int threads = n < kParallelBoundsMinimum ? 1 : std::clamp(options.tree.build_threads, 1, kMaxKdBuildThreads);
-  std::vector<Aabb> boxes(n);
-  run_on_threads(threads, [&](int t) {
-    const std::size_t begin = n * static_cast<std::size_t>(t) / static_cast<std::size_t>(threads);
-    const std::size_t end = n * static_cast<std::size_t>(t + 1) / static_cast<std::size_t>(threads);
+  const int threads = std::clamp(options.tree.build_threads, 1, kMaxKdBuildThreads);
+  std::vector<KdBox> boxes(n);
+  in_chunks(threads, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
-      boxes[k] = clipped ? clipper.samples_bounds(static_cast<std::uint32_t>(k)) : window_box(scene.polygons[k]);
+      boxes[k] = KdBox::enclosing(clipped ? clipper.samples_bounds(static_cast<std::uint32_t>(k))
+                                          : window_box(scene.polygons[k]));
     }
   });
   KdTreeOptions o = options.tree;
@@ -95,18 +104,23 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   o.leaf_order_axis = 2;
   o.keep_reference_bounds = true;
   tree_.build(boxes, o, clipped ? &clipper : nullptr);
-  make_leaf_refs(clipper, clipped);
+  refs_.resize(tree_.primitive_indices().size());
+  in_chunks(threads, refs_.size(), [&](std::size_t begin, std::size_t end) { make_leaf_refs(clipper, clipped, begin, end); });
   tree_.release_reference_bounds();
-  planes_.reserve(n);
-  for (const ScreenPolygon& p : scene.polygons) planes_.push_back({p.eye_normal, p.eye_offset, p.depth, p.id});
+  planes_.resize(n);
+  in_chunks(threads, n, [&](std::size_t begin, std::size_t end) {
+    for (std::size_t k = begin; k < end; ++k) {
+      const ScreenPolygon& p = scene.polygons[k];
+      planes_[k] = {p.eye_normal, p.eye_offset, p.depth, p.id};
+    }
+  });
   setup_ms_ = ms_since(start);
 }
 
-void ScreenRayCaster::make_leaf_refs(const SampleClipper& clipper, bool clipped) {
+void ScreenRayCaster::make_leaf_refs(const SampleClipper& clipper, bool clipped, std::size_t begin, std::size_t end) {
   const std::span<const std::uint32_t> prims = tree_.primitive_indices();
   const std::span<const KdBox> bounds = tree_.reference_bounds();
-  refs_.resize(prims.size());
-  for (std::size_t r = 0; r < prims.size(); ++r) {
+  for (std::size_t r = begin; r < end; ++r) {
     const std::uint32_t k = prims[r];
     const KdBox& b = bounds[r];
     LeafRef& ref = refs_[r];

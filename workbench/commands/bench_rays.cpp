@@ -4,12 +4,14 @@
 // (e.g. raycast-kdtree,raycast-kdtree:clip=boxes) to set build choices side by side; Embree
 // runs once per size and thread count for all of them.
 #include <algorithm>
+#include <array>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <optional>
 
 #include "commands/bench_families.h"
+#include "measure/exact_hit.h"
 #include "measure/triangle_soup.h"
 #include "measure/visibility_experiment.h"
 #include "peers/embree_peer.h"
@@ -32,6 +34,11 @@ struct RayRow {
   double references_per_triangle = 0, tests_per_ray = 0, reads_per_ray = 0, nodes_per_ray = 0;
   std::optional<EmbreeTimes> embree;
   std::uint64_t pixels_differing = 0;
+  // The differing pixels judged in exact arithmetic (measure/exact_hit.h), by who is right
+  // (ExactVerdict: ours, Embree's, neither, too close) and where the two part.
+  std::array<std::array<std::uint64_t, 4>, 2> judged{};  // [Disagreement][ExactVerdict]
+  double largest_edge_distance = 0.0;  // over the pixels where ours is not the exact answer
+  bool was_judged = false;
 };
 
 double median(std::vector<double> v) {
@@ -81,8 +88,24 @@ RayRow time_ours(const Scene& scene, const ScreenScene& screen, const Visibility
   row.ours_build_ms = median(builds);
   row.ours_trace_ms = median(traces);
   if (embree) {
-    for (std::size_t p = 0; p < embree->ids.size(); ++p) row.pixels_differing += embree->ids[p] != run.frame.ids[p];
+    std::vector<PixelAnswers> differing;
+    for (std::size_t p = 0; p < embree->ids.size(); ++p) {
+      if (embree->ids[p] == run.frame.ids[p]) continue;
+      const int i = static_cast<int>(p % static_cast<std::size_t>(scene.image.width));
+      const int j = static_cast<int>(p / static_cast<std::size_t>(scene.image.width));
+      differing.push_back({i, j, run.frame.ids[p], embree->ids[p]});
+    }
+    row.pixels_differing = differing.size();
     row.embree = EmbreeTimes{embree->build_ms, embree->trace_ms, {}};
+    if (threads == 1) {  // the ids do not depend on the threads
+      for (const Judgement& g : judge_pixels(screen, differing)) {
+        ++row.judged[static_cast<std::size_t>(g.kind)][static_cast<std::size_t>(g.verdict)];
+        if (g.verdict != ExactVerdict::first_right) {
+          row.largest_edge_distance = std::max(row.largest_edge_distance, g.edge_distance);
+        }
+      }
+      row.was_judged = true;
+    }
   }
   return row;
 }
@@ -112,6 +135,18 @@ void print_rows(const std::vector<RayRow>& rows) {
                 << std::setw(9) << two_places(theirs) << std::setw(10) << two_places(ours / theirs) << std::setw(11)
                 << r.pixels_differing;
     }
+    std::cout << "\n";
+  }
+  std::cout << "\ndiffering pixels judged in exact arithmetic (ours | Embree's | neither | too close to call):\n";
+  for (const RayRow& r : rows) {
+    if (!r.was_judged) continue;
+    std::cout << std::left << std::setw(static_cast<int>(label_width)) << r.label << std::right << std::setw(9)
+              << r.triangles << std::setw(11) << r.pixels_differing;
+    for (const char* kind : {"  coverage:", "  depth:"}) {
+      const auto& v = r.judged[std::string_view(kind) == "  coverage:" ? 0 : 1];
+      std::cout << kind << " " << v[0] << " | " << v[1] << " | " << v[2] << " | " << v[3];
+    }
+    std::cout << "  (where ours is not exact, within " << r.largest_edge_distance << " px of an edge)";
     std::cout << "\n";
   }
 }
@@ -175,6 +210,17 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
       j["embree_build_ms"] = r.embree->build_ms;
       j["embree_trace_ms"] = r.embree->trace_ms;
       j["pixels_differing"] = r.pixels_differing;
+      if (r.was_judged) {
+        for (std::size_t kind = 0; kind < 2; ++kind) {
+          nlohmann::ordered_json v;
+          v["ours_right"] = r.judged[kind][0];
+          v["embree_right"] = r.judged[kind][1];
+          v["neither_right"] = r.judged[kind][2];
+          v["too_close"] = r.judged[kind][3];
+          j["exact_judgement"][kind == 0 ? "coverage" : "depth"] = v;
+        }
+        j["exact_judgement"]["largest_edge_distance_px"] = r.largest_edge_distance;
+      }
     }
     doc["rows"].push_back(j);
   }
