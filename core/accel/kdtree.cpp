@@ -54,7 +54,10 @@ float round_up(double x) {
 
 // The scratch grows by resize() without zeroing what is written over at once anyway.
 template <typename T>
-struct UninitialisedAllocator : std::allocator<T> {
+struct UninitialisedAllocator : HugePageAllocator<T> {
+  UninitialisedAllocator() = default;
+  template <typename U>
+  UninitialisedAllocator(const UninitialisedAllocator<U>&) noexcept {}
   template <typename U>
   struct rebind {
     using other = UninitialisedAllocator<U>;
@@ -84,9 +87,9 @@ Aabb intersection(const Aabb& a, const Aabb& b) { return {glm::max(a.lo, b.lo), 
 // One build's output: a subtree in depth-first order, its nodes and leaf references numbered
 // from 0, and the tallies of its leaves. Subtrees built on other threads are spliced in.
 struct Output {
-  std::vector<KdNode> nodes;
-  std::vector<std::uint32_t> indices;
-  std::vector<KdBox> bounds;
+  HugePageVector<KdNode> nodes;
+  HugePageVector<std::uint32_t> indices;
+  HugePageVector<KdBox> bounds;
   std::uint64_t leaves = 0, empty_leaves = 0, max_primitives_per_leaf = 0, leaf_depth_sum = 0;
   std::uint64_t clips = 0, clipped_away = 0;
   int max_depth = 0;

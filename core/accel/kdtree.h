@@ -22,6 +22,7 @@
 #include <vector>
 
 #include "accel/aabb.h"
+#include "common/huge_pages.h"
 
 namespace cgw {
 
@@ -135,9 +136,9 @@ class KdTree {
 
  private:
   struct Build;
-  std::vector<KdNode> nodes_;
-  std::vector<std::uint32_t> indices_;
-  std::vector<KdBox> reference_bounds_;
+  HugePageVector<KdNode> nodes_;
+  HugePageVector<std::uint32_t> indices_;
+  HugePageVector<KdBox> reference_bounds_;
   Aabb bounds_;
   KdBuildStats stats_;
 };

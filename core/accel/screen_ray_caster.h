@@ -108,8 +108,8 @@ class ScreenRayCaster {
 
   const ScreenScene& scene_;
   KdTree tree_;
-  std::vector<LeafRef> refs_;
-  std::vector<RayPlane> planes_;
+  HugePageVector<LeafRef> refs_;
+  HugePageVector<RayPlane> planes_;
   double setup_ms_ = 0.0;
 };
 
