@@ -108,7 +108,12 @@ Aabb SampleClipper::clip(std::uint32_t prim, const Aabb& bounds, const Aabb& cel
   rows = {std::max(rows.first, p.row_begin), std::min(rows.last, p.row_end - 1)};
   if (cols.empty() || rows.empty()) return {};
   const double pad = depth_pad(prim);
-  const double z0 = cell.lo.z - pad, z1 = cell.hi.z + pad;
+  double z0 = cell.lo.z - pad, z1 = cell.hi.z + pad;
+  // Bounds already inside the cell's depth range (the usual case: splits across the screen)
+  // need no cut in depth.
+  if (bounds.lo.z >= cell.lo.z && bounds.hi.z <= cell.hi.z) {
+    z0 = -std::numeric_limits<double>::infinity(), z1 = std::numeric_limits<double>::infinity();
+  }
   if (rows.last - rows.first >= kExactClipRows && convex(prim)) {
     return clip_polygon(prim, cols.first, cols.last, rows.first, rows.last, z0, z1);
   }
