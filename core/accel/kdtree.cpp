@@ -37,11 +37,12 @@ struct SplitChoice {
   double cost = 0.0;
 };
 
-// A reference under construction: the primitive and its bounds inside the current cell, 28
-// bytes.
+// A reference under construction: the primitive, its bounds inside the current cell and the
+// fraction of its bounds it fills (across the rays), 32 bytes.
 struct Entry {
   KdBox box;
   std::uint32_t prim;
+  float fill;
 };
 float round_down(double x) {
   float f = static_cast<float>(x);
@@ -73,7 +74,7 @@ struct UninitialisedAllocator : HugePageAllocator<T> {
 };
 using Arena = std::vector<Entry, UninitialisedAllocator<Entry>>;
 
-Entry make_entry(const Aabb& b, std::uint32_t prim) { return {KdBox::enclosing(b), prim}; }
+Entry make_entry(const Aabb& b, const Entry& from) { return {KdBox::enclosing(b), from.prim, from.fill}; }
 
 // How likely a ray through a cell of this extent is (up to a constant): its surface area for
 // rays in any direction, its area across the rays for rays all along one axis.
@@ -221,7 +222,9 @@ struct KdTree::Build {
            (static_cast<double>(box.hi[v]) - box.lo[v] + options.split_grid[v]);
   }
   // The fraction of `cell` (of area across the rays `area`) that the entry's box covers.
-  double covered_fraction(const Entry& e, double area) const { return std::min(1.0, across_rays(e.box) / area); }
+  double covered_fraction(const Entry& e, double area) const {
+    return std::min(1.0, e.fill * across_rays(e.box) / area);
+  }
   double sorted_leaf_cost(std::size_t count, double covered) const {
     const double n = static_cast<double>(count);
     if (count == 0) return 0.0;
@@ -294,12 +297,12 @@ struct KdTree::Build {
       KdBox b = x.box;
       if (to_left) {
         b.hi[a] = std::min(b.hi[a], static_cast<float>(at));
-        e.left_covered += std::min(1.0, across_rays(b) / left_area);
+        e.left_covered += std::min(1.0, x.fill * across_rays(b) / left_area);
       }
       if (to_right) {
         b = x.box;
         b.lo[a] = std::max(b.lo[a], static_cast<float>(at));
-        e.right_covered += std::min(1.0, across_rays(b) / right_area);
+        e.right_covered += std::min(1.0, x.fill * across_rays(b) / right_area);
       }
     }
     return e;
@@ -348,7 +351,7 @@ struct KdTree::Build {
         if (b.empty()) {
           ++out.clipped_away;
         } else {
-          put(left ? l : r, make_entry(b, e.prim), left);
+          put(left ? l : r, make_entry(b, e), left);
         }
       }
     }
@@ -451,13 +454,15 @@ struct KdTree::Build {
   }
 };
 
-void KdTree::build(std::span<const Aabb> boxes, const KdTreeOptions& options, const KdClipper* clipper) {
+void KdTree::build(std::span<const Aabb> boxes, const KdTreeOptions& options, const KdClipper* clipper,
+                   std::span<const float> fill) {
   std::vector<KdBox> enclosing(boxes.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) enclosing[k] = KdBox::enclosing(boxes[k]);
-  build(enclosing, options, clipper);
+  build(enclosing, options, clipper, fill);
 }
 
-void KdTree::build(std::span<const KdBox> boxes, const KdTreeOptions& options, const KdClipper* clipper) {
+void KdTree::build(std::span<const KdBox> boxes, const KdTreeOptions& options, const KdClipper* clipper,
+                   std::span<const float> fill) {
   const auto start = std::chrono::steady_clock::now();
   if (boxes.size() >= (std::size_t{1} << 30)) {
     throw std::length_error("kd-tree: " + std::to_string(boxes.size()) +
@@ -475,7 +480,7 @@ void KdTree::build(std::span<const KdBox> boxes, const KdTreeOptions& options, c
     const KdBox& b = boxes[k];
     if (b.lo.x > b.hi.x || b.lo.y > b.hi.y || b.lo.z > b.hi.z) continue;  // nothing to hit
     bounds_.extend(b.aabb());
-    arena.push_back({b, k});
+    arena.push_back({b, k, fill.empty() ? 1.0f : std::clamp(fill[k], 0.0f, 1.0f)});
   }
   const std::size_t primitives = arena.size();
   const double n = static_cast<double>(std::max<std::size_t>(primitives, 1));

@@ -109,11 +109,13 @@ class KdTree {
  public:
   // Builds (or rebuilds, recycling the node pool) over `boxes`; primitive k is boxes[k].
   // With a clipper, straddling primitives are clipped to each child (perfect splits).
+  // fill[k], when given: the fraction of its box that primitive k covers across the rays (the
+  // sorted-leaf cost's chance that it stops a ray through its box); 1 when not given.
   void build(std::span<const Aabb> boxes, const KdTreeOptions& options = {},
-             const KdClipper* clipper = nullptr);
+             const KdClipper* clipper = nullptr, std::span<const float> fill = {});
   // The same from boxes in floats (rounded outwards), as the build holds them.
   void build(std::span<const KdBox> boxes, const KdTreeOptions& options = {},
-             const KdClipper* clipper = nullptr);
+             const KdClipper* clipper = nullptr, std::span<const float> fill = {});
 
   const Aabb& bounds() const { return bounds_; }
   std::span<const KdNode> nodes() const { return nodes_; }

@@ -89,10 +89,17 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   const std::size_t n = scene.polygons.size();
   const int threads = std::clamp(options.tree.build_threads, 1, kMaxKdBuildThreads);
   HugePageVector<KdBox> boxes(n);
+  HugePageVector<float> fill(n);
   in_chunks(threads, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
-      boxes[k] = KdBox::enclosing(clipped ? clipper.samples_bounds(static_cast<std::uint32_t>(k))
-                                          : window_box(scene.polygons[k]));
+      const ScreenPolygon& p = scene.polygons[k];
+      const Aabb box = clipped ? clipper.samples_bounds(static_cast<std::uint32_t>(k)) : window_box(p);
+      boxes[k] = KdBox::enclosing(box);
+      // How much of its box the polygon fills: its area over the pixel centres the box spans
+      // (one more than its width and height), so that slivers do not count as covering it.
+      const double area = std::abs(static_cast<double>(p.twice_signed_area)) / (2.0 * kSubpixelSteps * kSubpixelSteps);
+      const double spanned = (box.extent().x + 1.0) * (box.extent().y + 1.0);
+      fill[k] = box.empty() ? 0.0f : static_cast<float>(std::min(1.0, area / spanned));
     }
   });
   KdTreeOptions o = options.tree;
@@ -103,7 +110,7 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   o.ray_axis = options.cost == KdCost::projected_area ? 2 : -1;
   o.leaf_order_axis = 2;
   o.keep_reference_bounds = true;
-  tree_.build(boxes, o, clipped ? &clipper : nullptr);
+  tree_.build(boxes, o, clipped ? &clipper : nullptr, fill);
   refs_.resize(tree_.primitive_indices().size());
   in_chunks(threads, refs_.size(), [&](std::size_t begin, std::size_t end) { make_leaf_refs(clipper, clipped, begin, end); });
   tree_.release_reference_bounds();
