@@ -44,14 +44,15 @@ struct Entry {
   std::uint32_t prim;
   float fill;
 };
+// The float at or below (above) x; beyond the float range, the largest float or infinity.
 float round_down(double x) {
-  float f = static_cast<float>(x);
+  constexpr double kMax = std::numeric_limits<float>::max();
+  if (x > kMax) return std::numeric_limits<float>::max();
+  if (x < -kMax) return -std::numeric_limits<float>::infinity();
+  const auto f = static_cast<float>(x);
   return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
 }
-float round_up(double x) {
-  float f = static_cast<float>(x);
-  return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
-}
+float round_up(double x) { return -round_down(-x); }
 
 // The scratch grows by resize() without zeroing what is written over at once anyway.
 template <typename T>
@@ -211,9 +212,9 @@ struct KdTree::Build {
 
   // Leaves sorted along the rays' axis: a ray reads a leaf's references nearest first and stops
   // at its first hit, so a leaf costs the references read until one covers the ray,
-  // (1 - (1 - c)^N) / c for N references each covering a fraction c of it (their mean, from
-  // their boxes' areas across the rays; on a split grid each box counts one step wider, the
-  // pixel centres it spans), not all N.
+  // (1 - (1 - c)^N) / c for N references each covering a fraction c of it (their mean: each
+  // box's area across the rays over the leaf's, times how much of its box the primitive fills;
+  // on a split grid each box counts one step wider, the pixel centres it spans), not all N.
   bool sorted_along_rays() const { return options.ray_axis >= 0 && options.leaf_order_axis == options.ray_axis; }
   template <typename Box>
   double across_rays(const Box& box) const {
@@ -309,7 +310,7 @@ struct KdTree::Build {
   }
 
   struct Children {
-    std::size_t left_end = 0, right_begin = 0;  // the left child's entries end where the right's begin
+    std::size_t right_begin = 0;  // the left child's entries end where the right child's begin
     double left_covered = 0.0, right_covered = 0.0;  // sums of covered_fraction(), after clipping
   };
 
@@ -360,7 +361,6 @@ struct KdTree::Build {
     if (gap > 0) std::copy(arena.begin() + static_cast<std::ptrdiff_t>(right_begin),
                            arena.begin() + static_cast<std::ptrdiff_t>(r), arena.begin() + static_cast<std::ptrdiff_t>(l));
     arena.resize(r - gap);
-    c.left_end = l;
     c.right_begin = l;
     return c;
   }
@@ -400,7 +400,7 @@ struct KdTree::Build {
     }
     const std::size_t mark = arena.size();
     const Children children = partition(out, arena, begin, end, guess.left, guess.right, split, left_cell, right_cell);
-    const std::size_t left_begin = mark, left_end = children.left_end;
+    const std::size_t left_begin = mark, left_end = children.right_begin;
     const std::size_t right_begin = children.right_begin, right_end = arena.size();
     const std::size_t left_count = left_end - left_begin, right_count = right_end - right_begin;
     if ((left_count == count && right_count == count) ||

@@ -37,12 +37,6 @@ std::pair<int, int> centres_in(double lo, double hi, int size) {
           std::min(size - 1, static_cast<int>(std::floor(std::clamp(hi - 0.5, -1.0, limit))))};
 }
 
-float round_down(double z) {
-  float f = static_cast<float>(z);
-  if (static_cast<double>(f) > z) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
-
 double ms_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
@@ -132,7 +126,7 @@ void ScreenRayCaster::make_leaf_refs(const SampleClipper& clipper, bool clipped,
     const KdBox& b = bounds[r];
     LeafRef& ref = refs_[r];
     ref.polygon = k;
-    ref.z_near = round_down(b.lo.z);
+    ref.z_near = b.lo.z;  // a float already, rounded down from the clipped bounds
     auto [c0, c1] = centres_in(b.lo.x, b.hi.x, scene_.width());
     auto [r0, r1] = centres_in(b.lo.y, b.hi.y, scene_.height());
     // Clipped to its samples, a box lies inside the polygon's pixel bounds already, and a box
