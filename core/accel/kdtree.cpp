@@ -344,11 +344,14 @@ struct KdTree::Build {
       }
       for (const bool left : {true, false}) {
         const Aabb& cell = left ? left_cell : right_cell;
-        Aabb b = intersection(e.box.aabb(), cell);
+        // The clipper gets the bounds as they were, not cut to the cell: whether they reach out
+        // of the cell's depth range tells it whether to cut in depth.
+        Aabb b = e.box.aabb();
         if (clipper != nullptr) {
           ++out.clips;
-          b = intersection(clipper->clip(e.prim, b, cell), cell);
+          b = clipper->clip(e.prim, b, cell);
         }
+        b = intersection(b, cell);
         if (b.empty()) {
           ++out.clipped_away;
         } else {

@@ -63,9 +63,10 @@ inline constexpr int kMaxKdBuildThreads = 16;
 class KdClipper {
  public:
   virtual ~KdClipper() = default;
-  // The bounds of the part of primitive `prim` (bounded so far by `bounds`) inside `cell`;
-  // an empty box when no part of it is. May be larger than the exact part (conservative),
-  // never smaller: a ray that meets the primitive inside the cell must meet the box.
+  // The bounds of the part of primitive `prim` (bounded so far by `bounds`, which may reach
+  // out of the cell) inside `cell`; an empty box when no part of it is. May be larger than the
+  // exact part (conservative), never smaller: a ray that meets the primitive inside the cell
+  // must meet the box.
   virtual Aabb clip(std::uint32_t prim, const Aabb& bounds, const Aabb& cell) const = 0;
 };
 
