@@ -12,8 +12,8 @@
 //  3. Leaves: each reference as 16 bytes in leaf order, nearest first: its pixel-centre box,
 //     its nearest depth in the leaf, and whether it covers every pixel centre of its box.
 //  4. Walk: the ray visits the leaves along its line front to back and, in each, the
-//     references nearest first; it stops once its nearest hit lies before the next reference
-//     and before the next leaf.
+//     references nearest first; it leaves a leaf once its nearest hit lies before the next
+//     reference, and the tree once it lies before the next leaf (each by more than rounding).
 //
 // Used by the `raycast-kdtree` visibility algorithm, by picking (`workbench pick`, the GUI),
 // and by the from-point PVS.
