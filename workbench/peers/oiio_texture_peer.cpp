@@ -81,12 +81,26 @@ std::optional<OiioMode> oiio_mode(const std::string& filter) {
   return found->second;
 }
 
+// OpenImageIO 2.4's TextureSystem::destroy frees its object through the wrong type (AddressSanitizer
+// reports a new-delete type mismatch inside libOpenImageIO), so the process keeps one private system
+// for good and every peer empties its cache of the peer's files when it is done.
+static OIIO::TextureSystem& process_texture_system() {
+  static OIIO::TextureSystem* const system = [] {
+    OIIO::TextureSystem* made = OIIO::TextureSystem::create(/*shared=*/false);
+    if (made == nullptr) throw std::runtime_error("OpenImageIO: cannot create a TextureSystem");
+    made->attribute("max_memory_MB", kCacheMegabytes);
+    return made;
+  }();
+  return *system;
+}
+
 struct OiioTexturePeer::State {
   OIIO::TextureSystem* system = nullptr;
   std::vector<OIIO::ustring> files;  // per scene texture
   std::vector<TextureSampling> sampling;
   ~State() {
-    if (system != nullptr) OIIO::TextureSystem::destroy(system);
+    if (system == nullptr) return;
+    for (const OIIO::ustring& file : files) system->invalidate(file, /*force=*/true);
   }
 };
 
@@ -101,9 +115,7 @@ OiioTexturePeer::OiioTexturePeer(const std::vector<Texture>& textures, const std
     state_->files.emplace_back(file.string());
     state_->sampling.push_back(textures[t].sampling);
   }
-  state_->system = OIIO::TextureSystem::create(/*shared=*/false);
-  if (state_->system == nullptr) throw std::runtime_error("OpenImageIO: cannot create a TextureSystem");
-  state_->system->attribute("max_memory_MB", kCacheMegabytes);
+  state_->system = &process_texture_system();
 }
 
 OiioTexturePeer::~OiioTexturePeer() = default;
