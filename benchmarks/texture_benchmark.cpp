@@ -1,13 +1,22 @@
-// Google Benchmark timings of every registered texture filter: the footprints of the horizon
-// scene's textured pixels, sampled in pixel order; reported per sample, with texel fetches.
+// Google Benchmark timings of every registered texture filter:
+//   texture/horizon/F: the footprints of the horizon scene's textured pixels, sampled in pixel
+//     order; reported per sample, with texel fetches;
+//   texture/scale/F: render_textured's whole per-pixel loop (footprints, filter, combine, writes)
+//     on the scale bench's scene (2048² checker at 1024×768), one thread, as
+//     `bench --family texture --scale` times it but without its truth and peers.
 // Run: build/bin/cgw_benchmarks --benchmark_filter=texture
 #include <benchmark/benchmark.h>
 
 #include <filesystem>
 
+#include "pipeline/screen_scene.h"
 #include "scene/scene_loader.h"
 #include "texture/registry.h"
 #include "texture/texture_experiment.h"
+#include "texture/texture_source.h"
+#include "texture/textured_render.h"
+#include "visibility/registry.h"
+#include "visibility/run.h"
 
 namespace cgw {
 namespace {
@@ -53,10 +62,45 @@ void sample_filter(benchmark::State& state, const TextureFilterInfo* info) {
   state.counters["memory_KiB"] = static_cast<double>(filter->memory_bytes()) / 1024.0;
 }
 
+struct ScaleSetUp {
+  Scene scene;
+  ScreenScene screen;
+  VisibilityFrame visible;
+  std::vector<Texture> textures;
+};
+
+const ScaleSetUp& scale_set_up() {
+  static const ScaleSetUp s = [] {
+    ScaleSetUp out;
+    out.scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "bench" / "texture_scale.json");
+    out.screen = build_screen_scene(out.scene);
+    out.visible = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, out.screen).frame;
+    out.textures = make_scene_textures(out.scene);
+    return out;
+  }();
+  return s;
+}
+
+void render_scale(benchmark::State& state, const TextureFilterInfo* info) {
+  const ScaleSetUp& s = scale_set_up();
+  FilterChoice choice;
+  choice.filter = info->name;
+  double samples = 0;
+  for (auto _ : state) {
+    const TexturedFrame f = render_textured(s.scene, s.screen, s.visible, s.textures, choice);
+    samples = f.counters.get("texture/samples");
+    state.SetIterationTime(f.sample_ms / 1000.0);  // the loop alone, as the scale bench times it
+  }
+  state.counters["samples/s"] = benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
+}
+
 const bool registered = [] {
   for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
     benchmark::RegisterBenchmark(("texture/horizon/" + info.name).c_str(), sample_filter, &info)
         ->Unit(benchmark::kMillisecond);
+    benchmark::RegisterBenchmark(("texture/scale/" + info.name).c_str(), render_scale, &info)
+        ->Unit(benchmark::kMillisecond)
+        ->UseManualTime();
   }
   return true;
 }();

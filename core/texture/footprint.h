@@ -39,10 +39,11 @@ struct LodOptions {
 
 // log2(rho); -infinity for a zero footprint (magnification without limit).
 // This and the level choices below are inline: every filter calls them once or more per sample.
+// Taken as log2(rho^2) / 2: the same number without two square roots.
 inline double unclamped_lod(const Footprint& f, int width, int height) {
   const TexelAxes a = texel_axes(f, width, height);
-  const double rho = std::max(glm::length(a.x), glm::length(a.y));
-  return rho > 0.0 ? std::log2(rho) : -std::numeric_limits<double>::infinity();
+  const double rho2 = std::max(glm::dot(a.x, a.x), glm::dot(a.y, a.y));
+  return rho2 > 0.0 ? 0.5 * std::log2(rho2) : -std::numeric_limits<double>::infinity();
 }
 // The approximation Mesa's llvmpipe makes (the spec allows approximating lambda):
 // lambda = log2(rho^2) / 2 with log2(m 2^e) taken as e + (m - 1), m in [1, 2): piecewise linear,

@@ -1,6 +1,29 @@
 #include "texture/mip_sampling.h"
 
+#include <algorithm>
+#include <array>
+
+#include "common/vector_clones.h"
+
 namespace cgw {
+
+CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                                      const MipSamplingSetup& setup, std::span<const Footprint> footprints,
+                                      std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept {
+  constexpr std::size_t kBatch = 32;
+  std::array<MipLookup, kBatch> lookups;
+  const int level_count = static_cast<int>(levels.size());
+  for (std::size_t b = 0; b < footprints.size(); b += kBatch) {
+    const std::size_t n = std::min(kBatch, footprints.size() - b);
+    for (std::size_t k = 0; k < n; ++k) {
+      lookups[k] = counted_mip_lookup(level_count, setup.lambda(footprints[b + k]), setup.mode, setup.mag_switch,
+                                      counters[b + k]);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      out[b + k] = sample_mip_lookup(levels, sampling, footprints[b + k].uv, lookups[k], counters[b + k].fetches);
+    }
+  }
+}
 
 std::vector<OptionSpec> mip_build_option_specs() {
   return {{"mip-kernel", "downsampling kernel that builds the levels", "box", {"box", "gauss", "lanczos"}},

@@ -8,6 +8,7 @@
 #pragma once
 
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -65,6 +66,26 @@ inline glm::vec4 sample_mip(const std::vector<TextureLevel>& levels, const Textu
   const MipLookup lookup = counted_mip_lookup(static_cast<int>(levels.size()), lambda, mode, mag_switch, counters);
   return sample_mip_lookup(levels, sampling, uv, lookup, counters.fetches);
 }
+
+// How a mip filter turns a footprint into a lookup: its mode, its LOD options and which log2.
+struct MipSamplingSetup {
+  MipMode mode = MipMode::trilinear;
+  MagSwitch mag_switch = MagSwitch::spec;
+  LodOptions lod;
+  bool piecewise_linear_log2 = false;  // llvmpipe's approximation (footprint.h), else exact
+  int base_width = 1, base_height = 1;
+  double lambda(const Footprint& f) const {
+    return clamp_lod(piecewise_linear_log2 ? piecewise_linear_lod(f, base_width, base_height)
+                                           : unclamped_lod(f, base_width, base_height),
+                     lod);
+  }
+};
+// sample_mip() for each footprint of a run (TextureFilter::sample_run), compiled per instruction
+// set (common/vector_clones.h): in batches, every lambda and level choice first, then the texel
+// reads, which no longer wait on their own log2 one by one. Counters must start at zero.
+void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                    const MipSamplingSetup& setup, std::span<const Footprint> footprints, std::span<glm::vec4> out,
+                    std::span<SampleCounters> counters) noexcept;
 
 // --mip-kernel box|gauss|lanczos and --gamma correct|ignore, for every filter that builds levels.
 std::vector<OptionSpec> mip_build_option_specs();

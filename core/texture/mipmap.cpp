@@ -1,9 +1,6 @@
 // The four mip-map modes of OpenGL (course ch. 8, "Mipmapping"): the level of detail from the
 // footprint picks one level (nearest mip) or blends the two around it (linear mip, trilinear
 // when the texels are bilinear too). One class, four registered names.
-#include <algorithm>
-#include <array>
-
 #include "texture/mip_sampling.h"
 #include "texture/registry.h"
 
@@ -14,42 +11,20 @@ class Mipmap final : public TextureFilter {
  public:
   Mipmap(const Texture& t, MipMode mode, const MipBuildOptions& build, const LodOptions& lod, bool approximate,
          MagSwitch mag_switch)
-      : texture_(t), mode_(mode), lod_(lod), approximate_(approximate), mag_switch_(mag_switch),
+      : texture_(t), setup_{mode, mag_switch, lod, approximate, t.base().width, t.base().height},
         levels_(build_mip_levels(t, build)) {}
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
-    return sample_mip(levels_, texture_.sampling, f.uv, lambda_of(f), mode_, c, mag_switch_);
+    return sample_mip(levels_, texture_.sampling, f.uv, setup_.lambda(f), setup_.mode, c, setup_.mag_switch);
   }
-  // sample() in two passes over batches of the run: every lambda and level choice, then the
-  // texel reads, which no longer wait on their own log2 one by one.
   void sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
                   std::span<SampleCounters> counters) const override {
-    std::array<MipLookup, kBatch> lookups;
-    for (std::size_t b = 0; b < footprints.size(); b += kBatch) {
-      const std::size_t n = std::min(kBatch, footprints.size() - b);
-      for (std::size_t k = 0; k < n; ++k) {
-        lookups[k] = counted_mip_lookup(static_cast<int>(levels_.size()), lambda_of(footprints[b + k]), mode_,
-                                        mag_switch_, counters[b + k]);
-      }
-      for (std::size_t k = 0; k < n; ++k) {
-        out[b + k] = sample_mip_lookup(levels_, texture_.sampling, footprints[b + k].uv, lookups[k],
-                                       counters[b + k].fetches);
-      }
-    }
+    sample_mip_run(levels_, texture_.sampling, setup_, footprints, out, counters);
   }
   std::size_t memory_bytes() const override { return total_bytes(levels_); }
 
  private:
-  static constexpr std::size_t kBatch = 32;
-  double lambda_of(const Footprint& f) const {
-    const int w = texture_.base().width, h = texture_.base().height;
-    return clamp_lod(approximate_ ? piecewise_linear_lod(f, w, h) : unclamped_lod(f, w, h), lod_);
-  }
-
   const Texture& texture_;
-  MipMode mode_;
-  LodOptions lod_;
-  bool approximate_;
-  MagSwitch mag_switch_;
+  MipSamplingSetup setup_;
   std::vector<TextureLevel> levels_;
 };
 

@@ -3,6 +3,8 @@
 #include <array>
 #include <cmath>
 
+#include "common/vector_clones.h"
+
 namespace cgw {
 
 SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& screen)
@@ -32,9 +34,23 @@ SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon
     for (int r = 0; r < 3; ++r) col += inv[r][c] * xtuv[r];
     k_[c] = col;
   }
+  projective_ = fit_projective_uv();
 }
 
-ProjectiveUv SurfaceMapping::projective_uv() const {
+// Leaf code, compiled per instruction set (common/vector_clones.h): every textured pixel of a
+// frame passes through here.
+CGW_VECTOR_CLONES std::size_t SurfaceMapping::row_footprints(int i0, double y, std::size_t n,
+                                                             Footprint* out) const noexcept {
+  const ProjectiveUv p = projective_;
+  for (std::size_t k = 0; k < n; ++k) {
+    out[k] = surface_detail::projective_footprint(p, i0 + static_cast<double>(k) + 0.5, y);
+  }
+  std::size_t valid = 0;
+  while (valid < n && surface_detail::meets_plane(p, i0 + static_cast<double>(valid) + 0.5, y)) ++valid;
+  return valid;
+}
+
+ProjectiveUv SurfaceMapping::fit_projective_uv() const {
   // The ray o + s d meets the plane at s = N / D, N = offset - n.o, D = n.d, and
   // uv = L(o + (N / D) d) = (L(o) D + N L_lin(d)) / D for the affine uv = L(P). With o fixed
   // (perspective) or d fixed (orthographic) numerator and denominator are affine in (x, y), so

@@ -4,9 +4,10 @@
 //      its vertices' uvs (exact for triangles and for any polygon whose uvs are affine),
 //   2. the eye ray through window point (x, y) meets the eye-space plane n.P = offset at
 //      P = o + s d, s = (offset - n.o) / (n.d); o and d are affine in x and y,
-//   3. d(uv)/dx, d(uv)/dy follow from dP/dx = o_x + s_x d + s d_x in closed form,
-//      s_x = -((n.o_x)(n.d) + (offset - n.o)(n.d_x)) / (n.d)^2; no finite differences, so the
-//      derivatives do not depend on neighbouring pixels or on the polygon's edges.
+//   3. so uv = (U, V) / W with U, V, W affine in the window point (ProjectiveUv below, fitted
+//      once per polygon), and the derivatives are closed-form too: du/dx = (U_x - u W_x) / W,
+//      likewise for v and y; no finite differences, so they do not depend on neighbouring pixels
+//      or on the polygon's edges. A pixel costs one division and a dozen products.
 #pragma once
 
 #include <cmath>
@@ -40,10 +41,17 @@ class SurfaceMapping {
   std::optional<Footprint> at(double x, double y) const;
   // uv alone, for supersampling.
   std::optional<glm::dvec2> uv_at(double x, double y) const;
-  ProjectiveUv projective_uv() const;
+  const ProjectiveUv& projective_uv() const { return projective_; }
+  // at(i0 + k + 1/2, y) for k < n into out, for one run of a row; returns how many from the first
+  // have a footprint (out[k] past them is unspecified). The same numbers as at(), vectorised.
+  std::size_t row_footprints(int i0, double y, std::size_t n, Footprint* out) const noexcept;
+
+  // W below this: the ray runs along the plane (for a perspective camera W = n.d, the cosine
+  // between the plane's normal and the ray, times the ray's length).
+  static constexpr double kParallelEpsilon = 1e-15;
 
  private:
-  static constexpr double kParallelEpsilon = 1e-15;  // |n.d| below this: the ray runs along the plane
+  ProjectiveUv fit_projective_uv() const;
 
   glm::dvec2 uv_of(const glm::dvec3& p) const {
     const glm::dvec3 q = p - p0_;
@@ -57,29 +65,32 @@ class SurfaceMapping {
   glm::dvec3 d0_{0.0}, dx_{0.0}, dy_{0.0};  // ray direction likewise
   glm::dvec3 p0_{0.0}, e1_{0.0}, e2_{0.0};  // plane basis
   glm::dmat3x2 k_{0.0};                     // uv = k * (a, b, 1), (a, b) plane coordinates
+  ProjectiveUv projective_;                 // what at() and uv_at() evaluate
 };
 
+namespace surface_detail {
+inline double affine(const glm::dvec3& c, double x, double y) { return c.x * x + c.y * y + c.z; }
+inline bool meets_plane(const ProjectiveUv& p, double x, double y) {
+  return affine(p.front, x, y) > 0 && affine(p.w, x, y) >= SurfaceMapping::kParallelEpsilon;
+}
+// The footprint wherever meets_plane() holds (garbage, never a trap, elsewhere).
+inline Footprint projective_footprint(const ProjectiveUv& p, double x, double y) {
+  const double r = 1.0 / affine(p.w, x, y);
+  const double u = affine(p.u, x, y) * r, v = affine(p.v, x, y) * r;
+  return Footprint{{u, v}, {(p.u.x - u * p.w.x) * r, (p.v.x - v * p.w.x) * r},
+                   {(p.u.y - u * p.w.y) * r, (p.v.y - v * p.w.y) * r}};
+}
+}  // namespace surface_detail
+
 inline std::optional<glm::dvec2> SurfaceMapping::uv_at(double x, double y) const {
-  const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
-  const double nd = glm::dot(normal_, d);
-  if (std::abs(nd) < kParallelEpsilon) return std::nullopt;
-  const double s = (offset_ - glm::dot(normal_, o)) / nd;
-  if (!(s > 0)) return std::nullopt;
-  return uv_of(o + s * d);
+  if (!surface_detail::meets_plane(projective_, x, y)) return std::nullopt;
+  const double r = 1.0 / surface_detail::affine(projective_.w, x, y);
+  return glm::dvec2(surface_detail::affine(projective_.u, x, y) * r, surface_detail::affine(projective_.v, x, y) * r);
 }
 
 inline std::optional<Footprint> SurfaceMapping::at(double x, double y) const {
-  const glm::dvec3 o = o0_ + x * ox_ + y * oy_, d = d0_ + x * dx_ + y * dy_;
-  const double nd = glm::dot(normal_, d);
-  if (std::abs(nd) < kParallelEpsilon) return std::nullopt;
-  const double num = offset_ - glm::dot(normal_, o);
-  const double s = num / nd;
-  if (!(s > 0)) return std::nullopt;
-  const auto step = [&](const glm::dvec3& o_step, const glm::dvec3& d_step) {
-    const double s_step = (-glm::dot(normal_, o_step) * nd - num * glm::dot(normal_, d_step)) / (nd * nd);
-    return duv_of(o_step + s_step * d + s * d_step);
-  };
-  return Footprint{uv_of(o + s * d), step(ox_, dx_), step(oy_, dy_)};
+  if (!surface_detail::meets_plane(projective_, x, y)) return std::nullopt;
+  return surface_detail::projective_footprint(projective_, x, y);
 }
 
 }  // namespace cgw

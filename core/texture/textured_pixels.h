@@ -55,10 +55,17 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
           // The run: pixels from i on that see `id` and have a footprint.
           const int first = i;
           std::size_t n = 0;
-          for (; i < width && visible.ids[row + std::size_t(i)] == id; ++i) {
-            const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, derivatives);
-            if (!fp) break;
-            footprints[n++] = *fp;
+          if (derivatives == Derivatives::analytic) {
+            int end = i;
+            while (end < width && visible.ids[row + std::size_t(end)] == id) ++end;
+            n = mappings[id]->row_footprints(i, j + 0.5, std::size_t(end - i), footprints.data());
+            i += static_cast<int>(n);
+          } else {
+            for (; i < width && visible.ids[row + std::size_t(i)] == id; ++i) {
+              const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, derivatives);
+              if (!fp) break;
+              footprints[n++] = *fp;
+            }
           }
           if (n > 0) visit(t, row + std::size_t(first), id, std::span<const Footprint>(footprints.data(), n));
           if (i < width && visible.ids[row + std::size_t(i)] == id) ++i;  // the pixel without a footprint
