@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include "common/huge_pages.h"
 #include "scene/scene.h"
 
 namespace cgw {
@@ -18,7 +19,9 @@ namespace cgw {
 struct TextureLevel {
   int width = 0;
   int height = 0;
-  std::vector<glm::vec4> texels;  // row-major, row 0 at v = 0
+  // Row-major, row 0 at v = 0. On huge pages when large: filters read them scattered (a pixel
+  // near the horizon jumps texels), and a 2048² level spans 16,384 pages of 4 KiB but 32 of 2 MiB.
+  HugePageVector<glm::vec4> texels;
 
   TextureLevel() = default;
   TextureLevel(int w, int h, glm::vec4 fill = glm::vec4(0.0f))
