@@ -1,5 +1,6 @@
 // The texture filters against oracles that do not trust them: exact sums, closed-form averages,
 // the supersampled truth, and the measured error ordering on the shipped horizon scene.
+#include <cstring>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -209,6 +210,34 @@ TEST(TextureMapping, DerivativesMatchFiniteDifferencesAndVerticesKeepTheirUvs) {
   const auto vertex = m.uv_at(w.x, w.y);
   ASSERT_TRUE(vertex.has_value());
   EXPECT_NEAR(glm::length(*vertex - glm::dvec2(0, 0)), 0.0, 1e-9);
+}
+
+// The frame loop takes a row's footprints four at a time (SurfaceMapping::row_footprints); they
+// must be at()'s to the bit, and stop at the first pixel whose ray misses the plane.
+TEST(TextureMapping, RowFootprintsAreAtsToTheBitAndStopWhereTheRayLeavesThePlane) {
+  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_text_page.json");
+  const ScreenScene screen = build_screen_scene(scene);
+  ASSERT_EQ(screen.polygons.size(), 1u);
+  const SurfaceMapping m(screen.view, scene.polygons[0], screen.polygons[0]);
+  std::vector<Footprint> row(static_cast<std::size_t>(scene.image.width));
+  std::size_t rows_cut = 0;
+  for (int j = 0; j < scene.image.height; j += 7) {
+    for (int i0 : {0, 3, 157}) {
+      const std::size_t n = static_cast<std::size_t>(scene.image.width - i0);
+      const std::size_t valid = m.row_footprints(i0, j + 0.5, n, row.data());
+      ASSERT_LE(valid, n);
+      for (std::size_t k = 0; k < valid; ++k) {
+        const auto f = m.at(i0 + static_cast<double>(k) + 0.5, j + 0.5);
+        ASSERT_TRUE(f.has_value()) << i0 << "+" << k << "," << j;
+        ASSERT_EQ(std::memcmp(&*f, &row[k], sizeof(Footprint)), 0) << i0 << "+" << k << "," << j;
+      }
+      if (valid < n) {
+        EXPECT_FALSE(m.at(i0 + static_cast<double>(valid) + 0.5, j + 0.5).has_value()) << j;
+        ++rows_cut;
+      }
+    }
+  }
+  EXPECT_GT(rows_cut, 0u);  // the page's plane reaches the horizon: some rows start past it
 }
 
 std::map<std::string, double> rmse_on(const std::string& scene_file, int supersample) {

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "common/vector_clones.h"
+
 namespace cgw {
 
 namespace {
@@ -11,6 +13,22 @@ constexpr double kLodRange = 1000.0;  // OpenGL's default min/max LOD magnitude
 void TextureFilter::sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
                                std::span<SampleCounters> counters) const {
   for (std::size_t k = 0; k < footprints.size(); ++k) out[k] = sample(footprints[k], counters[k]);
+}
+
+CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
+                                        std::span<const Footprint> footprints, std::span<glm::vec4> out,
+                                        std::span<SampleCounters> counters) noexcept {
+  if (lookup == LevelLookup::nearest) {
+    for (std::size_t k = 0; k < footprints.size(); ++k) {
+      ++counters[k].probes;
+      out[k] = sample_nearest(level, sampling, footprints[k].uv, counters[k].fetches);
+    }
+    return;
+  }
+  for (std::size_t k = 0; k < footprints.size(); ++k) {
+    ++counters[k].probes;
+    out[k] = sample_bilinear(level, sampling, footprints[k].uv, counters[k].fetches);
+  }
 }
 
 std::vector<OptionSpec> lod_option_specs() {

@@ -40,6 +40,14 @@ class TextureFilter {
   virtual std::size_t memory_bytes() const = 0;
 };
 
+// The one-level filters' run (nearest, bilinear): sample_nearest or sample_bilinear at each
+// footprint's uv, one probe each, compiled per instruction set (common/vector_clones.h).
+// Counters must start at zero.
+enum class LevelLookup { nearest, bilinear };
+void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
+                      std::span<const Footprint> footprints, std::span<glm::vec4> out,
+                      std::span<SampleCounters> counters) noexcept;
+
 struct TextureFilterInfo {
   std::string name;     // registry key, as typed on the command line and in scene files
   std::string summary;  // one line for `list`
