@@ -10,6 +10,7 @@
 #include <array>
 #include <cmath>
 
+#include "common/vector_clones.h"
 #include "texture/mip_sampling.h"
 #include "texture/registry.h"
 
@@ -26,19 +27,13 @@ class Anisotropic final : public TextureFilter {
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
     return probe(f, setup(f, c), c);
   }
-  // Two passes over batches of the run, as the mip modes do: every setup (its log2), then the probes.
   void sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                  std::span<SampleCounters> counters) const override {
-    std::array<Setup, kBatch> setups;
-    for (std::size_t b = 0; b < footprints.size(); b += kBatch) {
-      const std::size_t n = std::min(kBatch, footprints.size() - b);
-      for (std::size_t k = 0; k < n; ++k) setups[k] = setup(footprints[b + k], counters[b + k]);
-      for (std::size_t k = 0; k < n; ++k) out[b + k] = probe(footprints[b + k], setups[k], counters[b + k]);
-    }
-  }
+                  std::span<SampleCounters> counters) const override;
   std::size_t memory_bytes() const override { return total_bytes(levels_); }
 
  private:
+  friend void anisotropic_run(const Anisotropic& filter, std::span<const Footprint> footprints,
+                              std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept;
   static constexpr std::size_t kBatch = 32;
   struct Setup {
     int n = 1;             // probes
@@ -61,8 +56,9 @@ class Anisotropic final : public TextureFilter {
   // Step 3.
   glm::vec4 probe(const Footprint& f, const Setup& s, SampleCounters& c) const {
     glm::vec4 sum(0.0f);
+    const double spacing = 1.0 / s.n;  // probe k at (k + 1/2) / n - 1/2 of the major axis
     for (int k = 0; k < s.n; ++k) {
-      const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) / s.n - 0.5);
+      const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) * spacing - 0.5);
       sum += sample_mip_lookup(levels_, texture_.sampling, uv, s.lookup, c.fetches);
     }
     return sum / static_cast<float>(s.n);
@@ -73,6 +69,23 @@ class Anisotropic final : public TextureFilter {
   int max_aniso_;
   std::vector<TextureLevel> levels_;
 };
+
+// Two passes over batches of the run, as the mip modes do: every setup (its log2), then the
+// probes; compiled per instruction set (common/vector_clones.h).
+CGW_VECTOR_CLONES void anisotropic_run(const Anisotropic& filter, std::span<const Footprint> footprints,
+                                       std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept {
+  std::array<Anisotropic::Setup, Anisotropic::kBatch> setups;
+  for (std::size_t b = 0; b < footprints.size(); b += Anisotropic::kBatch) {
+    const std::size_t n = std::min(Anisotropic::kBatch, footprints.size() - b);
+    for (std::size_t k = 0; k < n; ++k) setups[k] = filter.setup(footprints[b + k], counters[b + k]);
+    for (std::size_t k = 0; k < n; ++k) out[b + k] = filter.probe(footprints[b + k], setups[k], counters[b + k]);
+  }
+}
+
+void Anisotropic::sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
+                             std::span<SampleCounters> counters) const {
+  anisotropic_run(*this, footprints, out, counters);
+}
 
 }  // namespace
 
