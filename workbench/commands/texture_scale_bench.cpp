@@ -169,6 +169,7 @@ int run_texture_scale_bench(const Args& args) {
     run.texture_height = e.textures.front().base().height;
   }
   run.supersample = supersample;
+  run.truth_label = e.truth_label();
   run.threads = threads;
   const char* lp = std::getenv("LP_NUM_THREADS");
   run.llvmpipe_threads = lp != nullptr ? lp : "?";

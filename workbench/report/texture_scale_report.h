@@ -43,6 +43,7 @@ struct ScaleRun {
   int width = 0, height = 0;
   int texture_width = 0, texture_height = 0;
   int supersample = 0;
+  std::string truth_label;  // TextureExperiment::truth_label(): the closed form on a checker
   double truth_ms = 0.0;
   int threads = 0;                // ours and OIIO's
   std::string llvmpipe_threads;   // LP_NUM_THREADS as llvmpipe saw it
