@@ -30,12 +30,6 @@ BandBins::BandBins(int height, int band_rows, int parts)
       bands_((height_ + band_rows_ - 1) / band_rows_),
       bins_(static_cast<std::size_t>(std::max(parts, 1)),
             std::vector<std::vector<BandPolygon>>(static_cast<std::size_t>(bands_))) {
-  // Room for twice a band's even share of a chunk: few bins grow, and pages left untouched are
-  // never faulted in.
-  const std::size_t share = 2 * kChunkEntries / bins_.size() / std::max<std::size_t>(bands_, 1);
-  for (auto& part : bins_) {
-    for (std::vector<BandPolygon>& bin : part) bin.reserve(share);
-  }
 }
 
 std::size_t BandBins::storage_bytes() const {
@@ -51,7 +45,13 @@ int BandBins::row_end(int band) const { return std::min(row_begin(band) + band_r
 std::size_t BandBins::fill_part(int p, const ScreenScene& scene, std::size_t first,
                                 std::size_t last, std::size_t budget) {
   std::vector<std::vector<BandPolygon>>& bins = bins_[static_cast<std::size_t>(p)];
-  for (std::vector<BandPolygon>& bin : bins) bin.clear();
+  // Room for twice a band's even share of a chunk, or for every polygon of the share when there
+  // are fewer (a bin holds each at most once): few bins grow, and a small scene reserves little.
+  const std::size_t share = 2 * kChunkEntries / bins_.size() / std::max<std::size_t>(bands_, 1);
+  for (std::vector<BandPolygon>& bin : bins) {
+    bin.clear();
+    bin.reserve(std::min(share, last - first));
+  }
   std::size_t copies = 0;
   std::size_t k = first;
   for (; k < last && copies < budget; ++k) {
