@@ -335,19 +335,7 @@ TEST(TextureTruth, SupersamplingConvergesToTheClosedFormFilteredChecker) {
   constexpr int kSize = 64, kCells = 16, kSquare = kSize / kCells, kPixels = 24;
   constexpr double kRatio = 3.7, kOffset = 1.3;  // texels per pixel, texel offset of pixel 0
   Scene scene = test::pixel_scene(kPixels, kPixels);
-  TextureDesc d;
-  d.name = "c";
-  d.procedural = ProceduralKind::checker;
-  d.width = d.height = kSize;
-  d.cells = kCells;
-  scene.textures.push_back(d);
-  test::add_window_polygon(scene, {{0, 0}, {kPixels, 0}, {kPixels, kPixels}, {0, kPixels}});
-  Polygon& p = scene.polygons.back();
-  const auto uv = [&](double x, double y) {
-    return glm::dvec2((kOffset + x * kRatio) / kSize, (kOffset + y * kRatio) / kSize);
-  };
-  p.uvs = {uv(0, 0), uv(kPixels, 0), uv(kPixels, kPixels), uv(0, kPixels)};
-  p.texture = 0;
+  test::add_checker_window(scene, kPixels, kSize, kCells, kRatio, kOffset);
   double worst16 = 0, worst64 = 0;
   for (int n : {16, 64}) {
     const TextureExperiment e = run_texture_experiment(scene, {}, n, 1);

@@ -30,21 +30,9 @@ TEST(TextureTruth, ClosedFormMatchesTheSeparableAreaOfAnAxisAlignedView) {
   constexpr double kSquare = static_cast<double>(kSize) / kCells;
   constexpr double kRatio = 1.7, kOffset = 0.3;  // texels per pixel, texel offset of pixel 0
   Scene scene = test::pixel_scene(kPixels, kPixels);
-  TextureDesc d;
-  d.name = "c";
-  d.procedural = ProceduralKind::checker;
-  d.width = d.height = kSize;
-  d.cells = kCells;
-  d.color_a = glm::vec3(0.9f);
-  d.color_b = glm::vec3(0.1f);
-  scene.textures.push_back(d);
-  test::add_window_polygon(scene, {{0, 0}, {kPixels, 0}, {kPixels, kPixels}, {0, kPixels}});
-  Polygon& p = scene.polygons.back();
-  const auto uv = [&](double x, double y) {
-    return glm::dvec2((kOffset + x * kRatio) / kSize, (kOffset + y * kRatio) / kSize);
-  };
-  p.uvs = {uv(0, 0), uv(kPixels, 0), uv(kPixels, kPixels), uv(0, kPixels)};
-  p.texture = 0;
+  test::add_checker_window(scene, kPixels, kSize, kCells, kRatio, kOffset);
+  scene.textures.back().color_a = glm::vec3(0.9f);
+  scene.textures.back().color_b = glm::vec3(0.1f);
   const TextureExperiment e = prepare_texture_experiment(scene, 1);
   EXPECT_EQ(e.closed_form_pixels, static_cast<std::size_t>(kPixels * kPixels));
   EXPECT_EQ(e.truth_label(), "closed-form checker");
