@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 
 #include "texture/footprint.h"
 #include "texture/mip_sampling.h"
@@ -81,6 +83,36 @@ TEST(TextureWrap, NearestAppliesTheWrapAtEveryMipLevel) {
         EXPECT_EQ(count.texels, 1u);
       }
     }
+  }
+}
+
+// The mip filters and aniso take sample_bilinear_repeat_pow2 when every level repeats and has
+// power-of-two sides; it must read the same texels with the same weights, to the bit, at any uv
+// (negative, far out, exactly on texel centres), and the check must refuse every other case.
+TEST(TextureWrap, RepeatPowerOfTwoFastPathIsBilinearToTheBitAndOnlyForThatCase) {
+  const Texture tex = coded_levels(16, 4, WrapMode::repeat, WrapMode::repeat);
+  ASSERT_TRUE(all_repeat_power_of_two(tex.levels, tex.sampling));
+  std::uint64_t state = 12345;
+  const auto next = [&] {  // xorshift: uniform in [-40, 40)
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return static_cast<double>(state % 8000000) / 100000.0 - 40.0;
+  };
+  for (int k = 0; k < 20000; ++k) {
+    const glm::dvec2 uv = k % 10 == 0 ? glm::dvec2(std::floor(next()) + 0.5 / 16, 0.125) : glm::dvec2(next(), next());
+    for (const TextureLevel& level : tex.levels) {
+      FetchCount general, fast;
+      const glm::vec4 a = sample_bilinear(level, tex.sampling, uv, general);
+      const glm::vec4 b = sample_bilinear_repeat_pow2(level, uv, fast);
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << uv.x << "," << uv.y << " level " << level.width;
+      ASSERT_EQ(general.texels, fast.texels);
+    }
+  }
+  EXPECT_FALSE(all_repeat_power_of_two(coded_levels(12, 4, WrapMode::repeat, WrapMode::repeat).levels,
+                                       tex.sampling));
+  for (WrapMode other : {WrapMode::mirrored_repeat, WrapMode::clamp_to_edge, WrapMode::clamp_to_border}) {
+    const Texture s = coded_levels(16, 4, other, WrapMode::repeat), t = coded_levels(16, 4, WrapMode::repeat, other);
+    EXPECT_FALSE(all_repeat_power_of_two(s.levels, s.sampling));
+    EXPECT_FALSE(all_repeat_power_of_two(t.levels, t.sampling));
   }
 }
 

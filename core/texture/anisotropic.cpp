@@ -22,7 +22,8 @@ constexpr std::int64_t kMaxAnisoLimit = 256;
 class Anisotropic final : public TextureFilter {
  public:
   Anisotropic(const Texture& t, const MipBuildOptions& build, const LodOptions& lod, int max_aniso)
-      : texture_(t), lod_(lod), max_aniso_(max_aniso), levels_(build_mip_levels(t, build)) {}
+      : texture_(t), lod_(lod), max_aniso_(max_aniso), levels_(build_mip_levels(t, build)),
+        repeat_pow2_(all_repeat_power_of_two(levels_, t.sampling)) {}
 
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
     return probe(f, setup(f, c), c);
@@ -53,13 +54,14 @@ class Anisotropic final : public TextureFilter {
     return {n, px >= py ? f.duv_dx : f.duv_dy,
             mip_lookup(static_cast<int>(levels_.size()), lambda, MipMode::trilinear)};
   }
-  // Step 3.
+  // Step 3 (kRepeatPow2: repeat_pow2_, the bilinear fast path).
+  template <bool kRepeatPow2 = false>
   glm::vec4 probe(const Footprint& f, const Setup& s, SampleCounters& c) const {
     glm::vec4 sum(0.0f);
     const double spacing = 1.0 / s.n;  // probe k at (k + 1/2) / n - 1/2 of the major axis
     for (int k = 0; k < s.n; ++k) {
       const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) * spacing - 0.5);
-      sum += sample_mip_lookup(levels_, texture_.sampling, uv, s.lookup, c.fetches);
+      sum += sample_mip_lookup<kRepeatPow2>(levels_, texture_.sampling, uv, s.lookup, c.fetches);
     }
     return sum / static_cast<float>(s.n);
   }
@@ -68,6 +70,7 @@ class Anisotropic final : public TextureFilter {
   LodOptions lod_;
   int max_aniso_;
   std::vector<TextureLevel> levels_;
+  bool repeat_pow2_;
 };
 
 // Two passes over batches of the run, as the mip modes do: every setup (its log2), then the
@@ -78,7 +81,13 @@ CGW_VECTOR_CLONES void anisotropic_run(const Anisotropic& filter, std::span<cons
   for (std::size_t b = 0; b < footprints.size(); b += Anisotropic::kBatch) {
     const std::size_t n = std::min(Anisotropic::kBatch, footprints.size() - b);
     for (std::size_t k = 0; k < n; ++k) setups[k] = filter.setup(footprints[b + k], counters[b + k]);
-    for (std::size_t k = 0; k < n; ++k) out[b + k] = filter.probe(footprints[b + k], setups[k], counters[b + k]);
+    if (filter.repeat_pow2_) {
+      for (std::size_t k = 0; k < n; ++k) {
+        out[b + k] = filter.probe<true>(footprints[b + k], setups[k], counters[b + k]);
+      }
+    } else {
+      for (std::size_t k = 0; k < n; ++k) out[b + k] = filter.probe(footprints[b + k], setups[k], counters[b + k]);
+    }
   }
 }
 

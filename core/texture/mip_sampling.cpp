@@ -7,9 +7,11 @@
 
 namespace cgw {
 
-CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                                      const MipSamplingSetup& setup, std::span<const Footprint> footprints,
-                                      std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept {
+namespace {
+// Always inlined, so that each clone of sample_mip_run gets its own copy.
+template <bool kRepeatPow2>
+[[gnu::always_inline]] inline void mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling, const MipSamplingSetup& setup,
+             std::span<const Footprint> footprints, std::span<glm::vec4> out, std::span<SampleCounters> counters) {
   constexpr std::size_t kBatch = 32;
   std::array<MipLookup, kBatch> lookups;
   const int level_count = static_cast<int>(levels.size());
@@ -20,8 +22,27 @@ CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, c
                                       counters[b + k]);
     }
     for (std::size_t k = 0; k < n; ++k) {
-      out[b + k] = sample_mip_lookup(levels, sampling, footprints[b + k].uv, lookups[k], counters[b + k].fetches);
+      out[b + k] = sample_mip_lookup<kRepeatPow2>(levels, sampling, footprints[b + k].uv, lookups[k],
+                                                  counters[b + k].fetches);
     }
+  }
+}
+}  // namespace
+
+bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const TextureSampling& sampling) {
+  for (const TextureLevel& l : levels) {
+    if (!repeats_power_of_two(l, sampling)) return false;
+  }
+  return !levels.empty();
+}
+
+CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                                      const MipSamplingSetup& setup, std::span<const Footprint> footprints,
+                                      std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept {
+  if (setup.repeat_pow2) {
+    mip_run<true>(levels, sampling, setup, footprints, out, counters);
+  } else {
+    mip_run<false>(levels, sampling, setup, footprints, out, counters);
   }
 }
 

@@ -40,11 +40,15 @@ inline MipLookup mip_lookup(int level_count, double lambda, MipMode mode, MagSwi
   return {nearest_texel, linear_mip ? linear_levels(lambda, last) : nearest_level(lambda, last)};
 }
 
+// kRepeatPow2: the caller checked repeats_power_of_two() for every level (texel_sampling.h).
+template <bool kRepeatPow2 = false>
 inline glm::vec4 sample_mip_lookup(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                                    glm::dvec2 uv, const MipLookup& lookup, FetchCount& fetches) {
   const auto texel = [&](int level) {
     const TextureLevel& l = levels[static_cast<std::size_t>(level)];
-    return lookup.nearest_texel ? sample_nearest(l, sampling, uv, fetches) : sample_bilinear(l, sampling, uv, fetches);
+    if (lookup.nearest_texel) return sample_nearest(l, sampling, uv, fetches);
+    if constexpr (kRepeatPow2) return sample_bilinear_repeat_pow2(l, uv, fetches);
+    return sample_bilinear(l, sampling, uv, fetches);
   };
   const LevelChoice& choice = lookup.levels;
   const glm::vec4 t0 = texel(choice.level0);
@@ -74,6 +78,7 @@ struct MipSamplingSetup {
   LodOptions lod;
   bool piecewise_linear_log2 = false;  // llvmpipe's approximation (footprint.h), else exact
   int base_width = 1, base_height = 1;
+  bool repeat_pow2 = false;  // every level repeats_power_of_two(): the bilinear fast path
   double lambda(const Footprint& f) const {
     return clamp_lod(piecewise_linear_log2 ? piecewise_linear_lod(f, base_width, base_height)
                                            : unclamped_lod(f, base_width, base_height),
@@ -83,6 +88,8 @@ struct MipSamplingSetup {
 // sample_mip() for each footprint of a run (TextureFilter::sample_run), compiled per instruction
 // set (common/vector_clones.h): in batches, every lambda and level choice first, then the texel
 // reads, which no longer wait on their own log2 one by one. Counters must start at zero.
+// all_repeat_power_of_two(): whether MipSamplingSetup::repeat_pow2 may be set for these levels.
+bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const TextureSampling& sampling);
 void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                     const MipSamplingSetup& setup, std::span<const Footprint> footprints, std::span<glm::vec4> out,
                     std::span<SampleCounters> counters) noexcept;

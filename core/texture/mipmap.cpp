@@ -12,7 +12,9 @@ class Mipmap final : public TextureFilter {
   Mipmap(const Texture& t, MipMode mode, const MipBuildOptions& build, const LodOptions& lod, bool approximate,
          MagSwitch mag_switch)
       : texture_(t), setup_{mode, mag_switch, lod, approximate, t.base().width, t.base().height},
-        levels_(build_mip_levels(t, build)) {}
+        levels_(build_mip_levels(t, build)) {
+    setup_.repeat_pow2 = all_repeat_power_of_two(levels_, t.sampling);
+  }
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
     return sample_mip(levels_, texture_.sampling, f.uv, setup_.lambda(f), setup_.mode, c, setup_.mag_switch);
   }

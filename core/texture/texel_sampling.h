@@ -68,4 +68,28 @@ inline glm::vec4 sample_bilinear(const TextureLevel& level, const TextureSamplin
   return (1.0f - a) * (1.0f - b) * t00 + a * (1.0f - b) * t10 + (1.0f - a) * b * t01 + a * b * t11;
 }
 
+// sample_bilinear for the common case, both wrap modes repeat and the level's sides powers of
+// two: the same texels, weights and sums (so the same bits), without the wrap-mode switch and
+// the border checks.
+inline bool repeats_power_of_two(const TextureLevel& level, const TextureSampling& sampling) {
+  const auto pow2 = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
+  return sampling.wrap_s == WrapMode::repeat && sampling.wrap_t == WrapMode::repeat && pow2(level.width) &&
+         pow2(level.height);
+}
+inline glm::vec4 sample_bilinear_repeat_pow2(const TextureLevel& level, glm::dvec2 uv, FetchCount& count) {
+  const double x = uv.x * level.width - 0.5;
+  const double y = uv.y * level.height - 0.5;
+  const double fx = std::floor(x), fy = std::floor(y);
+  const float a = static_cast<float>(x - fx);
+  const float b = static_cast<float>(y - fy);
+  const int mask_i = level.width - 1, mask_j = level.height - 1;
+  const int i0 = texel_detail::clamp_to_int(fx) & mask_i, i1 = (i0 + 1) & mask_i;
+  const int j0 = texel_detail::clamp_to_int(fy) & mask_j, j1 = (j0 + 1) & mask_j;
+  count.texels += 4;
+  const glm::vec4* row0 = level.texels.data() + std::size_t(j0) * std::size_t(level.width);
+  const glm::vec4* row1 = level.texels.data() + std::size_t(j1) * std::size_t(level.width);
+  return (1.0f - a) * (1.0f - b) * row0[i0] + a * (1.0f - b) * row0[i1] + (1.0f - a) * b * row1[i0] +
+         a * b * row1[i1];
+}
+
 }  // namespace cgw

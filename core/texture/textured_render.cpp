@@ -34,18 +34,6 @@ TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& vi
   return f;
 }
 
-glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel) {
-  switch (mode) {
-    case TextureCombine::replace:
-      return glm::vec3(texel);
-    case TextureCombine::modulate:
-      return surface * glm::vec3(texel);
-    case TextureCombine::decal:
-      return glm::mix(surface, glm::vec3(texel), texel.a);
-  }
-  return glm::vec3(texel);
-}
-
 std::string_view to_string(Derivatives d) {
   switch (d) {
     case Derivatives::analytic: return "analytic";

@@ -63,7 +63,18 @@ std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, 
 // A frame of the visibility frame's size: background colour, nothing textured, no counts.
 TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& visible);
 
-glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel);
+// Inline: every textured pixel calls it.
+inline glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel) {
+  switch (mode) {
+    case TextureCombine::replace:
+      return glm::vec3(texel);
+    case TextureCombine::modulate:
+      return surface * glm::vec3(texel);
+    case TextureCombine::decal:
+      return glm::mix(surface, glm::vec3(texel), texel.a);
+  }
+  return glm::vec3(texel);
+}
 
 // The footprint at pixel (i, j) by the chosen derivatives; nullopt where the ray misses. Inline:
 // the per-pixel step of every textured frame.
