@@ -83,7 +83,7 @@ void run_variant(benchmark::State& state, const VisibilityAlgorithmInfo* info,
 }
 
 // The z-buffer against llvmpipe at the bench's 1024x768 on its two series (`workbench bench`
-// prints the same ratio): filter with --benchmark_filter=scale/.
+// prints the same ratio): filter with --benchmark_filter=^scale/ (texture/scale/ is the texture loop).
 void register_scale() {
   const VisibilityRegistry& registry = VisibilityRegistry::instance();
   const std::vector<std::pair<std::string, std::map<std::string, std::string>>> variants = {
