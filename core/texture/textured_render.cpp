@@ -122,16 +122,28 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
                           filter_of[id]->sample_run(footprints, std::span(t.texels.data(), n),
                                                     std::span(t.counters.data(), n));
                           const Polygon& p = scene.polygons[id - 1];
+                          // Locals, not f's and t's members: a store through the uint8_t
+                          // `textured` may alias anything, so members would be reloaded per pixel.
+                          const TextureCombine mode = p.texture_combine;
+                          const glm::vec3 surface = p.color;
+                          glm::vec3* color = f.color.data() + first;
+                          std::uint8_t* textured = f.textured.data() + first;
+                          std::uint32_t* fetches = f.fetches.data() + first;
+                          float* lod = f.lod.data() + first;
+                          const glm::vec4* texels = t.texels.data();
+                          const SampleCounters* counters = t.counters.data();
+                          std::uint64_t fetch_sum = 0, probe_sum = 0;
                           for (std::size_t m = 0; m < n; ++m) {
-                            const std::size_t k = first + m;
-                            const SampleCounters& c = t.counters[m];
-                            f.color[k] = combine(p.texture_combine, p.color, t.texels[m]);
-                            f.textured[k] = 1;
-                            f.fetches[k] = static_cast<std::uint32_t>(c.fetches.texels);
-                            f.lod[k] = c.lod;
-                            t.fetches += c.fetches.texels;
-                            t.probes += c.probes;
+                            const SampleCounters& c = counters[m];
+                            color[m] = combine(mode, surface, texels[m]);
+                            textured[m] = 1;
+                            fetches[m] = static_cast<std::uint32_t>(c.fetches.texels);
+                            lod[m] = c.lod;
+                            fetch_sum += c.fetches.texels;
+                            probe_sum += c.probes;
                           }
+                          t.fetches += fetch_sum;
+                          t.probes += probe_sum;
                           t.samples += n;
                         });
   const auto t_end = std::chrono::steady_clock::now();
