@@ -181,22 +181,19 @@ TEST(GlTexture, TimedDrawOnEveryFourthRowDrawsThoseRowsAsTheWholeFrameDoes) {
 
 // GL's anisotropic filter is its own footprint assembly: not owed to match ours pixel for pixel,
 // but measured against the same truth, and it must beat GL's own trilinear there as ours does.
-// Disabled by default: llvmpipe's anisotropic path took about 4 minutes for this 320x240 frame
-// on the development VM. Run with --gtest_also_run_disabled_tests --gtest_filter='GlTexture.DISABLED_*'.
+// Drawn into an sRGB8 framebuffer object (gl_texture_timing.h), as the scale bench does: into
+// OSMesa's own buffer llvmpipe's anisotropic path took about 4 minutes for this 320x240 frame,
+// into the FBO a few seconds.
 double gl_rmse_against_truth(const TextureExperiment& e, const Scene& scene, const std::string& filter) {
   const TextureFilterInfo& info = TextureFilterRegistry::instance().get(filter);
   const OptionValues options = resolve_options(info.name, info.options, {});
-  const gl::GlTexturedImage theirs = gl::draw_textured_gl(scene, e.screen, e.textures, filter, options);
-  std::vector<glm::vec3> linear(theirs.rgb.size());
-  std::vector<std::uint8_t> mask(theirs.rgb.size());
-  for (std::size_t k = 0; k < linear.size(); ++k) {
-    linear[k] = glm::vec3(theirs.rgb[k]) / 255.0f;
-    mask[k] = e.truth.textured[k] && theirs.covered[k];
-  }
-  return image_error(linear, e.truth.color, mask, e.truth.width, e.truth.height).rmse;
+  const gl::GlTexturedTiming theirs = gl::time_textured_gl(scene, e.screen, e.textures, filter, options, {1, 1});
+  std::vector<std::uint8_t> mask(theirs.linear.size());
+  for (std::size_t k = 0; k < mask.size(); ++k) mask[k] = e.truth.textured[k] && theirs.covered[k];
+  return image_error(theirs.linear, e.truth.color, mask, e.truth.width, e.truth.height).rmse;
 }
 
-TEST(GlTexture, DISABLED_OpenGLsAnisotropicFilterBeatsItsTrilinearAgainstOurTruth) {
+TEST(GlTexture, OpenGLsAnisotropicFilterBeatsItsTrilinearAgainstOurTruth) {
   const Scene scene = shipped("texture_checker_horizon.json");
   const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("trilinear,aniso"), 8, 1);
   const double gl_trilinear = gl_rmse_against_truth(e, scene, "trilinear");
@@ -205,6 +202,7 @@ TEST(GlTexture, DISABLED_OpenGLsAnisotropicFilterBeatsItsTrilinearAgainstOurTrut
               e.results[0].error.rmse, e.results[1].error.rmse, gl_trilinear, gl_aniso);
   EXPECT_LT(gl_aniso, gl_trilinear);
   EXPECT_NEAR(gl_trilinear, e.results[0].error.rmse, 0.01);  // the same filter, up to LOD details
+  EXPECT_LE(e.results[1].error.rmse, gl_aniso);               // ours is no worse (issue 5's target)
 }
 
 }  // namespace
