@@ -10,8 +10,9 @@ namespace cgw {
 namespace {
 // Always inlined, so that each clone of sample_mip_run gets its own copy.
 template <bool kRepeatPow2>
-[[gnu::always_inline]] inline void mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling, const MipSamplingSetup& setup,
-             std::span<const Footprint> footprints, std::span<glm::vec4> out, std::span<SampleCounters> counters) {
+[[gnu::always_inline]] inline void mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                                           const MipSamplingSetup& setup, std::span<const Footprint> footprints,
+                                           std::span<glm::vec4> out, std::span<SampleCounters> counters) {
   constexpr std::size_t kBatch = 32;
   std::array<MipLookup, kBatch> lookups;
   const int level_count = static_cast<int>(levels.size());
