@@ -86,10 +86,10 @@ TEST(TextureWrap, NearestAppliesTheWrapAtEveryMipLevel) {
   }
 }
 
-// The mip filters and aniso take sample_bilinear_repeat_pow2 when every level repeats and has
-// power-of-two sides; it must read the same texels with the same weights, to the bit, at any uv
+// The filters take sample_nearest_repeat_pow2 and sample_bilinear_repeat_pow2 when every level
+// repeats and has power-of-two sides; they must read the same texels with the same weights, to the bit, at any uv
 // (negative, far out, exactly on texel centres), and the check must refuse every other case.
-TEST(TextureWrap, RepeatPowerOfTwoFastPathIsBilinearToTheBitAndOnlyForThatCase) {
+TEST(TextureWrap, RepeatPowerOfTwoFastPathsAreNearestAndBilinearToTheBitAndOnlyForThatCase) {
   const Texture tex = coded_levels(16, 4, WrapMode::repeat, WrapMode::repeat);
   ASSERT_TRUE(all_repeat_power_of_two(tex.levels, tex.sampling));
   std::uint64_t state = 12345;
@@ -104,6 +104,9 @@ TEST(TextureWrap, RepeatPowerOfTwoFastPathIsBilinearToTheBitAndOnlyForThatCase) 
       const glm::vec4 a = sample_bilinear(level, tex.sampling, uv, general);
       const glm::vec4 b = sample_bilinear_repeat_pow2(level, uv, fast);
       ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << uv.x << "," << uv.y << " level " << level.width;
+      const glm::vec4 c = sample_nearest(level, tex.sampling, uv, general);
+      const glm::vec4 d = sample_nearest_repeat_pow2(level, uv, fast);
+      ASSERT_EQ(std::memcmp(&c, &d, sizeof c), 0) << uv.x << "," << uv.y << " level " << level.width;
       ASSERT_EQ(general.texels, fast.texels);
     }
   }

@@ -46,9 +46,11 @@ inline glm::vec4 sample_mip_lookup(const std::vector<TextureLevel>& levels, cons
                                    glm::dvec2 uv, const MipLookup& lookup, FetchCount& fetches) {
   const auto texel = [&](int level) {
     const TextureLevel& l = levels[static_cast<std::size_t>(level)];
-    if (lookup.nearest_texel) return sample_nearest(l, sampling, uv, fetches);
-    if constexpr (kRepeatPow2) return sample_bilinear_repeat_pow2(l, uv, fetches);
-    return sample_bilinear(l, sampling, uv, fetches);
+    if constexpr (kRepeatPow2) {
+      return lookup.nearest_texel ? sample_nearest_repeat_pow2(l, uv, fetches)
+                                  : sample_bilinear_repeat_pow2(l, uv, fetches);
+    }
+    return lookup.nearest_texel ? sample_nearest(l, sampling, uv, fetches) : sample_bilinear(l, sampling, uv, fetches);
   };
   const LevelChoice& choice = lookup.levels;
   const glm::vec4 t0 = texel(choice.level0);

@@ -68,13 +68,19 @@ inline glm::vec4 sample_bilinear(const TextureLevel& level, const TextureSamplin
   return (1.0f - a) * (1.0f - b) * t00 + a * (1.0f - b) * t10 + (1.0f - a) * b * t01 + a * b * t11;
 }
 
-// sample_bilinear for the common case, both wrap modes repeat and the level's sides powers of
-// two: the same texels, weights and sums (so the same bits), without the wrap-mode switch and
-// the border checks.
+// sample_nearest and sample_bilinear for the common case, both wrap modes repeat and the level's
+// sides powers of two: the same texels, weights and sums (so the same bits), without the
+// wrap-mode switch and the border checks.
 inline bool repeats_power_of_two(const TextureLevel& level, const TextureSampling& sampling) {
   const auto pow2 = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
   return sampling.wrap_s == WrapMode::repeat && sampling.wrap_t == WrapMode::repeat && pow2(level.width) &&
          pow2(level.height);
+}
+inline glm::vec4 sample_nearest_repeat_pow2(const TextureLevel& level, glm::dvec2 uv, FetchCount& count) {
+  ++count.texels;
+  const int i = texel_detail::clamp_to_int(std::floor(uv.x * level.width)) & (level.width - 1);
+  const int j = texel_detail::clamp_to_int(std::floor(uv.y * level.height)) & (level.height - 1);
+  return level.texels[std::size_t(j) * std::size_t(level.width) + std::size_t(i)];
 }
 inline glm::vec4 sample_bilinear_repeat_pow2(const TextureLevel& level, glm::dvec2 uv, FetchCount& count) {
   const double x = uv.x * level.width - 0.5;

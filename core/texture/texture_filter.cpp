@@ -18,16 +18,16 @@ void TextureFilter::sample_run(std::span<const Footprint> footprints, std::span<
 CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
                                         std::span<const Footprint> footprints, std::span<glm::vec4> out,
                                         std::span<SampleCounters> counters) noexcept {
-  if (lookup == LevelLookup::nearest) {
-    for (std::size_t k = 0; k < footprints.size(); ++k) {
-      ++counters[k].probes;
-      out[k] = sample_nearest(level, sampling, footprints[k].uv, counters[k].fetches);
-    }
-    return;
-  }
+  const bool fast = repeats_power_of_two(level, sampling);
   for (std::size_t k = 0; k < footprints.size(); ++k) {
     ++counters[k].probes;
-    out[k] = sample_bilinear(level, sampling, footprints[k].uv, counters[k].fetches);
+    const glm::dvec2 uv = footprints[k].uv;
+    FetchCount& fetches = counters[k].fetches;
+    if (lookup == LevelLookup::nearest) {
+      out[k] = fast ? sample_nearest_repeat_pow2(level, uv, fetches) : sample_nearest(level, sampling, uv, fetches);
+    } else {
+      out[k] = fast ? sample_bilinear_repeat_pow2(level, uv, fetches) : sample_bilinear(level, sampling, uv, fetches);
+    }
   }
 }
 
