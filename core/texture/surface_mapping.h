@@ -51,21 +51,7 @@ class SurfaceMapping {
   static constexpr double kParallelEpsilon = 1e-15;
 
  private:
-  ProjectiveUv fit_projective_uv() const;
-
-  glm::dvec2 uv_of(const glm::dvec3& p) const {
-    const glm::dvec3 q = p - p0_;
-    return k_[0] * glm::dot(q, e1_) + k_[1] * glm::dot(q, e2_) + k_[2];
-  }
-  glm::dvec2 duv_of(const glm::dvec3& dp) const { return k_[0] * glm::dot(dp, e1_) + k_[1] * glm::dot(dp, e2_); }
-
-  glm::dvec3 normal_{0.0};
-  double offset_ = 0.0;
-  glm::dvec3 o0_{0.0}, ox_{0.0}, oy_{0.0};  // ray origin at window (0,0) and its x, y steps
-  glm::dvec3 d0_{0.0}, dx_{0.0}, dy_{0.0};  // ray direction likewise
-  glm::dvec3 p0_{0.0}, e1_{0.0}, e2_{0.0};  // plane basis
-  glm::dmat3x2 k_{0.0};                     // uv = k * (a, b, 1), (a, b) plane coordinates
-  ProjectiveUv projective_;                 // what at() and uv_at() evaluate
+  ProjectiveUv projective_;  // what at(), uv_at() and row_footprints() evaluate
 };
 
 namespace surface_detail {
