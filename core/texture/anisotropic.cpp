@@ -13,6 +13,7 @@
 #include "common/vector_clones.h"
 #include "texture/mip_sampling.h"
 #include "texture/registry.h"
+#include "texture/texel_lanes.h"
 
 namespace cgw {
 namespace {
@@ -65,6 +66,8 @@ class Anisotropic final : public TextureFilter {
     }
     return sum / static_cast<float>(s.n);
   }
+  // probe<true> four probes at a time (texel_lanes.h): the same numbers, summed in the same order.
+  glm::vec4 probe_lanes(const Footprint& f, const Setup& s, SampleCounters& c) const;
 
   const Texture& texture_;
   LodOptions lod_;
@@ -72,6 +75,42 @@ class Anisotropic final : public TextureFilter {
   std::vector<TextureLevel> levels_;
   bool repeat_pow2_;
 };
+
+[[gnu::always_inline]] inline glm::vec4 Anisotropic::probe_lanes(const Footprint& f, const Setup& s,
+                                                                 SampleCounters& c) const {
+  using texel_lanes::F64;
+  using texel_lanes::I32;
+  const LevelChoice& choice = s.lookup.levels;
+  const bool blend = choice.level1 != choice.level0 && choice.weight1 != 0.0f;
+  const TextureLevel& l0 = levels_[std::size_t(choice.level0)];
+  const TextureLevel& l1 = levels_[std::size_t(choice.level1)];
+  const I32 w0 = I32{} + l0.width, h0 = I32{} + l0.height, w1 = I32{} + l1.width, h1 = I32{} + l1.height;
+  const F64 shift = F64{} + 0.5;  // bilinear: aniso's probes are trilinear
+  const double spacing = 1.0 / s.n;
+  glm::vec4 sum(0.0f);
+  int k = 0;
+  for (; k + 4 <= s.n; k += 4) {
+    const F64 t = (F64{double(k), double(k + 1), double(k + 2), double(k + 3)} + 0.5) * spacing - 0.5;
+    const F64 u = f.uv.x + s.major.x * t, v = f.uv.y + s.major.y * t;
+    texel_lanes::Taps t0, t1;
+    if (!texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) ||
+        (blend && !texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1))) {
+      break;  // the rest one by one
+    }
+    for (int m = 0; m < 4; ++m) {
+      const glm::vec4 r = texel_lanes::vec4_of(texel_lanes::bilinear(l0.texels.data(), t0, m));
+      sum += blend ? (1.0f - choice.weight1) * r +
+                         choice.weight1 * texel_lanes::vec4_of(texel_lanes::bilinear(l1.texels.data(), t1, m))
+                   : r;
+    }
+    c.fetches.texels += blend ? 32 : 16;
+  }
+  for (; k < s.n; ++k) {
+    const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) * spacing - 0.5);
+    sum += sample_mip_lookup<true>(levels_, texture_.sampling, uv, s.lookup, c.fetches);
+  }
+  return sum / static_cast<float>(s.n);
+}
 
 // Two passes over batches of the run, as the mip modes do: every setup (its log2), then the
 // probes; compiled per instruction set (common/vector_clones.h).
@@ -83,7 +122,7 @@ CGW_VECTOR_CLONES void anisotropic_run(const Anisotropic& filter, std::span<cons
     for (std::size_t k = 0; k < n; ++k) setups[k] = filter.setup(footprints[b + k], counters[b + k]);
     if (filter.repeat_pow2_) {
       for (std::size_t k = 0; k < n; ++k) {
-        out[b + k] = filter.probe<true>(footprints[b + k], setups[k], counters[b + k]);
+        out[b + k] = filter.probe_lanes(footprints[b + k], setups[k], counters[b + k]);
       }
     } else {
       for (std::size_t k = 0; k < n; ++k) out[b + k] = filter.probe(footprints[b + k], setups[k], counters[b + k]);

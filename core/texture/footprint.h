@@ -13,6 +13,8 @@
 
 #include <glm/glm.hpp>
 
+#include "texture/lod_log2.h"
+
 namespace cgw {
 
 struct Footprint {
@@ -39,11 +41,12 @@ struct LodOptions {
 
 // log2(rho); -infinity for a zero footprint (magnification without limit).
 // This and the level choices below are inline: every filter calls them once or more per sample.
-// Taken as log2(rho^2) / 2: the same number without two square roots.
+// Taken as log2(rho^2) / 2: the same number without two square roots; log2 is lod_log2.h's,
+// which the four-sample loops of the mip modes evaluate to the same bits.
 inline double unclamped_lod(const Footprint& f, int width, int height) {
   const TexelAxes a = texel_axes(f, width, height);
   const double rho2 = std::max(glm::dot(a.x, a.x), glm::dot(a.y, a.y));
-  return rho2 > 0.0 ? 0.5 * std::log2(rho2) : -std::numeric_limits<double>::infinity();
+  return rho2 > 0.0 ? 0.5 * lod_log2(rho2) : -std::numeric_limits<double>::infinity();
 }
 // The approximation Mesa's llvmpipe makes (the spec allows approximating lambda):
 // lambda = log2(rho^2) / 2 with log2(m 2^e) taken as e + (m - 1), m in [1, 2): piecewise linear,

@@ -4,6 +4,7 @@
 #include <array>
 
 #include "common/vector_clones.h"
+#include "texture/texel_lanes.h"
 
 namespace cgw {
 
@@ -28,6 +29,70 @@ template <bool kRepeatPow2>
     }
   }
 }
+// The repeat / power-of-two case with the exact log2, four samples at a time, in batches: every
+// LOD of the batch first (independent chains that overlap), then per sample the level choice,
+// then per four samples the taps of both levels, then the texel reads and sums per sample. The
+// same numbers as mip_run<true> (texel_lanes.h).
+[[gnu::always_inline]] inline void mip_run_lanes(const std::vector<TextureLevel>& levels,
+                                                 const TextureSampling& sampling, const MipSamplingSetup& setup,
+                                                 std::span<const Footprint> footprints, std::span<glm::vec4> out,
+                                                 std::span<SampleCounters> counters) {
+  using texel_lanes::F64;
+  using texel_lanes::I32;
+  constexpr std::size_t kBatch = 32;  // a multiple of 4
+  std::array<double, kBatch> lambda;
+  std::array<MipLookup, kBatch> look;
+  const int level_count = static_cast<int>(levels.size());
+  const std::size_t whole = footprints.size() / 4 * 4;
+  for (std::size_t b = 0; b < whole; b += kBatch) {
+    const std::size_t n = std::min(kBatch, whole - b);
+    const Footprint* f = footprints.data() + b;
+    for (std::size_t k = 0; k < n; k += 4) {
+      texel_lanes::clamped_lods(f + k, setup.base_width, setup.base_height, setup.lod, lambda.data() + k);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      look[k] = counted_mip_lookup(level_count, lambda[k], setup.mode, setup.mag_switch, counters[b + k]);
+    }
+    for (std::size_t k = 0; k < n; k += 4) {
+      const MipLookup* l = look.data() + k;
+      const auto level = [&](int m, int slot) -> const TextureLevel& {
+        const LevelChoice& c = l[m].levels;
+        return levels[std::size_t(slot == 0 ? c.level0 : c.level1)];
+      };
+      const F64 u = {f[k].uv.x, f[k + 1].uv.x, f[k + 2].uv.x, f[k + 3].uv.x};
+      const F64 v = {f[k].uv.y, f[k + 1].uv.y, f[k + 2].uv.y, f[k + 3].uv.y};
+      const F64 shift = {l[0].nearest_texel ? 0.0 : 0.5, l[1].nearest_texel ? 0.0 : 0.5,
+                         l[2].nearest_texel ? 0.0 : 0.5, l[3].nearest_texel ? 0.0 : 0.5};
+      const I32 w0 = {level(0, 0).width, level(1, 0).width, level(2, 0).width, level(3, 0).width};
+      const I32 h0 = {level(0, 0).height, level(1, 0).height, level(2, 0).height, level(3, 0).height};
+      const I32 w1 = {level(0, 1).width, level(1, 1).width, level(2, 1).width, level(3, 1).width};
+      const I32 h1 = {level(0, 1).height, level(1, 1).height, level(2, 1).height, level(3, 1).height};
+      texel_lanes::Taps t0, t1;
+      const bool in_range = texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) &&
+                            texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1);
+      for (int m = 0; m < 4; ++m) {
+        const std::size_t i = b + k + std::size_t(m);
+        FetchCount& fetches = counters[i].fetches;
+        if (!in_range) {
+          out[i] = sample_mip_lookup<true>(levels, sampling, footprints[i].uv, l[m], fetches);
+          continue;
+        }
+        const auto read = [&](int slot, const texel_lanes::Taps& t) {
+          const glm::vec4* texels = level(m, slot).texels.data();
+          fetches.texels += l[m].nearest_texel ? 1 : 4;
+          return l[m].nearest_texel ? texels[t.o00[m]] : texel_lanes::vec4_of(texel_lanes::bilinear(texels, t, m));
+        };
+        const LevelChoice& c = l[m].levels;
+        const glm::vec4 r = read(0, t0);
+        out[i] = c.level1 != c.level0 && c.weight1 != 0.0f ? (1.0f - c.weight1) * r + c.weight1 * read(1, t1) : r;
+      }
+    }
+  }
+  if (whole < footprints.size()) {
+    mip_run<true>(levels, sampling, setup, footprints.subspan(whole), out.subspan(whole), counters.subspan(whole));
+  }
+}
+
 }  // namespace
 
 bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const TextureSampling& sampling) {
@@ -40,7 +105,9 @@ bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const Text
 CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                                       const MipSamplingSetup& setup, std::span<const Footprint> footprints,
                                       std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept {
-  if (setup.repeat_pow2) {
+  if (setup.repeat_pow2 && !setup.piecewise_linear_log2) {
+    mip_run_lanes(levels, sampling, setup, footprints, out, counters);
+  } else if (setup.repeat_pow2) {
     mip_run<true>(levels, sampling, setup, footprints, out, counters);
   } else {
     mip_run<false>(levels, sampling, setup, footprints, out, counters);

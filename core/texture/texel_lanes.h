@@ -1,0 +1,114 @@
+// Four samples' set-up at once, in GCC vector types, for the loops compiled per instruction set
+// (common/vector_clones.h): the levels of detail of four footprints, and the texel offsets and
+// weights of four nearest or bilinear lookups into levels that repeat with power-of-two sides.
+// Every number is the one the scalar code computes (unclamped_lod and clamp_lod in footprint.h,
+// sample_{nearest,bilinear}_repeat_pow2 in texel_sampling.h), lane by lane, to the bit: the
+// same operations in the same order, no fused multiply-add. The texel reads and sums stay per
+// sample, one texel's four channels at a time.
+//
+// Everything is always inlined and passes vectors by reference (32-byte vectors by value have no
+// fixed ABI without AVX).
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+#include <limits>
+
+#include <glm/glm.hpp>
+
+#include "texture/footprint.h"
+#include "texture/lod_log2.h"
+
+namespace cgw::texel_lanes {
+
+using F64 = double __attribute__((vector_size(32)));
+using I64 = std::int64_t __attribute__((vector_size(32)));
+using I32 = std::int32_t __attribute__((vector_size(16)));
+using F32 = float __attribute__((vector_size(16)));
+
+// lod_log2_detail::log2_normal for four positive, normal, finite lanes (garbage in any other).
+[[gnu::always_inline]] inline void log2_normal(const F64& x, F64& log2_x) {
+  using namespace lod_log2_detail;
+  const I64 bits = __builtin_bit_cast(I64, x);
+  const F64 mantissa = __builtin_bit_cast(F64, (bits & std::int64_t(kMantissaBits)) | std::int64_t(kExponentOfOne));
+  const I64 big = mantissa > kSqrt2;  // -1 where m is halved and e raised by one, else 0
+  const F64 m = big ? mantissa * 0.5 : mantissa;
+  const I32 e = __builtin_convertvector((bits >> 52) - 1023 - big, I32);
+  F64 log2_m;
+  log2_of_reduced(m, log2_m);
+  log2_x = __builtin_convertvector(e, F64) + log2_m;
+}
+
+// clamp_lod(unclamped_lod(f[k], width, height), lod) for k < 4 into lambda[k].
+[[gnu::always_inline]] inline void clamped_lods(const Footprint* f, int width, int height, const LodOptions& lod,
+                                                double* lambda) {
+  const double w = width, h = height;  // texel_axes: duv * (width, height)
+  const F64 xu = F64{f[0].duv_dx.x, f[1].duv_dx.x, f[2].duv_dx.x, f[3].duv_dx.x} * w;
+  const F64 xv = F64{f[0].duv_dx.y, f[1].duv_dx.y, f[2].duv_dx.y, f[3].duv_dx.y} * h;
+  const F64 yu = F64{f[0].duv_dy.x, f[1].duv_dy.x, f[2].duv_dy.x, f[3].duv_dy.x} * w;
+  const F64 yv = F64{f[0].duv_dy.y, f[1].duv_dy.y, f[2].duv_dy.y, f[3].duv_dy.y} * h;
+  const F64 dx = xu * xu + xv * xv, dy = yu * yu + yv * yv;  // glm::dot's order
+  const F64 rho2 = dx < dy ? dy : dx;                        // std::max
+  F64 log2_rho2;
+  log2_normal(rho2, log2_rho2);
+  F64 l = 0.5 * log2_rho2 + lod.bias;
+  l = l < lod.min_lod ? lod.min_lod : (lod.max_lod < l ? lod.max_lod : l);  // std::clamp
+  for (int k = 0; k < 4; ++k) {
+    const bool normal =
+        rho2[k] >= std::numeric_limits<double>::min() && rho2[k] <= std::numeric_limits<double>::max();
+    lambda[k] = normal ? l[k] : clamp_lod(unclamped_lod(f[k], width, height), lod);
+  }
+}
+
+// Four lookups' texels as offsets into their levels' texel arrays, and their bilinear weights
+// (a nearest lookup uses o00 alone).
+struct Taps {
+  I32 o00, o10, o01, o11;
+  F32 w00, w10, w01, w11;
+};
+
+// The taps of lookups at (u, v) into levels of the given sides (powers of two, repeat wrap),
+// shifted by `half`: 0.5 for bilinear, 0 for nearest, per lane. False where a lane's texel
+// coordinate is NaN or beyond 2^30 (texel_detail::clamp_to_int's range): the caller takes the
+// scalar path for those samples.
+[[gnu::always_inline]] inline bool repeat_pow2_taps(const F64& u, const F64& v, const I32& width, const I32& height,
+                                                    const F64& half, Taps& t) {
+  constexpr double kLimit = 1073741824.0;
+  const F64 x = u * __builtin_convertvector(width, F64) - half;
+  const F64 y = v * __builtin_convertvector(height, F64) - half;
+  const I64 inside = (x < kLimit) & (x > -kLimit) & (y < kLimit) & (y > -kLimit);
+  if (!(inside[0] & inside[1] & inside[2] & inside[3])) return false;
+  // floor(x): truncate, then one less where truncation rounded up.
+  const I32 tx = __builtin_convertvector(x, I32), ty = __builtin_convertvector(y, I32);
+  const I32 fx = tx + __builtin_convertvector(__builtin_convertvector(tx, F64) > x, I32);
+  const I32 fy = ty + __builtin_convertvector(__builtin_convertvector(ty, F64) > y, I32);
+  const F32 a = __builtin_convertvector(x - __builtin_convertvector(fx, F64), F32);
+  const F32 b = __builtin_convertvector(y - __builtin_convertvector(fy, F64), F32);
+  const I32 mask_i = width - 1, mask_j = height - 1;
+  const I32 i0 = fx & mask_i, i1 = (i0 + 1) & mask_i;
+  const I32 row0 = (fy & mask_j) * width, row1 = (((fy & mask_j) + 1) & mask_j) * width;
+  t.o00 = row0 + i0, t.o10 = row0 + i1, t.o01 = row1 + i0, t.o11 = row1 + i1;
+  const F32 wa = 1.0f - a, wb = 1.0f - b;
+  t.w00 = wa * wb, t.w10 = a * wb, t.w01 = wa * b, t.w11 = a * b;
+  return true;
+}
+
+// A texel as four float lanes and back (glm::vec4 is four packed floats).
+[[gnu::always_inline]] inline F32 lanes_of(const glm::vec4& texel) {
+  F32 t;
+  std::memcpy(&t, &texel, sizeof t);
+  return t;
+}
+[[gnu::always_inline]] inline glm::vec4 vec4_of(const F32& t) {
+  glm::vec4 v;
+  std::memcpy(&v, &t, sizeof v);
+  return v;
+}
+
+// Lane k's bilinear sum, in sample_bilinear's order, one texel's channels at a time.
+[[gnu::always_inline]] inline F32 bilinear(const glm::vec4* texels, const Taps& t, int k) {
+  return t.w00[k] * lanes_of(texels[t.o00[k]]) + t.w10[k] * lanes_of(texels[t.o10[k]]) +
+         t.w01[k] * lanes_of(texels[t.o01[k]]) + t.w11[k] * lanes_of(texels[t.o11[k]]);
+}
+
+}  // namespace cgw::texel_lanes

@@ -1,0 +1,107 @@
+// A filter's sample_run (the loop the frames use, vectorised four samples at a time in the mip
+// modes) must be its sample() to the bit, with the same counters, on any footprint: ordinary
+// ones, magnification, huge coordinates (beyond the vector path's range), zero, subnormal and
+// NaN derivatives; on power-of-two repeat textures (the vector path) and on others.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include "texture/lod_log2.h"
+#include "texture/registry.h"
+#include "texture/texture_source.h"
+
+namespace cgw {
+namespace {
+
+struct Random {
+  std::uint64_t state = 0x9e3779b97f4a7c15ULL;
+  double uniform(double lo, double hi) {  // xorshift64
+    state ^= state << 13, state ^= state >> 7, state ^= state << 17;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1p-53;
+  }
+};
+
+std::vector<Footprint> varied_footprints(std::size_t n) {
+  Random r;
+  std::vector<Footprint> out;
+  for (std::size_t k = 0; k < n; ++k) {
+    Footprint f;
+    f.uv = {r.uniform(-50, 50), r.uniform(-50, 50)};
+    const double scale = std::pow(10.0, r.uniform(-6, 1)), angle = r.uniform(0, 6.3), stretch = r.uniform(1, 30);
+    f.duv_dx = scale * glm::dvec2(std::cos(angle), std::sin(angle)) * stretch;
+    f.duv_dy = scale * glm::dvec2(-std::sin(angle), std::cos(angle));
+    switch (k % 37) {
+      case 3: f.duv_dx = f.duv_dy = {0, 0}; break;             // lambda = -infinity: magnification
+      case 7: f.uv = {3e9, -2e12}; break;                      // beyond 2^30 texels
+      case 11: f.duv_dx = {1e-160, 0}, f.duv_dy = {0, 0}; break;  // rho^2 subnormal
+      case 13: f.duv_dx = {std::nan(""), 0}; break;
+      case 17: f.uv = {std::nan(""), 0.25}; break;
+      case 19: f.duv_dx = {1e200, 0}; break;                   // rho^2 overflows to infinity
+      default: break;
+    }
+    out.push_back(f);
+  }
+  return out;
+}
+
+Texture checker(int w, int h, WrapMode wrap) {
+  TextureDesc d;
+  d.procedural = ProceduralKind::checker;
+  d.width = w, d.height = h, d.cells = 4;
+  d.sampling.wrap_s = d.sampling.wrap_t = wrap;
+  return make_texture(d, "test");
+}
+
+void expect_run_is_sample(const Texture& tex, const std::string& filter, const OptionValues& given) {
+  const TextureFilterInfo& info = TextureFilterRegistry::instance().get(filter);
+  const auto f = info.create(resolve_options(info.name, info.options, given), tex);
+  const std::vector<Footprint> footprints = varied_footprints(1003);  // not a multiple of 4
+  std::vector<glm::vec4> out(footprints.size());
+  std::vector<SampleCounters> counters(footprints.size());
+  f->sample_run(footprints, out, counters);
+  for (std::size_t k = 0; k < footprints.size(); ++k) {
+    SampleCounters c;
+    const glm::vec4 one = f->sample(footprints[k], c);
+    ASSERT_EQ(std::memcmp(&one, &out[k], sizeof one), 0)
+        << filter << " sample " << k << ": " << one.r << " against " << out[k].r;
+    ASSERT_EQ(c.fetches.texels, counters[k].fetches.texels) << filter << " sample " << k;
+    ASSERT_EQ(c.probes, counters[k].probes) << filter << " sample " << k;
+    ASSERT_EQ(std::memcmp(&c.lod, &counters[k].lod, sizeof c.lod), 0) << filter << " sample " << k;
+  }
+}
+
+TEST(TextureRuns, EveryFilterSamplesARunToTheBitAsItSamplesEachFootprint) {
+  const Texture pow2 = checker(64, 32, WrapMode::repeat);
+  const Texture npot = checker(48, 20, WrapMode::repeat);
+  const Texture clamped = checker(64, 32, WrapMode::clamp_to_edge);
+  for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
+    for (const Texture* tex : {&pow2, &npot, &clamped}) expect_run_is_sample(*tex, info.name, {});
+  }
+  for (const char* mode : {"nearest-mip-nearest", "linear-mip-nearest", "nearest-mip-linear", "trilinear"}) {
+    expect_run_is_sample(pow2, mode, {{"lod-bias", "1.5"}, {"min-lod", "0.75"}, {"max-lod", "3.25"}});
+    expect_run_is_sample(pow2, mode, {{"mag-switch", "zero"}});
+    expect_run_is_sample(pow2, mode, {{"lod-log2", "llvmpipe"}});
+  }
+}
+
+TEST(TextureLod, Log2IsWithinFourUnitsInTheLastPlaceAndExactAtPowersOfTwo) {
+  Random r;
+  for (int k = 0; k < 200000; ++k) {
+    const double x = std::exp2(r.uniform(-1070, 1020));
+    const double exact = std::log2(x);
+    EXPECT_NEAR(lod_log2(x), exact, 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(exact)))
+        << x;
+  }
+  for (int e = -1074; e <= 1023; ++e) ASSERT_EQ(lod_log2(std::ldexp(1.0, e)), e);
+  EXPECT_EQ(lod_log2(0.0), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(lod_log2(-2.0), -std::numeric_limits<double>::infinity());
+  EXPECT_EQ(lod_log2(std::numeric_limits<double>::infinity()), std::numeric_limits<double>::infinity());
+  EXPECT_TRUE(std::isnan(lod_log2(std::nan(""))));
+}
+
+}  // namespace
+}  // namespace cgw
