@@ -30,9 +30,10 @@ template <bool kRepeatPow2>
   }
 }
 // The repeat / power-of-two case with the exact log2, four samples at a time, in batches: every
-// LOD of the batch first (independent chains that overlap), then per sample the level choice,
-// then per four samples the taps of both levels, then the texel reads and sums per sample. The
-// same numbers as mip_run<true> (texel_lanes.h).
+// LOD of the batch first (independent chains that overlap), then per sample the level choice
+// (scalar: its branches predict well along a row; four lanes wide it was no faster), then per
+// four samples the taps of the level(s), then the texel reads and sums per sample. The same
+// numbers as mip_run<true> (texel_lanes.h).
 [[gnu::always_inline]] inline void mip_run_lanes(const std::vector<TextureLevel>& levels,
                                                  const TextureSampling& sampling, const MipSamplingSetup& setup,
                                                  std::span<const Footprint> footprints, std::span<glm::vec4> out,
@@ -67,9 +68,13 @@ template <bool kRepeatPow2>
       const I32 h0 = {level(0, 0).height, level(1, 0).height, level(2, 0).height, level(3, 0).height};
       const I32 w1 = {level(0, 1).width, level(1, 1).width, level(2, 1).width, level(3, 1).width};
       const I32 h1 = {level(0, 1).height, level(1, 1).height, level(2, 1).height, level(3, 1).height};
+      const auto blends = [&](int m) {
+        return l[m].levels.level1 != l[m].levels.level0 && l[m].levels.weight1 != 0.0f;
+      };
+      const bool any_blend = blends(0) || blends(1) || blends(2) || blends(3);  // never in the nearest-mip modes
       texel_lanes::Taps t0, t1;
       const bool in_range = texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) &&
-                            texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1);
+                            (!any_blend || texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1));
       for (int m = 0; m < 4; ++m) {
         const std::size_t i = b + k + std::size_t(m);
         FetchCount& fetches = counters[i].fetches;
@@ -82,9 +87,9 @@ template <bool kRepeatPow2>
           fetches.texels += l[m].nearest_texel ? 1 : 4;
           return l[m].nearest_texel ? texels[t.o00[m]] : texel_lanes::vec4_of(texel_lanes::bilinear(texels, t, m));
         };
-        const LevelChoice& c = l[m].levels;
+        const float w = l[m].levels.weight1;
         const glm::vec4 r = read(0, t0);
-        out[i] = c.level1 != c.level0 && c.weight1 != 0.0f ? (1.0f - c.weight1) * r + c.weight1 * read(1, t1) : r;
+        out[i] = blends(m) ? (1.0f - w) * r + w * read(1, t1) : r;
       }
     }
   }
