@@ -2,7 +2,7 @@
 //   texture/horizon/F: the footprints of the horizon scene's textured pixels, sampled in pixel
 //     order; reported per sample, with texel fetches;
 //   texture/scale/F: render_textured's whole per-pixel loop (footprints, filter, combine, writes)
-//     on the scale bench's scene (2048² checker at 1024×768), one thread, as
+//     on the scale bench's scene (2048² checker at 1024×768), on 1 and 2 threads, as
 //     `bench --family texture --scale` times it but without its truth and peers.
 // Run: build/bin/cgw_benchmarks --benchmark_filter=texture
 #include <benchmark/benchmark.h>
@@ -85,6 +85,7 @@ void render_scale(benchmark::State& state, const TextureFilterInfo* info) {
   const ScaleSetUp& s = scale_set_up();
   FilterChoice choice;
   choice.filter = info->name;
+  choice.threads = static_cast<int>(state.range(0));
   double samples = 0;
   for (auto _ : state) {
     const TexturedFrame f = render_textured(s.scene, s.screen, s.visible, s.textures, choice);
@@ -100,6 +101,9 @@ const bool registered = [] {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("texture/scale/" + info.name).c_str(), render_scale, &info)
         ->Unit(benchmark::kMillisecond)
+        ->ArgName("threads")
+        ->Arg(1)
+        ->Arg(2)
         ->UseManualTime();
   }
   return true;
