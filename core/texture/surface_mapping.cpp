@@ -92,19 +92,28 @@ CGW_VECTOR_CLONES std::size_t SurfaceMapping::row_footprints(int i0, double y, s
   using Lanes = double __attribute__((vector_size(32)));
   const ProjectiveUv p = projective_;
   // (No helper taking Lanes: passing 32-byte vectors by value has no fixed ABI without AVX.)
-  std::size_t k = 0;
+  // valid: how many from the first meet the plane (surface_detail::meets_plane), found in the
+  // same pass; W is the denominator below, and front is W for a perspective camera.
+  std::size_t k = 0, valid = 0;
   for (; k + 4 <= n; k += 4) {
     const double x0 = i0 + static_cast<double>(k) + 0.5;
     const Lanes x = {x0, x0 + 1.0, x0 + 2.0, x0 + 3.0};
-    const Lanes r = 1.0 / ((p.w.x * x + p.w.y * y) + p.w.z);
+    const Lanes w = (p.w.x * x + p.w.y * y) + p.w.z;
+    if (valid == k) {
+      const auto meets = ((p.front.x * x + p.front.y * y) + p.front.z > 0.0) & (w >= kParallelEpsilon);
+      while (valid < k + 4 && meets[valid - k]) ++valid;
+    }
+    const Lanes r = 1.0 / w;
     const Lanes u = ((p.u.x * x + p.u.y * y) + p.u.z) * r, v = ((p.v.x * x + p.v.y * y) + p.v.z) * r;
     const Lanes ux = (p.u.x - u * p.w.x) * r, vx = (p.v.x - v * p.w.x) * r;
     const Lanes uy = (p.u.y - u * p.w.y) * r, vy = (p.v.y - v * p.w.y) * r;
     for (int m = 0; m < 4; ++m) out[k + std::size_t(m)] = Footprint{{u[m], v[m]}, {ux[m], vx[m]}, {uy[m], vy[m]}};
   }
-  for (; k < n; ++k) out[k] = surface_detail::projective_footprint(p, i0 + static_cast<double>(k) + 0.5, y);
-  std::size_t valid = 0;
-  while (valid < n && surface_detail::meets_plane(p, i0 + static_cast<double>(valid) + 0.5, y)) ++valid;
+  for (; k < n; ++k) {
+    const double x = i0 + static_cast<double>(k) + 0.5;
+    out[k] = surface_detail::projective_footprint(p, x, y);
+    if (valid == k && surface_detail::meets_plane(p, x, y)) ++valid;
+  }
   return valid;
 }
 
