@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "common/vector_clones.h"
+#include "texture/texel_lanes.h"
 
 namespace cgw {
 
@@ -19,7 +20,29 @@ CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const Texture
                                         std::span<const Footprint> footprints, std::span<glm::vec4> out,
                                         std::span<SampleCounters> counters) noexcept {
   const bool fast = repeats_power_of_two(level, sampling);
-  for (std::size_t k = 0; k < footprints.size(); ++k) {
+  std::size_t k = 0;
+  if (fast && lookup == LevelLookup::nearest) {
+    // Four samples' texel indices at a time (texel_lanes.h), the same numbers as the fast lookup;
+    // groups out of its range, and the tail, go on below. (Bilinear four lanes wide was slower
+    // than one sample at a time: 5.4 against 5.2 ms a frame.)
+    using texel_lanes::F64;
+    using texel_lanes::I32;
+    const I32 w = I32{} + level.width, h = I32{} + level.height;
+    const glm::vec4* texels = level.texels.data();
+    for (; k + 4 <= footprints.size(); k += 4) {
+      const Footprint* f = footprints.data() + k;
+      const F64 u = {f[0].uv.x, f[1].uv.x, f[2].uv.x, f[3].uv.x}, v = {f[0].uv.y, f[1].uv.y, f[2].uv.y, f[3].uv.y};
+      texel_lanes::Taps t;
+      if (!texel_lanes::repeat_pow2_taps(u, v, w, h, F64{}, t)) break;
+      for (int m = 0; m < 4; ++m) {
+        SampleCounters& c = counters[k + std::size_t(m)];
+        ++c.probes;
+        ++c.fetches.texels;
+        out[k + std::size_t(m)] = texels[t.o00[m]];
+      }
+    }
+  }
+  for (; k < footprints.size(); ++k) {
     ++counters[k].probes;
     const glm::dvec2 uv = footprints[k].uv;
     FetchCount& fetches = counters[k].fetches;
