@@ -58,7 +58,7 @@ write("texture_zone_plate.json", scene(
       "uvs": [[0, 1], [1, 1], [1, 0], [0, 0]], "texture": "zone"}],
     {"eye": [0, 0, 3.2], "target": [0, 0, 0], "fovy": 60}))
 write("texture_text_page.json", scene(
-    "Pseudo-text on a page tilted away from the viewer: thin strokes, strongly anisotropic at the top.",
+    "A page of text (5x7 dot-matrix font) tilted away from the viewer: thin strokes, strongly anisotropic at the top.",
     [{"name": "text", "procedural": "text", "size": [1024, 1024], "cells": 40, "wrap": "clamp_to_border",
       "border": [1, 1, 1], "color_a": [0.02, 0.02, 0.02], "color_b": [0.95, 0.93, 0.85]}],
     [{"name": "page", "vertices": [[-1.5, 0, 1], [1.5, 0, 1], [1.5, 0, -5], [-1.5, 0, -5]],

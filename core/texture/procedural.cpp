@@ -4,7 +4,11 @@
 #include <cmath>
 #include <cstdint>
 #include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
 
+#include "texture/glyphs_5x7.h"
 #include "texture/mip_pyramid.h"
 #include "texture/texture_source.h"
 
@@ -12,17 +16,7 @@ namespace cgw {
 namespace {
 
 constexpr int kGridLineDivisor = 64;  // line width = cell / 64, at least one texel
-constexpr int kGlyphW = 5, kGlyphH = 7;
-constexpr int kGlyphSpacingX = 1, kLineSpacing = 3;
-
-std::uint32_t hash(std::uint32_t x) {
-  x ^= x >> 16;
-  x *= 0x7feb352dU;
-  x ^= x >> 15;
-  x *= 0x846ca68bU;
-  x ^= x >> 16;
-  return x;
-}
+constexpr int kGlyphSpacingX = 1, kLineSpacing = 3;  // dots between glyphs and between lines
 
 TextureLevel fill(int w, int h, auto pattern) {
   TextureLevel level(w, h);
@@ -36,19 +30,56 @@ glm::vec4 mix(const TextureDesc& d, double t) {
   return glm::vec4(glm::mix(d.color_b, d.color_a, static_cast<float>(t)), 1.0f);
 }
 
+// What the page says (our own words on chapter 8), repeated to fill it.
+constexpr std::string_view kPageText =
+    "Texture mapping gives a surface detail that its geometry does not have. Each pixel sees a "
+    "footprint on the texture; near the eye it covers part of a texel, far away it covers "
+    "thousands. A mip-map keeps the texture at every power of two, and the level of detail, "
+    "lambda = log2(rho), picks the level whose texels match the footprint. Trilinear filtering "
+    "blends the two levels around lambda; a ripmap halves u and v apart; a summed-area table "
+    "averages any rectangle from four reads. A footprint that is long and thin needs more: "
+    "anisotropic filtering takes several probes along its major axis, and EWA weighs the texels "
+    "inside its ellipse. Far from the eye this page turns grey; a filter that reads too few texels "
+    "shows stripes and moire instead. ";
+
+// The page's lines: kPageText broken at spaces into lines of at most `columns` characters,
+// from where the previous line stopped, wrapping round to its start.
+std::vector<std::string> page_lines(int lines, int columns) {
+  std::vector<std::string> out;
+  std::size_t at = 0;
+  const auto word_at = [&](std::size_t& k) {
+    const std::size_t end = kPageText.find(' ', k);
+    std::string_view word = kPageText.substr(k, end - k);
+    k = end + 1 >= kPageText.size() ? 0 : end + 1;
+    return word;
+  };
+  for (int l = 0; l < lines; ++l) {
+    std::string line;
+    for (;;) {
+      std::size_t next = at;
+      const std::string_view word = word_at(next);
+      const std::size_t need = line.size() + (line.empty() ? 0 : 1) + word.size();
+      if (need > static_cast<std::size_t>(columns) && !line.empty()) break;
+      line += (line.empty() ? "" : " ") + std::string(word.substr(0, static_cast<std::size_t>(columns)));
+      at = next;
+    }
+    out.push_back(std::move(line));
+  }
+  return out;
+}
+
 TextureLevel text_level(const TextureDesc& d) {
-  // A line is kGlyphH dots plus spacing; `cells` lines fill the height.
-  const int line_dots = kGlyphH + kLineSpacing;
+  // A line is kGlyphRows dots plus spacing; `cells` lines fill the height.
+  const int line_dots = kGlyphRows + kLineSpacing, glyph_dots = kGlyphColumns + kGlyphSpacingX;
   const double dot = static_cast<double>(d.height) / (d.cells * line_dots);
+  const int columns = std::max(1, static_cast<int>(d.width / dot) / glyph_dots);
+  const std::vector<std::string> lines = page_lines(d.cells, columns);
   return fill(d.width, d.height, [&](int i, int j) {
     const int dy = static_cast<int>(j / dot), dx = static_cast<int>(i / dot);
-    const int line = dy / line_dots, row = dy % line_dots;
-    const int glyph = dx / (kGlyphW + kGlyphSpacingX), col = dx % (kGlyphW + kGlyphSpacingX);
-    if (row >= kGlyphH || col >= kGlyphW) return mix(d, 0.0);
-    const std::uint32_t g = hash(static_cast<std::uint32_t>(line * 7919 + glyph));
-    if (g % 6 == 0) return mix(d, 0.0);  // a space between words
-    const bool ink = (hash(g + static_cast<std::uint32_t>(row * kGlyphW + col)) & 3U) != 0;
-    return mix(d, ink ? 1.0 : 0.0);
+    const std::size_t line = static_cast<std::size_t>(dy / line_dots), column = static_cast<std::size_t>(dx / glyph_dots);
+    if (line >= lines.size() || column >= lines[line].size()) return mix(d, 0.0);
+    const Glyph5x7* g = glyph_5x7(lines[line][column]);
+    return mix(d, g && glyph_dot(*g, dy % line_dots, dx % glyph_dots) ? 1.0 : 0.0);
   });
 }
 
