@@ -10,16 +10,19 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <exception>
+#include <mutex>
 #include <limits>
 #include <memory>
 #include <type_traits>
 
-#include "common/bands.h"
+#include "common/helper_threads.h"
 #include "common/cancel.h"
 #include "common/vector_clones.h"
 #include "raster/depth_format.h"
 #include "raster/edge_stepper.h"
 #include "visibility/zbuffer_bins.h"
+#include "visibility/zbuffer_schedule.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -172,21 +175,37 @@ void draw_band(const ScreenScene& scene, const BandBins& bins, int b, Visibility
   }
 }
 
+// The frame's pixels [lo, hi) once drawn: the keys decoded into depths (the background's
+// depth where nothing was drawn); returns how many were covered.
+template <typename Format>
+std::uint64_t finish_rows(VisibilityFrame& frame, const DepthKey<Format>* depth, std::size_t lo,
+                          std::size_t hi) {
+  const PolygonId* ids = frame.ids.data();
+  float* out = frame.depth.data();
+  std::uint64_t covered = 0;
+  for (std::size_t k = lo; k < hi; ++k) {
+    const bool hit = ids[k] != kBackgroundId;
+    covered += hit;
+    out[k] = hit ? Format::decode(depth[k]) : 1.0f;  // the frame's background depth
+  }
+  return covered;
+}
+
 template <typename Format>
 VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trace) {
   using Key = typename Format::Key;
   VisibilityFrame frame(scene.width(), scene.height());
   // Float32 keys are the frame's own depths, so they are tested in place; other formats keep a
   // buffer of keys and decode it at the end. Either is cleared to the largest key with the
-  // background id: every fragment is nearer than that.
+  // background id (every fragment is nearer than that), band by band on the threads, when the
+  // first chunk draws the band; the last chunk's band decodes it and counts its covered pixels.
   constexpr bool kInPlace = std::is_same_v<Format, Float32Depth>;
-  std::vector<Key> keys(kInPlace ? 0 : frame.pixel_count(), std::numeric_limits<Key>::max());
+  const std::unique_ptr<Key[]> keys(kInPlace ? nullptr : new Key[frame.pixel_count()]);
   Key* depth = nullptr;
   if constexpr (kInPlace) {
-    std::fill(frame.depth.begin(), frame.depth.end(), std::numeric_limits<float>::max());
     depth = frame.depth.data();
   } else {
-    depth = keys.data();
+    depth = keys.get();
   }
   // A trace is one sequence of steps, polygon after polygon: one band, one thread.
   const std::size_t row_bytes = static_cast<std::size_t>(std::max(frame.width, 1)) *
@@ -194,34 +213,44 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   const int band_rows = tracing(trace) ? frame.height
                                          : static_cast<int>(std::max<std::size_t>(kBandBytes / row_bytes, 1));
   const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(frame.height, 1));
-  BandBins bins(frame.height, band_rows, workers);
-  std::vector<DrawCounts> counts(static_cast<std::size_t>(workers));
-  // Chunk after chunk: bin (each thread a share), then draw the bands, handed out as threads
-  // come free.
-  for (std::size_t next = 0; next < scene.polygons.size();) {
-    next = bins.fill(scene, next);
-    std::atomic<int> next_band{0};
-    run_on_threads(workers, [&](int t) {
-      DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
-      for (int b = next_band++; b < bins.bands(); b = next_band++) {
-        if (tracing(trace)) {
-          draw_band<Format, true>(scene, bins, b, frame, depth, trace, n);
-        } else {
-          draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, n);
-        }
-      }
-      counts[static_cast<std::size_t>(t)] += n;
-    });
-  }
+  // Bins and bands on `workers` threads (zbuffer_schedule.h): the calling thread and helpers
+  // kept from frame to frame (helper_threads.h says why no thread is started per frame).
+  ZBufferSchedule schedule(scene, band_rows, workers);
+  std::mutex counts_mutex;
   DrawCounts total;
-  for (const DrawCounts& n : counts) total += n;
-  const auto [fragments, depth_writes, depth_ties] = total;
   std::uint64_t covered = 0;
-  for (std::size_t k = 0; k < frame.pixel_count(); ++k) {
-    const bool hit = frame.ids[k] != kBackgroundId;
-    covered += hit;
-    frame.depth[k] = hit ? Format::decode(depth[k]) : 1.0f;  // the frame's background depth
-  }
+  const std::size_t width = static_cast<std::size_t>(frame.width);
+  run_with_helpers(workers - 1, [&] {
+    DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
+    std::uint64_t covered_here = 0;
+    for (ZBufferWork w = schedule.take(); w.kind != ZBufferWork::Kind::done; w = schedule.take()) {
+      try {
+        BandBins& bins = schedule.bins(w.slot);
+        if (w.kind == ZBufferWork::Kind::fill) {
+          bins.fill_share(w.index);
+        } else {
+          const int b = w.index;
+          const std::size_t lo = static_cast<std::size_t>(bins.row_begin(b)) * width;
+          const std::size_t hi = static_cast<std::size_t>(bins.row_end(b)) * width;
+          if (w.first_chunk) std::fill(depth + lo, depth + hi, std::numeric_limits<Key>::max());
+          if (tracing(trace)) {
+            draw_band<Format, true>(scene, bins, b, frame, depth, trace, n);
+          } else {
+            draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, n);
+          }
+          if (w.last_chunk) covered_here += finish_rows<Format>(frame, depth, lo, hi);
+        }
+        schedule.complete(w);
+      } catch (...) {
+        schedule.fail(std::current_exception());
+      }
+    }
+    const std::lock_guard lock(counts_mutex);
+    total += n;
+    covered += covered_here;
+  });
+  schedule.rethrow_if_failed();
+  const auto [fragments, depth_writes, depth_ties] = total;
   const double per_pixel = covered > 0 ? 1.0 / static_cast<double>(covered) : 0.0;
   CounterSet& c = frame.counters;
   c.set("visibility/fragments", static_cast<double>(fragments));
@@ -230,10 +259,11 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   c.set("visibility/depth_ties", static_cast<double>(depth_ties));
   c.set("visibility/depth_complexity", static_cast<double>(fragments) * per_pixel);
   c.set("visibility/overdraw", static_cast<double>(depth_writes) * per_pixel);
-  // The depth and id buffers, and the bins' storage (about 2^17 polygon copies at most).
+  // The depth and id buffers, and the bins' storage (two sets of about 2^17 polygon copies at
+  // most; the second only where the scene takes more than one chunk).
   c.set("visibility/memory_bytes",
         static_cast<double>(frame.pixel_count() * (sizeof(Key) + sizeof(PolygonId)) +
-                            bins.storage_bytes()));
+                            schedule.storage_bytes()));
   return frame;
 }
 

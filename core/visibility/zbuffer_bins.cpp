@@ -24,12 +24,16 @@ BandPolygon copy_for_band(const ScreenPolygon& p) {
 
 }  // namespace
 
-BandBins::BandBins(int height, int band_rows, int parts)
+BandBins::BandBins(int height, int band_rows, int parts, std::size_t chunk_entries)
     : height_(std::max(height, 0)),
       band_rows_(std::max(band_rows, 1)),
       bands_((height_ + band_rows_ - 1) / band_rows_),
       bins_(static_cast<std::size_t>(std::max(parts, 1)),
-            std::vector<std::vector<BandPolygon>>(static_cast<std::size_t>(bands_))) {
+            std::vector<std::vector<BandPolygon>>(static_cast<std::size_t>(bands_))),
+      begin_(bins_.size()),
+      end_(bins_.size()),
+      stopped_(bins_.size()) {
+  chunk_entries_ = std::max<std::size_t>(chunk_entries, 1);
 }
 
 std::size_t BandBins::storage_bytes() const {
@@ -47,7 +51,7 @@ std::size_t BandBins::fill_part(int p, const ScreenScene& scene, std::size_t fir
   std::vector<std::vector<BandPolygon>>& bins = bins_[static_cast<std::size_t>(p)];
   // Room for twice a band's even share of a chunk, or for every polygon of the share when there
   // are fewer (a bin holds each at most once): few bins grow, and a small scene reserves little.
-  const std::size_t share = 2 * kChunkEntries / bins_.size() / std::max<std::size_t>(bands_, 1);
+  const std::size_t share = 2 * chunk_entries_ / bins_.size() / std::max<std::size_t>(bands_, 1);
   for (std::vector<BandPolygon>& bin : bins) {
     bin.clear();
     bin.reserve(std::min(share, last - first));
@@ -66,40 +70,58 @@ std::size_t BandBins::fill_part(int p, const ScreenScene& scene, std::size_t fir
   return k;
 }
 
-std::size_t BandBins::fill(const ScreenScene& scene, std::size_t first) {
+void BandBins::plan(const ScreenScene& scene, std::size_t first) noexcept {
+  scene_ = &scene;
+  first_ = first;
   const std::size_t total = scene.polygons.size();
   const std::size_t parts = bins_.size();
-  const std::size_t budget = kChunkEntries / parts;  // per part
   if (parts == 1 || total - first < 2 * parts) {  // one share: no estimate, no threads
-    used_parts_ = 1;
-    return fill_part(0, scene, first, total, kChunkEntries);
+    planned_parts_ = 1;
+    budget_ = chunk_entries_;
+    begin_[0] = first;
+    end_[0] = total;
+    return;
   }
   // Share sizes from the copies per polygon of the last chunk (the first chunk guesses one
   // band each). A share that reaches its budget early ends the chunk there: later shares are
   // dropped and binned again next time, so the order and the bound always hold.
+  planned_parts_ = static_cast<int>(parts);
+  budget_ = std::max<std::size_t>(chunk_entries_ / parts, 1);
   const double per_polygon = copies_per_polygon_ > 0 ? copies_per_polygon_ : 1.0;
   const std::size_t share = std::clamp<std::size_t>(
-      static_cast<std::size_t>(static_cast<double>(budget) / per_polygon), 1,
+      static_cast<std::size_t>(static_cast<double>(budget_) / per_polygon), 1,
       (total - first + parts - 1) / parts);
-  std::vector<std::size_t> begin(parts), end(parts), stopped(parts);
   for (std::size_t p = 0; p < parts; ++p) {
-    begin[p] = std::min(first + p * share, total);
-    end[p] = std::min(begin[p] + share, total);
+    begin_[p] = std::min(first + p * share, total);
+    end_[p] = std::min(begin_[p] + share, total);
   }
-  run_on_threads(static_cast<int>(parts), [&](int p) {
-    const std::size_t q = static_cast<std::size_t>(p);
-    stopped[q] = fill_part(p, scene, begin[q], end[q], budget);
-  });
+}
+
+void BandBins::fill_share(int p) {
+  const std::size_t q = static_cast<std::size_t>(p);
+  stopped_[q] = fill_part(p, *scene_, begin_[q], end_[q], budget_);
+}
+
+std::size_t BandBins::finish() noexcept {
   used_parts_ = 0;
   std::size_t copies = 0;
-  for (std::size_t p = 0; p < parts; ++p) {
+  for (std::size_t p = 0; p < static_cast<std::size_t>(planned_parts_); ++p) {
     ++used_parts_;
     for (const std::vector<BandPolygon>& bin : bins_[p]) copies += bin.size();
-    if (stopped[p] < end[p]) break;  // this share filled its budget: the chunk ends here
+    if (stopped_[p] < end_[p]) break;  // this share filled its budget: the chunk ends here
   }
-  const std::size_t next = stopped[static_cast<std::size_t>(used_parts_) - 1];
-  copies_per_polygon_ = next > first ? static_cast<double>(copies) / static_cast<double>(next - first) : 1.0;
+  const std::size_t next = stopped_[static_cast<std::size_t>(used_parts_) - 1];
+  if (planned_parts_ > 1) {
+    copies_per_polygon_ =
+        next > first_ ? static_cast<double>(copies) / static_cast<double>(next - first_) : 1.0;
+  }
   return next;
+}
+
+std::size_t BandBins::fill(const ScreenScene& scene, std::size_t first) {
+  plan(scene, first);
+  run_on_threads(planned_shares(), [&](int p) { fill_share(p); });
+  return finish();
 }
 
 }  // namespace cgw

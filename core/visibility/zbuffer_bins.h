@@ -33,18 +33,28 @@ class BandBins {
  public:
   static constexpr std::size_t kChunkEntries = 1 << 17;  // copies per chunk (about 19 MB)
 
-  // `parts` threads fill the bins of a chunk, each its own share of the polygons (parts >= 1).
-  BandBins(int height, int band_rows, int parts = 1);
+  // `parts` threads fill the bins of a chunk, each its own share of the polygons (parts >= 1);
+  // a chunk holds at most `chunk_entries` copies.
+  BandBins(int height, int band_rows, int parts = 1, std::size_t chunk_entries = kChunkEntries);
   int bands() const { return bands_; }
   int band_rows() const { return band_rows_; }
   int row_begin(int band) const { return band * band_rows_; }
   int row_end(int band) const;
   // Empties the bins, keeping their storage, and bins the next chunk of the scene's polygons
-  // from index `first` on: at most kChunkEntries copies (plus the bands of the polygon that
+  // from index `first` on: at most chunk_entries copies (plus the bands of the polygon that
   // crossed the bound), in order; a polygon is never split between chunks. The chunk is cut
   // into `parts` consecutive shares binned in parallel. Returns the index of the first polygon
-  // not taken: polygons.size() when all were.
+  // not taken: polygons.size() when all were. The same as plan(), fill_share() for each
+  // share (on threads), then finish().
   std::size_t fill(const ScreenScene& scene, std::size_t first);
+  // fill() in steps, for a caller that runs the shares on its own threads: plan() cuts the
+  // chunk into planned_shares() shares, fill_share(p) bins share p (any order, concurrently),
+  // finish() (after all shares) returns what fill() returns. plan() and finish() allocate
+  // nothing.
+  void plan(const ScreenScene& scene, std::size_t first) noexcept;
+  int planned_shares() const { return planned_parts_; }
+  void fill_share(int p);
+  std::size_t finish() noexcept;
   // Band b's polygons of the current chunk in scene (id) order: part 0's, then part 1's, ...
   int parts() const { return used_parts_; }
   // Bytes the bins hold (their capacity, kept from chunk to chunk).
@@ -63,8 +73,14 @@ class BandBins {
   int band_rows_ = 1;
   int bands_ = 0;
   int used_parts_ = 0;
+  std::size_t chunk_entries_ = kChunkEntries;
   double copies_per_polygon_ = 0.0;  // measured on the last chunk; sizes the next one
   std::vector<std::vector<std::vector<BandPolygon>>> bins_;  // [part][band]
+  // The plan of the chunk being filled: shares [begin_, end_) and where each stopped.
+  const ScreenScene* scene_ = nullptr;
+  std::size_t first_ = 0, budget_ = 0;
+  int planned_parts_ = 0;
+  std::vector<std::size_t> begin_, end_, stopped_;
 };
 
 }  // namespace cgw
