@@ -23,6 +23,7 @@
 #include "raster/edge_stepper.h"
 #include "visibility/zbuffer_bins.h"
 #include "visibility/zbuffer_schedule.h"
+#include "visibility/zbuffer_span.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -40,12 +41,21 @@ struct DrawCounts {
 // turns it into vector code (inlined into the functions compiled for AVX2 and for the
 // baseline). Exactly the scalar test: the plane at each pixel centre as the rows compute it (no
 // fused multiply-add, since "avx2" does not enable FMA), rounded once, then depth_wins.
+// Float32 (the default) takes the blocks of zbuffer_span.h instead, same bits.
 template <typename Format>
 [[gnu::always_inline]] inline void test_span(double dzdx, double row_depth, int begin, int end,
-                                            PolygonId id, typename Format::Key* depth_row,
-                                            PolygonId* id_row, std::uint32_t* complexity_row,
-                                            DrawCounts& n) {
+                                            int width, PolygonId id,
+                                            typename Format::Key* depth_row, PolygonId* id_row,
+                                            std::uint32_t* complexity_row, DrawCounts& n) {
   using Key = typename Format::Key;
+  if constexpr (std::is_same_v<Format, Float32Depth>) {
+    const zbuffer_span::SpanCounts c = zbuffer_span::test_span_float32(
+        dzdx, row_depth, begin, end, width, id, depth_row, id_row, complexity_row);
+    n.fragments += static_cast<std::uint64_t>(end - begin);
+    n.depth_writes += c.writes;
+    n.depth_ties += c.ties;
+    return;
+  }
   // 32-bit sums: a span is shorter than 2^31, and 64-bit lanes would halve the vector.
   std::uint32_t writes = 0, ties = 0;
   for (int i = begin; i < end; ++i) {
@@ -101,15 +111,16 @@ CGW_VECTOR_CLONES void draw_small_polygon_rows(const BandPolygon& poly, int row_
     if (span.empty()) continue;
     const Rows<DepthKey<Format>> r = rows_at(j, width, depth, frame);
     test_span<Format>(poly.depth.dzdx, poly.depth.dzdy * (j + 0.5) + poly.depth.z0, span.begin,
-                      span.end, poly.id, r.depth, r.ids, r.complexity, n);
+                      span.end, width, poly.id, r.depth, r.ids, r.complexity, n);
   }
 }
 
 // One span of a polygon with more edges, vectorised the same way.
 template <typename Format>
 CGW_VECTOR_CLONES void draw_span(const DepthPlane& plane, double row_depth, PixelSpan span,
-                                 PolygonId id, Rows<DepthKey<Format>> r, DrawCounts& n) noexcept {
-  test_span<Format>(plane.dzdx, row_depth, span.begin, span.end, id, r.depth, r.ids,
+                                 int width, PolygonId id, Rows<DepthKey<Format>> r,
+                                 DrawCounts& n) noexcept {
+  test_span<Format>(plane.dzdx, row_depth, span.begin, span.end, width, id, r.depth, r.ids,
                     r.complexity, n);
 }
 
@@ -131,7 +142,7 @@ void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi, const Sc
     const Rows<Key> r = rows_at(j, scene.width(), depth, frame);
     for (const PixelSpan& span : spans) {
       if constexpr (!kTraced) {
-        draw_span<Format>(poly.depth, row_depth, span, poly.id, r, n);
+        draw_span<Format>(poly.depth, row_depth, span, scene.width(), poly.id, r, n);
       } else {
         for (int i = span.begin; i < span.end; ++i) {
           const Key z = Format::encode(poly.depth.dzdx * (i + 0.5) + row_depth);
