@@ -46,14 +46,13 @@ template <typename Format>
 [[gnu::always_inline]] inline void test_span(double dzdx, double row_depth, int begin, int end,
                                             int width, PolygonId id,
                                             typename Format::Key* depth_row, PolygonId* id_row,
-                                            std::uint32_t* complexity_row, DrawCounts& n) {
+                                            std::uint32_t* complexity_row, DrawCounts& n,
+                                            zbuffer_span::Tally& tally) {
   using Key = typename Format::Key;
   if constexpr (std::is_same_v<Format, Float32Depth>) {
-    const zbuffer_span::SpanCounts c = zbuffer_span::test_span_float32(
-        dzdx, row_depth, begin, end, width, id, depth_row, id_row, complexity_row);
+    zbuffer_span::test_span_float32(dzdx, row_depth, begin, end, width, id, depth_row, id_row,
+                                    complexity_row, tally);
     n.fragments += static_cast<std::uint64_t>(end - begin);
-    n.depth_writes += c.writes;
-    n.depth_ties += c.ties;
     return;
   }
   // 32-bit sums: a span is shorter than 2^31, and 64-bit lanes would halve the vector.
@@ -100,19 +99,24 @@ Rows<Key> rows_at(int j, int width, Key* depth, VisibilityFrame& frame) {
 template <typename Format>
 CGW_VECTOR_CLONES void draw_small_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi,
                                                int width, int height, DepthKey<Format>* depth,
-                                               VisibilityFrame& frame, DrawCounts& n) noexcept {
+                                               VisibilityFrame& frame, SmallPolygonSpanWalker& walker,
+                                               DrawCounts& n) noexcept {
   const int j_begin = std::max(poly.row_begin, row_lo);
   const int j_end = std::min(poly.row_end, row_hi);
   // Crossings stepped exactly from row to row: the spans of covered_spans(), no division.
-  SmallPolygonSpanWalker walker;
+  // The walker is the band's, reset here: one of its own per polygon was zeroed first each
+  // time (a `rep stos`, about 3 % of the time on the px300 soups).
   walker.reset(poly.edges, poly.edge_count, j_begin, height);
+  zbuffer_span::Tally tally;
   for (int j = j_begin; j < j_end; ++j) {
     const PixelSpan span = walker.next_row(j, width);
     if (span.empty()) continue;
     const Rows<DepthKey<Format>> r = rows_at(j, width, depth, frame);
     test_span<Format>(poly.depth.dzdx, poly.depth.dzdy * (j + 0.5) + poly.depth.z0, span.begin,
-                      span.end, width, poly.id, r.depth, r.ids, r.complexity, n);
+                      span.end, width, poly.id, r.depth, r.ids, r.complexity, n, tally);
   }
+  n.depth_writes += tally.total_writes();
+  n.depth_ties += tally.total_ties();
 }
 
 // One span of a polygon with more edges, vectorised the same way.
@@ -120,8 +124,11 @@ template <typename Format>
 CGW_VECTOR_CLONES void draw_span(const DepthPlane& plane, double row_depth, PixelSpan span,
                                  int width, PolygonId id, Rows<DepthKey<Format>> r,
                                  DrawCounts& n) noexcept {
+  zbuffer_span::Tally tally;
   test_span<Format>(plane.dzdx, row_depth, span.begin, span.end, width, id, r.depth, r.ids,
-                    r.complexity, n);
+                    r.complexity, n, tally);
+  n.depth_writes += tally.total_writes();
+  n.depth_ties += tally.total_ties();
 }
 
 // Steps 2 and 3 for any polygon on the rows [row_lo, row_hi) of its band, with the general
@@ -170,6 +177,7 @@ template <typename Format, bool kTraced>
 void draw_band(const ScreenScene& scene, const BandBins& bins, int b, VisibilityFrame& frame,
                DepthKey<Format>* depth, Trace* trace, DrawCounts& n) {
   PolygonSpanWalker walker;
+  SmallPolygonSpanWalker small_walker;
   std::vector<PixelSpan> spans;
   const int row_lo = bins.row_begin(b), row_hi = bins.row_end(b);
   for (int part = 0; part < bins.parts(); ++part) {
@@ -177,7 +185,7 @@ void draw_band(const ScreenScene& scene, const BandBins& bins, int b, Visibility
       throw_if_cancelled();
       if (!kTraced && poly.many_edges == nullptr) {
         draw_small_polygon_rows<Format>(poly, row_lo, row_hi, scene.width(), scene.height(),
-                                        depth, frame, n);
+                                        depth, frame, small_walker, n);
       } else {
         draw_polygon_rows<Format, kTraced>(poly, row_lo, row_hi, scene, frame, depth, trace,
                                            walker, spans, n);
