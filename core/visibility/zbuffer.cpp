@@ -73,8 +73,11 @@ template <typename Format>
   n.depth_ties += ties;
 }
 
-// A band is at most this much depth, ids and counts (zbuffer_bins.h says why).
-constexpr std::size_t kBandBytes = 192 * 1024;
+// A band is at most this much depth, ids and counts (zbuffer_bins.h says why): 32 rows at
+// 1024 wide, within a 512 KB L2 (this machine's is 1 MB). One thread, interleaved runs:
+// 192 -> 384 KB took 1e5 px300 from 80 to 73 ms and 1e6 px300 from 790 to 720 (fewer copies
+// and walker set-ups per triangle); 768 KB gained a little more there but lost 1e3 dc10.
+constexpr std::size_t kBandBytes = 384 * 1024;
 
 template <typename Format>
 using DepthKey = typename Format::Key;
