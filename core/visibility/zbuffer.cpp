@@ -216,39 +216,46 @@ std::uint64_t finish_rows(VisibilityFrame& frame, const DepthKey<Format>* depth,
 template <typename Format>
 VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trace) {
   using Key = typename Format::Key;
-  VisibilityFrame frame(scene.width(), scene.height());
   // Float32 keys are the frame's own depths, so they are tested in place; other formats keep a
   // buffer of keys and decode it at the end. Either is cleared to the largest key with the
   // background id (every fragment is nearer than that), band by band on the threads, when the
   // first chunk draws the band; the last chunk's band decodes it and counts its covered pixels.
+  // The frame itself is allocated by the schedule's first item, while the first chunk is binned.
   constexpr bool kInPlace = std::is_same_v<Format, Float32Depth>;
-  const std::unique_ptr<Key[]> keys(kInPlace ? nullptr : new Key[frame.pixel_count()]);
+  VisibilityFrame frame;
+  std::unique_ptr<Key[]> keys;
   Key* depth = nullptr;
-  if constexpr (kInPlace) {
-    depth = frame.depth.data();
-  } else {
-    depth = keys.get();
-  }
+  const auto prepare = [&] {
+    frame = VisibilityFrame(scene.width(), scene.height());
+    if constexpr (kInPlace) {
+      depth = frame.depth.data();
+    } else {
+      keys.reset(new Key[frame.pixel_count()]);
+      depth = keys.get();
+    }
+  };
   // A trace is one sequence of steps, polygon after polygon: one band, one thread.
-  const std::size_t row_bytes = static_cast<std::size_t>(std::max(frame.width, 1)) *
+  const std::size_t row_bytes = static_cast<std::size_t>(std::max(scene.width(), 1)) *
                                 (sizeof(Key) + sizeof(PolygonId) + sizeof(std::uint32_t));
-  const int band_rows = tracing(trace) ? frame.height
+  const int band_rows = tracing(trace) ? scene.height()
                                          : static_cast<int>(std::max<std::size_t>(kBandBytes / row_bytes, 1));
-  const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(frame.height, 1));
+  const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(scene.height(), 1));
   // Bins and bands on `workers` threads (zbuffer_schedule.h): the calling thread and helpers
   // kept from frame to frame (helper_threads.h says why no thread is started per frame).
   ZBufferSchedule schedule(scene, band_rows, workers);
   std::mutex counts_mutex;
   DrawCounts total;
   std::uint64_t covered = 0;
-  const std::size_t width = static_cast<std::size_t>(frame.width);
+  const std::size_t width = static_cast<std::size_t>(scene.width());
   run_with_helpers(workers - 1, [&] {
     DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
     std::uint64_t covered_here = 0;
     for (ZBufferWork w = schedule.take(); w.kind != ZBufferWork::Kind::done; w = schedule.take()) {
       try {
         BandBins& bins = schedule.bins(w.slot);
-        if (w.kind == ZBufferWork::Kind::fill) {
+        if (w.kind == ZBufferWork::Kind::prepare) {
+          prepare();
+        } else if (w.kind == ZBufferWork::Kind::fill) {
           bins.fill_share(w.index);
         } else {
           const int b = w.index;
@@ -281,8 +288,8 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   c.set("visibility/depth_ties", static_cast<double>(depth_ties));
   c.set("visibility/depth_complexity", static_cast<double>(fragments) * per_pixel);
   c.set("visibility/overdraw", static_cast<double>(depth_writes) * per_pixel);
-  // The depth and id buffers, and the bins' storage (two sets of about 2^17 polygon copies at
-  // most; the second only where the scene takes more than one chunk).
+  // The depth and id buffers, and the bins' storage (about 2^17 polygon copies at most: one set
+  // of bins, or two of half a chunk each).
   c.set("visibility/memory_bytes",
         static_cast<double>(frame.pixel_count() * (sizeof(Key) + sizeof(PolygonId)) +
                             schedule.storage_bytes()));

@@ -40,6 +40,11 @@ bool ZBufferSchedule::take_locked(ZBufferWork& work) {
     work = {};
     return true;
   }
+  if (!prepare_taken_) {
+    prepare_taken_ = true;
+    work = {ZBufferWork::Kind::prepare, 0, 0, false, false};
+    return true;
+  }
   const int slots = static_cast<int>(slots_.size());
   for (int k = 0; k < slots; ++k) {  // a share to bin first: the next chunk's bands wait for it
     Slot& s = slots_[static_cast<std::size_t>(k)];
@@ -53,7 +58,7 @@ bool ZBufferSchedule::take_locked(ZBufferWork& work) {
   for (int n = 0; n < slots; ++n) {
     const int k = n == 0 ? older : 1 - older;
     Slot& s = slots_[static_cast<std::size_t>(k)];
-    if (s.phase != Slot::Phase::drawing) continue;
+    if (s.phase != Slot::Phase::drawing || !prepared_) continue;
     for (std::size_t b = 0; b < s.band_taken.size(); ++b) {
       if (s.band_taken[b] || band_chunks_drawn_[b] != s.chunk) continue;
       s.band_taken[b] = 1;
@@ -78,7 +83,9 @@ ZBufferWork ZBufferSchedule::take() {
 void ZBufferSchedule::complete(const ZBufferWork& work) {
   const std::lock_guard lock(mutex_);
   Slot& s = slots_[static_cast<std::size_t>(work.slot)];
-  if (work.kind == ZBufferWork::Kind::fill) {
+  if (work.kind == ZBufferWork::Kind::prepare) {
+    prepared_ = true;
+  } else if (work.kind == ZBufferWork::Kind::fill) {
     if (++s.shares_done == s.bins.planned_shares()) {
       next_polygon_ = s.bins.finish();
       next_known_ = true;

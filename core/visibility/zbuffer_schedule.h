@@ -2,7 +2,9 @@
 // (zbuffer_bins.h) into one of two sets of bins (one, on one thread), share by share, while the previous chunk's
 // bands are drawn from the other set. Threads take items as they come free: a share to bin, or
 // a band to draw once its chunk is binned and the same band of the chunk before is drawn (so
-// a band sees its polygons in id order). No barrier: a thread that is slow to start, or loses
+// a band sees its polygons in id order). The first item prepares the frame: the buffers'
+// allocation and clearing (0.2 ms at 1024x768) overlap the first chunk's binning, and bands
+// wait for it. No barrier: a thread that is slow to start, or loses
 // its core, holds up only the item it holds, and one thread alone finishes the frame.
 #pragma once
 
@@ -18,7 +20,7 @@
 namespace cgw {
 
 struct ZBufferWork {
-  enum class Kind { fill, draw, done };
+  enum class Kind { prepare, fill, draw, done };  // prepare: allocate and clear the frame
   Kind kind = Kind::done;
   int slot = 0;             // which bins
   int index = 0;            // the share to bin, or the band to draw
@@ -65,6 +67,7 @@ class ZBufferSchedule {
   bool all_planned_ = false;      // the last chunk is planned
   int chunks_planned_ = 0;
   bool finished_ = false;
+  bool prepare_taken_ = false, prepared_ = false;
   std::exception_ptr error_;
 };
 
