@@ -10,16 +10,20 @@
 #include <algorithm>
 #include <array>
 #include <atomic>
+#include <exception>
+#include <mutex>
 #include <limits>
 #include <memory>
 #include <type_traits>
 
-#include "common/bands.h"
+#include "common/helper_threads.h"
 #include "common/cancel.h"
 #include "common/vector_clones.h"
 #include "raster/depth_format.h"
 #include "raster/edge_stepper.h"
 #include "visibility/zbuffer_bins.h"
+#include "visibility/zbuffer_schedule.h"
+#include "visibility/zbuffer_span.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -37,12 +41,20 @@ struct DrawCounts {
 // turns it into vector code (inlined into the functions compiled for AVX2 and for the
 // baseline). Exactly the scalar test: the plane at each pixel centre as the rows compute it (no
 // fused multiply-add, since "avx2" does not enable FMA), rounded once, then depth_wins.
+// Float32 (the default) takes the blocks of zbuffer_span.h instead, same bits.
 template <typename Format>
 [[gnu::always_inline]] inline void test_span(double dzdx, double row_depth, int begin, int end,
-                                            PolygonId id, typename Format::Key* depth_row,
-                                            PolygonId* id_row, std::uint32_t* complexity_row,
-                                            DrawCounts& n) {
+                                            int width, PolygonId id,
+                                            typename Format::Key* depth_row, PolygonId* id_row,
+                                            std::uint32_t* complexity_row, DrawCounts& n,
+                                            zbuffer_span::Tally& tally) {
   using Key = typename Format::Key;
+  if constexpr (std::is_same_v<Format, Float32Depth>) {
+    zbuffer_span::test_span_float32(dzdx, row_depth, begin, end, width, id, depth_row, id_row,
+                                    complexity_row, tally);
+    n.fragments += static_cast<std::uint64_t>(end - begin);
+    return;
+  }
   // 32-bit sums: a span is shorter than 2^31, and 64-bit lanes would halve the vector.
   std::uint32_t writes = 0, ties = 0;
   for (int i = begin; i < end; ++i) {
@@ -61,8 +73,11 @@ template <typename Format>
   n.depth_ties += ties;
 }
 
-// A band is at most this much depth, ids and counts (zbuffer_bins.h says why).
-constexpr std::size_t kBandBytes = 192 * 1024;
+// A band is at most this much depth, ids and counts (zbuffer_bins.h says why): 32 rows at
+// 1024 wide, within a 512 KB L2 (this machine's is 1 MB). One thread, interleaved runs:
+// 192 -> 384 KB took 1e5 px300 from 80 to 73 ms and 1e6 px300 from 790 to 720 (fewer copies
+// and walker set-ups per triangle); 768 KB gained a little more there but lost 1e3 dc10.
+constexpr std::size_t kBandBytes = 384 * 1024;
 
 template <typename Format>
 using DepthKey = typename Format::Key;
@@ -87,27 +102,36 @@ Rows<Key> rows_at(int j, int width, Key* depth, VisibilityFrame& frame) {
 template <typename Format>
 CGW_VECTOR_CLONES void draw_small_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi,
                                                int width, int height, DepthKey<Format>* depth,
-                                               VisibilityFrame& frame, DrawCounts& n) noexcept {
+                                               VisibilityFrame& frame, SmallPolygonSpanWalker& walker,
+                                               DrawCounts& n) noexcept {
   const int j_begin = std::max(poly.row_begin, row_lo);
   const int j_end = std::min(poly.row_end, row_hi);
   // Crossings stepped exactly from row to row: the spans of covered_spans(), no division.
-  SmallPolygonSpanWalker walker;
+  // The walker is the band's, reset here: one of its own per polygon was zeroed first each
+  // time (a `rep stos`, about 3 % of the time on the px300 soups).
   walker.reset(poly.edges, poly.edge_count, j_begin, height);
+  zbuffer_span::Tally tally;
   for (int j = j_begin; j < j_end; ++j) {
     const PixelSpan span = walker.next_row(j, width);
     if (span.empty()) continue;
     const Rows<DepthKey<Format>> r = rows_at(j, width, depth, frame);
     test_span<Format>(poly.depth.dzdx, poly.depth.dzdy * (j + 0.5) + poly.depth.z0, span.begin,
-                      span.end, poly.id, r.depth, r.ids, r.complexity, n);
+                      span.end, width, poly.id, r.depth, r.ids, r.complexity, n, tally);
   }
+  n.depth_writes += tally.total_writes();
+  n.depth_ties += tally.total_ties();
 }
 
 // One span of a polygon with more edges, vectorised the same way.
 template <typename Format>
 CGW_VECTOR_CLONES void draw_span(const DepthPlane& plane, double row_depth, PixelSpan span,
-                                 PolygonId id, Rows<DepthKey<Format>> r, DrawCounts& n) noexcept {
-  test_span<Format>(plane.dzdx, row_depth, span.begin, span.end, id, r.depth, r.ids,
-                    r.complexity, n);
+                                 int width, PolygonId id, Rows<DepthKey<Format>> r,
+                                 DrawCounts& n) noexcept {
+  zbuffer_span::Tally tally;
+  test_span<Format>(plane.dzdx, row_depth, span.begin, span.end, width, id, r.depth, r.ids,
+                    r.complexity, n, tally);
+  n.depth_writes += tally.total_writes();
+  n.depth_ties += tally.total_ties();
 }
 
 // Steps 2 and 3 for any polygon on the rows [row_lo, row_hi) of its band, with the general
@@ -128,7 +152,7 @@ void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi, const Sc
     const Rows<Key> r = rows_at(j, scene.width(), depth, frame);
     for (const PixelSpan& span : spans) {
       if constexpr (!kTraced) {
-        draw_span<Format>(poly.depth, row_depth, span, poly.id, r, n);
+        draw_span<Format>(poly.depth, row_depth, span, scene.width(), poly.id, r, n);
       } else {
         for (int i = span.begin; i < span.end; ++i) {
           const Key z = Format::encode(poly.depth.dzdx * (i + 0.5) + row_depth);
@@ -156,6 +180,7 @@ template <typename Format, bool kTraced>
 void draw_band(const ScreenScene& scene, const BandBins& bins, int b, VisibilityFrame& frame,
                DepthKey<Format>* depth, Trace* trace, DrawCounts& n) {
   PolygonSpanWalker walker;
+  SmallPolygonSpanWalker small_walker;
   std::vector<PixelSpan> spans;
   const int row_lo = bins.row_begin(b), row_hi = bins.row_end(b);
   for (int part = 0; part < bins.parts(); ++part) {
@@ -163,7 +188,7 @@ void draw_band(const ScreenScene& scene, const BandBins& bins, int b, Visibility
       throw_if_cancelled();
       if (!kTraced && poly.many_edges == nullptr) {
         draw_small_polygon_rows<Format>(poly, row_lo, row_hi, scene.width(), scene.height(),
-                                        depth, frame, n);
+                                        depth, frame, small_walker, n);
       } else {
         draw_polygon_rows<Format, kTraced>(poly, row_lo, row_hi, scene, frame, depth, trace,
                                            walker, spans, n);
@@ -172,56 +197,89 @@ void draw_band(const ScreenScene& scene, const BandBins& bins, int b, Visibility
   }
 }
 
+// The frame's pixels [lo, hi) once drawn: the keys decoded into depths (the background's
+// depth where nothing was drawn); returns how many were covered.
+template <typename Format>
+std::uint64_t finish_rows(VisibilityFrame& frame, const DepthKey<Format>* depth, std::size_t lo,
+                          std::size_t hi) {
+  const PolygonId* ids = frame.ids.data();
+  float* out = frame.depth.data();
+  std::uint64_t covered = 0;
+  for (std::size_t k = lo; k < hi; ++k) {
+    const bool hit = ids[k] != kBackgroundId;
+    covered += hit;
+    out[k] = hit ? Format::decode(depth[k]) : 1.0f;  // the frame's background depth
+  }
+  return covered;
+}
+
 template <typename Format>
 VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trace) {
   using Key = typename Format::Key;
-  VisibilityFrame frame(scene.width(), scene.height());
   // Float32 keys are the frame's own depths, so they are tested in place; other formats keep a
   // buffer of keys and decode it at the end. Either is cleared to the largest key with the
-  // background id: every fragment is nearer than that.
+  // background id (every fragment is nearer than that), band by band on the threads, when the
+  // first chunk draws the band; the last chunk's band decodes it and counts its covered pixels.
+  // The frame itself is allocated by the schedule's first item, while the first chunk is binned.
   constexpr bool kInPlace = std::is_same_v<Format, Float32Depth>;
-  std::vector<Key> keys(kInPlace ? 0 : frame.pixel_count(), std::numeric_limits<Key>::max());
+  VisibilityFrame frame;
+  std::unique_ptr<Key[]> keys;
   Key* depth = nullptr;
-  if constexpr (kInPlace) {
-    std::fill(frame.depth.begin(), frame.depth.end(), std::numeric_limits<float>::max());
-    depth = frame.depth.data();
-  } else {
-    depth = keys.data();
-  }
+  const auto prepare = [&] {
+    frame = VisibilityFrame(scene.width(), scene.height());
+    if constexpr (kInPlace) {
+      depth = frame.depth.data();
+    } else {
+      keys.reset(new Key[frame.pixel_count()]);
+      depth = keys.get();
+    }
+  };
   // A trace is one sequence of steps, polygon after polygon: one band, one thread.
-  const std::size_t row_bytes = static_cast<std::size_t>(std::max(frame.width, 1)) *
+  const std::size_t row_bytes = static_cast<std::size_t>(std::max(scene.width(), 1)) *
                                 (sizeof(Key) + sizeof(PolygonId) + sizeof(std::uint32_t));
-  const int band_rows = tracing(trace) ? frame.height
+  const int band_rows = tracing(trace) ? scene.height()
                                          : static_cast<int>(std::max<std::size_t>(kBandBytes / row_bytes, 1));
-  const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(frame.height, 1));
-  BandBins bins(frame.height, band_rows, workers);
-  std::vector<DrawCounts> counts(static_cast<std::size_t>(workers));
-  // Chunk after chunk: bin (each thread a share), then draw the bands, handed out as threads
-  // come free.
-  for (std::size_t next = 0; next < scene.polygons.size();) {
-    next = bins.fill(scene, next);
-    std::atomic<int> next_band{0};
-    run_on_threads(workers, [&](int t) {
-      DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
-      for (int b = next_band++; b < bins.bands(); b = next_band++) {
-        if (tracing(trace)) {
-          draw_band<Format, true>(scene, bins, b, frame, depth, trace, n);
-        } else {
-          draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, n);
-        }
-      }
-      counts[static_cast<std::size_t>(t)] += n;
-    });
-  }
+  const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(scene.height(), 1));
+  // Bins and bands on `workers` threads (zbuffer_schedule.h): the calling thread and helpers
+  // kept from frame to frame (helper_threads.h says why no thread is started per frame).
+  ZBufferSchedule schedule(scene, band_rows, workers);
+  std::mutex counts_mutex;
   DrawCounts total;
-  for (const DrawCounts& n : counts) total += n;
-  const auto [fragments, depth_writes, depth_ties] = total;
   std::uint64_t covered = 0;
-  for (std::size_t k = 0; k < frame.pixel_count(); ++k) {
-    const bool hit = frame.ids[k] != kBackgroundId;
-    covered += hit;
-    frame.depth[k] = hit ? Format::decode(depth[k]) : 1.0f;  // the frame's background depth
-  }
+  const std::size_t width = static_cast<std::size_t>(scene.width());
+  run_with_helpers(workers - 1, [&] {
+    DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
+    std::uint64_t covered_here = 0;
+    for (ZBufferWork w = schedule.take(); w.kind != ZBufferWork::Kind::done; w = schedule.take()) {
+      try {
+        BandBins& bins = schedule.bins(w.slot);
+        if (w.kind == ZBufferWork::Kind::prepare) {
+          prepare();
+        } else if (w.kind == ZBufferWork::Kind::fill) {
+          bins.fill_share(w.index);
+        } else {
+          const int b = w.index;
+          const std::size_t lo = static_cast<std::size_t>(bins.row_begin(b)) * width;
+          const std::size_t hi = static_cast<std::size_t>(bins.row_end(b)) * width;
+          if (w.first_chunk) std::fill(depth + lo, depth + hi, std::numeric_limits<Key>::max());
+          if (tracing(trace)) {
+            draw_band<Format, true>(scene, bins, b, frame, depth, trace, n);
+          } else {
+            draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, n);
+          }
+          if (w.last_chunk) covered_here += finish_rows<Format>(frame, depth, lo, hi);
+        }
+        schedule.complete(w);
+      } catch (...) {
+        schedule.fail(std::current_exception());
+      }
+    }
+    const std::lock_guard lock(counts_mutex);
+    total += n;
+    covered += covered_here;
+  });
+  schedule.rethrow_if_failed();
+  const auto [fragments, depth_writes, depth_ties] = total;
   const double per_pixel = covered > 0 ? 1.0 / static_cast<double>(covered) : 0.0;
   CounterSet& c = frame.counters;
   c.set("visibility/fragments", static_cast<double>(fragments));
@@ -230,10 +288,11 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   c.set("visibility/depth_ties", static_cast<double>(depth_ties));
   c.set("visibility/depth_complexity", static_cast<double>(fragments) * per_pixel);
   c.set("visibility/overdraw", static_cast<double>(depth_writes) * per_pixel);
-  // The depth and id buffers, and the bins' storage (about 2^17 polygon copies at most).
+  // The depth and id buffers, and the bins' storage (about 2^17 polygon copies at most: one set
+  // of bins, or two of half a chunk each).
   c.set("visibility/memory_bytes",
         static_cast<double>(frame.pixel_count() * (sizeof(Key) + sizeof(PolygonId)) +
-                            bins.storage_bytes()));
+                            schedule.storage_bytes()));
   return frame;
 }
 
