@@ -3,12 +3,15 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <filesystem>
 #include <thread>
 
 #include "common/cancel.h"
 #include "gui/background_runner.h"
 #include "measure/triangle_soup.h"
 #include "measure/visibility_experiment.h"
+#include "scene/scene_loader.h"
+#include "texture/texture_experiment.h"
 
 namespace cgw {
 namespace {
@@ -40,6 +43,25 @@ TEST(Cancel, EveryVisibilityAlgorithmOfCoreStopsWhenItsFlagIsSet) {
     if (info.independent_peer) continue;  // GL draws in one call; it has no rows to stop at
     EXPECT_THROW(run_visibility(info, {}, screen, 1), Cancelled) << info.name;
   }
+}
+
+TEST(Cancel, TexturedFramesStopOnTheirCallersFlagAndTheThreadsAreFreeAfter) {
+  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "texture_checker_horizon.json");
+  const TextureExperiment e = prepare_texture_experiment(scene, 1);
+  FilterChoice choice;
+  choice.filter = "trilinear";
+  choice.threads = 2;
+  {
+    std::atomic<bool> flag{true};
+    const CancelScope scope(flag);
+    EXPECT_THROW(render_textured(scene, e.screen, e.visible, e.textures, choice), Cancelled);
+  }
+  // The helper threads the cancelled frame used serve the next one, which is whole.
+  const TexturedFrame f = render_textured(scene, e.screen, e.visible, e.textures, choice);
+  choice.threads = 1;
+  const TexturedFrame one = render_textured(scene, e.screen, e.visible, e.textures, choice);
+  EXPECT_GT(f.counters.get("texture/samples"), 1000);
+  EXPECT_EQ(f.color, one.color);
 }
 
 TEST(Cancel, TheWindowsCancelStopsALongRunWithinMoments) {

@@ -87,6 +87,28 @@ TEST(TextureSat, RepeatedRectangleAcrossTheEdgeAveragesThePeriodicTexture) {
   EXPECT_NEAR(v.r, 0.5f, 1e-6);
 }
 
+TEST(TextureSat, FarOutFootprintsSumAsTheSameOnesNearTheOriginAndNaNStaysFinite) {
+  const Texture t = checker(16, 4);
+  const auto sat = make("sat", t);
+  SampleCounters c;
+  // A footprint 2.3 texels wide at u = 0.3, and the same a million and 2^25 periods further on
+  // (2^29 texels): the integer sums are exact, so the averages are the same bits.
+  const Footprint near{{0.3, 0.45}, {2.3 / 16, 0.0}, {0.0, 1.7 / 16}};
+  const glm::vec4 a = sat->sample(near, c);
+  for (double periods : {1e6, 33554432.0, -1e6}) {
+    Footprint far = near;
+    far.uv += glm::dvec2(periods, -periods);
+    const glm::vec4 b = sat->sample(far, c);
+    EXPECT_EQ(a, b) << periods;
+  }
+  // Beyond 2^30 texels, and for NaN, the corners are held at the limit instead of overflowing.
+  for (const Footprint& f : {Footprint{{3e12, -2e15}, {0.2, 0.0}, {0.0, 0.2}},
+                             Footprint{{std::nan(""), 0.5}, {std::nan(""), 0.0}, {0.0, 0.2}}}) {
+    const glm::vec4 v = sat->sample(f, c);
+    EXPECT_TRUE(std::isfinite(v.r) && v.r >= 0.0f && v.r <= 1.0f) << v.r;
+  }
+}
+
 TEST(TextureMipmap, BoxLevelsAverageLightAndTheGammaIgnorantBuildDarkens) {
   const Texture t = checker(8, 8);  // one-texel squares of white and black
   const auto correct = build_mip_levels(t, {MipKernel::box, true});

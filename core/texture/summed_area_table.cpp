@@ -40,7 +40,13 @@ class Sat final : public TextureFilter {
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
     ++c.probes;
     const int w = table_.width(), h = table_.height();
-    const double cx = f.uv.x * w, cy = f.uv.y * h;
+    // The centre kept within 2^30 texels, NaN at the limit, as texel_detail::clamp_to_int keeps
+    // texel indices: beyond it the corners below would overflow their 64-bit sums.
+    const auto in_range = [](double t) {
+      constexpr double kLimit = 1073741824.0;
+      return !(t < kLimit) ? kLimit : (t < -kLimit ? -kLimit : t);
+    };
+    const double cx = in_range(f.uv.x * w), cy = in_range(f.uv.y * h);
     const double raw_hx = (std::abs(f.duv_dx.x) + std::abs(f.duv_dy.x)) * w / 2;
     const double raw_hy = (std::abs(f.duv_dx.y) + std::abs(f.duv_dy.y)) * h / 2;
     // Magnification (the rectangle within one texel both ways): the bilinear magnification
@@ -48,8 +54,9 @@ class Sat final : public TextureFilter {
     if (raw_hx <= kMagnificationHalfExtent && raw_hy <= kMagnificationHalfExtent) {
       return sample_bilinear(texture_.base(), texture_.sampling, f.uv, c.fetches);
     }
-    const double hx = std::clamp((std::abs(f.duv_dx.x) + std::abs(f.duv_dy.x)) * w / 2, 0.5, kMaxPeriods * w);
-    const double hy = std::clamp((std::abs(f.duv_dx.y) + std::abs(f.duv_dy.y)) * h / 2, 0.5, kMaxPeriods * h);
+    // At least half a texel, at most kMaxPeriods sizes; a NaN extent is taken as the most.
+    const auto extent = [](double raw, double most) { return !(raw <= most) ? most : std::max(raw, 0.5); };
+    const double hx = extent(raw_hx, kMaxPeriods * w), hy = extent(raw_hy, kMaxPeriods * h);
     auto x0 = static_cast<std::int64_t>(std::lround(cx - hx)), x1 = static_cast<std::int64_t>(std::lround(cx + hx));
     auto y0 = static_cast<std::int64_t>(std::lround(cy - hy)), y1 = static_cast<std::int64_t>(std::lround(cy + hy));
     if (x1 <= x0) x1 = x0 + 1;
@@ -71,7 +78,11 @@ class Sat final : public TextureFilter {
       y0 = std::min<std::int64_t>(cy0, h - 1), y1 = std::max(cy1, y0 + 1);
       return box_sum(x0, y0, x1, y1, c) / static_cast<float>((x1 - x0) * (y1 - y0));
     }
-    return box_sum(x0, y0, x1, y1, c) / static_cast<float>(area);
+    // Repeat: the same rectangle whole periods over sums the same texels; moved to start in the
+    // first period, the periodic sums stay small wherever the footprint lies (far out, qx qy of
+    // extended() would overflow 64 bits).
+    const std::int64_t shift_x = floor_div(x0, w) * w, shift_y = floor_div(y0, h) * h;
+    return box_sum(x0 - shift_x, y0 - shift_y, x1 - shift_x, y1 - shift_y, c) / static_cast<float>(area);
   }
 
   std::size_t memory_bytes() const override { return table_.bytes() + texture_.base().bytes(); }

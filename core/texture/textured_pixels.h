@@ -8,16 +8,20 @@
 //      up and writes its pixels; each pixel is in one run of one thread.
 // Runs let a filter set up all of a run's samples before reading texels, so that the reads of
 // neighbouring samples overlap instead of each waiting on its own LOD (TextureFilter::sample_run).
-// The calling thread checks for cancellation once per chunk and stops the others when asked.
+// The threads are the process's kept helpers (common/helper_threads.h): a thread started per
+// frame can wait a time slice before it runs on a busy machine, and the frame waits for it. The
+// calling thread checks for cancellation once per chunk and stops the others when asked.
 #pragma once
 
 #include <algorithm>
 #include <atomic>
+#include <exception>
 #include <optional>
 #include <span>
+#include <thread>
 #include <vector>
 
-#include "common/bands.h"
+#include "common/helper_threads.h"
 #include "common/cancel.h"
 #include "texture/textured_render.h"
 
@@ -32,16 +36,20 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
   const int width = visible.width, height = visible.height;
   std::vector<std::vector<Footprint>> buffers(static_cast<std::size_t>(threads),
                                               std::vector<Footprint>(static_cast<std::size_t>(width)));
-  std::atomic<int> next_row{0};
-  run_on_threads(threads, [&](int t) {
+  std::atomic<int> next_row{0}, next_slot{0};
+  const std::thread::id caller = std::this_thread::get_id();
+  std::exception_ptr failure;  // the caller's Cancelled, thrown after every thread has stopped
+  run_with_helpers(threads - 1, [&] {
+    const int t = next_slot.fetch_add(1);  // at most `threads` calls: one buffer each
     std::vector<Footprint>& footprints = buffers[static_cast<std::size_t>(t)];
     for (int row0; (row0 = next_row.fetch_add(kTexturedRowsPerChunk)) < height;) {
-      if (t == threads - 1) {
+      if (std::this_thread::get_id() == caller) {  // the cancel flag is the caller's (cancel.h)
         try {
           throw_if_cancelled();
         } catch (const Cancelled&) {
           next_row = height;
-          throw;
+          failure = std::current_exception();
+          return;
         }
       }
       for (int j = row0; j < std::min(row0 + kTexturedRowsPerChunk, height); ++j) {
@@ -73,6 +81,7 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
       }
     }
   });
+  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace cgw
