@@ -55,18 +55,18 @@ class Anisotropic final : public TextureFilter {
     return {n, px >= py ? f.duv_dx : f.duv_dy,
             mip_lookup(static_cast<int>(levels_.size()), lambda, MipMode::trilinear)};
   }
-  // Step 3 (kRepeatPow2: repeat_pow2_, the bilinear fast path).
-  template <bool kRepeatPow2 = false>
+  // Step 3, for any texture (probe_lanes below is the repeat / power-of-two case).
   glm::vec4 probe(const Footprint& f, const Setup& s, SampleCounters& c) const {
     glm::vec4 sum(0.0f);
     const double spacing = 1.0 / s.n;  // probe k at (k + 1/2) / n - 1/2 of the major axis
     for (int k = 0; k < s.n; ++k) {
       const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) * spacing - 0.5);
-      sum += sample_mip_lookup<kRepeatPow2>(levels_, texture_.sampling, uv, s.lookup, c.fetches);
+      sum += sample_mip_lookup(levels_, texture_.sampling, uv, s.lookup, c.fetches);
     }
     return sum / static_cast<float>(s.n);
   }
-  // probe<true> four probes at a time (texel_lanes.h): the same numbers, summed in the same order.
+  // Step 3 where every level repeats with power-of-two sides (repeat_pow2_), four probes at a
+  // time (texel_lanes.h): probe()'s numbers, summed in the same order.
   glm::vec4 probe_lanes(const Footprint& f, const Setup& s, SampleCounters& c) const;
 
   const Texture& texture_;
