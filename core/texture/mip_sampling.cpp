@@ -60,8 +60,8 @@ template <bool kRepeatPow2>
         const LevelChoice& c = l[m].levels;
         return levels[std::size_t(slot == 0 ? c.level0 : c.level1)];
       };
-      const F64 u = {f[k].uv.x, f[k + 1].uv.x, f[k + 2].uv.x, f[k + 3].uv.x};
-      const F64 v = {f[k].uv.y, f[k + 1].uv.y, f[k + 2].uv.y, f[k + 3].uv.y};
+      F64 u, v;
+      texel_lanes::uv_lanes(f + k, u, v);
       const F64 shift = {l[0].nearest_texel ? 0.0 : 0.5, l[1].nearest_texel ? 0.0 : 0.5,
                          l[2].nearest_texel ? 0.0 : 0.5, l[3].nearest_texel ? 0.0 : 0.5};
       const I32 w0 = {level(0, 0).width, level(1, 0).width, level(2, 0).width, level(3, 0).width};

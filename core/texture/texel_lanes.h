@@ -39,6 +39,12 @@ using F32 = float __attribute__((vector_size(16)));
   log2_x = __builtin_convertvector(e, F64) + log2_m;
 }
 
+// The texture coordinates of footprints f[0..3], as lanes.
+[[gnu::always_inline]] inline void uv_lanes(const Footprint* f, F64& u, F64& v) {
+  u = F64{f[0].uv.x, f[1].uv.x, f[2].uv.x, f[3].uv.x};
+  v = F64{f[0].uv.y, f[1].uv.y, f[2].uv.y, f[3].uv.y};
+}
+
 // clamp_lod(unclamped_lod(f[k], width, height), lod) for k < 4 into lambda[k].
 [[gnu::always_inline]] inline void clamped_lods(const Footprint* f, int width, int height, const LodOptions& lod,
                                                 double* lambda) {

@@ -30,8 +30,8 @@ CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const Texture
     const I32 w = I32{} + level.width, h = I32{} + level.height;
     const glm::vec4* texels = level.texels.data();
     for (; k + 4 <= footprints.size(); k += 4) {
-      const Footprint* f = footprints.data() + k;
-      const F64 u = {f[0].uv.x, f[1].uv.x, f[2].uv.x, f[3].uv.x}, v = {f[0].uv.y, f[1].uv.y, f[2].uv.y, f[3].uv.y};
+      F64 u, v;
+      texel_lanes::uv_lanes(footprints.data() + k, u, v);
       texel_lanes::Taps t;
       if (!texel_lanes::repeat_pow2_taps(u, v, w, h, F64{}, t)) break;
       for (int m = 0; m < 4; ++m) {
