@@ -17,11 +17,6 @@ namespace cgw {
 namespace {
 
 constexpr double kRequiredAgreement = 0.999;
-// Mip modes that blend two levels turn the small LOD residue left between us and llvmpipe into
-// colour, most of all where nearest-mip-linear switches from magnification (lambda near 0, the
-// close-up wrap scenes): measured, see docs/texture.md.
-constexpr double kMipOneStepShipped = 0.998, kMipTwoStepsShipped = 0.999;
-constexpr double kMipOneStepCloseUp = 0.99, kMipTwoStepsCloseUp = 0.995;
 
 struct Agreement {
   std::size_t compared = 0, within_one_step = 0, within_two_steps = 0;
@@ -69,14 +64,14 @@ Scene shipped(const std::string& name) {
 }
 
 // A tilted NPOT grid with uvs from -1.3 to 2.4, so every wrap mode is exercised at every level.
-Scene wrap_scene(const std::string& wrap) {
-  const std::string json = R"({"image": {"width": 160, "height": 120},
+Scene wrap_scene(const std::string& wrap, int height = 120) {
+  const std::string json = R"({"image": {"width": 160, "height": )" + std::to_string(height) + R"(},
     "camera": {"eye": [0, 1.2, 2.5], "target": [0, 0, -1], "fovy": 60},
     "textures": [{"name": "g", "procedural": "checker", "size": [37, 23], "cells": 5, "wrap": ")" + wrap +
                            R"(", "border": [0.2, 0.9, 0.4], "color_a": [0.9, 0.3, 0.1], "color_b": [0.1, 0.2, 0.8]}],
     "polygons": [{"vertices": [[-2, 0, 1.5], [2, 0, 1.5], [2, 0, -6], [-2, 0, -6]],
                   "uvs": [[-1.3, 2.4], [2.4, 2.4], [2.4, -1.3], [-1.3, -1.3]], "texture": "g"}]})";
-  return parse_scene(json, "wrap_" + wrap, ".");
+  return parse_scene(json, "wrap_" + wrap + "_" + std::to_string(height), ".");
 }
 
 
@@ -98,23 +93,23 @@ TEST(GlTexture, NearestAndBilinearMatchOpenGLOnTheShippedScenesAndEveryWrapMode)
 }
 
 TEST(GlTexture, MipModesMatchOpenGLWhereItsApproximationsAreFollowed) {
-  std::vector<std::pair<Scene, bool>> scenes;  // (scene, close-up)
+  std::vector<Scene> scenes;
   for (const char* file : {"texture_checker_horizon.json", "texture_zone_plate.json", "texture_text_page.json",
                            "texture_mip_levels.json"}) {
-    scenes.emplace_back(shipped(file), false);
+    scenes.push_back(shipped(file));
   }
+  // The close-up floors put lambda near 0, where the levels blend with a small weight that any
+  // difference in the quads' derivatives shows; odd heights pin that quads pair rows from the
+  // image's bottom, as GL's window coordinates count them (textured_render.h).
   for (const char* wrap : {"repeat", "mirrored_repeat", "clamp_to_edge", "clamp_to_border"}) {
-    scenes.emplace_back(wrap_scene(wrap), true);
+    scenes.push_back(wrap_scene(wrap));
   }
-  for (const auto& [scene, close_up] : scenes) {
+  for (int odd_height : {119, 121}) scenes.push_back(wrap_scene("mirrored_repeat", odd_height));
+  for (const Scene& scene : scenes) {
     for (const std::string filter : {"nearest-mip-nearest", "linear-mip-nearest", "nearest-mip-linear", "trilinear"}) {
       const Agreement a = compare_with_gl(scene, filter);
-      const bool nearest_level = filter == "nearest-mip-nearest" || filter == "linear-mip-nearest";
-      if (nearest_level) {
-        EXPECT_GE(a.fraction(), kRequiredAgreement) << scene.source << " " << filter;
-      }
-      EXPECT_GE(a.fraction(), close_up ? kMipOneStepCloseUp : kMipOneStepShipped) << scene.source << " " << filter;
-      EXPECT_GE(a.fraction2(), close_up ? kMipTwoStepsCloseUp : kMipTwoStepsShipped) << scene.source << " " << filter;
+      EXPECT_GT(a.compared, 5000u) << scene.source << " " << filter;
+      EXPECT_GE(a.fraction(), kRequiredAgreement) << scene.source << " " << filter;
     }
   }
 }
@@ -207,3 +202,4 @@ TEST(GlTexture, OpenGLsAnisotropicFilterBeatsItsTrilinearAgainstOurTruth) {
 
 }  // namespace
 }  // namespace cgw
+

@@ -70,7 +70,7 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
             i += static_cast<int>(n);
           } else {
             for (; i < width && visible.ids[row + std::size_t(i)] == id; ++i) {
-              const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, derivatives);
+              const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, height, derivatives);
               if (!fp) break;
               footprints[n++] = *fp;
             }

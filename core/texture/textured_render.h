@@ -38,9 +38,14 @@ struct TexturedFrame {
 std::vector<std::uint32_t> lod_codes(const TexturedFrame& f);
 
 // Where the derivatives come from: exact at the pixel centre (ours), or differences across the
-// pixel's 2x2 quad as GPUs take them (quads start at even window rows and columns): `quad_fine`
-// takes d/dx along the pixel's own row of the quad and d/dy along its own column, `quad_coarse`
-// takes both from the quad's top-left pixel. The quad forms exist to compare with OpenGL.
+// pixel's 2x2 quad as GPUs take them. Quads are aligned as in OpenGL's window coordinates, whose
+// rows count up from the bottom of the image: a quad's rows are the image's last row and the one
+// above it, and so on upwards (so with an odd height the top row is a quad of its own, its upper
+// half above the image, as GPUs' helper pixels are). `quad_fine` takes d/dx along the pixel's own
+// row of the quad and d/dy along its own column; `quad_coarse` takes both at the quad's lower-left
+// pixel, the first in window coordinates, as Mesa's llvmpipe does (measured: with the upper-left
+// pixel instead, nearest-mip-linear agreed with it on only 99.17% of a floor, with this on 100%).
+// The quad forms exist to compare with OpenGL.
 enum class Derivatives { analytic, quad_fine, quad_coarse };
 std::string_view to_string(Derivatives d);
 std::optional<Derivatives> derivatives_from_string(std::string_view name);
@@ -76,15 +81,16 @@ inline glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const gl
   return glm::vec3(texel);
 }
 
-// The footprint at pixel (i, j) by the chosen derivatives; nullopt where the ray misses. Inline:
-// the per-pixel step of every textured frame.
-inline std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, Derivatives d) {
+// The footprint at pixel (i, j) of an image `height` rows tall by the chosen derivatives; nullopt
+// where the ray misses. Inline: the per-pixel step of every textured frame.
+inline std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, int height, Derivatives d) {
   std::optional<Footprint> f = m.at(i + 0.5, j + 0.5);
   if (!f || d == Derivatives::analytic) return f;
-  const int qx = i & ~1, qy = j & ~1;
-  const int row = d == Derivatives::quad_fine ? j : qy, column = d == Derivatives::quad_fine ? i : qx;
+  const int qx = i & ~1;
+  const int quad_bottom = height - 1 - ((height - 1 - j) & ~1), quad_top = quad_bottom - 1;
+  const int row = d == Derivatives::quad_fine ? j : quad_bottom, column = d == Derivatives::quad_fine ? i : qx;
   const auto left = m.uv_at(qx + 0.5, row + 0.5), right = m.uv_at(qx + 1.5, row + 0.5);
-  const auto top = m.uv_at(column + 0.5, qy + 0.5), bottom = m.uv_at(column + 0.5, qy + 1.5);
+  const auto top = m.uv_at(column + 0.5, quad_top + 0.5), bottom = m.uv_at(column + 0.5, quad_bottom + 0.5);
   if (!left || !right || !top || !bottom) return f;  // a quad across the horizon: keep the exact ones
   f->duv_dx = *right - *left;
   f->duv_dy = *bottom - *top;
