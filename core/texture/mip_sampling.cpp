@@ -34,12 +34,17 @@ template <bool kRepeatPow2>
 // (scalar: its branches predict well along a row; four lanes wide it was no faster), then per
 // four samples the taps of the level(s), then the texel reads and sums per sample. The same
 // numbers as mip_run<true> (texel_lanes.h).
+template <MipMode kMode>
 [[gnu::always_inline]] inline void mip_run_lanes(const std::vector<TextureLevel>& levels,
                                                  const TextureSampling& sampling, const MipSamplingSetup& setup,
                                                  std::span<const Footprint> footprints, std::span<glm::vec4> out,
                                                  std::span<SampleCounters> counters) {
   using texel_lanes::F64;
   using texel_lanes::I32;
+  // The mode as a constant folds away what it never does: a nearest texel in the linear-texel
+  // modes (only magnification is bilinear in the nearest ones), a second level in the nearest-mip ones.
+  constexpr bool kNearestTexel = kMode == MipMode::nearest_mip_nearest || kMode == MipMode::nearest_mip_linear;
+  constexpr bool kLinearMip = kMode == MipMode::nearest_mip_linear || kMode == MipMode::trilinear;
   constexpr std::size_t kBatch = 32;  // a multiple of 4
   std::array<double, kBatch> lambda;
   std::array<MipLookup, kBatch> look;
@@ -52,7 +57,7 @@ template <bool kRepeatPow2>
       texel_lanes::clamped_lods(f + k, setup.base_width, setup.base_height, setup.lod, lambda.data() + k);
     }
     for (std::size_t k = 0; k < n; ++k) {
-      look[k] = counted_mip_lookup(level_count, lambda[k], setup.mode, setup.mag_switch, counters[b + k]);
+      look[k] = counted_mip_lookup(level_count, lambda[k], kMode, setup.mag_switch, counters[b + k]);
     }
     for (std::size_t k = 0; k < n; k += 4) {
       const MipLookup* l = look.data() + k;
@@ -62,19 +67,21 @@ template <bool kRepeatPow2>
       };
       F64 u, v;
       texel_lanes::uv_lanes(f + k, u, v);
-      const F64 shift = {l[0].nearest_texel ? 0.0 : 0.5, l[1].nearest_texel ? 0.0 : 0.5,
-                         l[2].nearest_texel ? 0.0 : 0.5, l[3].nearest_texel ? 0.0 : 0.5};
+      const auto nearest = [&](int m) { return kNearestTexel && l[m].nearest_texel; };
+      const F64 shift = {nearest(0) ? 0.0 : 0.5, nearest(1) ? 0.0 : 0.5, nearest(2) ? 0.0 : 0.5, nearest(3) ? 0.0 : 0.5};
       const I32 w0 = {level(0, 0).width, level(1, 0).width, level(2, 0).width, level(3, 0).width};
       const I32 h0 = {level(0, 0).height, level(1, 0).height, level(2, 0).height, level(3, 0).height};
-      const I32 w1 = {level(0, 1).width, level(1, 1).width, level(2, 1).width, level(3, 1).width};
-      const I32 h1 = {level(0, 1).height, level(1, 1).height, level(2, 1).height, level(3, 1).height};
       const auto blends = [&](int m) {
-        return l[m].levels.level1 != l[m].levels.level0 && l[m].levels.weight1 != 0.0f;
+        return kLinearMip && l[m].levels.level1 != l[m].levels.level0 && l[m].levels.weight1 != 0.0f;
       };
       const bool any_blend = blends(0) || blends(1) || blends(2) || blends(3);  // never in the nearest-mip modes
       texel_lanes::Taps t0, t1;
-      const bool in_range = texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) &&
-                            (!any_blend || texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1));
+      const auto second_taps = [&] {
+        const I32 w1 = {level(0, 1).width, level(1, 1).width, level(2, 1).width, level(3, 1).width};
+        const I32 h1 = {level(0, 1).height, level(1, 1).height, level(2, 1).height, level(3, 1).height};
+        return texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1);
+      };
+      const bool in_range = texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) && (!any_blend || second_taps());
       for (int m = 0; m < 4; ++m) {
         const std::size_t i = b + k + std::size_t(m);
         FetchCount& fetches = counters[i].fetches;
@@ -84,8 +91,8 @@ template <bool kRepeatPow2>
         }
         const auto read = [&](int slot, const texel_lanes::Taps& t) {
           const glm::vec4* texels = level(m, slot).texels.data();
-          fetches.texels += l[m].nearest_texel ? 1 : 4;
-          return l[m].nearest_texel ? texels[t.o00[m]] : texel_lanes::vec4_of(texel_lanes::bilinear(texels, t, m));
+          fetches.texels += nearest(m) ? 1 : 4;
+          return nearest(m) ? texels[t.o00[m]] : texel_lanes::vec4_of(texel_lanes::bilinear(texels, t, m));
         };
         const float w = l[m].levels.weight1;
         const glm::vec4 r = read(0, t0);
@@ -111,7 +118,16 @@ CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, c
                                       const MipSamplingSetup& setup, std::span<const Footprint> footprints,
                                       std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept {
   if (setup.repeat_pow2 && !setup.piecewise_linear_log2) {
-    mip_run_lanes(levels, sampling, setup, footprints, out, counters);
+    switch (setup.mode) {
+      case MipMode::nearest_mip_nearest:
+        return mip_run_lanes<MipMode::nearest_mip_nearest>(levels, sampling, setup, footprints, out, counters);
+      case MipMode::linear_mip_nearest:
+        return mip_run_lanes<MipMode::linear_mip_nearest>(levels, sampling, setup, footprints, out, counters);
+      case MipMode::nearest_mip_linear:
+        return mip_run_lanes<MipMode::nearest_mip_linear>(levels, sampling, setup, footprints, out, counters);
+      case MipMode::trilinear:
+        return mip_run_lanes<MipMode::trilinear>(levels, sampling, setup, footprints, out, counters);
+    }
   } else if (setup.repeat_pow2) {
     mip_run<true>(levels, sampling, setup, footprints, out, counters);
   } else {
