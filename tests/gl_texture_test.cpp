@@ -137,8 +137,11 @@ TEST(GlTexture, OurSpecLodDiffersFromLlvmpipesApproximationMeasurably) {
 TEST(GlTexture, TimedDrawInTheSrgbFramebufferMatchesOurBilinearWithinOneStep) {
   const Scene scene = shipped("texture_checker_horizon.json");
   const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("bilinear"), 1, 1);
-  const gl::GlTexturedTiming t = gl::time_textured_gl(scene, e.screen, e.textures, "bilinear", {}, {2, 1});
+  int between = 0;  // the scale bench times its other renderers there, one frame after each of GL's
+  const gl::GlTexturedTiming t = gl::time_textured_gl(scene, e.screen, e.textures, "bilinear", {},
+                                                      {2, 1}, [&] { ++between; });
   ASSERT_EQ(t.frame_ms.size(), 2u);
+  EXPECT_EQ(between, 2);
   const TexturedFrame& ours = e.results[0].frame;
   std::vector<std::uint8_t> both(t.covered.size());
   for (std::size_t k = 0; k < both.size(); ++k) both[k] = t.covered[k] && ours.textured[k];

@@ -2,15 +2,19 @@
 // on the grazing plane at 1024x768 (scenes/bench/texture_scale.json), and for every filter, in
 // one run:
 //   1. the truth once (supersampled, its time reported),
-//   2. ours: the frame's sampling loop, median of --repeat (5), with --threads threads (2),
-//   3. OpenImageIO's TextureSystem in its mode for the filter, the same loop and threads,
-//   4. llvmpipe (OSMesa, LP_NUM_THREADS=2, filter hacks off) for the filters GL has, median of
-//      --repeat frames; its anisotropic filter on every --gl-aniso-stride-th row if asked,
-//   5. RMSE of each against the same truth, then the table, the targets and scale.json/.csv.
+//   2. --repeat (5) rounds, each one frame of every renderer in turn (so that all of them meet
+//      the same load on a shared machine, and a slow spell does not fall on one of them alone):
+//      llvmpipe (OSMesa, LP_NUM_THREADS=2, filter hacks off) for the filters GL has, after an
+//      untimed frame that warms its caches, its anisotropic filter on every
+//      --gl-aniso-stride-th row if asked; ours, the frame's sampling loop with --threads
+//      threads (2); OpenImageIO's TextureSystem in its mode for the filter, the same loop and
+//      threads. Each one's rate is from its median frame.
+//   3. RMSE of each against the same truth, then the table, the targets and scale.json/.csv.
 // --quick shrinks it to a smoke test: the texture and the image at 1/8 of their sides.
 #include <chrono>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
 #include <iostream>
 #include <tuple>
 
@@ -34,6 +38,10 @@ constexpr int kQuickDivisor = 8;          // --quick: texture and image sides / 
 constexpr int kScaleSupersample = 32;
 constexpr int kQuickSupersample = 4;
 constexpr int kScaleRepeat = 5;           // medians of 5: the shared machine is noisy
+// llvmpipe draws one untimed frame before each timed one: in turns with ours and OIIO's its
+// texture has left the caches, and back to back its frames find it there. Ours builds its
+// levels right before its timed frame.
+constexpr int kWarmFrames = 1;
 constexpr int kLlvmpipeThreads = 2;       // issue 5: "OSMesa/llvmpipe (2 threads)"
 constexpr int kDefaultThreads = 2;        // ours and OIIO's, to match
 // Whole frames. llvmpipe's anisotropic filter took minutes per frame when drawn into OSMesa's own
@@ -76,45 +84,25 @@ ImageError error_against_truth(const std::vector<glm::vec3>& color, const std::v
   return image_error(color, truth.color, mask, truth.width, truth.height);
 }
 
-ScaleMeasure measure_ours(const Scene& scene, const TextureExperiment& e, const TextureChoice& choice, int repeat,
-                          int threads, double& fetches_per_sample, TexturedFrame& frame) {
-  const TextureResult r = run_texture_choice(scene, e, choice, repeat, Derivatives::analytic, threads);
-  ScaleMeasure m;
-  m.ran = true;
-  m.median_ms = r.time.median_ms;
-  m.repeat = r.time.repeat;
-  m.samples = r.frame.counters.get("texture/samples");
-  m.error = r.error;
-  fetches_per_sample = r.frame.counters.get("texture/texel_fetches_per_sample");
-  frame = r.frame;
-  return m;
-}
-
-ScaleMeasure measure_oiio(const peers::OiioTexturePeer& peer, const Scene& scene, const TextureExperiment& e,
-                          const std::string& filter, const OptionValues& options, int repeat, int threads) {
-  ScaleMeasure m;
-  m.mode = peers::oiio_mode(filter)->name;
-  std::vector<double> times;
+// The frames of one renderer, timed one per round, and what its last frame shows.
+struct Timed {
+  std::vector<double> ms;
   TexturedFrame frame;
-  for (int k = 0; k < repeat; ++k) {
-    frame = peer.render(scene, e.screen, e.visible, filter, options, threads);
-    times.push_back(frame.sample_ms);
-  }
+};
+
+ScaleMeasure summarize(const Timed& t, const TexturedFrame& truth) {
+  ScaleMeasure m;
   m.ran = true;
-  m.median_ms = median_ms(times);
-  m.repeat = times.size();
-  m.samples = frame.counters.get("texture/samples");
-  m.error = error_against_truth(frame.color, frame.textured, e.truth);
+  m.median_ms = median_ms(t.ms);
+  m.repeat = t.ms.size();
+  m.samples = t.frame.counters.get("texture/samples");
+  m.error = error_against_truth(t.frame.color, t.frame.textured, truth);
   return m;
 }
 
-ScaleMeasure measure_llvmpipe(const Scene& scene, const TextureExperiment& e, const std::string& filter,
-                              const OptionValues& options, int repeat, int stride, const TexturedFrame& ours,
-                              std::optional<ImageError>& ours_on_rows, std::string& renderer) {
+ScaleMeasure summarize_llvmpipe(const gl::GlTexturedTiming& t, const TextureExperiment& e, int stride,
+                                const TexturedFrame& ours, std::optional<ImageError>& ours_on_rows) {
   ScaleMeasure m;
-  m.mode = filter;
-  const gl::GlTexturedTiming t = gl::time_textured_gl(scene, e.screen, e.textures, filter, options, {repeat, stride});
-  renderer = t.renderer;
   m.ran = true;
   m.median_ms = median_ms(t.frame_ms);
   m.repeat = t.frame_ms.size();
@@ -182,19 +170,39 @@ int run_texture_scale_bench(const Args& args) {
     const OptionValues options = resolve_options(info.name, info.options, choice.options);
     ScaleRow row;
     row.label = choice.label;
-    std::cerr << "bench scale: " << choice.label << " ours\n";
-    TexturedFrame ours_frame;
-    row.ours = measure_ours(scene, e, choice, repeat, threads, row.fetches_per_sample, ours_frame);
-    if (const auto mode = peers::oiio_mode(choice.filter)) {
-      std::cerr << "bench scale: " << choice.label << " OpenImageIO " << mode->name << "\n";
-      row.oiio = measure_oiio(oiio, scene, e, choice.filter, options, repeat, threads);
-      row.oiio_matching = mode->matching;
+    const auto oiio_mode = peers::oiio_mode(choice.filter);
+    const bool with_gl = gl::gl_has_filter(choice.filter);
+    const int stride = choice.filter == "aniso" ? aniso_stride : 1;
+    std::cerr << "bench scale: " << choice.label << ": " << repeat << " rounds of" << (with_gl ? " llvmpipe" : "")
+              << (with_gl && stride > 1 ? " (rows sampled)" : "") << " ours"
+              << (oiio_mode ? " OpenImageIO " + oiio_mode->name : std::string()) << "\n";
+    Timed ours, theirs;
+    const auto ours_and_oiio = [&] {
+      ours.frame = render_textured(scene, e.screen, e.visible, e.textures,
+                                   {choice.filter, options, FilterChoice{}.fallback, Derivatives::analytic, threads});
+      ours.ms.push_back(ours.frame.sample_ms);
+      if (!oiio_mode) return;
+      theirs.frame = oiio.render(scene, e.screen, e.visible, choice.filter, options, threads);
+      theirs.ms.push_back(theirs.frame.sample_ms);
+    };
+    std::optional<gl::GlTexturedTiming> gl_timing;
+    if (with_gl) {
+      gl_timing = gl::time_textured_gl(scene, e.screen, e.textures, choice.filter, options,
+                                       {repeat, stride, kWarmFrames}, ours_and_oiio);
+    } else {
+      for (int r = 0; r < repeat; ++r) ours_and_oiio();
     }
-    if (gl::gl_has_filter(choice.filter)) {
-      const int stride = choice.filter == "aniso" ? aniso_stride : 1;
-      std::cerr << "bench scale: " << choice.label << " llvmpipe" << (stride > 1 ? " (rows sampled)" : "") << "\n";
-      row.llvmpipe = measure_llvmpipe(scene, e, choice.filter, options, repeat, stride, ours_frame,
-                                      row.ours_on_llvmpipe_rows, run.renderer);
+    row.ours = summarize(ours, e.truth);
+    row.fetches_per_sample = ours.frame.counters.get("texture/texel_fetches_per_sample");
+    if (oiio_mode) {
+      row.oiio = summarize(theirs, e.truth);
+      row.oiio.mode = oiio_mode->name;
+      row.oiio_matching = oiio_mode->matching;
+    }
+    if (gl_timing) {
+      row.llvmpipe = summarize_llvmpipe(*gl_timing, e, stride, ours.frame, row.ours_on_llvmpipe_rows);
+      row.llvmpipe.mode = choice.filter;
+      run.renderer = gl_timing->renderer;
     }
     run.rows.push_back(std::move(row));
   }

@@ -90,10 +90,12 @@ std::vector<int> rows_to_draw(int height, int stride) {
 
 GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
                                   const std::string& filter, const OptionValues& options,
-                                  const GlTimingOptions& timing) {
+                                  const GlTimingOptions& timing, const std::function<void()>& between_frames) {
   const GlFilterSetup* setup = find_gl_filter(filter);
   if (setup == nullptr) throw std::runtime_error("gl: no GL counterpart for texture filter " + filter);
-  if (timing.repeat < 1 || timing.row_stride < 1) throw std::invalid_argument("gl timing: repeat and stride >= 1");
+  if (timing.repeat < 1 || timing.row_stride < 1 || timing.warm_frames < 0) {
+    throw std::invalid_argument("gl timing: repeat and stride >= 1, warm frames >= 0");
+  }
   setenv("GALLIVM_PERF", "no_filter_hacks", /*overwrite=*/1);
   const int w = screen.width(), h = screen.height();
   OsMesaContext context(w, h);
@@ -126,12 +128,17 @@ GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen,
 
   GlTexturedTiming out;
   for (int r = 0; r < timing.repeat; ++r) {
+    for (int k = 0; k < timing.warm_frames; ++k) {
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+      draw_frame();
+    }
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     glFinish();
     const auto t0 = std::chrono::steady_clock::now();
     draw_frame();
     glFinish();
     out.frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    if (between_frames) between_frames();
   }
   glDisable(GL_FRAMEBUFFER_SRGB);  // read the stored sRGB codes as they are
   std::vector<std::uint8_t> rgba(std::size_t(w) * std::size_t(h) * 4);

@@ -3,7 +3,10 @@
 //   2. drawn into an sRGB8 framebuffer object (GL encodes on write), so its image reaches the
 //      error measure in the same 8 bits as ours are measured in; read back with decoding off;
 //   3. one untimed pass first (llvmpipe compiles its shader variant on the first draw), then
-//      `repeat` timed frames: draw, glFinish;
+//      `repeat` timed frames: draw, glFinish, then the caller's `between_frames` (untimed: the
+//      scale bench times its other renderers' frames there, so that all of them run in turns
+//      under the same load on a shared machine); `warm_frames` untimed frames before each timed
+//      one bring its texels back into the caches that the others' frames filled;
 //   4. a filter too slow for whole frames (llvmpipe's anisotropic: minutes per 1024x768 frame)
 //      is drawn on every n-th row only (`row_stride` n: rows j with j mod n = n / 2, one
 //      scissored pass each), an even sample of the frame's rows; its rate is pixels drawn / time.
@@ -11,6 +14,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -25,7 +29,8 @@ namespace cgw::gl {
 
 struct GlTimingOptions {
   int repeat = 3;
-  int row_stride = 1;  // 1: whole frames
+  int row_stride = 1;   // 1: whole frames
+  int warm_frames = 0;  // untimed frames right before each timed one (its texels back in cache)
 };
 
 struct GlTexturedTiming {
@@ -40,7 +45,9 @@ struct GlTexturedTiming {
 
 // `filter` and `options` as for draw_textured_gl. Throws std::runtime_error when GL lacks what
 // is needed (glClipControl, framebuffer objects, sRGB colour buffers).
+// `between_frames` runs after each timed frame, untimed; it must not draw with GL.
 GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
-                                  const std::string& filter, const OptionValues& options, const GlTimingOptions& timing);
+                                  const std::string& filter, const OptionValues& options, const GlTimingOptions& timing,
+                                  const std::function<void()>& between_frames = {});
 
 }  // namespace cgw::gl
