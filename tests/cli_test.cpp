@@ -250,7 +250,7 @@ TEST_F(WorkbenchCli, BenchTextureFamilyWritesTheSpeedErrorFiles) {
 }
 
 TEST_F(WorkbenchCli, BenchTextureScaleQuickTimesEveryFilterBesideBothPeersAndReportsTheTargets) {
-  const Outcome o = run("bench --family texture --scale --quick --gl-aniso-stride 8 --scenes " +
+  const Outcome o = run("bench --family texture --scale --quick --repeat 2 --gl-aniso-stride 8 --scenes " +
                         scene("bench/texture_scale.json") + " --out " + path("s"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const nlohmann::json doc = read_json("s/scale.json");
@@ -264,6 +264,12 @@ TEST_F(WorkbenchCli, BenchTextureScaleQuickTimesEveryFilterBesideBothPeersAndRep
     EXPECT_GT(row["oiio"]["rmse"].get<double>(), 0.0) << filter;
     const bool gl = filter != "ripmap" && filter != "sat" && filter != "ewa";
     EXPECT_EQ(row["llvmpipe"]["ran"].get<bool>(), gl) << filter;
+    // Two rounds, each with a timed frame of every renderer that ran.
+    EXPECT_EQ(row["ours"]["frame_ms"].size(), 2u) << filter;
+    EXPECT_EQ(row["oiio"]["frame_ms"].size(), 2u) << filter;
+    if (gl) {
+      EXPECT_EQ(row["llvmpipe"]["frame_ms"].size(), 2u) << filter;
+    }
     if (filter == "aniso") {
       EXPECT_NE(row["llvmpipe"]["note"].get<std::string>().find("one row in 8 (12 of 96 rows"), std::string::npos);
       EXPECT_TRUE(row.contains("ours_rmse_on_llvmpipe_rows"));
@@ -272,6 +278,7 @@ TEST_F(WorkbenchCli, BenchTextureScaleQuickTimesEveryFilterBesideBothPeersAndRep
   ASSERT_EQ(doc["targets"].size(), 3u);
   for (const auto& t : doc["targets"]) EXPECT_FALSE(t["met"].is_null()) << t["target"];
   EXPECT_NE(o.output.find("target: trilinear >= llvmpipe's trilinear rate: "), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("x (per round "), std::string::npos) << o.output;
   EXPECT_TRUE(fs::exists(dir_ / "s" / "scale.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "s" / "oiio_textures"));  // OIIO's temporary files are gone
 }

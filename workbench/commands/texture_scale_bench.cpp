@@ -95,6 +95,7 @@ ScaleMeasure summarize(const Timed& t, const TexturedFrame& truth) {
   m.ran = true;
   m.median_ms = median_ms(t.ms);
   m.repeat = t.ms.size();
+  m.frame_ms = t.ms;
   m.samples = t.frame.counters.get("texture/samples");
   m.error = error_against_truth(t.frame.color, t.frame.textured, truth);
   return m;
@@ -106,6 +107,7 @@ ScaleMeasure summarize_llvmpipe(const gl::GlTexturedTiming& t, const TextureExpe
   m.ran = true;
   m.median_ms = median_ms(t.frame_ms);
   m.repeat = t.frame_ms.size();
+  m.frame_ms = t.frame_ms;
   m.samples = static_cast<double>(t.samples);
   m.error = error_against_truth(t.linear, t.covered, e.truth);
   if (stride > 1) {

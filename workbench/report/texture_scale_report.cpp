@@ -1,9 +1,13 @@
 #include "report/texture_scale_report.h"
 
+#include <algorithm>
 #include <fstream>
 #include <iomanip>
+#include <limits>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 namespace cgw {
 namespace {
@@ -27,6 +31,28 @@ std::string fixed(double v, int decimals) {
   std::ostringstream s;
   s << std::fixed << std::setprecision(decimals) << v;
   return s.str();
+}
+
+// The rate ratio of each round (ours and theirs timed in the same round), lowest and highest:
+// how far the shared machine moved it. Empty unless both have a frame in every round.
+std::optional<std::pair<double, double>> round_ratio_range(const ScaleMeasure& ours, const ScaleMeasure& theirs) {
+  if (!ours.ran || !theirs.ran || ours.frame_ms.empty() || ours.frame_ms.size() != theirs.frame_ms.size() ||
+      ours.samples <= 0 || theirs.samples <= 0) {
+    return std::nullopt;
+  }
+  std::pair<double, double> range{std::numeric_limits<double>::infinity(), 0.0};
+  for (std::size_t r = 0; r < ours.frame_ms.size(); ++r) {
+    if (ours.frame_ms[r] <= 0 || theirs.frame_ms[r] <= 0) return std::nullopt;
+    const double q = (ours.samples / ours.frame_ms[r]) / (theirs.samples / theirs.frame_ms[r]);
+    range = {std::min(range.first, q), std::max(range.second, q)};
+  }
+  return range;
+}
+
+std::string per_round(const ScaleMeasure& ours, const ScaleMeasure& theirs) {
+  const auto range = round_ratio_range(ours, theirs);
+  if (!range) return "";
+  return " (per round " + fixed(range->first, 2) + "-" + fixed(range->second, 2) + "x)";
 }
 
 std::string mega(double rate) { return fixed(rate / 1e6, rate < 1e6 ? 3 : 2); }
@@ -56,6 +82,7 @@ nlohmann::ordered_json measure_json(const ScaleMeasure& m) {
   if (!m.ran) return j;
   j["median_ms"] = m.median_ms;
   j["repeat"] = m.repeat;
+  j["frame_ms"] = m.frame_ms;
   j["samples"] = m.samples;
   j["samples_per_s"] = m.rate();
   j["rmse"] = m.error.rmse;
@@ -74,7 +101,7 @@ std::vector<ScaleTarget> scale_targets(const ScaleRun& run) {
       const double q = ratio(r->ours, r->llvmpipe);
       t.met = q >= kTrilinearTarget;
       t.detail = "ours " + mega(r->ours.rate()) + " vs llvmpipe " + mega(r->llvmpipe.rate()) + " Msamples/s: " +
-                 fixed(q, 2) + "x";
+                 fixed(q, 2) + "x" + per_round(r->ours, r->llvmpipe);
     }
     out.push_back(t);
   }
@@ -88,8 +115,8 @@ std::vector<ScaleTarget> scale_targets(const ScaleRun& run) {
       const bool fast = q >= kAnisoTarget, accurate = ours_error.rmse <= r->llvmpipe.error.rmse;
       t.met = fast && accurate;
       t.detail = "ours " + mega(r->ours.rate()) + " vs llvmpipe " + mega(r->llvmpipe.rate()) + " Msamples/s: " +
-                 fixed(q, 2) + "x (" + (fast ? "met" : "not met") + "); RMSE ours " + fixed(ours_error.rmse, 4) +
-                 " vs llvmpipe " + fixed(r->llvmpipe.error.rmse, 4) +
+                 fixed(q, 2) + "x" + per_round(r->ours, r->llvmpipe) + " (" + (fast ? "met" : "not met") +
+                 "); RMSE ours " + fixed(ours_error.rmse, 4) + " vs llvmpipe " + fixed(r->llvmpipe.error.rmse, 4) +
                  (r->ours_on_llvmpipe_rows ? " on the rows llvmpipe drew" : "") + " (" +
                  (accurate ? "met" : "not met") + ")";
     }
