@@ -59,17 +59,14 @@ CounterSet cull_to_point_pvs(ScreenScene& scene) {
 
 }  // namespace
 
-VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionValues& given,
-                             const ScreenScene& scene, int repeat, Trace* trace) {
-  VisibilityRun result;
-  result.algorithm = info.name;
-  result.label = info.name;
-  result.options = resolve_options(info.name, info.options, given);
-  const std::unique_ptr<VisibilityAlgorithm> algorithm = info.create(result.options);
+PreparedVisibility::PreparedVisibility(const VisibilityAlgorithmInfo& info, const OptionValues& given,
+                                       const ScreenScene& scene) {
+  result_.algorithm = info.name;
+  result_.label = info.name;
+  result_.options = resolve_options(info.name, info.options, given);
+  algorithm_ = info.create(result_.options);
   // Culling happens before the algorithm and outside its timing, as a pipeline stage would.
-  std::optional<ScreenScene> culled;
-  std::size_t culled_back = 0;
-  const CullMode cull = *cull_mode_from_string(result.options.at(cull_option().name));
+  const CullMode cull = *cull_mode_from_string(result_.options.at(cull_option().name));
   if (cull.frustum && !scene.options.frustum_cull) {
     // Frustum culling is a pipeline stage: the screen scene is built again with it, from the
     // world scene, and the pipeline's counters and time then show what it saved.
@@ -77,38 +74,39 @@ VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionVa
       throw AlgorithmError("cull=frustum needs the world scene the screen scene came from "
                            "(build_screen_scene of a named Scene, not of a temporary)");
     }
-    culled = build_screen_scene(*scene.world, scene.width(), scene.height(), {.frustum_cull = true});
+    culled_ = build_screen_scene(*scene.world, scene.width(), scene.height(), {.frustum_cull = true});
   }
   if (cull.back) {
-    if (!culled) culled = scene;
-    culled_back = cull_back_faces(*culled);
+    if (!culled_) culled_ = scene;
+    culled_back_ = cull_back_faces(*culled_);
   }
-  CounterSet pvs_counters;
   if (cull.region_pvs || cull.point_pvs) {
-    if (!culled) culled = scene;
-    pvs_counters = cull.region_pvs ? cull_to_region_pvs(*culled) : cull_to_point_pvs(*culled);
+    if (!culled_) culled_ = scene;
+    pvs_counters_ = cull.region_pvs ? cull_to_region_pvs(*culled_) : cull_to_point_pvs(*culled_);
   }
-  const ScreenScene& input = culled ? *culled : scene;
-  std::vector<double> samples;
-  algorithm->prepare(input);
-  const int runs = std::max(repeat, 1);
-  for (int k = 0; k < runs; ++k) {
-    Trace* this_trace = k + 1 == runs ? trace : nullptr;
-    const auto start = std::chrono::steady_clock::now();
-    result.frame = algorithm->run(input, this_trace);
-    const auto stop = std::chrono::steady_clock::now();
-    samples.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
-  }
-  result.time = summarize_times(std::move(samples));
+  input_ = culled_ ? &*culled_ : &scene;
+  algorithm_->prepare(*input_);
+}
 
+double PreparedVisibility::run_once(Trace* trace) {
+  const auto start = std::chrono::steady_clock::now();
+  result_.frame = algorithm_->run(*input_, trace);
+  const auto stop = std::chrono::steady_clock::now();
+  samples_.push_back(std::chrono::duration<double, std::milli>(stop - start).count());
+  return samples_.back();
+}
+
+VisibilityRun PreparedVisibility::finish() {
+  VisibilityRun result = std::move(result_);
+  result.time = summarize_times(std::move(samples_));
   CounterSet shared;
-  const PipelineCounts& pc = input.counts;
+  const PipelineCounts& pc = input_->counts;
   shared.set("visibility/polygons_in", static_cast<double>(pc.polygons_in));
   shared.set("visibility/polygons_clipped", static_cast<double>(pc.polygons_clipped));
   shared.set("visibility/polygons_outside", static_cast<double>(pc.polygons_outside));
   shared.set("visibility/polygons_degenerate", static_cast<double>(pc.polygons_degenerate));
   shared.set("visibility/pipeline_ms", pc.build_ms);
-  if (input.options.frustum_cull) {
+  if (input_->options.frustum_cull) {
     shared.set("visibility/frustum_objects_tested", static_cast<double>(pc.objects_tested));
     shared.set("visibility/frustum_objects_outside", static_cast<double>(pc.objects_outside));
     shared.set("visibility/frustum_objects_intersecting",
@@ -119,14 +117,22 @@ VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionVa
                static_cast<double>(pc.polygons_culled_frustum));
     shared.set("visibility/polygons_clip_skipped", static_cast<double>(pc.polygons_clip_skipped));
   }
-  shared.set("visibility/polygons_culled_back", static_cast<double>(culled_back));
+  shared.set("visibility/polygons_culled_back", static_cast<double>(culled_back_));
   const auto covered = std::count_if(result.frame.ids.begin(), result.frame.ids.end(),
                                      [](PolygonId id) { return id != kBackgroundId; });
   shared.set("visibility/pixels_covered", static_cast<double>(covered));
-  for (const Counter& c : pvs_counters.all()) shared.set(c.name, c.value);
+  for (const Counter& c : pvs_counters_.all()) shared.set(c.name, c.value);
   for (const Counter& c : result.frame.counters.all()) shared.set(c.name, c.value);
   result.frame.counters = std::move(shared);
   return result;
+}
+
+VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionValues& given,
+                             const ScreenScene& scene, int repeat, Trace* trace) {
+  PreparedVisibility prepared(info, given, scene);
+  const int runs = std::max(repeat, 1);
+  for (int k = 0; k < runs; ++k) prepared.run_once(k + 1 == runs ? trace : nullptr);
+  return prepared.finish();
 }
 
 }  // namespace cgw

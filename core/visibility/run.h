@@ -3,7 +3,10 @@
 // the counters every algorithm shares (pipeline counts, pixels covered).
 #pragma once
 
+#include <memory>
+#include <optional>
 #include <string>
+#include <vector>
 
 #include "measure/timing.h"
 #include "visibility/registry.h"
@@ -16,6 +19,29 @@ struct VisibilityRun {
   OptionValues options;  // complete, defaults included
   VisibilityFrame frame;
   TimingStats time;      // of VisibilityAlgorithm::run() alone, the pipeline excluded
+};
+
+// run_visibility in its steps, for a bench that takes turns between algorithms (so that a slow
+// spell of a shared machine falls on all of them): the constructor resolves the options, culls
+// and prepares the algorithm (untimed; AlgorithmError when a limit or a cull cannot be met);
+// run_once() times one run (AlgorithmError when it stops at a limit); finish() returns the last
+// frame, the timings and the shared counters, once. Not copyable: it points into itself.
+class PreparedVisibility {
+ public:
+  PreparedVisibility(const VisibilityAlgorithmInfo& info, const OptionValues& given, const ScreenScene& scene);
+  PreparedVisibility(const PreparedVisibility&) = delete;
+  PreparedVisibility& operator=(const PreparedVisibility&) = delete;
+  double run_once(Trace* trace = nullptr);  // ms
+  VisibilityRun finish();
+
+ private:
+  VisibilityRun result_;
+  std::unique_ptr<VisibilityAlgorithm> algorithm_;
+  std::optional<ScreenScene> culled_;
+  const ScreenScene* input_ = nullptr;  // culled_ when culling applied, else the caller's scene
+  std::size_t culled_back_ = 0;
+  CounterSet pvs_counters_;
+  std::vector<double> samples_;
 };
 
 // With a non-null `trace`, the last of the `repeat` runs records its steps into it.

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 
 #include "commands/bench_families.h"
 #include "commands/commands.h"
@@ -109,7 +110,9 @@ int run_bench(const Args& args) {
     const ScreenScene screen = build_screen_scene(scene);
     const double pipeline_ms =
         std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::vector<std::pair<std::size_t, VisibilityRun>> runs;
+    // Every algorithm is prepared first, then timed in rounds, one run of each per round, so
+    // that a slow spell of the shared machine falls on all of them (llvmpipe's `gl` included).
+    std::vector<std::pair<std::size_t, std::unique_ptr<PreparedVisibility>>> prepared;
     for (const VisibilityChoice& choice : choices) {
       BenchRow row;
       row.scene = scene.source;
@@ -131,17 +134,36 @@ int run_bench(const Args& args) {
       }
       std::cerr << "bench: " << scene.source << " " << choice.label << "\n";
       try {
-        VisibilityRun run = run_visibility(*choice.info, choice.options, screen, repeat);
-        run.label = choice.label;
-        row.ran = true;
-        row.time = run.time;
-        row.counters = run.frame.counters;
-        last[key] = {static_cast<double>(std::max<std::size_t>(row.triangles, 1)), run.time.median_ms};
-        runs.emplace_back(rows.size(), std::move(run));
+        prepared.emplace_back(rows.size(), std::make_unique<PreparedVisibility>(*choice.info, choice.options, screen));
       } catch (const AlgorithmError& e) {
         row.skipped = std::string("stopped at its limit: ") + e.what();
       }
       rows.push_back(row);
+    }
+    for (int r = 0; r < repeat; ++r) {
+      for (auto& [index, p] : prepared) {
+        if (!p) continue;
+        try {
+          p->run_once();
+        } catch (const AlgorithmError& e) {
+          rows[index].skipped = std::string("stopped at its limit: ") + e.what();
+          p.reset();
+        }
+      }
+    }
+    std::vector<std::pair<std::size_t, VisibilityRun>> runs;
+    for (auto& [index, p] : prepared) {
+      if (!p) continue;
+      VisibilityRun run = p->finish();
+      p.reset();  // its prepared state goes before the next scene's
+      BenchRow& row = rows[index];
+      run.label = row.label;
+      row.ran = true;
+      row.time = run.time;
+      row.counters = run.frame.counters;
+      last[{row.series, row.label}] = {static_cast<double>(std::max<std::size_t>(row.triangles, 1)),
+                                       run.time.median_ms};
+      runs.emplace_back(index, std::move(run));
     }
     std::string reference_name;
     if (const VisibilityRun* reference = pick_reference(runs, reference_name)) {
