@@ -205,4 +205,3 @@ TEST(GlTexture, OpenGLsAnisotropicFilterBeatsItsTrilinearAgainstOurTruth) {
 
 }  // namespace
 }  // namespace cgw
-
