@@ -69,16 +69,27 @@ template <MipMode kMode>
       texel_lanes::uv_lanes(f + k, u, v);
       const auto nearest = [&](int m) { return kNearestTexel && l[m].nearest_texel; };
       const F64 shift = {nearest(0) ? 0.0 : 0.5, nearest(1) ? 0.0 : 0.5, nearest(2) ? 0.0 : 0.5, nearest(3) ? 0.0 : 0.5};
-      const I32 w0 = {level(0, 0).width, level(1, 0).width, level(2, 0).width, level(3, 0).width};
-      const I32 h0 = {level(0, 0).height, level(1, 0).height, level(2, 0).height, level(3, 0).height};
+      // The sides of each lane's level in `slot`: broadcast when the four lanes share it (along
+      // a row they mostly do), else gathered lane by lane.
+      const auto sides = [&](int slot, I32& w, I32& h) {
+        const auto index = [&](int m) { return slot == 0 ? l[m].levels.level0 : l[m].levels.level1; };
+        if (index(0) == index(1) && index(0) == index(2) && index(0) == index(3)) {
+          w = I32{} + level(0, slot).width, h = I32{} + level(0, slot).height;
+        } else {
+          w = I32{level(0, slot).width, level(1, slot).width, level(2, slot).width, level(3, slot).width};
+          h = I32{level(0, slot).height, level(1, slot).height, level(2, slot).height, level(3, slot).height};
+        }
+      };
+      I32 w0, h0;
+      sides(0, w0, h0);
       const auto blends = [&](int m) {
         return kLinearMip && l[m].levels.level1 != l[m].levels.level0 && l[m].levels.weight1 != 0.0f;
       };
       const bool any_blend = blends(0) || blends(1) || blends(2) || blends(3);  // never in the nearest-mip modes
       texel_lanes::Taps t0, t1;
       const auto second_taps = [&] {
-        const I32 w1 = {level(0, 1).width, level(1, 1).width, level(2, 1).width, level(3, 1).width};
-        const I32 h1 = {level(0, 1).height, level(1, 1).height, level(2, 1).height, level(3, 1).height};
+        I32 w1, h1;
+        sides(1, w1, h1);
         return texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1);
       };
       const bool in_range = texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) && (!any_blend || second_taps());
