@@ -10,6 +10,7 @@
 // fixed ABI without AVX).
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <cstring>
 #include <limits>
@@ -84,12 +85,12 @@ struct Taps {
   const F64 y = v * __builtin_convertvector(height, F64) - half;
   const I64 inside = (x < kLimit) & (x > -kLimit) & (y < kLimit) & (y > -kLimit);
   if (!(inside[0] & inside[1] & inside[2] & inside[3])) return false;
-  // floor(x): truncate, then one less where truncation rounded up.
-  const I32 tx = __builtin_convertvector(x, I32), ty = __builtin_convertvector(y, I32);
-  const I32 fx = tx + __builtin_convertvector(__builtin_convertvector(tx, F64) > x, I32);
-  const I32 fy = ty + __builtin_convertvector(__builtin_convertvector(ty, F64) > y, I32);
-  const F32 a = __builtin_convertvector(x - __builtin_convertvector(fx, F64), F32);
-  const F32 b = __builtin_convertvector(y - __builtin_convertvector(fy, F64), F32);
+  // floor lane by lane: one rounding instruction for the four where the CPU has one (AVX).
+  F64 floor_x, floor_y;
+  for (int k = 0; k < 4; ++k) floor_x[k] = std::floor(x[k]), floor_y[k] = std::floor(y[k]);
+  const I32 fx = __builtin_convertvector(floor_x, I32), fy = __builtin_convertvector(floor_y, I32);
+  const F32 a = __builtin_convertvector(x - floor_x, F32);
+  const F32 b = __builtin_convertvector(y - floor_y, F32);
   const I32 mask_i = width - 1, mask_j = height - 1;
   const I32 i0 = fx & mask_i, i1 = (i0 + 1) & mask_i;
   const I32 row0 = (fy & mask_j) * width, row1 = (((fy & mask_j) + 1) & mask_j) * width;
