@@ -27,6 +27,12 @@ using I64 = std::int64_t __attribute__((vector_size(32)));
 using I32 = std::int32_t __attribute__((vector_size(16)));
 using F32 = float __attribute__((vector_size(16)));
 
+// Four ints as four doubles, lane by lane: one vcvtdq2pd under AVX (GCC 12 splits
+// __builtin_convertvector from four ints to four doubles into halves).
+[[gnu::always_inline]] inline void to_doubles(const I32& i, F64& d) {
+  for (int k = 0; k < 4; ++k) d[k] = static_cast<double>(i[k]);
+}
+
 // lod_log2_detail::log2_normal for four positive, normal, finite lanes (garbage in any other).
 [[gnu::always_inline]] inline void log2_normal(const F64& x, F64& log2_x) {
   using namespace lod_log2_detail;
@@ -37,7 +43,9 @@ using F32 = float __attribute__((vector_size(16)));
   const I32 e = __builtin_convertvector((bits >> 52) - 1023 - big, I32);
   F64 log2_m;
   log2_of_reduced(m, log2_m);
-  log2_x = __builtin_convertvector(e, F64) + log2_m;
+  F64 e_double;
+  to_doubles(e, e_double);
+  log2_x = e_double + log2_m;
 }
 
 // The texture coordinates of footprints f[0..3], as lanes.
@@ -81,8 +89,10 @@ struct Taps {
 [[gnu::always_inline]] inline bool repeat_pow2_taps(const F64& u, const F64& v, const I32& width, const I32& height,
                                                     const F64& half, Taps& t) {
   constexpr double kLimit = 1073741824.0;
-  const F64 x = u * __builtin_convertvector(width, F64) - half;
-  const F64 y = v * __builtin_convertvector(height, F64) - half;
+  F64 w, h;
+  to_doubles(width, w), to_doubles(height, h);
+  const F64 x = u * w - half;
+  const F64 y = v * h - half;
   const I64 inside = (x < kLimit) & (x > -kLimit) & (y < kLimit) & (y > -kLimit);
   if (!(inside[0] & inside[1] & inside[2] & inside[3])) return false;
   // floor lane by lane: one rounding instruction for the four where the CPU has one (AVX).
