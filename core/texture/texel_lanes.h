@@ -68,11 +68,12 @@ using F32 = float __attribute__((vector_size(16)));
   log2_normal(rho2, log2_rho2);
   F64 l = 0.5 * log2_rho2 + lod.bias;
   l = l < lod.min_lod ? lod.min_lod : (lod.max_lod < l ? lod.max_lod : l);  // std::clamp
-  for (int k = 0; k < 4; ++k) {
-    const bool normal =
-        rho2[k] >= std::numeric_limits<double>::min() && rho2[k] <= std::numeric_limits<double>::max();
-    lambda[k] = normal ? l[k] : clamp_lod(unclamped_lod(f[k], width, height), lod);
+  const I64 normal = (rho2 >= std::numeric_limits<double>::min()) & (rho2 <= std::numeric_limits<double>::max());
+  if (normal[0] & normal[1] & normal[2] & normal[3]) {  // nearly always: one store
+    std::memcpy(lambda, &l, sizeof l);
+    return;
   }
+  for (int k = 0; k < 4; ++k) lambda[k] = normal[k] ? l[k] : clamp_lod(unclamped_lod(f[k], width, height), lod);
 }
 
 // Four lookups' texels as offsets into their levels' texel arrays, and their bilinear weights
