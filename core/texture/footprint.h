@@ -71,8 +71,9 @@ inline LevelChoice nearest_level(double lambda, int last_level) {
 inline LevelChoice linear_levels(double lambda, int last_level) {
   if (lambda <= 0.0) return {0, 0, 0.0f};
   if (lambda >= last_level) return {last_level, last_level, 0.0f};
-  const int d1 = static_cast<int>(std::floor(lambda));
-  return {d1, d1 + 1, static_cast<float>(lambda - d1)};
+  const double floor_lambda = std::floor(lambda);  // (lambda - d1 without converting d1 back)
+  const int d1 = static_cast<int>(floor_lambda);
+  return {d1, d1 + 1, static_cast<float>(lambda - floor_lambda)};
 }
 
 }  // namespace cgw
