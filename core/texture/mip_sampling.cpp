@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
+#include <cstring>
 
 #include "common/vector_clones.h"
 #include "texture/texel_lanes.h"
@@ -29,6 +31,46 @@ template <bool kRepeatPow2>
     }
   }
 }
+// counted_mip_lookup() for four samples as lanes: lambda[0..3] in, look[0..3] and the counters'
+// LOD and probe out, the same numbers (level indices and weights) as the scalar choice for every
+// lambda that clamp_lod can give (finite, or infinite from a zero footprint).
+template <MipMode kMode>
+[[gnu::always_inline]] inline void counted_mip_lookups(const double* lambda, int last, double magnify_below,
+                                                       MipLookup* look, SampleCounters* counters) {
+  using texel_lanes::F32;
+  using texel_lanes::F64;
+  using texel_lanes::I32;
+  using texel_lanes::I64;
+  constexpr bool kNearestTexel = kMode == MipMode::nearest_mip_nearest || kMode == MipMode::nearest_mip_linear;
+  constexpr bool kLinearMip = kMode == MipMode::nearest_mip_linear || kMode == MipMode::trilinear;
+  F64 lam;
+  std::memcpy(&lam, lambda, sizeof lam);
+  const F64 zero = F64{} + 0.0, last_level = zero + static_cast<double>(last);
+  F64 level0, level1, weight = zero;
+  if constexpr (kLinearMip) {  // linear_levels
+    F64 floor_lambda;
+    for (int k = 0; k < 4; ++k) floor_lambda[k] = std::floor(lam[k]);
+    const I64 inside = (lam > 0.0) & (lam < last_level);
+    level0 = inside ? floor_lambda : (lam >= last_level ? last_level : zero);
+    level1 = inside ? floor_lambda + 1.0 : level0;
+    weight = inside ? lam - floor_lambda : zero;
+  } else {  // nearest_level: ceil(lambda + 1/2) - 1, at most the last level
+    F64 up;
+    for (int k = 0; k < 4; ++k) up[k] = std::ceil(lam[k] + 0.5) - 1.0;
+    level0 = lam > 0.5 ? (up < last_level ? up : last_level) : zero;
+    level1 = level0;
+  }
+  const I64 magnify = lam <= magnify_below;  // mip_lookup's c: bilinear on level 0
+  level0 = magnify ? zero : level0, level1 = magnify ? zero : level1, weight = magnify ? zero : weight;
+  const I32 l0 = __builtin_convertvector(level0, I32), l1 = __builtin_convertvector(level1, I32);
+  const F32 w = __builtin_convertvector(weight, F32), lod = __builtin_convertvector(lam, F32);
+  for (int m = 0; m < 4; ++m) {
+    look[m] = {kNearestTexel && magnify[m] == 0, {l0[m], l1[m], w[m]}};
+    counters[m].lod = lod[m];
+    ++counters[m].probes;
+  }
+}
+
 // The repeat / power-of-two case with the exact log2, four samples at a time, in batches: every
 // LOD of the batch first (independent chains that overlap), then per sample the level choice
 // (scalar: its branches predict well along a row; four lanes wide it was no faster), then per
@@ -49,6 +91,7 @@ template <MipMode kMode>
   std::array<double, kBatch> lambda;
   std::array<MipLookup, kBatch> look;
   const int level_count = static_cast<int>(levels.size());
+  const double magnify_below = kNearestTexel && setup.mag_switch == MagSwitch::spec ? 0.5 : 0.0;  // mip_lookup's c
   const std::size_t whole = footprints.size() / 4 * 4;
   for (std::size_t b = 0; b < whole; b += kBatch) {
     const std::size_t n = std::min(kBatch, whole - b);
@@ -56,8 +99,9 @@ template <MipMode kMode>
     for (std::size_t k = 0; k < n; k += 4) {
       texel_lanes::clamped_lods(f + k, setup.base_width, setup.base_height, setup.lod, lambda.data() + k);
     }
-    for (std::size_t k = 0; k < n; ++k) {
-      look[k] = counted_mip_lookup(level_count, lambda[k], kMode, setup.mag_switch, counters[b + k]);
+    for (std::size_t k = 0; k < n; k += 4) {
+      counted_mip_lookups<kMode>(lambda.data() + k, level_count - 1, magnify_below, look.data() + k,
+                                 counters.data() + b + k);
     }
     for (std::size_t k = 0; k < n; k += 4) {
       const MipLookup* l = look.data() + k;
