@@ -72,10 +72,9 @@ template <MipMode kMode>
 }
 
 // The repeat / power-of-two case with the exact log2, four samples at a time, in batches: every
-// LOD of the batch first (independent chains that overlap), then per sample the level choice
-// (scalar: its branches predict well along a row; four lanes wide it was no faster), then per
-// four samples the taps of the level(s), then the texel reads and sums per sample. The same
-// numbers as mip_run<true> (texel_lanes.h).
+// LOD of the batch first (independent chains that overlap), then per four samples the level
+// choice (counted_mip_lookups), then per four samples the taps of the level(s), then the texel
+// reads and sums per sample. The same numbers as mip_run<true> (texel_lanes.h).
 template <MipMode kMode>
 [[gnu::always_inline]] inline void mip_run_lanes(const std::vector<TextureLevel>& levels,
                                                  const TextureSampling& sampling, const MipSamplingSetup& setup,
