@@ -21,8 +21,8 @@
 #include <thread>
 #include <vector>
 
-#include "common/helper_threads.h"
 #include "common/cancel.h"
+#include "common/helper_threads.h"
 #include "texture/textured_render.h"
 
 namespace cgw {

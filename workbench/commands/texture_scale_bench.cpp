@@ -94,7 +94,6 @@ ScaleMeasure summarize(const Timed& t, const TexturedFrame& truth) {
   ScaleMeasure m;
   m.ran = true;
   m.median_ms = median_ms(t.ms);
-  m.repeat = t.ms.size();
   m.frame_ms = t.ms;
   m.samples = t.frame.counters.get("texture/samples");
   m.error = error_against_truth(t.frame.color, t.frame.textured, truth);
@@ -106,7 +105,6 @@ ScaleMeasure summarize_llvmpipe(const gl::GlTexturedTiming& t, const TextureExpe
   ScaleMeasure m;
   m.ran = true;
   m.median_ms = median_ms(t.frame_ms);
-  m.repeat = t.frame_ms.size();
   m.frame_ms = t.frame_ms;
   m.samples = static_cast<double>(t.samples);
   m.error = error_against_truth(t.linear, t.covered, e.truth);

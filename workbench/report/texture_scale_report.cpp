@@ -81,7 +81,7 @@ nlohmann::ordered_json measure_json(const ScaleMeasure& m) {
   if (!m.note.empty()) j["note"] = m.note;
   if (!m.ran) return j;
   j["median_ms"] = m.median_ms;
-  j["repeat"] = m.repeat;
+  j["repeat"] = m.frame_ms.size();
   j["frame_ms"] = m.frame_ms;
   j["samples"] = m.samples;
   j["samples_per_s"] = m.rate();

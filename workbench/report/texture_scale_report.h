@@ -23,7 +23,6 @@ struct ScaleMeasure {
   std::string mode;          // the peer's name for what ran, e.g. "bilinear/Trilinear"
   std::string note;          // how it was measured, when not the whole frame, or why it did not run
   double median_ms = 0.0;
-  std::size_t repeat = 0;
   std::vector<double> frame_ms;  // each timed frame, in round order (the bench's rounds)
   double samples = 0.0;      // textured pixels in the timed frame
   ImageError error;          // against the truth, over the pixels it drew
