@@ -75,8 +75,6 @@ void shrink_for_quick(Scene& scene) {
   }
 }
 
-double median_ms(std::vector<double> times) { return summarize_times(std::move(times)).median_ms; }
-
 ImageError error_against_truth(const std::vector<glm::vec3>& color, const std::vector<std::uint8_t>& drawn,
                                const TexturedFrame& truth) {
   std::vector<std::uint8_t> mask(drawn.size());
@@ -93,7 +91,6 @@ struct Timed {
 ScaleMeasure summarize(const Timed& t, const TexturedFrame& truth) {
   ScaleMeasure m;
   m.ran = true;
-  m.median_ms = median_ms(t.ms);
   m.frame_ms = t.ms;
   m.samples = t.frame.counters.get("texture/samples");
   m.error = error_against_truth(t.frame.color, t.frame.textured, truth);
@@ -104,7 +101,6 @@ ScaleMeasure summarize_llvmpipe(const gl::GlTexturedTiming& t, const TextureExpe
                                 const TexturedFrame& ours, std::optional<ImageError>& ours_on_rows) {
   ScaleMeasure m;
   m.ran = true;
-  m.median_ms = median_ms(t.frame_ms);
   m.frame_ms = t.frame_ms;
   m.samples = static_cast<double>(t.samples);
   m.error = error_against_truth(t.linear, t.covered, e.truth);

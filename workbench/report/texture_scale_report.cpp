@@ -80,7 +80,7 @@ nlohmann::ordered_json measure_json(const ScaleMeasure& m) {
   if (!m.mode.empty()) j["mode"] = m.mode;
   if (!m.note.empty()) j["note"] = m.note;
   if (!m.ran) return j;
-  j["median_ms"] = m.median_ms;
+  j["median_ms"] = m.median_ms();
   j["repeat"] = m.frame_ms.size();
   j["frame_ms"] = m.frame_ms;
   j["samples"] = m.samples;
@@ -235,8 +235,8 @@ void write_scale_csv(const std::filesystem::path& path, const ScaleRun& run) {
     out << r.label << "," << num(r.ours, r.ours.rate()) << "," << num(r.llvmpipe, r.llvmpipe.rate()) << ","
         << num(r.oiio, r.oiio.rate()) << "," << ratio(r.ours, r.llvmpipe) << "," << ratio(r.ours, r.oiio) << ","
         << num(r.ours, r.ours.error.rmse) << "," << num(r.llvmpipe, r.llvmpipe.error.rmse) << ","
-        << num(r.oiio, r.oiio.error.rmse) << "," << num(r.ours, r.ours.median_ms) << ","
-        << num(r.llvmpipe, r.llvmpipe.median_ms) << "," << num(r.oiio, r.oiio.median_ms) << ","
+        << num(r.oiio, r.oiio.error.rmse) << "," << num(r.ours, r.ours.median_ms()) << ","
+        << num(r.llvmpipe, r.llvmpipe.median_ms()) << "," << num(r.oiio, r.oiio.median_ms()) << ","
         << r.fetches_per_sample << "," << (r.oiio.ran ? r.oiio.mode : "") << ",\"" << r.llvmpipe.note << "\"\n";
   }
   if (!out) throw std::runtime_error(path.string() + ": cannot write file");

@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "measure/image_error.h"
+#include "measure/timing.h"
 
 namespace cgw {
 
@@ -22,11 +23,14 @@ struct ScaleMeasure {
   bool ran = false;
   std::string mode;          // the peer's name for what ran, e.g. "bilinear/Trilinear"
   std::string note;          // how it was measured, when not the whole frame, or why it did not run
-  double median_ms = 0.0;
   std::vector<double> frame_ms;  // each timed frame, in round order (the bench's rounds)
   double samples = 0.0;      // textured pixels in the timed frame
   ImageError error;          // against the truth, over the pixels it drew
-  double rate() const { return median_ms > 0 ? samples / (median_ms / 1000.0) : 0.0; }
+  double median_ms() const { return frame_ms.empty() ? 0.0 : summarize_times(frame_ms).median_ms; }
+  double rate() const {
+    const double ms = median_ms();
+    return ms > 0 ? samples / (ms / 1000.0) : 0.0;
+  }
 };
 
 struct ScaleRow {
