@@ -1,5 +1,5 @@
 // A filter's sample_run (the loop the frames use, vectorised four samples at a time in the mip
-// modes) must be its sample() to the bit, with the same counters, on any footprint: ordinary
+// modes) must be its sample() to the bit, with the same counts (the probes summed), on any footprint: ordinary
 // ones, magnification, huge coordinates (beyond the vector path's range), zero, subnormal and
 // NaN derivatives; on power-of-two repeat textures (the vector path) and on others.
 #include <gtest/gtest.h>
@@ -60,18 +60,23 @@ void expect_run_is_sample(const Texture& tex, const std::string& filter, const O
   const TextureFilterInfo& info = TextureFilterRegistry::instance().get(filter);
   const auto f = info.create(resolve_options(info.name, info.options, given), tex);
   const std::vector<Footprint> footprints = varied_footprints(1003);  // not a multiple of 4
-  std::vector<glm::vec4> out(footprints.size());
-  std::vector<SampleCounters> counters(footprints.size());
-  f->sample_run(footprints, out, counters);
+  // Filled with what no sample gives, so that an entry the run leaves unwritten shows.
+  std::vector<glm::vec4> texels(footprints.size(), glm::vec4(-7.0f));
+  std::vector<std::uint32_t> fetches(footprints.size(), 777777);
+  std::vector<float> lods(footprints.size(), -7.0f);
+  RunResults out{texels, fetches, lods};
+  f->sample_run(footprints, out);
+  std::uint64_t probes = 0;
   for (std::size_t k = 0; k < footprints.size(); ++k) {
     SampleCounters c;
     const glm::vec4 one = f->sample(footprints[k], c);
-    ASSERT_EQ(std::memcmp(&one, &out[k], sizeof one), 0)
-        << filter << " sample " << k << ": " << one.r << " against " << out[k].r;
-    ASSERT_EQ(c.fetches.texels, counters[k].fetches.texels) << filter << " sample " << k;
-    ASSERT_EQ(c.probes, counters[k].probes) << filter << " sample " << k;
-    ASSERT_EQ(std::memcmp(&c.lod, &counters[k].lod, sizeof c.lod), 0) << filter << " sample " << k;
+    ASSERT_EQ(std::memcmp(&one, &texels[k], sizeof one), 0)
+        << filter << " sample " << k << ": " << one.r << " against " << texels[k].r;
+    ASSERT_EQ(c.fetches.texels, fetches[k]) << filter << " sample " << k;
+    ASSERT_EQ(std::memcmp(&c.lod, &lods[k], sizeof c.lod), 0) << filter << " sample " << k;
+    probes += c.probes;
   }
+  EXPECT_EQ(out.probes, probes) << filter;
 }
 
 TEST(TextureRuns, EveryFilterSamplesARunToTheBitAsItSamplesEachFootprint) {

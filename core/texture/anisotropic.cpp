@@ -29,13 +29,12 @@ class Anisotropic final : public TextureFilter {
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
     return probe(f, setup(f, c), c);
   }
-  void sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                  std::span<SampleCounters> counters) const override;
+  void sample_run(std::span<const Footprint> footprints, RunResults& out) const override;
   std::size_t memory_bytes() const override { return total_bytes(levels_); }
 
  private:
   friend void anisotropic_run(const Anisotropic& filter, std::span<const Footprint> footprints,
-                              std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept;
+                              RunResults& out) noexcept;
   static constexpr std::size_t kBatch = 32;
   struct Setup {
     int n = 1;             // probes
@@ -115,24 +114,25 @@ class Anisotropic final : public TextureFilter {
 // Two passes over batches of the run, as the mip modes do: every setup (its log2), then the
 // probes; compiled per instruction set (common/vector_clones.h).
 CGW_VECTOR_CLONES void anisotropic_run(const Anisotropic& filter, std::span<const Footprint> footprints,
-                                       std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept {
+                                       RunResults& out) noexcept {
   std::array<Anisotropic::Setup, Anisotropic::kBatch> setups;
+  std::array<SampleCounters, Anisotropic::kBatch> counters;
   for (std::size_t b = 0; b < footprints.size(); b += Anisotropic::kBatch) {
     const std::size_t n = std::min(Anisotropic::kBatch, footprints.size() - b);
-    for (std::size_t k = 0; k < n; ++k) setups[k] = filter.setup(footprints[b + k], counters[b + k]);
-    if (filter.repeat_pow2_) {
-      for (std::size_t k = 0; k < n; ++k) {
-        out[b + k] = filter.probe_lanes(footprints[b + k], setups[k], counters[b + k]);
-      }
-    } else {
-      for (std::size_t k = 0; k < n; ++k) out[b + k] = filter.probe(footprints[b + k], setups[k], counters[b + k]);
+    for (std::size_t k = 0; k < n; ++k) {
+      counters[k] = {};
+      setups[k] = filter.setup(footprints[b + k], counters[k]);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const glm::vec4 texel = filter.repeat_pow2_ ? filter.probe_lanes(footprints[b + k], setups[k], counters[k])
+                                                  : filter.probe(footprints[b + k], setups[k], counters[k]);
+      out.record(b + k, texel, counters[k]);
     }
   }
 }
 
-void Anisotropic::sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                             std::span<SampleCounters> counters) const {
-  anisotropic_run(*this, footprints, out, counters);
+void Anisotropic::sample_run(std::span<const Footprint> footprints, RunResults& out) const {
+  anisotropic_run(*this, footprints, out);
 }
 
 }  // namespace

@@ -11,32 +11,36 @@
 namespace cgw {
 
 namespace {
-// Always inlined, so that each clone of sample_mip_run gets its own copy.
+// The samples from `first` on, one at a time. Always inlined, so that each clone of
+// sample_mip_run gets its own copy.
 template <bool kRepeatPow2>
 [[gnu::always_inline]] inline void mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                                            const MipSamplingSetup& setup, std::span<const Footprint> footprints,
-                                           std::span<glm::vec4> out, std::span<SampleCounters> counters) {
+                                           RunResults& out, std::size_t first) {
   constexpr std::size_t kBatch = 32;
   std::array<MipLookup, kBatch> lookups;
+  std::array<SampleCounters, kBatch> counters;
   const int level_count = static_cast<int>(levels.size());
-  for (std::size_t b = 0; b < footprints.size(); b += kBatch) {
+  for (std::size_t b = first; b < footprints.size(); b += kBatch) {
     const std::size_t n = std::min(kBatch, footprints.size() - b);
     for (std::size_t k = 0; k < n; ++k) {
+      counters[k] = {};
       lookups[k] = counted_mip_lookup(level_count, setup.lambda(footprints[b + k]), setup.mode, setup.mag_switch,
-                                      counters[b + k]);
+                                      counters[k]);
     }
     for (std::size_t k = 0; k < n; ++k) {
-      out[b + k] = sample_mip_lookup<kRepeatPow2>(levels, sampling, footprints[b + k].uv, lookups[k],
-                                                  counters[b + k].fetches);
+      const glm::vec4 texel = sample_mip_lookup<kRepeatPow2>(levels, sampling, footprints[b + k].uv, lookups[k],
+                                                             counters[k].fetches);
+      out.record(b + k, texel, counters[k]);
     }
   }
 }
-// counted_mip_lookup() for four samples as lanes: lambda[0..3] in, look[0..3] and the counters'
-// LOD and probe out, the same numbers (level indices and weights) as the scalar choice for every
+// counted_mip_lookup() for four samples as lanes: lambda[0..3] in, look[0..3] and their LODs
+// lod[0..3] out, the same numbers (level indices and weights) as the scalar choice for every
 // lambda that clamp_lod can give (finite, or infinite from a zero footprint).
 template <MipMode kMode>
 [[gnu::always_inline]] inline void counted_mip_lookups(const double* lambda, int last, double magnify_below,
-                                                       MipLookup* look, SampleCounters* counters) {
+                                                       MipLookup* look, float* lod_out) {
   using texel_lanes::F32;
   using texel_lanes::F64;
   using texel_lanes::I32;
@@ -64,11 +68,8 @@ template <MipMode kMode>
   level0 = magnify ? zero : level0, level1 = magnify ? zero : level1, weight = magnify ? zero : weight;
   const I32 l0 = __builtin_convertvector(level0, I32), l1 = __builtin_convertvector(level1, I32);
   const F32 w = __builtin_convertvector(weight, F32), lod = __builtin_convertvector(lam, F32);
-  for (int m = 0; m < 4; ++m) {
-    look[m] = {kNearestTexel && magnify[m] == 0, {l0[m], l1[m], w[m]}};
-    counters[m].lod = lod[m];
-    ++counters[m].probes;
-  }
+  for (int m = 0; m < 4; ++m) look[m] = {kNearestTexel && magnify[m] == 0, {l0[m], l1[m], w[m]}};
+  std::memcpy(lod_out, &lod, sizeof lod);
 }
 
 // The repeat / power-of-two case with the exact log2, four samples at a time, in batches: every
@@ -78,8 +79,7 @@ template <MipMode kMode>
 template <MipMode kMode>
 [[gnu::always_inline]] inline void mip_run_lanes(const std::vector<TextureLevel>& levels,
                                                  const TextureSampling& sampling, const MipSamplingSetup& setup,
-                                                 std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                                                 std::span<SampleCounters> counters) {
+                                                 std::span<const Footprint> footprints, RunResults& out) {
   using texel_lanes::F64;
   using texel_lanes::I32;
   // The mode as a constant folds away what it never does: a nearest texel in the linear-texel
@@ -100,8 +100,9 @@ template <MipMode kMode>
     }
     for (std::size_t k = 0; k < n; k += 4) {
       counted_mip_lookups<kMode>(lambda.data() + k, level_count - 1, magnify_below, look.data() + k,
-                                 counters.data() + b + k);
+                                 out.lod.data() + b + k);
     }
+    out.probes += n;
     for (std::size_t k = 0; k < n; k += 4) {
       const MipLookup* l = look.data() + k;
       const auto level = [&](int m, int slot) -> const TextureLevel& {
@@ -138,25 +139,25 @@ template <MipMode kMode>
       const bool in_range = texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) && (!any_blend || second_taps());
       for (int m = 0; m < 4; ++m) {
         const std::size_t i = b + k + std::size_t(m);
-        FetchCount& fetches = counters[i].fetches;
         if (!in_range) {
-          out[i] = sample_mip_lookup<true>(levels, sampling, footprints[i].uv, l[m], fetches);
+          FetchCount fetches;
+          out.texels[i] = sample_mip_lookup<true>(levels, sampling, footprints[i].uv, l[m], fetches);
+          out.fetches[i] = static_cast<std::uint32_t>(fetches.texels);
           continue;
         }
         const auto read = [&](int slot, const texel_lanes::Taps& t) {
           const glm::vec4* texels = level(m, slot).texels.data();
-          fetches.texels += nearest(m) ? 1 : 4;
           return nearest(m) ? texels[t.o00[m]] : texel_lanes::vec4_of(texel_lanes::bilinear(texels, t, m));
         };
+        const std::uint32_t taps = nearest(m) ? 1 : 4;
         const float w = l[m].levels.weight1;
         const glm::vec4 r = read(0, t0);
-        out[i] = blends(m) ? (1.0f - w) * r + w * read(1, t1) : r;
+        out.texels[i] = blends(m) ? (1.0f - w) * r + w * read(1, t1) : r;
+        out.fetches[i] = blends(m) ? 2 * taps : taps;
       }
     }
   }
-  if (whole < footprints.size()) {
-    mip_run<true>(levels, sampling, setup, footprints.subspan(whole), out.subspan(whole), counters.subspan(whole));
-  }
+  mip_run<true>(levels, sampling, setup, footprints, out, whole);  // the last samples, fewer than 4
 }
 
 }  // namespace
@@ -170,22 +171,22 @@ bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const Text
 
 CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                                       const MipSamplingSetup& setup, std::span<const Footprint> footprints,
-                                      std::span<glm::vec4> out, std::span<SampleCounters> counters) noexcept {
+                                      RunResults& out) noexcept {
   if (setup.repeat_pow2 && !setup.piecewise_linear_log2) {
     switch (setup.mode) {
       case MipMode::nearest_mip_nearest:
-        return mip_run_lanes<MipMode::nearest_mip_nearest>(levels, sampling, setup, footprints, out, counters);
+        return mip_run_lanes<MipMode::nearest_mip_nearest>(levels, sampling, setup, footprints, out);
       case MipMode::linear_mip_nearest:
-        return mip_run_lanes<MipMode::linear_mip_nearest>(levels, sampling, setup, footprints, out, counters);
+        return mip_run_lanes<MipMode::linear_mip_nearest>(levels, sampling, setup, footprints, out);
       case MipMode::nearest_mip_linear:
-        return mip_run_lanes<MipMode::nearest_mip_linear>(levels, sampling, setup, footprints, out, counters);
+        return mip_run_lanes<MipMode::nearest_mip_linear>(levels, sampling, setup, footprints, out);
       case MipMode::trilinear:
-        return mip_run_lanes<MipMode::trilinear>(levels, sampling, setup, footprints, out, counters);
+        return mip_run_lanes<MipMode::trilinear>(levels, sampling, setup, footprints, out);
     }
   } else if (setup.repeat_pow2) {
-    mip_run<true>(levels, sampling, setup, footprints, out, counters);
+    mip_run<true>(levels, sampling, setup, footprints, out, 0);
   } else {
-    mip_run<false>(levels, sampling, setup, footprints, out, counters);
+    mip_run<false>(levels, sampling, setup, footprints, out, 0);
   }
 }
 

@@ -89,12 +89,12 @@ struct MipSamplingSetup {
 };
 // sample_mip() for each footprint of a run (TextureFilter::sample_run), compiled per instruction
 // set (common/vector_clones.h): in batches, every lambda and level choice first, then the texel
-// reads, which no longer wait on their own log2 one by one. Counters must start at zero.
+// reads, which no longer wait on their own log2 one by one.
 // all_repeat_power_of_two(): whether MipSamplingSetup::repeat_pow2 may be set for these levels.
 bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const TextureSampling& sampling);
 void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                    const MipSamplingSetup& setup, std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                    std::span<SampleCounters> counters) noexcept;
+                    const MipSamplingSetup& setup, std::span<const Footprint> footprints,
+                    RunResults& out) noexcept;
 
 // --mip-kernel box|gauss|lanczos and --gamma correct|ignore, for every filter that builds levels.
 std::vector<OptionSpec> mip_build_option_specs();

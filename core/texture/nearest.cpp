@@ -12,9 +12,8 @@ class Nearest final : public TextureFilter {
     ++c.probes;
     return sample_nearest(texture_.base(), texture_.sampling, f.uv, c.fetches);
   }
-  void sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                  std::span<SampleCounters> counters) const override {
-    sample_level_run(texture_.base(), texture_.sampling, LevelLookup::nearest, footprints, out, counters);
+  void sample_run(std::span<const Footprint> footprints, RunResults& out) const override {
+    sample_level_run(texture_.base(), texture_.sampling, LevelLookup::nearest, footprints, out);
   }
   std::size_t memory_bytes() const override { return texture_.base().bytes(); }
 

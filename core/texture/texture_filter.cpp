@@ -11,14 +11,16 @@ namespace {
 constexpr double kLodRange = 1000.0;  // OpenGL's default min/max LOD magnitude
 }
 
-void TextureFilter::sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                               std::span<SampleCounters> counters) const {
-  for (std::size_t k = 0; k < footprints.size(); ++k) out[k] = sample(footprints[k], counters[k]);
+void TextureFilter::sample_run(std::span<const Footprint> footprints, RunResults& out) const {
+  for (std::size_t k = 0; k < footprints.size(); ++k) {
+    SampleCounters c;
+    const glm::vec4 texel = sample(footprints[k], c);
+    out.record(k, texel, c);
+  }
 }
 
 CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
-                                        std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                                        std::span<SampleCounters> counters) noexcept {
+                                        std::span<const Footprint> footprints, RunResults& out) noexcept {
   const bool fast = repeats_power_of_two(level, sampling);
   std::size_t k = 0;
   if (fast && lookup == LevelLookup::nearest) {
@@ -35,22 +37,26 @@ CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const Texture
       texel_lanes::Taps t;
       if (!texel_lanes::repeat_pow2_taps(u, v, w, h, F64{}, t)) break;
       for (int m = 0; m < 4; ++m) {
-        SampleCounters& c = counters[k + std::size_t(m)];
-        ++c.probes;
-        ++c.fetches.texels;
-        out[k + std::size_t(m)] = texels[t.o00[m]];
+        const std::size_t i = k + std::size_t(m);
+        out.texels[i] = texels[t.o00[m]];
+        out.fetches[i] = 1;
+        out.lod[i] = 0.0f;
       }
+      out.probes += 4;
     }
   }
   for (; k < footprints.size(); ++k) {
-    ++counters[k].probes;
+    SampleCounters c;
+    ++c.probes;
     const glm::dvec2 uv = footprints[k].uv;
-    FetchCount& fetches = counters[k].fetches;
+    FetchCount& fetches = c.fetches;
+    glm::vec4 texel;
     if (lookup == LevelLookup::nearest) {
-      out[k] = fast ? sample_nearest_repeat_pow2(level, uv, fetches) : sample_nearest(level, sampling, uv, fetches);
+      texel = fast ? sample_nearest_repeat_pow2(level, uv, fetches) : sample_nearest(level, sampling, uv, fetches);
     } else {
-      out[k] = fast ? sample_bilinear_repeat_pow2(level, uv, fetches) : sample_bilinear(level, sampling, uv, fetches);
+      texel = fast ? sample_bilinear_repeat_pow2(level, uv, fetches) : sample_bilinear(level, sampling, uv, fetches);
     }
+    out.record(k, texel, c);
   }
 }
 

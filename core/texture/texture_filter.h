@@ -25,28 +25,42 @@ struct SampleCounters {
   float lod = 0.0f;          // the level of detail the last sample used (0 when none applies)
 };
 
+// What sample_run gives back, per sample of the run, into the caller's arrays (a frame's own
+// images, so that nothing is copied): the filtered texel, the texels it read and its LOD; and
+// the run's probes, summed. Every entry is written.
+struct RunResults {
+  std::span<glm::vec4> texels;
+  std::span<std::uint32_t> fetches;
+  std::span<float> lod;
+  std::uint64_t probes = 0;
+  // Sample k as sample() gave it.
+  void record(std::size_t k, const glm::vec4& texel, const SampleCounters& c) {
+    texels[k] = texel;
+    fetches[k] = static_cast<std::uint32_t>(c.fetches.texels);
+    lod[k] = c.lod;
+    probes += c.probes;
+  }
+};
+
 class TextureFilter {
  public:
   virtual ~TextureFilter() = default;
   // Linear RGBA; wrap modes and border colour come from the texture.
   virtual glm::vec4 sample(const Footprint& footprint, SampleCounters& counters) const = 0;
-  // sample() for each of a run of footprints (neighbouring pixels), with the same results; the
-  // counters start at zero. The default calls sample(); a filter whose setup per sample ends in a
-  // long dependency chain (log2 for the LOD, then the level's address) overrides it to set up a
-  // batch of samples first and read their texels after, so that the reads overlap.
-  virtual void sample_run(std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                          std::span<SampleCounters> counters) const;
+  // sample() for each of a run of footprints (neighbouring pixels), with the same results, into
+  // `out` (as long as the run). The default calls sample(); a filter whose setup per sample ends
+  // in a long dependency chain (log2 for the LOD, then the level's address) overrides it to set
+  // up a batch of samples first and read their texels after, so that the reads overlap.
+  virtual void sample_run(std::span<const Footprint> footprints, RunResults& out) const;
   // Bytes of everything the filter reads (base level included).
   virtual std::size_t memory_bytes() const = 0;
 };
 
 // The one-level filters' run (nearest, bilinear): sample_nearest or sample_bilinear at each
 // footprint's uv, one probe each, compiled per instruction set (common/vector_clones.h).
-// Counters must start at zero.
 enum class LevelLookup { nearest, bilinear };
 void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
-                      std::span<const Footprint> footprints, std::span<glm::vec4> out,
-                      std::span<SampleCounters> counters) noexcept;
+                      std::span<const Footprint> footprints, RunResults& out) noexcept;
 
 struct TextureFilterInfo {
   std::string name;     // registry key, as typed on the command line and in scene files

@@ -52,6 +52,19 @@ std::optional<Derivatives> derivatives_from_string(std::string_view name) {
 
 namespace {
 
+// combine() over a run, the mode chosen once.
+template <TextureCombine kMode>
+void combine_each(const glm::vec3& surface, std::span<const glm::vec4> texels, glm::vec3* color) {
+  for (std::size_t m = 0; m < texels.size(); ++m) color[m] = combine(kMode, surface, texels[m]);
+}
+void combine_run(TextureCombine mode, const glm::vec3& surface, std::span<const glm::vec4> texels, glm::vec3* color) {
+  switch (mode) {
+    case TextureCombine::replace: return combine_each<TextureCombine::replace>(surface, texels, color);
+    case TextureCombine::modulate: return combine_each<TextureCombine::modulate>(surface, texels, color);
+    case TextureCombine::decal: return combine_each<TextureCombine::decal>(surface, texels, color);
+  }
+}
+
 // One filter instance per (texture, filter name): mip levels and tables are built once.
 class FilterCache {
  public:
@@ -103,47 +116,28 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
   for (const ScreenPolygon& sp : screen.polygons) {
     if (mappings[sp.id]) filter_of[sp.id] = &cache.for_polygon(scene.polygons[sp.id - 1]);
   }
-  struct alignas(64) ThreadState {  // per thread: the run's results and counts (summed after)
+  struct alignas(64) ThreadState {  // per thread: the run's texels and the counts (summed after)
     std::vector<glm::vec4> texels;
-    std::vector<SampleCounters> counters;
     std::uint64_t samples = 0, fetches = 0, probes = 0;
   };
   std::vector<ThreadState> threads(static_cast<std::size_t>(std::clamp(choice.threads, 1, kMaxTextureThreads)));
-  for (ThreadState& t : threads) {
-    t.texels.resize(static_cast<std::size_t>(f.width));
-    t.counters.resize(static_cast<std::size_t>(f.width));
-  }
+  for (ThreadState& t : threads) t.texels.resize(static_cast<std::size_t>(f.width));
   const auto t_start = std::chrono::steady_clock::now();
   for_each_textured_run(visible, mappings, choice.derivatives, choice.threads,
                         [&](int thread, std::size_t first, PolygonId id, std::span<const Footprint> footprints) {
                           ThreadState& t = threads[static_cast<std::size_t>(thread)];
                           const std::size_t n = footprints.size();
-                          std::fill_n(t.counters.begin(), n, SampleCounters{});
-                          filter_of[id]->sample_run(footprints, std::span(t.texels.data(), n),
-                                                    std::span(t.counters.data(), n));
+                          // The fetch and LOD counts go straight into the frame's images.
+                          RunResults run{std::span(t.texels.data(), n), std::span(f.fetches.data() + first, n),
+                                         std::span(f.lod.data() + first, n)};
+                          filter_of[id]->sample_run(footprints, run);
                           const Polygon& p = scene.polygons[id - 1];
-                          // Locals, not f's and t's members: a store through the uint8_t
-                          // `textured` may alias anything, so members would be reloaded per pixel.
-                          const TextureCombine mode = p.texture_combine;
-                          const glm::vec3 surface = p.color;
-                          glm::vec3* color = f.color.data() + first;
-                          std::uint8_t* textured = f.textured.data() + first;
-                          std::uint32_t* fetches = f.fetches.data() + first;
-                          float* lod = f.lod.data() + first;
-                          const glm::vec4* texels = t.texels.data();
-                          const SampleCounters* counters = t.counters.data();
-                          std::uint64_t fetch_sum = 0, probe_sum = 0;
-                          for (std::size_t m = 0; m < n; ++m) {
-                            const SampleCounters& c = counters[m];
-                            color[m] = combine(mode, surface, texels[m]);
-                            textured[m] = 1;
-                            fetches[m] = static_cast<std::uint32_t>(c.fetches.texels);
-                            lod[m] = c.lod;
-                            fetch_sum += c.fetches.texels;
-                            probe_sum += c.probes;
-                          }
+                          combine_run(p.texture_combine, p.color, run.texels, f.color.data() + first);
+                          std::fill_n(f.textured.data() + first, n, std::uint8_t{1});
+                          std::uint64_t fetch_sum = 0;
+                          for (const std::uint32_t k : run.fetches) fetch_sum += k;
                           t.fetches += fetch_sum;
-                          t.probes += probe_sum;
+                          t.probes += run.probes;
                           t.samples += n;
                         });
   const auto t_end = std::chrono::steady_clock::now();
