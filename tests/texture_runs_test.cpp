@@ -13,6 +13,7 @@
 #include "texture/lod_log2.h"
 #include "texture/registry.h"
 #include "texture/texture_source.h"
+#include "texture/textured_pixels.h"
 
 namespace cgw {
 namespace {
@@ -90,6 +91,21 @@ TEST(TextureRuns, EveryFilterSamplesARunToTheBitAsItSamplesEachFootprint) {
     expect_run_is_sample(pow2, mode, {{"lod-bias", "1.5"}, {"min-lod", "0.75"}, {"max-lod", "3.25"}});
     expect_run_is_sample(pow2, mode, {{"mag-switch", "zero"}});
     expect_run_is_sample(pow2, mode, {{"lod-log2", "llvmpipe"}});
+  }
+}
+
+TEST(TextureRuns, ARunEndsAtTheFirstOtherIdFromAnyStartAndLength) {
+  // Runs of 1 to 9 pixels (shorter and longer than the four compared at once), ids differing in
+  // one byte only.
+  std::vector<PolygonId> ids;
+  for (PolygonId run = 1; run <= 9; ++run) ids.insert(ids.end(), run, 0x01010100u + run % 2);
+  const int width = static_cast<int>(ids.size());
+  for (int end = 0; end <= width; ++end) {
+    for (int i = 0; i < end; ++i) {
+      int expected = i;
+      while (expected < end && ids[std::size_t(expected)] == ids[std::size_t(i)]) ++expected;
+      ASSERT_EQ(run_end(ids.data(), i, end, ids[std::size_t(i)]), expected) << "from " << i << " to " << end;
+    }
   }
 }
 

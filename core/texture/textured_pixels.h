@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <cstring>
 #include <exception>
 #include <optional>
 #include <span>
@@ -28,6 +29,22 @@
 namespace cgw {
 
 inline constexpr int kTexturedRowsPerChunk = 4;
+
+// The first i' >= i with ids[i'] != id, or end: four ids compared at a time (a 16-byte vector,
+// which every x86-64 has), then one at a time.
+inline int run_end(const PolygonId* ids, int i, int end, PolygonId id) {
+  using Ids = PolygonId __attribute__((vector_size(16)));
+  using Halves = std::uint64_t __attribute__((vector_size(16)));
+  const Ids same = Ids{} + id;
+  for (; i + 4 <= end; i += 4) {
+    Ids four;
+    std::memcpy(&four, ids + i, sizeof four);
+    const Halves differ = __builtin_bit_cast(Halves, four ^ same);
+    if ((differ[0] | differ[1]) != 0) break;
+  }
+  while (i < end && ids[i] == id) ++i;
+  return i;
+}
 
 template <typename VisitRun>
 void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std::optional<SurfaceMapping>>& mappings,
@@ -64,8 +81,7 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
           const int first = i;
           std::size_t n = 0;
           if (derivatives == Derivatives::analytic) {
-            int end = i;
-            while (end < width && visible.ids[row + std::size_t(end)] == id) ++end;
+            const int end = run_end(visible.ids.data() + row, i, width, id);
             n = mappings[id]->row_footprints(i, j + 0.5, std::size_t(end - i), footprints.data());
             i += static_cast<int>(n);
           } else {
