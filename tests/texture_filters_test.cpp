@@ -241,17 +241,18 @@ TEST(TextureMapping, RowFootprintsAreAtsToTheBitAndStopWhereTheRayLeavesThePlane
   const ScreenScene screen = build_screen_scene(scene);
   ASSERT_EQ(screen.polygons.size(), 1u);
   const SurfaceMapping m(screen.view, scene.polygons[0], screen.polygons[0]);
-  std::vector<Footprint> row(static_cast<std::size_t>(scene.image.width));
+  FootprintBuffer row(static_cast<std::size_t>(scene.image.width));
   std::size_t rows_cut = 0;
   for (int j = 0; j < scene.image.height; j += 7) {
     for (int i0 : {0, 3, 157}) {
       const std::size_t n = static_cast<std::size_t>(scene.image.width - i0);
-      const std::size_t valid = m.row_footprints(i0, j + 0.5, n, row.data());
+      const std::size_t valid = m.row_footprints(i0, j + 0.5, n, row);
       ASSERT_LE(valid, n);
       for (std::size_t k = 0; k < valid; ++k) {
         const auto f = m.at(i0 + static_cast<double>(k) + 0.5, j + 0.5);
         ASSERT_TRUE(f.has_value()) << i0 << "+" << k << "," << j;
-        ASSERT_EQ(std::memcmp(&*f, &row[k], sizeof(Footprint)), 0) << i0 << "+" << k << "," << j;
+        const Footprint from_row = row.run(n)[k];
+        ASSERT_EQ(std::memcmp(&*f, &from_row, sizeof(Footprint)), 0) << i0 << "+" << k << "," << j;
       }
       if (valid < n) {
         EXPECT_FALSE(m.at(i0 + static_cast<double>(valid) + 0.5, j + 0.5).has_value()) << j;

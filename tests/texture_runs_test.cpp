@@ -66,7 +66,7 @@ void expect_run_is_sample(const Texture& tex, const std::string& filter, const O
   std::vector<std::uint32_t> fetches(footprints.size(), 777777);
   std::vector<float> lods(footprints.size(), -7.0f);
   RunResults out{texels, fetches, lods};
-  f->sample_run(footprints, out);
+  f->sample_run(FootprintBuffer(footprints).run(footprints.size()), out);
   std::uint64_t probes = 0;
   for (std::size_t k = 0; k < footprints.size(); ++k) {
     SampleCounters c;

@@ -29,11 +29,11 @@ class Anisotropic final : public TextureFilter {
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
     return probe(f, setup(f, c), c);
   }
-  void sample_run(std::span<const Footprint> footprints, RunResults& out) const override;
+  void sample_run(const FootprintRun& footprints, RunResults& out) const override;
   std::size_t memory_bytes() const override { return total_bytes(levels_); }
 
  private:
-  friend void anisotropic_run(const Anisotropic& filter, std::span<const Footprint> footprints,
+  friend void anisotropic_run(const Anisotropic& filter, const FootprintRun& footprints,
                               RunResults& out) noexcept;
   static constexpr std::size_t kBatch = 32;
   struct Setup {
@@ -113,7 +113,7 @@ class Anisotropic final : public TextureFilter {
 
 // Two passes over batches of the run, as the mip modes do: every setup (its log2), then the
 // probes; compiled per instruction set (common/vector_clones.h).
-CGW_VECTOR_CLONES void anisotropic_run(const Anisotropic& filter, std::span<const Footprint> footprints,
+CGW_VECTOR_CLONES void anisotropic_run(const Anisotropic& filter, const FootprintRun& footprints,
                                        RunResults& out) noexcept {
   std::array<Anisotropic::Setup, Anisotropic::kBatch> setups;
   std::array<SampleCounters, Anisotropic::kBatch> counters;
@@ -131,7 +131,7 @@ CGW_VECTOR_CLONES void anisotropic_run(const Anisotropic& filter, std::span<cons
   }
 }
 
-void Anisotropic::sample_run(std::span<const Footprint> footprints, RunResults& out) const {
+void Anisotropic::sample_run(const FootprintRun& footprints, RunResults& out) const {
   anisotropic_run(*this, footprints, out);
 }
 

@@ -12,7 +12,7 @@ class Bilinear final : public TextureFilter {
     ++c.probes;
     return sample_bilinear(texture_.base(), texture_.sampling, f.uv, c.fetches);
   }
-  void sample_run(std::span<const Footprint> footprints, RunResults& out) const override {
+  void sample_run(const FootprintRun& footprints, RunResults& out) const override {
     sample_level_run(texture_.base(), texture_.sampling, LevelLookup::bilinear, footprints, out);
   }
   std::size_t memory_bytes() const override { return texture_.base().bytes(); }

@@ -10,6 +10,8 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <span>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -21,6 +23,54 @@ struct Footprint {
   glm::dvec2 uv{0.0};
   glm::dvec2 duv_dx{0.0};  // (du/dx, dv/dx)
   glm::dvec2 duv_dy{0.0};
+};
+
+// A run of neighbouring pixels' footprints field by field (structure of arrays), so that four
+// neighbours' u, say, are one vector load and their row's mapping writes them as one store.
+// A view into a FootprintBuffer.
+struct FootprintRun {
+  const double* u = nullptr;
+  const double* v = nullptr;
+  const double* du_dx = nullptr;
+  const double* dv_dx = nullptr;
+  const double* du_dy = nullptr;
+  const double* dv_dy = nullptr;
+  std::size_t count = 0;
+  std::size_t size() const { return count; }
+  Footprint operator[](std::size_t k) const { return {{u[k], v[k]}, {du_dx[k], dv_dx[k]}, {du_dy[k], dv_dy[k]}}; }
+};
+
+// Room for runs of up to `capacity` footprints.
+class FootprintBuffer {
+ public:
+  struct Fields {
+    double *u, *v, *du_dx, *dv_dx, *du_dy, *dv_dy;
+  };
+  explicit FootprintBuffer(std::size_t capacity) : capacity_(capacity), data_(6 * capacity) {}
+  explicit FootprintBuffer(std::span<const Footprint> footprints) : FootprintBuffer(footprints.size()) {
+    for (std::size_t k = 0; k < footprints.size(); ++k) set(k, footprints[k]);
+  }
+  std::size_t capacity() const { return capacity_; }
+  Fields fields() {
+    double* d = data_.data();
+    const std::size_t c = capacity_;
+    return {d, d + c, d + 2 * c, d + 3 * c, d + 4 * c, d + 5 * c};
+  }
+  void set(std::size_t k, const Footprint& f) {
+    const Fields to = fields();
+    to.u[k] = f.uv.x, to.v[k] = f.uv.y, to.du_dx[k] = f.duv_dx.x, to.dv_dx[k] = f.duv_dx.y;
+    to.du_dy[k] = f.duv_dy.x, to.dv_dy[k] = f.duv_dy.y;
+  }
+  // The first n.
+  FootprintRun run(std::size_t n) const {
+    const double* d = data_.data();
+    const std::size_t c = capacity_;
+    return {d, d + c, d + 2 * c, d + 3 * c, d + 4 * c, d + 5 * c, std::min(n, c)};
+  }
+
+ private:
+  std::size_t capacity_;
+  std::vector<double> data_;  // u[capacity], v[capacity], du_dx[capacity], ...
 };
 
 // The two screen-axis vectors of the footprint, in texels of a width x height level.

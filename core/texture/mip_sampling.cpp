@@ -15,7 +15,7 @@ namespace {
 // sample_mip_run gets its own copy.
 template <bool kRepeatPow2>
 [[gnu::always_inline]] inline void mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                                           const MipSamplingSetup& setup, std::span<const Footprint> footprints,
+                                           const MipSamplingSetup& setup, const FootprintRun& footprints,
                                            RunResults& out, std::size_t first) {
   constexpr std::size_t kBatch = 32;
   std::array<MipLookup, kBatch> lookups;
@@ -29,8 +29,8 @@ template <bool kRepeatPow2>
                                       counters[k]);
     }
     for (std::size_t k = 0; k < n; ++k) {
-      const glm::vec4 texel = sample_mip_lookup<kRepeatPow2>(levels, sampling, footprints[b + k].uv, lookups[k],
-                                                             counters[k].fetches);
+      const glm::dvec2 uv(footprints.u[b + k], footprints.v[b + k]);
+      const glm::vec4 texel = sample_mip_lookup<kRepeatPow2>(levels, sampling, uv, lookups[k], counters[k].fetches);
       out.record(b + k, texel, counters[k]);
     }
   }
@@ -79,7 +79,7 @@ template <MipMode kMode>
 template <MipMode kMode>
 [[gnu::always_inline]] inline void mip_run_lanes(const std::vector<TextureLevel>& levels,
                                                  const TextureSampling& sampling, const MipSamplingSetup& setup,
-                                                 std::span<const Footprint> footprints, RunResults& out) {
+                                                 const FootprintRun& footprints, RunResults& out) {
   using texel_lanes::F64;
   using texel_lanes::I32;
   // The mode as a constant folds away what it never does: a nearest texel in the linear-texel
@@ -94,9 +94,8 @@ template <MipMode kMode>
   const std::size_t whole = footprints.size() / 4 * 4;
   for (std::size_t b = 0; b < whole; b += kBatch) {
     const std::size_t n = std::min(kBatch, whole - b);
-    const Footprint* f = footprints.data() + b;
     for (std::size_t k = 0; k < n; k += 4) {
-      texel_lanes::clamped_lods(f + k, setup.base_width, setup.base_height, setup.lod, lambda.data() + k);
+      texel_lanes::clamped_lods(footprints, b + k, setup.base_width, setup.base_height, setup.lod, lambda.data() + k);
     }
     for (std::size_t k = 0; k < n; k += 4) {
       counted_mip_lookups<kMode>(lambda.data() + k, level_count - 1, magnify_below, look.data() + k,
@@ -110,7 +109,7 @@ template <MipMode kMode>
         return levels[std::size_t(slot == 0 ? c.level0 : c.level1)];
       };
       F64 u, v;
-      texel_lanes::uv_lanes(f + k, u, v);
+      texel_lanes::uv_lanes(footprints, b + k, u, v);
       const auto nearest = [&](int m) { return kNearestTexel && l[m].nearest_texel; };
       const F64 shift = {nearest(0) ? 0.0 : 0.5, nearest(1) ? 0.0 : 0.5, nearest(2) ? 0.0 : 0.5, nearest(3) ? 0.0 : 0.5};
       // The sides of each lane's level in `slot`: broadcast when the four lanes share it (along
@@ -141,7 +140,8 @@ template <MipMode kMode>
         const std::size_t i = b + k + std::size_t(m);
         if (!in_range) {
           FetchCount fetches;
-          out.texels[i] = sample_mip_lookup<true>(levels, sampling, footprints[i].uv, l[m], fetches);
+          const glm::dvec2 uv(footprints.u[i], footprints.v[i]);
+          out.texels[i] = sample_mip_lookup<true>(levels, sampling, uv, l[m], fetches);
           out.fetches[i] = static_cast<std::uint32_t>(fetches.texels);
           continue;
         }
@@ -170,7 +170,7 @@ bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const Text
 }
 
 CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                                      const MipSamplingSetup& setup, std::span<const Footprint> footprints,
+                                      const MipSamplingSetup& setup, const FootprintRun& footprints,
                                       RunResults& out) noexcept {
   if (setup.repeat_pow2 && !setup.piecewise_linear_log2) {
     switch (setup.mode) {

@@ -93,7 +93,7 @@ struct MipSamplingSetup {
 // all_repeat_power_of_two(): whether MipSamplingSetup::repeat_pow2 may be set for these levels.
 bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const TextureSampling& sampling);
 void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                    const MipSamplingSetup& setup, std::span<const Footprint> footprints,
+                    const MipSamplingSetup& setup, const FootprintRun& footprints,
                     RunResults& out) noexcept;
 
 // --mip-kernel box|gauss|lanczos and --gamma correct|ignore, for every filter that builds levels.

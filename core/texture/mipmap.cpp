@@ -18,7 +18,7 @@ class Mipmap final : public TextureFilter {
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
     return sample_mip(levels_, texture_.sampling, f.uv, setup_.lambda(f), setup_.mode, c, setup_.mag_switch);
   }
-  void sample_run(std::span<const Footprint> footprints, RunResults& out) const override {
+  void sample_run(const FootprintRun& footprints, RunResults& out) const override {
     sample_mip_run(levels_, texture_.sampling, setup_, footprints, out);
   }
   std::size_t memory_bytes() const override { return total_bytes(levels_); }

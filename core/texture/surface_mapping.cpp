@@ -2,6 +2,7 @@
 
 #include <array>
 #include <cmath>
+#include <cstring>
 
 #include "common/vector_clones.h"
 
@@ -88,12 +89,15 @@ SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon
 // frame passes through here. Four pixels at a time in GCC vector types, with the operations of
 // surface_detail::projective_footprint in the same order, so the numbers are at()'s to the bit.
 CGW_VECTOR_CLONES std::size_t SurfaceMapping::row_footprints(int i0, double y, std::size_t n,
-                                                             Footprint* out) const noexcept {
+                                                             FootprintBuffer& out) const noexcept {
   using Lanes = double __attribute__((vector_size(32)));
   const ProjectiveUv p = projective_;
   // (No helper taking Lanes: passing 32-byte vectors by value has no fixed ABI without AVX.)
   // valid: how many from the first meet the plane (surface_detail::meets_plane), found in the
   // same pass; W is the denominator below, and front is W for a perspective camera.
+  n = std::min(n, out.capacity());
+  const FootprintBuffer::Fields to = out.fields();
+  const auto store = [](double* at, const Lanes& lanes) { std::memcpy(at, &lanes, sizeof lanes); };
   std::size_t k = 0, valid = 0;
   for (; k + 4 <= n; k += 4) {
     const double x0 = i0 + static_cast<double>(k) + 0.5;
@@ -107,11 +111,12 @@ CGW_VECTOR_CLONES std::size_t SurfaceMapping::row_footprints(int i0, double y, s
     const Lanes u = ((p.u.x * x + p.u.y * y) + p.u.z) * r, v = ((p.v.x * x + p.v.y * y) + p.v.z) * r;
     const Lanes ux = (p.u.x - u * p.w.x) * r, vx = (p.v.x - v * p.w.x) * r;
     const Lanes uy = (p.u.y - u * p.w.y) * r, vy = (p.v.y - v * p.w.y) * r;
-    for (int m = 0; m < 4; ++m) out[k + std::size_t(m)] = Footprint{{u[m], v[m]}, {ux[m], vx[m]}, {uy[m], vy[m]}};
+    store(to.u + k, u), store(to.v + k, v), store(to.du_dx + k, ux), store(to.dv_dx + k, vx);
+    store(to.du_dy + k, uy), store(to.dv_dy + k, vy);
   }
   for (; k < n; ++k) {
     const double x = i0 + static_cast<double>(k) + 0.5;
-    out[k] = surface_detail::projective_footprint(p, x, y);
+    out.set(k, surface_detail::projective_footprint(p, x, y));
     if (valid == k && surface_detail::meets_plane(p, x, y)) ++valid;
   }
   return valid;

@@ -42,9 +42,10 @@ class SurfaceMapping {
   // uv alone, for supersampling.
   std::optional<glm::dvec2> uv_at(double x, double y) const;
   const ProjectiveUv& projective_uv() const { return projective_; }
-  // at(i0 + k + 1/2, y) for k < n into out, for one run of a row; returns how many from the first
-  // have a footprint (out[k] past them is unspecified). The same numbers as at(), vectorised.
-  std::size_t row_footprints(int i0, double y, std::size_t n, Footprint* out) const noexcept;
+  // at(i0 + k + 1/2, y) for k < n (at most out's capacity) into out, for one run of a row;
+  // returns how many from the first have a footprint (out's entries past them are unspecified).
+  // The same numbers as at(), vectorised.
+  std::size_t row_footprints(int i0, double y, std::size_t n, FootprintBuffer& out) const noexcept;
 
   // W below this: the ray runs along the plane (for a perspective camera W = n.d, the cosine
   // between the plane's normal and the ray, times the ray's length).

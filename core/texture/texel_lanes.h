@@ -48,20 +48,21 @@ using F32 = float __attribute__((vector_size(16)));
   log2_x = e_double + log2_m;
 }
 
-// The texture coordinates of footprints f[0..3], as lanes.
-[[gnu::always_inline]] inline void uv_lanes(const Footprint* f, F64& u, F64& v) {
-  u = F64{f[0].uv.x, f[1].uv.x, f[2].uv.x, f[3].uv.x};
-  v = F64{f[0].uv.y, f[1].uv.y, f[2].uv.y, f[3].uv.y};
+// Four doubles from `from`, as lanes.
+[[gnu::always_inline]] inline void load(const double* from, F64& lanes) { std::memcpy(&lanes, from, sizeof lanes); }
+
+// The texture coordinates of footprints k..k+3 of the run, as lanes.
+[[gnu::always_inline]] inline void uv_lanes(const FootprintRun& f, std::size_t k, F64& u, F64& v) {
+  load(f.u + k, u), load(f.v + k, v);
 }
 
-// clamp_lod(unclamped_lod(f[k], width, height), lod) for k < 4 into lambda[k].
-[[gnu::always_inline]] inline void clamped_lods(const Footprint* f, int width, int height, const LodOptions& lod,
-                                                double* lambda) {
+// clamp_lod(unclamped_lod(f[k + m], width, height), lod) for m < 4 into lambda[m].
+[[gnu::always_inline]] inline void clamped_lods(const FootprintRun& f, std::size_t k, int width, int height,
+                                                const LodOptions& lod, double* lambda) {
   const double w = width, h = height;  // texel_axes: duv * (width, height)
-  const F64 xu = F64{f[0].duv_dx.x, f[1].duv_dx.x, f[2].duv_dx.x, f[3].duv_dx.x} * w;
-  const F64 xv = F64{f[0].duv_dx.y, f[1].duv_dx.y, f[2].duv_dx.y, f[3].duv_dx.y} * h;
-  const F64 yu = F64{f[0].duv_dy.x, f[1].duv_dy.x, f[2].duv_dy.x, f[3].duv_dy.x} * w;
-  const F64 yv = F64{f[0].duv_dy.y, f[1].duv_dy.y, f[2].duv_dy.y, f[3].duv_dy.y} * h;
+  F64 xu, xv, yu, yv;
+  load(f.du_dx + k, xu), load(f.dv_dx + k, xv), load(f.du_dy + k, yu), load(f.dv_dy + k, yv);
+  xu *= w, xv *= h, yu *= w, yv *= h;
   const F64 dx = xu * xu + xv * xv, dy = yu * yu + yv * yv;  // glm::dot's order
   const F64 rho2 = dx < dy ? dy : dx;                        // std::max
   F64 log2_rho2;
@@ -73,7 +74,7 @@ using F32 = float __attribute__((vector_size(16)));
     std::memcpy(lambda, &l, sizeof l);
     return;
   }
-  for (int k = 0; k < 4; ++k) lambda[k] = normal[k] ? l[k] : clamp_lod(unclamped_lod(f[k], width, height), lod);
+  for (int m = 0; m < 4; ++m) lambda[m] = normal[m] ? l[m] : clamp_lod(unclamped_lod(f[k + m], width, height), lod);
 }
 
 // Four lookups' texels as offsets into their levels' texel arrays, and their bilinear weights

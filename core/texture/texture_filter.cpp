@@ -11,7 +11,7 @@ namespace {
 constexpr double kLodRange = 1000.0;  // OpenGL's default min/max LOD magnitude
 }
 
-void TextureFilter::sample_run(std::span<const Footprint> footprints, RunResults& out) const {
+void TextureFilter::sample_run(const FootprintRun& footprints, RunResults& out) const {
   for (std::size_t k = 0; k < footprints.size(); ++k) {
     SampleCounters c;
     const glm::vec4 texel = sample(footprints[k], c);
@@ -20,7 +20,7 @@ void TextureFilter::sample_run(std::span<const Footprint> footprints, RunResults
 }
 
 CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
-                                        std::span<const Footprint> footprints, RunResults& out) noexcept {
+                                        const FootprintRun& footprints, RunResults& out) noexcept {
   const bool fast = repeats_power_of_two(level, sampling);
   std::size_t k = 0;
   if (fast && lookup == LevelLookup::nearest) {
@@ -33,7 +33,7 @@ CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const Texture
     const glm::vec4* texels = level.texels.data();
     for (; k + 4 <= footprints.size(); k += 4) {
       F64 u, v;
-      texel_lanes::uv_lanes(footprints.data() + k, u, v);
+      texel_lanes::uv_lanes(footprints, k, u, v);
       texel_lanes::Taps t;
       if (!texel_lanes::repeat_pow2_taps(u, v, w, h, F64{}, t)) break;
       for (int m = 0; m < 4; ++m) {
@@ -48,7 +48,7 @@ CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const Texture
   for (; k < footprints.size(); ++k) {
     SampleCounters c;
     ++c.probes;
-    const glm::dvec2 uv = footprints[k].uv;
+    const glm::dvec2 uv(footprints.u[k], footprints.v[k]);
     FetchCount& fetches = c.fetches;
     glm::vec4 texel;
     if (lookup == LevelLookup::nearest) {

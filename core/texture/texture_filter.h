@@ -51,7 +51,7 @@ class TextureFilter {
   // `out` (as long as the run). The default calls sample(); a filter whose setup per sample ends
   // in a long dependency chain (log2 for the LOD, then the level's address) overrides it to set
   // up a batch of samples first and read their texels after, so that the reads overlap.
-  virtual void sample_run(std::span<const Footprint> footprints, RunResults& out) const;
+  virtual void sample_run(const FootprintRun& footprints, RunResults& out) const;
   // Bytes of everything the filter reads (base level included).
   virtual std::size_t memory_bytes() const = 0;
 };
@@ -60,7 +60,7 @@ class TextureFilter {
 // footprint's uv, one probe each, compiled per instruction set (common/vector_clones.h).
 enum class LevelLookup { nearest, bilinear };
 void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
-                      std::span<const Footprint> footprints, RunResults& out) noexcept;
+                      const FootprintRun& footprints, RunResults& out) noexcept;
 
 struct TextureFilterInfo {
   std::string name;     // registry key, as typed on the command line and in scene files

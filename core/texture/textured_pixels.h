@@ -51,14 +51,14 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
                            Derivatives derivatives, int threads, VisitRun&& visit) {
   threads = std::clamp(threads, 1, kMaxTextureThreads);
   const int width = visible.width, height = visible.height;
-  std::vector<std::vector<Footprint>> buffers(static_cast<std::size_t>(threads),
-                                              std::vector<Footprint>(static_cast<std::size_t>(width)));
+  std::vector<FootprintBuffer> buffers(static_cast<std::size_t>(threads),
+                                       FootprintBuffer(static_cast<std::size_t>(width)));
   std::atomic<int> next_row{0}, next_slot{0};
   const std::thread::id caller = std::this_thread::get_id();
   std::exception_ptr failure;  // the caller's Cancelled, thrown after every thread has stopped
   run_with_helpers(threads - 1, [&] {
     const int t = next_slot.fetch_add(1);  // at most `threads` calls: one buffer each
-    std::vector<Footprint>& footprints = buffers[static_cast<std::size_t>(t)];
+    FootprintBuffer& footprints = buffers[static_cast<std::size_t>(t)];
     for (int row0; (row0 = next_row.fetch_add(kTexturedRowsPerChunk)) < height;) {
       if (std::this_thread::get_id() == caller) {  // the cancel flag is the caller's (cancel.h)
         try {
@@ -82,16 +82,16 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
           std::size_t n = 0;
           if (derivatives == Derivatives::analytic) {
             const int end = run_end(visible.ids.data() + row, i, width, id);
-            n = mappings[id]->row_footprints(i, j + 0.5, std::size_t(end - i), footprints.data());
+            n = mappings[id]->row_footprints(i, j + 0.5, std::size_t(end - i), footprints);
             i += static_cast<int>(n);
           } else {
             for (; i < width && visible.ids[row + std::size_t(i)] == id; ++i) {
               const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, height, derivatives);
               if (!fp) break;
-              footprints[n++] = *fp;
+              footprints.set(n++, *fp);
             }
           }
-          if (n > 0) visit(t, row + std::size_t(first), id, std::span<const Footprint>(footprints.data(), n));
+          if (n > 0) visit(t, row + std::size_t(first), id, footprints.run(n));
           if (i < width && visible.ids[row + std::size_t(i)] == id) ++i;  // the pixel without a footprint
         }
       }

@@ -124,7 +124,7 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
   for (ThreadState& t : threads) t.texels.resize(static_cast<std::size_t>(f.width));
   const auto t_start = std::chrono::steady_clock::now();
   for_each_textured_run(visible, mappings, choice.derivatives, choice.threads,
-                        [&](int thread, std::size_t first, PolygonId id, std::span<const Footprint> footprints) {
+                        [&](int thread, std::size_t first, PolygonId id, const FootprintRun& footprints) {
                           ThreadState& t = threads[static_cast<std::size_t>(thread)];
                           const std::size_t n = footprints.size();
                           // The fetch and LOD counts go straight into the frame's images.

@@ -162,12 +162,12 @@ TexturedFrame OiioTexturePeer::render(const Scene& scene, const ScreenScene& scr
   const auto t_start = std::chrono::steady_clock::now();
   for_each_textured_run(
       visible, mappings, Derivatives::analytic, threads,
-      [&](int th, std::size_t first, PolygonId id, std::span<const Footprint> footprints) {
+      [&](int th, std::size_t first, PolygonId id, const FootprintRun& footprints) {
         const std::size_t t = static_cast<std::size_t>(th);
         const Polygon& p = scene.polygons[id - 1];
         const std::size_t tex = static_cast<std::size_t>(p.texture);
         for (std::size_t m = 0; m < footprints.size(); ++m) {
-          const Footprint& fp = footprints[m];
+          const Footprint fp = footprints[m];
           glm::vec4 texel(0.0f);
           if (!ts.texture(handles[tex], perthread[t], thread_opts[t][tex], static_cast<float>(fp.uv.x),
                           static_cast<float>(fp.uv.y), static_cast<float>(fp.duv_dx.x),
