@@ -73,8 +73,8 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
         const std::size_t row = std::size_t(j) * std::size_t(width);
         for (int i = 0; i < width;) {
           const PolygonId id = visible.ids[row + std::size_t(i)];
-          if (id == kBackgroundId || !mappings[id]) {
-            ++i;
+          if (id == kBackgroundId || !mappings[id]) {  // the run of untextured pixels
+            i = run_end(visible.ids.data() + row, i, width, id);
             continue;
           }
           // The run: pixels from i on that see `id` and have a footprint.
