@@ -36,7 +36,7 @@ template <bool kRepeatPow2>
   }
 }
 // counted_mip_lookup() for four samples as lanes: lambda[0..3] in, look[0..3] and their LODs
-// lod[0..3] out, the same numbers (level indices and weights) as the scalar choice for every
+// lod_out[0..3] out, the same numbers (level indices and weights) as the scalar choice for every
 // lambda that clamp_lod can give (finite, or infinite from a zero footprint).
 template <MipMode kMode>
 [[gnu::always_inline]] inline void counted_mip_lookups(const double* lambda, int last, double magnify_below,

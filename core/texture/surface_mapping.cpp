@@ -97,7 +97,9 @@ CGW_VECTOR_CLONES std::size_t SurfaceMapping::row_footprints(int i0, double y, s
   // same pass; W is the denominator below, and front is W for a perspective camera.
   n = std::min(n, out.capacity());
   const FootprintBuffer::Fields to = out.fields();
-  const auto store = [](double* at, const Lanes& lanes) { std::memcpy(at, &lanes, sizeof lanes); };
+  const auto store = [](double* at, const Lanes& lanes) __attribute__((always_inline)) {  // vector_clones.h
+    std::memcpy(at, &lanes, sizeof lanes);
+  };
   std::size_t k = 0, valid = 0;
   for (; k + 4 <= n; k += 4) {
     const double x0 = i0 + static_cast<double>(k) + 0.5;

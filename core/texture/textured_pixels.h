@@ -18,7 +18,6 @@
 #include <cstring>
 #include <exception>
 #include <optional>
-#include <span>
 #include <thread>
 #include <vector>
 
