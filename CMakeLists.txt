@@ -18,6 +18,11 @@ option(CGW_COMPILE_OUT_TRACES "Compile every algorithm's trace recording out" OF
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # g++ 12 at -O3 reports std::string concatenations as overlapping memcpy (GCC bug 105329).
 add_compile_options(-Wno-restrict)
+# No fused multiply-add anywhere: GCC contracts a * b + c by default even under -std=c++20, so a build
+# for a CPU with FMA (-march=native, or a clone for x86-64-v3/v4: common/vector_clones.h) would round
+# the vector paths differently from the scalar code they must match bit for bit. (An x86-64-v4
+# clone without this flag had 180 FMAs in sample_mip_run alone.)
+add_compile_options(-ffp-contract=off)
 if(CGW_WERROR)
   add_compile_options(-Werror)
 endif()

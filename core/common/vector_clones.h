@@ -1,7 +1,8 @@
 // CGW_VECTOR_CLONES before a function with a loop the compiler vectorises: it is compiled twice,
 // for AVX2 and for the x86-64 baseline (SSE2), and the loader picks the one the CPU runs
-// (GCC/Clang function multi-versioning through an ifunc). "avx2" does not enable FMA, so
-// a * b + c is still rounded twice and both clones give the same bits. Elsewhere it is empty.
+// (GCC/Clang function multi-versioning through an ifunc). "avx2" does not enable FMA, and
+// -ffp-contract=off (CMakeLists.txt) forbids it anyway, so a * b + c is rounded twice and both
+// clones give the same bits. Elsewhere it is empty.
 //
 // A cloned function must not throw: GCC 12 treats a call through the clone dispatcher as
 // nothrow, so an exception thrown inside (or through) a clone calls std::terminate (checked with

@@ -104,18 +104,18 @@ template <MipMode kMode>
     out.probes += n;
     for (std::size_t k = 0; k < n; k += 4) {
       const MipLookup* l = look.data() + k;
-      const auto level = [&](int m, int slot) -> const TextureLevel& {
+      const auto level = [&](int m, int slot) __attribute__((always_inline)) -> const TextureLevel& {
         const LevelChoice& c = l[m].levels;
         return levels[std::size_t(slot == 0 ? c.level0 : c.level1)];
       };
       F64 u, v;
       texel_lanes::uv_lanes(footprints, b + k, u, v);
-      const auto nearest = [&](int m) { return kNearestTexel && l[m].nearest_texel; };
+      const auto nearest = [&](int m) __attribute__((always_inline)) { return kNearestTexel && l[m].nearest_texel; };
       const F64 shift = {nearest(0) ? 0.0 : 0.5, nearest(1) ? 0.0 : 0.5, nearest(2) ? 0.0 : 0.5, nearest(3) ? 0.0 : 0.5};
       // The sides of each lane's level in `slot`: broadcast when the four lanes share it (along
       // a row they mostly do), else gathered lane by lane.
-      const auto sides = [&](int slot, I32& w, I32& h) {
-        const auto index = [&](int m) { return slot == 0 ? l[m].levels.level0 : l[m].levels.level1; };
+      const auto sides = [&](int slot, I32& w, I32& h) __attribute__((always_inline)) {
+        const auto index = [&](int m) __attribute__((always_inline)) { return slot == 0 ? l[m].levels.level0 : l[m].levels.level1; };
         if (index(0) == index(1) && index(0) == index(2) && index(0) == index(3)) {
           w = I32{} + level(0, slot).width, h = I32{} + level(0, slot).height;
         } else {
@@ -125,12 +125,12 @@ template <MipMode kMode>
       };
       I32 w0, h0;
       sides(0, w0, h0);
-      const auto blends = [&](int m) {
+      const auto blends = [&](int m) __attribute__((always_inline)) {
         return kLinearMip && l[m].levels.level1 != l[m].levels.level0 && l[m].levels.weight1 != 0.0f;
       };
       const bool any_blend = blends(0) || blends(1) || blends(2) || blends(3);  // never in the nearest-mip modes
       texel_lanes::Taps t0, t1;
-      const auto second_taps = [&] {
+      const auto second_taps = [&]() __attribute__((always_inline)) {
         I32 w1, h1;
         sides(1, w1, h1);
         return texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1);
@@ -145,7 +145,7 @@ template <MipMode kMode>
           out.fetches[i] = static_cast<std::uint32_t>(fetches.texels);
           continue;
         }
-        const auto read = [&](int slot, const texel_lanes::Taps& t) {
+        const auto read = [&](int slot, const texel_lanes::Taps& t) __attribute__((always_inline)) {
           const glm::vec4* texels = level(m, slot).texels.data();
           return nearest(m) ? texels[t.o00[m]] : texel_lanes::vec4_of(texel_lanes::bilinear(texels, t, m));
         };
