@@ -5,7 +5,8 @@
 //      the minor axis picks the level,
 //   3. N trilinear probes spaced evenly along the major axis (the line of anisotropy, any
 //      orientation), centred on the sample point, averaged with equal weights (a box along
-//      the line, like the pixel's own box).
+//      the line, like the pixel's own box). Every probe has the same two levels and weight, so
+//      each level's bilinear texels are summed first and the two sums blended once.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -56,13 +57,29 @@ class Anisotropic final : public TextureFilter {
   }
   // Step 3, for any texture (probe_lanes below is the repeat / power-of-two case).
   glm::vec4 probe(const Footprint& f, const Setup& s, SampleCounters& c) const {
-    glm::vec4 sum(0.0f);
+    glm::vec4 sum0(0.0f), sum1(0.0f);  // of level0's and level1's texels
+    probe_sums<false>(f, s, 0, sum0, sum1, c);
+    return average(s, sum0, sum1);
+  }
+  // Probes k0..n-1, one at a time, added to the two levels' sums. Always inlined, so that
+  // anisotropic_run's clones get their own copy (common/vector_clones.h).
+  template <bool kRepeatPow2>
+  [[gnu::always_inline]] void probe_sums(const Footprint& f, const Setup& s, int k0, glm::vec4& sum0, glm::vec4& sum1,
+                  SampleCounters& c) const {
+    const LevelChoice& choice = s.lookup.levels;
+    const bool blend = blends_levels(choice);
     const double spacing = 1.0 / s.n;  // probe k at (k + 1/2) / n - 1/2 of the major axis
-    for (int k = 0; k < s.n; ++k) {
+    for (int k = k0; k < s.n; ++k) {
       const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) * spacing - 0.5);
-      sum += sample_mip_lookup(levels_, texture_.sampling, uv, s.lookup, c.fetches);
+      sum0 += sample_mip_level<kRepeatPow2>(levels_, texture_.sampling, uv, s.lookup, choice.level0, c.fetches);
+      if (blend) {
+        sum1 += sample_mip_level<kRepeatPow2>(levels_, texture_.sampling, uv, s.lookup, choice.level1, c.fetches);
+      }
     }
-    return sum / static_cast<float>(s.n);
+  }
+  [[gnu::always_inline]] static glm::vec4 average(const Setup& s, const glm::vec4& sum0, const glm::vec4& sum1) {
+    const LevelChoice& choice = s.lookup.levels;
+    return (blends_levels(choice) ? blend_levels(choice, sum0, sum1) : sum0) / static_cast<float>(s.n);
   }
   // Step 3 where every level repeats with power-of-two sides (repeat_pow2_), four probes at a
   // time (texel_lanes.h): probe()'s numbers, summed in the same order.
@@ -80,35 +97,30 @@ class Anisotropic final : public TextureFilter {
   using texel_lanes::F64;
   using texel_lanes::I32;
   const LevelChoice& choice = s.lookup.levels;
-  const bool blend = choice.level1 != choice.level0 && choice.weight1 != 0.0f;
+  const bool blend = blends_levels(choice);
   const TextureLevel& l0 = levels_[std::size_t(choice.level0)];
   const TextureLevel& l1 = levels_[std::size_t(choice.level1)];
   const I32 w0 = I32{} + l0.width, h0 = I32{} + l0.height, w1 = I32{} + l1.width, h1 = I32{} + l1.height;
   const F64 shift = F64{} + 0.5;  // bilinear: aniso's probes are trilinear
   const double spacing = 1.0 / s.n;
-  glm::vec4 sum(0.0f);
+  glm::vec4 sum0(0.0f), sum1(0.0f);
   int k = 0;
   for (; k + 4 <= s.n; k += 4) {
     const F64 t = (F64{double(k), double(k + 1), double(k + 2), double(k + 3)} + 0.5) * spacing - 0.5;
     const F64 u = f.uv.x + s.major.x * t, v = f.uv.y + s.major.y * t;
-    texel_lanes::Taps t0, t1;
+    texel_lanes::Taps t0, t1{};  // t1 set where blend: {} for GCC's maybe-uninitialized
     if (!texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) ||
         (blend && !texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1))) {
       break;  // the rest one by one
     }
-    for (int m = 0; m < 4; ++m) {
-      const glm::vec4 r = texel_lanes::vec4_of(texel_lanes::bilinear(l0.texels.data(), t0, m));
-      sum += blend ? (1.0f - choice.weight1) * r +
-                         choice.weight1 * texel_lanes::vec4_of(texel_lanes::bilinear(l1.texels.data(), t1, m))
-                   : r;
+    for (int m = 0; m < 4; ++m) sum0 += texel_lanes::vec4_of(texel_lanes::bilinear(l0.texels.data(), t0, m));
+    if (blend) {
+      for (int m = 0; m < 4; ++m) sum1 += texel_lanes::vec4_of(texel_lanes::bilinear(l1.texels.data(), t1, m));
     }
     c.fetches.texels += blend ? 32 : 16;
   }
-  for (; k < s.n; ++k) {
-    const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) * spacing - 0.5);
-    sum += sample_mip_lookup<true>(levels_, texture_.sampling, uv, s.lookup, c.fetches);
-  }
-  return sum / static_cast<float>(s.n);
+  probe_sums<true>(f, s, k, sum0, sum1, c);
+  return average(s, sum0, sum1);
 }
 
 // Two passes over batches of the run, as the mip modes do: every setup (its log2), then the

@@ -40,22 +40,34 @@ inline MipLookup mip_lookup(int level_count, double lambda, MipMode mode, MagSwi
   return {nearest_texel, linear_mip ? linear_levels(lambda, last) : nearest_level(lambda, last)};
 }
 
+// The texel of one of a lookup's levels, nearest or bilinear as the lookup says.
 // kRepeatPow2: the caller checked repeats_power_of_two() for every level (texel_sampling.h).
+template <bool kRepeatPow2 = false>
+inline glm::vec4 sample_mip_level(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                                  glm::dvec2 uv, const MipLookup& lookup, int level, FetchCount& fetches) {
+  const TextureLevel& l = levels[static_cast<std::size_t>(level)];
+  if constexpr (kRepeatPow2) {
+    return lookup.nearest_texel ? sample_nearest_repeat_pow2(l, uv, fetches)
+                                : sample_bilinear_repeat_pow2(l, uv, fetches);
+  }
+  return lookup.nearest_texel ? sample_nearest(l, sampling, uv, fetches) : sample_bilinear(l, sampling, uv, fetches);
+}
+// Whether a lookup blends in its second level.
+inline bool blends_levels(const LevelChoice& choice) {
+  return choice.level1 != choice.level0 && choice.weight1 != 0.0f;
+}
+// Two levels' texels (or sums of texels) blended by the choice's weight.
+inline glm::vec4 blend_levels(const LevelChoice& choice, const glm::vec4& t0, const glm::vec4& t1) {
+  return (1.0f - choice.weight1) * t0 + choice.weight1 * t1;
+}
+
 template <bool kRepeatPow2 = false>
 inline glm::vec4 sample_mip_lookup(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                                    glm::dvec2 uv, const MipLookup& lookup, FetchCount& fetches) {
-  const auto texel = [&](int level) {
-    const TextureLevel& l = levels[static_cast<std::size_t>(level)];
-    if constexpr (kRepeatPow2) {
-      return lookup.nearest_texel ? sample_nearest_repeat_pow2(l, uv, fetches)
-                                  : sample_bilinear_repeat_pow2(l, uv, fetches);
-    }
-    return lookup.nearest_texel ? sample_nearest(l, sampling, uv, fetches) : sample_bilinear(l, sampling, uv, fetches);
-  };
   const LevelChoice& choice = lookup.levels;
-  const glm::vec4 t0 = texel(choice.level0);
-  if (choice.level1 == choice.level0 || choice.weight1 == 0.0f) return t0;
-  return (1.0f - choice.weight1) * t0 + choice.weight1 * texel(choice.level1);
+  const glm::vec4 t0 = sample_mip_level<kRepeatPow2>(levels, sampling, uv, lookup, choice.level0, fetches);
+  if (!blends_levels(choice)) return t0;
+  return blend_levels(choice, t0, sample_mip_level<kRepeatPow2>(levels, sampling, uv, lookup, choice.level1, fetches));
 }
 
 // mip_lookup for one probe of one sample, counted: the LOD it used and one probe more.
