@@ -183,6 +183,61 @@ Scene four_to_one(int cells) {
   return s2;
 }
 
+// aniso's step 3, against trilinear lookups that it does not share code with: a footprint of
+// 12 x 3 texels gets N = 4 probes at lambda = log2 3 (two levels blended), spaced along the
+// major axis, averaged with equal weights. aniso sums each level over the probes and blends the
+// sums once, which must be the same average as blending each probe (within float rounding).
+TEST(TextureAniso, AveragesItsProbesAlongTheMajorAxisWithEqualWeights) {
+  const Texture t = checker(64, 16);
+  const auto aniso = make("aniso", t);
+  const auto trilinear = make("trilinear", t);
+  const double texel = 1.0 / 64.0;
+  for (const glm::dvec2 uv : {glm::dvec2(0.3, 0.4), glm::dvec2(0.61, 0.07), glm::dvec2(-2.2, 5.3)}) {
+    for (const bool major_along_x : {true, false}) {
+      Footprint f;
+      f.uv = uv;
+      const glm::dvec2 major = major_along_x ? glm::dvec2(12 * texel, 0.0) : glm::dvec2(0.0, 12 * texel);
+      const glm::dvec2 minor = major_along_x ? glm::dvec2(0.0, 3 * texel) : glm::dvec2(3 * texel, 0.0);
+      f.duv_dx = major_along_x ? major : minor;
+      f.duv_dy = major_along_x ? minor : major;
+      SampleCounters c;
+      const glm::vec4 got = aniso->sample(f, c);
+      EXPECT_EQ(c.probes, 4u);
+      EXPECT_EQ(c.fetches.texels, 32u);  // four trilinear probes of two bilinear lookups
+      EXPECT_NEAR(c.lod, std::log2(3.0), 1e-6);
+      glm::vec4 expected(0.0f);
+      for (int k = 0; k < 4; ++k) {
+        Footprint probe;  // an isotropic footprint of 3 texels: trilinear's lambda is log2 3 too
+        probe.uv = uv + major * ((k + 0.5) / 4.0 - 0.5);
+        probe.duv_dx = glm::dvec2(3 * texel, 0.0);
+        probe.duv_dy = glm::dvec2(0.0, 3 * texel);
+        SampleCounters unused;
+        expected += trilinear->sample(probe, unused) / 4.0f;
+      }
+      for (int ch = 0; ch < 4; ++ch) EXPECT_NEAR(got[ch], expected[ch], 1e-5) << uv.x << "," << uv.y << " ch " << ch;
+    }
+  }
+}
+
+// With max-aniso 1 there is one probe at the sample point and the major axis picks the level:
+// trilinear at the same footprint.
+TEST(TextureAniso, OneProbeIsTrilinear) {
+  const Texture t = checker(64, 16);
+  const auto aniso = make("aniso", t, {{"max-aniso", "1"}});
+  const auto trilinear = make("trilinear", t);
+  for (const double major_texels : {0.5, 1.7, 5.0, 12.0, 40.0}) {
+    Footprint f;
+    f.uv = glm::dvec2(0.37, 0.52);
+    f.duv_dx = glm::dvec2(major_texels / 64.0, 0.0);
+    f.duv_dy = glm::dvec2(0.0, 1.0 / 64.0);
+    SampleCounters ca, ct;
+    const glm::vec4 a = aniso->sample(f, ca), tri = trilinear->sample(f, ct);
+    EXPECT_EQ(ca.probes, 1u);
+    EXPECT_EQ(ca.fetches.texels, ct.fetches.texels) << major_texels;
+    for (int ch = 0; ch < 4; ++ch) EXPECT_NEAR(a[ch], tri[ch], 1e-6) << major_texels << " ch " << ch;
+  }
+}
+
 TEST(TextureTruth, AnExactFourToOneMinificationAveragesToTheClosedForm) {
   const Scene scene = four_to_one(32);  // squares of 2 texels, pixels of 4x4 texels
   const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("all"), 16, 1);
