@@ -64,8 +64,8 @@ class Anisotropic final : public TextureFilter {
   // Probes k0..n-1, one at a time, added to the two levels' sums. Always inlined, so that
   // anisotropic_run's clones get their own copy (common/vector_clones.h).
   template <bool kRepeatPow2>
-  [[gnu::always_inline]] void probe_sums(const Footprint& f, const Setup& s, int k0, glm::vec4& sum0, glm::vec4& sum1,
-                  SampleCounters& c) const {
+  [[gnu::always_inline]] void probe_sums(const Footprint& f, const Setup& s, int k0, glm::vec4& sum0,
+                                         glm::vec4& sum1, SampleCounters& c) const {
     const LevelChoice& choice = s.lookup.levels;
     const bool blend = blends_levels(choice);
     const double spacing = 1.0 / s.n;  // probe k at (k + 1/2) / n - 1/2 of the major axis

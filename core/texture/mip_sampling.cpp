@@ -125,9 +125,7 @@ template <MipMode kMode>
       };
       I32 w0, h0;
       sides(0, w0, h0);
-      const auto blends = [&](int m) __attribute__((always_inline)) {
-        return kLinearMip && l[m].levels.level1 != l[m].levels.level0 && l[m].levels.weight1 != 0.0f;
-      };
+      const auto blends = [&](int m) __attribute__((always_inline)) { return kLinearMip && blends_levels(l[m].levels); };
       const bool any_blend = blends(0) || blends(1) || blends(2) || blends(3);  // never in the nearest-mip modes
       texel_lanes::Taps t0, t1;
       const auto second_taps = [&]() __attribute__((always_inline)) {
@@ -150,9 +148,8 @@ template <MipMode kMode>
           return nearest(m) ? texels[t.o00[m]] : texel_lanes::vec4_of(texel_lanes::bilinear(texels, t, m));
         };
         const std::uint32_t taps = nearest(m) ? 1 : 4;
-        const float w = l[m].levels.weight1;
         const glm::vec4 r = read(0, t0);
-        out.texels[i] = blends(m) ? (1.0f - w) * r + w * read(1, t1) : r;
+        out.texels[i] = blends(m) ? blend_levels(l[m].levels, r, read(1, t1)) : r;
         out.fetches[i] = blends(m) ? 2 * taps : taps;
       }
     }
