@@ -110,12 +110,16 @@ template <MipMode kMode>
       };
       F64 u, v;
       texel_lanes::uv_lanes(footprints, b + k, u, v);
-      const auto nearest = [&](int m) __attribute__((always_inline)) { return kNearestTexel && l[m].nearest_texel; };
+      const auto nearest = [&](int m) __attribute__((always_inline)) {
+        return kNearestTexel && l[m].nearest_texel;
+      };
       const F64 shift = {nearest(0) ? 0.0 : 0.5, nearest(1) ? 0.0 : 0.5, nearest(2) ? 0.0 : 0.5, nearest(3) ? 0.0 : 0.5};
       // The sides of each lane's level in `slot`: broadcast when the four lanes share it (along
       // a row they mostly do), else gathered lane by lane.
       const auto sides = [&](int slot, I32& w, I32& h) __attribute__((always_inline)) {
-        const auto index = [&](int m) __attribute__((always_inline)) { return slot == 0 ? l[m].levels.level0 : l[m].levels.level1; };
+        const auto index = [&](int m) __attribute__((always_inline)) {
+          return slot == 0 ? l[m].levels.level0 : l[m].levels.level1;
+        };
         if (index(0) == index(1) && index(0) == index(2) && index(0) == index(3)) {
           w = I32{} + level(0, slot).width, h = I32{} + level(0, slot).height;
         } else {
@@ -125,7 +129,9 @@ template <MipMode kMode>
       };
       I32 w0, h0;
       sides(0, w0, h0);
-      const auto blends = [&](int m) __attribute__((always_inline)) { return kLinearMip && blends_levels(l[m].levels); };
+      const auto blends = [&](int m) __attribute__((always_inline)) {
+        return kLinearMip && blends_levels(l[m].levels);
+      };
       const bool any_blend = blends(0) || blends(1) || blends(2) || blends(3);  // never in the nearest-mip modes
       texel_lanes::Taps t0, t1;
       const auto second_taps = [&]() __attribute__((always_inline)) {
