@@ -71,13 +71,14 @@ void PolygonSpanWalker::next_row(int j, int width, std::vector<PixelSpan>& spans
 void SmallPolygonSpanWalker::reset(const RasterEdge* edges, std::size_t count, int first_row,
                                    int height) {
   assert(count <= kMaxEdges);
-  count_ = 0;
+  std::size_t used = 0;
   for (std::size_t k = 0; k < count; ++k) {
     RowRange rows = rows_spanned(edges[k], height);
     rows.begin = std::max(rows.begin, first_row);
     if (rows.empty()) continue;
-    edges_[count_++] = {rows, EdgeCrossing::at_row(edges[k], rows.begin)};
+    edges_[used++] = {rows, EdgeCrossing::at_row(edges[k], rows.begin)};
   }
+  for (; used < kMaxEdges; ++used) edges_[used].rows = {};  // never active
 }
 
 }  // namespace cgw

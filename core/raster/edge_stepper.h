@@ -23,6 +23,8 @@ class EdgeCrossing {
   // The state on row j (one exact division, as the notes' table stores x at the top).
   static EdgeCrossing at_row(const RasterEdge& edge, int j);
   void step_to_next_row();
+  // step_to_next_row() where the argument is all ones, nothing where it is zero.
+  void step_to_next_row_if(std::int64_t all_ones_or_zero);
   std::int64_t first_pixel() const { return first_pixel_; }
   std::int64_t remainder() const { return remainder_; }
 
@@ -85,29 +87,35 @@ class SmallPolygonSpanWalker {
     EdgeCrossing crossing;
   };
   Active edges_[kMaxEdges];
-  std::size_t count_ = 0;
 };
 
 // Inline: called once per active edge per row by every scanline algorithm.
 [[gnu::always_inline]] inline void EdgeCrossing::step_to_next_row() {
   // N' = N + step_whole D + step_remainder, so with r'' = r - step_remainder in (-D, D):
   // first' D - r' = (first + step_whole) D - r'', and r' is brought back into [0, D).
-  first_pixel_ += step_whole_;
-  remainder_ -= step_remainder_;
-  if (remainder_ < 0) {
-    remainder_ += denominator_;
-    ++first_pixel_;
-  }
+  // Branch-free: whether r'' < 0 follows the edge's slope row by row, which a predictor misses
+  // about half the time on the z-buffer's small triangles.
+  step_to_next_row_if(-1);
+}
+
+[[gnu::always_inline]] inline void EdgeCrossing::step_to_next_row_if(std::int64_t all_ones_or_zero) {
+  first_pixel_ += step_whole_ & all_ones_or_zero;
+  remainder_ -= step_remainder_ & all_ones_or_zero;
+  const std::int64_t borrow = remainder_ >> 63;  // -1 where r'' < 0, else 0 (and 0 when not stepped)
+  remainder_ += denominator_ & borrow;
+  first_pixel_ -= borrow;
 }
 
 [[gnu::always_inline]] inline PixelSpan SmallPolygonSpanWalker::next_row(int j, int width) {
+  // Without a branch per edge: every slot is looked at (unused ones have no rows), the active
+  // crossings packed to the front, the active edges stepped.
   std::int64_t crossing[kMaxEdges];
   std::size_t n = 0;
-  for (std::size_t k = 0; k < count_; ++k) {
-    Active& a = edges_[k];
-    if (j < a.rows.begin || j >= a.rows.end) continue;
-    crossing[n++] = a.crossing.first_pixel();
-    a.crossing.step_to_next_row();
+  for (Active& a : edges_) {
+    const bool active = j >= a.rows.begin && j < a.rows.end;
+    crossing[n] = a.crossing.first_pixel();
+    n += active;
+    a.crossing.step_to_next_row_if(-static_cast<std::int64_t>(active));
   }
   if (n != 2) return {};  // 0 on rows the polygon does not reach
   return crossing[0] < crossing[1] ? even_odd_span(crossing[0], crossing[1], width)
