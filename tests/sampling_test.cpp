@@ -1,6 +1,7 @@
 // The shared sampling rule: pixel centres, top-left fill, exact shared edges.
 #include <gtest/gtest.h>
 
+#include <optional>
 #include <random>
 
 #include "pipeline/screen_scene.h"
@@ -156,28 +157,22 @@ namespace {
 TEST(FillRule, SmallPolygonWalkerGivesTheGeneralWalkersSpansOnTrianglesAndSnappedSlivers) {
   // Triangles (three edges, or two with a horizontal one), slivers on the grid, vertices on
   // sample rows and partly outside the image; the one-span walker must give exactly the list
-  // walker's single span on every row, from any first row.
+  // walker's single span on every row, from any first row. Every triangle takes its paired
+  // walk; two of a triangle's three edges alone (not a closed polygon) take the other one.
   std::mt19937 rng(23);
   std::uniform_real_distribution<double> coord(-5.0, 45.0);
   std::uniform_int_distribution<int> whole(-3, 43);
   std::vector<PixelSpan> walked;
-  int rows_with_span = 0, horizontal_edged = 0;
-  for (int trial = 0; trial < 3000; ++trial) {
-    std::vector<FixedPoint> tri;
-    for (int k = 0; k < 3; ++k) {
-      // A third on pixel-centre rows (ties), a third with a shared y (a horizontal edge).
-      const double y = trial % 3 == 0 ? whole(rng) + 0.5 : coord(rng);
-      tri.push_back(snap_to_grid(coord(rng), y));
-    }
-    if (trial % 3 == 1) tri[1].y = tri[0].y;
-    if (trial % 5 == 0) tri[2] = {tri[0].x + 1, tri[0].y + 40 * kSubpixelSteps};  // a sliver
-    const auto edges = make_raster_edges(tri);
-    ASSERT_LE(edges.size(), SmallPolygonSpanWalker::kMaxEdges);
-    horizontal_edged += edges.size() == 2;
-    const int first_row = trial % 11;
+  int rows_with_span = 0, horizontal_edged = 0, paired_with_rows = 0, unpaired_with_rows = 0,
+      open_unpaired_with_rows = 0;
+  // Walks both; `paired`: whether the small walker was paired, where the polygon had a span.
+  const auto walk_both = [&](const std::vector<RasterEdge>& edges, int first_row, int trial,
+                             std::optional<bool>& paired) {
+    paired.reset();
     PolygonSpanWalker general(edges, first_row, 40);
     SmallPolygonSpanWalker small;
     small.reset(edges.data(), edges.size(), first_row, 40);
+    const int spans_before = rows_with_span;
     for (int j = first_row; j < 40; ++j) {
       walked.clear();
       general.next_row(j, 40, walked);
@@ -191,9 +186,35 @@ TEST(FillRule, SmallPolygonWalkerGivesTheGeneralWalkersSpansOnTrianglesAndSnappe
         ++rows_with_span;
       }
     }
+    if (rows_with_span > spans_before) paired = small.paired();
+  };
+  for (int trial = 0; trial < 3000; ++trial) {
+    std::vector<FixedPoint> tri;
+    for (int k = 0; k < 3; ++k) {
+      // A third on pixel-centre rows (ties), a third with a shared y (a horizontal edge).
+      const double y = trial % 3 == 0 ? whole(rng) + 0.5 : coord(rng);
+      tri.push_back(snap_to_grid(coord(rng), y));
+    }
+    if (trial % 3 == 1) tri[1].y = tri[0].y;
+    if (trial % 5 == 0) tri[2] = {tri[0].x + 1, tri[0].y + 40 * kSubpixelSteps};  // a sliver
+    const auto edges = make_raster_edges(tri);
+    ASSERT_LE(edges.size(), SmallPolygonSpanWalker::kMaxEdges);
+    horizontal_edged += edges.size() == 2;
+    const int first_row = trial % 11;
+    std::optional<bool> closed, open;
+    walk_both(edges, first_row, trial, closed);
+    paired_with_rows += closed == true;
+    unpaired_with_rows += closed == false;  // none expected: checked below
+    if (edges.size() == 3) {
+      walk_both({edges[0], edges[1]}, first_row, trial, open);
+      open_unpaired_with_rows += open == false;
+    }
   }
   EXPECT_GT(rows_with_span, 10000);
   EXPECT_GT(horizontal_edged, 500);
+  EXPECT_GT(paired_with_rows, 2500);
+  EXPECT_EQ(unpaired_with_rows, 0);
+  EXPECT_GT(open_unpaired_with_rows, 500);
 }
 
 TEST(Sampling, ThePerSampleEdgeTestEqualsTheCrossingIndexEverywhere) {

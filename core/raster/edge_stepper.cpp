@@ -78,6 +78,18 @@ void SmallPolygonSpanWalker::reset(const RasterEdge* edges, std::size_t count, i
     if (rows.empty()) continue;
     edges_[used++] = {rows, EdgeCrossing::at_row(edges[k], rows.begin)};
   }
+  // The paired shapes: two edges over the same rows (a triangle with a horizontal edge), or two
+  // from the top row and a third from where the first of them ends to where the other ends.
+  const auto by_first_row = [](const Active& a, const Active& b) { return a.rows.begin < b.rows.begin; };
+  std::sort(edges_, edges_ + used, by_first_row);
+  const RowRange* r[kMaxEdges] = {&edges_[0].rows, &edges_[1].rows, &edges_[2].rows};
+  paired_ = false;
+  if (used == 2 && r[0]->begin == r[1]->begin && r[0]->end == r[1]->end) {
+    paired_ = true, top_ = r[0]->begin, bottom_ = r[0]->end, switch_row_ = -1;
+  } else if (used == 3 && r[0]->begin == r[1]->begin && r[0]->end != r[1]->end &&
+             r[2]->begin == std::min(r[0]->end, r[1]->end) && r[2]->end == std::max(r[0]->end, r[1]->end)) {
+    paired_ = true, top_ = r[0]->begin, bottom_ = r[2]->end, switch_row_ = r[2]->begin;
+  }
   for (; used < kMaxEdges; ++used) edges_[used].rows = {};  // never active
 }
 

@@ -80,13 +80,21 @@ class SmallPolygonSpanWalker {
   // Row j's span clipped to [0, width) (empty when nothing is covered), then steps to row j + 1.
   // Rows must be asked for in order, starting at first_row.
   PixelSpan next_row(int j, int width);
+  // Whether reset() found the paired shape (below): tests check that both walks are taken.
+  bool paired() const { return paired_; }
 
  private:
   struct Active {
     RowRange rows;
     EdgeCrossing crossing;
   };
+  // Paired: a triangle's usual shape, found by reset(). Every row of [top_, bottom_) crosses
+  // edges_[0] and edges_[1] and no other row crosses any edge; edges_[2], if used, takes over
+  // at switch_row_ from the one of them that ends there. Otherwise every slot is looked at on
+  // every row (unused ones have no rows).
   Active edges_[kMaxEdges];
+  bool paired_ = false;
+  int top_ = 0, bottom_ = 0, switch_row_ = -1;
 };
 
 // Inline: called once per active edge per row by every scanline algorithm.
@@ -107,6 +115,14 @@ class SmallPolygonSpanWalker {
 }
 
 [[gnu::always_inline]] inline PixelSpan SmallPolygonSpanWalker::next_row(int j, int width) {
+  if (paired_) {  // two crossings, always stepped: no test per edge
+    if (j < top_ || j >= bottom_) return {};
+    if (j == switch_row_) (edges_[0].rows.end == j ? edges_[0] : edges_[1]) = edges_[2];
+    const std::int64_t c0 = edges_[0].crossing.first_pixel(), c1 = edges_[1].crossing.first_pixel();
+    edges_[0].crossing.step_to_next_row();
+    edges_[1].crossing.step_to_next_row();
+    return c0 < c1 ? even_odd_span(c0, c1, width) : even_odd_span(c1, c0, width);
+  }
   // Without a branch per edge: every slot is looked at (unused ones have no rows), the active
   // crossings packed to the front, the active edges stepped.
   std::int64_t crossing[kMaxEdges];
