@@ -5,24 +5,18 @@
 #include "common/bands.h"
 
 namespace cgw {
-namespace {
-
-BandPolygon copy_for_band(const ScreenPolygon& p) {
-  BandPolygon out;
-  out.id = p.id;
-  out.row_begin = p.row_begin;
-  out.row_end = p.row_end;
-  out.edge_count = static_cast<std::uint32_t>(p.edges.size());
-  out.depth = p.depth;
+BandPolygon::BandPolygon(const ScreenPolygon& p)
+    : id(p.id),
+      row_begin(p.row_begin),
+      row_end(p.row_end),
+      edge_count(static_cast<std::uint32_t>(p.edges.size())),
+      depth(p.depth) {
   if (p.edges.size() <= SmallPolygonSpanWalker::kMaxEdges) {
-    std::copy(p.edges.begin(), p.edges.end(), out.edges);
+    std::copy(p.edges.begin(), p.edges.end(), edges);
   } else {
-    out.many_edges = &p.edges;
+    many_edges = &p.edges;
   }
-  return out;
 }
-
-}  // namespace
 
 BandBins::BandBins(int height, int band_rows, int parts, std::size_t chunk_entries)
     : height_(std::max(height, 0)),
@@ -63,8 +57,7 @@ std::size_t BandBins::fill_part(int p, const ScreenScene& scene, std::size_t fir
     if (poly.row_end <= poly.row_begin) continue;
     const int lo = poly.row_begin / band_rows_;
     const int hi = std::min((poly.row_end - 1) / band_rows_ + 1, bands_);
-    const BandPolygon copy = copy_for_band(poly);
-    for (int b = lo; b < hi; ++b) bins[static_cast<std::size_t>(b)].push_back(copy);
+    for (int b = lo; b < hi; ++b) bins[static_cast<std::size_t>(b)].emplace_back(poly);
     copies += static_cast<std::size_t>(std::max(hi - lo, 0));
   }
   return k;

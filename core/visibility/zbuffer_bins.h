@@ -20,6 +20,11 @@
 namespace cgw {
 
 struct BandPolygon {
+  BandPolygon() = default;
+  // A band's copy of p, built in the bin's own storage by emplace_back (a copy built on the
+  // stack first was read back before its stores had landed: two thirds of the binning time).
+  explicit BandPolygon(const ScreenPolygon& p);
+
   PolygonId id = kBackgroundId;
   int row_begin = 0, row_end = 0;  // the polygon's rows, not clipped to the band
   std::uint32_t edge_count = 0;
