@@ -7,15 +7,6 @@
 #include "raster/integer_math.h"
 
 namespace cgw {
-namespace {
-
-// The first sample row at or below the fixed-point y (sample rows are at j S + S/2).
-int first_row_at_or_below(std::int64_t y) {
-  return static_cast<int>(ceil_div(y - kSubpixelSteps / 2, kSubpixelSteps));
-}
-
-}  // namespace
-
 EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
   const std::int64_t row_y = sample_row_y(j);
   const std::int64_t dy = edge.bottom.y - edge.top.y;
@@ -32,13 +23,6 @@ EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
   c.step_whole_ = floor_div(numerator_step, c.denominator_);
   c.step_remainder_ = numerator_step - c.step_whole_ * c.denominator_;
   return c;
-}
-
-RowRange rows_spanned(const RasterEdge& edge, int height) {
-  // Rows j with top.y <= sample_row_y(j) < bottom.y, clipped to [0, height).
-  const int begin = std::max(first_row_at_or_below(edge.top.y), 0);
-  const int end = std::min(first_row_at_or_below(edge.bottom.y), height);
-  return {begin, std::max(begin, end)};
 }
 
 void PolygonSpanWalker::reset(const std::vector<RasterEdge>& edges, int first_row, int height) {
@@ -80,8 +64,10 @@ void SmallPolygonSpanWalker::reset(const RasterEdge* edges, std::size_t count, i
   }
   // The paired shapes: two edges over the same rows (a triangle with a horizontal edge), or two
   // from the top row and a third from where the first of them ends to where the other ends.
-  const auto by_first_row = [](const Active& a, const Active& b) { return a.rows.begin < b.rows.begin; };
-  std::sort(edges_, edges_ + used, by_first_row);
+  if (used == 3) {  // the edge that starts last into slot 2
+    const std::size_t last = edges_[0].rows.begin > edges_[1].rows.begin ? 0 : 1;
+    if (edges_[last].rows.begin > edges_[2].rows.begin) std::swap(edges_[last], edges_[2]);
+  }
   const RowRange* r[kMaxEdges] = {&edges_[0].rows, &edges_[1].rows, &edges_[2].rows};
   paired_ = false;
   if (used == 2 && r[0]->begin == r[1]->begin && r[0]->end == r[1]->end) {

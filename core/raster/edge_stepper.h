@@ -3,6 +3,7 @@
 // walks each polygon's rows with them (PolygonSpanWalker), so no row costs a division.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -43,7 +44,16 @@ struct RowRange {
   int end = 0;
   bool empty() const { return begin >= end; }
 };
-RowRange rows_spanned(const RasterEdge& edge, int height);
+// Inline: every edge of every polygon the z-buffer walks is looked up here.
+inline RowRange rows_spanned(const RasterEdge& edge, int height) {
+  // The first sample row at or below a fixed-point y (sample rows are at j S + S/2).
+  const auto first_row_at_or_below = [](std::int64_t y) {
+    return static_cast<int>(ceil_div(y - kSubpixelSteps / 2, kSubpixelSteps));
+  };
+  const int begin = std::max(first_row_at_or_below(edge.top.y), 0);
+  const int end = std::min(first_row_at_or_below(edge.bottom.y), height);
+  return {begin, std::max(begin, end)};
+}
 
 // One polygon's covered spans, row after row from `first_row`, from exactly stepped crossings.
 // Row for row it gives what covered_spans() gives (the same integers, paired the same way).

@@ -13,15 +13,6 @@ FixedPoint snap_to_grid(double x, double y) {
           static_cast<std::int64_t>(std::llround(y * s))};
 }
 
-std::int64_t RasterEdge::first_pixel_right_of(std::int64_t row_y) const {
-  // The edge crosses the row at x_c = top.x + (row_y - top.y) * dx / dy (fixed point).
-  // Sample i is at or right of it when (i * S + S/2) * dy >= top.x * dy + (row_y - top.y) * dx.
-  const std::int64_t dy = bottom.y - top.y;
-  const std::int64_t dx = bottom.x - top.x;
-  const std::int64_t crossing_times_dy = top.x * dy + (row_y - top.y) * dx;
-  return ceil_div(crossing_times_dy - (kSubpixelSteps / 2) * dy, kSubpixelSteps * dy);
-}
-
 double RasterEdge::crossing_x(std::int64_t row_y) const {
   const double t = static_cast<double>(row_y - top.y) / static_cast<double>(bottom.y - top.y);
   return to_pixels(top.x) + t * to_pixels(bottom.x - top.x);

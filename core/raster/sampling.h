@@ -15,6 +15,8 @@
 #include <cstdint>
 #include <vector>
 
+#include "raster/integer_math.h"
+
 #include "scene/scene.h"
 
 namespace cgw {
@@ -96,6 +98,16 @@ void covered_spans(const std::vector<RasterEdge>& edges, int j, int width,
 template <typename Depth>
 inline bool depth_wins(Depth z, PolygonId id, Depth stored_z, PolygonId stored_id) {
   return (z < stored_z) | ((z == stored_z) & (id < stored_id));
+}
+
+// Inline: every edge of every polygon the z-buffer walks starts here.
+inline std::int64_t RasterEdge::first_pixel_right_of(std::int64_t row_y) const {
+  // The edge crosses the row at x_c = top.x + (row_y - top.y) * dx / dy (fixed point).
+  // Sample i is at or right of it when (i * S + S/2) * dy >= top.x * dy + (row_y - top.y) * dx.
+  const std::int64_t dy = bottom.y - top.y;
+  const std::int64_t dx = bottom.x - top.x;
+  const std::int64_t crossing_times_dy = top.x * dy + (row_y - top.y) * dx;
+  return ceil_div(crossing_times_dy - (kSubpixelSteps / 2) * dy, kSubpixelSteps * dy);
 }
 
 }  // namespace cgw
