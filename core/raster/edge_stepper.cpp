@@ -7,24 +7,6 @@
 #include "raster/integer_math.h"
 
 namespace cgw {
-EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
-  const std::int64_t row_y = sample_row_y(j);
-  const std::int64_t dy = edge.bottom.y - edge.top.y;
-  const std::int64_t dx = edge.bottom.x - edge.top.x;
-  assert(dy > 0 && "horizontal edges have no crossings");
-  EdgeCrossing c;
-  c.denominator_ = kSubpixelSteps * dy;
-  // The same numerator as RasterEdge::first_pixel_right_of(), whose answer is ceil(N / D).
-  const std::int64_t numerator =
-      edge.top.x * dy + (row_y - edge.top.y) * dx - (kSubpixelSteps / 2) * dy;
-  c.first_pixel_ = edge.first_pixel_right_of(row_y);
-  c.remainder_ = c.first_pixel_ * c.denominator_ - numerator;
-  const std::int64_t numerator_step = kSubpixelSteps * dx;
-  c.step_whole_ = floor_div(numerator_step, c.denominator_);
-  c.step_remainder_ = numerator_step - c.step_whole_ * c.denominator_;
-  return c;
-}
-
 void PolygonSpanWalker::reset(const std::vector<RasterEdge>& edges, int first_row, int height) {
   edges_.clear();
   for (const RasterEdge& e : edges) {
@@ -55,28 +37,43 @@ void PolygonSpanWalker::next_row(int j, int width, std::vector<PixelSpan>& spans
 void SmallPolygonSpanWalker::reset(const RasterEdge* edges, std::size_t count, int first_row,
                                    int height) {
   assert(count <= kMaxEdges);
+  // The edges' rows and their order first, in locals of one width, then each slot written
+  // once: reading back a slot just written (to sort the slots), or a RowRange written as two
+  // ints as one 8-byte word, waits for the stores to land (most of this function's time).
+  int begin[kMaxEdges], end[kMaxEdges];
+  const RasterEdge* source[kMaxEdges];
   std::size_t used = 0;
   for (std::size_t k = 0; k < count; ++k) {
-    RowRange rows = rows_spanned(edges[k], height);
-    rows.begin = std::max(rows.begin, first_row);
-    if (rows.empty()) continue;
-    edges_[used++] = {rows, EdgeCrossing::at_row(edges[k], rows.begin)};
+    const RowRange rows = rows_spanned(edges[k], height);
+    const int first = std::max(rows.begin, first_row);
+    if (first >= rows.end) continue;
+    begin[used] = first, end[used] = rows.end, source[used] = edges + k, ++used;
   }
+  std::size_t order[kMaxEdges] = {0, 1, 2};
+  if (used == 3) {  // the edge that starts last into slot 2
+    const std::size_t last = begin[0] > begin[1] ? 0 : 1;
+    if (begin[last] > begin[2]) std::swap(order[last], order[2]);
+  }
+  const auto b = [&](std::size_t slot) { return begin[order[slot]]; };
+  const auto e = [&](std::size_t slot) { return end[order[slot]]; };
   // The paired shapes: two edges over the same rows (a triangle with a horizontal edge), or two
   // from the top row and a third from where the first of them ends to where the other ends.
-  if (used == 3) {  // the edge that starts last into slot 2
-    const std::size_t last = edges_[0].rows.begin > edges_[1].rows.begin ? 0 : 1;
-    if (edges_[last].rows.begin > edges_[2].rows.begin) std::swap(edges_[last], edges_[2]);
-  }
-  const RowRange* r[kMaxEdges] = {&edges_[0].rows, &edges_[1].rows, &edges_[2].rows};
   paired_ = false;
-  if (used == 2 && r[0]->begin == r[1]->begin && r[0]->end == r[1]->end) {
-    paired_ = true, top_ = r[0]->begin, bottom_ = r[0]->end, switch_row_ = -1;
-  } else if (used == 3 && r[0]->begin == r[1]->begin && r[0]->end != r[1]->end &&
-             r[2]->begin == std::min(r[0]->end, r[1]->end) && r[2]->end == std::max(r[0]->end, r[1]->end)) {
-    paired_ = true, top_ = r[0]->begin, bottom_ = r[2]->end, switch_row_ = r[2]->begin;
+  if (used == 2 && b(0) == b(1) && e(0) == e(1)) {
+    paired_ = true, top_ = b(0), bottom_ = e(0), switch_row_ = -1;
+  } else if (used == 3 && b(0) == b(1) && e(0) != e(1) && b(2) == std::min(e(0), e(1)) &&
+             e(2) == std::max(e(0), e(1))) {
+    paired_ = true, top_ = b(0), bottom_ = e(2), switch_row_ = b(2);
   }
-  for (; used < kMaxEdges; ++used) edges_[used].rows = {};  // never active
+  for (std::size_t slot = 0; slot < kMaxEdges; ++slot) {
+    Active& a = edges_[slot];
+    if (slot < used) {
+      a.rows.begin = b(slot), a.rows.end = e(slot);
+      a.crossing = EdgeCrossing::at_row(*source[order[slot]], b(slot));
+    } else {
+      a.rows.begin = a.rows.end = 0;  // never active
+    }
+  }
 }
 
 }  // namespace cgw

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <algorithm>
+#include <cassert>
 #include <cstdint>
 #include <vector>
 
+#include "raster/integer_math.h"
 #include "raster/sampling.h"
 
 namespace cgw {
@@ -106,6 +108,26 @@ class SmallPolygonSpanWalker {
   bool paired_ = false;
   int top_ = 0, bottom_ = 0, switch_row_ = -1;
 };
+
+// Inline: out of line, its result came back through the stack and was read back (16 bytes at a
+// time) before its 8-byte stores had landed, which stalled each walker's reset.
+[[gnu::always_inline]] inline EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
+  const std::int64_t row_y = sample_row_y(j);
+  const std::int64_t dy = edge.bottom.y - edge.top.y;
+  const std::int64_t dx = edge.bottom.x - edge.top.x;
+  assert(dy > 0 && "horizontal edges have no crossings");
+  EdgeCrossing c;
+  c.denominator_ = kSubpixelSteps * dy;
+  // The same numerator as RasterEdge::first_pixel_right_of(), whose answer is ceil(N / D).
+  const std::int64_t numerator =
+      edge.top.x * dy + (row_y - edge.top.y) * dx - (kSubpixelSteps / 2) * dy;
+  c.first_pixel_ = edge.first_pixel_right_of(row_y);
+  c.remainder_ = c.first_pixel_ * c.denominator_ - numerator;
+  const std::int64_t numerator_step = kSubpixelSteps * dx;
+  c.step_whole_ = floor_div(numerator_step, c.denominator_);
+  c.step_remainder_ = numerator_step - c.step_whole_ * c.denominator_;
+  return c;
+}
 
 // Inline: called once per active edge per row by every scanline algorithm.
 [[gnu::always_inline]] inline void EdgeCrossing::step_to_next_row() {

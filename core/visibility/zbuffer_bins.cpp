@@ -12,7 +12,10 @@ BandPolygon::BandPolygon(const ScreenPolygon& p)
       edge_count(static_cast<std::uint32_t>(p.edges.size())),
       depth(p.depth) {
   if (p.edges.size() <= SmallPolygonSpanWalker::kMaxEdges) {
-    std::copy(p.edges.begin(), p.edges.end(), edges);
+    // Slot by slot, not std::copy: a copy of a length known only at run time is a memmove call.
+    for (std::size_t k = 0; k < SmallPolygonSpanWalker::kMaxEdges; ++k) {
+      if (k < p.edges.size()) edges[k] = p.edges[k];
+    }
   } else {
     many_edges = &p.edges;
   }
