@@ -247,10 +247,12 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   DrawCounts total;
   std::uint64_t covered = 0;
   const std::size_t width = static_cast<std::size_t>(scene.width());
+  std::atomic<int> next_worker{0};
   run_with_helpers(workers - 1, [&] {
     DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
     std::uint64_t covered_here = 0;
-    for (ZBufferWork w = schedule.take(); w.kind != ZBufferWork::Kind::done; w = schedule.take()) {
+    const int me = next_worker++;
+    for (ZBufferWork w = schedule.take(me); w.kind != ZBufferWork::Kind::done; w = schedule.take(me)) {
       try {
         BandBins& bins = schedule.bins(w.slot);
         if (w.kind == ZBufferWork::Kind::prepare) {

@@ -5,7 +5,7 @@
 namespace cgw {
 
 ZBufferSchedule::ZBufferSchedule(const ScreenScene& scene, int band_rows, int shares)
-    : scene_(scene) {
+    : scene_(scene), shares_(std::max(shares, 1)) {
   const int slots = shares > 1 ? 2 : 1;
   // Two sets of half a chunk each: the bins hold what one set of whole chunks held.
   const std::size_t entries = BandBins::kChunkEntries / static_cast<std::size_t>(slots);
@@ -35,7 +35,7 @@ void ZBufferSchedule::plan_next_locked() {
   next_known_ = false;
 }
 
-bool ZBufferSchedule::take_locked(ZBufferWork& work) {
+bool ZBufferSchedule::take_locked(ZBufferWork& work, int worker) {
   if (finished_ || error_) {
     work = {};
     return true;
@@ -59,20 +59,24 @@ bool ZBufferSchedule::take_locked(ZBufferWork& work) {
     const int k = n == 0 ? older : 1 - older;
     Slot& s = slots_[static_cast<std::size_t>(k)];
     if (s.phase != Slot::Phase::drawing || !prepared_) continue;
-    for (std::size_t b = 0; b < s.band_taken.size(); ++b) {
-      if (s.band_taken[b] || band_chunks_drawn_[b] != s.chunk) continue;
-      s.band_taken[b] = 1;
-      work = {ZBufferWork::Kind::draw, k, static_cast<int>(b), s.chunk == 0, s.last};
-      return true;
+    const std::size_t bands = s.band_taken.size();
+    for (int pass = 0; pass < 2; ++pass) {  // the worker's own bands, then any
+      for (std::size_t b = 0; b < bands; ++b) {
+        if (s.band_taken[b] || band_chunks_drawn_[b] != s.chunk) continue;
+        if (pass == 0 && static_cast<int>(b * static_cast<std::size_t>(shares_) / bands) != worker) continue;
+        s.band_taken[b] = 1;
+        work = {ZBufferWork::Kind::draw, k, static_cast<int>(b), s.chunk == 0, s.last};
+        return true;
+      }
     }
   }
   return false;
 }
 
-ZBufferWork ZBufferSchedule::take() {
+ZBufferWork ZBufferSchedule::take(int worker) {
   std::unique_lock lock(mutex_);
   ZBufferWork work;
-  while (!take_locked(work)) {
+  while (!take_locked(work, worker)) {
     ++waiting_;
     ready_.wait(lock);
     --waiting_;

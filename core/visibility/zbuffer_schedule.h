@@ -34,9 +34,12 @@ class ZBufferSchedule {
   // has no use for a chunk binned ahead: on one thread, doubling the footprint of the bins cost
   // about 20 %).
   ZBufferSchedule(const ScreenScene& scene, int band_rows, int shares);
-  // The next item, waiting while every remaining one depends on work in progress; `done` when
-  // the frame is drawn or an item failed.
-  ZBufferWork take();
+  // The next item for worker `worker` (0 .. shares - 1), waiting while every remaining one
+  // depends on work in progress; `done` when the frame is drawn or an item failed. A worker
+  // takes the bands of its own share of the image first (band b is worker b * shares / bands's),
+  // so that from chunk to chunk a band's rows stay in the cache of the core that drew them;
+  // it takes another's when it has none ready.
+  ZBufferWork take(int worker = 0);
   void complete(const ZBufferWork& work);
   void fail(std::exception_ptr error);
   void rethrow_if_failed() const;
@@ -53,13 +56,14 @@ class ZBufferSchedule {
     int shares_taken = 0, shares_done = 0, bands_done = 0;
     std::vector<char> band_taken;
   };
-  bool take_locked(ZBufferWork& work);
+  bool take_locked(ZBufferWork& work, int worker);
   void plan_next_locked();
 
   const ScreenScene& scene_;
   std::mutex mutex_;
   std::condition_variable ready_;
   int waiting_ = 0;
+  int shares_ = 1;
   std::vector<Slot> slots_;
   std::vector<int> band_chunks_drawn_;  // per band, how many chunks have drawn it
   std::size_t next_polygon_ = 0;  // where the next chunk starts, once known
