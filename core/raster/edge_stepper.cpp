@@ -37,9 +37,9 @@ void PolygonSpanWalker::next_row(int j, int width, std::vector<PixelSpan>& spans
 void SmallPolygonSpanWalker::reset(const RasterEdge* edges, std::size_t count, int first_row,
                                    int height) {
   assert(count <= kMaxEdges);
-  // The edges' rows and their order first, in locals of one width, then each slot written
-  // once: reading back a slot just written (to sort the slots), or a RowRange written as two
-  // ints as one 8-byte word, waits for the stores to land (most of this function's time).
+  // The edges' rows and their order first, in locals, then each slot written once: sorting the
+  // slots in place read back what had just been stored, in other widths, and a profile put most
+  // of this function's samples on those loads.
   int begin[kMaxEdges], end[kMaxEdges];
   const RasterEdge* source[kMaxEdges];
   std::size_t used = 0;

@@ -26,8 +26,8 @@ class EdgeCrossing {
   // The state on row j (one exact division, as the notes' table stores x at the top).
   static EdgeCrossing at_row(const RasterEdge& edge, int j);
   void step_to_next_row();
-  // step_to_next_row() where the argument is all ones, nothing where it is zero.
-  void step_to_next_row_if(std::int64_t all_ones_or_zero);
+  // step_to_next_row() where `mask` is all ones, nothing where it is zero.
+  void step_to_next_row_if(std::int64_t mask);
   std::int64_t first_pixel() const { return first_pixel_; }
   std::int64_t remainder() const { return remainder_; }
 
@@ -109,8 +109,8 @@ class SmallPolygonSpanWalker {
   int top_ = 0, bottom_ = 0, switch_row_ = -1;
 };
 
-// Inline: out of line, its result came back through the stack and was read back (16 bytes at a
-// time) before its 8-byte stores had landed, which stalled each walker's reset.
+// Inline, so that a walker's reset writes the state straight into its slot instead of getting it
+// back through the stack and copying it.
 [[gnu::always_inline]] inline EdgeCrossing EdgeCrossing::at_row(const RasterEdge& edge, int j) {
   const std::int64_t row_y = sample_row_y(j);
   const std::int64_t dy = edge.bottom.y - edge.top.y;
@@ -138,10 +138,10 @@ class SmallPolygonSpanWalker {
   step_to_next_row_if(-1);
 }
 
-[[gnu::always_inline]] inline void EdgeCrossing::step_to_next_row_if(std::int64_t all_ones_or_zero) {
-  first_pixel_ += step_whole_ & all_ones_or_zero;
-  remainder_ -= step_remainder_ & all_ones_or_zero;
-  const std::int64_t borrow = remainder_ >> 63;  // -1 where r'' < 0, else 0 (and 0 when not stepped)
+[[gnu::always_inline]] inline void EdgeCrossing::step_to_next_row_if(std::int64_t mask) {
+  first_pixel_ += step_whole_ & mask;
+  remainder_ -= step_remainder_ & mask;
+  const std::int64_t borrow = remainder_ >> 63;  // -1 where r'' < 0, else 0 (0 when not stepped)
   remainder_ += denominator_ & borrow;
   first_pixel_ -= borrow;
 }

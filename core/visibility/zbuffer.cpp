@@ -252,7 +252,8 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
     DrawCounts n;  // local: threads adding to neighbouring counters would share a cache line
     std::uint64_t covered_here = 0;
     const int me = next_worker++;
-    for (ZBufferWork w = schedule.take(me); w.kind != ZBufferWork::Kind::done; w = schedule.take(me)) {
+    for (ZBufferWork w = schedule.take(me); w.kind != ZBufferWork::Kind::done;
+         w = schedule.take(me)) {
       try {
         BandBins& bins = schedule.bins(w.slot);
         if (w.kind == ZBufferWork::Kind::prepare) {

@@ -21,8 +21,8 @@ namespace cgw {
 
 struct BandPolygon {
   BandPolygon() = default;
-  // A band's copy of p, built in the bin's own storage by emplace_back (a copy built on the
-  // stack first was read back before its stores had landed: two thirds of the binning time).
+  // A band's copy of p, built in the bin's own storage by emplace_back rather than on the stack
+  // and copied in.
   explicit BandPolygon(const ScreenPolygon& p);
 
   PolygonId id = kBackgroundId;

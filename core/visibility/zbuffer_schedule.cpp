@@ -60,10 +60,13 @@ bool ZBufferSchedule::take_locked(ZBufferWork& work, int worker) {
     Slot& s = slots_[static_cast<std::size_t>(k)];
     if (s.phase != Slot::Phase::drawing || !prepared_) continue;
     const std::size_t bands = s.band_taken.size();
+    const auto owner = [&](std::size_t b) {
+      return static_cast<int>(b * static_cast<std::size_t>(shares_) / bands);
+    };
     for (int pass = 0; pass < 2; ++pass) {  // the worker's own bands, then any
       for (std::size_t b = 0; b < bands; ++b) {
         if (s.band_taken[b] || band_chunks_drawn_[b] != s.chunk) continue;
-        if (pass == 0 && static_cast<int>(b * static_cast<std::size_t>(shares_) / bands) != worker) continue;
+        if (pass == 0 && owner(b) != worker) continue;
         s.band_taken[b] = 1;
         work = {ZBufferWork::Kind::draw, k, static_cast<int>(b), s.chunk == 0, s.last};
         return true;

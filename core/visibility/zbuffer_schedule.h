@@ -36,10 +36,10 @@ class ZBufferSchedule {
   ZBufferSchedule(const ScreenScene& scene, int band_rows, int shares);
   // The next item for worker `worker` (0 .. shares - 1), waiting while every remaining one
   // depends on work in progress; `done` when the frame is drawn or an item failed. A worker
-  // takes the bands of its own share of the image first (band b is worker b * shares / bands's),
-  // so that from chunk to chunk a band's rows stay in the cache of the core that drew them;
-  // it takes another's when it has none ready.
-  ZBufferWork take(int worker = 0);
+  // takes the bands of its own share of the image first (band b belongs to worker
+  // b * shares / bands), so that from chunk to chunk a band's rows stay in the cache of the core
+  // that drew them; it takes another's when it has none ready.
+  ZBufferWork take(int worker);
   void complete(const ZBufferWork& work);
   void fail(std::exception_ptr error);
   void rethrow_if_failed() const;
