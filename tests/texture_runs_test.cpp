@@ -1,6 +1,7 @@
-// A filter's sample_run (the loop the frames use, vectorised four samples at a time in the mip
-// modes) must be its sample() to the bit, with the same counts (the probes summed), on any footprint: ordinary
-// ones, magnification, huge coordinates (beyond the vector path's range), zero, subnormal and
+// A filter's sample_run (the loop the frames use, vectorised eight or four samples at a time in
+// the mip modes) must be its sample() to the bit, with the same counts (the probes summed), on any
+// footprint: ordinary ones, magnification, whole-number texel coordinates and levels of detail
+// (where floor steps), huge coordinates (beyond the vector path's range), zero, subnormal and
 // NaN derivatives; on power-of-two repeat textures (the vector path) and on others.
 #include <gtest/gtest.h>
 
@@ -8,9 +9,12 @@
 #include <cstdint>
 #include <cstring>
 #include <limits>
+#include <string>
 #include <vector>
 
+#include "common/vector_clones.h"
 #include "texture/lod_log2.h"
+#include "texture/mip_sampling.h"
 #include "texture/registry.h"
 #include "texture/texture_source.h"
 #include "texture/textured_pixels.h"
@@ -42,6 +46,16 @@ std::vector<Footprint> varied_footprints(std::size_t n) {
       case 13: f.duv_dx = {std::nan(""), 0}; break;
       case 17: f.uv = {std::nan(""), 0.25}; break;
       case 19: f.duv_dx = {1e200, 0}; break;                   // rho^2 overflows to infinity
+      case 23:  // dyadic coordinates: texel coordinates that are whole numbers, where floor steps
+        f.uv = {std::ldexp(double(k % 97), -5), std::ldexp(double(k % 89), -6)};
+        break;
+      case 29:  // lambda a whole number on a 64-texel-wide texture: a level boundary, weight 0
+        f.duv_dx = {std::ldexp(1.0, int(k % 5)) / 64.0, 0}, f.duv_dy = {0, 0};
+        break;
+      case 31:  // both
+        f.uv = {std::ldexp(double(k % 97), -6), std::ldexp(double(k % 89), -5)};
+        f.duv_dx = {std::ldexp(1.0, int(k % 6)) / 64.0, 0}, f.duv_dy = {0, 0};
+        break;
       default: break;
     }
     out.push_back(f);
@@ -80,18 +94,37 @@ void expect_run_is_sample(const Texture& tex, const std::string& filter, const O
   EXPECT_EQ(out.probes, probes) << filter;
 }
 
+// The mip modes' lane count for one test, put back after (set_mip_vector_lanes).
+struct MipLanes {
+  explicit MipLanes(int lanes) { set_mip_vector_lanes(lanes); }
+  ~MipLanes() { set_mip_vector_lanes(8); }
+};
+
+// Eight lanes where the CPU has AVX-512 (mip_vector_lanes() says which ran), then four.
 TEST(TextureRuns, EveryFilterSamplesARunToTheBitAsItSamplesEachFootprint) {
   const Texture pow2 = checker(64, 32, WrapMode::repeat);
   const Texture npot = checker(48, 20, WrapMode::repeat);
   const Texture clamped = checker(64, 32, WrapMode::clamp_to_edge);
-  for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
-    for (const Texture* tex : {&pow2, &npot, &clamped}) expect_run_is_sample(*tex, info.name, {});
+  for (const int lanes : {8, 4}) {
+    const MipLanes chosen(lanes);
+    SCOPED_TRACE("mip lanes " + std::to_string(mip_vector_lanes()));
+    for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
+      for (const Texture* tex : {&pow2, &npot, &clamped}) expect_run_is_sample(*tex, info.name, {});
+    }
+    for (const char* mode : {"nearest-mip-nearest", "linear-mip-nearest", "nearest-mip-linear", "trilinear"}) {
+      expect_run_is_sample(pow2, mode, {{"lod-bias", "1.5"}, {"min-lod", "0.75"}, {"max-lod", "3.25"}});
+      expect_run_is_sample(pow2, mode, {{"mag-switch", "zero"}});
+      expect_run_is_sample(pow2, mode, {{"lod-log2", "llvmpipe"}});
+    }
   }
-  for (const char* mode : {"nearest-mip-nearest", "linear-mip-nearest", "nearest-mip-linear", "trilinear"}) {
-    expect_run_is_sample(pow2, mode, {{"lod-bias", "1.5"}, {"min-lod", "0.75"}, {"max-lod", "3.25"}});
-    expect_run_is_sample(pow2, mode, {{"mag-switch", "zero"}});
-    expect_run_is_sample(pow2, mode, {{"lod-log2", "llvmpipe"}});
+}
+
+TEST(TextureRuns, FourLanesAreTakenWhenAskedAndEightOnlyWhereTheCpuHasThem) {
+  {
+    const MipLanes four(4);
+    EXPECT_EQ(mip_vector_lanes(), 4);
   }
+  EXPECT_EQ(mip_vector_lanes(), cpu_has_wide_lanes() ? 8 : 4);
 }
 
 TEST(TextureRuns, ARunEndsAtTheFirstOtherIdFromAnyStartAndLength) {

@@ -20,3 +20,20 @@
 #else
 #define CGW_VECTOR_CLONES
 #endif
+
+// CGW_BEGIN_WIDE_LANES ... CGW_END_WIDE_LANES around code written for eight double lanes: every
+// function defined between them is compiled for AVX-512 (x86-64-v4), to be called only where
+// cpu_has_wide_lanes(). The same rules as for the clones (noexcept, no FMA).
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(CGW_NO_VECTOR_CLONES)
+#define CGW_HAS_WIDE_LANES 1
+#define CGW_BEGIN_WIDE_LANES _Pragma("GCC push_options") _Pragma("GCC target(\"arch=x86-64-v4\")")
+#define CGW_END_WIDE_LANES _Pragma("GCC pop_options")
+#else
+#define CGW_HAS_WIDE_LANES 0
+#endif
+
+namespace cgw {
+// Whether this CPU runs the code between CGW_BEGIN_WIDE_LANES and CGW_END_WIDE_LANES (AVX-512
+// F, BW, DQ and VL).
+bool cpu_has_wide_lanes();
+}  // namespace cgw

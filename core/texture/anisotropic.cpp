@@ -94,8 +94,8 @@ class Anisotropic final : public TextureFilter {
 
 [[gnu::always_inline]] inline glm::vec4 Anisotropic::probe_lanes(const Footprint& f, const Setup& s,
                                                                  SampleCounters& c) const {
-  using texel_lanes::F64;
-  using texel_lanes::I32;
+  using F64 = texel_lanes::Lanes<4>::F64;
+  using I32 = texel_lanes::Lanes<4>::I32;
   const LevelChoice& choice = s.lookup.levels;
   const bool blend = blends_levels(choice);
   const TextureLevel& l0 = levels_[std::size_t(choice.level0)];

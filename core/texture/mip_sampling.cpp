@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -35,133 +36,54 @@ template <bool kRepeatPow2>
     }
   }
 }
-// counted_mip_lookup() for four samples as lanes: lambda[0..3] in, look[0..3] and their LODs
-// lod_out[0..3] out, the same numbers (level indices and weights) as the scalar choice for every
-// lambda that clamp_lod can give (finite, or infinite from a zero footprint).
-template <MipMode kMode>
-[[gnu::always_inline]] inline void counted_mip_lookups(const double* lambda, int last, double magnify_below,
-                                                       MipLookup* look, float* lod_out) {
-  using texel_lanes::F32;
-  using texel_lanes::F64;
-  using texel_lanes::I32;
-  using texel_lanes::I64;
-  constexpr bool kNearestTexel = kMode == MipMode::nearest_mip_nearest || kMode == MipMode::nearest_mip_linear;
-  constexpr bool kLinearMip = kMode == MipMode::nearest_mip_linear || kMode == MipMode::trilinear;
-  F64 lam;
-  std::memcpy(&lam, lambda, sizeof lam);
-  const F64 zero = F64{} + 0.0, last_level = zero + static_cast<double>(last);
-  F64 level0, level1, weight = zero;
-  if constexpr (kLinearMip) {  // linear_levels
-    F64 floor_lambda;
-    for (int k = 0; k < 4; ++k) floor_lambda[k] = std::floor(lam[k]);
-    const I64 inside = (lam > 0.0) & (lam < last_level);
-    level0 = inside ? floor_lambda : (lam >= last_level ? last_level : zero);
-    level1 = inside ? floor_lambda + 1.0 : level0;
-    weight = inside ? lam - floor_lambda : zero;
-  } else {  // nearest_level: ceil(lambda + 1/2) - 1, at most the last level
-    F64 up;
-    for (int k = 0; k < 4; ++k) up[k] = std::ceil(lam[k] + 0.5) - 1.0;
-    level0 = lam > 0.5 ? (up < last_level ? up : last_level) : zero;
-    level1 = level0;
-  }
-  const I64 magnify = lam <= magnify_below;  // mip_lookup's c: bilinear on level 0
-  level0 = magnify ? zero : level0, level1 = magnify ? zero : level1, weight = magnify ? zero : weight;
-  const I32 l0 = __builtin_convertvector(level0, I32), l1 = __builtin_convertvector(level1, I32);
-  const F32 w = __builtin_convertvector(weight, F32), lod = __builtin_convertvector(lam, F32);
-  for (int m = 0; m < 4; ++m) look[m] = {kNearestTexel && magnify[m] == 0, {l0[m], l1[m], w[m]}};
-  std::memcpy(lod_out, &lod, sizeof lod);
+// Sample i's lookup as the scalar code takes it, for lanes out of the vector path's range. Out of
+// line: inlined into every lane of the eight-lane loop, it made that loop too large to run fast.
+[[gnu::noinline]] void lookup_one_by_one(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                                         const FootprintRun& footprints, std::size_t i, const MipLookup& lookup,
+                                         RunResults& out) noexcept {
+  FetchCount fetches;
+  const glm::dvec2 uv(footprints.u[i], footprints.v[i]);
+  out.texels[i] = sample_mip_lookup<true>(levels, sampling, uv, lookup, fetches);
+  out.fetches[i] = static_cast<std::uint32_t>(fetches.texels);
 }
 
-// The repeat / power-of-two case with the exact log2, four samples at a time, in batches: every
-// LOD of the batch first (independent chains that overlap), then per four samples the level
-// choice (counted_mip_lookups), then per four samples the taps of the level(s), then the texel
-// reads and sums per sample. The same numbers as mip_run<true> (texel_lanes.h).
-template <MipMode kMode>
-[[gnu::always_inline]] inline void mip_run_lanes(const std::vector<TextureLevel>& levels,
-                                                 const TextureSampling& sampling, const MipSamplingSetup& setup,
-                                                 const FootprintRun& footprints, RunResults& out) {
-  using texel_lanes::F64;
-  using texel_lanes::I32;
-  // The mode as a constant folds away what it never does: a nearest texel in the linear-texel
-  // modes (only magnification is bilinear in the nearest ones), a second level in the nearest-mip ones.
-  constexpr bool kNearestTexel = kMode == MipMode::nearest_mip_nearest || kMode == MipMode::nearest_mip_linear;
-  constexpr bool kLinearMip = kMode == MipMode::nearest_mip_linear || kMode == MipMode::trilinear;
-  constexpr std::size_t kBatch = 32;  // a multiple of 4
-  std::array<double, kBatch> lambda;
-  std::array<MipLookup, kBatch> look;
-  const int level_count = static_cast<int>(levels.size());
-  const double magnify_below = kNearestTexel && setup.mag_switch == MagSwitch::spec ? 0.5 : 0.0;  // mip_lookup's c
-  const std::size_t whole = footprints.size() / 4 * 4;
-  for (std::size_t b = 0; b < whole; b += kBatch) {
-    const std::size_t n = std::min(kBatch, whole - b);
-    for (std::size_t k = 0; k < n; k += 4) {
-      texel_lanes::clamped_lods(footprints, b + k, setup.base_width, setup.base_height, setup.lod, lambda.data() + k);
-    }
-    for (std::size_t k = 0; k < n; k += 4) {
-      counted_mip_lookups<kMode>(lambda.data() + k, level_count - 1, magnify_below, look.data() + k,
-                                 out.lod.data() + b + k);
-    }
-    out.probes += n;
-    for (std::size_t k = 0; k < n; k += 4) {
-      const MipLookup* l = look.data() + k;
-      const auto level = [&](int m, int slot) __attribute__((always_inline)) -> const TextureLevel& {
-        const LevelChoice& c = l[m].levels;
-        return levels[std::size_t(slot == 0 ? c.level0 : c.level1)];
-      };
-      F64 u, v;
-      texel_lanes::uv_lanes(footprints, b + k, u, v);
-      const auto nearest = [&](int m) __attribute__((always_inline)) {
-        return kNearestTexel && l[m].nearest_texel;
-      };
-      const F64 shift = {nearest(0) ? 0.0 : 0.5, nearest(1) ? 0.0 : 0.5, nearest(2) ? 0.0 : 0.5, nearest(3) ? 0.0 : 0.5};
-      // The sides of each lane's level in `slot`: broadcast when the four lanes share it (along
-      // a row they mostly do), else gathered lane by lane.
-      const auto sides = [&](int slot, I32& w, I32& h) __attribute__((always_inline)) {
-        const auto index = [&](int m) __attribute__((always_inline)) {
-          return slot == 0 ? l[m].levels.level0 : l[m].levels.level1;
-        };
-        if (index(0) == index(1) && index(0) == index(2) && index(0) == index(3)) {
-          w = I32{} + level(0, slot).width, h = I32{} + level(0, slot).height;
-        } else {
-          w = I32{level(0, slot).width, level(1, slot).width, level(2, slot).width, level(3, slot).width};
-          h = I32{level(0, slot).height, level(1, slot).height, level(2, slot).height, level(3, slot).height};
-        }
-      };
-      I32 w0, h0;
-      sides(0, w0, h0);
-      const auto blends = [&](int m) __attribute__((always_inline)) {
-        return kLinearMip && blends_levels(l[m].levels);
-      };
-      const bool any_blend = blends(0) || blends(1) || blends(2) || blends(3);  // never in the nearest-mip modes
-      texel_lanes::Taps t0, t1;
-      const auto second_taps = [&]() __attribute__((always_inline)) {
-        I32 w1, h1;
-        sides(1, w1, h1);
-        return texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1);
-      };
-      const bool in_range = texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) && (!any_blend || second_taps());
-      for (int m = 0; m < 4; ++m) {
-        const std::size_t i = b + k + std::size_t(m);
-        if (!in_range) {
-          FetchCount fetches;
-          const glm::dvec2 uv(footprints.u[i], footprints.v[i]);
-          out.texels[i] = sample_mip_lookup<true>(levels, sampling, uv, l[m], fetches);
-          out.fetches[i] = static_cast<std::uint32_t>(fetches.texels);
-          continue;
-        }
-        const auto read = [&](int slot, const texel_lanes::Taps& t) __attribute__((always_inline)) {
-          const glm::vec4* texels = level(m, slot).texels.data();
-          return nearest(m) ? texels[t.o00[m]] : texel_lanes::vec4_of(texel_lanes::bilinear(texels, t, m));
-        };
-        const std::uint32_t taps = nearest(m) ? 1 : 4;
-        const glm::vec4 r = read(0, t0);
-        out.texels[i] = blends(m) ? blend_levels(l[m].levels, r, read(1, t1)) : r;
-        out.fetches[i] = blends(m) ? 2 * taps : taps;
-      }
-    }
+// The lane loops, four lanes for the clones below and eight for AVX-512 (compiled for it).
+namespace mip_lanes_four {
+namespace lanes = texel_lanes;
+#include "texture/mip_run_lanes.inc"
+}  // namespace mip_lanes_four
+#if CGW_HAS_WIDE_LANES
+CGW_BEGIN_WIDE_LANES
+namespace mip_lanes_eight {
+namespace lanes = texel_lanes_wide;
+#include "texture/mip_run_lanes.inc"
+}  // namespace mip_lanes_eight
+CGW_END_WIDE_LANES
+#endif
+
+// Four lanes, compiled for AVX2 and the baseline; every other case of sample_mip_run too.
+CGW_VECTOR_CLONES void sample_mip_run_four(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                                           const MipSamplingSetup& setup, const FootprintRun& footprints,
+                                           RunResults& out) noexcept {
+  if (setup.repeat_pow2 && !setup.piecewise_linear_log2) {
+    mip_lanes_four::sample_mip_run_lanes<4>(levels, sampling, setup, footprints, out);
+  } else if (setup.repeat_pow2) {
+    mip_run<true>(levels, sampling, setup, footprints, out, 0);
+  } else {
+    mip_run<false>(levels, sampling, setup, footprints, out, 0);
   }
-  mip_run<true>(levels, sampling, setup, footprints, out, whole);  // the last samples, fewer than 4
 }
+
+#if CGW_HAS_WIDE_LANES
+CGW_BEGIN_WIDE_LANES
+// Eight lanes for AVX-512, whose 64-byte vectors hold eight doubles: the set-up of eight samples
+// in one instruction where AVX2 takes two.
+void sample_mip_run_eight(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                          const MipSamplingSetup& setup, const FootprintRun& footprints, RunResults& out) noexcept {
+  mip_lanes_eight::sample_mip_run_lanes<8>(levels, sampling, setup, footprints, out);
+}
+CGW_END_WIDE_LANES
+#endif
 
 }  // namespace
 
@@ -172,25 +94,23 @@ bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const Text
   return !levels.empty();
 }
 
-CGW_VECTOR_CLONES void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                                      const MipSamplingSetup& setup, const FootprintRun& footprints,
-                                      RunResults& out) noexcept {
-  if (setup.repeat_pow2 && !setup.piecewise_linear_log2) {
-    switch (setup.mode) {
-      case MipMode::nearest_mip_nearest:
-        return mip_run_lanes<MipMode::nearest_mip_nearest>(levels, sampling, setup, footprints, out);
-      case MipMode::linear_mip_nearest:
-        return mip_run_lanes<MipMode::linear_mip_nearest>(levels, sampling, setup, footprints, out);
-      case MipMode::nearest_mip_linear:
-        return mip_run_lanes<MipMode::nearest_mip_linear>(levels, sampling, setup, footprints, out);
-      case MipMode::trilinear:
-        return mip_run_lanes<MipMode::trilinear>(levels, sampling, setup, footprints, out);
-    }
-  } else if (setup.repeat_pow2) {
-    mip_run<true>(levels, sampling, setup, footprints, out, 0);
-  } else {
-    mip_run<false>(levels, sampling, setup, footprints, out, 0);
+namespace {
+std::atomic<int> g_mip_lane_limit{8};  // set_mip_vector_lanes
+}  // namespace
+
+int mip_vector_lanes() {
+  return g_mip_lane_limit.load(std::memory_order_relaxed) >= 8 && cpu_has_wide_lanes() ? 8 : 4;
+}
+void set_mip_vector_lanes(int lanes) { g_mip_lane_limit = lanes; }
+
+void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
+                    const MipSamplingSetup& setup, const FootprintRun& footprints, RunResults& out) noexcept {
+#if CGW_HAS_WIDE_LANES
+  if (setup.repeat_pow2 && !setup.piecewise_linear_log2 && mip_vector_lanes() == 8) {
+    return sample_mip_run_eight(levels, sampling, setup, footprints, out);
   }
+#endif
+  sample_mip_run_four(levels, sampling, setup, footprints, out);
 }
 
 std::vector<OptionSpec> mip_build_option_specs() {

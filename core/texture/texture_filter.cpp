@@ -27,8 +27,8 @@ CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const Texture
     // Four samples' texel indices at a time (texel_lanes.h), the same numbers as the fast lookup;
     // groups out of its range, and the tail, go on below. (Bilinear four lanes wide was slower
     // than one sample at a time: 5.4 against 5.2 ms a frame.)
-    using texel_lanes::F64;
-    using texel_lanes::I32;
+    using F64 = texel_lanes::Lanes<4>::F64;
+    using I32 = texel_lanes::Lanes<4>::I32;
     const I32 w = I32{} + level.width, h = I32{} + level.height;
     const glm::vec4* texels = level.texels.data();
     for (; k + 4 <= footprints.size(); k += 4) {
