@@ -3,7 +3,8 @@
 //     order; reported per sample, with texel fetches;
 //   texture/scale/F: render_textured's whole per-pixel loop (footprints, filter, combine, writes)
 //     on the scale bench's scene (2048² checker at 1024×768), on 1 and 2 threads, as
-//     `bench --family texture --scale` times it but without its truth and peers.
+//     `bench --family texture --scale` times it but without its truth and peers;
+//   texture/lanes/trilinear: texture/scale/trilinear with four and with eight lanes (AVX-512).
 // Run: build/bin/cgw_benchmarks --benchmark_filter=texture
 #include <benchmark/benchmark.h>
 
@@ -11,6 +12,7 @@
 
 #include "pipeline/screen_scene.h"
 #include "scene/scene_loader.h"
+#include "texture/mip_sampling.h"
 #include "texture/registry.h"
 #include "texture/texture_experiment.h"
 #include "texture/texture_source.h"
@@ -95,6 +97,19 @@ void render_scale(benchmark::State& state, const TextureFilterInfo* info) {
   state.counters["samples/s"] = benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
 }
 
+// render_scale with the mip modes' lane count set (4, or 8 where the CPU has AVX-512): the two
+// vector paths of sample_mip_run side by side.
+void render_scale_lanes(benchmark::State& state, const TextureFilterInfo* info) {
+  set_mip_vector_lanes(static_cast<int>(state.range(1)));
+  if (mip_vector_lanes() != state.range(1)) {
+    set_mip_vector_lanes(8);
+    state.SkipWithError("this CPU has no AVX-512: no eight lanes");
+    return;
+  }
+  render_scale(state, info);
+  set_mip_vector_lanes(8);
+}
+
 const bool registered = [] {
   for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
     benchmark::RegisterBenchmark(("texture/horizon/" + info.name).c_str(), sample_filter, &info)
@@ -106,6 +121,12 @@ const bool registered = [] {
         ->Arg(2)
         ->UseManualTime();
   }
+  benchmark::RegisterBenchmark("texture/lanes/trilinear", render_scale_lanes,
+                               &TextureFilterRegistry::instance().get("trilinear"))
+      ->Unit(benchmark::kMillisecond)
+      ->ArgNames({"threads", "lanes"})
+      ->ArgsProduct({{1, 2}, {4, 8}})
+      ->UseManualTime();
   return true;
 }();
 
