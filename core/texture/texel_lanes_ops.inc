@@ -22,12 +22,20 @@ template <int N>
   }
 }
 
-// Whether every lane of a comparison's result is true.
+// Whether every lane of a comparison's result is true: the halves ANDed down to one lane, one
+// branch rather than one per lane.
 template <typename Mask>
 [[gnu::always_inline]] inline bool all_lanes(const Mask& m) {
-  bool all = true;
-  for (std::size_t k = 0; k < sizeof m / sizeof m[0]; ++k) all = all && m[k] != 0;
-  return all;
+  using Lane = std::remove_cvref_t<decltype(m[0])>;
+  if constexpr (sizeof m == sizeof(Lane)) {
+    return m[0] != 0;
+  } else {
+    typedef Lane Half __attribute__((vector_size(sizeof m / 2)));
+    Half low, high;
+    std::memcpy(&low, &m, sizeof low);
+    std::memcpy(&high, reinterpret_cast<const char*>(&m) + sizeof low, sizeof high);
+    return all_lanes(low & high);
+  }
 }
 
 // std::floor and std::ceil of every lane where |x| < 2^51 (anything in other lanes: the callers
