@@ -36,8 +36,8 @@ template <bool kRepeatPow2>
     }
   }
 }
-// Sample i's lookup as the scalar code takes it, for lanes out of the vector path's range. Out of
-// line: inlined into every lane of the eight-lane loop, it made that loop too large to run fast.
+// Sample i's lookup as the scalar code takes it, for lanes out of the vector path's range (huge
+// or NaN texel coordinates): rare, so out of line, not copied into every lane of the lane loop.
 [[gnu::noinline]] void lookup_one_by_one(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                                          const FootprintRun& footprints, std::size_t i, const MipLookup& lookup,
                                          RunResults& out) noexcept {
