@@ -128,10 +128,14 @@ TEST(TextureRuns, FourLanesAreTakenWhenAskedAndEightOnlyWhereTheCpuHasThem) {
 }
 
 TEST(TextureRuns, ARunEndsAtTheFirstOtherIdFromAnyStartAndLength) {
-  // Runs of 1 to 9 pixels (shorter and longer than the four compared at once), ids differing in
-  // one byte only.
+  // Runs of 1 to 9 pixels (shorter and longer than the four compared at once) and of 15 to 17,
+  // 31 and 33 (around the sixteen compared at once), ids differing in one byte only.
   std::vector<PolygonId> ids;
-  for (PolygonId run = 1; run <= 9; ++run) ids.insert(ids.end(), run, 0x01010100u + run % 2);
+  PolygonId next = 0x01010100u;
+  for (PolygonId run : {1u, 2u, 3u, 4u, 5u, 6u, 7u, 8u, 9u, 15u, 16u, 17u, 31u, 33u}) {
+    ids.insert(ids.end(), run, next);
+    next ^= 1u;  // each run's id differs from its neighbours'
+  }
   const int width = static_cast<int>(ids.size());
   for (int end = 0; end <= width; ++end) {
     for (int i = 0; i < end; ++i) {

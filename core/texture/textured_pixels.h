@@ -29,12 +29,21 @@ namespace cgw {
 
 inline constexpr int kTexturedRowsPerChunk = 4;
 
-// The first i' >= i with ids[i'] != id, or end: four ids compared at a time (a 16-byte vector,
-// which every x86-64 has), then one at a time.
+// The first i' >= i with ids[i'] != id, or end: sixteen ids at a time (four 16-byte compares,
+// which every x86-64 has, ORed into one test: the sky and long runs go by in few steps), then
+// four, then one at a time.
 inline int run_end(const PolygonId* ids, int i, int end, PolygonId id) {
   using Ids = PolygonId __attribute__((vector_size(16)));
   using Halves = std::uint64_t __attribute__((vector_size(16)));
   const Ids same = Ids{} + id;
+  for (; i + 16 <= end; i += 16) {
+    Ids a, b, c, d;
+    std::memcpy(&a, ids + i, sizeof a), std::memcpy(&b, ids + i + 4, sizeof b);
+    std::memcpy(&c, ids + i + 8, sizeof c), std::memcpy(&d, ids + i + 12, sizeof d);
+    const Ids any = (a ^ same) | (b ^ same) | (c ^ same) | (d ^ same);
+    const Halves differ = __builtin_bit_cast(Halves, any);
+    if ((differ[0] | differ[1]) != 0) break;
+  }
   for (; i + 4 <= end; i += 4) {
     Ids four;
     std::memcpy(&four, ids + i, sizeof four);

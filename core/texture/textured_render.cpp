@@ -8,6 +8,7 @@
 #include <optional>
 #include <string_view>
 
+#include "common/vector_clones.h"
 #include "scene/scene_loader.h"
 #include "texture/textured_pixels.h"
 
@@ -54,10 +55,14 @@ namespace {
 
 // combine() over a run, the mode chosen once.
 template <TextureCombine kMode>
-void combine_each(const glm::vec3& surface, std::span<const glm::vec4> texels, glm::vec3* color) {
+[[gnu::always_inline]] inline void combine_each(const glm::vec3& surface, std::span<const glm::vec4> texels,
+                                                glm::vec3* color) {
   for (std::size_t m = 0; m < texels.size(); ++m) color[m] = combine(kMode, surface, texels[m]);
 }
-void combine_run(TextureCombine mode, const glm::vec3& surface, std::span<const glm::vec4> texels, glm::vec3* color) {
+// Compiled per instruction set (combine_each inlined into each clone): for the cheap filters
+// the combine is about a tenth of the frame.
+CGW_VECTOR_CLONES void combine_run(TextureCombine mode, const glm::vec3& surface,
+                                   std::span<const glm::vec4> texels, glm::vec3* color) noexcept {
   switch (mode) {
     case TextureCombine::replace: return combine_each<TextureCombine::replace>(surface, texels, color);
     case TextureCombine::modulate: return combine_each<TextureCombine::modulate>(surface, texels, color);
