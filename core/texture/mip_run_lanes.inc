@@ -5,9 +5,11 @@
 
 // counted_mip_lookup() for N samples as lanes: lambda[0..N-1] in, look[0..N-1] and their LODs
 // lod_out[0..N-1] out, the same numbers (level indices and weights) as the scalar choice for
-// every lambda that clamp_lod can give (finite, or infinite from a zero footprint).
+// every lambda that clamp_lod can give (finite, or infinite from a zero footprint). Returns
+// whether the N lookups are alike but for where they look: in a mode with one level, the same
+// level and the same texel filter (a nearest-texel mode's magnified lanes are bilinear).
 template <MipMode kMode, int N>
-[[gnu::always_inline]] inline void counted_mip_lookups(const double* lambda, int last,
+[[gnu::always_inline]] inline bool counted_mip_lookups(const double* lambda, int last,
                                                        double magnify_below, MipLookup* look,
                                                        float* lod_out) {
   using F32 = typename texel_lanes::Lanes<N>::F32;
@@ -42,6 +44,42 @@ template <MipMode kMode, int N>
   const F32 w = __builtin_convertvector(weight, F32), lod = __builtin_convertvector(lam, F32);
   for (int m = 0; m < N; ++m) look[m] = {kNearestTexel && magnify[m] == 0, {l0[m], l1[m], w[m]}};
   std::memcpy(lod_out, &lod, sizeof lod);
+  if constexpr (kLinearMip) {
+    return false;
+  } else {
+    return lanes::all_lanes(l0 == l0[0]) && (!kNearestTexel || lanes::all_lanes(magnify == 0));
+  }
+}
+
+// Samples i..i+N-1, whose lookups are all like `look` but for where they look (one level, one
+// texel filter): the lane loop below without its per-lane choices, which cost about as much as
+// the rest of nearest-mip-nearest's set-up. False, with nothing written, where a lane is out of
+// the vector path's range.
+template <int N>
+[[gnu::always_inline]] inline bool alike_lookups(const std::vector<TextureLevel>& levels,
+                                                 const FootprintRun& footprints, std::size_t i,
+                                                 const MipLookup& look, RunResults& out) {
+  using F64 = typename texel_lanes::Lanes<N>::F64;
+  using I32 = typename texel_lanes::Lanes<N>::I32;
+  const TextureLevel& level = levels[std::size_t(look.levels.level0)];
+  F64 u, v;
+  lanes::uv_lanes(footprints, i, u, v);
+  texel_lanes::TapsOf<N> t;
+  const F64 shift = F64{} + (look.nearest_texel ? 0.0 : 0.5);
+  if (!lanes::repeat_pow2_taps<N>(u, v, I32{} + level.width, I32{} + level.height, shift, t)) {
+    return false;
+  }
+  const glm::vec4* texels = level.texels.data();
+  if (look.nearest_texel) {
+    for (int m = 0; m < N; ++m) out.texels[i + std::size_t(m)] = texels[t.o00[m]];
+  } else {
+    for (int m = 0; m < N; ++m) {
+      out.texels[i + std::size_t(m)] = texel_lanes::vec4_of(lanes::bilinear<N>(texels, t, m));
+    }
+  }
+  const I32 taps = I32{} + (look.nearest_texel ? 1 : 4);
+  std::memcpy(out.fetches.data() + i, &taps, sizeof taps);
+  return true;
 }
 
 // The repeat / power-of-two case with the exact log2, N samples at a time, in batches: every
@@ -67,6 +105,7 @@ template <MipMode kMode, int N>
   static_assert(kBatch % kLanes == 0);
   std::array<double, kBatch> lambda;
   std::array<MipLookup, kBatch> look;
+  std::array<bool, kBatch / kLanes> alike;  // counted_mip_lookups' result per N samples
   const int level_count = static_cast<int>(levels.size());
   const double magnify_below =
       kNearestTexel && setup.mag_switch == MagSwitch::spec ? 0.5 : 0.0;  // mip_lookup's c
@@ -78,12 +117,14 @@ template <MipMode kMode, int N>
                              lambda.data() + k);
     }
     for (std::size_t k = 0; k < n; k += kLanes) {
-      counted_mip_lookups<kMode, N>(lambda.data() + k, level_count - 1, magnify_below,
-                                    look.data() + k, out.lod.data() + b + k);
+      alike[k / kLanes] = counted_mip_lookups<kMode, N>(lambda.data() + k, level_count - 1,
+                                                        magnify_below, look.data() + k,
+                                                        out.lod.data() + b + k);
     }
     out.probes += n;
     for (std::size_t k = 0; k < n; k += kLanes) {
       const MipLookup* l = look.data() + k;
+      if (alike[k / kLanes] && alike_lookups<N>(levels, footprints, b + k, l[0], out)) continue;
       const auto level = [&](int m, int slot) __attribute__((always_inline))->const TextureLevel& {
         const LevelChoice& c = l[m].levels;
         return levels[std::size_t(slot == 0 ? c.level0 : c.level1)];

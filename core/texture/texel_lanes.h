@@ -29,6 +29,10 @@
 #include "texture/footprint.h"
 #include "texture/lod_log2.h"
 
+#if CGW_HAS_WIDE_LANES
+#include <immintrin.h>  // all_lanes under AVX-512: a mask register
+#endif
+
 namespace cgw::texel_lanes {
 
 // N lanes of each kind (4: 32-byte double vectors for AVX2; 8: 64-byte ones for AVX-512). A
@@ -73,7 +77,9 @@ using Taps = TapsOf<4>;
 #if CGW_HAS_WIDE_LANES
 CGW_BEGIN_WIDE_LANES
 #define CGW_LANES_NAMESPACE texel_lanes_wide
+#define CGW_LANES_AVX512 1
 #include "texture/texel_lanes_ops.inc"
+#undef CGW_LANES_AVX512
 #undef CGW_LANES_NAMESPACE
 CGW_END_WIDE_LANES
 #endif

@@ -22,11 +22,20 @@ template <int N>
   }
 }
 
-// Whether every lane of a comparison's result is true: the halves ANDed down to one lane, one
-// branch rather than one per lane.
+// Whether every lane of a comparison's result is true, one branch rather than one per lane: the
+// halves ANDed down to one lane, or for eight 64-bit lanes under AVX-512 the lanes' sign bits
+// as one mask register (the halves went through the stack there, and a 64-byte store read
+// back as two 32-byte halves stalls the load).
 template <typename Mask>
 [[gnu::always_inline]] inline bool all_lanes(const Mask& m) {
   using Lane = std::remove_cvref_t<decltype(m[0])>;
+#ifdef CGW_LANES_AVX512
+  if constexpr (sizeof m == 64 && sizeof(Lane) == 8) {
+    return _mm512_movepi64_mask(reinterpret_cast<__m512i>(m)) == 0xFF;
+  } else if constexpr (sizeof m == 32 && sizeof(Lane) == 4) {
+    return _mm256_movepi32_mask(reinterpret_cast<__m256i>(m)) == 0xFF;
+  }
+#endif
   if constexpr (sizeof m == sizeof(Lane)) {
     return m[0] != 0;
   } else {
