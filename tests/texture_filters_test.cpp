@@ -9,6 +9,7 @@
 
 #include "scene/scene_loader.h"
 #include "test_scenes.h"
+#include "common/vector_clones.h"
 #include "texture/mip_pyramid.h"
 #include "texture/registry.h"
 #include "texture/summed_area_table.h"
@@ -289,29 +290,37 @@ TEST(TextureMapping, DerivativesMatchFiniteDifferencesAndVerticesKeepTheirUvs) {
   EXPECT_NEAR(glm::length(*vertex - glm::dvec2(0, 0)), 0.0, 1e-9);
 }
 
-// The frame loop takes a row's footprints four at a time (SurfaceMapping::row_footprints); they
-// must be at()'s to the bit, and stop at the first pixel whose ray misses the plane.
+// The frame loop takes a row's footprints eight or four at a time (SurfaceMapping::row_footprints);
+// they must be at()'s to the bit, and stop at the first pixel whose ray misses the plane. Both
+// lane counts, where the CPU has eight.
 TEST(TextureMapping, RowFootprintsAreAtsToTheBitAndStopWhereTheRayLeavesThePlane) {
   const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_text_page.json");
   const ScreenScene screen = build_screen_scene(scene);
   ASSERT_EQ(screen.polygons.size(), 1u);
   const SurfaceMapping m(screen.view, scene.polygons[0], screen.polygons[0]);
   FootprintBuffer row(static_cast<std::size_t>(scene.image.width));
+  struct WideLanesBack {  // allow_wide_lanes(true) however the test ends
+    ~WideLanesBack() { allow_wide_lanes(true); }
+  } back;
   std::size_t rows_cut = 0;
-  for (int j = 0; j < scene.image.height; j += 7) {
-    for (int i0 : {0, 3, 157}) {
-      const std::size_t n = static_cast<std::size_t>(scene.image.width - i0);
-      const std::size_t valid = m.row_footprints(i0, j + 0.5, n, row);
-      ASSERT_LE(valid, n);
-      for (std::size_t k = 0; k < valid; ++k) {
-        const auto f = m.at(i0 + static_cast<double>(k) + 0.5, j + 0.5);
-        ASSERT_TRUE(f.has_value()) << i0 << "+" << k << "," << j;
-        const Footprint from_row = row.run(n)[k];
-        ASSERT_EQ(std::memcmp(&*f, &from_row, sizeof(Footprint)), 0) << i0 << "+" << k << "," << j;
-      }
-      if (valid < n) {
-        EXPECT_FALSE(m.at(i0 + static_cast<double>(valid) + 0.5, j + 0.5).has_value()) << j;
-        ++rows_cut;
+  for (const bool wide : {true, false}) {
+    allow_wide_lanes(wide);
+    SCOPED_TRACE(wide_lanes_enabled() ? "eight lanes" : "four lanes");
+    for (int j = 0; j < scene.image.height; j += 7) {
+      for (int i0 : {0, 3, 157}) {
+        const std::size_t n = static_cast<std::size_t>(scene.image.width - i0);
+        const std::size_t valid = m.row_footprints(i0, j + 0.5, n, row);
+        ASSERT_LE(valid, n);
+        for (std::size_t k = 0; k < valid; ++k) {
+          const auto f = m.at(i0 + static_cast<double>(k) + 0.5, j + 0.5);
+          ASSERT_TRUE(f.has_value()) << i0 << "+" << k << "," << j;
+          const Footprint from_row = row.run(n)[k];
+          ASSERT_EQ(std::memcmp(&*f, &from_row, sizeof(Footprint)), 0) << i0 << "+" << k << "," << j;
+        }
+        if (valid < n) {
+          EXPECT_FALSE(m.at(i0 + static_cast<double>(valid) + 0.5, j + 0.5).has_value()) << j;
+          ++rows_cut;
+        }
       }
     }
   }

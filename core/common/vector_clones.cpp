@@ -1,5 +1,7 @@
 #include "common/vector_clones.h"
 
+#include <atomic>
+
 namespace cgw {
 
 bool cpu_has_wide_lanes() {
@@ -12,5 +14,12 @@ bool cpu_has_wide_lanes() {
   return false;
 #endif
 }
+
+namespace {
+std::atomic<bool> g_wide_lanes_allowed{true};
+}  // namespace
+
+bool wide_lanes_enabled() { return g_wide_lanes_allowed.load(std::memory_order_relaxed) && cpu_has_wide_lanes(); }
+void allow_wide_lanes(bool allow) { g_wide_lanes_allowed = allow; }
 
 }  // namespace cgw

@@ -36,4 +36,8 @@ namespace cgw {
 // Whether this CPU runs the code between CGW_BEGIN_WIDE_LANES and CGW_END_WIDE_LANES (AVX-512
 // F, BW, DQ and VL).
 bool cpu_has_wide_lanes();
+// Whether the eight-lane paths run: where the CPU has them, unless allow_wide_lanes(false) asked
+// for the four-lane ones (the tests check both paths on such a CPU, the benchmarks time both).
+bool wide_lanes_enabled();
+void allow_wide_lanes(bool allow);
 }  // namespace cgw

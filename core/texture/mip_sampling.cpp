@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <array>
-#include <atomic>
 #include <cmath>
 #include <cstring>
 
@@ -94,14 +93,8 @@ bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const Text
   return !levels.empty();
 }
 
-namespace {
-std::atomic<int> g_mip_lane_limit{8};  // set_mip_vector_lanes
-}  // namespace
-
-int mip_vector_lanes() {
-  return g_mip_lane_limit.load(std::memory_order_relaxed) >= 8 && cpu_has_wide_lanes() ? 8 : 4;
-}
-void set_mip_vector_lanes(int lanes) { g_mip_lane_limit = lanes; }
+int mip_vector_lanes() { return wide_lanes_enabled() ? 8 : 4; }
+void set_mip_vector_lanes(int lanes) { allow_wide_lanes(lanes >= 8); }
 
 void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                     const MipSamplingSetup& setup, const FootprintRun& footprints, RunResults& out) noexcept {

@@ -5,6 +5,7 @@
 #include <cstring>
 
 #include "common/vector_clones.h"
+#include "texture/texel_lanes.h"
 
 namespace cgw {
 
@@ -85,37 +86,41 @@ struct PlaneFit {
 SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& screen)
     : projective_(PlaneFit(view, polygon, screen).projective()) {}
 
+namespace {
+// The row loop, four lanes for the clones below and eight for AVX-512 (compiled for it).
+namespace row_lanes_four {
+namespace lanes = texel_lanes;
+#include "texture/row_footprints_lanes.inc"
+}  // namespace row_lanes_four
+#if CGW_HAS_WIDE_LANES
+CGW_BEGIN_WIDE_LANES
+namespace row_lanes_eight {
+namespace lanes = texel_lanes_wide;
+#include "texture/row_footprints_lanes.inc"
+}  // namespace row_lanes_eight
+std::size_t projective_row_eight(const ProjectiveUv& p, int i0, double y, std::size_t n,
+                                 const FootprintBuffer::Fields& to, std::size_t& valid) noexcept {
+  return row_lanes_eight::projective_row<8>(p, i0, y, n, to, valid);
+}
+CGW_END_WIDE_LANES
+#endif
+}  // namespace
+
 // Leaf code, compiled per instruction set (common/vector_clones.h): every textured pixel of a
-// frame passes through here. Four pixels at a time in GCC vector types, with the operations of
-// surface_detail::projective_footprint in the same order, so the numbers are at()'s to the bit.
+// frame passes through here. Eight pixels at a time where the CPU has AVX-512
+// (wide_lanes_enabled()), else four; the last few one at a time.
 CGW_VECTOR_CLONES std::size_t SurfaceMapping::row_footprints(int i0, double y, std::size_t n,
                                                              FootprintBuffer& out) const noexcept {
-  using Lanes = double __attribute__((vector_size(32)));
   const ProjectiveUv p = projective_;
-  // (No helper taking Lanes: passing 32-byte vectors by value has no fixed ABI without AVX.)
-  // valid: how many from the first meet the plane (surface_detail::meets_plane), found in the
-  // same pass; W is the denominator below, and front is W for a perspective camera.
   n = std::min(n, out.capacity());
   const FootprintBuffer::Fields to = out.fields();
-  const auto store = [](double* at, const Lanes& lanes) __attribute__((always_inline)) {  // vector_clones.h
-    std::memcpy(at, &lanes, sizeof lanes);
-  };
-  std::size_t k = 0, valid = 0;
-  for (; k + 4 <= n; k += 4) {
-    const double x0 = i0 + static_cast<double>(k) + 0.5;
-    const Lanes x = {x0, x0 + 1.0, x0 + 2.0, x0 + 3.0};
-    const Lanes w = (p.w.x * x + p.w.y * y) + p.w.z;
-    if (valid == k) {
-      const auto meets = ((p.front.x * x + p.front.y * y) + p.front.z > 0.0) & (w >= kParallelEpsilon);
-      while (valid < k + 4 && meets[valid - k]) ++valid;
-    }
-    const Lanes r = 1.0 / w;
-    const Lanes u = ((p.u.x * x + p.u.y * y) + p.u.z) * r, v = ((p.v.x * x + p.v.y * y) + p.v.z) * r;
-    const Lanes ux = (p.u.x - u * p.w.x) * r, vx = (p.v.x - v * p.w.x) * r;
-    const Lanes uy = (p.u.y - u * p.w.y) * r, vy = (p.v.y - v * p.w.y) * r;
-    store(to.u + k, u), store(to.v + k, v), store(to.du_dx + k, ux), store(to.dv_dx + k, vx);
-    store(to.du_dy + k, uy), store(to.dv_dy + k, vy);
-  }
+  std::size_t valid = 0;
+#if CGW_HAS_WIDE_LANES
+  std::size_t k = wide_lanes_enabled() ? projective_row_eight(p, i0, y, n, to, valid)
+                                       : row_lanes_four::projective_row<4>(p, i0, y, n, to, valid);
+#else
+  std::size_t k = row_lanes_four::projective_row<4>(p, i0, y, n, to, valid);
+#endif
   for (; k < n; ++k) {
     const double x = i0 + static_cast<double>(k) + 0.5;
     out.set(k, surface_detail::projective_footprint(p, x, y));

@@ -101,6 +101,12 @@ template <typename F64Lanes>
   std::memcpy(&lanes, from, sizeof lanes);
 }
 
+// Lanes into N doubles at `to`.
+template <typename F64Lanes>
+[[gnu::always_inline]] inline void store(double* to, const F64Lanes& lanes) {
+  std::memcpy(to, &lanes, sizeof lanes);
+}
+
 // The texture coordinates of footprints k..k+N-1 of the run, as lanes.
 template <typename F64Lanes>
 [[gnu::always_inline]] inline void uv_lanes(const FootprintRun& f, std::size_t k, F64Lanes& u,
