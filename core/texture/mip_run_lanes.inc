@@ -51,35 +51,50 @@ template <MipMode kMode, int N>
   }
 }
 
-// Samples i..i+N-1, whose lookups are all like `look` but for where they look (one level, one
-// texel filter): the lane loop below without its per-lane choices, which cost about as much as
-// the rest of nearest-mip-nearest's set-up. False, with nothing written, where a lane is out of
-// the vector path's range.
+// Samples i..i+N-1 in one level, all nearest or all bilinear: the lane loop below without its
+// per-lane choices, which cost about as much as the rest of nearest-mip-nearest's set-up (the
+// LODs are the caller's). False, with nothing written, where a lane is out of the vector path's
+// range.
 template <int N>
-[[gnu::always_inline]] inline bool alike_lookups(const std::vector<TextureLevel>& levels,
+[[gnu::always_inline]] inline bool alike_lookups(const TextureLevel& level, bool nearest,
                                                  const FootprintRun& footprints, std::size_t i,
-                                                 const MipLookup& look, RunResults& out) {
+                                                 RunResults& out) {
   using F64 = typename texel_lanes::Lanes<N>::F64;
   using I32 = typename texel_lanes::Lanes<N>::I32;
-  const TextureLevel& level = levels[std::size_t(look.levels.level0)];
   F64 u, v;
   lanes::uv_lanes(footprints, i, u, v);
   texel_lanes::TapsOf<N> t;
-  const F64 shift = F64{} + (look.nearest_texel ? 0.0 : 0.5);
+  const F64 shift = F64{} + (nearest ? 0.0 : 0.5);
   if (!lanes::repeat_pow2_taps<N>(u, v, I32{} + level.width, I32{} + level.height, shift, t)) {
     return false;
   }
   const glm::vec4* texels = level.texels.data();
-  if (look.nearest_texel) {
+  if (nearest) {
     for (int m = 0; m < N; ++m) out.texels[i + std::size_t(m)] = texels[t.o00[m]];
   } else {
     for (int m = 0; m < N; ++m) {
       out.texels[i + std::size_t(m)] = texel_lanes::vec4_of(lanes::bilinear<N>(texels, t, m));
     }
   }
-  const I32 taps = I32{} + (look.nearest_texel ? 1 : 4);
+  const I32 taps = I32{} + (nearest ? 1 : 4);
   std::memcpy(out.fetches.data() + i, &taps, sizeof taps);
   return true;
+}
+
+// sample_level_run's case of a level that repeats with power-of-two sides: N samples at a time
+// from the first, LOD 0, one probe each. Returns how many it took: whole groups, up to the
+// first group out of range.
+template <int N>
+[[gnu::always_inline]] inline std::size_t level_run_lanes(const TextureLevel& level, bool nearest,
+                                                          const FootprintRun& footprints,
+                                                          RunResults& out) {
+  std::size_t k = 0;
+  for (; k + N <= footprints.size(); k += N) {
+    if (!alike_lookups<N>(level, nearest, footprints, k, out)) break;
+    std::fill_n(out.lod.data() + k, N, 0.0f);
+  }
+  out.probes += k;
+  return k;
 }
 
 // The repeat / power-of-two case with the exact log2, N samples at a time, in batches: every
@@ -124,7 +139,11 @@ template <MipMode kMode, int N>
     out.probes += n;
     for (std::size_t k = 0; k < n; k += kLanes) {
       const MipLookup* l = look.data() + k;
-      if (alike[k / kLanes] && alike_lookups<N>(levels, footprints, b + k, l[0], out)) continue;
+      if (alike[k / kLanes] &&
+          alike_lookups<N>(levels[std::size_t(l[0].levels.level0)], l[0].nearest_texel,
+                           footprints, b + k, out)) {
+        continue;
+      }
       const auto level = [&](int m, int slot) __attribute__((always_inline))->const TextureLevel& {
         const LevelChoice& c = l[m].levels;
         return levels[std::size_t(slot == 0 ? c.level0 : c.level1)];

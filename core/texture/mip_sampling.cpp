@@ -84,7 +84,28 @@ void sample_mip_run_eight(const std::vector<TextureLevel>& levels, const Texture
 CGW_END_WIDE_LANES
 #endif
 
+CGW_VECTOR_CLONES std::size_t level_run_four(const TextureLevel& level, bool nearest, const FootprintRun& footprints,
+                                             RunResults& out) noexcept {
+  return mip_lanes_four::level_run_lanes<4>(level, nearest, footprints, out);
+}
+#if CGW_HAS_WIDE_LANES
+CGW_BEGIN_WIDE_LANES
+std::size_t level_run_eight(const TextureLevel& level, bool nearest, const FootprintRun& footprints,
+                            RunResults& out) noexcept {
+  return mip_lanes_eight::level_run_lanes<8>(level, nearest, footprints, out);
+}
+CGW_END_WIDE_LANES
+#endif
+
 }  // namespace
+
+std::size_t sample_level_run_lanes(const TextureLevel& level, bool nearest, const FootprintRun& footprints,
+                                   RunResults& out) noexcept {
+#if CGW_HAS_WIDE_LANES
+  if (wide_lanes_enabled()) return level_run_eight(level, nearest, footprints, out);
+#endif
+  return level_run_four(level, nearest, footprints, out);
+}
 
 bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const TextureSampling& sampling) {
   for (const TextureLevel& l : levels) {

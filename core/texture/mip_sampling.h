@@ -114,6 +114,13 @@ void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampli
                     const MipSamplingSetup& setup, const FootprintRun& footprints,
                     RunResults& out) noexcept;
 
+// sample_level_run's vector loop for a level that repeats_power_of_two(): nearest (else
+// bilinear) lookups eight or four at a time as above, from the run's first sample; returns how
+// many it took (whole groups, up to the first one out of the vector path's range), with the
+// scalar lookups' numbers.
+std::size_t sample_level_run_lanes(const TextureLevel& level, bool nearest, const FootprintRun& footprints,
+                                   RunResults& out) noexcept;
+
 // --mip-kernel box|gauss|lanczos and --gamma correct|ignore, for every filter that builds levels.
 std::vector<OptionSpec> mip_build_option_specs();
 // mip_build_option_specs() and lod_option_specs(), then `extra`: the options of a filter that

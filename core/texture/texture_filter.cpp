@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "common/vector_clones.h"
-#include "texture/texel_lanes.h"
+#include "texture/mip_sampling.h"
 
 namespace cgw {
 
@@ -22,29 +22,9 @@ void TextureFilter::sample_run(const FootprintRun& footprints, RunResults& out) 
 CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
                                         const FootprintRun& footprints, RunResults& out) noexcept {
   const bool fast = repeats_power_of_two(level, sampling);
-  std::size_t k = 0;
-  if (fast && lookup == LevelLookup::nearest) {
-    // Four samples' texel indices at a time (texel_lanes.h), the same numbers as the fast lookup;
-    // groups out of its range, and the tail, go on below. (Bilinear four lanes wide was slower
-    // than one sample at a time: 5.4 against 5.2 ms a frame.)
-    using F64 = texel_lanes::Lanes<4>::F64;
-    using I32 = texel_lanes::Lanes<4>::I32;
-    const I32 w = I32{} + level.width, h = I32{} + level.height;
-    const glm::vec4* texels = level.texels.data();
-    for (; k + 4 <= footprints.size(); k += 4) {
-      F64 u, v;
-      texel_lanes::uv_lanes(footprints, k, u, v);
-      texel_lanes::Taps t;
-      if (!texel_lanes::repeat_pow2_taps(u, v, w, h, F64{}, t)) break;
-      for (int m = 0; m < 4; ++m) {
-        const std::size_t i = k + std::size_t(m);
-        out.texels[i] = texels[t.o00[m]];
-        out.fetches[i] = 1;
-        out.lod[i] = 0.0f;
-      }
-      out.probes += 4;
-    }
-  }
+  // Eight or four samples at a time (mip_sampling.h), the same numbers as the fast lookups;
+  // groups out of their range, and the tail, go on below.
+  std::size_t k = fast ? sample_level_run_lanes(level, lookup == LevelLookup::nearest, footprints, out) : 0;
   for (; k < footprints.size(); ++k) {
     SampleCounters c;
     ++c.probes;
