@@ -23,9 +23,9 @@ template <int N>
 }
 
 // Whether every lane of a comparison's result is true, one branch rather than one per lane: the
-// halves ANDed down to one lane, or for eight 64-bit lanes under AVX-512 the lanes' sign bits
-// as one mask register (the halves went through the stack there, and a 64-byte store read
-// back as two 32-byte halves stalls the load).
+// halves ANDed down to one lane, or for eight lanes under AVX-512 the lanes' sign bits as one
+// mask register (the halves went through the stack there: a 64-byte store read back as two
+// 32-byte loads, where the profile showed the loads waiting).
 template <typename Mask>
 [[gnu::always_inline]] inline bool all_lanes(const Mask& m) {
   using Lane = std::remove_cvref_t<decltype(m[0])>;
