@@ -12,6 +12,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "common/vector_clones.h"
 #include "io/image_io.h"
 #include "workbench_runner.h"
 
@@ -281,6 +282,15 @@ TEST_F(WorkbenchCli, BenchTextureScaleQuickTimesEveryFilterBesideBothPeersAndRep
   EXPECT_NE(o.output.find("x (per round "), std::string::npos) << o.output;
   EXPECT_TRUE(fs::exists(dir_ / "s" / "scale.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "s" / "oiio_textures"));  // OIIO's temporary files are gone
+  EXPECT_EQ(doc["ours_lanes"], cgw::cpu_has_wide_lanes() ? 8 : 4);
+}
+
+TEST_F(WorkbenchCli, BenchTextureScaleTakesFourLanesWhenAskedAndSaysSo) {
+  const Outcome o = run("bench --family texture --scale --quick --lanes 4 --algo nearest --scenes " +
+                        scene("bench/texture_scale.json") + " --out " + path("s4"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_EQ(read_json("s4/scale.json")["ours_lanes"], 4);
+  EXPECT_NE(o.output.find("ours 4 lanes"), std::string::npos) << o.output;
 }
 
 TEST_F(WorkbenchCli, BenchTextureScaleRefusesBadInput) {
@@ -291,6 +301,9 @@ TEST_F(WorkbenchCli, BenchTextureScaleRefusesBadInput) {
   EXPECT_EQ(run(base + " --scenes /nonexistent/scale.json").exit_code, 2);
   EXPECT_EQ(run(base + " --threads 0").exit_code, 2);
   EXPECT_EQ(run(base + " --algo scene").exit_code, 2);
+  o = run(base + " --lanes 5");
+  EXPECT_EQ(o.exit_code, 2);
+  EXPECT_NE(o.output.find("--lanes: 4 or 8, not 5"), std::string::npos) << o.output;
   o = run("bench --family texture --threads 2 --out " + path("s"));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.output.find("--threads belongs to --family texture --scale"), std::string::npos) << o.output;

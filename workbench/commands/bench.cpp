@@ -65,7 +65,7 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
 int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
   if (family == "texture") return run_texture_bench(args);
-  for (const char* flag : {"scale", "threads", "supersample", "gl-aniso-stride"}) {
+  for (const char* flag : {"scale", "threads", "supersample", "gl-aniso-stride", "lanes"}) {
     if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale");
   }
   if (family != "visibility" && family != "rays") {
@@ -213,7 +213,7 @@ Command bench_command() {
            "with N, and zbuffer's fragment rate against llvmpipe's.",
            "--out DIR [--family visibility] [--algo LIST] [--scenes F,G] [--sizes 10,100,...] "
            "[--size WxH] [--repeat N] [--budget-ms MS] [--quick]; --family texture --scale [--threads N] "
-           "[--supersample N] [--gl-aniso-stride N]",
+           "[--supersample N] [--gl-aniso-stride N] [--lanes 4|8]",
            {{"out", "DIR", "where bench.json, bench.csv and bench.svg go"},
             {"family", "NAME",
              "visibility (default); texture (filters on scenes/texture_*.json); rays "
@@ -230,7 +230,10 @@ Command bench_command() {
             {"threads", "N", "--scale: threads of our filters and of OpenImageIO (default 2)"},
             {"supersample", "N", "--scale: the truth's sub-samples per pixel axis (default 32, --quick 4)"},
             {"gl-aniso-stride", "N",
-             "--scale: llvmpipe's anisotropic filter draws every N-th row only (default 1: whole frames)"}},
+             "--scale: llvmpipe's anisotropic filter draws every N-th row only (default 1: whole frames)"},
+            {"lanes", "4|8",
+             "--scale: our samples per vector step; 8 (default) where the CPU has AVX-512, else 4; "
+             "4 shows what a CPU without it gets"}},
            false},
           run_bench};
 }

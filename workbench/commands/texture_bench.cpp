@@ -56,7 +56,7 @@ BenchRow row_for(const Scene& scene, const TextureExperiment& e, const TextureRe
 
 int run_texture_bench(const Args& args) {
   if (args.has("scale")) return run_texture_scale_bench(args);
-  for (const char* flag : {"threads", "supersample", "gl-aniso-stride"}) {
+  for (const char* flag : {"threads", "supersample", "gl-aniso-stride", "lanes"}) {
     if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale");
   }
   const std::filesystem::path dir = args.require("out");

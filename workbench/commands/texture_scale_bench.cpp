@@ -7,8 +7,10 @@
 //      llvmpipe (OSMesa, LP_NUM_THREADS=2, filter hacks off) for the filters GL has, after an
 //      untimed frame that warms its caches, its anisotropic filter on every
 //      --gl-aniso-stride-th row if asked; ours, the frame's sampling loop with --threads
-//      threads (2); OpenImageIO's TextureSystem in its mode for the filter, the same loop and
-//      threads. Each one's rate is from its median frame.
+//      threads (2), eight samples per vector step where the CPU has AVX-512 and four elsewhere
+//      (--lanes 4: four anyway, to see what a CPU without it gets); OpenImageIO's TextureSystem
+//      in its mode for the filter, the same loop and threads. Each one's rate is from its median
+//      frame.
 //   3. RMSE of each against the same truth, then the table, the targets and scale.json/.csv.
 // --quick shrinks it to a smoke test: the texture and the image at 1/8 of their sides.
 #include <chrono>
@@ -19,6 +21,7 @@
 #include <tuple>
 
 #include "commands/commands.h"
+#include "common/vector_clones.h"
 #include "gl/gl_texture_peer.h"
 #include "gl/gl_texture_timing.h"
 #include "gl/osmesa_context.h"
@@ -50,6 +53,14 @@ constexpr int kDefaultThreads = 2;        // ours and OIIO's, to match
 // samples rows for a machine where it is slow.
 constexpr int kDefaultAnisoStride = 1;
 constexpr int kMaxStride = 4096;
+
+// --lanes for the run, put back (eight where the CPU has them) however the run ends.
+struct LanesForRun {
+  explicit LanesForRun(int lanes) { allow_wide_lanes(lanes == 8); }
+  ~LanesForRun() { allow_wide_lanes(true); }
+  LanesForRun(const LanesForRun&) = delete;
+  LanesForRun& operator=(const LanesForRun&) = delete;
+};
 
 // OIIO's texture files live here while the bench runs, whatever way it ends. Declared before the
 // peer, so the peer (and its open files) goes first.
@@ -128,6 +139,8 @@ int run_texture_scale_bench(const Args& args) {
   const int supersample =
       args.get_int("supersample", quick ? kQuickSupersample : kScaleSupersample, 1, kMaxSupersample);
   const int aniso_stride = args.get_int("gl-aniso-stride", kDefaultAnisoStride, 1, kMaxStride);
+  const int lanes = args.get_int("lanes", 8, 4, 8);
+  if (lanes != 4 && lanes != 8) throw UsageError("--lanes: 4 or 8, not " + std::to_string(lanes));
   const auto choices = parse_texture_choices(args.get("algo").value_or("all"));
   for (const TextureChoice& c : choices) {
     if (c.filter.empty()) throw UsageError("--scale: name the filters; 'scene' has no single filter to time");
@@ -139,6 +152,7 @@ int run_texture_scale_bench(const Args& args) {
   if (quick) shrink_for_quick(scene);
   if (auto size = args.get("size")) std::tie(scene.image.width, scene.image.height) = parse_size(*size);
   gl::set_llvmpipe_threads(kLlvmpipeThreads);
+  const LanesForRun lanes_for_run(lanes);
 
   std::cerr << "bench scale: truth " << supersample << "x" << supersample << "\n";
   const auto t_truth = std::chrono::steady_clock::now();
@@ -155,6 +169,7 @@ int run_texture_scale_bench(const Args& args) {
   run.supersample = supersample;
   run.truth_label = e.truth_label();
   run.threads = threads;
+  run.lanes = wide_lanes_enabled() ? 8 : 4;  // --lanes 8 gives four where the CPU lacks AVX-512
   const char* lp = std::getenv("LP_NUM_THREADS");
   run.llvmpipe_threads = lp != nullptr ? lp : "?";
 

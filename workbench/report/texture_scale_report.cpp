@@ -161,7 +161,8 @@ std::vector<ScaleTarget> scale_targets(const ScaleRun& run) {
 void print_scale_table(std::ostream& out, const ScaleRun& run) {
   out << run.scene << ": " << run.texture_width << "x" << run.texture_height << " texture at " << run.width << "x"
       << run.height << ", truth " << run.truth_label << " ("
-      << fixed(run.truth_ms / 1000.0, 1) << " s); ours and OIIO " << run.threads << " thread(s), llvmpipe "
+      << fixed(run.truth_ms / 1000.0, 1) << " s); ours and OIIO " << run.threads << " thread(s), ours " << run.lanes
+      << " lanes, llvmpipe "
       << run.llvmpipe_threads << " (LP_NUM_THREADS); Msamples/s from medians\n";
   out << std::left << std::setw(22) << "filter" << std::right << std::setw(9) << "ours" << std::setw(10)
       << "llvmpipe" << std::setw(9) << "OIIO" << std::setw(9) << "/llvm" << std::setw(9) << "/OIIO"
@@ -201,6 +202,7 @@ nlohmann::ordered_json scale_json(const ScaleRun& run, const std::vector<ScaleTa
   doc["texture"] = {run.texture_width, run.texture_height};
   doc["truth"] = {{"label", run.truth_label}, {"supersample_per_axis", run.supersample}, {"ms", run.truth_ms}};
   doc["threads"] = {{"ours", run.threads}, {"oiio", run.threads}, {"llvmpipe", run.llvmpipe_threads}};
+  doc["ours_lanes"] = run.lanes;
   doc["renderer"] = run.renderer;
   doc["rows"] = nlohmann::ordered_json::array();
   for (const ScaleRow& r : run.rows) {

@@ -50,6 +50,7 @@ struct ScaleRun {
   std::string truth_label;  // TextureExperiment::truth_label(): the closed form on a checker
   double truth_ms = 0.0;
   int threads = 0;                // ours and OIIO's
+  int lanes = 0;                  // ours: samples per vector step (8 under AVX-512, else 4)
   std::string llvmpipe_threads;   // LP_NUM_THREADS as llvmpipe saw it
   std::string renderer;
   std::vector<ScaleRow> rows;
