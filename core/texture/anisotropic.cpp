@@ -33,9 +33,7 @@ class Anisotropic final : public TextureFilter {
   void sample_run(const FootprintRun& footprints, RunResults& out) const override;
   std::size_t memory_bytes() const override { return total_bytes(levels_); }
 
- private:
-  friend void anisotropic_run(const Anisotropic& filter, const FootprintRun& footprints,
-                              RunResults& out) noexcept;
+  // The rest is public for the run loops (aniso_run_lanes.inc); the class is this file's alone.
   static constexpr std::size_t kBatch = 32;
   struct Setup {
     int n = 1;             // probes
@@ -55,14 +53,14 @@ class Anisotropic final : public TextureFilter {
     return {n, px >= py ? f.duv_dx : f.duv_dy,
             mip_lookup(static_cast<int>(levels_.size()), lambda, MipMode::trilinear)};
   }
-  // Step 3, for any texture (probe_lanes below is the repeat / power-of-two case).
+  // Step 3, for any texture (probe_lanes in aniso_run_lanes.inc is the repeat / power-of-two case).
   glm::vec4 probe(const Footprint& f, const Setup& s, SampleCounters& c) const {
     glm::vec4 sum0(0.0f), sum1(0.0f);  // of level0's and level1's texels
     probe_sums<false>(f, s, 0, sum0, sum1, c);
     return average(s, sum0, sum1);
   }
-  // Probes k0..n-1, one at a time, added to the two levels' sums. Always inlined, so that
-  // anisotropic_run's clones get their own copy (common/vector_clones.h).
+  // Probes k0..n-1, one at a time, added to the two levels' sums. Always inlined, so that each
+  // run loop (and each clone of one) gets its own copy (common/vector_clones.h).
   template <bool kRepeatPow2>
   [[gnu::always_inline]] void probe_sums(const Footprint& f, const Setup& s, int k0, glm::vec4& sum0,
                                          glm::vec4& sum1, SampleCounters& c) const {
@@ -81,9 +79,6 @@ class Anisotropic final : public TextureFilter {
     const LevelChoice& choice = s.lookup.levels;
     return (blends_levels(choice) ? blend_levels(choice, sum0, sum1) : sum0) / static_cast<float>(s.n);
   }
-  // Step 3 where every level repeats with power-of-two sides (repeat_pow2_), four probes at a
-  // time (texel_lanes.h): probe()'s numbers, summed in the same order.
-  glm::vec4 probe_lanes(const Footprint& f, const Setup& s, SampleCounters& c) const;
 
   const Texture& texture_;
   LodOptions lod_;
@@ -92,59 +87,32 @@ class Anisotropic final : public TextureFilter {
   bool repeat_pow2_;
 };
 
-[[gnu::always_inline]] inline glm::vec4 Anisotropic::probe_lanes(const Footprint& f, const Setup& s,
-                                                                 SampleCounters& c) const {
-  using F64 = texel_lanes::Lanes<4>::F64;
-  using I32 = texel_lanes::Lanes<4>::I32;
-  const LevelChoice& choice = s.lookup.levels;
-  const bool blend = blends_levels(choice);
-  const TextureLevel& l0 = levels_[std::size_t(choice.level0)];
-  const TextureLevel& l1 = levels_[std::size_t(choice.level1)];
-  const I32 w0 = I32{} + l0.width, h0 = I32{} + l0.height, w1 = I32{} + l1.width, h1 = I32{} + l1.height;
-  const F64 shift = F64{} + 0.5;  // bilinear: aniso's probes are trilinear
-  const double spacing = 1.0 / s.n;
-  glm::vec4 sum0(0.0f), sum1(0.0f);
-  int k = 0;
-  for (; k + 4 <= s.n; k += 4) {
-    const F64 t = (F64{double(k), double(k + 1), double(k + 2), double(k + 3)} + 0.5) * spacing - 0.5;
-    const F64 u = f.uv.x + s.major.x * t, v = f.uv.y + s.major.y * t;
-    texel_lanes::Taps t0, t1{};  // t1 set where blend: {} for GCC's maybe-uninitialized
-    if (!texel_lanes::repeat_pow2_taps(u, v, w0, h0, shift, t0) ||
-        (blend && !texel_lanes::repeat_pow2_taps(u, v, w1, h1, shift, t1))) {
-      break;  // the rest one by one
-    }
-    for (int m = 0; m < 4; ++m) sum0 += texel_lanes::vec4_of(texel_lanes::bilinear(l0.texels.data(), t0, m));
-    if (blend) {
-      for (int m = 0; m < 4; ++m) sum1 += texel_lanes::vec4_of(texel_lanes::bilinear(l1.texels.data(), t1, m));
-    }
-    c.fetches.texels += blend ? 32 : 16;
-  }
-  probe_sums<true>(f, s, k, sum0, sum1, c);
-  return average(s, sum0, sum1);
+// The run loops, four lanes for the clones below and eight for AVX-512 (compiled for it).
+namespace aniso_lanes_four {
+namespace lanes = texel_lanes;
+#include "texture/aniso_run_lanes.inc"
+}  // namespace aniso_lanes_four
+CGW_VECTOR_CLONES void anisotropic_run_four(const Anisotropic& filter, const FootprintRun& footprints,
+                                            RunResults& out) noexcept {
+  aniso_lanes_four::run_lanes<4>(filter, footprints, out);
 }
-
-// Two passes over batches of the run, as the mip modes do: every setup (its log2), then the
-// probes; compiled per instruction set (common/vector_clones.h).
-CGW_VECTOR_CLONES void anisotropic_run(const Anisotropic& filter, const FootprintRun& footprints,
-                                       RunResults& out) noexcept {
-  std::array<Anisotropic::Setup, Anisotropic::kBatch> setups;
-  std::array<SampleCounters, Anisotropic::kBatch> counters;
-  for (std::size_t b = 0; b < footprints.size(); b += Anisotropic::kBatch) {
-    const std::size_t n = std::min(Anisotropic::kBatch, footprints.size() - b);
-    for (std::size_t k = 0; k < n; ++k) {
-      counters[k] = {};
-      setups[k] = filter.setup(footprints[b + k], counters[k]);
-    }
-    for (std::size_t k = 0; k < n; ++k) {
-      const glm::vec4 texel = filter.repeat_pow2_ ? filter.probe_lanes(footprints[b + k], setups[k], counters[k])
-                                                  : filter.probe(footprints[b + k], setups[k], counters[k]);
-      out.record(b + k, texel, counters[k]);
-    }
-  }
+#if CGW_HAS_WIDE_LANES
+CGW_BEGIN_WIDE_LANES
+namespace aniso_lanes_eight {
+namespace lanes = texel_lanes_wide;
+#include "texture/aniso_run_lanes.inc"
+}  // namespace aniso_lanes_eight
+void anisotropic_run_eight(const Anisotropic& filter, const FootprintRun& footprints, RunResults& out) noexcept {
+  aniso_lanes_eight::run_lanes<8>(filter, footprints, out);
 }
+CGW_END_WIDE_LANES
+#endif
 
 void Anisotropic::sample_run(const FootprintRun& footprints, RunResults& out) const {
-  anisotropic_run(*this, footprints, out);
+#if CGW_HAS_WIDE_LANES
+  if (wide_lanes_enabled()) return anisotropic_run_eight(*this, footprints, out);
+#endif
+  anisotropic_run_four(*this, footprints, out);
 }
 
 }  // namespace
