@@ -10,6 +10,7 @@
 
 #include <filesystem>
 
+#include "common/vector_clones.h"
 #include "pipeline/screen_scene.h"
 #include "scene/scene_loader.h"
 #include "texture/mip_sampling.h"
@@ -100,14 +101,12 @@ void render_scale(benchmark::State& state, const TextureFilterInfo* info) {
 // render_scale with the mip modes' lane count set (4, or 8 where the CPU has AVX-512): the two
 // vector paths of sample_mip_run side by side.
 void render_scale_lanes(benchmark::State& state, const TextureFilterInfo* info) {
-  set_mip_vector_lanes(static_cast<int>(state.range(1)));
-  if (mip_vector_lanes() != state.range(1)) {
-    set_mip_vector_lanes(8);
+  const WideLanesAllowed chosen(state.range(1) == 8);
+  if (vector_lanes() != state.range(1)) {
     state.SkipWithError("this CPU has no AVX-512: no eight lanes");
     return;
   }
   render_scale(state, info);
-  set_mip_vector_lanes(8);
 }
 
 const bool registered = [] {

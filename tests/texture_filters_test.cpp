@@ -299,12 +299,9 @@ TEST(TextureMapping, RowFootprintsAreAtsToTheBitAndStopWhereTheRayLeavesThePlane
   ASSERT_EQ(screen.polygons.size(), 1u);
   const SurfaceMapping m(screen.view, scene.polygons[0], screen.polygons[0]);
   FootprintBuffer row(static_cast<std::size_t>(scene.image.width));
-  struct WideLanesBack {  // allow_wide_lanes(true) however the test ends
-    ~WideLanesBack() { allow_wide_lanes(true); }
-  } back;
   std::size_t rows_cut = 0;
   for (const bool wide : {true, false}) {
-    allow_wide_lanes(wide);
+    const WideLanesAllowed chosen(wide);
     SCOPED_TRACE(wide_lanes_enabled() ? "eight lanes" : "four lanes");
     for (int j = 0; j < scene.image.height; j += 7) {
       for (int i0 : {0, 3, 157}) {

@@ -94,20 +94,14 @@ void expect_run_is_sample(const Texture& tex, const std::string& filter, const O
   EXPECT_EQ(out.probes, probes) << filter;
 }
 
-// The mip modes' lane count for one test, put back after (set_mip_vector_lanes).
-struct MipLanes {
-  explicit MipLanes(int lanes) { set_mip_vector_lanes(lanes); }
-  ~MipLanes() { set_mip_vector_lanes(8); }
-};
-
-// Eight lanes where the CPU has AVX-512 (mip_vector_lanes() says which ran), then four.
+// Eight lanes where the CPU has AVX-512 (vector_lanes() says which ran), then four.
 TEST(TextureRuns, EveryFilterSamplesARunToTheBitAsItSamplesEachFootprint) {
   const Texture pow2 = checker(64, 32, WrapMode::repeat);
   const Texture npot = checker(48, 20, WrapMode::repeat);
   const Texture clamped = checker(64, 32, WrapMode::clamp_to_edge);
-  for (const int lanes : {8, 4}) {
-    const MipLanes chosen(lanes);
-    SCOPED_TRACE("mip lanes " + std::to_string(mip_vector_lanes()));
+  for (const bool wide : {true, false}) {
+    const WideLanesAllowed chosen(wide);
+    SCOPED_TRACE("mip lanes " + std::to_string(vector_lanes()));
     for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
       for (const Texture* tex : {&pow2, &npot, &clamped}) expect_run_is_sample(*tex, info.name, {});
     }
@@ -121,10 +115,10 @@ TEST(TextureRuns, EveryFilterSamplesARunToTheBitAsItSamplesEachFootprint) {
 
 TEST(TextureRuns, FourLanesAreTakenWhenAskedAndEightOnlyWhereTheCpuHasThem) {
   {
-    const MipLanes four(4);
-    EXPECT_EQ(mip_vector_lanes(), 4);
+    const WideLanesAllowed four(false);
+    EXPECT_EQ(vector_lanes(), 4);
   }
-  EXPECT_EQ(mip_vector_lanes(), cpu_has_wide_lanes() ? 8 : 4);
+  EXPECT_EQ(vector_lanes(), cpu_has_wide_lanes() ? 8 : 4);
 }
 
 TEST(TextureRuns, ARunEndsAtTheFirstOtherIdFromAnyStartAndLength) {

@@ -39,5 +39,20 @@ bool cpu_has_wide_lanes();
 // Whether the eight-lane paths run: where the CPU has them, unless allow_wide_lanes(false) asked
 // for the four-lane ones (the tests check both paths on such a CPU, the benchmarks time both).
 bool wide_lanes_enabled();
-void allow_wide_lanes(bool allow);
+// The lanes those paths take now: 8 where wide_lanes_enabled(), else 4.
+int vector_lanes();
+// Returns the setting it replaces.
+bool allow_wide_lanes(bool allow);
+
+// allow_wide_lanes(allow) for a scope, the setting before it put back however the scope ends.
+class WideLanesAllowed {
+ public:
+  explicit WideLanesAllowed(bool allow) : before_(allow_wide_lanes(allow)) {}
+  ~WideLanesAllowed() { allow_wide_lanes(before_); }
+  WideLanesAllowed(const WideLanesAllowed&) = delete;
+  WideLanesAllowed& operator=(const WideLanesAllowed&) = delete;
+
+ private:
+  bool before_;
+};
 }  // namespace cgw

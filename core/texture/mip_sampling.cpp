@@ -114,13 +114,10 @@ bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const Text
   return !levels.empty();
 }
 
-int mip_vector_lanes() { return wide_lanes_enabled() ? 8 : 4; }
-void set_mip_vector_lanes(int lanes) { allow_wide_lanes(lanes >= 8); }
-
 void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                     const MipSamplingSetup& setup, const FootprintRun& footprints, RunResults& out) noexcept {
 #if CGW_HAS_WIDE_LANES
-  if (setup.repeat_pow2 && !setup.piecewise_linear_log2 && mip_vector_lanes() == 8) {
+  if (setup.repeat_pow2 && !setup.piecewise_linear_log2 && wide_lanes_enabled()) {
     return sample_mip_run_eight(levels, sampling, setup, footprints, out);
   }
 #endif

@@ -105,11 +105,8 @@ struct MipSamplingSetup {
 // all_repeat_power_of_two(): whether MipSamplingSetup::repeat_pow2 may be set for these levels.
 bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const TextureSampling& sampling);
 // The repeat / power-of-two case with the exact log2 takes its samples eight at a time where the
-// CPU has AVX-512, else four, with the same results; set_mip_vector_lanes(4) makes it (and every
-// other eight-lane path: allow_wide_lanes in common/vector_clones.h) take four anyway (the tests
-// check both paths, the benchmarks time both). 8 where the CPU lacks it gives 4.
-int mip_vector_lanes();
-void set_mip_vector_lanes(int lanes);
+// CPU has AVX-512, else four, with the same results; WideLanesAllowed(false)
+// (common/vector_clones.h) makes it, and every other eight-lane path, take four anyway.
 void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
                     const MipSamplingSetup& setup, const FootprintRun& footprints,
                     RunResults& out) noexcept;

@@ -54,14 +54,6 @@ constexpr int kDefaultThreads = 2;        // ours and OIIO's, to match
 constexpr int kDefaultAnisoStride = 1;
 constexpr int kMaxStride = 4096;
 
-// --lanes for the run, put back (eight where the CPU has them) however the run ends.
-struct LanesForRun {
-  explicit LanesForRun(int lanes) { allow_wide_lanes(lanes == 8); }
-  ~LanesForRun() { allow_wide_lanes(true); }
-  LanesForRun(const LanesForRun&) = delete;
-  LanesForRun& operator=(const LanesForRun&) = delete;
-};
-
 // OIIO's texture files live here while the bench runs, whatever way it ends. Declared before the
 // peer, so the peer (and its open files) goes first.
 struct TemporaryFolder {
@@ -152,7 +144,7 @@ int run_texture_scale_bench(const Args& args) {
   if (quick) shrink_for_quick(scene);
   if (auto size = args.get("size")) std::tie(scene.image.width, scene.image.height) = parse_size(*size);
   gl::set_llvmpipe_threads(kLlvmpipeThreads);
-  const LanesForRun lanes_for_run(lanes);
+  const WideLanesAllowed lanes_for_run(lanes == 8);
 
   std::cerr << "bench scale: truth " << supersample << "x" << supersample << "\n";
   const auto t_truth = std::chrono::steady_clock::now();
@@ -169,7 +161,7 @@ int run_texture_scale_bench(const Args& args) {
   run.supersample = supersample;
   run.truth_label = e.truth_label();
   run.threads = threads;
-  run.lanes = wide_lanes_enabled() ? 8 : 4;  // --lanes 8 gives four where the CPU lacks AVX-512
+  run.lanes = vector_lanes();  // --lanes 8 gives four where the CPU lacks AVX-512
   const char* lp = std::getenv("LP_NUM_THREADS");
   run.llvmpipe_threads = lp != nullptr ? lp : "?";
 
