@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "family/choice.h"
+
 namespace cgw {
 namespace {
 
@@ -10,51 +12,12 @@ bool declares(const VisibilityAlgorithmInfo& info, const std::string& option) {
                      [&](const OptionSpec& o) { return o.name == option; });
 }
 
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t end = std::min(text.find(separator, start), text.size());
-    out.push_back(text.substr(start, end - start));
-    start = end + 1;
-  }
-  return out;
-}
-
 }  // namespace
 
 std::vector<VisibilityChoice> parse_visibility_choices(const std::string& list) {
   const VisibilityRegistry& registry = VisibilityRegistry::instance();
   std::vector<VisibilityChoice> out;
-  if (list.empty() || list == "all") {
-    for (const VisibilityAlgorithmInfo& info : registry.all()) out.push_back({&info, {}, info.name});
-    return out;
-  }
-  for (const std::string& item : split(list, ',')) {
-    if (item.empty()) continue;
-    if (item == "all") {  // every registered algorithm, e.g. "all,zbuffer:threads=2"
-      for (const VisibilityAlgorithmInfo& info : registry.all()) {
-        const bool listed = std::any_of(out.begin(), out.end(),
-                                        [&](const VisibilityChoice& c) { return c.label == info.name; });
-        if (!listed) out.push_back({&info, {}, info.name});
-      }
-      continue;
-    }
-    const std::vector<std::string> parts = split(item, ':');
-    VisibilityChoice choice{&registry.get(parts[0]), {}, item};
-    for (std::size_t k = 1; k < parts.size(); ++k) {
-      const auto eq = parts[k].find('=');
-      if (eq == std::string::npos) {
-        throw UsageError("'" + item + "': expected NAME:OPTION=VALUE, got '" + parts[k] + "'");
-      }
-      choice.options[parts[k].substr(0, eq)] = parts[k].substr(eq + 1);
-    }
-    resolve_options(choice.info->name, choice.info->options, choice.options);  // validates
-    const bool repeated = std::any_of(out.begin(), out.end(),
-                                      [&](const VisibilityChoice& c) { return c.label == item; });
-    if (!repeated) out.push_back(std::move(choice));
-  }
-  if (out.empty()) throw UsageError("no algorithm named in '" + list + "'");
+  for (Choice& c : parse_choices(registry, list)) out.push_back({&registry.get(c.name), std::move(c.options), c.label});
   return out;
 }
 

@@ -11,6 +11,7 @@
 #include "scene/message_text.h"
 #include "scene/obj_import.h"
 #include "scene/scene_sections.h"
+#include "scene/vertex_normals.h"
 
 namespace cgw::scene_io {
 
@@ -23,9 +24,10 @@ constexpr std::string_view kUvs = "uvs";
 constexpr std::string_view kTransform = "transform";
 constexpr std::string_view kColor = "color";
 constexpr std::string_view kName = "name";
-constexpr std::array<std::string_view, 11> kMeshKeys = {kObj,   kTriangles, kVertices,  kFaces,     kUvs,
-                                                        kTransform, kColor, kName, kTextureKey, kFilterKey,
-                                                        kCombineKey};
+constexpr std::string_view kCreaseAngle = "crease_angle";
+constexpr std::array<std::string_view, 13> kMeshKeys = {kObj,   kTriangles,  kVertices,  kFaces,      kUvs,
+                                                        kTransform, kColor,  kName,      kTextureKey, kFilterKey,
+                                                        kCombineKey, kMaterialKey, kCreaseAngle};
 constexpr std::size_t kTriangleCorners = 3;
 
 // What a mesh gives all of its faces.
@@ -35,6 +37,11 @@ struct MeshStyle {
   std::string name;
   std::uint32_t object = 0;  // Polygon::object of every face
   TextureBinding binding;
+  std::string material_name;
+  // Vertex normals computed from the faces (scene/vertex_normals.h): faces are held back in
+  // `held` until the whole mesh is read.
+  std::optional<double> crease_deg;
+  std::vector<Polygon>* held = nullptr;
 };
 
 void emit(Polygon polygon, const MeshStyle& style, PolygonCollector& collector) {
@@ -43,7 +50,12 @@ void emit(Polygon polygon, const MeshStyle& style, PolygonCollector& collector) 
   if (style.color) polygon.color = *style.color;
   polygon.name = style.name;
   polygon.object = style.object;
+  polygon.material_name = style.material_name;
   apply_texture_binding(style.binding, polygon);
+  if (style.held) {
+    style.held->push_back(std::move(polygon));
+    return;
+  }
   collector.add(std::move(polygon), style.color.has_value());
 }
 
@@ -207,6 +219,16 @@ MeshStyle read_style(const JsonReader& reader, const Json& mesh, const std::stri
     style.name = reader.string(*n, key_path(path, kName));
   }
   style.binding = read_texture_binding(reader, mesh, path);
+  if (const Json* m = find_member(mesh, kMaterialKey)) {
+    style.material_name = reader.string(*m, key_path(path, kMaterialKey));
+  }
+  if (const Json* c = find_member(mesh, kCreaseAngle)) {
+    const double deg = reader.number(*c, key_path(path, kCreaseAngle));
+    if (deg < 0 || deg > 180) {
+      reader.fail(key_path(path, kCreaseAngle), "must be an angle in [0, 180] degrees, got " + format_number(deg));
+    }
+    style.crease_deg = deg;
+  }
   return style;
 }
 
@@ -264,6 +286,8 @@ void read_meshes(const JsonReader& reader, const Json& value, const std::filesys
     MeshStyle style = read_style(reader, mesh, path);
     style.object = static_cast<std::uint32_t>(m + 1);
     check_uvs(reader, mesh, path, style.binding);
+    std::vector<Polygon> held;
+    if (style.crease_deg) style.held = &held;
     const Json* uvs = find_member(mesh, kUvs);
     std::size_t faces = 0;
     if (const Json* obj = find_member(mesh, kObj)) {
@@ -274,6 +298,10 @@ void read_meshes(const JsonReader& reader, const Json& value, const std::filesys
     } else {
       faces = read_indexed(reader, *find_member(mesh, kVertices), *find_member(mesh, kFaces), uvs, path, style,
                            collector);
+    }
+    if (style.crease_deg) {
+      compute_vertex_normals(held, *style.crease_deg);
+      for (Polygon& p : held) collector.add(std::move(p), style.color.has_value());
     }
     if (faces == 0) collector.warn(path + ": the mesh has no faces");
   }

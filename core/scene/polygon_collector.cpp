@@ -59,6 +59,14 @@ void PolygonCollector::add(Polygon polygon, bool has_color) {
     }
   }
 
+  for (std::size_t i = 0; i < polygon.normals.size(); ++i) {
+    const double length = glm::length(polygon.normals[i]);
+    if (!(length > 0) || !std::isfinite(length)) {
+      reader_.fail(where, "normal " + std::to_string(i) + " " + format_point(polygon.normals[i]) +
+                              " has no direction (zero or not finite); give a non-zero normal or none");
+    }
+  }
+
   const PolygonShape shape = measure_polygon(polygon.vertices);
   if (has_zero_area(shape)) {
     ++dropped_zero_area_;

@@ -14,8 +14,8 @@ constexpr std::string_view kVertexColors = "vertex_colors";
 constexpr std::string_view kUvs = "uvs";
 constexpr std::string_view kNormals = "normals";
 constexpr std::string_view kName = "name";
-constexpr std::array<std::string_view, 9> kPolygonKeys = {
-    kVertices, kColor, kVertexColors, kUvs, kNormals, kName, kTextureKey, kFilterKey, kCombineKey};
+constexpr std::array<std::string_view, 10> kPolygonKeys = {
+    kVertices, kColor, kVertexColors, kUvs, kNormals, kName, kTextureKey, kFilterKey, kCombineKey, kMaterialKey};
 
 // Reads an optional per-vertex attribute array, which must have one entry per vertex.
 template <typename T, typename ReadOne>
@@ -78,6 +78,9 @@ void read_polygons(const JsonReader& reader, const Json& value, PolygonCollector
     if (color) polygon.color = reader.color(*color, key_path(path, kColor));
     if (const Json* name = find_member(object, kName)) {
       polygon.name = reader.string(*name, key_path(path, kName));
+    }
+    if (const Json* material = find_member(object, kMaterialKey)) {
+      polygon.material_name = reader.string(*material, key_path(path, kMaterialKey));
     }
     apply_texture_binding(read_texture_binding(reader, object, path), polygon);
     collector.add(std::move(polygon), color != nullptr);

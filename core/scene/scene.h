@@ -62,6 +62,65 @@ struct Polygon {
   int texture = -1;
   std::string texture_filter;
   TextureCombine texture_combine = TextureCombine::replace;
+  // Shading: index into Scene::materials, or -1 for the default material made from `color`
+  // (default_material()); `material_name` as written, resolved after all sections are read.
+  std::string material_name;
+  int material = -1;
+  // The analytic surface it tessellates (index into Scene::surfaces), or -1: the reference
+  // shades that exact surface instead of the polygon.
+  int surface = -1;
+};
+
+// What light does at a surface (the notes' illumination equation; later stages read kt, kr and
+// ior). Colours are linear RGB per channel.
+struct Material {
+  std::string name;
+  glm::dvec3 ka{0.2};          // ambient reflectance
+  glm::dvec3 kd{0.8};          // diffuse reflectance
+  glm::dvec3 ks{0.0};          // specular reflectance
+  double exponent = 32.0;      // specular exponent n, >= 0
+  glm::dvec3 emission{0.0};    // light the surface gives off itself
+  glm::dvec3 kt{0.0};          // transparency (transmitted fraction)
+  glm::dvec3 kr{0.0};          // mirror reflectance
+  double ior = 1.0;            // index of refraction
+  std::string origin;          // "materials[2]"
+};
+
+// A polygon that names no material: Ka = Kd = its colour, no specular term (so a lit scene
+// without materials looks like its flat colours under the light).
+Material default_material(const glm::vec3& color);
+
+enum class LightKind { point, directional, spot };
+std::string_view to_string(LightKind kind);
+std::optional<LightKind> light_kind_from_string(std::string_view name);
+
+struct Light {
+  LightKind kind = LightKind::point;
+  glm::dvec3 position{0.0, 10.0, 10.0};  // point, spot
+  glm::dvec3 direction{0.0, -1.0, 0.0};  // directional, spot: where the light travels (unit)
+  glm::dvec3 intensity{1.0};             // Ip per channel
+  // f(d) = min(1 / (c0 + c1 d + c2 d^2), 1), the notes' attenuation; directional lights have none.
+  double c0 = 1.0, c1 = 0.0, c2 = 0.0;
+  double spot_cutoff_deg = 30.0;  // spot: no light beyond this angle from `direction`
+  double spot_exponent = 0.0;     // spot: cos(angle)^e falloff inside the cone
+  std::string origin;             // "lights[0]"
+};
+
+// Analytic surfaces (y is the axis of the cylinder and the torus), tessellated into polygons at
+// load time; the exact surface stays here for the shading reference.
+enum class SurfaceKind { sphere, cylinder, torus };
+std::string_view to_string(SurfaceKind kind);
+std::optional<SurfaceKind> surface_kind_from_string(std::string_view name);
+
+struct AnalyticSurface {
+  SurfaceKind kind = SurfaceKind::sphere;
+  glm::dvec3 center{0.0};
+  double radius = 1.0;        // sphere, cylinder; the torus's tube radius
+  double major_radius = 2.0;  // torus: centre of the tube from the axis
+  double height = 2.0;        // cylinder: along y, centred on `center` (open ends)
+  int slices = 16;            // around the axis
+  int stacks = 8;             // sphere: pole to pole; cylinder: along y; torus: around the tube
+  std::string origin;         // "surfaces[0]"
 };
 
 // The colour of a polygon whose file gives none: a fixed palette indexed by id (golden-ratio hue
@@ -95,6 +154,11 @@ struct Scene {
   std::vector<Cell> cells;            // empty unless the file divides the scene into cells
   std::vector<Portal> portals;
   std::vector<TextureDesc> textures;  // in file order; polygons refer to them by index
+  std::vector<Material> materials;    // in file order; polygons refer to them by index
+  std::vector<Light> lights;          // empty: shading uses a headlight (frame/lighting_setup.h)
+  glm::dvec3 ambient{0.2};            // Ia, the ambient intensity
+  bool has_ambient = false;           // "ambient" was given
+  std::vector<AnalyticSurface> surfaces;
   std::vector<std::string> warnings;  // non-fatal findings, e.g. dropped zero-area polygons
   int dropped_zero_area = 0;
 };

@@ -7,8 +7,10 @@
 //        meshes (expanded into polygons)              mesh_reader.cpp, obj_import.cpp
 //        cells and portals                            cell_reader.cpp
 //        textures (descriptions only)                 texture_reader.cpp
+//        materials, lights, ambient                   shading_reader.cpp
+//        surfaces (read; tessellated after the rest)  surface_reader.cpp, geometry/analytic_surface.cpp
 //   4. check each polygon, number and colour them     polygon_collector.cpp
-//   5. resolve polygons' texture names                texture_reader.cpp
+//   5. resolve polygons' texture and material names   texture_reader.cpp, shading_reader.cpp
 #include "scene/scene_loader.h"
 
 #include <algorithm>
@@ -34,17 +36,13 @@ constexpr std::string_view kMeshes = "meshes";
 constexpr std::string_view kCells = "cells";
 constexpr std::string_view kPortals = "portals";
 constexpr std::string_view kTextures = "textures";
-// Sections later versions will read. Accepting them now lets newer files load in this version,
-// with a warning that their content has no effect.
 constexpr std::string_view kMaterials = "materials";
 constexpr std::string_view kLights = "lights";
-constexpr std::array<std::string_view, 2> kReservedKeys = {kMaterials, kLights};
-constexpr std::array<std::string_view, 10> kTopLevelKeys = {
-    kDescription, kImage, kCamera, kPolygons, kMeshes, kCells, kPortals, kTextures, kMaterials, kLights};
-
-bool is_reserved(std::string_view key) {
-  return std::find(kReservedKeys.begin(), kReservedKeys.end(), key) != kReservedKeys.end();
-}
+constexpr std::string_view kAmbient = "ambient";
+constexpr std::string_view kSurfaces = "surfaces";
+constexpr std::array<std::string_view, 12> kTopLevelKeys = {kDescription, kImage,    kCamera,   kPolygons,
+                                                            kMeshes,      kCells,    kPortals,  kTextures,
+                                                            kMaterials,   kLights,   kAmbient,  kSurfaces};
 
 std::string error_text(const std::string& file, const std::string& location,
                        const std::string& message) {
@@ -64,6 +62,7 @@ Scene read_document(const Json& document, const std::string& source,
   scene.source = source;
   scene_io::PolygonCollector collector(reader, limits, scene.warnings);
   const Json* portals = nullptr;
+  std::vector<scene_io::PendingSurface> surfaces;
   // File order matters: polygons and meshes get their ids in the order they are written.
   for (const auto& member : document.items()) {
     const std::string& key = member.key();
@@ -84,15 +83,26 @@ Scene read_document(const Json& document, const std::string& source,
       portals = &value;
     } else if (key == kTextures) {
       scene.textures = scene_io::read_textures(reader, value, base_dir, limits);
-    } else if (is_reserved(key)) {
-      collector.warn(key +
-                     ": reserved for a later version of the scene format; ignored in this "
-                     "version");
+    } else if (key == kMaterials) {
+      scene.materials = scene_io::read_materials(reader, value);
+    } else if (key == kLights) {
+      scene.lights = scene_io::read_lights(reader, value);
+    } else if (key == kAmbient) {
+      scene.ambient = scene_io::read_ambient(reader, value);
+      scene.has_ambient = true;
+    } else if (key == kSurfaces) {
+      surfaces = scene_io::read_surfaces(reader, value);
     }
   }
   if (portals != nullptr) scene.portals = scene_io::read_portals(reader, *portals, scene.cells);
+  if (!surfaces.empty()) {
+    const auto* meshes = document.contains(kMeshes) ? &document[std::string(kMeshes)] : nullptr;
+    const std::uint32_t first_object = 1 + static_cast<std::uint32_t>(meshes && meshes->is_array() ? meshes->size() : 0);
+    scene_io::add_surfaces(std::move(surfaces), first_object, scene, collector);
+  }
   collector.finish(scene);
   scene_io::resolve_texture_names(reader, scene);
+  scene_io::resolve_material_names(reader, scene);
   return scene;
 }
 }  // namespace

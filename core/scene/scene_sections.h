@@ -2,6 +2,7 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -16,6 +17,8 @@ namespace cgw::scene_io {
 inline constexpr std::string_view kTextureKey = "texture";
 inline constexpr std::string_view kFilterKey = "filter";
 inline constexpr std::string_view kCombineKey = "combine";
+// The key that names a polygon's material, shared by "polygons", "meshes" and "surfaces".
+inline constexpr std::string_view kMaterialKey = "material";
 
 struct TextureBinding {
   std::string origin;        // the object that wrote the keys: "polygons[3]", "meshes[0]"
@@ -47,5 +50,23 @@ std::vector<TextureDesc> read_textures(const JsonReader& reader, const Json& val
                                        const SceneLimits& limits);
 // Gives each textured polygon the index of its texture; unknown names fail at the polygon.
 void resolve_texture_names(const JsonReader& reader, Scene& scene);
+
+// "materials", "lights" and "ambient" (shading_reader.cpp); materials are named by polygons,
+// resolved once every section is read (unknown names fail at the polygon).
+std::vector<Material> read_materials(const JsonReader& reader, const Json& value);
+std::vector<Light> read_lights(const JsonReader& reader, const Json& value);
+glm::dvec3 read_ambient(const JsonReader& reader, const Json& value);
+void resolve_material_names(const JsonReader& reader, Scene& scene);
+
+// "surfaces" (surface_reader.cpp): read in file order, tessellated after every polygon and mesh
+// so that their objects and ids follow those.
+struct PendingSurface {
+  AnalyticSurface surface;
+  std::optional<glm::vec3> color;
+  std::string name, material_name;
+};
+std::vector<PendingSurface> read_surfaces(const JsonReader& reader, const Json& value);
+void add_surfaces(std::vector<PendingSurface> pending, std::uint32_t first_object, Scene& scene,
+                  PolygonCollector& collector);
 
 }  // namespace cgw::scene_io

@@ -6,25 +6,14 @@
 #include <string_view>
 #include <vector>
 
+#include "family/registry.h"
 #include "texture/texture_filter.h"
 
 namespace cgw {
 
-class TextureFilterRegistry {
- public:
-  static TextureFilterRegistry& instance();
-
-  void add(TextureFilterInfo info);
-  const std::vector<TextureFilterInfo>& all() const { return filters_; }
-  const TextureFilterInfo* find(std::string_view name) const;
-  // Throws UsageError naming the valid filters.
-  const TextureFilterInfo& get(std::string_view name) const;
-  std::vector<std::string> names() const;
-
- private:
-  TextureFilterRegistry();
-  std::vector<TextureFilterInfo> filters_;
-};
+// An instance of the one family machinery (family/registry.h); instance() is defined in
+// registry.cpp. No filter is the reference: the truth (closed form or supersampled) is.
+using TextureFilterRegistry = Registry<TextureFilterInfo>;
 
 // One factory per filter file (the four mip modes share mipmap.cpp).
 TextureFilterInfo nearest_info();

@@ -3,45 +3,24 @@
 #include <algorithm>
 #include <sstream>
 
+#include "family/choice.h"
 #include "texture/checker_closed_form.h"
 #include "texture/texture_source.h"
 #include "visibility/run.h"
 
 namespace cgw {
-namespace {
-
-std::vector<std::string> split(const std::string& text, char separator) {
-  std::vector<std::string> out;
-  std::stringstream in(text);
-  for (std::string item; std::getline(in, item, separator);) out.push_back(item);
-  return out;
-}
-
-}  // namespace
 
 std::vector<TextureChoice> parse_texture_choices(const std::string& list) {
-  const TextureFilterRegistry& registry = TextureFilterRegistry::instance();
   std::vector<TextureChoice> out;
-  for (const std::string& item : split(list.empty() ? "all" : list, ',')) {
+  for (const std::string& item : split_list(list.empty() ? "all" : list, ',')) {
     if (item.empty()) continue;
-    if (item == "all") {
-      for (const std::string& name : registry.names()) out.push_back({name, {}, name});
-      continue;
-    }
     if (item == "scene") {  // each polygon's own "filter", else trilinear
       out.push_back({"", {}, "scene"});
       continue;
     }
-    const std::vector<std::string> parts = split(item, ':');
-    TextureChoice choice{registry.get(parts[0]).name, {}, item};
-    for (std::size_t k = 1; k < parts.size(); ++k) {
-      const auto eq = parts[k].find('=');
-      if (eq == std::string::npos) throw UsageError("'" + item + "': expected NAME:OPTION=VALUE");
-      choice.options[parts[k].substr(0, eq)] = parts[k].substr(eq + 1);
+    for (Choice& c : parse_choices(TextureFilterRegistry::instance(), item)) {
+      out.push_back({c.name, std::move(c.options), c.label});
     }
-    const TextureFilterInfo& info = registry.get(choice.filter);
-    resolve_options(info.name, info.options, choice.options);  // validates the names and choices
-    out.push_back(std::move(choice));
   }
   return out;
 }

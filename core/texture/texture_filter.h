@@ -69,6 +69,7 @@ struct TextureFilterInfo {
   // Receives options checked and completed with defaults by resolve_options(). The texture must
   // outlive the filter.
   std::function<std::unique_ptr<TextureFilter>(const OptionValues&, const Texture&)> create;
+  bool is_reference = false;  // none is: the family's reference is the truth
 };
 
 // Options shared by the filters that use a level of detail, and their parsing.

@@ -7,26 +7,14 @@
 #include <string_view>
 #include <vector>
 
+#include "family/registry.h"
 #include "visibility/visibility_algorithm.h"
 
 namespace cgw {
 
-class VisibilityRegistry {
- public:
-  static VisibilityRegistry& instance();
-
-  void add(VisibilityAlgorithmInfo info);
-  const std::vector<VisibilityAlgorithmInfo>& all() const { return algorithms_; }
-  const VisibilityAlgorithmInfo* find(std::string_view name) const;
-  // Throws UsageError naming the valid algorithms.
-  const VisibilityAlgorithmInfo& get(std::string_view name) const;
-  const VisibilityAlgorithmInfo& reference() const;
-  std::vector<std::string> names() const;
-
- private:
-  VisibilityRegistry();
-  std::vector<VisibilityAlgorithmInfo> algorithms_;
-};
+// An instance of the one family machinery (family/registry.h); instance() is defined in
+// registry.cpp, and every algorithm added gets the `cull` option.
+using VisibilityRegistry = Registry<VisibilityAlgorithmInfo>;
 
 // The options every visibility algorithm has; run_visibility() applies them.
 const OptionSpec& cull_option();

@@ -2,6 +2,8 @@
 #include <iostream>
 
 #include "commands/commands.h"
+#include "commands/recipe_args.h"
+#include "commands/vary.h"
 #include "io/image_io.h"
 #include "measure/visualize.h"
 #include "report/format.h"
@@ -36,6 +38,7 @@ SheetColumn column_for(const VisibilityResult& r, const VisibilityExperiment& ex
 }
 
 int run_compare(const Args& args) {
+  if (args.has("vary")) return run_vary(args, true);
   const Scene scene = load_cli_scene(args);
   const std::filesystem::path dir = args.require("out");
   const auto algorithms = parse_visibility_choices(args.get("algo").value_or("all"));
@@ -73,7 +76,7 @@ int run_compare(const Args& args) {
 }  // namespace
 
 Command compare_command() {
-  return {{"compare",
+  Command c{{"compare",
            "The main job: run visibility algorithms side by side on a scene and write one PNG per "
            "algorithm, a contact sheet, difference images against the reference and stats.json.",
            "--scene F --out DIR [--algo all|A,B] [--repeat N] [--size WxH]",
@@ -83,9 +86,13 @@ Command compare_command() {
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
              "e.g. zbuffer,zbuffer:depth-format=fixed16"},
             repeat_flag(kDefaultRepeat),
-            size_flag()},
+            size_flag(),
+            vary_flag()},
            true},
           run_compare};
+  const std::vector<FlagSpec> stages = stage_flags(true);
+  c.spec.flags.insert(c.spec.flags.end(), stages.begin(), stages.end());
+  return c;
 }
 
 }  // namespace cgw::cli

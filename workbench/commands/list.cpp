@@ -1,6 +1,10 @@
 #include <iostream>
 
 #include "commands/commands.h"
+#include "frame/cull_stage.h"
+#include "frame/recipe.h"
+#include "illumination/illumination_model.h"
+#include "shading/shading_method.h"
 #include "texture/registry.h"
 #include "visibility/registry.h"
 
@@ -22,19 +26,61 @@ void print_options(const std::vector<OptionSpec>& specs) {
   }
 }
 
+template <class Info>
+nlohmann::ordered_json family_json(const std::string& stage, const StageDescription* description, const Registry<Info>& registry) {
+  nlohmann::ordered_json algorithms = nlohmann::ordered_json::array();
+  for (const Info& info : registry.all()) {
+    std::vector<OptionSpec> options;
+    for (const OptionSpec& o : info.options) {
+      if (o.name != cull_option().name) options.push_back(o);  // the cull stage's, listed once
+    }
+    algorithms.push_back({{"name", info.name}, {"summary", info.summary},
+                          {"reference", info.is_reference}, {"options", options_json(options)}});
+  }
+  const Info* reference = registry.find_reference();
+  nlohmann::ordered_json j = {{"family", stage}};
+  if (description) {
+    j["summary"] = description->summary;
+    j["default"] = description->default_value;
+  }
+  j["reference"] = reference ? nlohmann::ordered_json(reference->name) : nlohmann::ordered_json(nullptr);
+  j["algorithms"] = algorithms;
+  return j;
+}
+
+template <class Info>
+void print_family(const std::string& heading, const Registry<Info>& registry) {
+  std::cout << heading << ":\n";
+  for (const Info& info : registry.all()) {
+    std::cout << "  " << info.name << (info.is_reference ? " (reference)" : "") << "\n      " << info.summary << "\n";
+    std::vector<OptionSpec> options;
+    for (const OptionSpec& o : info.options) {
+      if (o.name != cull_option().name) options.push_back(o);
+    }
+    print_options(options);
+  }
+}
+
+// Every stage of the frame recipe, in the order a frame runs them. "texture" is the filter
+// stage's family name, as it was.
 nlohmann::ordered_json registry_json() {
   nlohmann::ordered_json families = nlohmann::ordered_json::array();
-  nlohmann::ordered_json algorithms = nlohmann::ordered_json::array();
-  for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
-    algorithms.push_back({{"name", info.name}, {"summary", info.summary},
-                          {"reference", info.is_reference}, {"options", options_json(info.options)}});
+  families.push_back(family_json("cull", &describe(Stage::cull), CullRegistry::instance()));
+  families.push_back(family_json("visibility", &describe(Stage::visibility), VisibilityRegistry::instance()));
+  nlohmann::ordered_json texture = family_json("texture", &describe(Stage::filter), TextureFilterRegistry::instance());
+  texture["reference"] = "the truth: the checker's closed form, else a supersampled integral";
+  families.push_back(texture);
+  families.push_back(family_json("shading", &describe(Stage::shading), ShadingRegistry::instance()));
+  families.push_back(family_json("illumination", &describe(Stage::illumination), IlluminationRegistry::instance()));
+  nlohmann::ordered_json interpolation = {{"family", "interpolation"},
+                                          {"summary", describe(Stage::interpolation).summary},
+                                          {"default", describe(Stage::interpolation).default_value},
+                                          {"reference", "perspective"},
+                                          {"algorithms", nlohmann::ordered_json::array()}};
+  for (const std::string& v : stage_values(Stage::interpolation)) {
+    interpolation["algorithms"].push_back({{"name", v}, {"reference", v == "perspective"}, {"options", nlohmann::ordered_json::array()}});
   }
-  families.push_back({{"family", "visibility"}, {"algorithms", algorithms}});
-  nlohmann::ordered_json filters = nlohmann::ordered_json::array();
-  for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
-    filters.push_back({{"name", info.name}, {"summary", info.summary}, {"options", options_json(info.options)}});
-  }
-  families.push_back({{"family", "texture"}, {"algorithms", filters}});
+  families.push_back(interpolation);
   return {{"families", families}};
 }
 
@@ -43,17 +89,13 @@ int run_list(const Args& args) {
     std::cout << registry_json().dump(2) << "\n";
     return kExitOk;
   }
-  std::cout << "visibility:\n";
-  for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
-    std::cout << "  " << info.name << (info.is_reference ? " (reference)" : "") << "\n      "
-              << info.summary << "\n";
-    print_options(info.options);
-  }
-  std::cout << "texture (filters; options as NAME:OPTION=VALUE in `texture --filter`):\n";
-  for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
-    std::cout << "  " << info.name << "\n      " << info.summary << "\n";
-    print_options(info.options);
-  }
+  std::cout << "A frame is a recipe, one algorithm per stage (render --visibility A --shading B ...).\n";
+  print_family("cull (--cull STAGE+STAGE..., ahead of visibility)", CullRegistry::instance());
+  print_family("visibility (--visibility or --algo)", VisibilityRegistry::instance());
+  std::cout << "interpolation (--interpolation): " << join(stage_values(Stage::interpolation), ", ") << "\n";
+  print_family("texture (--filter; options as NAME:OPTION=VALUE in `texture --filter`)", TextureFilterRegistry::instance());
+  print_family("shading (--shading)", ShadingRegistry::instance());
+  print_family("illumination (--illumination)", IlluminationRegistry::instance());
   return kExitOk;
 }
 

@@ -5,7 +5,9 @@
 #include "io/image_io.h"
 #include "measure/visualize.h"
 #include "report/stats_json.h"
-#include "shading/flat_color.h"
+#include "commands/recipe_args.h"
+#include "frame/render_frame.h"
+#include "report/frame_json.h"
 
 namespace cgw::cli {
 namespace {
@@ -22,54 +24,88 @@ const std::vector<std::uint32_t>& pixel_counter(const VisibilityFrame& frame, co
   throw UsageError("--heat-counter " + name + ": this algorithm keeps per pixel: " + join(known, ", "));
 }
 
+// Lit frames: error and lights-per-pixel outputs against the shading reference.
+constexpr double kErrorHeatFullScale = 16.0 / 255.0;  // 16 8-bit steps: red
+
 int run_render(const Args& args) {
   const Scene scene = load_cli_scene(args);
   const std::string out = args.require("out");
-  const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get(args.require("algo"));
+  const Recipe recipe = recipe_from_args(args);
   const ScreenScene screen = build_screen_scene(scene);
   const int repeat = args.get_int("repeat", 1, 1, kMaxRepeat);
 
   std::optional<Trace> trace;
   if (args.has("trace")) trace.emplace(static_cast<std::size_t>(args.get_int(
                              "trace-limit", static_cast<int>(Trace::kDefaultMaxEvents), 1, kMaxTraceEvents)));
-  VisibilityExperiment experiment;
-  experiment.results.push_back(
-      {run_visibility(info, args.algorithm_options(), screen, repeat, trace ? &*trace : nullptr), {}});
-  if (args.has("stats")) {
-    const VisibilityAlgorithmInfo& reference = VisibilityRegistry::instance().reference();
-    experiment.reference_name = reference.name;
-    experiment.reference = reference.name == info.name ? experiment.results.front().run.frame
-                                                       : run_visibility(reference, {}, screen).frame;
-    experiment.results.front().error = compare_ids(experiment.results.front().run.frame, experiment.reference);
-  }
-  const VisibilityFrame& frame = experiment.results.front().run.frame;
+  FrameOptions options;
+  options.repeat = repeat;
+  options.trace = trace ? &*trace : nullptr;
+  options.visibility_options = visibility_options_from_args(args);
+  const Frame frame = render_frame(scene, screen, recipe, options);
+  const VisibilityFrame& visible = frame.visibility.frame;
+  const std::string& algorithm = frame.visibility.algorithm;
 
-  write_png(out, shade_flat(frame, scene));
-  if (auto ids = args.get("ids")) write_uint32_image(*ids, frame.width, frame.height, frame.ids);
-  if (auto depth = args.get("depth")) write_float_image(*depth, frame.width, frame.height, frame.depth);
+  // The shading reference, when the frame is lit and something asks for its error.
+  const bool lit = recipe.shading.name != "unlit";
+  std::optional<Frame> reference;
+  std::optional<FrameComparison> comparison;
+  if (lit && (args.has("stats") || args.has("error-heat"))) {
+    const Recipe ref = reference_recipe(recipe);
+    FrameOptions once;
+    once.visibility_options = options.visibility_options;
+    reference = ref.label() == recipe.label() ? frame : render_frame(scene, screen, ref, once);
+    comparison = compare_frames(frame, *reference);
+  }
+
+  write_png(out, frame.image());
+  if (auto ids = args.get("ids")) write_uint32_image(*ids, visible.width, visible.height, visible.ids);
+  if (auto depth = args.get("depth")) write_float_image(*depth, visible.width, visible.height, visible.depth);
   if (auto heat = args.get("heat")) {
-    write_png(*heat, heat_map(pixel_counter(frame, args.get("heat-counter").value_or("depth_complexity")),
-                              frame.width, frame.height));
+    write_png(*heat, heat_map(pixel_counter(visible, args.get("heat-counter").value_or("depth_complexity")),
+                              visible.width, visible.height));
   } else if (args.has("heat-counter")) {
     throw UsageError("--heat-counter chooses what --heat shows; give --heat FILE too");
   }
-  if (auto stats = args.get("stats")) write_json_file(*stats, stats_json(scene, screen, experiment));
-  if (trace) write_json_file(*args.get("trace"), trace_json(info.name, *trace));
-  std::cout << info.name << ": " << frame.width << "x" << frame.height << " in "
-            << experiment.results.front().run.time.median_ms << " ms -> " << out << "\n";
+  if (auto lights = args.get("lights-heat")) write_png(*lights, heat_map(frame.shaded.lights, visible.width, visible.height));
+  if (auto error = args.get("error-heat")) {
+    if (!reference) throw UsageError("--error-heat compares a lit frame with the shading reference; give --shading");
+    write_png(*error, error_heat_map(frame.color(), reference->color(), visible.width, visible.height,
+                                     kErrorHeatFullScale));
+  }
+  if (auto stats = args.get("stats")) {
+    VisibilityExperiment experiment;
+    experiment.results.push_back({frame.visibility, {}});
+    const VisibilityAlgorithmInfo& vis_reference = VisibilityRegistry::instance().reference();
+    experiment.reference_name = vis_reference.name;
+    experiment.reference = vis_reference.name == algorithm ? visible : run_visibility(vis_reference, {}, screen).frame;
+    experiment.results.front().error = compare_ids(visible, experiment.reference);
+    nlohmann::ordered_json doc = stats_json(scene, screen, experiment);
+    doc["frames"] = nlohmann::ordered_json::array(
+        {frame_json(frame, comparison ? &*comparison : nullptr, reference ? reference->recipe.label() : "")});
+    write_json_file(*stats, doc);
+  }
+  if (trace) write_json_file(*args.get("trace"), trace_json(algorithm, *trace));
+  std::cout << frame.recipe.label() << ": " << visible.width << "x" << visible.height << " in "
+            << frame.visibility.time.median_ms << " ms visibility";
+  if (lit) std::cout << " + " << frame.surface_time.median_ms << " ms surface + " << frame.shading_time.median_ms << " ms shading";
+  if (comparison) std::cout << "; RMSE " << comparison->error.rmse << " against " << reference->recipe.label();
+  std::cout << " -> " << out << "\n";
   return kExitOk;
 }
 
 }  // namespace
 
 Command render_command() {
-  return {{"render",
-           "Render a scene with one visibility algorithm and write its image (and optionally its "
-           "ids, depth, depth-complexity heat map and stats).",
-           "--scene F --algo NAME --out color.png [--size WxH] [--ids ids.tif] [--depth d.exr] "
-           "[--heat complexity.png [--heat-counter NAME]] [--stats s.json]",
+  std::vector<FlagSpec> flags = stage_flags(true);
+  Command c{{"render",
+           "Render a scene by a frame recipe (one algorithm per stage) and write its image (and "
+           "optionally its ids, depth, heat maps and stats).",
+           "--scene F --out color.png [--visibility NAME] [--shading NAME] [--illumination NAME] "
+           "[--filter NAME] [--interpolation perspective|screen] [--size WxH] [--ids ids.tif] "
+           "[--depth d.exr] [--heat complexity.png [--heat-counter NAME]] [--error-heat e.png] "
+           "[--lights-heat l.png] [--stats s.json]",
            {scene_flag(),
-            {"algo", "NAME", "visibility algorithm (see workbench list)"},
+            {"algo", "NAME", "the visibility stage's other name: --algo zbuffer is --visibility zbuffer"},
             {"out", "FILE", "colour image (PNG)"},
             size_flag(),
             {"ids", "FILE", "polygon ids, one 32-bit unsigned channel (TIFF); 0 = background"},
@@ -81,9 +117,13 @@ Command render_command() {
             {"stats", "FILE", "stats JSON with the error against the reference"},
             {"trace", "FILE", "the algorithm's steps as JSON (bounded, see --trace-limit)"},
             {"trace-limit", "N", "at most N trace steps are kept (default 100000)"},
+            {"error-heat", "FILE", "lit frames: per-pixel error against the shading reference (PNG, red = 16 steps)"},
+            {"lights-heat", "FILE", "lit frames: lights that reached each pixel (PNG)"},
             repeat_flag(1)},
            true},
           run_render};
+  c.spec.flags.insert(c.spec.flags.end(), flags.begin(), flags.end());
+  return c;
 }
 
 }  // namespace cgw::cli

@@ -1,6 +1,8 @@
 #include <iostream>
 
 #include "commands/commands.h"
+#include "commands/recipe_args.h"
+#include "commands/vary.h"
 #include "report/stats_json.h"
 #include "report/summary.h"
 
@@ -8,6 +10,7 @@ namespace cgw::cli {
 namespace {
 
 int run_stats(const Args& args) {
+  if (args.has("vary")) return run_vary(args, false);
   const Scene scene = load_cli_scene(args);
   const std::string json_path = args.require("json");
   const auto algorithms = parse_visibility_choices(args.get("algo").value_or("all"));
@@ -23,7 +26,7 @@ int run_stats(const Args& args) {
 }  // namespace
 
 Command stats_command() {
-  return {{"stats",
+  Command c{{"stats",
            "Run visibility algorithms on a scene and dump, per algorithm, its counters, its time "
            "(median, min, max over --repeat runs) and its error against the reference.",
            "--scene F --json out.json [--algo all|A,B] [--repeat N] [--size WxH]",
@@ -33,9 +36,13 @@ Command stats_command() {
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
              "e.g. zbuffer,zbuffer:depth-format=fixed16"},
             repeat_flag(kDefaultRepeat),
-            size_flag()},
+            size_flag(),
+            vary_flag()},
            true},
           run_stats};
+  const std::vector<FlagSpec> stages = stage_flags(true);
+  c.spec.flags.insert(c.spec.flags.end(), stages.begin(), stages.end());
+  return c;
 }
 
 }  // namespace cgw::cli

@@ -1,0 +1,151 @@
+#include "frame/recipe.h"
+
+#include "frame/cull_stage.h"
+#include "illumination/illumination_model.h"
+#include "shading/shading_method.h"
+#include "texture/registry.h"
+#include "visibility/registry.h"
+
+namespace cgw {
+
+namespace {
+constexpr std::string_view kSceneFilter = "scene";
+
+template <class Info>
+std::vector<std::string> with(std::vector<std::string> first, const Registry<Info>& registry) {
+  for (const std::string& n : registry.names()) first.push_back(n);
+  return first;
+}
+}  // namespace
+
+const std::vector<StageDescription>& frame_stages() {
+  static const std::vector<StageDescription> stages = {
+      {Stage::cull, "cull", "drop polygons before visibility: none, or stages joined by '+'", "none"},
+      {Stage::visibility, "visibility", "which polygon each pixel centre sees", "zbuffer"},
+      {Stage::interpolation, "interpolation", "vertex attributes across a polygon: perspective-correct or screen-affine",
+       "perspective"},
+      {Stage::filter, "filter", "texture filter of textured polygons ('scene': each polygon's own)", "scene"},
+      {Stage::shading, "shading", "where the illumination equation is evaluated", "unlit"},
+      {Stage::illumination, "illumination", "the illumination model", "blinn"},
+  };
+  return stages;
+}
+
+const StageDescription& describe(Stage stage) {
+  for (const StageDescription& d : frame_stages()) {
+    if (d.stage == stage) return d;
+  }
+  return frame_stages().front();
+}
+
+std::optional<Stage> stage_from_string(std::string_view name) {
+  for (const StageDescription& d : frame_stages()) {
+    if (d.name == name) return d.stage;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> stage_values(Stage stage) {
+  switch (stage) {
+    case Stage::cull:
+      return with({"none"}, CullRegistry::instance());
+    case Stage::visibility:
+      return VisibilityRegistry::instance().names();
+    case Stage::interpolation:
+      return {"perspective", "screen"};
+    case Stage::filter:
+      return with({std::string(kSceneFilter)}, TextureFilterRegistry::instance());
+    case Stage::shading:
+      return ShadingRegistry::instance().names();
+    case Stage::illumination:
+      return IlluminationRegistry::instance().names();
+  }
+  return {};
+}
+
+void Recipe::set(Stage stage, const std::string& text) {
+  switch (stage) {
+    case Stage::cull:
+      cull = parse_cull_stage(text);
+      return;
+    case Stage::visibility:
+      visibility = parse_choice(VisibilityRegistry::instance(), text);
+      return;
+    case Stage::interpolation: {
+      const auto i = interpolation_from_string(text);
+      if (!i) throw UsageError("unknown interpolation '" + text + "'; valid: perspective, screen");
+      interpolation = *i;
+      return;
+    }
+    case Stage::filter:
+      filter = text == kSceneFilter ? Choice{std::string(kSceneFilter), {}, std::string(kSceneFilter)}
+                                    : parse_choice(TextureFilterRegistry::instance(), text);
+      return;
+    case Stage::shading:
+      shading = parse_choice(ShadingRegistry::instance(), text);
+      return;
+    case Stage::illumination:
+      illumination = parse_choice(IlluminationRegistry::instance(), text);
+      return;
+  }
+}
+
+std::string Recipe::get(Stage stage) const {
+  switch (stage) {
+    case Stage::cull:
+      return cull;
+    case Stage::visibility:
+      return visibility.label;
+    case Stage::interpolation:
+      return std::string(to_string(interpolation));
+    case Stage::filter:
+      return filter.label;
+    case Stage::shading:
+      return shading.label;
+    case Stage::illumination:
+      return illumination.label;
+  }
+  return {};
+}
+
+std::string Recipe::label() const {
+  std::vector<std::string> parts;
+  for (const StageDescription& d : frame_stages()) {
+    const std::string value = get(d.stage);
+    // Visibility and shading always show; the rest when they differ from their defaults.
+    if (d.stage == Stage::visibility || d.stage == Stage::shading || value != d.default_value) parts.push_back(value);
+  }
+  return join(parts, " / ");
+}
+
+Recipe reference_recipe(const Recipe& recipe) {
+  Recipe r = recipe;
+  r.shading = {ShadingRegistry::instance().reference().name, {}, ShadingRegistry::instance().reference().name};
+  r.interpolation = Interpolation::perspective;
+  return r;
+}
+
+Variation parse_variation(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos) throw UsageError("--vary '" + text + "': expected STAGE=A,B,C, e.g. shading=flat,gouraud,phong");
+  const std::string name = text.substr(0, eq);
+  const auto stage = stage_from_string(name);
+  if (!stage) {
+    std::vector<std::string> names;
+    for (const StageDescription& d : frame_stages()) names.push_back(d.name);
+    throw UsageError("--vary: unknown stage '" + name + "'; valid: " + join(names, ", "));
+  }
+  Variation v{*stage, {}};
+  const std::string list = text.substr(eq + 1);
+  const std::vector<std::string> items = list == "all" ? stage_values(*stage) : split_list(list, ',');
+  for (const std::string& item : items) {
+    if (item.empty()) continue;
+    Recipe probe;
+    probe.set(*stage, item);  // validates
+    v.values.push_back(item);
+  }
+  if (v.values.empty()) throw UsageError("--vary " + name + ": no values given");
+  return v;
+}
+
+}  // namespace cgw

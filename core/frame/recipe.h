@@ -1,0 +1,64 @@
+// A frame is a recipe: one chosen algorithm (with options) per stage, run in this order by
+// render_frame() (frame/render_frame.h):
+//   cull          what may be dropped first (back, frustum, region-pvs, point-pvs)
+//   visibility    which polygon each pixel centre sees (raycast, zbuffer, painter, ...)
+//   interpolation how vertex attributes spread over a polygon (perspective-correct or screen-affine)
+//   filter        how a textured polygon's texture is sampled (nearest ... ewa)
+//   shading       where light is evaluated (unlit, flat, gouraud, phong; exact: the reference)
+//   illumination  what light a point sends to the eye (lambert, phong, blinn)
+// Any stage can be varied while the others stay fixed (`compare --vary shading=flat,gouraud,phong`).
+#pragma once
+
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "family/choice.h"
+#include "shading/surface_buffer.h"
+
+namespace cgw {
+
+enum class Stage { cull, visibility, interpolation, filter, shading, illumination };
+
+struct StageDescription {
+  Stage stage;
+  std::string name;     // as on the command line: --visibility, --vary visibility=...
+  std::string summary;
+  std::string default_value;
+};
+// Every stage, in the order a frame runs them.
+const std::vector<StageDescription>& frame_stages();
+const StageDescription& describe(Stage stage);
+std::optional<Stage> stage_from_string(std::string_view name);
+// The names valid for a stage (its registry's members; "none"/"scene" and the like included).
+std::vector<std::string> stage_values(Stage stage);
+
+struct Recipe {
+  std::string cull = "none";
+  Choice visibility{"zbuffer", {}, "zbuffer"};
+  Interpolation interpolation = Interpolation::perspective;
+  Choice filter{"scene", {}, "scene"};  // "scene": each polygon's own, else trilinear
+  Choice shading{"unlit", {}, "unlit"};
+  Choice illumination{"blinn", {}, "blinn"};
+
+  // Sets one stage from its text ("phong", "zbuffer:depth-format=fixed16", "back+frustum"),
+  // checked against the stage's registry (UsageError naming what is valid).
+  void set(Stage stage, const std::string& text);
+  std::string get(Stage stage) const;
+  // "zbuffer / phong / blinn": the stages that differ from the defaults, for labels.
+  std::string label() const;
+};
+
+// The recipe the shading family's reference draws for `recipe`: the same visibility, filter
+// and illumination, shaded `exact`ly with perspective-correct interpolation.
+Recipe reference_recipe(const Recipe& recipe);
+
+// "--vary STAGE=A,B,C": the stage and its values, each checked.
+struct Variation {
+  Stage stage = Stage::shading;
+  std::vector<std::string> values;
+};
+Variation parse_variation(const std::string& text);
+
+}  // namespace cgw

@@ -1,0 +1,162 @@
+#include "frame/render_frame.h"
+
+#include <algorithm>
+#include <chrono>
+
+#include "texture/texture_source.h"
+
+namespace cgw {
+
+namespace {
+double ms_since(std::chrono::steady_clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+}
+
+bool has_textures(const Scene& scene) {
+  return std::any_of(scene.polygons.begin(), scene.polygons.end(), [](const Polygon& p) { return p.texture >= 0; });
+}
+
+void publish(const Frame& f, CounterSet& c) {
+  const ShadedFrame& s = f.shaded;
+  c.set("shading/lighting_evaluations", double(s.counts.evaluations));
+  c.set("shading/light_terms", double(s.counts.light_terms));
+  c.set("shading/normalisations", double(s.counts.normalisations));
+  c.set("shading/pow_calls", double(s.counts.pow_calls));
+  c.set("shading/polygons_lit", double(s.polygons_lit));
+  c.set("shading/vertices_lit", double(s.vertices_lit));
+  c.set("shading/pixels_lit", double(s.pixels_lit));
+  if (s.exact_hits + s.exact_fallbacks > 0) {
+    c.set("shading/exact_hits", double(s.exact_hits));
+    c.set("shading/exact_fallbacks", double(s.exact_fallbacks));
+  }
+  std::uint64_t covered = 0, lights = 0;
+  for (std::size_t k = 0; k < s.lights.size(); ++k) {
+    if (f.visibility.frame.ids[k] == kBackgroundId) continue;
+    ++covered;
+    lights += s.lights[k];
+  }
+  c.set("shading/lights_per_pixel", covered ? double(lights) / double(covered) : 0.0);
+  c.set("shading/ms", f.shading_time.median_ms);
+  if (!f.surface.ids.empty()) {
+    c.set("surface/triangle_tests", double(f.surface.triangle_tests));
+    c.set("surface/ms", f.surface_time.median_ms);
+  }
+}
+}  // namespace
+
+Image8 Frame::image() const { return encode_srgb(shaded.color, shaded.width, shaded.height); }
+
+Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& recipe, const FrameOptions& options) {
+  Frame f;
+  f.recipe = recipe;
+  const int repeat = std::max(1, options.repeat);
+
+  // 1. Cull and visibility.
+  const VisibilityAlgorithmInfo& vis = VisibilityRegistry::instance().get(recipe.visibility.name);
+  OptionValues vis_options = options.visibility_options;
+  for (const auto& [k, v] : recipe.visibility.options) vis_options[k] = v;
+  if (recipe.cull != "none" || !vis_options.count("cull")) vis_options["cull"] = recipe.cull;
+  f.visibility = run_visibility(vis, vis_options, screen, repeat, options.trace);
+  f.visibility.label = recipe.visibility.label;
+  const VisibilityFrame& visible = f.visibility.frame;
+
+  // 2. Texturing.
+  std::vector<Texture> own_textures;
+  if (has_textures(scene)) {
+    const std::vector<Texture>* textures = options.textures;
+    if (!textures) {
+      own_textures = make_scene_textures(scene);
+      textures = &own_textures;
+    }
+    FilterChoice choice;
+    if (recipe.filter.name != "scene") {
+      choice.filter = recipe.filter.name;
+      choice.options = recipe.filter.options;
+    }
+    f.textured = render_textured(scene, screen, visible, *textures, choice);
+  }
+
+  // 3. The surface buffer.
+  const ShadingInfo& method_info = ShadingRegistry::instance().get(recipe.shading.name);
+  if (method_info.needs_surface) {
+    std::vector<double> samples;
+    for (int r = 0; r < repeat; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      f.surface = build_surface_buffer(scene, screen, visible, recipe.interpolation);
+      samples.push_back(ms_since(t0));
+    }
+    f.surface_time = summarize_times(samples);
+  }
+
+  // 4. Shading.
+  const IlluminationInfo& model_info = IlluminationRegistry::instance().get(recipe.illumination.name);
+  const auto model = model_info.create(resolve_options(model_info.name, model_info.options, recipe.illumination.options));
+  const auto method = method_info.create(resolve_options(method_info.name, method_info.options, recipe.shading.options));
+  const Lighting lighting = scene_lighting(scene);
+  const ShadingContext context{scene,
+                               screen,
+                               visible,
+                               method_info.needs_surface ? &f.surface : nullptr,
+                               *model,
+                               lighting,
+                               f.textured ? &f.textured->color : nullptr,
+                               f.textured ? &f.textured->textured : nullptr};
+  std::vector<double> samples;
+  for (int r = 0; r < repeat; ++r) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f.shaded = method->shade(context);
+    samples.push_back(ms_since(t0));
+  }
+  f.shading_time = summarize_times(samples);
+
+  // 5. Counters.
+  f.counters = visible.counters;
+  if (f.textured) {
+    for (const Counter& c : f.textured->counters.all()) f.counters.set(c.name, c.value);
+  }
+  publish(f, f.counters);
+  return f;
+}
+
+FrameComparison compare_frames(const Frame& frame, const Frame& reference) {
+  FrameComparison c;
+  const std::size_t n = frame.shaded.color.size();
+  std::vector<std::uint8_t> mask(n, 0);
+  for (std::size_t k = 0; k < n; ++k) {
+    mask[k] = frame.visibility.frame.ids[k] != kBackgroundId || reference.visibility.frame.ids[k] != kBackgroundId;
+  }
+  c.error = image_error(frame.shaded.color, reference.shaded.color, mask, frame.width(), frame.height());
+  c.pixels_beyond_one_step =
+      static_cast<std::size_t>(double(c.error.pixels) * (1.0 - c.error.within_one_step) + 0.5);
+  return c;
+}
+
+FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& screen, const Recipe& base,
+                                     const Variation& variation, const FrameOptions& options) {
+  FrameExperiment e;
+  e.base = base;
+  e.variation = variation;
+  std::vector<std::string> reference_labels;
+  for (const std::string& value : variation.values) {
+    Recipe recipe = base;
+    recipe.set(variation.stage, value);
+    FrameResult result{render_frame(scene, screen, recipe, options), {}, {}};
+    const Recipe ref = reference_recipe(recipe);
+    result.reference_label = ref.label();
+    auto it = std::find(reference_labels.begin(), reference_labels.end(), result.reference_label);
+    if (it == reference_labels.end()) {
+      const bool same = result.frame.recipe.label() == result.reference_label;
+      FrameOptions once = options;
+      once.repeat = 1;
+      once.trace = nullptr;
+      e.references.push_back(same ? result.frame : render_frame(scene, screen, ref, once));
+      reference_labels.push_back(result.reference_label);
+      it = reference_labels.end() - 1;
+    }
+    result.against_reference = compare_frames(result.frame, e.references[std::size_t(it - reference_labels.begin())]);
+    e.results.push_back(std::move(result));
+  }
+  return e;
+}
+
+}  // namespace cgw

@@ -1,0 +1,74 @@
+// render_frame(): one frame by a recipe, the same way for the CLI (render, stats, compare), the
+// bench, the GUI and the tests:
+//   1. cull + visibility: the chosen algorithm on the screen scene (visibility/run.h), timed,
+//   2. texturing, where polygons have textures: the chosen filter over the id buffer
+//      (texture/textured_render.h),
+//   3. the surface buffer from the ids (shading/surface_buffer.h), unless the shading method
+//      needs none,
+//   4. shading with the chosen illumination model, timed,
+//   5. every stage's counters into one CounterSet.
+#pragma once
+
+#include <optional>
+#include <vector>
+
+#include "frame/recipe.h"
+#include "io/image.h"
+#include "measure/image_error.h"
+#include "measure/timing.h"
+#include "shading/shading_method.h"
+#include "texture/textured_render.h"
+#include "visibility/run.h"
+
+namespace cgw {
+
+struct FrameOptions {
+  int repeat = 1;              // of the visibility and shading steps (timings: medians)
+  Trace* trace = nullptr;      // the visibility algorithm's steps, when wanted
+  // The scene's textures, made once by the caller for many frames; null: made here when needed.
+  const std::vector<Texture>* textures = nullptr;
+  OptionValues visibility_options;  // experiment-wide options for the visibility algorithm
+};
+
+struct Frame {
+  Recipe recipe;
+  VisibilityRun visibility;
+  std::optional<TexturedFrame> textured;  // when the scene has textured polygons
+  SurfaceBuffer surface;                  // empty when the shading method needs none
+  ShadedFrame shaded;
+  CounterSet counters;                    // every stage's, visibility's included
+  TimingStats surface_time, shading_time;
+
+  int width() const { return shaded.width; }
+  int height() const { return shaded.height; }
+  const std::vector<glm::vec3>& color() const { return shaded.color; }
+  Image8 image() const;  // clamped, sRGB-encoded
+};
+
+Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& recipe,
+                   const FrameOptions& options = {});
+
+// One frame against the shading family's reference (reference_recipe()): the error in display
+// terms over the pixels either covers.
+struct FrameComparison {
+  ImageError error;
+  std::size_t pixels_beyond_one_step = 0;
+};
+FrameComparison compare_frames(const Frame& frame, const Frame& reference);
+
+// A stage varied, the others fixed: each variant's frame and its error against its reference.
+struct FrameResult {
+  Frame frame;
+  std::string reference_label;
+  FrameComparison against_reference;
+};
+struct FrameExperiment {
+  Recipe base;
+  Variation variation;
+  std::vector<FrameResult> results;
+  std::vector<Frame> references;  // one per distinct reference recipe, in order of first use
+};
+FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& screen, const Recipe& base,
+                                     const Variation& variation, const FrameOptions& options = {});
+
+}  // namespace cgw

@@ -1,0 +1,78 @@
+// The shading family's reference: what the illumination model gives for the true surface.
+//   1. the eye ray through the pixel centre, in world space, in double precision,
+//   2. where the polygon seen there tessellates an analytic surface (scene "surfaces"): the
+//      ray's exact hit on that surface, by Newton's method from the polygon's hit
+//      (geometry/analytic_surface.h), and the surface's exact normal there; near the silhouette,
+//      where the ray passes the true surface by, the surface point closest to the polygon's hit,
+//   3. elsewhere (a polygon is its own exact surface) the point on the polygon and its
+//      interpolated, renormalised normal, as phong does,
+//   4. the illumination equation at that point.
+// The error of flat, Gouraud and Phong shading against this is what tessellation and
+// interpolation cost.
+#include "geometry/analytic_surface.h"
+#include "shading/shading_method.h"
+
+namespace cgw {
+
+namespace {
+// How far from the polygon's hit Newton's answer may land and still count as the same surface
+// point, in multiples of the tessellation's largest gap.
+constexpr double kHitSlack = 4.0;
+
+class Exact final : public ShadingMethod {
+ public:
+  ShadedFrame shade(const ShadingContext& c) const override {
+    ShadedFrame f = blank_shaded_frame(c);
+    const SurfaceBuffer& s = *c.surface;
+    const glm::dmat4 eye_to_world = glm::inverse(c.screen.view.view);
+    std::vector<double> gap(c.scene.surfaces.size());
+    for (std::size_t i = 0; i < gap.size(); ++i) gap[i] = kHitSlack * tessellation_gap(c.scene.surfaces[i]);
+    for (int j = 0; j < f.height; ++j) {
+      for (int i = 0; i < f.width; ++i) {
+        const std::size_t k = c.visible.index(i, j);
+        const PolygonId id = c.visible.ids[k];
+        if (id == kBackgroundId || id > c.scene.polygons.size()) continue;
+        const Polygon& p = c.scene.polygons[id - 1];
+        SurfacePointInput in;
+        in.position = s.position[k];
+        const double length = glm::length(s.normal[k]);
+        in.normal = length > 0 ? s.normal[k] / length : s.face_normal[k];
+        if (p.surface >= 0) {
+          const AnalyticSurface& a = c.scene.surfaces[std::size_t(p.surface)];
+          const EyeRay eye = eye_ray_through(c.screen.view, i + 0.5, j + 0.5);
+          const glm::dvec3 o = glm::dvec3(eye_to_world * glm::dvec4(eye.origin, 1.0));
+          const glm::dvec3 d = glm::dvec3(eye_to_world * glm::dvec4(eye.direction, 0.0));
+          const double t0 = glm::dot(s.position[k] - o, d) / glm::dot(d, d);
+          if (const auto t = exact_hit(a, o, d, t0, gap[std::size_t(p.surface)])) {
+            in.position = o + *t * d;
+            ++f.exact_hits;
+          } else {
+            in.position = closest_surface_point(a, s.position[k]);
+            ++f.exact_fallbacks;
+          }
+          in.normal = surface_normal(a, in.position);
+          if (glm::dot(in.normal, toward_eye(c.scene.camera, in.position)) < 0) in.normal = -in.normal;
+        }
+        in.to_eye = toward_eye(c.scene.camera, in.position);
+        in.reflectance = pixel_reflectance(c, k, p);
+        const Illuminated lit = c.model.evaluate(in, c.lighting, f.counts);
+        f.color[k] = glm::vec3(lit.color);
+        f.lights[k] = std::uint32_t(lit.lights);
+        ++f.pixels_lit;
+      }
+    }
+    return f;
+  }
+};
+}  // namespace
+
+ShadingInfo exact_shading_info() {
+  ShadingInfo info;
+  info.name = "exact";
+  info.summary = "reference: per pixel in double at the exact hit on the analytic surface, its exact normal";
+  info.is_reference = true;
+  info.create = [](const OptionValues&) { return std::make_unique<Exact>(); };
+  return info;
+}
+
+}  // namespace cgw

@@ -1,0 +1,67 @@
+// Gouraud shading (Gouraud 1971), the notes' intensity interpolation:
+//   1. a normal at each vertex (given, or averaged from the faces around it: scene/vertex_normals.h),
+//   2. the illumination equation at each vertex,
+//   3. the colours interpolated across the polygon: along the edges, then along each span, which
+//      for a triangle is the barycentric weighting of its corners (the surface buffer's weights).
+// What it cannot do: a highlight that falls inside a triangle, away from its vertices, is missed;
+// a polygon of more than three vertices depends on how it is split (the diagonal); colours are
+// continuous across edges but their slope is not (Mach bands).
+#include <unordered_map>
+
+#include "shading/shading_method.h"
+
+namespace cgw {
+
+namespace {
+class Gouraud final : public ShadingMethod {
+ public:
+  ShadedFrame shade(const ShadingContext& c) const override {
+    ShadedFrame f = blank_shaded_frame(c);
+    const SurfaceBuffer& s = *c.surface;
+    std::unordered_map<PolygonId, std::vector<Illuminated>> lit;  // per vertex, by polygon id
+    for (std::size_t k = 0; k < f.color.size(); ++k) {
+      const PolygonId id = c.visible.ids[k];
+      if (id == kBackgroundId || id > c.scene.polygons.size()) continue;
+      auto it = lit.find(id);
+      if (it == lit.end()) it = lit.emplace(id, light_vertices(c, id, f)).first;
+      const std::vector<Illuminated>& v = it->second;
+      const auto& corner = s.corners[k];
+      const glm::dvec3& w = s.weights[k];
+      f.color[k] = glm::vec3(w.x * v[corner[0]].color + w.y * v[corner[1]].color + w.z * v[corner[2]].color);
+      f.lights[k] = std::uint32_t(std::max({v[corner[0]].lights, v[corner[1]].lights, v[corner[2]].lights}));
+      if (c.textured && (*c.textured)[k]) f.color[k] *= (*c.texel)[k];  // GL_MODULATE
+    }
+    return f;
+  }
+
+ private:
+  static std::vector<Illuminated> light_vertices(const ShadingContext& c, PolygonId id, ShadedFrame& f) {
+    const Polygon& p = c.scene.polygons[id - 1];
+    const PolygonGeometry& g = c.surface->geometry[id];
+    const double facing = facing_sign(c.scene.camera, p, g.plane_normal);
+    std::vector<Illuminated> out;
+    out.reserve(p.vertices.size());
+    SurfacePointInput in;
+    in.reflectance = polygon_reflectance(c.scene, p);
+    for (std::size_t i = 0; i < p.vertices.size(); ++i) {
+      in.position = p.vertices[i];
+      in.normal = facing * (p.normals.empty() ? g.plane_normal : glm::normalize(p.normals[i]));
+      if (!p.normals.empty()) ++f.counts.normalisations;
+      in.to_eye = toward_eye(c.scene.camera, in.position);
+      out.push_back(c.model.evaluate(in, c.lighting, f.counts));
+      ++f.vertices_lit;
+    }
+    return out;
+  }
+};
+}  // namespace
+
+ShadingInfo gouraud_shading_info() {
+  ShadingInfo info;
+  info.name = "gouraud";
+  info.summary = "once per vertex with its normal; colours interpolated across the triangles";
+  info.create = [](const OptionValues&) { return std::make_unique<Gouraud>(); };
+  return info;
+}
+
+}  // namespace cgw

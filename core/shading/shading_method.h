@@ -1,0 +1,87 @@
+// The shading family: where the illumination equation is evaluated and how the result spreads
+// over a polygon (the notes' flat, Gouraud and Phong shading), after visibility, from the surface
+// buffer. Every method asks the same illumination model (illumination/illumination_model.h):
+//   unlit    the polygon's own colour (or its texel), no light: what visibility alone shows
+//   flat     once per polygon, at its centroid with its plane normal
+//   gouraud  once per vertex with the vertex normal; colours interpolated across the triangles
+//   phong    normals interpolated and renormalised; once per pixel
+//   exact    the reference: per pixel, in double precision, at the eye ray's exact hit on the
+//            analytic surface a polygon tessellates (scene "surfaces"), with that surface's
+//            exact normal; elsewhere as phong
+#pragma once
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "common/options.h"
+#include "family/registry.h"
+#include "illumination/illumination_model.h"
+#include "pipeline/screen_scene.h"
+#include "shading/surface_buffer.h"
+#include "visibility/frame.h"
+
+namespace cgw {
+
+struct ShadingContext {
+  const Scene& scene;
+  const ScreenScene& screen;
+  const VisibilityFrame& visible;
+  const SurfaceBuffer* surface = nullptr;  // null for methods that do not need one (unlit)
+  const IlluminationModel& model;
+  const Lighting& lighting;
+  // Texturing's result (linear RGB) and where it applies; null when nothing is textured.
+  const std::vector<glm::vec3>* texel = nullptr;
+  const std::vector<std::uint8_t>* textured = nullptr;
+};
+
+struct ShadedFrame {
+  int width = 0, height = 0;
+  std::vector<glm::vec3> color;        // linear RGB, not clamped; the background where nothing is seen
+  std::vector<std::uint32_t> lights;   // lights that reached the pixel's evaluation(s)
+  IlluminationCounts counts;
+  std::uint64_t polygons_lit = 0;      // flat: polygons evaluated
+  std::uint64_t vertices_lit = 0;      // gouraud: vertices evaluated
+  std::uint64_t pixels_lit = 0;        // phong, exact: pixels evaluated
+  std::uint64_t exact_hits = 0;        // exact: pixels whose ray met the analytic surface
+  std::uint64_t exact_fallbacks = 0;   // exact: ray missed it near the silhouette (closest point used)
+};
+
+class ShadingMethod {
+ public:
+  virtual ~ShadingMethod() = default;
+  virtual ShadedFrame shade(const ShadingContext& context) const = 0;
+};
+
+struct ShadingInfo {
+  std::string name;
+  std::string summary;
+  bool is_reference = false;
+  bool needs_surface = true;  // reads the surface buffer
+  std::vector<OptionSpec> options;
+  std::function<std::unique_ptr<ShadingMethod>(const OptionValues&)> create;
+};
+
+using ShadingRegistry = Registry<ShadingInfo>;
+
+ShadingInfo unlit_shading_info();
+ShadingInfo flat_shading_info();
+ShadingInfo gouraud_shading_info();
+ShadingInfo phong_shading_info();
+ShadingInfo exact_shading_info();
+
+// Shared by the methods.
+ShadedFrame blank_shaded_frame(const ShadingContext& context);
+// The polygon's reflectance (its material, else the default made from its colour).
+Reflectance polygon_reflectance(const Scene& scene, const Polygon& polygon);
+// The same at a pixel, with a texel in place of Ka and Kd where the pixel is textured.
+Reflectance pixel_reflectance(const ShadingContext& context, std::size_t pixel, const Polygon& polygon);
+// +1 when the eye sees the side of the polygon its winding's normal points to, else -1 (constant
+// over a plane; two-sided lighting turns the normals towards the eye).
+double facing_sign(const Camera& camera, const Polygon& polygon, const glm::dvec3& plane_normal);
+
+}  // namespace cgw

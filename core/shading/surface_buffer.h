@@ -1,0 +1,71 @@
+// The surface buffer: what every stage after visibility reads, the same for every visibility
+// algorithm (it is computed from the id buffer alone). Per pixel centre:
+//   1. the polygon seen there (id) and its material,
+//   2. where in the polygon: the triangle of its triangulation (geometry/triangulate.h, the split
+//      OpenGL is given too) and barycentric weights of its corners, so that ANY vertex attribute
+//      (normal, colour, uv, a lit colour) interpolates the same way,
+//   3. the weights perspective-correct (from the eye ray's exact hit on the polygon's plane) or,
+//      to show the course's perspective distortion, affine in window space (`screen`),
+//   4. from them: world position, interpolated normal, uv and its exact window derivatives, the
+//      polygon's plane normal; normals face the viewer (two-sided lighting, as
+//      GL_LIGHT_MODEL_TWO_SIDE: a polygon seen from behind is lit on the side that is seen).
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <optional>
+#include <string_view>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "geometry/triangulate.h"
+#include "pipeline/screen_scene.h"
+#include "scene/scene.h"
+#include "visibility/frame.h"
+
+namespace cgw {
+
+enum class Interpolation { perspective, screen };
+std::string_view to_string(Interpolation i);
+std::optional<Interpolation> interpolation_from_string(std::string_view name);
+
+// A polygon's triangles and plane in the form the buffer and the shading methods use.
+struct PolygonGeometry {
+  std::vector<Triangle> triangles;
+  glm::dvec3 plane_normal{0.0};  // world space, unit, by the vertices' winding
+  glm::dvec3 centroid{0.0};      // of the vertices (the flat method's lighting point)
+};
+PolygonGeometry polygon_geometry(const Polygon& polygon);
+
+struct SurfaceBuffer {
+  int width = 0, height = 0;
+  Interpolation interpolation = Interpolation::perspective;
+  std::vector<PolygonId> ids;                 // as the visibility stage found them
+  std::vector<std::array<std::uint32_t, 3>> corners;  // vertex indices of the triangle
+  std::vector<glm::dvec3> weights;            // barycentric weights of those corners
+  std::vector<glm::dvec3> position;           // world space
+  std::vector<glm::dvec3> normal;             // interpolated vertex normals (not renormalised), facing the eye
+  std::vector<glm::dvec3> face_normal;        // the plane's unit normal, facing the eye
+  std::vector<glm::dvec2> uv, duv_dx, duv_dy; // (0, 0) where the polygon has no uvs
+  std::vector<int> material;                  // index into Scene::materials, -1 the default
+  std::vector<PolygonGeometry> geometry;      // by polygon id (empty for unseen polygons)
+  std::uint64_t triangle_tests = 0;           // barycentric tests to find each pixel's triangle
+
+  std::size_t pixel_count() const { return ids.size(); }
+  // `values` per vertex of the pixel's polygon, weighted (a pixel with a polygon only).
+  template <typename T>
+  T interpolate(std::size_t pixel, const std::vector<T>& values) const {
+    const auto& c = corners[pixel];
+    const glm::dvec3& w = weights[pixel];
+    return T(w.x * values[c[0]] + w.y * values[c[1]] + w.z * values[c[2]]);
+  }
+};
+
+// The eye's position in world space (perspective), or the direction towards it (orthographic).
+glm::dvec3 toward_eye(const Camera& camera, const glm::dvec3& p);
+
+SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
+                                   Interpolation interpolation);
+
+}  // namespace cgw

@@ -1,0 +1,99 @@
+#include "commands/vary.h"
+
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+
+#include "commands/commands.h"
+#include "commands/recipe_args.h"
+#include "frame/render_frame.h"
+#include "io/image_io.h"
+#include "measure/visibility_experiment.h"
+#include "measure/visualize.h"
+#include "report/format.h"
+#include "report/frame_json.h"
+#include "report/summary.h"
+
+namespace cgw::cli {
+namespace {
+
+constexpr double kErrorHeatFullScale = 16.0 / 255.0;  // 16 8-bit steps: red
+
+SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32_t max_lights) {
+  SheetColumn c;
+  const Frame& f = r.frame;
+  c.title = f.recipe.label();
+  c.lines.push_back("visibility " + format_ms(f.visibility.time.median_ms) + " ms, shading " +
+                    format_ms(f.surface_time.median_ms + f.shading_time.median_ms) + " ms");
+  c.lines.push_back("evaluations " + format_value(f.counters.get("shading/lighting_evaluations")) + ", pow " +
+                    format_value(f.counters.get("shading/pow_calls")));
+  c.lines.push_back("RMSE " + format_value(r.against_reference.error.rmse) + ", max " +
+                    format_value(r.against_reference.error.max_error * 255.0) + " steps");
+  c.lines.push_back("within 1 step: " + format_value(100.0 * r.against_reference.error.within_one_step) + " %");
+  c.image = f.image();
+  c.depth_complexity = heat_map(f.shaded.lights, f.width(), f.height(), max_lights);
+  c.depth_complexity_caption = "lights per pixel";
+  c.difference = error_heat_map(f.color(), reference.color(), f.width(), f.height(), kErrorHeatFullScale);
+  c.difference_caption = "error vs " + r.reference_label + " (red: 16 steps)";
+  return c;
+}
+
+}  // namespace
+
+int run_vary(const Args& args, bool images) {
+  const Scene scene = load_cli_scene(args);
+  const Variation variation = parse_variation(*args.get("vary"));
+  if (variation.stage == Stage::visibility && args.has("algo")) {
+    throw UsageError("--vary visibility=... names the algorithms; --algo is not needed");
+  }
+  const Recipe base = recipe_from_args(args);
+  const ScreenScene screen = build_screen_scene(scene);
+  FrameOptions options;
+  options.repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
+  options.visibility_options = visibility_options_from_args(args);
+  const FrameExperiment e = run_frame_experiment(scene, screen, base, variation, options);
+
+  const auto doc = frame_experiment_json(scene, e);
+  std::cout << std::left << std::setw(44) << "recipe" << std::setw(12) << "shading ms" << std::setw(12)
+            << "RMSE" << std::setw(10) << "max step" << "within 1 step\n";
+  for (const FrameResult& r : e.results) {
+    std::cout << std::setw(44) << r.frame.recipe.label() << std::setw(12)
+              << format_ms(r.frame.surface_time.median_ms + r.frame.shading_time.median_ms) << std::setw(12)
+              << format_value(r.against_reference.error.rmse) << std::setw(10)
+              << format_value(r.against_reference.error.max_error * 255.0)
+              << format_value(100.0 * r.against_reference.error.within_one_step) << " %\n";
+  }
+  if (!images) {
+    write_json_file(args.require("json"), doc);
+    return kExitOk;
+  }
+  const std::filesystem::path dir = args.require("out");
+  std::filesystem::create_directories(dir);
+  std::uint32_t max_lights = 1;
+  for (const FrameResult& r : e.results) {
+    for (std::uint32_t v : r.frame.shaded.lights) max_lights = std::max(max_lights, v);
+  }
+  std::vector<SheetColumn> columns;
+  for (const FrameResult& r : e.results) {
+    const Frame& reference = *std::find_if(e.references.begin(), e.references.end(), [&](const Frame& f) {
+      return f.recipe.label() == r.reference_label;
+    });
+    columns.push_back(column_for(r, reference, max_lights));
+    const std::string stem = label_to_file_stem(r.frame.recipe.get(variation.stage));
+    write_png(dir / (stem + ".png"), columns.back().image);
+    write_png(dir / ("error_" + stem + ".png"), columns.back().difference);
+    write_png(dir / ("lights_" + stem + ".png"), columns.back().depth_complexity);
+  }
+  for (const Frame& reference : e.references) {
+    write_png(dir / ("reference_" + label_to_file_stem(reference.recipe.label()) + ".png"), reference.image());
+  }
+  const std::string heading = scene.source + "  " + std::to_string(screen.width()) + "x" +
+                              std::to_string(screen.height()) + ", vary " + describe(variation.stage).name;
+  write_png(dir / "contact_sheet.png", make_contact_sheet(heading, columns));
+  write_json_file(dir / "stats.json", doc);
+  std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", " << (dir / "stats.json").string()
+            << " and per variant its image, error_* and lights_* heat maps\n";
+  return kExitOk;
+}
+
+}  // namespace cgw::cli

@@ -1,0 +1,13 @@
+// compare/stats --vary STAGE=A,B,C: one stage of the frame recipe varied, the others fixed
+// (given by their own flags), each variant against the shading reference of its recipe.
+#pragma once
+
+#include "cli/args.h"
+
+namespace cgw::cli {
+
+// `images`: write each variant's image, error and lights heat maps and a contact sheet into
+// --out (compare); otherwise only the JSON to --json (stats).
+int run_vary(const Args& args, bool images);
+
+}  // namespace cgw::cli
