@@ -1,6 +1,8 @@
 // Gouraud shading (Gouraud 1971), the notes' intensity interpolation:
 //   1. a normal at each vertex (given, or averaged from the faces around it: scene/vertex_normals.h),
-//   2. the illumination equation at each vertex,
+//   2. the illumination equation at each vertex, clamped to [0, 1] as OpenGL clamps a lit vertex
+//      colour before it is interpolated (an over-exposed vertex would otherwise spread light
+//      over the whole triangle),
 //   3. the colours interpolated across the polygon: along the edges, then along each span, which
 //      for a triangle is the barycentric weighting of its corners (the surface buffer's weights).
 // What it cannot do: a highlight that falls inside a triangle, away from its vertices, is missed;
@@ -48,7 +50,9 @@ class Gouraud final : public ShadingMethod {
       in.normal = facing * (p.normals.empty() ? g.plane_normal : glm::normalize(p.normals[i]));
       if (!p.normals.empty()) ++f.counts.normalisations;
       in.to_eye = toward_eye(c.scene.camera, in.position);
-      out.push_back(c.model.evaluate(in, c.lighting, f.counts));
+      Illuminated lit = c.model.evaluate(in, c.lighting, f.counts);
+      lit.color = glm::clamp(lit.color, 0.0, 1.0);
+      out.push_back(lit);
       ++f.vertices_lit;
     }
     return out;
