@@ -649,15 +649,13 @@ TEST(SceneLoader, LoadsSceneFileResolvingObjPathsAgainstItsDirectory) {
   EXPECT_EQ(scene.polygons[0].origin, "meshes[0] (models/tiny.obj) face 1");
 }
 
-TEST(SceneLoader, WarnsAboutReservedKeysAndIgnoresThem) {
-  const Scene scene = parse(R"({"textures": [{"name": "b", "file": "brick.png"}], "materials": {},
-                                "lights": 3, "polygons": []})");
-  ASSERT_EQ(scene.warnings.size(), 2u);
-  EXPECT_EQ(scene.warnings[0],
-            "materials: reserved for a later version of the scene format; ignored in this version");
-  EXPECT_TRUE(Contains(scene.warnings[1], "lights: reserved"));
-  ASSERT_EQ(scene.textures.size(), 1u);  // textures are read now (texture_test.cpp)
-  EXPECT_TRUE(scene.polygons.empty());
+TEST(SceneLoader, ReadsMaterialsAndLightsThatWereOnceReserved) {
+  const Scene scene = parse(R"({"materials": [{"name": "m"}], "lights": [{"position": [0, 5, 0]}], "polygons": []})");
+  EXPECT_TRUE(scene.warnings.empty());
+  ASSERT_EQ(scene.materials.size(), 1u);
+  ASSERT_EQ(scene.lights.size(), 1u);
+  EXPECT_EQ(scene.lights[0].kind, LightKind::point);
+  EXPECT_TRUE(Contains(parse_error(R"({"materials": {}})").what(), "materials"));
 }
 
 TEST(SceneLoader, LoadsTheDocumentedExampleScenes) {
@@ -671,8 +669,8 @@ TEST(SceneLoader, LoadsTheDocumentedExampleScenes) {
   ASSERT_EQ(full.polygons.size(), 9u);
   EXPECT_EQ(full.polygons[0].origin, "meshes[0] (quad_and_triangle.obj) face 1");
   EXPECT_EQ(full.polygons[8].name, "sign");
-  ASSERT_EQ(full.warnings.size(), 1u);
-  EXPECT_TRUE(Contains(full.warnings[0], "lights: reserved"));
+  EXPECT_TRUE(full.warnings.empty());
+  ASSERT_EQ(full.lights.size(), 1u);  // a point light (the default type)
   // The floor quad: unit square scaled by 4, turned -90 degrees about x, moved to centre it.
   ExpectNear(full.polygons[0].vertices[2], {2, 0, -2});
 }

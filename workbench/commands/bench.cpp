@@ -65,11 +65,15 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
 int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
   if (family == "texture") return run_texture_bench(args);
+  if (family == "shading") return run_shading_bench(args);
+  for (const char* flag : {"levels", "illumination"}) {
+    if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family shading");
+  }
   for (const char* flag : {"scale", "threads", "supersample", "gl-aniso-stride", "lanes"}) {
     if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale");
   }
   if (family != "visibility" && family != "rays") {
-    throw UsageError("--family " + family + ": expected visibility, texture or rays");
+    throw UsageError("--family " + family + ": expected visibility, texture, shading or rays");
   }
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
@@ -217,7 +221,10 @@ Command bench_command() {
            {{"out", "DIR", "where bench.json, bench.csv and bench.svg go"},
             {"family", "NAME",
              "visibility (default); texture (filters on scenes/texture_*.json); rays "
-             "(raycast-kdtree against Embree: build, rays/s, hits)"},
+             "(raycast-kdtree against Embree: build, rays/s, hits); shading (flat, gouraud, phong on a "
+             "sphere and a torus at tessellation levels: time against RMSE to the exact surface)"},
+            {"levels", "LIST", "--family shading: the surfaces' slices (default 6,8,12,16,24,32,48,64,96)"},
+            {"illumination", "NAME", "--family shading: the illumination model (default blinn)"},
             {"algo", "LIST", "'all' (default) or NAME / NAME:OPTION=VALUE variants"},
             {"scenes", "FILES", "scene files to time besides the soups (default scenes/default.json)"},
             {"sizes", "LIST", "triangle counts of the soups (default 10,100,...,1000000)"},

@@ -87,7 +87,8 @@ Command compare_command() {
              "e.g. zbuffer,zbuffer:depth-format=fixed16"},
             repeat_flag(kDefaultRepeat),
             size_flag(),
-            vary_flag()},
+            vary_flag(),
+            profile_row_flag()},
            true},
           run_compare};
   const std::vector<FlagSpec> stages = stage_flags(true);

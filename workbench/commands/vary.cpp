@@ -12,6 +12,7 @@
 #include "measure/visualize.h"
 #include "report/format.h"
 #include "report/frame_json.h"
+#include "report/profile_plot.h"
 #include "report/summary.h"
 
 namespace cgw::cli {
@@ -39,6 +40,10 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
 }
 
 }  // namespace
+
+FlagSpec profile_row_flag() {
+  return {"profile-row", "Y", "with --vary: plot image row Y across the variants (profile.svg, profile.csv)"};
+}
 
 int run_vary(const Args& args, bool images) {
   const Scene scene = load_cli_scene(args);
@@ -86,6 +91,14 @@ int run_vary(const Args& args, bool images) {
   }
   for (const Frame& reference : e.references) {
     write_png(dir / ("reference_" + label_to_file_stem(reference.recipe.label()) + ".png"), reference.image());
+  }
+  if (args.has("profile-row")) {
+    const int row = args.get_int("profile-row", 0, 0, screen.height() - 1);
+    std::vector<ProfileLine> lines;
+    for (const SheetColumn& c : columns) lines.push_back(row_profile(c.title, c.image, row));
+    for (const Frame& reference : e.references) lines.push_back(row_profile(reference.recipe.label() + " (reference)", reference.image(), row));
+    write_profile_csv(dir / "profile.csv", lines);
+    write_profile_svg(dir / "profile.svg", scene.source + ": row " + std::to_string(row), lines);
   }
   const std::string heading = scene.source + "  " + std::to_string(screen.width()) + "x" +
                               std::to_string(screen.height()) + ", vary " + describe(variation.stage).name;

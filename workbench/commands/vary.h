@@ -9,5 +9,6 @@ namespace cgw::cli {
 // `images`: write each variant's image, error and lights heat maps and a contact sheet into
 // --out (compare); otherwise only the JSON to --json (stats).
 int run_vary(const Args& args, bool images);
+FlagSpec profile_row_flag();
 
 }  // namespace cgw::cli
