@@ -27,9 +27,13 @@ Command bench_command();
 Command pick_command();
 Command pvs_command();
 Command texture_command();
+Command colour_command();
+Command color_command();  // the same, spelt the American way
 // bench --family texture (texture_bench.cpp), and its --scale section (texture_scale_bench.cpp).
 int run_texture_bench(const Args& args);
 int run_texture_scale_bench(const Args& args);
+// bench --family shading (shading_bench.cpp).
+int run_shading_bench(const Args& args);
 Command gui_command();         // workbench/gui/gui_commands.cpp
 Command screenshot_command();
 
