@@ -78,11 +78,14 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
 
   // 3. The surface buffer.
   const ShadingInfo& method_info = ShadingRegistry::instance().get(recipe.shading.name);
+  const OptionValues method_options = resolve_options(method_info.name, method_info.options, recipe.shading.options);
+  // The buffer is built with the shading method's threads, when it has them.
+  const int threads = method_options.count("threads") ? threads_from(method_info.name, method_options) : 1;
   if (method_info.needs_surface) {
     std::vector<double> samples;
     for (int r = 0; r < repeat; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
-      f.surface = build_surface_buffer(scene, screen, visible, recipe.interpolation);
+      f.surface = build_surface_buffer(scene, screen, visible, recipe.interpolation, threads, std::move(f.surface));
       samples.push_back(ms_since(t0));
     }
     f.surface_time = summarize_times(samples);
@@ -91,7 +94,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   // 4. Shading.
   const IlluminationInfo& model_info = IlluminationRegistry::instance().get(recipe.illumination.name);
   const auto model = model_info.create(resolve_options(model_info.name, model_info.options, recipe.illumination.options));
-  const auto method = method_info.create(resolve_options(method_info.name, method_info.options, recipe.shading.options));
+  const auto method = method_info.create(method_options);
   const Lighting lighting = scene_lighting(scene);
   const ShadingContext context{scene,
                                screen,
@@ -100,7 +103,8 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
                                *model,
                                lighting,
                                f.textured ? &f.textured->color : nullptr,
-                               f.textured ? &f.textured->textured : nullptr};
+                               f.textured ? &f.textured->textured : nullptr,
+                               model_info.name};
   std::vector<double> samples;
   for (int r = 0; r < repeat; ++r) {
     const auto t0 = std::chrono::steady_clock::now();

@@ -21,22 +21,20 @@ constexpr double kHitSlack = 4.0;
 
 class Exact final : public ShadingMethod {
  public:
+  explicit Exact(int threads) : threads_(threads) {}
   ShadedFrame shade(const ShadingContext& c) const override {
     ShadedFrame f = blank_shaded_frame(c);
     const SurfaceBuffer& s = *c.surface;
     const glm::dmat4 eye_to_world = glm::inverse(c.screen.view.view);
     std::vector<double> gap(c.scene.surfaces.size());
     for (std::size_t i = 0; i < gap.size(); ++i) gap[i] = kHitSlack * tessellation_gap(c.scene.surfaces[i]);
-    for (int j = 0; j < f.height; ++j) {
-      for (int i = 0; i < f.width; ++i) {
-        const std::size_t k = c.visible.index(i, j);
-        const PolygonId id = c.visible.ids[k];
-        if (id == kBackgroundId || id > c.scene.polygons.size()) continue;
-        const Polygon& p = c.scene.polygons[id - 1];
+    for_each_covered_pixel(c, f, threads_, [&](std::size_t k, int i, int j, BandCounts& counts) {
+        const Polygon& p = c.scene.polygons[c.visible.ids[k] - 1];
         SurfacePointInput in;
         in.position = s.position[k];
-        const double length = glm::length(s.normal[k]);
-        in.normal = length > 0 ? s.normal[k] / length : s.face_normal[k];
+        const glm::dvec3 n(s.normal[k]);
+        const double length = glm::length(n);
+        in.normal = length > 0 ? n / length : s.face_normal(k);
         if (p.surface >= 0) {
           const AnalyticSurface& a = c.scene.surfaces[std::size_t(p.surface)];
           const EyeRay eye = eye_ray_through(c.screen.view, i + 0.5, j + 0.5);
@@ -45,24 +43,26 @@ class Exact final : public ShadingMethod {
           const double t0 = glm::dot(s.position[k] - o, d) / glm::dot(d, d);
           if (const auto t = exact_hit(a, o, d, t0, gap[std::size_t(p.surface)])) {
             in.position = o + *t * d;
-            ++f.exact_hits;
+            ++counts.exact_hits;
           } else {
             in.position = closest_surface_point(a, s.position[k]);
-            ++f.exact_fallbacks;
+            ++counts.exact_fallbacks;
           }
           in.normal = surface_normal(a, in.position);
           if (glm::dot(in.normal, toward_eye(c.scene.camera, in.position)) < 0) in.normal = -in.normal;
         }
         in.to_eye = toward_eye(c.scene.camera, in.position);
         in.reflectance = pixel_reflectance(c, k, p);
-        const Illuminated lit = c.model.evaluate(in, c.lighting, f.counts);
+        const Illuminated lit = c.model.evaluate(in, c.lighting, counts.counts);
         f.color[k] = glm::vec3(lit.color);
         f.lights[k] = std::uint32_t(lit.lights);
-        ++f.pixels_lit;
-      }
-    }
+        ++counts.pixels_lit;
+    });
     return f;
   }
+
+ private:
+  int threads_;
 };
 }  // namespace
 
@@ -71,7 +71,8 @@ ShadingInfo exact_shading_info() {
   info.name = "exact";
   info.summary = "reference: per pixel in double at the exact hit on the analytic surface, its exact normal";
   info.is_reference = true;
-  info.create = [](const OptionValues&) { return std::make_unique<Exact>(); };
+  info.options = {threads_option()};
+  info.create = [](const OptionValues& o) { return std::make_unique<Exact>(threads_from("exact", o)); };
   return info;
 }
 

@@ -8,8 +8,6 @@
 // What it cannot do: a highlight that falls inside a triangle, away from its vertices, is missed;
 // a polygon of more than three vertices depends on how it is split (the diagonal); colours are
 // continuous across edges but their slope is not (Mach bands).
-#include <unordered_map>
-
 #include "shading/shading_method.h"
 
 namespace cgw {
@@ -17,22 +15,24 @@ namespace cgw {
 namespace {
 class Gouraud final : public ShadingMethod {
  public:
+  explicit Gouraud(int threads) : threads_(threads) {}
   ShadedFrame shade(const ShadingContext& c) const override {
     ShadedFrame f = blank_shaded_frame(c);
     const SurfaceBuffer& s = *c.surface;
-    std::unordered_map<PolygonId, std::vector<Illuminated>> lit;  // per vertex, by polygon id
-    for (std::size_t k = 0; k < f.color.size(); ++k) {
-      const PolygonId id = c.visible.ids[k];
-      if (id == kBackgroundId || id > c.scene.polygons.size()) continue;
-      auto it = lit.find(id);
-      if (it == lit.end()) it = lit.emplace(id, light_vertices(c, id, f)).first;
-      const std::vector<Illuminated>& v = it->second;
-      const auto& corner = s.corners[k];
-      const glm::dvec3& w = s.weights[k];
+    // 1-2. Every vertex of every polygon seen.
+    std::vector<std::vector<Illuminated>> lit(c.scene.polygons.size() + 1);
+    for (PolygonId id : c.visible.ids) {
+      if (id != kBackgroundId && id <= c.scene.polygons.size() && lit[id].empty()) lit[id] = light_vertices(c, id, f);
+    }
+    // 3. Interpolated at every pixel.
+    for_each_covered_pixel(c, f, threads_, [&](std::size_t k, int, int, BandCounts&) {
+      const std::vector<Illuminated>& v = lit[c.visible.ids[k]];
+      const Triangle& corner = s.corners(k);
+      const glm::dvec3 w(s.weights[k]);
       f.color[k] = glm::vec3(w.x * v[corner[0]].color + w.y * v[corner[1]].color + w.z * v[corner[2]].color);
       f.lights[k] = std::uint32_t(std::max({v[corner[0]].lights, v[corner[1]].lights, v[corner[2]].lights}));
       if (c.textured && (*c.textured)[k]) f.color[k] *= (*c.texel)[k];  // GL_MODULATE
-    }
+    });
     return f;
   }
 
@@ -40,23 +40,23 @@ class Gouraud final : public ShadingMethod {
   static std::vector<Illuminated> light_vertices(const ShadingContext& c, PolygonId id, ShadedFrame& f) {
     const Polygon& p = c.scene.polygons[id - 1];
     const PolygonGeometry& g = c.surface->geometry[id];
-    const double facing = facing_sign(c.scene.camera, p, g.plane_normal);
     std::vector<Illuminated> out;
     out.reserve(p.vertices.size());
     SurfacePointInput in;
     in.reflectance = polygon_reflectance(c.scene, p);
     for (std::size_t i = 0; i < p.vertices.size(); ++i) {
       in.position = p.vertices[i];
-      in.normal = facing * (p.normals.empty() ? g.plane_normal : glm::normalize(p.normals[i]));
+      in.normal = p.normals.empty() ? g.facing_normal() : g.facing * glm::normalize(p.normals[i]);
       if (!p.normals.empty()) ++f.counts.normalisations;
       in.to_eye = toward_eye(c.scene.camera, in.position);
-      Illuminated lit = c.model.evaluate(in, c.lighting, f.counts);
-      lit.color = glm::clamp(lit.color, 0.0, 1.0);
-      out.push_back(lit);
+      Illuminated vertex = c.model.evaluate(in, c.lighting, f.counts);
+      vertex.color = glm::clamp(vertex.color, 0.0, 1.0);
+      out.push_back(vertex);
       ++f.vertices_lit;
     }
     return out;
   }
+  int threads_;
 };
 }  // namespace
 
@@ -64,7 +64,8 @@ ShadingInfo gouraud_shading_info() {
   ShadingInfo info;
   info.name = "gouraud";
   info.summary = "once per vertex with its normal; colours interpolated across the triangles";
-  info.create = [](const OptionValues&) { return std::make_unique<Gouraud>(); };
+  info.options = {threads_option()};
+  info.create = [](const OptionValues& o) { return std::make_unique<Gouraud>(threads_from("gouraud", o)); };
   return info;
 }
 

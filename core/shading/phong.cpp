@@ -11,26 +11,29 @@ namespace cgw {
 namespace {
 class Phong final : public ShadingMethod {
  public:
+  explicit Phong(int threads) : threads_(threads) {}
   ShadedFrame shade(const ShadingContext& c) const override {
     ShadedFrame f = blank_shaded_frame(c);
     const SurfaceBuffer& s = *c.surface;
-    for (std::size_t k = 0; k < f.color.size(); ++k) {
-      const PolygonId id = c.visible.ids[k];
-      if (id == kBackgroundId || id > c.scene.polygons.size()) continue;
+    for_each_covered_pixel(c, f, threads_, [&](std::size_t k, int, int, BandCounts& counts) {
       SurfacePointInput in;
       in.position = s.position[k];
-      const double length = glm::length(s.normal[k]);
-      in.normal = length > 0 ? s.normal[k] / length : s.face_normal[k];
+      const glm::dvec3 n(s.normal[k]);
+      const double length = glm::length(n);
+      in.normal = length > 0 ? n / length : s.face_normal(k);
       in.to_eye = toward_eye(c.scene.camera, in.position);
-      f.counts.normalisations += 2;
-      in.reflectance = pixel_reflectance(c, k, c.scene.polygons[id - 1]);
-      const Illuminated lit = c.model.evaluate(in, c.lighting, f.counts);
+      counts.counts.normalisations += 2;
+      in.reflectance = pixel_reflectance(c, k, c.scene.polygons[c.visible.ids[k] - 1]);
+      const Illuminated lit = c.model.evaluate(in, c.lighting, counts.counts);
       f.color[k] = glm::vec3(lit.color);
       f.lights[k] = std::uint32_t(lit.lights);
-      ++f.pixels_lit;
-    }
+      ++counts.pixels_lit;
+    });
     return f;
   }
+
+ private:
+  int threads_;
 };
 }  // namespace
 
@@ -38,7 +41,8 @@ ShadingInfo phong_shading_info() {
   ShadingInfo info;
   info.name = "phong";
   info.summary = "normals interpolated and renormalised; once per pixel";
-  info.create = [](const OptionValues&) { return std::make_unique<Phong>(); };
+  info.options = {threads_option()};
+  info.create = [](const OptionValues& o) { return std::make_unique<Phong>(threads_from("phong", o)); };
   return info;
 }
 

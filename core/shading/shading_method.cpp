@@ -21,10 +21,10 @@ Reflectance pixel_reflectance(const ShadingContext& c, std::size_t k, const Poly
   return r;
 }
 
-double facing_sign(const Camera& camera, const Polygon& polygon, const glm::dvec3& plane_normal) {
-  const glm::dvec3 v = camera.projection == Projection::orthographic ? camera.eye - camera.target
-                                                                     : camera.eye - polygon.vertices[0];
-  return glm::dot(plane_normal, v) < 0 ? -1.0 : 1.0;
+OptionSpec threads_option() { return {"threads", "rows in bands, one thread each (1..64)", "1", {}}; }
+
+int threads_from(const std::string& owner, const OptionValues& values) {
+  return static_cast<int>(whole_number_option(owner, values, "threads", 1, 64));
 }
 
 template <>

@@ -18,6 +18,7 @@
 
 #include <glm/glm.hpp>
 
+#include "common/bands.h"
 #include "common/options.h"
 #include "family/registry.h"
 #include "illumination/illumination_model.h"
@@ -37,6 +38,7 @@ struct ShadingContext {
   // Texturing's result (linear RGB) and where it applies; null when nothing is textured.
   const std::vector<glm::vec3>* texel = nullptr;
   const std::vector<std::uint8_t>* textured = nullptr;
+  std::string illumination_name;  // the model's registry name ("blinn"), for peers that draw one model only
 };
 
 struct ShadedFrame {
@@ -64,6 +66,7 @@ struct ShadingInfo {
   bool needs_surface = true;  // reads the surface buffer
   std::vector<OptionSpec> options;
   std::function<std::unique_ptr<ShadingMethod>(const OptionValues&)> create;
+  bool independent_peer = false;  // another implementation (OpenGL), registered from outside core
 };
 
 using ShadingRegistry = Registry<ShadingInfo>;
@@ -76,12 +79,39 @@ ShadingInfo exact_shading_info();
 
 // Shared by the methods.
 ShadedFrame blank_shaded_frame(const ShadingContext& context);
+
+// The `threads` option of the per-pixel methods (rows in bands, one thread each).
+OptionSpec threads_option();
+int threads_from(const std::string& owner, const OptionValues& values);
+
+// What one band of rows counts; summed into the frame afterwards.
+struct BandCounts {
+  IlluminationCounts counts;
+  std::uint64_t pixels_lit = 0, exact_hits = 0, exact_fallbacks = 0;
+};
+// per_pixel(k, i, j, counts) for every pixel that sees a polygon, in `threads` bands of rows.
+template <typename PerPixel>
+void for_each_covered_pixel(const ShadingContext& c, ShadedFrame& f, int threads, PerPixel&& per_pixel) {
+  std::vector<BandCounts> bands(std::size_t(std::max(threads, 1)));
+  run_in_bands(f.height, threads, [&](int band, int row_begin, int row_end) {
+    BandCounts& counts = bands[std::size_t(band)];
+    for (int j = row_begin; j < row_end; ++j) {
+      for (int i = 0; i < f.width; ++i) {
+        const std::size_t k = c.visible.index(i, j);
+        const PolygonId id = c.visible.ids[k];
+        if (id == kBackgroundId || id > c.scene.polygons.size()) continue;
+        per_pixel(k, i, j, counts);
+      }
+    }
+  });
+  for (const BandCounts& b : bands) {
+    f.counts += b.counts;
+    f.pixels_lit += b.pixels_lit, f.exact_hits += b.exact_hits, f.exact_fallbacks += b.exact_fallbacks;
+  }
+}
 // The polygon's reflectance (its material, else the default made from its colour).
 Reflectance polygon_reflectance(const Scene& scene, const Polygon& polygon);
 // The same at a pixel, with a texel in place of Ka and Kd where the pixel is textured.
 Reflectance pixel_reflectance(const ShadingContext& context, std::size_t pixel, const Polygon& polygon);
-// +1 when the eye sees the side of the polygon its winding's normal points to, else -1 (constant
-// over a plane; two-sided lighting turns the normals towards the eye).
-double facing_sign(const Camera& camera, const Polygon& polygon, const glm::dvec3& plane_normal);
 
 }  // namespace cgw

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "common/bands.h"
 #include "scene/vertex_normals.h"
 #include "texture/surface_mapping.h"
 
@@ -17,19 +18,24 @@ std::optional<Interpolation> interpolation_from_string(std::string_view name) {
   return std::nullopt;
 }
 
-PolygonGeometry polygon_geometry(const Polygon& polygon) {
+glm::dvec3 toward_eye(const Camera& camera, const glm::dvec3& p) {
+  if (camera.projection == Projection::orthographic) return glm::normalize(camera.eye - camera.target);
+  return glm::normalize(camera.eye - p);
+}
+
+PolygonGeometry polygon_geometry(const Polygon& polygon, const Camera& camera) {
   PolygonGeometry g;
   g.triangles = triangulate_polygon(polygon.vertices);
   const glm::dvec3 n = newell_normal(polygon.vertices);
   g.plane_normal = glm::length(n) > 0 ? glm::normalize(n) : glm::dvec3(0.0, 0.0, 1.0);
   for (const glm::dvec3& v : polygon.vertices) g.centroid += v;
   g.centroid /= double(polygon.vertices.size());
+  // Which side is seen is the same all over a plane (for a perspective camera, the side the eye
+  // is on; for an orthographic one, the side the view direction comes from).
+  const glm::dvec3 v = camera.projection == Projection::orthographic ? camera.eye - camera.target
+                                                                     : camera.eye - polygon.vertices[0];
+  g.facing = glm::dot(g.plane_normal, v) < 0 ? -1.0 : 1.0;
   return g;
-}
-
-glm::dvec3 toward_eye(const Camera& camera, const glm::dvec3& p) {
-  if (camera.projection == Projection::orthographic) return glm::normalize(camera.eye - camera.target);
-  return glm::normalize(camera.eye - p);
 }
 
 namespace {
@@ -45,102 +51,129 @@ glm::dvec3 barycentric(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec
   return {1.0 - v - w, v, w};
 }
 
+// What every pixel of one polygon shares, made once before the pixels are.
+struct PreparedPolygon {
+  std::vector<glm::dvec3> space;  // the vertices where weights are taken: eye space, or window x, y
+  bool affine = false;            // window space (screen interpolation)
+  std::optional<SurfaceMapping> mapping;
+};
+
 // The polygon's vertices as the weights are taken in: eye space (perspective-correct), or window
-// x, y (screen-affine; nullopt when a vertex is behind the eye, where window space has no meaning).
-std::optional<std::vector<glm::dvec3>> weight_space(const ViewTransform& view, const ScreenPolygon& sp,
-                                                    Interpolation interpolation) {
-  if (interpolation == Interpolation::perspective) return sp.eye_vertices;
-  std::vector<glm::dvec3> out;
+// x, y (screen-affine; not when a vertex is behind the eye, where window space has no meaning:
+// such a polygon falls back to eye space).
+PreparedPolygon prepare(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& sp, Interpolation i) {
+  PreparedPolygon p;
+  p.space = sp.eye_vertices;
+  if (!polygon.uvs.empty()) p.mapping.emplace(view, polygon, sp);
+  if (i == Interpolation::perspective) return p;
+  std::vector<glm::dvec3> window;
   for (const glm::dvec3& e : sp.eye_vertices) {
     const glm::dvec4 clip = view.projection * glm::dvec4(e, 1.0);
-    if (!(clip.w > 0)) return std::nullopt;
+    if (!(clip.w > 0)) return p;
     const glm::dvec3 w = clip_to_window(view, clip);
-    out.push_back({w.x, w.y, 0.0});
+    window.push_back({w.x, w.y, 0.0});
   }
-  return out;
+  p.space = std::move(window);
+  p.affine = true;
+  return p;
 }
 
 }  // namespace
 
 SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                                   Interpolation interpolation) {
-  SurfaceBuffer b;
+                                   Interpolation interpolation, int threads, SurfaceBuffer b) {
   b.width = visible.width, b.height = visible.height;
   b.interpolation = interpolation;
   const std::size_t n = visible.pixel_count();
+  const std::size_t polygons = scene.polygons.size() + 1;
   b.ids = visible.ids;
-  b.corners.assign(n, {0, 0, 0});
-  b.weights.assign(n, glm::dvec3(0.0));
+  b.triangle.assign(n, 0);
+  b.weights.assign(n, glm::vec3(0.0f));
   b.position.assign(n, glm::dvec3(0.0));
-  b.normal.assign(n, glm::dvec3(0.0));
-  b.face_normal.assign(n, glm::dvec3(0.0));
-  b.uv.assign(n, glm::dvec2(0.0));
-  b.duv_dx.assign(n, glm::dvec2(0.0));
-  b.duv_dy.assign(n, glm::dvec2(0.0));
-  b.material.assign(n, -1);
-  b.geometry.assign(scene.polygons.size() + 1, {});
+  b.normal.assign(n, glm::vec3(0.0f));
+  b.geometry.assign(polygons, {});
+  b.triangle_tests = 0;
 
-  // Per polygon, once: its triangles, plane, and the vertices in the space weights are taken in.
-  std::vector<std::optional<std::vector<glm::dvec3>>> space(scene.polygons.size() + 1);
-  std::vector<std::optional<SurfaceMapping>> mapping(scene.polygons.size() + 1);
-  std::vector<bool> prepared(scene.polygons.size() + 1, false), affine(scene.polygons.size() + 1, false);
+  // 1. Every polygon seen, prepared once.
+  std::vector<char> seen(polygons, 0);
+  for (PolygonId id : b.ids) {
+    if (id < polygons) seen[id] = 1;
+  }
+  seen[kBackgroundId] = 0;
+  std::vector<PreparedPolygon> prepared(polygons);
+  bool any_uvs = false;
+  for (std::size_t id = 1; id < polygons; ++id) {
+    if (!seen[id]) continue;
+    const Polygon& polygon = scene.polygons[id - 1];
+    b.geometry[id] = polygon_geometry(polygon, scene.camera);
+    prepared[id] = prepare(screen.view, polygon, screen.polygons[id - 1], interpolation);
+    any_uvs = any_uvs || !polygon.uvs.empty();
+  }
+  if (any_uvs) {
+    b.uv.assign(n, glm::vec2(0.0f));
+    b.duv_dx.assign(n, glm::vec2(0.0f));
+    b.duv_dy.assign(n, glm::vec2(0.0f));
+  } else {
+    b.uv.clear(), b.duv_dx.clear(), b.duv_dy.clear();
+  }
 
-  for (int j = 0; j < b.height; ++j) {
-    for (int i = 0; i < b.width; ++i) {
-      const std::size_t k = visible.index(i, j);
-      const PolygonId id = b.ids[k];
-      if (id == kBackgroundId || id > scene.polygons.size()) continue;
-      const Polygon& polygon = scene.polygons[id - 1];
-      const ScreenPolygon& sp = screen.polygons[id - 1];
-      if (!prepared[id]) {
-        prepared[id] = true;
-        b.geometry[id] = polygon_geometry(polygon);
-        space[id] = weight_space(screen.view, sp, interpolation);
-        affine[id] = interpolation == Interpolation::screen && space[id].has_value();
-        if (!space[id]) space[id] = sp.eye_vertices;  // behind the eye: no window form, fall back
-        if (!polygon.uvs.empty()) mapping[id].emplace(screen.view, polygon, sp);
-      }
-      const PolygonGeometry& g = b.geometry[id];
-      // 1-2. The point in the weights' space: the eye ray's hit on the plane, or the pixel centre.
-      glm::dvec3 point(i + 0.5, j + 0.5, 0.0);
-      if (!affine[id]) {
-        const EyeRay ray = eye_ray_through(screen.view, i + 0.5, j + 0.5);
-        const double den = glm::dot(sp.eye_normal, ray.direction);
-        const double s = den != 0.0 ? (sp.eye_offset - glm::dot(sp.eye_normal, ray.origin)) / den : 0.0;
-        point = ray.origin + s * ray.direction;
-      }
-      // 3. The triangle that holds it: the one whose smallest weight is largest (a point on a
-      // shared edge goes to the first, and one just outside every triangle, by rounding, to the
-      // nearest).
-      const std::vector<glm::dvec3>& v = *space[id];
-      double best = -std::numeric_limits<double>::infinity();
-      for (const Triangle& t : g.triangles) {
-        ++b.triangle_tests;
-        const glm::dvec3 w = barycentric(point, v[t[0]], v[t[1]], v[t[2]]);
-        const double inside = std::min({w.x, w.y, w.z});
-        if (inside > best) {
-          best = inside;
-          b.corners[k] = {std::uint32_t(t[0]), std::uint32_t(t[1]), std::uint32_t(t[2])};
-          b.weights[k] = w;
+  // 2. Every pixel, in bands of rows.
+  std::vector<std::uint64_t> tests(std::size_t(std::max(threads, 1)), 0);
+  run_in_bands(b.height, threads, [&](int band, int row_begin, int row_end) {
+    std::uint64_t band_tests = 0;
+    for (int j = row_begin; j < row_end; ++j) {
+      for (int i = 0; i < b.width; ++i) {
+        const std::size_t k = visible.index(i, j);
+        const PolygonId id = b.ids[k];
+        if (id == kBackgroundId || id >= polygons) continue;
+        const Polygon& polygon = scene.polygons[id - 1];
+        const ScreenPolygon& sp = screen.polygons[id - 1];
+        const PreparedPolygon& pp = prepared[id];
+        const PolygonGeometry& g = b.geometry[id];
+        // The point in the weights' space: the eye ray's hit on the plane, or the pixel centre.
+        glm::dvec3 point(i + 0.5, j + 0.5, 0.0);
+        if (!pp.affine) {
+          const EyeRay ray = eye_ray_through(screen.view, i + 0.5, j + 0.5);
+          const double den = glm::dot(sp.eye_normal, ray.direction);
+          const double s = den != 0.0 ? (sp.eye_offset - glm::dot(sp.eye_normal, ray.origin)) / den : 0.0;
+          point = ray.origin + s * ray.direction;
         }
-        if (inside >= 0) break;
-      }
-      // 4. The attributes.
-      b.position[k] = b.interpolate(k, polygon.vertices);
-      const glm::dvec3 eye = toward_eye(scene.camera, b.position[k]);
-      const double facing = glm::dot(g.plane_normal, eye) < 0 ? -1.0 : 1.0;
-      b.face_normal[k] = facing * g.plane_normal;
-      b.normal[k] = polygon.normals.empty() ? b.face_normal[k] : facing * b.interpolate(k, polygon.normals);
-      b.material[k] = polygon.material;
-      if (!polygon.uvs.empty()) {
-        b.uv[k] = b.interpolate(k, polygon.uvs);
-        if (const auto f = mapping[id]->at(i + 0.5, j + 0.5)) {
-          b.duv_dx[k] = f->duv_dx;
-          b.duv_dy[k] = f->duv_dy;
+        // The triangle that holds it: the first whose weights are all >= 0, else (a point just
+        // outside every triangle, by rounding) the one whose smallest weight is largest.
+        double best = -std::numeric_limits<double>::infinity();
+        glm::dvec3 best_weights(1.0, 0.0, 0.0);
+        for (std::size_t t = 0; t < g.triangles.size(); ++t) {
+          ++band_tests;
+          const Triangle& c = g.triangles[t];
+          const glm::dvec3 w = barycentric(point, pp.space[c[0]], pp.space[c[1]], pp.space[c[2]]);
+          const double inside = std::min({w.x, w.y, w.z});
+          if (inside > best) {
+            best = inside;
+            b.triangle[k] = std::uint32_t(t);
+            best_weights = w;
+          }
+          if (inside >= 0) break;
+        }
+        b.weights[k] = glm::vec3(best_weights);
+        // The attributes, from the same weights.
+        const Triangle& c = g.triangles[b.triangle[k]];
+        const auto mix = [&](const auto& v) {
+          return best_weights.x * v[c[0]] + best_weights.y * v[c[1]] + best_weights.z * v[c[2]];
+        };
+        b.position[k] = mix(polygon.vertices);
+        b.normal[k] = glm::vec3(polygon.normals.empty() ? g.facing_normal() : g.facing * mix(polygon.normals));
+        if (!polygon.uvs.empty()) {
+          b.uv[k] = glm::vec2(mix(polygon.uvs));
+          if (const auto f = pp.mapping->at(i + 0.5, j + 0.5)) {
+            b.duv_dx[k] = glm::vec2(f->duv_dx);
+            b.duv_dy[k] = glm::vec2(f->duv_dy);
+          }
         }
       }
     }
-  }
+    tests[std::size_t(band)] = band_tests;
+  });
+  for (std::uint64_t t : tests) b.triangle_tests += t;
   return b;
 }
 

@@ -35,37 +35,43 @@ struct PolygonGeometry {
   std::vector<Triangle> triangles;
   glm::dvec3 plane_normal{0.0};  // world space, unit, by the vertices' winding
   glm::dvec3 centroid{0.0};      // of the vertices (the flat method's lighting point)
+  double facing = 1.0;           // +1 when the eye sees the side plane_normal points to, else -1
+  glm::dvec3 facing_normal() const { return facing * plane_normal; }
 };
-PolygonGeometry polygon_geometry(const Polygon& polygon);
+PolygonGeometry polygon_geometry(const Polygon& polygon, const Camera& camera);
 
 struct SurfaceBuffer {
   int width = 0, height = 0;
   Interpolation interpolation = Interpolation::perspective;
-  std::vector<PolygonId> ids;                 // as the visibility stage found them
-  std::vector<std::array<std::uint32_t, 3>> corners;  // vertex indices of the triangle
-  std::vector<glm::dvec3> weights;            // barycentric weights of those corners
-  std::vector<glm::dvec3> position;           // world space
-  std::vector<glm::dvec3> normal;             // interpolated vertex normals (not renormalised), facing the eye
-  std::vector<glm::dvec3> face_normal;        // the plane's unit normal, facing the eye
-  std::vector<glm::dvec2> uv, duv_dx, duv_dy; // (0, 0) where the polygon has no uvs
-  std::vector<int> material;                  // index into Scene::materials, -1 the default
-  std::vector<PolygonGeometry> geometry;      // by polygon id (empty for unseen polygons)
-  std::uint64_t triangle_tests = 0;           // barycentric tests to find each pixel's triangle
+  std::vector<PolygonId> ids;            // as the visibility stage found them
+  std::vector<std::uint32_t> triangle;   // index into geometry[id].triangles
+  std::vector<glm::vec3> weights;        // barycentric weights of that triangle's corners
+  std::vector<glm::dvec3> position;      // world space (double: scenes far from the origin)
+  std::vector<glm::vec3> normal;         // interpolated vertex normals (not renormalised), facing the eye
+  // Where the polygon has uvs (empty when no polygon seen has any): uv and its exact window
+  // derivatives (texture/surface_mapping.h).
+  std::vector<glm::vec2> uv, duv_dx, duv_dy;
+  std::vector<PolygonGeometry> geometry; // by polygon id (empty for unseen polygons)
+  std::uint64_t triangle_tests = 0;      // barycentric tests to find each pixel's triangle
 
   std::size_t pixel_count() const { return ids.size(); }
+  const Triangle& corners(std::size_t pixel) const { return geometry[ids[pixel]].triangles[triangle[pixel]]; }
+  glm::dvec3 face_normal(std::size_t pixel) const { return geometry[ids[pixel]].facing_normal(); }
   // `values` per vertex of the pixel's polygon, weighted (a pixel with a polygon only).
   template <typename T>
   T interpolate(std::size_t pixel, const std::vector<T>& values) const {
-    const auto& c = corners[pixel];
-    const glm::dvec3& w = weights[pixel];
-    return T(w.x * values[c[0]] + w.y * values[c[1]] + w.z * values[c[2]]);
+    const Triangle& c = corners(pixel);
+    const glm::vec3& w = weights[pixel];
+    return T(double(w.x) * values[c[0]] + double(w.y) * values[c[1]] + double(w.z) * values[c[2]]);
   }
 };
 
 // The eye's position in world space (perspective), or the direction towards it (orthographic).
 glm::dvec3 toward_eye(const Camera& camera, const glm::dvec3& p);
 
+// `threads` bands of rows; `reuse` keeps its storage (a frame rendered again need not fault
+// fresh pages in).
 SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                                   Interpolation interpolation);
+                                   Interpolation interpolation, int threads = 1, SurfaceBuffer reuse = {});
 
 }  // namespace cgw
