@@ -6,6 +6,8 @@
 
 #include <glm/glm.hpp>
 
+#include "color/srgb.h"
+
 namespace cgw {
 
 struct Rgb8 {
@@ -26,8 +28,7 @@ struct Image8 {
   }
 };
 
-// Linear [0,1] -> 8-bit sRGB (IEC 61966-2-1 transfer function), clamped.
-std::uint8_t linear_to_srgb8(float linear);
+// Linear [0,1] -> 8-bit sRGB, clamped: color/srgb.h's linear_to_srgb8 on each channel.
 Rgb8 linear_to_srgb8(const glm::vec3& linear);
 
 }  // namespace cgw

@@ -6,7 +6,7 @@
 #include <numbers>
 #include <utility>
 
-#include "texture/srgb.h"
+#include "color/srgb.h"
 #include "texture/wrap.h"
 
 namespace cgw {

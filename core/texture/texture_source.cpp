@@ -5,8 +5,8 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "color/srgb.h"
 #include "texture/procedural.h"
-#include "texture/srgb.h"
 
 namespace cgw {
 namespace {

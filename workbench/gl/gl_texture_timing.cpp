@@ -8,9 +8,9 @@
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
+#include "color/srgb.h"
 #include "gl/gl_texture_setup.h"
 #include "gl/osmesa_context.h"
-#include "texture/srgb.h"
 
 namespace cgw::gl {
 namespace {
