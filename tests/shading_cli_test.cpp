@@ -19,7 +19,7 @@ TEST_F(ShadingCli, RenderLightsASceneByItsRecipeAndMeasuresItAgainstTheExactSurf
   const nlohmann::json s = read_json("s.json");
   const nlohmann::json& frame = s.at("frames").at(0);
   EXPECT_EQ(frame.at("recipe").at("shading"), "gouraud");
-  EXPECT_EQ(frame.at("error").at("reference"), "zbuffer / exact");
+  EXPECT_EQ(frame.at("error").at("reference"), "zbuffer / exact / blinn");
   EXPECT_GT(frame.at("error").at("rmse").get<double>(), 0.0);
   EXPECT_GT(frame.at("counters").at("shading/vertices_lit").get<double>(), 0.0);
   EXPECT_TRUE(s.contains("results"));  // the visibility stats are still there

@@ -112,8 +112,13 @@ std::string Recipe::label() const {
   std::vector<std::string> parts;
   for (const StageDescription& d : frame_stages()) {
     const std::string value = get(d.stage);
-    // Visibility and shading always show; the rest when they differ from their defaults.
-    if (d.stage == Stage::visibility || d.stage == Stage::shading || value != d.default_value) parts.push_back(value);
+    // Visibility and shading always show, and the illumination model of a lit frame; the rest
+    // when they differ from their defaults.
+    const bool lit = shading.name != "unlit";
+    if (d.stage == Stage::visibility || d.stage == Stage::shading || (d.stage == Stage::illumination && lit) ||
+        value != d.default_value) {
+      parts.push_back(value);
+    }
   }
   return join(parts, " / ");
 }

@@ -46,7 +46,8 @@ struct Recipe {
   // checked against the stage's registry (UsageError naming what is valid).
   void set(Stage stage, const std::string& text);
   std::string get(Stage stage) const;
-  // "zbuffer / phong / blinn": the stages that differ from the defaults, for labels.
+  // "zbuffer / phong / blinn": visibility, shading, a lit frame's illumination, and the other
+  // stages where they differ from their defaults, for labels.
   std::string label() const;
 };
 

@@ -61,15 +61,15 @@ void print_family(const std::string& heading, const Registry<Info>& registry) {
   }
 }
 
-// Every stage of the frame recipe, in the order a frame runs them. "texture" is the filter
-// stage's family name, as it was.
+// Every stage of the frame recipe. Visibility and texture (the filter stage's family name) come
+// first, where they have always been, then the others in the order a frame runs them.
 nlohmann::ordered_json registry_json() {
   nlohmann::ordered_json families = nlohmann::ordered_json::array();
-  families.push_back(family_json("cull", &describe(Stage::cull), CullRegistry::instance()));
   families.push_back(family_json("visibility", &describe(Stage::visibility), VisibilityRegistry::instance()));
   nlohmann::ordered_json texture = family_json("texture", &describe(Stage::filter), TextureFilterRegistry::instance());
   texture["reference"] = "the truth: the checker's closed form, else a supersampled integral";
   families.push_back(texture);
+  families.push_back(family_json("cull", &describe(Stage::cull), CullRegistry::instance()));
   families.push_back(family_json("shading", &describe(Stage::shading), ShadingRegistry::instance()));
   families.push_back(family_json("illumination", &describe(Stage::illumination), IlluminationRegistry::instance()));
   nlohmann::ordered_json interpolation = {{"family", "interpolation"},
