@@ -8,6 +8,7 @@
 #include "commands/commands.h"
 #include "common/freed_memory.h"
 #include "gl/gl_peer.h"
+#include "gl/gl_shading_peer.h"
 #include "scene/scene_loader.h"
 
 namespace {
@@ -18,6 +19,7 @@ std::vector<Command> all_commands() {
   return {cgw::cli::list_command(), cgw::cli::render_command(), cgw::cli::stats_command(),
           cgw::cli::compare_command(), cgw::cli::bench_command(),
           cgw::cli::pick_command(), cgw::cli::pvs_command(), cgw::cli::texture_command(),
+          cgw::cli::colour_command(), cgw::cli::color_command(),
           cgw::cli::gui_command(), cgw::cli::screenshot_command()};
 }
 
@@ -31,6 +33,7 @@ void print_usage(const std::vector<Command>& commands) {
 int main(int argc, char** argv) {
   cgw::keep_freed_memory_for_reuse();
   cgw::gl::register_gl_peer();
+  cgw::gl::register_gl_shading_peer();
   const std::vector<Command> commands = all_commands();
   std::vector<std::string> args(argv + 1, argv + argc);
   // With a display and nothing asked, the workbench is its window.

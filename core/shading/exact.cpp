@@ -29,34 +29,26 @@ class Exact final : public ShadingMethod {
     std::vector<double> gap(c.scene.surfaces.size());
     for (std::size_t i = 0; i < gap.size(); ++i) gap[i] = kHitSlack * tessellation_gap(c.scene.surfaces[i]);
     for_each_covered_pixel(c, f, threads_, [&](std::size_t k, int i, int j, BandCounts& counts) {
-        const Polygon& p = c.scene.polygons[c.visible.ids[k] - 1];
-        SurfacePointInput in;
-        in.position = s.position[k];
-        const glm::dvec3 n(s.normal[k]);
-        const double length = glm::length(n);
-        in.normal = length > 0 ? n / length : s.face_normal(k);
-        if (p.surface >= 0) {
-          const AnalyticSurface& a = c.scene.surfaces[std::size_t(p.surface)];
-          const EyeRay eye = eye_ray_through(c.screen.view, i + 0.5, j + 0.5);
-          const glm::dvec3 o = glm::dvec3(eye_to_world * glm::dvec4(eye.origin, 1.0));
-          const glm::dvec3 d = glm::dvec3(eye_to_world * glm::dvec4(eye.direction, 0.0));
-          const double t0 = glm::dot(s.position[k] - o, d) / glm::dot(d, d);
-          if (const auto t = exact_hit(a, o, d, t0, gap[std::size_t(p.surface)])) {
-            in.position = o + *t * d;
-            ++counts.exact_hits;
-          } else {
-            in.position = closest_surface_point(a, s.position[k]);
-            ++counts.exact_fallbacks;
-          }
-          in.normal = surface_normal(a, in.position);
-          if (glm::dot(in.normal, toward_eye(c.scene.camera, in.position)) < 0) in.normal = -in.normal;
-        }
-        in.to_eye = toward_eye(c.scene.camera, in.position);
-        in.reflectance = pixel_reflectance(c, k, p);
-        const Illuminated lit = c.model.evaluate(in, c.lighting, counts.counts);
-        f.color[k] = glm::vec3(lit.color);
-        f.lights[k] = std::uint32_t(lit.lights);
-        ++counts.pixels_lit;
+      const Polygon& p = c.scene.polygons[c.visible.ids[k] - 1];
+      if (p.surface < 0) return light_pixel(c, f, k, s.position[k], unit_normal(s, k, counts), counts);
+      // 1-2. The eye ray, in world space, and its exact hit near the polygon's.
+      const AnalyticSurface& a = c.scene.surfaces[std::size_t(p.surface)];
+      const EyeRay eye = eye_ray_through(c.screen.view, i + 0.5, j + 0.5);
+      const glm::dvec3 o = glm::dvec3(eye_to_world * glm::dvec4(eye.origin, 1.0));
+      const glm::dvec3 d = glm::dvec3(eye_to_world * glm::dvec4(eye.direction, 0.0));
+      const double t0 = glm::dot(s.position[k] - o, d) / glm::dot(d, d);
+      glm::dvec3 point;
+      if (const auto t = exact_hit(a, o, d, t0, gap[std::size_t(p.surface)])) {
+        point = o + *t * d;
+        ++counts.exact_hits;
+      } else {
+        point = closest_surface_point(a, s.position[k]);
+        ++counts.exact_fallbacks;
+      }
+      // 4. Lit with the surface's exact normal, turned towards the eye.
+      glm::dvec3 normal = surface_normal(a, point);
+      if (glm::dot(normal, toward_eye(c.scene.camera, point)) < 0) normal = -normal;
+      light_pixel(c, f, k, point, normal, counts);
     });
     return f;
   }

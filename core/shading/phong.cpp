@@ -26,18 +26,7 @@ class Phong final : public ShadingMethod {
     }
     const SurfaceBuffer& s = *c.surface;
     for_each_covered_pixel(c, f, threads_, [&](std::size_t k, int, int, BandCounts& counts) {
-      SurfacePointInput in;
-      in.position = s.position[k];
-      const glm::dvec3 n(s.normal[k]);
-      const double length = glm::length(n);
-      in.normal = length > 0 ? n / length : s.face_normal(k);
-      in.to_eye = toward_eye(c.scene.camera, in.position);
-      counts.counts.normalisations += 2;
-      in.reflectance = pixel_reflectance(c, k, c.scene.polygons[c.visible.ids[k] - 1]);
-      const Illuminated lit = c.model.evaluate(in, c.lighting, counts.counts);
-      f.color[k] = glm::vec3(lit.color);
-      f.lights[k] = std::uint32_t(lit.lights);
-      ++counts.pixels_lit;
+      light_pixel(c, f, k, s.position[k], unit_normal(s, k, counts), counts);
     });
     return f;
   }

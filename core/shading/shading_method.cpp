@@ -21,6 +21,27 @@ Reflectance pixel_reflectance(const ShadingContext& c, std::size_t k, const Poly
   return r;
 }
 
+void light_pixel(const ShadingContext& c, ShadedFrame& f, std::size_t k, const glm::dvec3& p, const glm::dvec3& n,
+                 BandCounts& counts) {
+  SurfacePointInput in;
+  in.position = p;
+  in.normal = n;
+  in.to_eye = toward_eye(c.scene.camera, p);
+  ++counts.counts.normalisations;
+  in.reflectance = pixel_reflectance(c, k, c.scene.polygons[c.visible.ids[k] - 1]);
+  const Illuminated lit = c.model.evaluate(in, c.lighting, counts.counts);
+  f.color[k] = glm::vec3(lit.color);
+  f.lights[k] = std::uint32_t(lit.lights);
+  ++counts.pixels_lit;
+}
+
+glm::dvec3 unit_normal(const SurfaceBuffer& s, std::size_t k, BandCounts& counts) {
+  const glm::dvec3 n(s.normal[k]);
+  const double length = glm::length(n);
+  ++counts.counts.normalisations;
+  return length > 0 ? n / length : s.face_normal(k);
+}
+
 OptionSpec threads_option() { return {"threads", "rows in bands, one thread each (1..64)", "1", {}}; }
 
 int threads_from(const std::string& owner, const OptionValues& values) {

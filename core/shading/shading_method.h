@@ -80,15 +80,22 @@ ShadingInfo exact_shading_info();
 // Shared by the methods.
 ShadedFrame blank_shaded_frame(const ShadingContext& context);
 
-// The `threads` option of the per-pixel methods (rows in bands, one thread each).
-OptionSpec threads_option();
-int threads_from(const std::string& owner, const OptionValues& values);
-
 // What one band of rows counts; summed into the frame afterwards.
 struct BandCounts {
   IlluminationCounts counts;
   std::uint64_t pixels_lit = 0, exact_hits = 0, exact_fallbacks = 0;
 };
+// The per-pixel methods' last step: the illumination equation at pixel k for the point p with
+// unit normal n (facing the eye), with the pixel's reflectance; writes its colour and lights.
+void light_pixel(const ShadingContext& c, ShadedFrame& f, std::size_t k, const glm::dvec3& p, const glm::dvec3& n,
+                 BandCounts& counts);
+// The surface buffer's interpolated normal at pixel k renormalised (the plane's where it vanishes).
+glm::dvec3 unit_normal(const SurfaceBuffer& s, std::size_t k, BandCounts& counts);
+
+// The `threads` option of the per-pixel methods (rows in bands, one thread each).
+OptionSpec threads_option();
+int threads_from(const std::string& owner, const OptionValues& values);
+
 // per_pixel(k, i, j, counts) for every pixel that sees a polygon, in `threads` bands of rows.
 template <typename PerPixel>
 void for_each_covered_pixel(const ShadingContext& c, ShadedFrame& f, int threads, PerPixel&& per_pixel) {
