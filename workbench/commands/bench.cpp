@@ -65,12 +65,15 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
 int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
   if (family == "texture") return run_texture_bench(args);
-  if (family == "shading") return run_shading_bench(args);
+  if (family == "shading") {
+    if (args.has("scale") && (args.has("levels") || args.has("algo"))) throw UsageError("--levels and --algo are not for --family shading --scale");
+    return run_shading_bench(args);
+  }
   for (const char* flag : {"levels", "illumination"}) {
     if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family shading");
   }
   for (const char* flag : {"scale", "threads", "supersample", "gl-aniso-stride", "lanes"}) {
-    if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale");
+    if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale (or shading --scale)");
   }
   if (family != "visibility" && family != "rays") {
     throw UsageError("--family " + family + ": expected visibility, texture, shading or rays");
@@ -232,7 +235,8 @@ Command bench_command() {
             repeat_flag(kDefaultRepeat),
             {"budget-ms", "MS", "skip a run predicted to take longer (default 20000)"},
             {"quick", "", "small sizes at 256x192, one repeat: a smoke test (--scale: texture and image at 1/8)"},
-            {"scale", "", "--family texture only: a 2048² texture at 1024x768 (scenes/bench/texture_scale.json), "
+            {"scale", "", "--family shading: per-pixel Blinn, 8 point lights, 1024x768, ours (float path) against llvmpipe's GLSL "
+                          "in alternating rounds, and its error; --family texture: a 2048² texture at 1024x768 (scenes/bench/texture_scale.json), "
                           "every filter's samples/s beside llvmpipe's and OpenImageIO's, RMSE, issue 5's targets"},
             {"threads", "N", "--scale: threads of our filters and of OpenImageIO (default 2)"},
             {"supersample", "N", "--scale: the truth's sub-samples per pixel axis (default 32, --quick 4)"},

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 
 #include "commands/commands.h"
 #include "frame/render_frame.h"
@@ -47,7 +48,96 @@ std::vector<int> parse_levels(const std::string& text) {
 
 }  // namespace
 
+// --scale: the speed target. Per-pixel Blinn under 8 coloured point lights at 1024x768
+// (scenes/bench/shading_8_lights.json): our fast path (phong:precision=float) on N threads
+// against llvmpipe's GLSL per-pixel shader (gl-blinn-glsl), in alternating rounds so that a slow
+// spell of a shared machine falls on both; and the fast path's error against the readable
+// double-precision path and against the exact surface.
+int run_shading_scale_bench(const Args& args) {
+  const std::filesystem::path dir = args.require("out");
+  const int threads = args.get_int("threads", 2, 1, 64);
+  const int rounds = args.get_int("repeat", args.has("quick") ? 2 : 7, 1, kMaxRepeat);
+  const std::string file = args.get("scenes").value_or("scenes/bench/shading_8_lights.json");
+  Scene scene = load_scene(file);
+  if (auto size = args.get("size")) {
+    const auto [w, h] = parse_size(*size);
+    scene.image.width = w, scene.image.height = h;
+  } else if (args.has("quick")) {
+    scene.image.width /= 4, scene.image.height /= 4;
+  }
+  const ScreenScene screen = build_screen_scene(scene);
+  const std::string ours = "phong:precision=float:threads=" + std::to_string(threads);
+  const auto recipe_for = [](const std::string& shading) {
+    Recipe r;
+    r.set(Stage::shading, shading);
+    r.set(Stage::illumination, "blinn");
+    return r;
+  };
+  const bool have_gl = ShadingRegistry::instance().find("gl-blinn-glsl") != nullptr;
+  std::vector<double> ours_ms, gl_ms, ratio;
+  std::optional<Frame> ours_frame, gl_frame;
+  FrameOptions warm;
+  for (int round = 0; round < rounds + 1; ++round) {  // round 0 warms up (GL compiles its shaders)
+    Frame f = render_frame(scene, screen, recipe_for(ours), warm);
+    const double t = f.surface_time.median_ms + f.shading_time.median_ms;
+    double g = 0.0;
+    if (have_gl) {
+      Frame gf = render_frame(scene, screen, recipe_for("gl-blinn-glsl"), warm);
+      g = gf.shading_time.median_ms;
+      gl_frame = std::move(gf);
+    }
+    ours_frame = std::move(f);
+    if (round == 0) continue;
+    ours_ms.push_back(t);
+    if (have_gl) {
+      gl_ms.push_back(g);
+      ratio.push_back(g / t);
+    }
+  }
+  const Frame readable = render_frame(scene, screen, recipe_for("phong"));
+  const Frame exact = render_frame(scene, screen, recipe_for("exact"));
+  const FrameComparison vs_double = compare_frames(*ours_frame, readable);
+  const FrameComparison vs_exact = compare_frames(*ours_frame, exact);
+  const double pixels = ours_frame->counters.get("visibility/pixels_covered");
+  const TimingStats o = summarize_times(ours_ms), g = summarize_times(gl_ms), r = summarize_times(ratio);
+  std::cout << file << " " << screen.width() << "x" << screen.height() << ", " << scene.lights.size() << " lights, "
+            << format_value(pixels) << " pixels covered, " << rounds << " rounds\n";
+  std::cout << "  ours (" << ours << ", surface buffer + shading): " << format_ms(o.median_ms) << " ms median, "
+            << format_value(pixels / o.median_ms / 1e3) << " Mpixels/s\n";
+  if (have_gl) {
+    std::cout << "  llvmpipe gl-blinn-glsl (the whole draw and read-back): " << format_ms(g.median_ms) << " ms median, "
+              << format_value(pixels / g.median_ms / 1e3) << " Mpixels/s\n";
+    std::cout << "  ours / llvmpipe rate: median " << format_value(r.median_ms) << " (rounds " << format_value(r.min_ms)
+              << " .. " << format_value(r.max_ms) << "); target >= 1: " << (r.min_ms >= 1.0 ? "met in every round" : r.median_ms >= 1.0 ? "met in the median" : "NOT met") << "\n";
+  } else {
+    std::cout << "  llvmpipe: gl-blinn-glsl is not registered here\n";
+  }
+  std::cout << "  against the double-precision path: max " << format_value(vs_double.error.max_error * 255.0)
+            << " steps, within one step " << format_value(100.0 * vs_double.error.within_one_step) << " %; target within 1/255: "
+            << (vs_double.error.max_error <= 1.0 / 255 + 1e-9 ? "met" : "NOT met") << "\n";
+  std::cout << "  against the exact surface: RMSE " << format_value(vs_exact.error.rmse) << "\n";
+  nlohmann::ordered_json doc = {{"scene", file},
+                                {"width", screen.width()},
+                                {"height", screen.height()},
+                                {"lights", scene.lights.size()},
+                                {"pixels_covered", pixels},
+                                {"rounds", rounds},
+                                {"ours", {{"shading", ours}, {"median_ms", o.median_ms}, {"min_ms", o.min_ms}, {"max_ms", o.max_ms}}},
+                                {"max_error_vs_double", vs_double.error.max_error},
+                                {"within_one_step_vs_double", vs_double.error.within_one_step},
+                                {"rmse_vs_exact", vs_exact.error.rmse}};
+  if (have_gl) {
+    doc["llvmpipe"] = {{"shading", "gl-blinn-glsl"}, {"median_ms", g.median_ms}, {"min_ms", g.min_ms}, {"max_ms", g.max_ms}};
+    doc["rate_ratio"] = {{"median", r.median_ms}, {"min", r.min_ms}, {"max", r.max_ms}};
+  }
+  std::filesystem::create_directories(dir);
+  write_json_file(dir / "shading_scale.json", doc);
+  std::cout << "wrote " << (dir / "shading_scale.json").string() << "\n";
+  return kExitOk;
+}
+
 int run_shading_bench(const Args& args) {
+  if (args.has("scale")) return run_shading_scale_bench(args);
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
   const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
