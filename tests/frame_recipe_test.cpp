@@ -9,6 +9,7 @@
 #include "scene/scene_loader.h"
 #include "shading/shading_method.h"
 #include "texture/registry.h"
+#include "texture/texture_experiment.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -122,6 +123,16 @@ TEST(FrameRecipe, TheCullStageReachesTheVisibilityAlgorithm) {
   r.set(Stage::cull, "back");
   const Frame f = render_frame(scene, build_screen_scene(scene), r);
   EXPECT_GT(f.counters.get("visibility/polygons_culled_back"), 0.0);
+}
+
+TEST(FrameRecipe, TexturingFollowsAnyVisibilityAlgorithmAndExactOnesGiveTheSameTexels) {
+  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_checker_roll45.json");
+  const auto choices = parse_texture_choices("trilinear");
+  const TextureExperiment z = run_texture_experiment(scene, choices, 2, 1);
+  const TextureExperiment painter = run_texture_experiment(scene, choices, 2, 1, Derivatives::analytic, false,
+                                                           parse_choice(VisibilityRegistry::instance(), "painter"));
+  EXPECT_EQ(painter.visible.ids, z.visible.ids);
+  EXPECT_EQ(painter.results.at(0).frame.color, z.results.at(0).frame.color);
 }
 
 }  // namespace

@@ -25,10 +25,11 @@ std::vector<TextureChoice> parse_texture_choices(const std::string& list) {
   return out;
 }
 
-TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample, bool with_gaussian_truth) {
+TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample, bool with_gaussian_truth,
+                                             const Choice& visibility) {
   TextureExperiment e;
   e.screen = build_screen_scene(scene);
-  e.visible = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, e.screen).frame;
+  e.visible = run_visibility(VisibilityRegistry::instance().get(visibility.name), visibility.options, e.screen).frame;
   e.textures = make_scene_textures(scene);
   e.supersampled = supersampled_truth(scene, e.screen, e.visible, e.textures, supersample);
   e.closed_form = checker_closed_form_truth(scene, e.screen, e.visible);
@@ -90,8 +91,8 @@ TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e,
 
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
                                          int supersample, int repeat, Derivatives derivatives,
-                                         bool with_gaussian_truth) {
-  TextureExperiment e = prepare_texture_experiment(scene, supersample, with_gaussian_truth);
+                                         bool with_gaussian_truth, const Choice& visibility) {
+  TextureExperiment e = prepare_texture_experiment(scene, supersample, with_gaussian_truth, visibility);
   for (const TextureChoice& choice : choices) e.results.push_back(run_texture_choice(scene, e, choice, repeat, derivatives));
   return e;
 }

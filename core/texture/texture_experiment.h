@@ -1,6 +1,6 @@
 // A texture-filtering experiment on one scene, run the same way by the CLI, the bench and the
 // tests:
-//   1. view pipeline, then visibility by the z-buffer (every exact algorithm gives the same ids),
+//   1. view pipeline, then visibility (the z-buffer unless asked; every exact algorithm gives the same ids),
 //   2. the scene's textures made (files read, patterns generated),
 //   3. the truth: the checker's closed form where it exists (checker_closed_form.h), the
 //      supersampled truth elsewhere; both are kept, and how far the supersampled one is from
@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "family/choice.h"
 #include "measure/image_error.h"
 #include "measure/timing.h"
 #include "texture/supersampled_truth.h"
@@ -55,9 +56,14 @@ struct TextureExperiment {
   std::vector<TextureResult> results;
 };
 
+// The visibility stage a texture experiment runs (step 1): any registered algorithm; the exact
+// ones give the same ids, so the same texels.
+inline const Choice kTextureVisibility{"zbuffer", {}, "zbuffer"};
+
 // Steps 1 to 3: what every filter of the experiment shares (no results yet).
 TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample = kDefaultSupersample,
-                                             bool with_gaussian_truth = false);
+                                             bool with_gaussian_truth = false,
+                                             const Choice& visibility = kTextureVisibility);
 // Step 4 for one choice on a prepared experiment.
 TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& prepared, const TextureChoice& choice,
                                  int repeat = 1, Derivatives derivatives = Derivatives::analytic,
@@ -67,6 +73,7 @@ TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& pr
 TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<TextureChoice>& choices,
                                          int supersample = kDefaultSupersample, int repeat = 1,
                                          Derivatives derivatives = Derivatives::analytic,
-                                         bool with_gaussian_truth = false);
+                                         bool with_gaussian_truth = false,
+                                         const Choice& visibility = kTextureVisibility);
 
 }  // namespace cgw

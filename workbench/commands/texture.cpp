@@ -5,6 +5,7 @@
 #include <iostream>
 
 #include "commands/commands.h"
+#include "visibility/registry.h"
 #include "io/image_io.h"
 #include "measure/visibility_experiment.h"
 #include "measure/visualize.h"
@@ -30,7 +31,8 @@ int run_texture(const Args& args) {
     throw UsageError("--derivatives " + derivatives_name + ": expected analytic, quad_fine or quad_coarse");
   }
   const bool gaussian = args.has("gaussian-truth");
-  const TextureExperiment e = run_texture_experiment(scene, choices, supersample, repeat, *derivatives, gaussian);
+  const Choice visibility = parse_choice(VisibilityRegistry::instance(), args.get("visibility").value_or("zbuffer"));
+  const TextureExperiment e = run_texture_experiment(scene, choices, supersample, repeat, *derivatives, gaussian, visibility);
 
   std::filesystem::create_directories(dir);
   const Image8 truth = encode_srgb(e.truth.color, e.truth.width, e.truth.height);
@@ -114,7 +116,7 @@ Command texture_command() {
            "against the truth (a checker's closed form, else supersampled), texel-fetch and LOD heat maps, "
            "a contact sheet and stats.json.",
            "--scene F --out DIR [--filter all|A,B] [--supersample N] [--gaussian-truth] [--derivatives MODE] "
-           "[--repeat N] [--size WxH]",
+           "[--visibility NAME] [--repeat N] [--size WxH]",
            {scene_flag(),
             {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
             {"filter", "LIST",
@@ -125,6 +127,7 @@ Command texture_command() {
              "also measure every filter against a truth weighted by ewa's Gaussian instead of the pixel's box"},
             {"derivatives", "MODE",
              "analytic (default, exact at the pixel centre), quad_fine or quad_coarse (2x2-quad differences, as GPUs)"},
+            {"visibility", "NAME", "the visibility stage ahead of texturing (default zbuffer; any of workbench list)"},
             repeat_flag(kDefaultRepeat),
             size_flag()},
            false},
