@@ -1,6 +1,8 @@
-// The window's parts, in-process: pane specs, the visibility adapter against run_visibility(),
-// views, the summary's best values, the scatter plot's Pareto front and bench loading, camera
-// moves, the trace player, the worker thread, and the app itself drawn headless.
+// The window's parts, in-process: pane specs, a visibility pane against run_visibility(), a pane
+// as a recipe (every stage's combo from its registry, the image render_frame's, the shading
+// family's error against exact shading), views, the summary's best values, the scatter plot's
+// Pareto front and bench loading, camera moves, the trace player, the worker thread, and the app
+// itself drawn headless (lights edited, panes varying the shading stage).
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -18,9 +20,8 @@
 #include "gui/scatter_plot.h"
 #include "gui/summary_table.h"
 #include "gui/trace_player.h"
+#include "frame/pane_model.h"
 #include "gui/views.h"
-#include "gui/visibility_family.h"
-#include "gui/visibility_output.h"
 #include "report/bench_report.h"
 #include "scene/scene_loader.h"
 #include "visibility/registry.h"
@@ -34,27 +35,39 @@ using namespace cgw::gui;
 
 const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
 
-std::shared_ptr<const VisibilityOutput> run_pane(const std::string& spec_text, const Scene& scene,
-                                                 std::uint64_t version, bool trace = true) {
-  const PaneSpec spec = parse_pane_spec(spec_text);
+std::shared_ptr<const PaneOutput> run_spec(const std::string& spec_text, const Scene& scene, std::uint64_t version,
+                                           bool trace = true, const Recipe& recipe = {},
+                                           Stage bare_stage = Stage::visibility) {
+  const PaneSpec spec = parse_pane_spec(spec_text, bare_stage);
   PaneRequest request;
   request.algorithm = spec.algorithm;
   request.options = spec.options;
   request.scene_version = version;
   request.record_trace = trace;
+  request.recipe = recipe;
+  request.stage = spec.stage;
   const std::atomic<bool> cancel{false};
-  auto out = std::dynamic_pointer_cast<const VisibilityOutput>(spec.family->run(scene, request, cancel));
-  if (!out) throw std::runtime_error("not a visibility output");
+  auto out = cgw::run_pane(scene, *spec.family, request, cancel);
+  if (!out) throw std::runtime_error("no output for " + spec_text);
+  if (!out->failure.empty()) throw std::runtime_error(spec_text + ": " + out->failure);
   return out;
 }
 
 TEST(GuiPaneSpec, ParsesFamilyAlgorithmAndOptionsAndFillsDefaults) {
   const PaneSpec spec = parse_pane_spec("visibility/zbuffer:depth-format=fixed16");
-  EXPECT_EQ(spec.family, &visibility_family());
+  EXPECT_EQ(spec.family, find_pane_family("visibility"));
+  EXPECT_EQ(spec.stage, Stage::visibility);
   EXPECT_EQ(spec.algorithm, "zbuffer");
   EXPECT_EQ(spec.options.at("depth-format"), "fixed16");
   EXPECT_EQ(spec.options.at("cull"), "none");  // a default every visibility algorithm has
-  EXPECT_EQ(parse_pane_spec("painter").family, &visibility_family());
+  EXPECT_EQ(parse_pane_spec("painter").family, find_pane_family("visibility"));
+  // A spec without a family sets the stage --vary names, in that stage's family.
+  const PaneSpec gouraud = parse_pane_spec("gouraud", Stage::shading);
+  EXPECT_EQ(gouraud.family, find_pane_family("shading"));
+  EXPECT_EQ(gouraud.stage, Stage::shading);
+  EXPECT_EQ(parse_pane_spec("lambert", Stage::illumination).family, find_pane_family("shading"));
+  EXPECT_EQ(parse_pane_spec("shading/phong").stage, Stage::shading);
+  EXPECT_THROW(parse_pane_spec("zbuffer", Stage::shading), UsageError);
   EXPECT_THROW(parse_pane_spec("nosuch"), UsageError);
   EXPECT_THROW(parse_pane_spec("texture-x/zbuffer"), UsageError);
   EXPECT_THROW(parse_pane_spec("zbuffer:depth-format=fixed3"), UsageError);
@@ -64,7 +77,7 @@ TEST(GuiPaneSpec, ParsesFamilyAlgorithmAndOptionsAndFillsDefaults) {
 }
 
 TEST(GuiVisibilityFamily, OffersEveryRegisteredAlgorithmWithItsOptions) {
-  const std::vector<AlgorithmEntry> entries = visibility_family().algorithms();
+  const std::vector<StageAlgorithm> entries = stage_algorithms(Stage::visibility);
   const auto& registered = VisibilityRegistry::instance().all();
   ASSERT_EQ(entries.size(), registered.size());
   for (std::size_t k = 0; k < entries.size(); ++k) {
@@ -76,7 +89,7 @@ TEST(GuiVisibilityFamily, OffersEveryRegisteredAlgorithmWithItsOptions) {
 
 TEST(GuiVisibilityFamily, PaneShowsWhatRunVisibilityComputes) {
   const Scene scene = load_scene(kScenes / "default.json");
-  const auto out = run_pane("painter", scene, new_scene_version());
+  const auto out = run_spec("painter", scene, new_scene_version());
   const ScreenScene screen = build_screen_scene(scene);
   const VisibilityRun direct = run_visibility(VisibilityRegistry::instance().get("painter"), {}, screen);
   ASSERT_EQ(out->width, scene.image.width);
@@ -98,7 +111,7 @@ TEST(GuiVisibilityFamily, PaneShowsWhatRunVisibilityComputes) {
 
 TEST(GuiVisibilityFamily, ErrorIsNonZeroExactlyWhereTheIdDiffersFromRayCasting) {
   const Scene scene = load_scene(kScenes / "depth_precision_1e4.json");
-  const auto out = run_pane("zbuffer:depth-format=fixed16", scene, new_scene_version(), false);
+  const auto out = run_spec("zbuffer:depth-format=fixed16", scene, new_scene_version(), false);
   const ScreenScene screen = build_screen_scene(scene);
   const VisibilityRun reference = run_visibility(VisibilityRegistry::instance().get("raycast"), {}, screen);
   std::uint64_t differing = 0;
@@ -114,6 +127,53 @@ TEST(GuiVisibilityFamily, ErrorIsNonZeroExactlyWhereTheIdDiffersFromRayCasting) 
   EXPECT_EQ(out->pixels_differing, differing);
   const View view = make_view(*out, {ViewMode::error, "", 0, 0.0f, nullptr});
   EXPECT_EQ(view.pixels_marked, differing);
+}
+
+TEST(GuiPaneRecipe, EveryStagesComboListsItsRegistrysValues) {
+  for (const StageDescription& d : frame_stages()) {
+    std::vector<std::string> names;
+    for (const StageAlgorithm& a : stage_algorithms(d.stage)) names.push_back(a.name);
+    EXPECT_EQ(names, stage_values(d.stage)) << d.name;
+  }
+  // Shading and illumination are in every pane's recipe, whatever its family.
+  Recipe recipe;
+  set_stage(recipe, Stage::shading, "phong", {});
+  set_stage(recipe, Stage::illumination, "phong", {});
+  EXPECT_EQ(pane_label(recipe, Stage::visibility), "zbuffer / shading phong / illumination phong");
+  EXPECT_EQ(pane_label(recipe, Stage::shading), "phong / illumination phong");
+  set_stage(recipe, Stage::visibility, "zbuffer", {{"depth-format", "fixed16"}});
+  EXPECT_EQ(recipe.visibility.label, "zbuffer:depth-format=fixed16");
+  EXPECT_EQ(stage_options(recipe, Stage::visibility).at("cull"), "none") << "completed with the defaults";
+  EXPECT_THROW(set_stage(recipe, Stage::shading, "nosuch", {}), UsageError);
+}
+
+TEST(GuiPaneRecipe, ImageIsRenderFramesAndTheShadingErrorIsAgainstExactShading) {
+  const Scene scene = load_scene(kScenes / "shading_spheres.json");
+  const std::uint64_t version = new_scene_version();
+  const ScreenScene screen = build_screen_scene(scene);
+  const auto flat = run_spec("shading/flat", scene, version, false);
+  Recipe recipe;
+  recipe.set(Stage::shading, "flat");
+  const Frame direct = render_frame(scene, screen, recipe);
+  EXPECT_EQ(flat->image.pixels, direct.image().pixels);
+  EXPECT_EQ(flat->reference, reference_recipe(recipe).label());
+  const Frame exact = render_frame(scene, screen, reference_recipe(recipe));
+  EXPECT_DOUBLE_EQ(flat->counters.get("error/rmse"), compare_frames(direct, exact).error.rmse);
+  EXPECT_GT(flat->pixels_differing, 100u) << "flat shading shows the facets";
+  EXPECT_EQ(flat->layers.at(0).name, "lights per pixel");
+  EXPECT_EQ(flat->layers.at(0).values, direct.shaded.lights);
+  const auto same = run_spec("shading/exact", scene, version, false);
+  EXPECT_EQ(same->pixels_differing, 0u);
+  EXPECT_EQ(same->reference_frame, same->frame) << "the reference is its own";
+  // A visibility pane with a lit recipe: its image is lit, its error still the ids'.
+  Recipe lit;
+  lit.set(Stage::shading, "phong");
+  const auto painter = run_spec("painter", scene, version, false, lit);
+  lit.set(Stage::visibility, "painter");
+  EXPECT_EQ(painter->image.pixels, render_frame(scene, screen, lit).image().pixels);
+  EXPECT_EQ(painter->label, "painter / shading phong");
+  EXPECT_EQ(painter->reference, "raycast");
+  EXPECT_EQ(painter->layers.at(0).name, "depth complexity");
 }
 
 TEST(GuiViews, DiffMarksThePixelsWhereTwoPanesSeeDifferentPolygons) {
@@ -167,6 +227,20 @@ TEST(GuiSummary, RowsCoverTimeErrorAndEveryPanesCounters) {
   EXPECT_EQ(rows[2].name, "visibility/swaps");
   EXPECT_FALSE(rows[2].values[1].has_value());
   EXPECT_EQ(rows[3].values[1], 9.0);
+}
+
+TEST(GuiSummary, LabelsLeaveOutTheStagesEveryPaneShares) {
+  PaneOutput a, b, c;
+  a.label = "flat / illumination phong";
+  b.label = "gouraud / illumination phong";
+  c.label = "phong / illumination phong / filter ewa";
+  EXPECT_EQ(distinguishing_labels({&a, &b, &c}), (std::vector<std::string>{"flat", "gouraud", "phong / filter ewa"}));
+  a.label = "zbuffer:depth-format=fixed16";
+  b.label = "painter / shading phong";
+  EXPECT_EQ(distinguishing_labels({&a, &b, nullptr}),
+            (std::vector<std::string>{"zbuffer fixed16", "painter / shading phong", "-"}));
+  EXPECT_EQ(distinguishing_labels({&c}), (std::vector<std::string>{"phong / illumination phong / filter ewa"}))
+      << "one pane keeps its whole label";
 }
 
 TEST(GuiScatter, ParetoFrontKeepsOnlyPointsNothingElseBeatsOnBothAxes) {
@@ -246,7 +320,7 @@ TEST(GuiTracePlayer, AdvancesAtItsSpeedAndPausesOnTheLastStep) {
 
 TEST(GuiTrace, WarnockLevelLayerHoldsEachDecidingWindowsLevel) {
   const Scene scene = load_scene(kScenes / "default.json");
-  const auto out = run_pane("warnock", scene, new_scene_version());
+  const auto out = run_spec("warnock", scene, new_scene_version());
   ASSERT_TRUE(out->trace && !out->trace->truncated());
   const PixelLayer* level = find_layer(*out, "subdivision level");
   ASSERT_NE(level, nullptr);
@@ -262,7 +336,7 @@ TEST(GuiTrace, WarnockLevelLayerHoldsEachDecidingWindowsLevel) {
 
 TEST(GuiTrace, ScanlineStepOfARowIsThatRowsActiveEdgeTable) {
   const Scene scene = load_scene(kScenes / "default.json");
-  const auto out = run_pane("scanline-zbuffer", scene, new_scene_version());
+  const auto out = run_spec("scanline-zbuffer", scene, new_scene_version());
   const int row = scene.image.height / 2;
   const auto step = out->step_for_row(row);
   ASSERT_TRUE(step.has_value());
@@ -273,26 +347,19 @@ TEST(GuiTrace, ScanlineStepOfARowIsThatRowsActiveEdgeTable) {
   EXPECT_FALSE(out->step_for_row(-1).has_value());
 }
 
-// A family whose runs take a moment, to see the worker drop a replaced batch.
-class SlowFamily final : public PaneFamily {
- public:
-  std::string name() const override { return "slow"; }
-  std::vector<AlgorithmEntry> algorithms() const override { return {{"wait", "", {}, false}}; }
-  std::shared_ptr<const PaneOutput> run(const Scene&, const PaneRequest& request,
-                                        const std::atomic<bool>&) const override {
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    auto out = std::make_shared<PaneOutput>();
-    out->label = request.algorithm;
-    return out;
-  }
-};
+// Runs that take a moment, to see the worker drop a replaced batch.
+std::shared_ptr<const PaneOutput> slow_run(const PaneJob& job, const std::atomic<bool>&) {
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  auto out = std::make_shared<PaneOutput>();
+  out->label = job.request.algorithm;
+  return out;
+}
 
 TEST(GuiBackgroundRunner, ANewBatchReplacesTheRunningOneAfterItsCurrentJob) {
-  const SlowFamily family;
-  BackgroundRunner runner;
+  BackgroundRunner runner(slow_run);
   const auto batch = [&](const std::string& tag) {
     std::vector<PaneJob> jobs;
-    for (int k = 0; k < 4; ++k) jobs.push_back({k, 0, &family, Scene{}, {tag, {}, 0, 1, false, 0}, tag});
+    for (int k = 0; k < 4; ++k) jobs.push_back({k, 0, nullptr, Scene{}, {tag, {}, 0, 1, false, 0}, tag});
     return jobs;
   };
   runner.start(batch("old"));
@@ -311,10 +378,9 @@ TEST(GuiBackgroundRunner, ANewBatchReplacesTheRunningOneAfterItsCurrentJob) {
 }
 
 TEST(GuiBackgroundRunner, CancelStopsBeforeTheNextJob) {
-  const SlowFamily family;
-  BackgroundRunner runner;
+  BackgroundRunner runner(slow_run);
   std::vector<PaneJob> jobs;
-  for (int k = 0; k < 20; ++k) jobs.push_back({k, 0, &family, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"});
+  for (int k = 0; k < 20; ++k) jobs.push_back({k, 0, nullptr, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"});
   const auto start = std::chrono::steady_clock::now();
   runner.start(std::move(jobs));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -324,10 +390,9 @@ TEST(GuiBackgroundRunner, CancelStopsBeforeTheNextJob) {
 }
 
 TEST(GuiBackgroundRunner, CancellingAQueuedBatchLeavesTheRunnerIdle) {
-  const SlowFamily family;
-  BackgroundRunner runner;
+  BackgroundRunner runner(slow_run);
   for (int attempt = 0; attempt < 20; ++attempt) {  // sometimes before the worker picks it up
-    runner.start({{0, 0, &family, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"}});
+    runner.start({{0, 0, nullptr, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"}});
     runner.cancel();
     const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(2);
     while (runner.status().busy && std::chrono::steady_clock::now() < deadline) {
@@ -423,6 +488,63 @@ TEST(GuiApp, ImageSizeOverridesTheScenesForEveryPane) {
     EXPECT_EQ(app.pane(k).output->image.pixels.size(), 64u * 48u);
   }
   EXPECT_EQ(app.pane(1).output->label, "warnock");
+}
+
+TEST(GuiApp, PanesVaryingTheShadingStageDifferOnlyThere) {
+  HeadlessCanvas canvas(900, 600);
+  GuiOptions options;
+  options.scene = kScenes / "shading_spheres.json";
+  options.vary = Stage::shading;
+  options.panes = {"flat", "gouraud", "phong"};
+  options.recipe.set(Stage::illumination, "phong");
+  options.repeat = 1;
+  WorkbenchApp app(options, canvas.gl());
+  app.wait_for_results();
+  ASSERT_EQ(app.pane_count(), 3);
+  for (int k = 0; k < 3; ++k) {
+    const PaneOutput& out = *app.pane(k).output;
+    ASSERT_TRUE(out.failure.empty()) << out.failure;
+    EXPECT_EQ(out.family, find_pane_family("shading"));
+    EXPECT_EQ(out.recipe.illumination.name, "phong");
+    EXPECT_EQ(out.recipe.shading.name, options.panes[std::size_t(k)]);
+    EXPECT_EQ(out.frame->visibility.frame.ids, app.pane(0).output->frame->visibility.frame.ids);
+    for (int j = 0; j < k; ++j) {
+      EXPECT_NE(out.image.pixels, app.pane(j).output->image.pixels) << k << " and " << j;
+    }
+  }
+  canvas.draw(app);
+}
+
+TEST(GuiApp, EditingALightRerunsEveryPaneUnderTheNewLight) {
+  HeadlessCanvas canvas(900, 600);
+  GuiOptions options;
+  options.scene = kScenes / "shading_spheres.json";
+  options.panes = {"shading/phong", "zbuffer"};
+  options.recipe.set(Stage::shading, "gouraud");
+  options.repeat = 1;
+  options.light_editor = true;
+  WorkbenchApp app(options, canvas.gl());
+  app.wait_for_results();
+  canvas.draw(app);  // the editor drawn with the panes
+  const auto before = app.pane(0).output;
+  const auto before_ids = app.pane(1).output;
+  ASSERT_TRUE(app.scene());
+  std::vector<Light> lights = app.scene()->lights;
+  ASSERT_FALSE(lights.empty());
+  lights[0].intensity *= 0.25;
+  lights[0].c1 = 0.3;
+  app.set_lighting(lights, glm::dvec3(0.4));
+  EXPECT_FALSE(app.results_ready());
+  app.wait_for_results();
+  const auto after = app.pane(0).output;
+  ASSERT_NE(after, before);
+  EXPECT_NE(after->image.pixels, before->image.pixels);
+  EXPECT_NE(app.pane(1).output->image.pixels, before_ids->image.pixels) << "every pane is lit by the scene's lights";
+  EXPECT_EQ(after->scene->lights[0].c1, 0.3);
+  EXPECT_EQ(after->scene->ambient, glm::dvec3(0.4));
+  EXPECT_NE(after->reference_frame, before->reference_frame) << "the exact reference is lit anew";
+  EXPECT_EQ(app.pane(1).output->identity, before_ids->identity) << "the ids do not depend on the lights";
+  canvas.draw(app);
 }
 
 TEST(GuiApp, RejectsMoreThanFourPanes) {

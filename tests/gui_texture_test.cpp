@@ -1,13 +1,14 @@
-// The texture family in a pane: its filters are the texture registry's, its image, counters and
-// error are what run_texture_experiment() gives for the same scene and filter, its views, a
-// scene without textures, and `workbench screenshot` with texture panes.
+// The texture family in a pane: its filters are the texture registry's, its texels, counters and
+// error are what run_texture_experiment() gives for the same scene and filter, its image is
+// render_frame()'s, its views, a scene without textures, and `workbench screenshot` with texture
+// panes.
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <set>
 
+#include "frame/pane_model.h"
 #include "gui/summary_table.h"
-#include "gui/texture_family.h"
 #include "gui/views.h"
 #include "io/image_io.h"
 #include "scene/scene_loader.h"
@@ -25,22 +26,22 @@ const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
 constexpr std::size_t kMinPanePixels = 3000;
 constexpr std::uint32_t kDarkest = 96;  // channel values below this are also the window's own
 
-std::shared_ptr<const PaneOutput> run_pane(const std::string& spec_text, const Scene& scene, std::uint64_t version,
-                                           int repeat = 1) {
+std::shared_ptr<const PaneOutput> run_spec(const std::string& spec_text, const Scene& scene, std::uint64_t version,
+                                           int repeat = 1, const Recipe& recipe = {}) {
   const PaneSpec spec = parse_pane_spec(spec_text);
   PaneRequest request;
+  request.recipe = recipe;
   request.algorithm = spec.algorithm;
   request.options = spec.options;
   request.scene_version = version;
   request.repeat = repeat;
   const std::atomic<bool> cancel{false};
-  return spec.family->run(scene, request, cancel);
+  return cgw::run_pane(scene, *spec.family, request, cancel);
 }
 
-std::shared_ptr<const TextureOutput> run_texture_pane(const std::string& spec, const Scene& scene,
-                                                      std::uint64_t version) {
-  auto out = std::dynamic_pointer_cast<const TextureOutput>(run_pane(spec, scene, version));
-  if (!out) throw std::runtime_error("not a texture output: " + spec);
+std::shared_ptr<const PaneOutput> run_texture_pane(const std::string& spec, const Scene& scene, std::uint64_t version) {
+  auto out = run_spec(spec, scene, version);
+  if (!out || !out->texture_truth) throw std::runtime_error("not a texture output: " + spec);
   return out;
 }
 
@@ -49,8 +50,11 @@ std::uint32_t pack(const Rgb8& c) { return std::uint32_t(c.r) << 16 | std::uint3
 TEST(GuiTextureFamily, OffersEveryRegisteredFilterWithItsOptions) {
   const PaneFamily* family = find_pane_family("texture");
   ASSERT_NE(family, nullptr);
-  EXPECT_EQ(family, &texture_family());
-  const std::vector<AlgorithmEntry> entries = family->algorithms();
+  EXPECT_EQ(family->stage, Stage::filter);
+  std::vector<StageAlgorithm> entries = stage_algorithms(family->stage);
+  ASSERT_FALSE(entries.empty());
+  EXPECT_EQ(entries.front().name, "scene") << "each polygon's own filter, first";
+  entries.erase(entries.begin());
   const auto& registered = TextureFilterRegistry::instance().all();
   ASSERT_EQ(entries.size(), registered.size());
   for (std::size_t k = 0; k < entries.size(); ++k) {
@@ -66,10 +70,11 @@ TEST(GuiTextureFamily, OffersEveryRegisteredFilterWithItsOptions) {
 
 TEST(GuiTextureFamily, PaneSpecsNameTheFamilyFilterAndOptions) {
   const PaneSpec spec = parse_pane_spec("texture/aniso:max-aniso=4");
-  EXPECT_EQ(spec.family, &texture_family());
+  EXPECT_EQ(spec.family, find_pane_family("texture"));
+  EXPECT_EQ(spec.stage, Stage::filter);
   EXPECT_EQ(spec.algorithm, "aniso");
   EXPECT_EQ(spec.options.at("max-aniso"), "4");
-  EXPECT_EQ(parse_pane_spec("texture/trilinear").family, &texture_family());
+  EXPECT_EQ(parse_pane_spec("texture/trilinear").family, find_pane_family("texture"));
   EXPECT_THROW(parse_pane_spec("texture/zbuffer"), UsageError);
   EXPECT_THROW(parse_pane_spec("texture/aniso:no-such-option=1"), UsageError);
 }
@@ -87,7 +92,11 @@ TEST(GuiTextureFamily, PaneShowsWhatTheTextureExperimentComputes) {
     EXPECT_EQ(out->label, filter);
     ASSERT_EQ(out->width, e.truth.width);
     ASSERT_EQ(out->height, e.truth.height);
+    ASSERT_TRUE(out->frame && out->frame->textured);
+    EXPECT_EQ(out->frame->textured->color, r.frame.color);
+    // The image is the frame's: unlit, the texels where textured and the sky elsewhere.
     EXPECT_EQ(out->image.pixels, encode_srgb(r.frame.color, r.frame.width, r.frame.height).pixels);
+    EXPECT_EQ(out->image.pixels, out->frame->image().pixels);
     EXPECT_EQ(out->layers.at(0).values, r.frame.fetches);
     EXPECT_EQ(out->layers.at(1).values, lod_codes(r.frame));
     // The error: the experiment's measures in the table, its per-pixel error in the error view.
@@ -118,7 +127,7 @@ TEST(GuiTextureFamily, HeatAndDiffViewsWork) {
   const std::uint64_t version = new_scene_version();
   const auto nearest = run_texture_pane("texture/nearest", scene, version);
   const auto ewa = run_texture_pane("texture/ewa", scene, version);
-  EXPECT_EQ(nearest->prepared, ewa->prepared) << "one truth per scene version";
+  EXPECT_EQ(nearest->texture_truth, ewa->texture_truth) << "one truth per scene version";
   const View heat = make_view(*ewa, {ViewMode::heat, "level of detail (tenths, +1)", 0, 0.0f, nullptr});
   EXPECT_NE(heat.caption.find("level of detail"), std::string::npos) << heat.caption;
   const View diff = make_view(*nearest, {ViewMode::diff, "", 0, 0.0f, ewa.get()});
@@ -127,6 +136,22 @@ TEST(GuiTextureFamily, HeatAndDiffViewsWork) {
   EXPECT_EQ(same.pixels_marked, 0u);
   EXPECT_FALSE(nearest->probe(10, 10).empty());
   EXPECT_TRUE(nearest->probe(-1, 10).empty());
+}
+
+TEST(GuiTextureFamily, ALitRecipeLightsTheImageButTheErrorIsStillTheFiltersTexels) {
+  const Scene scene = load_scene(kScenes / "texture_checker_horizon.json");
+  const std::uint64_t version = new_scene_version();
+  const auto unlit = run_texture_pane("texture/trilinear", scene, version);
+  Recipe recipe;
+  recipe.set(Stage::shading, "phong");
+  const auto lit = run_spec("texture/trilinear", scene, version, 1, recipe);
+  ASSERT_TRUE(lit && lit->failure.empty());
+  EXPECT_EQ(lit->label, "trilinear / shading phong");
+  EXPECT_NE(lit->image.pixels, unlit->image.pixels) << "lit by the headlight";
+  EXPECT_EQ(lit->error, unlit->error);
+  EXPECT_EQ(lit->pixels_differing, unlit->pixels_differing);
+  EXPECT_EQ(lit->texture_truth, unlit->texture_truth);
+  EXPECT_EQ(lit->layers.at(0).name, "texel fetches");
 }
 
 TEST(GuiTextureFamily, SummaryMarksTheHighestPsnrAndSsimAndTheLowestRmse) {
@@ -148,7 +173,7 @@ TEST(GuiTextureFamily, SummaryMarksTheHighestPsnrAndSsimAndTheLowestRmse) {
 
 TEST(GuiTextureFamily, SceneWithoutTexturesGivesAMessageNotACrash) {
   const Scene scene = load_scene(kScenes / "default.json");
-  const auto out = run_pane("texture/trilinear", scene, new_scene_version());
+  const auto out = run_spec("texture/trilinear", scene, new_scene_version());
   ASSERT_NE(out, nullptr);
   EXPECT_EQ(out->failure, kNoTexturesMessage);
   EXPECT_EQ(out->label, "trilinear");

@@ -1,6 +1,7 @@
 // End to end: `workbench screenshot` (headless, OSMesa) and `workbench gui` in a real window under
 // Xvfb both draw the panes; the pictures are checked for their size and for each pane's image,
-// found by the exact colours of the scene's polygons in the pane's column.
+// found by the exact colours of the scene's polygons (or of the pane's own frame) in the pane's
+// column.
 #include <gtest/gtest.h>
 
 #include <sys/wait.h>
@@ -11,6 +12,7 @@
 #include <fstream>
 #include <set>
 
+#include "frame/render_frame.h"
 #include "io/image_io.h"
 #include "measure/visualize.h"
 #include "scene/scene_loader.h"
@@ -118,6 +120,70 @@ TEST_F(Screenshot, HeatViewShowsTheHeatRampInsteadOfThePolygons) {
   const Image8 image = read_png(image_png), heat_image = read_png(heat_png);
   EXPECT_GT(count_colours(heat_image, 0, 800, heat), kMinPanePixels);
   EXPECT_GT(count_colours(image, 0, 800, flat), 10 * count_colours(heat_image, 0, 800, flat));
+}
+
+TEST_F(Screenshot, PanesVaryingTheShadingStageShowEachItsOwnShading) {
+  const fs::path out = dir / "shading.png";
+  const fs::path scene = kScenes / "shading_spheres.json";
+  const std::vector<std::string> methods = {"flat", "gouraud", "phong"};
+  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --vary shading --panes flat,gouraud,phong" +
+                              " --illumination phong --out '" + out.string() + "' --size 1200x700 --repeat 1");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const Image8 image = read_png(out);
+  ASSERT_EQ(image.width, 1200);
+  // Each pane's frame, as render_frame() draws it: the colours only it has.
+  const Scene loaded = load_scene(scene);
+  const ScreenScene screen = build_screen_scene(loaded);
+  std::vector<std::set<std::uint32_t>> colours;
+  for (const std::string& method : methods) {
+    Recipe recipe;
+    recipe.set(Stage::shading, method);
+    recipe.set(Stage::illumination, "phong");
+    colours.push_back(packed(render_frame(loaded, screen, recipe).image().pixels));
+  }
+  for (std::size_t k = 0; k < methods.size(); ++k) {
+    std::set<std::uint32_t> own;
+    for (std::uint32_t c : colours[k]) {
+      bool elsewhere = false;
+      for (std::size_t j = 0; j < methods.size(); ++j) elsewhere |= j != k && colours[j].count(c) > 0;
+      if (!elsewhere) own.insert(c);
+    }
+    const int column = image.width / 3;
+    const std::size_t here = count_colours(image, int(k) * column, int(k + 1) * column, own);
+    const std::size_t everywhere = count_colours(image, 0, image.width, own);
+    EXPECT_GT(here, kMinPanePixels / 3) << methods[k] << "'s own colours in its column";
+    EXPECT_GT(here, 4 * (everywhere - here)) << methods[k] << "'s colours are in its own pane only";
+  }
+  // The same panes as --vary STAGE=A,B,C; with --panes too, that is a usage error.
+  const std::string common = "screenshot --scene '" + scene.string() + "' --size 800x500 --out '" + out.string() + "'";
+  EXPECT_EQ(workbench(common + " --vary shading=flat,phong").exit_code, 0);
+  const Outcome both = workbench(common + " --vary shading=flat,phong --panes flat");
+  EXPECT_EQ(both.exit_code, 2) << both.output;
+  const Outcome bad = workbench(common + " --vary colour");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+  EXPECT_NE(bad.output.find("illumination"), std::string::npos) << "lists the stages: " << bad.output;
+  const Outcome unknown = workbench(common + " --shading nosuch");
+  EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
+}
+
+TEST_F(Screenshot, TheLightEditorOpensOverThePanes) {
+  const fs::path with = dir / "lights.png", without = dir / "no_lights.png";
+  const std::string common = "screenshot --scene '" + (kScenes / "shading_lights.json").string() +
+                             "' --panes shading/phong --size 900x600 --repeat 1 --out '";
+  ASSERT_EQ(workbench(common + without.string() + "'").exit_code, 0);
+  const Outcome o = workbench(common + with.string() + "' --light-editor");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const Image8 a = read_png(with), b = read_png(without);
+  // The editor stands at the top right, over the pane's controls and image (which do not change
+  // from run to run, unlike the times below them): there the pictures differ, row after row.
+  constexpr int kTop = 60, kBottom = 250, kFromRight = 360, kMargin = 24;
+  std::size_t rows = 0;
+  for (int y = kTop; y < kBottom; ++y) {
+    bool differs = false;
+    for (int x = a.width - kFromRight; x < a.width - kMargin && !differs; ++x) differs = !(a.at(x, y) == b.at(x, y));
+    rows += differs;
+  }
+  EXPECT_GT(rows, std::size_t(kBottom - kTop) * 3 / 4);
 }
 
 TEST_F(Screenshot, ABrokenSceneIsShownInTheWindowNotACrash) {

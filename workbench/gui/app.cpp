@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 constexpr auto kScenePollInterval = std::chrono::milliseconds(500);
 constexpr std::size_t kDefaultPanes = 2;
 constexpr const char* kDefaultSceneName = "default.json";
-constexpr float kPanesShare = 0.66f;  // of the window's height; the rest: summary and plot
+constexpr float kPanesShare = 0.7f;  // of the window's height; the rest: summary and plot
 constexpr float kImageShare = 0.45f;  // of the panes' height, at most, for the image
 
 }  // namespace
@@ -33,7 +33,7 @@ std::vector<fs::path> list_scene_files(const fs::path& dir) {
 }
 
 WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
-    : gl_(gl), options_(options), repeat_(std::max(options.repeat, 1)) {
+    : gl_(gl), options_(options), repeat_(std::max(options.repeat, 1)), light_editor_(options.light_editor) {
   scenes_dir_ = !options.scenes_dir.empty()       ? options.scenes_dir
                 : !options.scene.empty()          ? options.scene.parent_path()
                                                   : fs::path("scenes");
@@ -45,13 +45,18 @@ WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
   }
   std::vector<std::string> specs = options.panes;
   if (specs.empty()) {
-    const std::vector<AlgorithmEntry> algorithms = pane_families().front()->algorithms();
+    const std::vector<StageAlgorithm> algorithms = stage_algorithms(options.vary);
     for (std::size_t k = 0; k < std::min(kDefaultPanes, algorithms.size()); ++k) specs.push_back(algorithms[k].name);
   }
   if (specs.size() > static_cast<std::size_t>(kMaxPanes)) {
     throw UsageError("at most " + std::to_string(kMaxPanes) + " panes, got " + std::to_string(specs.size()));
   }
-  for (const std::string& s : specs) add_pane(parse_pane_spec(s));
+  for (const std::string& text : specs) {
+    const PaneSpec spec = parse_pane_spec(text, options.vary);
+    Recipe recipe = options.recipe;
+    set_stage(recipe, spec.stage, spec.algorithm, spec.options);
+    add_pane(spec.family, spec.stage, recipe);
+  }
   if (options.probe) hovered_ = *options.probe;
   // Without --scene: the folder's default.json where there is one, else its first scene.
   const auto default_scene = std::find(scene_files_.begin(), scene_files_.end(), scenes_dir_ / kDefaultSceneName);
@@ -70,11 +75,11 @@ WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
 
 WorkbenchApp::~WorkbenchApp() { runner_.cancel(); }  // the worker ends after its current job
 
-void WorkbenchApp::add_pane(const PaneSpec& spec) {
+void WorkbenchApp::add_pane(const PaneFamily* family, Stage stage, const Recipe& recipe) {
   Pane pane;
-  pane.family = spec.family;
-  pane.algorithm = spec.algorithm;
-  pane.options = spec.options;
+  pane.family = family;
+  pane.stage = stage;
+  pane.recipe = recipe;
   pane.view = options_.view;
   pane.layer = options_.layer;
   pane.diff_with = -1;
@@ -120,6 +125,15 @@ void WorkbenchApp::poll_scene_file() {
   if (!ec && mtime != scene_mtime_) load_scene_file(scene_path_);
 }
 
+void WorkbenchApp::set_lighting(std::vector<Light> lights, const glm::dvec3& ambient) {
+  if (!scene_) return;
+  scene_->lights = std::move(lights);
+  scene_->ambient = ambient;
+  // The scene version stays: ids, depths and texture truths do not depend on the lights, and
+  // the shading reference is kept under the lights' values (frame/pane_model.h).
+  for (Pane& p : panes_) p.needs_run = true;
+}
+
 void WorkbenchApp::mark_all_panes() {
   for (Pane& p : panes_) {
     p.needs_run = true;
@@ -150,7 +164,7 @@ void WorkbenchApp::launch_runs() {
   for (std::size_t k = 0; k < panes_.size(); ++k) {
     Pane& p = panes_[k];
     if (!p.needs_run && p.waiting_for == 0 && p.output) continue;
-    PaneRequest request{p.algorithm, p.options, version_for(p), repeat_, true, PaneRequest{}.trace_limit};
+    PaneRequest request = p.request(version_for(p), repeat_);
     p.waiting_for = next_ticket_++;
     p.needs_run = false;
     jobs.push_back({static_cast<int>(k), p.waiting_for, p.family, scene_for(p), std::move(request), p.label()});
@@ -243,6 +257,7 @@ void WorkbenchApp::frame() {
   ImGui::EndChild();
   draw_bottom();
   ImGui::End();
+  if (light_editor_) draw_light_editor();
   if (!options_.probe || hovered_next_.first >= 0) hovered_ = hovered_next_;
 }
 

@@ -4,8 +4,11 @@
 // One frame:
 //  1. pick up finished runs from the worker thread; poll the scene file's modification time;
 //  2. if a pane's inputs changed (scene, camera, size, algorithm, options), queue a new batch;
-//  3. draw the toolbar (scene, size, panes, camera, progress), the panes side by side (image or
-//     view, pixel probe, trace player, counters), the summary table and the speed/error plot.
+//  3. draw the toolbar (scene, size, panes, lights, camera, progress), the panes side by side
+//     (their recipe's combo boxes, image or view, pixel probe, trace player, counters), the
+//     summary table and the speed/error plot, and the light editor when it is open.
+// The panes share one copy of the scene: the light editor changes its lights and ambient, and
+// every pane runs again.
 #pragma once
 
 #include <chrono>
@@ -29,6 +32,9 @@ struct GuiOptions {
   std::filesystem::path scene;       // empty: scenes_dir's default.json, else its first scene
   std::filesystem::path scenes_dir;  // the picker lists its *.json; empty: the scene's folder
   std::vector<std::string> panes;    // pane specs (parse_pane_spec); empty: two default panes
+  Recipe recipe;                     // every pane's stages but the one its spec sets
+  Stage vary = Stage::visibility;    // the stage a spec without FAMILY/ sets
+  bool light_editor = false;         // open the light editor
   std::optional<std::pair<int, int>> image_size;  // overrides the scene's
   ViewMode view = ViewMode::image;
   std::string layer;                 // heat view: the per-pixel counter (empty: each pane's first)
@@ -63,6 +69,8 @@ class WorkbenchApp {
   const std::vector<ScatterPoint>& bench_points() const { return bench_points_; }
   std::pair<int, int> hovered_pixel() const { return hovered_; }  // (-1, -1): none
   const Camera& shared_camera() const { return shared_camera_; }
+  // The light editor's edit of the one scene copy: its lights and ambient; every pane runs again.
+  void set_lighting(std::vector<Light> lights, const glm::dvec3& ambient);
 
  private:
   void load_scene_file(const std::filesystem::path& path);
@@ -73,7 +81,7 @@ class WorkbenchApp {
   void mark_all_panes();
   Scene scene_for(const Pane& pane) const;
   std::uint64_t version_for(const Pane& pane) const;
-  void add_pane(const PaneSpec& spec);
+  void add_pane(const PaneFamily* family, Stage stage, const Recipe& recipe);
   void load_bench(const std::filesystem::path& path);
 
   void draw_toolbar();
@@ -81,6 +89,8 @@ class WorkbenchApp {
   void draw_pane_controls(Pane& pane, int k);
   void draw_pane_image(Pane& pane, int k, float width, float image_height);
   void draw_pane_details(Pane& pane);
+  void draw_stage_options(Pane& pane, Stage stage);
+  void draw_light_editor();
   void draw_bottom();
   void update_texture(Pane& pane, int k);
   void move_camera(Pane& pane, float image_height);
@@ -109,6 +119,7 @@ class WorkbenchApp {
   std::pair<int, int> hovered_{-1, -1};       // image pixel under the mouse, last frame
   std::pair<int, int> hovered_next_{-1, -1};  // found while drawing this frame
   int repeat_ = 1;
+  bool light_editor_ = false;
 
   std::string bench_path_text_;
   std::string bench_error_;

@@ -24,8 +24,18 @@ constexpr float kFamilyComboWidth = 90.0f;
 constexpr float kMinCountersHeight = 90.0f;
 constexpr float kMinFieldWidth = 40.0f;
 constexpr float kMinScale = 0.05f;  // a very narrow pane still has an image to hover
-constexpr float kControlRows = 4.0f;  // heading, algorithm, views, layer; and the options' rows
-constexpr std::size_t kMinOptionRows = 2;
+constexpr float kControlRows = 6.0f;  // heading, family, two of stages, views, layer; and the options' rows
+constexpr std::size_t kMinOptionRows = 1;
+constexpr float kLightEditorWidth = 380.0f;
+constexpr float kLightEditorHeight = 520.0f;
+constexpr float kLightEditorMargin = 12.0f;
+constexpr float kPositionSpeed = 0.05f;   // world units per pixel dragged
+constexpr float kDirectionSpeed = 0.01f;
+constexpr float kAttenuationSpeed = 0.005f;
+constexpr float kAngleSpeed = 0.2f;       // degrees per pixel dragged
+constexpr double kMaxSpotCutoff = 90.0;
+constexpr double kMaxSpotExponent = 128.0;
+constexpr LightKind kLightKinds[] = {LightKind::point, LightKind::directional, LightKind::spot};
 constexpr float kCounterNameWeight = 1.5f;  // names are longer than values
 const int kMaxImageSide = SceneLimits{}.max_image_side;
 const ImVec4 kPaneHeading{1.0f, 0.85f, 0.4f, 1.0f};
@@ -44,6 +54,71 @@ bool combo(const char* label, const std::vector<std::string>& items, std::string
       if (k < tooltips.size() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltips[k].c_str());
     }
     ImGui::EndCombo();
+  }
+  return changed;
+}
+
+// The stages a pane has a combo box for, in the order a frame runs them. The cull stage is the
+// visibility algorithm's `cull` option, as on the command line.
+bool has_combo(Stage stage) { return stage != Stage::cull; }
+
+// The chosen algorithm of `stage` in `recipe` among the stage's algorithms (null if none is).
+const StageAlgorithm* chosen(const std::vector<StageAlgorithm>& algorithms, const Recipe& recipe, Stage stage) {
+  const Choice* choice = stage_choice(recipe, stage);
+  const std::string name = choice != nullptr ? choice->name : recipe.get(stage);
+  const auto it =
+      std::find_if(algorithms.begin(), algorithms.end(), [&](const StageAlgorithm& a) { return a.name == name; });
+  return it == algorithms.end() ? nullptr : &*it;
+}
+
+// Rows of option fields a stage's chosen algorithm needs: two options a row.
+std::size_t option_rows(const Recipe& recipe, Stage stage) {
+  const std::vector<StageAlgorithm> algorithms = stage_algorithms(stage);
+  const StageAlgorithm* a = chosen(algorithms, recipe, stage);
+  return a == nullptr ? 0 : (a->options.size() + 1) / 2;
+}
+
+// The other stages' option rows (shown when the pane asks for them).
+std::size_t other_option_rows(const Pane& pane) {
+  std::size_t rows = 0;
+  for (const StageDescription& d : frame_stages()) {
+    if (has_combo(d.stage) && d.stage != pane.stage) rows += option_rows(pane.recipe, d.stage);
+  }
+  return rows;
+}
+
+// Rows of option fields a pane needs: its own stage's, then a line to show the other stages'
+// options, and those when shown.
+std::size_t option_rows(const Pane& pane) {
+  const std::size_t others = other_option_rows(pane);
+  return option_rows(pane.recipe, pane.stage) + (others > 0 ? 1 + (pane.other_options ? others : 0) : 0);
+}
+
+// A combo box of a stage's algorithms; true when the pane's recipe changed.
+bool stage_combo(const char* id, Recipe& recipe, Stage stage, const std::string& prefix) {
+  const std::vector<StageAlgorithm> algorithms = stage_algorithms(stage);
+  std::vector<std::string> names, summaries;
+  for (const StageAlgorithm& a : algorithms) {
+    names.push_back(a.name + (a.is_reference ? " (reference)" : ""));
+    summaries.push_back(a.summary);
+  }
+  const StageAlgorithm* entry = chosen(algorithms, recipe, stage);
+  std::string shown = entry == nullptr ? recipe.get(stage) : names[std::size_t(entry - algorithms.data())];
+  std::string preview = prefix + shown;
+  bool changed = false;
+  if (ImGui::BeginCombo(id, preview.c_str())) {
+    for (std::size_t k = 0; k < names.size(); ++k) {
+      const bool selected = entry != nullptr && &algorithms[k] == entry;
+      if (ImGui::Selectable(names[k].c_str(), selected) && !selected) {
+        set_stage(recipe, stage, algorithms[k].name, {});
+        changed = true;
+      }
+      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", summaries[k].c_str());
+    }
+    ImGui::EndCombo();
+  }
+  if (ImGui::IsItemHovered()) {
+    ImGui::SetTooltip("%s: %s", describe(stage).name.c_str(), describe(stage).summary.c_str());
   }
   return changed;
 }
@@ -85,7 +160,7 @@ void WorkbenchApp::draw_toolbar() {
   ImGui::SameLine();
   if (ImGui::Button("+ pane") && pane_count() < kMaxPanes) {
     const Pane& last = panes_.back();
-    add_pane({last.family, last.algorithm, last.options});
+    add_pane(last.family, last.stage, last.recipe);
     panes_.back().needs_run = true;
   }
   ImGui::SameLine();
@@ -97,6 +172,9 @@ void WorkbenchApp::draw_toolbar() {
     }
     mark_all_panes();
   }
+  ImGui::SameLine();
+  if (ImGui::Button("lights")) light_editor_ = !light_editor_;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the light editor: the scene's lights and ambient");
   ImGui::SameLine();
   if (ImGui::Button("reset camera")) {
     shared_camera_ = home_camera_;
@@ -121,14 +199,9 @@ void WorkbenchApp::draw_pane(int k, float width, float image_height) {
   Pane& pane = panes_[static_cast<std::size_t>(k)];
   // Controls in a box of one height, so the images of all panes start on one line: as high as
   // the pane with the most options needs (two options a row).
-  std::size_t option_rows = kMinOptionRows;
-  for (const Pane& p : panes_) {
-    const std::vector<AlgorithmEntry> algorithms = p.family->algorithms();
-    if (const AlgorithmEntry* e = p.entry(algorithms); e != nullptr) {
-      option_rows = std::max(option_rows, (e->options.size() + 1) / 2);
-    }
-  }
-  const float controls_height = (kControlRows + static_cast<float>(option_rows)) * ImGui::GetFrameHeightWithSpacing();
+  std::size_t rows = kMinOptionRows;
+  for (const Pane& p : panes_) rows = std::max(rows, option_rows(p));
+  const float controls_height = (kControlRows + static_cast<float>(rows)) * ImGui::GetFrameHeightWithSpacing();
   if (ImGui::BeginChild("controls", {0.0f, controls_height}, false)) draw_pane_controls(pane, k);
   ImGui::EndChild();
   if (!pane.output) {
@@ -152,80 +225,51 @@ void WorkbenchApp::draw_pane(int k, float width, float image_height) {
 void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
   // The number ties the pane to its column in the summary table.
   ImGui::TextColored(kPaneHeading, "%d: %s", k + 1, pane.label().c_str());
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("recipe: %s", pane.recipe.label().c_str());
   if (pane.waiting_for != 0 && pane.output) {
     ImGui::SameLine();
     ImGui::TextDisabled("(updating)");
   }
+  // The family: the stage the pane is about (its combo box comes first) and what its error is
+  // measured against.
   ImGui::SetNextItemWidth(kFamilyComboWidth);
-  std::vector<std::string> family_names;
-  for (const PaneFamily* f : pane_families()) family_names.push_back(f->name());
-  std::string family = pane.family->name();
-  if (combo("##family", family_names, family)) {
+  std::vector<std::string> family_names, family_summaries;
+  for (const PaneFamily* f : pane_families()) {
+    family_names.push_back(f->name);
+    family_summaries.push_back("error: " + f->summary);
+  }
+  std::string family = pane.family->name;
+  if (combo("##family", family_names, family, family_summaries)) {
     pane.family = find_pane_family(family);
-    const std::vector<AlgorithmEntry> first = pane.family->algorithms();
-    pane.algorithm = first.empty() ? "" : first.front().name;
-    pane.options = first.empty() ? OptionValues{} : resolve_options(pane.algorithm, first.front().options, {});
+    pane.stage = pane.family->stage;
     pane.needs_run = true;
   }
-  const std::vector<AlgorithmEntry> algorithms = pane.family->algorithms();
-  std::vector<std::string> names, summaries;
-  for (const AlgorithmEntry& a : algorithms) {
-    names.push_back(a.name + (a.is_reference ? " (reference)" : ""));
-    summaries.push_back(a.summary);
-  }
-  const AlgorithmEntry* entry = pane.entry(algorithms);
-  std::string shown = entry == nullptr ? pane.algorithm : names[std::size_t(entry - algorithms.data())];
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("error: %s", pane.family->summary.c_str());
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-FLT_MIN);
-  if (combo("##algorithm", names, shown, summaries)) {
-    const auto at = std::find(names.begin(), names.end(), shown) - names.begin();
-    pane.algorithm = algorithms[std::size_t(at)].name;
-    pane.options = resolve_options(pane.algorithm, algorithms[std::size_t(at)].options, {});
-    pane.needs_run = true;
-    entry = &algorithms[std::size_t(at)];
+  ImGui::PushID(static_cast<int>(pane.stage));
+  if (stage_combo("##lead", pane.recipe, pane.stage, "")) pane.needs_run = true;
+  ImGui::PopID();
+  draw_stage_options(pane, pane.stage);
+  // The other stages, two a row, each named in its box.
+  const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+  int shown = 0;
+  for (const StageDescription& d : frame_stages()) {
+    if (!has_combo(d.stage) || d.stage == pane.stage) continue;
+    if (shown++ % 2 == 1) ImGui::SameLine();
+    ImGui::PushID(static_cast<int>(d.stage));
+    ImGui::SetNextItemWidth(half);
+    if (stage_combo("##stage", pane.recipe, d.stage, d.name + ": ")) pane.needs_run = true;
+    ImGui::PopID();
   }
-  if (entry != nullptr) {
-    // Two options a line: the panes are narrow and the image matters more. The option's name is
-    // in the field's text, its help in the tooltip.
-    const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
-    for (std::size_t n = 0; n < entry->options.size(); ++n) {
-      const OptionSpec& o = entry->options[n];
-      std::string value = pane.options[o.name];
-      if (n % 2 == 1) ImGui::SameLine();
-      ImGui::PushID(o.name.c_str());
-      if (!o.choices.empty()) {
-        ImGui::SetNextItemWidth(half);
-        const std::string preview = o.name + ": " + value;
-        if (ImGui::BeginCombo("##choice", preview.c_str())) {
-          for (const std::string& choice : o.choices) {
-            if (ImGui::Selectable(choice.c_str(), choice == value) && choice != value) {
-              pane.options[o.name] = choice;
-              pane.needs_run = true;
-            }
-          }
-          ImGui::EndCombo();
-        }
-      } else {
-        char buffer[64];
-        std::snprintf(buffer, sizeof buffer, "%s", value.c_str());
-        ImGui::TextUnformatted(o.name.c_str());
-        ImGui::SameLine();
-        const float label = ImGui::CalcTextSize(o.name.c_str()).x + ImGui::GetStyle().ItemSpacing.x;
-        ImGui::SetNextItemWidth(std::max(half - label, kMinFieldWidth));
-        ImGui::InputText("##text", buffer, sizeof buffer);
-        if (ImGui::IsItemDeactivatedAfterEdit()) {
-          OptionValues edited = pane.options;
-          edited[o.name] = buffer;
-          try {
-            pane.options = resolve_options(pane.algorithm, entry->options, edited);
-            pane.needs_run = true;
-          } catch (const UsageError&) {
-            // resolve_options() says what is valid; the field keeps its old value.
-          }
-        }
+  if (other_option_rows(pane) > 0) {
+    // Folded by default: the pane's own stage is what it is about, and the image matters more.
+    ImGui::SetNextItemOpen(pane.other_options);
+    pane.other_options = ImGui::TreeNodeEx("options of the other stages", ImGuiTreeNodeFlags_NoTreePushOnOpen);
+    if (pane.other_options) {
+      for (const StageDescription& d : frame_stages()) {
+        if (has_combo(d.stage) && d.stage != pane.stage) draw_stage_options(pane, d.stage);
       }
-      ImGui::PopID();
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", o.name.c_str(), o.help.c_str());
     }
   }
   for (ViewMode m : kViewModes) {
@@ -254,6 +298,61 @@ void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
       if (combo("##diff", others, chosen)) pane.diff_with = std::stoi(chosen) - 1;
     }
   }
+}
+
+void WorkbenchApp::draw_stage_options(Pane& pane, Stage stage) {
+  const std::vector<StageAlgorithm> algorithms = stage_algorithms(stage);
+  const StageAlgorithm* entry = chosen(algorithms, pane.recipe, stage);
+  if (entry == nullptr || entry->options.empty()) return;
+  // Two options a line: the panes are narrow and the image matters more. The option's name is
+  // in the field's text, its help in the tooltip.
+  OptionValues options = stage_options(pane.recipe, stage);
+  const auto apply = [&](const OptionValues& edited) {
+    try {
+      set_stage(pane.recipe, stage, entry->name, edited);
+      pane.needs_run = true;
+    } catch (const UsageError&) {
+      // resolve_options() says what is valid; the field keeps its old value.
+    }
+  };
+  const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+  ImGui::PushID(static_cast<int>(stage));
+  for (std::size_t n = 0; n < entry->options.size(); ++n) {
+    const OptionSpec& o = entry->options[n];
+    const std::string value = options[o.name];
+    if (n % 2 == 1) ImGui::SameLine();
+    ImGui::PushID(o.name.c_str());
+    if (!o.choices.empty()) {
+      ImGui::SetNextItemWidth(half);
+      const std::string preview = o.name + ": " + value;
+      if (ImGui::BeginCombo("##choice", preview.c_str())) {
+        for (const std::string& choice : o.choices) {
+          if (ImGui::Selectable(choice.c_str(), choice == value) && choice != value) {
+            OptionValues edited = options;
+            edited[o.name] = choice;
+            apply(edited);
+          }
+        }
+        ImGui::EndCombo();
+      }
+    } else {
+      char buffer[64];
+      std::snprintf(buffer, sizeof buffer, "%s", value.c_str());
+      ImGui::TextUnformatted(o.name.c_str());
+      ImGui::SameLine();
+      const float label = ImGui::CalcTextSize(o.name.c_str()).x + ImGui::GetStyle().ItemSpacing.x;
+      ImGui::SetNextItemWidth(std::max(half - label, kMinFieldWidth));
+      ImGui::InputText("##text", buffer, sizeof buffer);
+      if (ImGui::IsItemDeactivatedAfterEdit()) {
+        OptionValues edited = options;
+        edited[o.name] = buffer;
+        apply(edited);
+      }
+    }
+    ImGui::PopID();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", o.name.c_str(), o.help.c_str());
+  }
+  ImGui::PopID();
 }
 
 void WorkbenchApp::update_texture(Pane& pane, int k) {
@@ -328,7 +427,7 @@ void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_h
       if (const auto step = out.step_for_row(hovered_.second)) pane.player.set_step(*step);
     }
     draw->PushClipRect(origin, {origin.x + size.x, origin.y + size.y}, true);
-    out.draw_trace(canvas, pane.player.step(), hovered_.second);
+    draw_trace(out, canvas, pane.player.step());
     draw->PopClipRect();
   }
   const auto [hx, hy] = hovered_;
@@ -398,12 +497,14 @@ void WorkbenchApp::draw_pane_details(Pane& pane) {
 void WorkbenchApp::draw_bottom() {
   const float width = ImGui::GetContentRegionAvail().x;
   std::vector<const PaneOutput*> outputs;
+  for (const Pane& p : panes_) outputs.push_back(p.output.get());
+  const std::vector<std::string> labels = distinguishing_labels(outputs);
   std::vector<ScatterPoint> points;
-  for (const Pane& p : panes_) {
-    outputs.push_back(p.output.get());
-    if (p.output && p.output->failure.empty()) {
-      points.push_back({short_label(p.output->label), scene_path_.filename().string(), p.output->time.median_ms,
-                        p.output->fraction_differing, false});
+  for (std::size_t k = 0; k < panes_.size(); ++k) {
+    const PaneOutput* out = outputs[k];
+    if (out != nullptr && out->failure.empty()) {
+      points.push_back(
+          {labels[k], scene_path_.filename().string(), out->time.median_ms, out->fraction_differing, false});
     }
   }
   if (ImGui::BeginChild("summary", {width * (1.0f - kPlotShare), 0.0f}, true)) draw_summary_table(outputs);
@@ -437,6 +538,100 @@ void WorkbenchApp::draw_bottom() {
     draw_scatter_plot(points, ImGui::GetContentRegionAvail());
   }
   ImGui::EndChild();
+}
+
+void WorkbenchApp::draw_light_editor() {
+  const ImGuiViewport* viewport = ImGui::GetMainViewport();
+  ImGui::SetNextWindowPos({viewport->WorkPos.x + viewport->WorkSize.x - kLightEditorWidth - kLightEditorMargin,
+                           viewport->WorkPos.y + kLightEditorMargin * 4.0f},
+                          ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({kLightEditorWidth, kLightEditorHeight}, ImGuiCond_FirstUseEver);
+  if (!ImGui::Begin("lights", &light_editor_, ImGuiWindowFlags_NoSavedSettings)) {
+    ImGui::End();
+    return;
+  }
+  if (!scene_) {
+    ImGui::TextDisabled("no scene loaded");
+    ImGui::End();
+    return;
+  }
+  // Edited as copies, then handed to the one scene every pane runs on.
+  std::vector<Light> lights = scene_->lights;
+  glm::dvec3 ambient = scene_->ambient;
+  bool changed = false;
+  const auto colour = [&](const char* label, glm::dvec3& value) {
+    float c[3] = {float(value.x), float(value.y), float(value.z)};
+    if (!ImGui::ColorEdit3(label, c, ImGuiColorEditFlags_Float | ImGuiColorEditFlags_HDR)) return;
+    value = {std::max(double(c[0]), 0.0), std::max(double(c[1]), 0.0), std::max(double(c[2]), 0.0)};
+    changed = true;
+  };
+  const double zero = 0.0;
+  colour("ambient Ia", ambient);
+  if (lights.empty()) {
+    ImGui::TextWrapped("no lights: a white directional headlight from the eye lights the scene");
+  }
+  std::optional<std::size_t> removed;
+  for (std::size_t i = 0; i < lights.size(); ++i) {
+    Light& light = lights[i];
+    ImGui::PushID(static_cast<int>(i));
+    const std::string header = "light " + std::to_string(i) + ": " + std::string(to_string(light.kind)) + "###light";
+    if (ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
+      std::string kind(to_string(light.kind));
+      std::vector<std::string> kinds;
+      for (LightKind k : kLightKinds) kinds.push_back(std::string(to_string(k)));
+      if (combo("kind", kinds, kind)) {
+        light.kind = *light_kind_from_string(kind);
+        changed = true;
+      }
+      if (light.kind != LightKind::directional) {
+        changed |= ImGui::DragScalarN("position", ImGuiDataType_Double, &light.position[0], 3, kPositionSpeed, nullptr,
+                                      nullptr, "%.2f");
+      }
+      if (light.kind != LightKind::point) {
+        if (ImGui::DragScalarN("direction", ImGuiDataType_Double, &light.direction[0], 3, kDirectionSpeed, nullptr,
+                               nullptr, "%.3f")) {
+          // Where the light travels: a unit vector (light_term() takes -direction as L).
+          if (glm::length(light.direction) > 0.0) light.direction = glm::normalize(light.direction);
+          changed = true;
+        }
+      }
+      colour("colour Ip", light.intensity);
+      if (light.kind != LightKind::directional) {
+        double c[3] = {light.c0, light.c1, light.c2};
+        if (ImGui::DragScalarN("c0 c1 c2", ImGuiDataType_Double, c, 3, kAttenuationSpeed, &zero, nullptr, "%.3f")) {
+          for (double& v : c) v = std::max(v, 0.0);
+          if (c[0] + c[1] + c[2] > 0.0) {  // not all 0, as the scene file requires
+            light.c0 = c[0], light.c1 = c[1], light.c2 = c[2];
+            changed = true;
+          }
+        }
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("f(d) = min(1 / (c0 + c1 d + c2 d^2), 1)");
+      }
+      if (light.kind == LightKind::spot) {
+        changed |= ImGui::DragScalar("cutoff (deg)", ImGuiDataType_Double, &light.spot_cutoff_deg, kAngleSpeed, &zero,
+                                     &kMaxSpotCutoff, "%.1f");
+        changed |= ImGui::DragScalar("exponent", ImGuiDataType_Double, &light.spot_exponent, kAngleSpeed, &zero,
+                                     &kMaxSpotExponent, "%.1f");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("inside the cone: cos(angle)^exponent");
+      }
+      if (ImGui::Button("remove")) removed = i;
+    }
+    ImGui::PopID();
+  }
+  if (removed) {
+    lights.erase(lights.begin() + static_cast<std::ptrdiff_t>(*removed));
+    changed = true;
+  }
+  if (ImGui::Button("+ light")) {
+    Light light;  // a white point light at the eye, unattenuated
+    light.position = shared_camera_.eye;
+    light.origin = "lights[" + std::to_string(lights.size()) + "]";
+    lights.push_back(light);
+    changed = true;
+  }
+  ImGui::TextDisabled("saving the scene file replaces these edits");
+  if (changed) set_lighting(std::move(lights), ambient);
+  ImGui::End();
 }
 
 }  // namespace cgw::gui

@@ -7,7 +7,11 @@
 
 namespace cgw::gui {
 
-BackgroundRunner::BackgroundRunner() : thread_([this] { work(); }) {}
+std::shared_ptr<const PaneOutput> run_pane_job(const PaneJob& job, const std::atomic<bool>& cancel) {
+  return run_pane(job.scene, job.family != nullptr ? *job.family : *pane_families().front(), job.request, cancel);
+}
+
+BackgroundRunner::BackgroundRunner(PaneJobRunner run) : run_(std::move(run)), thread_([this] { work(); }) {}
 
 BackgroundRunner::~BackgroundRunner() {
   {
@@ -79,7 +83,7 @@ void BackgroundRunner::work() {
       std::shared_ptr<const PaneOutput> output;
       try {
         const CancelScope stoppable(stop_now_);
-        output = job.family->run(job.scene, job.request, cancel_);
+        output = run_(job, cancel_);
       } catch (const Cancelled&) {
         output = nullptr;  // stopped midway: nothing to show
       } catch (const std::exception& e) {

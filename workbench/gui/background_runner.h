@@ -7,13 +7,14 @@
 
 #include <atomic>
 #include <condition_variable>
+#include <functional>
 #include <memory>
 #include <mutex>
 #include <string>
 #include <thread>
 #include <vector>
 
-#include "gui/pane_family.h"
+#include "gui/pane_output.h"
 
 namespace cgw::gui {
 
@@ -25,6 +26,10 @@ struct PaneJob {
   PaneRequest request;
   std::string label;  // for the progress line
 };
+
+// What a job runs: run_pane() of the pane model, unless a test asks for something else.
+using PaneJobRunner = std::function<std::shared_ptr<const PaneOutput>(const PaneJob&, const std::atomic<bool>& cancel)>;
+std::shared_ptr<const PaneOutput> run_pane_job(const PaneJob& job, const std::atomic<bool>& cancel);
 
 struct PaneResult {
   int pane = 0;
@@ -40,7 +45,7 @@ struct RunnerStatus {
 
 class BackgroundRunner {
  public:
-  BackgroundRunner();
+  explicit BackgroundRunner(PaneJobRunner run = run_pane_job);
   ~BackgroundRunner();
   BackgroundRunner(const BackgroundRunner&) = delete;
   BackgroundRunner& operator=(const BackgroundRunner&) = delete;
@@ -56,6 +61,7 @@ class BackgroundRunner {
  private:
   void work();
 
+  const PaneJobRunner run_;
   mutable std::mutex mutex_;
   std::condition_variable wake_;
   std::condition_variable idle_;

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands/commands.h"
+#include "commands/recipe_args.h"
 #include "gui/headless.h"
 #include "gui/window.h"
 #include "io/image_io.h"
@@ -31,6 +32,26 @@ gui::GuiOptions gui_options(const Args& args) {
   if (auto scene = args.get("scene")) o.scene = *scene;
   if (auto dir = args.get("scenes")) o.scenes_dir = *dir;
   if (auto panes = args.get("panes")) o.panes = split_list(*panes);
+  o.recipe = recipe_from_args(args);
+  if (auto vary = args.get("vary")) {
+    if (vary->find('=') != std::string::npos) {  // --vary STAGE=A,B,C: the panes too
+      if (args.has("panes")) {
+        throw UsageError("--vary " + *vary + " names the panes; leave --panes out, or give --vary STAGE");
+      }
+      const Variation v = parse_variation(*vary);
+      o.vary = v.stage;
+      o.panes = v.values;
+    } else {
+      const auto stage = stage_from_string(*vary);
+      if (!stage) {
+        std::vector<std::string> names;
+        for (const StageDescription& d : frame_stages()) names.push_back(d.name);
+        throw UsageError("--vary: unknown stage '" + *vary + "'; valid: " + join(names, ", "));
+      }
+      o.vary = *stage;
+    }
+  }
+  o.light_editor = args.has("light-editor");
   if (args.has("image-size")) o.image_size = checked_size(args, "image-size", SceneLimits{}.max_image_side, {0, 0});
   if (auto view = args.get("view")) {
     const auto mode = gui::view_mode_from_string(*view);
@@ -46,10 +67,16 @@ gui::GuiOptions gui_options(const Args& args) {
 }
 
 std::vector<FlagSpec> shared_flags() {
-  return {{"scene", "FILE", "scene file (default: default.json of --scenes, else its first *.json)"},
+  std::vector<FlagSpec> flags = {
+          {"scene", "FILE", "scene file (default: default.json of --scenes, else its first *.json)"},
           {"scenes", "DIR", "folder the scene picker lists (default: the scene's folder)"},
-          {"panes", "LIST", "1 to 4 comma-separated panes: [FAMILY/]ALGORITHM[:OPTION=VALUE...], "
-                            "e.g. zbuffer,zbuffer:depth-format=fixed16,painter (default: the first two)"},
+          {"panes", "LIST", "1 to 4 comma-separated panes: [FAMILY/]VALUE[:OPTION=VALUE...], each a value of the "
+                            "stage --vary names (FAMILY/: of that family's stage: visibility/, texture/, shading/), "
+                            "e.g. zbuffer,zbuffer:depth-format=fixed16,painter (default: the stage's first two)"},
+          {"vary", "STAGE[=A,B]", "the stage the panes vary, the others fixed by the stage flags: visibility "
+                                  "(default), interpolation, filter, shading, illumination; STAGE=A,B,C gives the "
+                                  "panes too, as for compare"},
+          {"light-editor", "", "open the light editor"},
           {"image-size", "WxH", "the algorithms' image size, overriding the scene's"},
           {"view", "MODE", "every pane's view: image (default), heat, error or diff"},
           {"layer", "NAME", "heat view: the per-pixel counter, e.g. 'subdivision level' (default: each pane's first)"},
@@ -57,6 +84,8 @@ std::vector<FlagSpec> shared_flags() {
           repeat_flag(kDefaultRepeat),
           {"trace-step", "K", "replay every pane's trace, showing step K"},
           {"probe", "XxY", "describe this pixel in every pane, as if hovered"}};
+  for (FlagSpec& f : stage_flags(true)) flags.push_back(std::move(f));
+  return flags;
 }
 
 int run_gui(const Args& args) {
@@ -91,7 +120,8 @@ Command gui_command() {
            "The workbench window: 1 to 4 panes side by side, each an algorithm with its options and "
            "view (image, heat map, error, difference), one camera, counters, a summary table, "
            "step-through of traces and a speed/error plot. `workbench` alone opens it when DISPLAY is set.",
-           "[--scene F] [--panes A,B,...] [--size WxH] [--frames N --capture out.png]",
+           "[--scene F] [--panes A,B,...] [--vary STAGE] [--shading M --illumination M ...] [--size WxH] "
+           "[--frames N --capture out.png]",
            std::move(flags)},
           run_gui};
 }
@@ -104,7 +134,8 @@ Command screenshot_command() {
   return {{"screenshot",
            "Draws the window's frame headless (the same ImGui code, into an OSMesa buffer) and writes it "
            "as a PNG.",
-           "--out gui.png [--scene F] [--panes A,B] [--size WxH] [--view image|heat|error|diff]",
+           "--out gui.png [--scene F] [--panes A,B] [--vary STAGE] [--shading M --illumination M ...] [--size WxH] "
+           "[--view image|heat|error|diff]",
            std::move(flags)},
           run_screenshot};
 }

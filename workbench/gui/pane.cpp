@@ -1,19 +1,18 @@
 #include "gui/pane.h"
 
-#include <algorithm>
-
 namespace cgw::gui {
 
-const AlgorithmEntry* Pane::entry(const std::vector<AlgorithmEntry>& algorithms) const {
-  const auto it = std::find_if(algorithms.begin(), algorithms.end(),
-                               [&](const AlgorithmEntry& a) { return a.name == algorithm; });
-  return it == algorithms.end() ? nullptr : &*it;
-}
-
-std::string Pane::label() const {
-  const std::vector<AlgorithmEntry> algorithms = family->algorithms();
-  const AlgorithmEntry* e = entry(algorithms);
-  return e == nullptr ? algorithm : pane_label(algorithm, options, e->options);
+PaneRequest Pane::request(std::uint64_t scene_version, int repeat) const {
+  const Choice* choice = stage_choice(recipe, stage);
+  PaneRequest r;
+  r.algorithm = choice != nullptr ? choice->name : recipe.get(stage);
+  r.options = stage_options(recipe, stage);
+  r.scene_version = scene_version;
+  r.repeat = repeat;
+  r.record_trace = true;
+  r.recipe = recipe;
+  r.stage = stage;
+  return r;
 }
 
 }  // namespace cgw::gui

@@ -1,12 +1,13 @@
-// One pane of the window: which family, algorithm and options it runs, how it shows the result,
-// its own camera (used when cameras are unlinked), its result and the texture showing it.
+// One pane of the window: its recipe and the family it is measured in (frame/pane_model.h), how
+// it shows the result, its own camera (used when cameras are unlinked), its result and the
+// texture showing it.
 #pragma once
 
 #include <memory>
 #include <string>
 
 #include "gui/gl_functions.h"
-#include "gui/pane_family.h"
+#include "gui/pane_output.h"
 #include "gui/trace_player.h"
 #include "gui/views.h"
 
@@ -14,8 +15,9 @@ namespace cgw::gui {
 
 struct Pane {
   const PaneFamily* family = nullptr;
-  std::string algorithm;
-  OptionValues options;  // complete, defaults included
+  Stage stage = Stage::visibility;  // the stage the pane is about: its first combo box
+  Recipe recipe;                    // every stage's choice, options complete
+  bool other_options = false;       // the other stages' options shown
 
   ViewMode view = ViewMode::image;
   std::string layer;   // heat view: the per-pixel counter
@@ -35,8 +37,9 @@ struct Pane {
   std::string texture_key;  // what the texture shows; re-uploaded when it changes
   View view_shown;          // its caption and counts
 
-  const AlgorithmEntry* entry(const std::vector<AlgorithmEntry>& algorithms) const;
-  std::string label() const;
+  std::string label() const { return pane_label(recipe, stage); }
+  // What the worker is asked to run.
+  PaneRequest request(std::uint64_t scene_version, int repeat) const;
 };
 
 }  // namespace cgw::gui

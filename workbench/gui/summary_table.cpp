@@ -11,6 +11,18 @@ namespace cgw::gui {
 namespace {
 
 constexpr ImU32 kBestCell = IM_COL32(40, 120, 40, 255);
+constexpr std::string_view kLabelSeparator = " / ";  // between the stages of pane_label()
+
+std::vector<std::string> label_parts(const std::string& label) {
+  std::vector<std::string> parts;
+  std::size_t start = 0;
+  while (true) {
+    const std::size_t at = label.find(kLabelSeparator, start);
+    parts.push_back(label.substr(start, at - start));
+    if (at == std::string::npos) return parts;
+    start = at + kLabelSeparator.size();
+  }
+}
 
 std::string cell_text(const std::string& row, double value) {
   return row == "time (ms, median)" ? format_ms(value) : format_value(value);
@@ -72,8 +84,35 @@ std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes
   return rows;
 }
 
+std::vector<std::string> distinguishing_labels(const std::vector<const PaneOutput*>& panes) {
+  std::vector<std::vector<std::string>> parts;
+  for (const PaneOutput* p : panes) {
+    if (p != nullptr) parts.push_back(label_parts(p->label));
+  }
+  const auto shared = [&](const std::string& part) {
+    return parts.size() > 1 && std::all_of(parts.begin(), parts.end(), [&](const std::vector<std::string>& others) {
+             return std::find(others.begin() + 1, others.end(), part) != others.end();
+           });
+  };
+  std::vector<std::string> out;
+  for (const PaneOutput* p : panes) {
+    if (p == nullptr) {
+      out.push_back("-");
+      continue;
+    }
+    const std::vector<std::string> own = label_parts(p->label);
+    std::string label = own.front();
+    for (std::size_t k = 1; k < own.size(); ++k) {
+      if (!shared(own[k])) label += std::string(kLabelSeparator) + own[k];
+    }
+    out.push_back(short_label(label));
+  }
+  return out;
+}
+
 void draw_summary_table(const std::vector<const PaneOutput*>& panes) {
   const std::vector<SummaryRow> rows = summary_rows(panes);
+  const std::vector<std::string> labels = distinguishing_labels(panes);
   const int columns = static_cast<int>(panes.size()) + 1;
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
                                 ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
@@ -81,7 +120,7 @@ void draw_summary_table(const std::vector<const PaneOutput*>& panes) {
   ImGui::TableSetupScrollFreeze(1, 1);
   ImGui::TableSetupColumn("measure (best: green)");
   for (std::size_t k = 0; k < panes.size(); ++k) {
-    const std::string title = std::to_string(k + 1) + ": " + (panes[k] != nullptr ? short_label(panes[k]->label) : "-");
+    const std::string title = std::to_string(k + 1) + ": " + labels[k];
     ImGui::TableSetupColumn((title + "##" + std::to_string(k)).c_str());
   }
   ImGui::TableHeadersRow();

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "gui/pane_family.h"
+#include "gui/pane_output.h"
 
 namespace cgw::gui {
 
@@ -21,6 +21,11 @@ struct SummaryRow {
 std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes);
 // Marks the lowest values; nothing when fewer than two panes have the measure or all are equal.
 std::vector<bool> lowest_values(const std::vector<std::optional<double>>& values);
+
+// The panes' labels for narrow places (table headers, plot points): the parts after the first
+// that every pane shares are left out ("flat / illumination phong", "phong / illumination phong"
+// -> "flat", "phong"), then short_label(). A missing pane is "-".
+std::vector<std::string> distinguishing_labels(const std::vector<const PaneOutput*>& panes);
 
 void draw_summary_table(const std::vector<const PaneOutput*>& panes);
 

@@ -1,5 +1,5 @@
 // Step-through of a recorded trace: a position, play/pause and a speed. The player only counts
-// steps; the pane's family draws what step k looks like (PaneOutput::draw_trace).
+// steps; draw_trace() (pane_output.h) draws what step k looks like.
 #pragma once
 
 #include <cstddef>

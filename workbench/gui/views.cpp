@@ -109,7 +109,7 @@ float error_max(const PaneOutput& out) {
 
 View make_view(const PaneOutput& out, const ViewRequest& request) {
   switch (request.mode) {
-    case ViewMode::image: return {out.image, "the algorithm's image", 0};
+    case ViewMode::image: return {out.image, "the frame's image", 0};
     case ViewMode::heat: return heat_view(out, request);
     case ViewMode::error: return error_view(out, request);
     case ViewMode::diff: return diff_view(out, request);

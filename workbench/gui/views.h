@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "gui/pane_family.h"
+#include "gui/pane_output.h"
 #include "io/image.h"
 
 namespace cgw::gui {

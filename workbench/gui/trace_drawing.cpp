@@ -3,19 +3,15 @@
 // the course draws it: painter's list with the pair being compared, Warnock's windows coloured
 // by the rule that decided them, the active edges of one scanline, z-buffer fragments in order.
 #include <algorithm>
-#include <cstdio>
-#include <limits>
 
-#include "gui/visibility_output.h"
+#include "gui/pane_output.h"
 
 namespace cgw::gui {
 namespace {
 
 using Event = nlohmann::ordered_json;
-constexpr std::size_t kNone = std::numeric_limits<std::size_t>::max();
 // Shapes drawn per pane and frame: enough to read, few enough for ImGui's 16-bit index buffers.
 constexpr std::size_t kMaxShapes = 1500;
-constexpr std::size_t kMaxDescription = 160;
 constexpr ImU32 kCurrent = IM_COL32(255, 230, 0, 255);
 constexpr ImU32 kOther = IM_COL32(0, 230, 255, 255);
 constexpr ImU32 kDim = IM_COL32(0, 0, 0, 140);
@@ -33,7 +29,7 @@ ImU32 rule_color(const std::string& rule) {
 
 class TraceDrawer {
  public:
-  TraceDrawer(const VisibilityOutput& out, const ImageCanvas& canvas) : out_(out), c_(canvas) {}
+  TraceDrawer(const PaneOutput& out, const ImageCanvas& canvas) : out_(out), c_(canvas) {}
 
   void polygon_outline(PolygonId id, ImU32 color, float thickness) const {
     const auto& polygons = out_.screen->polygons;
@@ -151,61 +147,17 @@ class TraceDrawer {
     c_.draw->AddText(c_.at(centre.x, centre.y), IM_COL32(255, 255, 255, 255), text.c_str());
   }
 
-  const VisibilityOutput& out_;
+  const PaneOutput& out_;
   const ImageCanvas& c_;
 };
 
 }  // namespace
 
-std::vector<std::string> VisibilityOutput::probe(int x, int y) const {
-  if (x < 0 || y < 0 || x >= width || y >= height) return {};
-  const std::size_t at = frame.index(x, y);
-  std::vector<std::string> lines;
-  const PolygonId id = frame.ids[at];
-  if (id == kBackgroundId) {
-    lines.push_back("background");
-  } else {
-    const std::string name = id <= polygon_names.size() ? polygon_names[id - 1] : "";
-    lines.push_back("id " + std::to_string(id) + (name.empty() ? "" : " (" + name + ")"));
-    char depth[48];
-    std::snprintf(depth, sizeof depth, "depth %.6f", static_cast<double>(frame.depth[at]));
-    lines.push_back(depth);
-    if (screen) {
-      if (!picker) picker = std::make_shared<const ScreenRayCaster>(*screen);
-      const PickResult hit = pick(*picker, x, y);
-      char where[128];
-      std::snprintf(where, sizeof where, "point (%.3f, %.3f, %.3f), distance %.3f", hit.world_point.x,
-                    hit.world_point.y, hit.world_point.z, hit.distance);
-      lines.push_back(where);
-    }
-  }
-  for (const PixelLayer& layer : layers) lines.push_back(layer.name + " " + std::to_string(layer.values[at]));
-  if (reference_frame && reference_frame->ids[at] != id) {
-    lines.push_back("differs: " + reference + " sees id " + std::to_string(reference_frame->ids[at]));
-  }
-  return lines;
-}
-
-std::string VisibilityOutput::trace_note() const {
-  if (!trace) return "no trace recorded";
-  if (trace->events().empty()) return "this algorithm records no steps";
-  if (!trace->truncated()) return std::to_string(trace->events().size()) + " steps";
-  return "first " + std::to_string(trace->events().size()) + " of " +
-         std::to_string(trace->events_seen()) + " steps kept";
-}
-
-std::string VisibilityOutput::describe_step(std::size_t step) const {
-  if (!trace || step >= trace->events().size()) return {};
-  std::string text = trace->events()[step].dump();
-  if (text.size() > kMaxDescription) text = text.substr(0, kMaxDescription - 3) + "...";
-  return text;
-}
-
-void VisibilityOutput::draw_trace(const ImageCanvas& canvas, std::size_t step, int /*hovered_row*/) const {
-  if (!trace || trace->events().empty() || !screen) return;
-  step = std::min(step, trace->events().size() - 1);
-  const TraceDrawer drawer(*this, canvas);
-  const std::string kind = kind_of(trace->events()[step]);
+void draw_trace(const PaneOutput& out, const ImageCanvas& canvas, std::size_t step) {
+  if (!out.trace || out.trace->events().empty() || !out.screen) return;
+  step = std::min(step, out.trace->events().size() - 1);
+  const TraceDrawer drawer(out, canvas);
+  const std::string kind = kind_of(out.trace->events()[step]);
   if (kind == "window") {
     drawer.windows(step);
   } else if (kind == "fragment" || kind == "ray") {
@@ -215,55 +167,6 @@ void VisibilityOutput::draw_trace(const ImageCanvas& canvas, std::size_t step, i
   } else {
     drawer.painter(step);
   }
-}
-
-std::optional<std::size_t> VisibilityOutput::step_for_row(int row) const {
-  if (row < 0 || static_cast<std::size_t>(row) >= row_steps.size() || row_steps[row] == kNone) {
-    return std::nullopt;
-  }
-  return row_steps[row];
-}
-
-std::vector<std::size_t> scanline_steps_by_row(const Trace& trace, int height) {
-  std::vector<std::size_t> rows(static_cast<std::size_t>(std::max(height, 0)), kNone);
-  const auto& events = trace.events();
-  for (std::size_t k = 0; k < events.size(); ++k) {
-    const std::string kind = kind_of(events[k]);
-    if (kind != "scanline" && kind != "interval") continue;
-    const int y = events[k].value("y", -1);
-    if (y >= 0 && y < height && rows[y] == kNone) rows[y] = k;
-  }
-  return rows;
-}
-
-std::vector<PixelLayer> layers_from_trace(const Trace& trace, int width, int height) {
-  if (trace.truncated() || trace.events().empty() || width <= 0 || height <= 0) return {};
-  const std::size_t n = std::size_t(width) * std::size_t(height);
-  const auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < width && y < height; };
-  const std::string kind = kind_of(trace.events().front());
-  if (kind == "fragment") {
-    PixelLayer writes{"depth writes", std::vector<std::uint32_t>(n, 0)};
-    for (const Event& e : trace.events()) {
-      const int x = e.value("x", -1), y = e.value("y", -1);
-      if (inside(x, y) && e.value("written", false)) ++writes.values[std::size_t(y) * width + x];
-    }
-    return {std::move(writes)};
-  }
-  if (kind == "window") {
-    // The deepest window containing a pixel is the one that decided it.
-    PixelLayer level{"subdivision level", std::vector<std::uint32_t>(n, 0)};
-    for (const Event& e : trace.events()) {
-      const auto value = static_cast<std::uint32_t>(e.value("level", 0) + 1);
-      for (int y = std::max(e.value("y0", 0), 0); y < std::min(e.value("y1", 0), height); ++y) {
-        for (int x = std::max(e.value("x0", 0), 0); x < std::min(e.value("x1", 0), width); ++x) {
-          std::uint32_t& v = level.values[std::size_t(y) * width + x];
-          v = std::max(v, value);
-        }
-      }
-    }
-    return {std::move(level)};
-  }
-  return {};
 }
 
 }  // namespace cgw::gui
