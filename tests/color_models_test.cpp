@@ -31,6 +31,11 @@ void expect_near3(const glm::dvec3& got, const glm::dvec3& want, double toleranc
 
 class ColorModelRoundTrip : public ::testing::TestWithParam<ColorModelInfo> {};
 
+}  // namespace
+// The parameter by its name in test listings (gtest would print its bytes).
+void PrintTo(const ColorModelInfo& m, std::ostream* out) { *out << to_string(m.model); }
+namespace {
+
 TEST_P(ColorModelRoundTrip, EveryEightBitColourComesBackToTheSameCode) {
   const ColorModelInfo& m = GetParam();
   std::uint64_t wrong = 0;
