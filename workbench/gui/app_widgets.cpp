@@ -6,6 +6,7 @@
 
 #include <imgui.h>
 
+#include "color/channel_image.h"
 #include "gui/app.h"
 #include "gui/camera_control.h"
 #include "gui/summary_table.h"
@@ -283,6 +284,11 @@ void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
     std::string layer = pane.layer.empty() && !layers.empty() ? layers.front() : pane.layer;
     ImGui::SetNextItemWidth(-FLT_MIN);
     if (combo("##layer", layers, layer)) pane.layer = layer;
+  }
+  if (pane.view == ViewMode::channels) {
+    std::string chosen = channel_choice_from_string(pane.layer) ? pane.layer : "hsv/H";
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    if (combo("##channel", all_channel_choices(), chosen) || pane.layer != chosen) pane.layer = chosen;
   }
   if (pane.view == ViewMode::diff) {
     const int other = diff_partner(pane, k);

@@ -55,7 +55,7 @@ gui::GuiOptions gui_options(const Args& args) {
   if (args.has("image-size")) o.image_size = checked_size(args, "image-size", SceneLimits{}.max_image_side, {0, 0});
   if (auto view = args.get("view")) {
     const auto mode = gui::view_mode_from_string(*view);
-    if (!mode) throw UsageError("--view " + *view + ": expected image, heat, error or diff");
+    if (!mode) throw UsageError("--view " + *view + ": expected image, heat, error, diff or channels");
     o.view = *mode;
   }
   if (auto layer = args.get("layer")) o.layer = *layer;
@@ -78,8 +78,9 @@ std::vector<FlagSpec> shared_flags() {
                                   "panes too, as for compare"},
           {"light-editor", "", "open the light editor"},
           {"image-size", "WxH", "the algorithms' image size, overriding the scene's"},
-          {"view", "MODE", "every pane's view: image (default), heat, error or diff"},
-          {"layer", "NAME", "heat view: the per-pixel counter, e.g. 'subdivision level' (default: each pane's first)"},
+          {"view", "MODE", "every pane's view: image (default), heat, error, diff or channels"},
+          {"layer", "NAME", "heat view: the per-pixel counter, e.g. 'subdivision level' (default: each pane's first); "
+                            "channels view: a colour model's channel, e.g. hsv/S, yiq/I (default hsv/H)"},
           {"bench", "FILE", "a bench.json of `workbench bench`, shown in the speed/error plot"},
           repeat_flag(kDefaultRepeat),
           {"trace-step", "K", "replay every pane's trace, showing step K"},

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "color/channel_image.h"
 #include "measure/visualize.h"
 
 namespace cgw::gui {
@@ -75,6 +76,7 @@ std::string_view to_string(ViewMode mode) {
     case ViewMode::heat: return "heat";
     case ViewMode::error: return "error";
     case ViewMode::diff: return "diff";
+    case ViewMode::channels: return "channels";
   }
   return "image";
 }
@@ -113,6 +115,11 @@ View make_view(const PaneOutput& out, const ViewRequest& request) {
     case ViewMode::heat: return heat_view(out, request);
     case ViewMode::error: return error_view(out, request);
     case ViewMode::diff: return diff_view(out, request);
+    case ViewMode::channels: {
+      const auto choice = channel_choice_from_string(request.layer.empty() ? "hsv/H" : request.layer);
+      if (!choice) return {out.image, "unknown channel '" + request.layer + "' (e.g. hsv/S)", 0};
+      return {channel_image(out.image, *choice), to_string(*choice) + ": the channel's range, black to white", 0};
+    }
   }
   return {out.image, "", 0};
 }

@@ -1,5 +1,6 @@
 // What a pane's image area shows: the algorithm's image, a per-pixel counter as a heat map, the
-// error against the family's reference as a heat map, or where it differs from another pane.
+// error against the family's reference as a heat map, where it differs from another pane, or
+// one channel of the image in a colour model (color/channel_image.h).
 #pragma once
 
 #include <cstdint>
@@ -13,15 +14,17 @@
 
 namespace cgw::gui {
 
-enum class ViewMode { image, heat, error, diff };
-inline constexpr ViewMode kViewModes[] = {ViewMode::image, ViewMode::heat, ViewMode::error, ViewMode::diff};
+enum class ViewMode { image, heat, error, diff, channels };
+inline constexpr ViewMode kViewModes[] = {ViewMode::image, ViewMode::heat, ViewMode::error, ViewMode::diff,
+                                          ViewMode::channels};
 
 std::string_view to_string(ViewMode mode);
 std::optional<ViewMode> view_mode_from_string(std::string_view name);
 
 struct ViewRequest {
   ViewMode mode = ViewMode::image;
-  std::string layer;                   // heat: the per-pixel counter by name (empty: the first)
+  std::string layer;                   // heat: the per-pixel counter by name (empty: the first);
+                                       // channels: the colour model's channel, "hsv/S" (empty: "hsv/H")
   std::uint32_t heat_max = 0;          // one scale for every pane showing this layer; 0: own max
   float error_max = 0.0f;              // one scale for every pane's error; 0: own max
   const PaneOutput* other = nullptr;   // diff: the pane compared with
