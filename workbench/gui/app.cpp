@@ -33,7 +33,7 @@ std::vector<fs::path> list_scene_files(const fs::path& dir) {
 }
 
 WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
-    : gl_(gl), options_(options), repeat_(std::max(options.repeat, 1)), light_editor_(options.light_editor) {
+    : gl_(gl), options_(options), repeat_(std::max(options.repeat, 1)), light_editor_(options.light_editor), weber_ramp_(options.weber_ramp) {
   scenes_dir_ = !options.scenes_dir.empty()       ? options.scenes_dir
                 : !options.scene.empty()          ? options.scene.parent_path()
                                                   : fs::path("scenes");
@@ -258,6 +258,7 @@ void WorkbenchApp::frame() {
   draw_bottom();
   ImGui::End();
   if (light_editor_) draw_light_editor();
+  if (weber_ramp_) draw_weber_ramp();
   if (!options_.probe || hovered_next_.first >= 0) hovered_ = hovered_next_;
 }
 

@@ -35,6 +35,7 @@ struct GuiOptions {
   Recipe recipe;                     // every pane's stages but the one its spec sets
   Stage vary = Stage::visibility;    // the stage a spec without FAMILY/ sets
   bool light_editor = false;         // open the light editor
+  bool weber_ramp = false;           // open the Weber ramp window
   std::optional<std::pair<int, int>> image_size;  // overrides the scene's
   ViewMode view = ViewMode::image;
   std::string layer;                 // heat view: the per-pixel counter (empty: each pane's first)
@@ -91,6 +92,9 @@ class WorkbenchApp {
   void draw_pane_details(Pane& pane);
   void draw_stage_options(Pane& pane, Stage stage);
   void draw_light_editor();
+  // The Weber-law grey ramp of chapter 8 beside a linear one (report/colour_report.h), levels
+  // and darkest intensity set by sliders.
+  void draw_weber_ramp();
   void draw_bottom();
   void update_texture(Pane& pane, int k);
   void move_camera(Pane& pane, float image_height);
@@ -120,6 +124,12 @@ class WorkbenchApp {
   std::pair<int, int> hovered_next_{-1, -1};  // found while drawing this frame
   int repeat_ = 1;
   bool light_editor_ = false;
+  bool weber_ramp_ = false;
+  int weber_levels_ = 16;
+  float weber_y0_ = 0.02f;
+  std::string weber_key_;  // what weber_texture_ shows
+  ImVec2 weber_size_{0.0f, 0.0f};
+  std::unique_ptr<GlTexture> weber_texture_;
 
   std::string bench_path_text_;
   std::string bench_error_;

@@ -10,7 +10,9 @@
 #include "gui/app.h"
 #include "gui/camera_control.h"
 #include "gui/summary_table.h"
+#include "report/colour_report.h"
 #include "report/format.h"
+#include "report/text_renderer.h"
 #include "scene/scene_loader.h"
 
 namespace cgw::gui {
@@ -175,6 +177,8 @@ void WorkbenchApp::draw_toolbar() {
   }
   ImGui::SameLine();
   if (ImGui::Button("lights")) light_editor_ = !light_editor_;
+  ImGui::SameLine();
+  if (ImGui::Button("weber ramp")) weber_ramp_ = !weber_ramp_;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the light editor: the scene's lights and ambient");
   ImGui::SameLine();
   if (ImGui::Button("reset camera")) {
@@ -544,6 +548,31 @@ void WorkbenchApp::draw_bottom() {
     draw_scatter_plot(points, ImGui::GetContentRegionAvail());
   }
   ImGui::EndChild();
+}
+
+void WorkbenchApp::draw_weber_ramp() {
+  ImGui::SetNextWindowPos({kLightEditorMargin * 4.0f, kLightEditorMargin * 6.0f}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowBgAlpha(1.0f);  // the grey levels are the point: nothing may show through
+  if (!ImGui::Begin("weber ramp", &weber_ramp_, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize)) {
+    ImGui::End();
+    return;
+  }
+  ImGui::SetNextItemWidth(200.0f);
+  ImGui::SliderInt("levels n", &weber_levels_, 2, 32);
+  ImGui::SetNextItemWidth(200.0f);
+  ImGui::SliderFloat("darkest Y0", &weber_y0_, 0.001f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic);
+  ImGui::TextUnformatted("top: Y_i = Y0^((n-i)/n), equal ratios; below: equal differences");
+  const std::string key = std::to_string(weber_levels_) + "|" + std::to_string(weber_y0_);
+  if (!weber_texture_) weber_texture_ = std::make_unique<GlTexture>(gl_);
+  if (key != weber_key_) {
+    static const TextRenderer text;
+    const Image8 ramp = weber_ramp_image(weber_levels_, double(weber_y0_), text);
+    weber_texture_->upload(ramp);
+    weber_size_ = {float(ramp.width), float(ramp.height)};
+    weber_key_ = key;
+  }
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(weber_texture_->id())), weber_size_);
+  ImGui::End();
 }
 
 void WorkbenchApp::draw_light_editor() {

@@ -52,6 +52,7 @@ gui::GuiOptions gui_options(const Args& args) {
     }
   }
   o.light_editor = args.has("light-editor");
+  o.weber_ramp = args.has("weber-ramp");
   if (args.has("image-size")) o.image_size = checked_size(args, "image-size", SceneLimits{}.max_image_side, {0, 0});
   if (auto view = args.get("view")) {
     const auto mode = gui::view_mode_from_string(*view);
@@ -77,6 +78,7 @@ std::vector<FlagSpec> shared_flags() {
                                   "(default), interpolation, filter, shading, illumination; STAGE=A,B,C gives the "
                                   "panes too, as for compare"},
           {"light-editor", "", "open the light editor"},
+          {"weber-ramp", "", "open the Weber-law grey ramp (chapter 8) beside a linear one"},
           {"image-size", "WxH", "the algorithms' image size, overriding the scene's"},
           {"view", "MODE", "every pane's view: image (default), heat, error, diff or channels"},
           {"layer", "NAME", "heat view: the per-pixel counter, e.g. 'subdivision level' (default: each pane's first); "
