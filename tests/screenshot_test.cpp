@@ -186,6 +186,19 @@ TEST_F(Screenshot, TheLightEditorOpensOverThePanes) {
   EXPECT_GT(rows, std::size_t(kBottom - kTop) * 3 / 4);
 }
 
+TEST_F(Screenshot, TheWeberRampWindowShowsItsGreyLevels) {
+  const fs::path out = dir / "weber.png";
+  const Outcome o = workbench("screenshot --scene '" + (kScenes / "default.json").string() + "' --panes zbuffer --weber-ramp --out '" +
+                              out.string() + "' --size 1000x700");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  // Its bars are flat greys: the darkest Weber level, sRGB of Y0 = 0.02, is among the pixels.
+  const Image8 image = read_png(out);
+  const Rgb8 darkest = linear_to_srgb8(glm::vec3(0.02f));
+  std::size_t found = 0;
+  for (const Rgb8& p : image.pixels) found += p == darkest ? 1 : 0;
+  EXPECT_GT(found, 1000u) << "a bar of the Weber ramp's darkest level";
+}
+
 TEST_F(Screenshot, ABrokenSceneIsShownInTheWindowNotACrash) {
   const fs::path scene = dir / "broken.json";
   std::ofstream(scene) << "{\"polygons\": [ {\"vertices\": [[0, 0, 0], [1, 0, 0]]} ]}";
