@@ -509,12 +509,21 @@ void WorkbenchApp::draw_bottom() {
   std::vector<const PaneOutput*> outputs;
   for (const Pane& p : panes_) outputs.push_back(p.output.get());
   const std::vector<std::string> labels = distinguishing_labels(outputs);
+  // Panes that measure an image error (texture, shading) are ranked by its RMSE.
+  bool any = false, all_rmse = true;
+  for (const PaneOutput* out : outputs) {
+    if (out == nullptr || !out->failure.empty()) continue;
+    any = true;
+    all_rmse = all_rmse && out->counters.has("error/rmse");
+  }
+  const bool by_rmse = any && all_rmse;
+  const ErrorAxis axis = by_rmse ? ErrorAxis{"RMSE against the reference (sRGB 0..1)", false} : ErrorAxis{};
   std::vector<ScatterPoint> points;
   for (std::size_t k = 0; k < panes_.size(); ++k) {
     const PaneOutput* out = outputs[k];
     if (out != nullptr && out->failure.empty()) {
-      points.push_back(
-          {labels[k], scene_path_.filename().string(), out->time.median_ms, out->fraction_differing, false});
+      const double error = by_rmse ? out->counters.get("error/rmse") : out->fraction_differing;
+      points.push_back({labels[k], scene_path_.filename().string(), out->time.median_ms, error, false});
     }
   }
   if (ImGui::BeginChild("summary", {width * (1.0f - kPlotShare), 0.0f}, true)) draw_summary_table(outputs);
@@ -545,7 +554,7 @@ void WorkbenchApp::draw_bottom() {
       }
     }
     if (!bench_error_.empty()) ImGui::TextColored({1.0f, 0.45f, 0.45f, 1.0f}, "%s", bench_error_.c_str());
-    draw_scatter_plot(points, ImGui::GetContentRegionAvail());
+    draw_scatter_plot(points, ImGui::GetContentRegionAvail(), axis);
   }
   ImGui::EndChild();
 }

@@ -58,7 +58,7 @@ std::vector<std::size_t> pareto_front(const std::vector<ScatterPoint>& points) {
   return front;
 }
 
-void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size) {
+void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size, const ErrorAxis& axis) {
   ImGui::InvisibleButton("scatter", size);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 p0 = ImGui::GetItemRectMin(), p1 = ImGui::GetItemRectMax();
@@ -98,10 +98,15 @@ void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size) {
       draw->AddText({x - 8.0f, b.y + 6.0f}, kAxisColor, text);
     }
   }
-  std::snprintf(text, sizeof text, "%.2g%%", e_hi * 100.0);
+  if (axis.percent) {
+    std::snprintf(text, sizeof text, "%.2g%%", e_hi * 100.0);
+  } else {
+    std::snprintf(text, sizeof text, "%.2g", e_hi);
+  }
   draw->AddText({p0.x + 2.0f, a.y}, kAxisColor, text);
-  draw->AddText({p0.x + 2.0f, b.y - 14.0f}, kAxisColor, "0%");
-  draw->AddText({a.x + 4.0f, b.y + 22.0f}, kAxisColor, "time per frame (ms, log)  vs  pixels differing from the reference");
+  draw->AddText({p0.x + 2.0f, b.y - 14.0f}, kAxisColor, axis.percent ? "0%" : "0");
+  const std::string caption = "time per frame (ms, log)  vs  " + axis.caption;
+  draw->AddText({a.x + 4.0f, b.y + 22.0f}, kAxisColor, caption.c_str());
 
   // One front for the panes and one for the bench rows: they are different experiments.
   for (const bool bench : {false, true}) {
@@ -140,8 +145,13 @@ void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size) {
     for (const ScatterPoint& p : points) {
       const ImVec2 at = to_screen(p);
       if (std::abs(at.x - mouse.x) < 5.0f && std::abs(at.y - mouse.y) < 5.0f) {
-        ImGui::SetTooltip("%s (%s)\n%.4g ms, %.4g%% differing", p.label.c_str(), p.scene.c_str(), p.time_ms,
-                          p.error_fraction * 100.0);
+        if (axis.percent) {
+          ImGui::SetTooltip("%s (%s)\n%.4g ms, %.4g%% differing", p.label.c_str(), p.scene.c_str(), p.time_ms,
+                            p.error_fraction * 100.0);
+        } else {
+          ImGui::SetTooltip("%s (%s)\n%.4g ms, %s %.4g", p.label.c_str(), p.scene.c_str(), p.time_ms,
+                            axis.caption.c_str(), p.error_fraction);
+        }
         break;
       }
     }

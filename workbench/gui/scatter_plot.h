@@ -26,6 +26,14 @@ std::vector<ScatterPoint> load_bench_points(const std::filesystem::path& path);
 // than every faster point (ties in time: the more accurate one only).
 std::vector<std::size_t> pareto_front(const std::vector<ScatterPoint>& points);
 
-void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size);
+// What the y axis measures: the share of pixels differing (visibility's ids, shown in percent),
+// or an image error such as RMSE (texture and shading panes: a pixel a step off is not a pixel
+// wrong, so counting pixels would rank nearest above EWA).
+struct ErrorAxis {
+  std::string caption = "pixels differing from the reference";
+  bool percent = true;
+};
+
+void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size, const ErrorAxis& axis = {});
 
 }  // namespace cgw::gui
