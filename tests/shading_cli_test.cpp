@@ -48,6 +48,19 @@ TEST_F(ShadingCli, CompareVariesOneStageAndPlotsARowAcrossTheVariants) {
   EXPECT_EQ(s.at("frames").at(1).at("recipe").at("illumination"), "lambert");
 }
 
+TEST_F(ShadingCli, ALaterStageGivenToStatsVariesVisibilityOverAlgo) {
+  const Outcome o = run_workbench("stats --scene " + shipped_scene("shading_spheres.json") +
+                                  " --algo zbuffer,painter --shading phong --repeat 1 --json " + path("s.json"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const nlohmann::json s = read_json("s.json");
+  EXPECT_EQ(s.at("vary").at("stage"), "visibility");
+  ASSERT_EQ(s.at("frames").size(), 2u);
+  EXPECT_EQ(s.at("frames").at(1).at("recipe").at("visibility"), "painter");
+  EXPECT_EQ(s.at("frames").at(1).at("recipe").at("shading"), "phong");
+  // Exact visibility shades the same image: the same error against the same reference.
+  EXPECT_EQ(s.at("frames").at(0).at("error").at("rmse"), s.at("frames").at(1).at("error").at("rmse"));
+}
+
 TEST_F(ShadingCli, BadVariationsAreUsageErrorsNamingWhatIsValid) {
   const Outcome o = run_workbench("stats --scene " + shipped_scene("default.json") + " --vary shading=toon --json " + path("s.json"));
   EXPECT_EQ(o.exit_code, 2);

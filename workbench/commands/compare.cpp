@@ -38,7 +38,7 @@ SheetColumn column_for(const VisibilityResult& r, const VisibilityExperiment& ex
 }
 
 int run_compare(const Args& args) {
-  if (args.has("vary")) return run_vary(args, true);
+  if (asks_for_frames(args)) return run_vary(args, true);
   const Scene scene = load_cli_scene(args);
   const std::filesystem::path dir = args.require("out");
   const auto algorithms = parse_visibility_choices(args.get("algo").value_or("all"));

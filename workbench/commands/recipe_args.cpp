@@ -19,16 +19,16 @@ FlagSpec vary_flag() {
           "measured against the shading reference (exact) of its recipe"};
 }
 
-Recipe recipe_from_args(const Args& args) {
+Recipe recipe_from_args(const Args& args, std::optional<Stage> skip) {
   Recipe recipe;
   if (args.has("visibility") && args.has("algo")) {
     throw UsageError("--algo is another name for --visibility; give one of them");
   }
   for (const StageDescription& d : frame_stages()) {
-    if (d.stage == Stage::cull) continue;
+    if (d.stage == Stage::cull || d.stage == skip) continue;
     if (auto value = args.get(d.name)) recipe.set(d.stage, *value);
   }
-  if (auto algo = args.get("algo")) recipe.set(Stage::visibility, *algo);
+  if (auto algo = args.get("algo"); algo && skip != Stage::visibility) recipe.set(Stage::visibility, *algo);
   const OptionValues& given = args.algorithm_options();
   if (auto it = given.find("cull"); it != given.end()) recipe.set(Stage::cull, it->second);
   return recipe;

@@ -3,6 +3,7 @@
 // --cull reaches the visibility algorithms as it always has), and --vary STAGE=A,B,C.
 #pragma once
 
+#include <optional>
 #include <vector>
 
 #include "cli/args.h"
@@ -14,8 +15,9 @@ namespace cgw::cli {
 std::vector<FlagSpec> stage_flags(bool with_visibility);
 FlagSpec vary_flag();
 
-// Every stage given on the command line set in a default recipe.
-Recipe recipe_from_args(const Args& args);
+// Every stage given on the command line set in a default recipe (but `skip`: the stage a
+// --vary sets, whose flag may hold a list).
+Recipe recipe_from_args(const Args& args, std::optional<Stage> skip = std::nullopt);
 // The algorithm options given, less `cull` (the recipe's cull stage carries it).
 OptionValues visibility_options_from_args(const Args& args);
 

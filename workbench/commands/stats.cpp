@@ -10,7 +10,7 @@ namespace cgw::cli {
 namespace {
 
 int run_stats(const Args& args) {
-  if (args.has("vary")) return run_vary(args, false);
+  if (asks_for_frames(args)) return run_vary(args, false);
   const Scene scene = load_cli_scene(args);
   const std::string json_path = args.require("json");
   const auto algorithms = parse_visibility_choices(args.get("algo").value_or("all"));

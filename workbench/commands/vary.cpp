@@ -45,13 +45,23 @@ FlagSpec profile_row_flag() {
   return {"profile-row", "Y", "with --vary: plot image row Y across the variants (profile.svg, profile.csv)"};
 }
 
+bool asks_for_frames(const Args& args) {
+  if (args.has("vary")) return true;
+  for (const StageDescription& d : frame_stages()) {
+    if (d.stage != Stage::cull && d.stage != Stage::visibility && args.has(d.name)) return true;
+  }
+  return false;
+}
+
 int run_vary(const Args& args, bool images) {
   const Scene scene = load_cli_scene(args);
-  const Variation variation = parse_variation(*args.get("vary"));
-  if (variation.stage == Stage::visibility && args.has("algo")) {
+  // Without --vary, a later stage given (--shading phong) varies visibility over --algo.
+  const Variation variation =
+      parse_variation(args.get("vary").value_or("visibility=" + args.get("algo").value_or("all")));
+  if (variation.stage == Stage::visibility && args.has("algo") && args.has("vary")) {
     throw UsageError("--vary visibility=... names the algorithms; --algo is not needed");
   }
-  const Recipe base = recipe_from_args(args);
+  const Recipe base = recipe_from_args(args, variation.stage);
   const ScreenScene screen = build_screen_scene(scene);
   FrameOptions options;
   options.repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
