@@ -4,6 +4,8 @@
 // panes.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <filesystem>
 #include <set>
 
@@ -169,6 +171,19 @@ TEST(GuiTextureFamily, SummaryMarksTheHighestPsnrAndSsimAndTheLowestRmse) {
     }
   }
   EXPECT_EQ(checked, 3);
+}
+
+TEST(GuiTextureFamily, SummaryPutsRmseRightAfterTimeAndCountsPixelsBeyondOneStep) {
+  const Scene scene = load_scene(kScenes / "texture_checker_horizon.json");
+  const std::uint64_t version = new_scene_version();
+  const auto nearest = run_texture_pane("texture/nearest", scene, version);
+  const auto ewa = run_texture_pane("texture/ewa", scene, version);
+  const std::vector<SummaryRow> rows = summary_rows({nearest.get(), ewa.get()});
+  ASSERT_GE(rows.size(), 3u);
+  EXPECT_EQ(rows[1].name, "error/rmse");
+  EXPECT_EQ(rows[1].best, (std::vector<bool>{false, true})) << "ewa, not nearest, is the better filter";
+  EXPECT_EQ(rows[2].name, "pixels beyond one step");
+  EXPECT_EQ(std::count_if(rows.begin(), rows.end(), [](const SummaryRow& r) { return r.name == "error/rmse"; }), 1);
 }
 
 TEST(GuiTextureFamily, SceneWithoutTexturesGivesAMessageNotACrash) {

@@ -68,7 +68,19 @@ std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes
     rows.push_back(std::move(row));
   };
   add("time (ms, median)", [](const PaneOutput& p) { return std::optional<double>(p.time.median_ms); });
-  add("pixels differing", [](const PaneOutput& p) { return std::optional<double>(double(p.pixels_differing)); });
+  // Texture and shading panes measure an image error: their best is the lowest RMSE, and what
+  // they count is pixels more than one 8-bit step off (visibility panes: ids that differ).
+  constexpr const char* kRmse = "error/rmse";
+  const bool image_error = std::any_of(panes.begin(), panes.end(), [&](const PaneOutput* p) {
+    return p != nullptr && p->failure.empty() && p->counters.has(kRmse);
+  });
+  if (image_error) {
+    add(kRmse, [&](const PaneOutput& p) {
+      return p.counters.has(kRmse) ? std::optional<double>(p.counters.get(kRmse)) : std::nullopt;
+    });
+  }
+  add(image_error ? "pixels beyond one step" : "pixels differing",
+      [](const PaneOutput& p) { return std::optional<double>(double(p.pixels_differing)); });
   std::vector<std::string> names;  // every pane's counters, in first-seen order
   for (const PaneOutput* p : panes) {
     if (p == nullptr) continue;
@@ -77,6 +89,7 @@ std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes
     }
   }
   for (const std::string& name : names) {
+    if (image_error && name == kRmse) continue;  // shown above
     add(name, [&](const PaneOutput& p) {
       return p.counters.has(name) ? std::optional<double>(p.counters.get(name)) : std::nullopt;
     });
