@@ -157,7 +157,6 @@ struct Scene {
   std::vector<Material> materials;    // in file order; polygons refer to them by index
   std::vector<Light> lights;          // empty: shading uses a headlight (frame/lighting_setup.h)
   glm::dvec3 ambient{0.2};            // Ia, the ambient intensity
-  bool has_ambient = false;           // "ambient" was given
   std::vector<AnalyticSurface> surfaces;
   std::vector<std::string> warnings;  // non-fatal findings, e.g. dropped zero-area polygons
   int dropped_zero_area = 0;

@@ -89,7 +89,6 @@ Scene read_document(const Json& document, const std::string& source,
       scene.lights = scene_io::read_lights(reader, value);
     } else if (key == kAmbient) {
       scene.ambient = scene_io::read_ambient(reader, value);
-      scene.has_ambient = true;
     } else if (key == kSurfaces) {
       surfaces = scene_io::read_surfaces(reader, value);
     }

@@ -20,28 +20,30 @@ class Gouraud final : public ShadingMethod {
     ShadedFrame f = blank_shaded_frame(c);
     const SurfaceBuffer& s = *c.surface;
     // 1-2. Every vertex of every polygon seen.
-    std::vector<std::vector<Illuminated>> lit(c.scene.polygons.size() + 1);
+    std::vector<LitVertices> lit(c.scene.polygons.size() + 1);
     for (PolygonId id : c.visible.ids) {
-      if (id != kBackgroundId && id <= c.scene.polygons.size() && lit[id].empty()) lit[id] = light_vertices(c, id, f);
+      if (id != kBackgroundId && id <= c.scene.polygons.size() && lit[id].color.empty()) lit[id] = light_vertices(c, id, f);
     }
-    // 3. Interpolated at every pixel.
+    // 3. Interpolated at every pixel, as any vertex attribute is (SurfaceBuffer::interpolate).
     for_each_covered_pixel(c, f, threads_, [&](std::size_t k, int, int, BandCounts&) {
-      const std::vector<Illuminated>& v = lit[c.visible.ids[k]];
+      const LitVertices& v = lit[c.visible.ids[k]];
       const Triangle& corner = s.corners(k);
-      const glm::dvec3 w(s.weights[k]);
-      f.color[k] = glm::vec3(w.x * v[corner[0]].color + w.y * v[corner[1]].color + w.z * v[corner[2]].color);
-      f.lights[k] = std::uint32_t(std::max({v[corner[0]].lights, v[corner[1]].lights, v[corner[2]].lights}));
+      f.color[k] = glm::vec3(s.interpolate(k, v.color));
+      f.lights[k] = std::uint32_t(std::max({v.lights[corner[0]], v.lights[corner[1]], v.lights[corner[2]]}));
       if (c.textured && (*c.textured)[k]) f.color[k] *= (*c.texel)[k];  // GL_MODULATE
     });
     return f;
   }
 
  private:
-  static std::vector<Illuminated> light_vertices(const ShadingContext& c, PolygonId id, ShadedFrame& f) {
+  struct LitVertices {
+    std::vector<glm::dvec3> color;  // clamped, per vertex
+    std::vector<int> lights;
+  };
+  static LitVertices light_vertices(const ShadingContext& c, PolygonId id, ShadedFrame& f) {
     const Polygon& p = c.scene.polygons[id - 1];
     const PolygonGeometry& g = c.surface->geometry[id];
-    std::vector<Illuminated> out;
-    out.reserve(p.vertices.size());
+    LitVertices out;
     SurfacePointInput in;
     in.reflectance = polygon_reflectance(c.scene, p);
     for (std::size_t i = 0; i < p.vertices.size(); ++i) {
@@ -49,9 +51,9 @@ class Gouraud final : public ShadingMethod {
       in.normal = p.normals.empty() ? g.facing_normal() : g.facing * glm::normalize(p.normals[i]);
       if (!p.normals.empty()) ++f.counts.normalisations;
       in.to_eye = toward_eye(c.scene.camera, in.position);
-      Illuminated vertex = c.model.evaluate(in, c.lighting, f.counts);
-      vertex.color = glm::clamp(vertex.color, 0.0, 1.0);
-      out.push_back(vertex);
+      const Illuminated vertex = c.model.evaluate(in, c.lighting, f.counts);
+      out.color.push_back(glm::clamp(vertex.color, 0.0, 1.0));
+      out.lights.push_back(vertex.lights);
       ++f.vertices_lit;
     }
     return out;

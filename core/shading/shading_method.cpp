@@ -11,8 +11,12 @@ ShadedFrame blank_shaded_frame(const ShadingContext& c) {
 }
 
 Reflectance polygon_reflectance(const Scene& scene, const Polygon& polygon) {
-  return reflectance_of(polygon.material >= 0 ? scene.materials[std::size_t(polygon.material)]
-                                              : default_material(polygon.color));
+  if (polygon.material >= 0) return reflectance_of(scene.materials[std::size_t(polygon.material)]);
+  // The default material but for its colour, made once: every lit pixel asks.
+  static const Reflectance base = reflectance_of(default_material(glm::vec3(0.0f)));
+  Reflectance r = base;
+  r.ka = r.kd = glm::dvec3(polygon.color);
+  return r;
 }
 
 Reflectance pixel_reflectance(const ShadingContext& c, std::size_t k, const Polygon& polygon) {

@@ -1,5 +1,7 @@
 #include "cli/args.h"
 
+#include "family/choice.h"
+
 #include <algorithm>
 #include <charconv>
 #include <set>
@@ -118,11 +120,8 @@ std::pair<int, int> parse_size(const std::string& text) {
 
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t comma = std::min(text.find(',', start), text.size());
-    if (comma > start) out.push_back(text.substr(start, comma - start));
-    start = comma + 1;
+  for (std::string& item : cgw::split_list(text, ',')) {
+    if (!item.empty()) out.push_back(std::move(item));
   }
   return out;
 }
