@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "frame/cull_stage.h"
+#include "shadow/shadow_method.h"
 #include "illumination/light_terms.h"
 #include "measure/id_difference.h"
 #include "texture/registry.h"
@@ -228,6 +229,7 @@ const PaneFamily& pane_family_of(Stage stage) {
     case Stage::interpolation:
     case Stage::shading:
     case Stage::illumination:
+    case Stage::shadow:
       return kShadingFamily;
   }
   return kVisibilityFamily;
@@ -244,6 +246,9 @@ std::vector<StageAlgorithm> stage_algorithms(Stage stage) {
       return out;
     case Stage::illumination:
       add_registry(out, IlluminationRegistry::instance());
+      return out;
+    case Stage::shadow:
+      add_registry(out, ShadowRegistry::instance());
       return out;
     case Stage::filter:
     case Stage::cull:
@@ -277,6 +282,7 @@ const Choice* stage_choice(const Recipe& recipe, Stage stage) {
     case Stage::filter: return &recipe.filter;
     case Stage::shading: return &recipe.shading;
     case Stage::illumination: return &recipe.illumination;
+    case Stage::shadow: return &recipe.shadow;
     case Stage::cull:
     case Stage::interpolation: return nullptr;
   }

@@ -3,6 +3,7 @@
 #include "frame/cull_stage.h"
 #include "illumination/illumination_model.h"
 #include "shading/shading_method.h"
+#include "shadow/shadow_method.h"
 #include "texture/registry.h"
 #include "visibility/registry.h"
 
@@ -27,6 +28,7 @@ const std::vector<StageDescription>& frame_stages() {
       {Stage::filter, "filter", "texture filter of textured polygons ('scene': each polygon's own)", "scene"},
       {Stage::shading, "shading", "where the illumination equation is evaluated", "unlit"},
       {Stage::illumination, "illumination", "the illumination model", "blinn"},
+      {Stage::shadow, "shadow", "how much of each light reaches a point: the S_i of the illumination equation", "none"},
   };
   return stages;
 }
@@ -59,6 +61,8 @@ std::vector<std::string> stage_values(Stage stage) {
       return ShadingRegistry::instance().names();
     case Stage::illumination:
       return IlluminationRegistry::instance().names();
+    case Stage::shadow:
+      return ShadowRegistry::instance().names();
   }
   return {};
 }
@@ -87,6 +91,13 @@ void Recipe::set(Stage stage, const std::string& text) {
     case Stage::illumination:
       illumination = parse_choice(IlluminationRegistry::instance(), text);
       return;
+    case Stage::shadow:
+      shadow = parse_choice(ShadowRegistry::instance(), text);
+      {  // Its numbers are checked when it is made: make one now, so that a bad value fails here.
+        const ShadowInfo& info = ShadowRegistry::instance().get(shadow.name);
+        info.create(resolve_options(info.name, info.options, shadow.options));
+      }
+      return;
   }
 }
 
@@ -104,6 +115,8 @@ std::string Recipe::get(Stage stage) const {
       return shading.label;
     case Stage::illumination:
       return illumination.label;
+    case Stage::shadow:
+      return shadow.label;
   }
   return {};
 }
@@ -123,10 +136,14 @@ std::string Recipe::label() const {
   return join(parts, " / ");
 }
 
-Recipe reference_recipe(const Recipe& recipe) {
+Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied) {
   Recipe r = recipe;
   r.shading = {ShadingRegistry::instance().reference().name, {}, ShadingRegistry::instance().reference().name};
   r.interpolation = Interpolation::perspective;
+  if (recipe.shadow.name != "none" || varied == Stage::shadow) {
+    const std::string& rays = ShadowRegistry::instance().reference().name;
+    r.shadow = {rays, {}, rays};
+  }
   return r;
 }
 

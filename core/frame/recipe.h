@@ -6,6 +6,8 @@
 //   filter        how a textured polygon's texture is sampled (nearest ... ewa)
 //   shading       where light is evaluated (unlit, flat, gouraud, phong; exact: the reference)
 //   illumination  what light a point sends to the eye (lambert, phong, blinn)
+//   shadow        how much of each light reaches the point (none, shadow-zbuffer, shadow-polygons;
+//                 shadow-rays: the reference)
 // Any stage can be varied while the others stay fixed (`compare --vary shading=flat,gouraud,phong`).
 #pragma once
 
@@ -19,7 +21,7 @@
 
 namespace cgw {
 
-enum class Stage { cull, visibility, interpolation, filter, shading, illumination };
+enum class Stage { cull, visibility, interpolation, filter, shading, illumination, shadow };
 
 struct StageDescription {
   Stage stage;
@@ -41,6 +43,7 @@ struct Recipe {
   Choice filter{"scene", {}, "scene"};  // "scene": each polygon's own, else trilinear
   Choice shading{"unlit", {}, "unlit"};
   Choice illumination{"blinn", {}, "blinn"};
+  Choice shadow{"none", {}, "none"};
 
   // Sets one stage from its text ("phong", "zbuffer:depth-format=fixed16", "back+frustum"),
   // checked against the stage's registry (UsageError naming what is valid).
@@ -51,9 +54,11 @@ struct Recipe {
   std::string label() const;
 };
 
-// The recipe the shading family's reference draws for `recipe`: the same visibility, filter
-// and illumination, shaded `exact`ly with perspective-correct interpolation.
-Recipe reference_recipe(const Recipe& recipe);
+// The recipe the reference draws for `recipe`: the same visibility, filter and illumination,
+// shaded `exact`ly with perspective-correct interpolation, and with the shadow family's reference
+// (shadow-rays) where the recipe casts shadows or its shadow stage is the one `varied` (so that
+// "none" is measured against the true shadows too).
+Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied = std::nullopt);
 
 // "--vary STAGE=A,B,C": the stage and its values, each checked.
 struct Variation {

@@ -41,6 +41,29 @@ void publish(const Frame& f, CounterSet& c) {
     c.set("surface/triangle_tests", double(f.surface.triangle_tests));
     c.set("surface/ms", f.surface_time.median_ms);
   }
+  if (f.shadows) {
+    const ShadowBuild& b = f.shadows->build;
+    const ShadowCounts& q = s.counts.shadow;
+    c.set("shadow/build_ms", b.build_ms);
+    c.set("shadow/queries", double(q.queries));
+    c.set("shadow/occluded", double(q.occluded));
+    if (b.maps) {
+      c.set("shadow/maps", double(b.maps));
+      c.set("shadow/texels_written", double(b.texels_written));
+      c.set("shadow/depth_compares", double(q.depth_compares));
+    }
+    if (b.pairs_tested) {
+      c.set("shadow/pairs_tested", double(b.pairs_tested));
+      c.set("shadow/detail_polygons", double(b.detail_polygons));
+      c.set("shadow/polygon_tests", double(q.polygon_tests));
+    }
+    if (b.triangles) {
+      c.set("shadow/triangles", double(b.triangles));
+      c.set("shadow/rays", double(q.rays));
+      c.set("shadow/triangle_tests", double(q.triangle_tests));
+      c.set("shadow/nodes_visited", double(q.nodes_visited));
+    }
+  }
 }
 }  // namespace
 
@@ -81,7 +104,8 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   const OptionValues method_options = resolve_options(method_info.name, method_info.options, recipe.shading.options);
   // The buffer is built with the shading method's threads, when it has them.
   const int threads = method_options.count("threads") ? threads_from(method_info.name, method_options) : 1;
-  if (method_info.needs_surface) {
+  const bool shadows = recipe.shadow.name != "none";
+  if (method_info.needs_surface || shadows) {
     std::vector<double> samples;
     for (int r = 0; r < repeat; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -91,11 +115,15 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
     f.surface_time = summarize_times(samples);
   }
 
-  // 4. Shading.
+  // 4-5. Shadows and shading.
   const IlluminationInfo& model_info = IlluminationRegistry::instance().get(recipe.illumination.name);
   const auto model = model_info.create(resolve_options(model_info.name, model_info.options, recipe.illumination.options));
   const auto method = method_info.create(method_options);
-  const Lighting lighting = scene_lighting(scene);
+  Lighting lighting = scene_lighting(scene);
+  if (shadows) {
+    f.shadows = prepare_shadows(scene, lighting, recipe.shadow.name, recipe.shadow.options);
+    lighting.shadow = f.shadows.get();
+  }
   const ShadingContext context{scene,
                                screen,
                                visible,
@@ -113,7 +141,10 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   }
   f.shading_time = summarize_times(samples);
 
-  // 5. Counters.
+  // 6. S_i at every pixel.
+  if (f.shadows) f.shadow = shadow_factors(scene, f.surface, visible, lighting);
+
+  // 7. Counters.
   f.counters = visible.counters;
   if (f.textured) {
     for (const Counter& c : f.textured->counters.all()) f.counters.set(c.name, c.value);
@@ -132,6 +163,15 @@ FrameComparison compare_frames(const Frame& frame, const Frame& reference) {
   c.error = image_error(frame.shaded.color, reference.shaded.color, mask, frame.width(), frame.height());
   c.pixels_beyond_one_step =
       static_cast<std::size_t>(double(c.error.pixels) * (1.0 - c.error.within_one_step) + 0.5);
+  if (reference.shadows) {
+    // A frame without shadows is lit everywhere its lights face.
+    ShadowFactors lit = frame.shadow;
+    if (!frame.shadows) {
+      lit = reference.shadow;
+      for (float& v : lit.factor) v = v == kLightFacesAway ? v : 1.0f;
+    }
+    c.shadow = compare_shadow_factors(lit, reference.shadow, frame.visibility.frame, reference.visibility.frame);
+  }
   return c;
 }
 
@@ -145,7 +185,7 @@ FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& scre
     Recipe recipe = base;
     recipe.set(variation.stage, value);
     FrameResult result{render_frame(scene, screen, recipe, options), {}, {}};
-    const Recipe ref = reference_recipe(recipe);
+    const Recipe ref = reference_recipe(recipe, variation.stage);
     result.reference_label = ref.label();
     auto it = std::find(reference_labels.begin(), reference_labels.end(), result.reference_label);
     if (it == reference_labels.end()) {

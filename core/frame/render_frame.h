@@ -5,18 +5,23 @@
 //      (texture/textured_render.h),
 //   3. the surface buffer from the ids (shading/surface_buffer.h), unless the shading method
 //      needs none,
-//   4. shading with the chosen illumination model, timed,
-//   5. every stage's counters into one CounterSet.
+//   4. the shadow stage prepared (depth maps, detail polygons, a ray caster), timed,
+//   5. shading with the chosen illumination model and shadows, timed,
+//   6. with shadows: each light's S_i at every pixel (frame/shadow_factors.h), untimed, for comparisons,
+//   7. every stage's counters into one CounterSet.
 #pragma once
 
+#include <memory>
 #include <optional>
 #include <vector>
 
 #include "frame/recipe.h"
+#include "frame/shadow_factors.h"
 #include "io/image.h"
 #include "measure/image_error.h"
 #include "measure/timing.h"
 #include "shading/shading_method.h"
+#include "shadow/shadow_method.h"
 #include "texture/textured_render.h"
 #include "visibility/run.h"
 
@@ -34,7 +39,9 @@ struct Frame {
   Recipe recipe;
   VisibilityRun visibility;
   std::optional<TexturedFrame> textured;  // when the scene has textured polygons
-  SurfaceBuffer surface;                  // empty when the shading method needs none
+  SurfaceBuffer surface;                  // empty when neither shading nor shadows need one
+  std::shared_ptr<const PreparedShadows> shadows;  // null without shadows
+  ShadowFactors shadow;                   // S_i per pixel and light (empty without shadows)
   ShadedFrame shaded;
   CounterSet counters;                    // every stage's, visibility's included
   TimingStats surface_time, shading_time;
@@ -53,6 +60,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
 struct FrameComparison {
   ImageError error;
   std::size_t pixels_beyond_one_step = 0;
+  std::optional<ShadowComparison> shadow;  // when both frames cast shadows
 };
 FrameComparison compare_frames(const Frame& frame, const Frame& reference);
 

@@ -29,11 +29,19 @@ Illuminated IlluminationModel::evaluate(const SurfacePointInput& in, const Light
   Illuminated out;
   out.color = m.emission + lighting.ambient * m.ka;
   const bool specular = has_specular() && (m.ks.x > 0 || m.ks.y > 0 || m.ks.z > 0);
-  for (const Light& light : lighting.lights) {
+  for (std::size_t i = 0; i < lighting.lights.size(); ++i) {
+    const Light& light = lighting.lights[i];
     const LightTerm t = light_term(light, in.position);
     if (light.kind != LightKind::directional) ++counts.normalisations;
     const double diffuse = glm::dot(t.to_light, in.normal);
     if (t.factor <= 0.0 || diffuse <= 0.0) continue;  // behind the surface, or outside the cone
+    double s = 1.0;
+    if (lighting.shadow) {
+      ++counts.shadow.queries;
+      s = lighting.shadow->visible(i, {in.position, in.normal, in.polygon}, counts.shadow);
+      if (s < 1.0) ++counts.shadow.occluded;
+      if (s <= 0.0) continue;
+    }
     ++counts.light_terms;
     ++out.lights;
     glm::dvec3 term = m.kd * diffuse;
@@ -44,7 +52,7 @@ Illuminated IlluminationModel::evaluate(const SurfacePointInput& in, const Light
         term += m.ks * std::pow(base, m.exponent);
       }
     }
-    out.color += t.factor * light.intensity * term;
+    out.color += s * t.factor * light.intensity * term;
   }
   return out;
 }

@@ -1,8 +1,9 @@
 // The illumination family: what light a surface point sends to the eye (the notes' equation,
 // per RGB channel, any number of coloured lights):
 //   I = E + Ia Ka + sum_i f(d_i) S_i Ip_i [ Kd (L_i . N) + Ks spec_i^n ],   spec only where L_i . N > 0
-// with the attenuation f(d) = min(1 / (c0 + c1 d + c2 d^2), 1) and a spot light's cone S_i
-// (light_terms.h). The models differ only in spec_i: none (lambert), R . V (phong), N . H (blinn).
+// with the attenuation f(d) = min(1 / (c0 + c1 d + c2 d^2), 1) (times a spot light's cone,
+// light_terms.h) and the shadow factor S_i (shadow_factor.h; 1 without a shadow stage). The models
+// differ only in spec_i: none (lambert), R . V (phong), N . H (blinn).
 // Every method of the shading family calls one of them; which points and which normals it is
 // asked about is the shading method's business.
 #pragma once
@@ -17,6 +18,7 @@
 
 #include "common/options.h"
 #include "family/registry.h"
+#include "illumination/shadow_factor.h"
 #include "scene/scene.h"
 
 namespace cgw {
@@ -25,6 +27,7 @@ namespace cgw {
 struct Lighting {
   std::vector<Light> lights;
   glm::dvec3 ambient{0.2};  // Ia
+  const ShadowFactor* shadow = nullptr;  // S_i; null: every light reaches every point it faces
 };
 // A scene without "lights" is lit by one white directional light from the eye (a headlight),
 // so that every scene can be shaded; its "ambient" (default 0.2) is used either way.
@@ -44,6 +47,7 @@ struct SurfacePointInput {
   glm::dvec3 normal{0.0, 0.0, 1.0};
   glm::dvec3 to_eye{0.0, 0.0, 1.0};
   Reflectance reflectance;
+  PolygonId polygon = kBackgroundId;  // the polygon the point lies on (for S_i)
 };
 
 // Plain integers, counted as the work happens and published as illumination/... counters.
@@ -52,16 +56,18 @@ struct IlluminationCounts {
   std::uint64_t light_terms = 0;     // lights that reached the point (L . N > 0, inside the cone)
   std::uint64_t normalisations = 0;  // unit vectors made (L, H, R ...)
   std::uint64_t pow_calls = 0;       // specular powers taken
+  ShadowCounts shadow;               // what asking S_i cost
   IlluminationCounts& operator+=(const IlluminationCounts& o) {
     evaluations += o.evaluations, light_terms += o.light_terms;
     normalisations += o.normalisations, pow_calls += o.pow_calls;
+    shadow += o.shadow;
     return *this;
   }
 };
 
 struct Illuminated {
   glm::dvec3 color{0.0};  // linear RGB, not clamped
-  int lights = 0;         // lights that reached the point
+  int lights = 0;         // lights that reached the point (in shadow: not counted)
 };
 
 class IlluminationModel {

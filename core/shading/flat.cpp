@@ -23,6 +23,7 @@ class Flat final : public ShadingMethod {
       in.normal = g.facing_normal();
       in.to_eye = toward_eye(c.scene.camera, g.centroid);
       in.reflectance = polygon_reflectance(c.scene, p);
+      in.polygon = id;
       lit[id] = c.model.evaluate(in, c.lighting, f.counts);
       ++f.polygons_lit;
     }

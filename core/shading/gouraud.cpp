@@ -46,6 +46,7 @@ class Gouraud final : public ShadingMethod {
     LitVertices out;
     SurfacePointInput in;
     in.reflectance = polygon_reflectance(c.scene, p);
+    in.polygon = id;
     for (std::size_t i = 0; i < p.vertices.size(); ++i) {
       in.position = p.vertices[i];
       in.normal = p.normals.empty() ? g.facing_normal() : g.facing * glm::normalize(p.normals[i]);

@@ -21,6 +21,7 @@ class Phong final : public ShadingMethod {
       if (!float_path_supports(c.illumination_name)) {
         throw UsageError("phong:precision=float knows lambert, phong and blinn, not '" + c.illumination_name + "'");
       }
+      if (c.lighting.shadow) throw UsageError("phong:precision=float casts no shadows; use precision=double");
       shade_phong_float(c, f, threads_);
       return f;
     }

@@ -32,7 +32,8 @@ void light_pixel(const ShadingContext& c, ShadedFrame& f, std::size_t k, const g
   in.normal = n;
   in.to_eye = toward_eye(c.scene.camera, p);
   ++counts.counts.normalisations;
-  in.reflectance = pixel_reflectance(c, k, c.scene.polygons[c.visible.ids[k] - 1]);
+  in.polygon = c.visible.ids[k];
+  in.reflectance = pixel_reflectance(c, k, c.scene.polygons[in.polygon - 1]);
   const Illuminated lit = c.model.evaluate(in, c.lighting, counts.counts);
   f.color[k] = glm::vec3(lit.color);
   f.lights[k] = std::uint32_t(lit.lights);

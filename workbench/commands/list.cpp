@@ -5,6 +5,7 @@
 #include "frame/recipe.h"
 #include "illumination/illumination_model.h"
 #include "shading/shading_method.h"
+#include "shadow/shadow_method.h"
 #include "texture/registry.h"
 #include "visibility/registry.h"
 
@@ -72,6 +73,7 @@ nlohmann::ordered_json registry_json() {
   families.push_back(family_json("cull", &describe(Stage::cull), CullRegistry::instance()));
   families.push_back(family_json("shading", &describe(Stage::shading), ShadingRegistry::instance()));
   families.push_back(family_json("illumination", &describe(Stage::illumination), IlluminationRegistry::instance()));
+  families.push_back(family_json("shadow", &describe(Stage::shadow), ShadowRegistry::instance()));
   nlohmann::ordered_json interpolation = {{"family", "interpolation"},
                                           {"summary", describe(Stage::interpolation).summary},
                                           {"default", describe(Stage::interpolation).default_value},
@@ -96,6 +98,7 @@ int run_list(const Args& args) {
   print_family("texture (--filter; options as NAME:OPTION=VALUE in `texture --filter`)", TextureFilterRegistry::instance());
   print_family("shading (--shading)", ShadingRegistry::instance());
   print_family("illumination (--illumination)", IlluminationRegistry::instance());
+  print_family("shadow (--shadow; options as NAME:OPTION=VALUE)", ShadowRegistry::instance());
   return kExitOk;
 }
 

@@ -8,6 +8,7 @@
 #include "commands/recipe_args.h"
 #include "frame/render_frame.h"
 #include "report/frame_json.h"
+#include "shadow/shadow_images.h"
 
 namespace cgw::cli {
 namespace {
@@ -49,8 +50,8 @@ int run_render(const Args& args) {
   const bool lit = recipe.shading.name != "unlit";
   std::optional<Frame> reference;
   std::optional<FrameComparison> comparison;
-  if (lit && (args.has("stats") || args.has("error-heat"))) {
-    const Recipe ref = reference_recipe(recipe);
+  if (lit && (args.has("stats") || args.has("error-heat") || args.has("shadow-error"))) {
+    const Recipe ref = reference_recipe(recipe, args.has("shadow-error") ? std::optional(Stage::shadow) : std::nullopt);
     FrameOptions once;
     once.visibility_options = options.visibility_options;
     reference = ref.label() == recipe.label() ? frame : render_frame(scene, screen, ref, once);
@@ -72,6 +73,18 @@ int run_render(const Args& args) {
     write_png(*error, error_heat_map(frame.color(), reference->color(), visible.width, visible.height,
                                      kErrorHeatFullScale));
   }
+  if (auto map = args.get("shadow-map")) {
+    if (!frame.shadows || frame.shadows->depth_maps(0).empty()) {
+      throw UsageError("--shadow-map shows shadow-zbuffer's depth maps; give --shadow shadow-zbuffer");
+    }
+    write_png(*map, depth_maps_image(frame.shadows->depth_maps(0)));
+  }
+  if (auto error = args.get("shadow-error")) {
+    if (!comparison || !comparison->shadow) {
+      throw UsageError("--shadow-error compares a lit frame's shadows with shadow-rays'; give --shading");
+    }
+    write_png(*error, shadow_error_image(frame.image(), comparison->shadow->kind));
+  }
   if (auto stats = args.get("stats")) {
     VisibilityExperiment experiment;
     experiment.results.push_back({frame.visibility, {}});
@@ -89,6 +102,11 @@ int run_render(const Args& args) {
             << frame.visibility.time.median_ms << " ms visibility";
   if (lit) std::cout << " + " << frame.surface_time.median_ms << " ms surface + " << frame.shading_time.median_ms << " ms shading";
   if (comparison) std::cout << "; RMSE " << comparison->error.rmse << " against " << reference->recipe.label();
+  if (comparison && comparison->shadow) {
+    const ShadowComparison& sc = *comparison->shadow;
+    std::cout << "; shadow pixels: " << sc.acne_pixels << " acne, " << sc.aliasing_pixels << " aliasing, "
+              << sc.leak_pixels << " leaking";
+  }
   std::cout << " -> " << out << "\n";
   return kExitOk;
 }
@@ -103,7 +121,7 @@ Command render_command() {
            "--scene F --out color.png [--visibility NAME] [--shading NAME] [--illumination NAME] "
            "[--filter NAME] [--interpolation perspective|screen] [--size WxH] [--ids ids.tif] "
            "[--depth d.exr] [--heat complexity.png [--heat-counter NAME]] [--error-heat e.png] "
-           "[--lights-heat l.png] [--stats s.json]",
+           "[--lights-heat l.png] [--shadow NAME] [--shadow-map m.png] [--shadow-error s.png] [--stats s.json]",
            {scene_flag(),
             {"algo", "NAME", "the visibility stage's other name: --algo zbuffer is --visibility zbuffer"},
             {"out", "FILE", "colour image (PNG)"},
@@ -119,6 +137,9 @@ Command render_command() {
             {"trace-limit", "N", "at most N trace steps are kept (default 100000)"},
             {"error-heat", "FILE", "lit frames: per-pixel error against the shading reference (PNG, red = 16 steps)"},
             {"lights-heat", "FILE", "lit frames: lights that reached each pixel (PNG)"},
+            {"shadow-map", "FILE", "shadow-zbuffer: the first light's depth maps (PNG; a cube's six faces)"},
+            {"shadow-error", "FILE",
+             "lit frames: where the shadows differ from shadow-rays' (PNG: acne red, leaks blue, aliasing yellow)"},
             repeat_flag(1)},
            true},
           run_render};

@@ -14,6 +14,7 @@
 #include "report/frame_json.h"
 #include "report/profile_plot.h"
 #include "report/summary.h"
+#include "shadow/shadow_images.h"
 
 namespace cgw::cli {
 namespace {
@@ -32,8 +33,18 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
                     format_value(r.against_reference.error.max_error * 255.0) + " steps");
   c.lines.push_back("within 1 step: " + format_value(100.0 * r.against_reference.error.within_one_step) + " %");
   c.image = f.image();
-  c.depth_complexity = heat_map(f.shaded.lights, f.width(), f.height(), max_lights);
-  c.depth_complexity_caption = "lights per pixel";
+  if (const auto& shadow = r.against_reference.shadow) {
+    // A frame with shadows: where they part from the reference's, in place of lights per pixel.
+    c.lines.push_back("shadow " + format_ms(f.counters.get("shadow/build_ms")) + " ms build; px: acne " +
+                      format_value(double(shadow->acne_pixels)) + ", aliasing " +
+                      format_value(double(shadow->aliasing_pixels)) + ", leaks " +
+                      format_value(double(shadow->leak_pixels)));
+    c.depth_complexity = shadow_error_image(c.image, shadow->kind);
+    c.depth_complexity_caption = "acne red, leaks blue, aliasing yellow";
+  } else {
+    c.depth_complexity = heat_map(f.shaded.lights, f.width(), f.height(), max_lights);
+    c.depth_complexity_caption = "lights per pixel";
+  }
   c.difference = error_heat_map(f.color(), reference.color(), f.width(), f.height(), kErrorHeatFullScale);
   c.difference_caption = "error vs " + r.reference_label + " (red: 16 steps)";
   return c;
@@ -70,13 +81,17 @@ int run_vary(const Args& args, bool images) {
 
   const auto doc = frame_experiment_json(scene, e);
   std::cout << std::left << std::setw(44) << "recipe" << std::setw(12) << "shading ms" << std::setw(12)
-            << "RMSE" << std::setw(10) << "max step" << "within 1 step\n";
+            << "RMSE" << std::setw(10) << "max step" << std::setw(15) << "within 1 step" << "shadow px: acne/aliasing/leak\n";
   for (const FrameResult& r : e.results) {
     std::cout << std::setw(44) << r.frame.recipe.label() << std::setw(12)
               << format_ms(r.frame.surface_time.median_ms + r.frame.shading_time.median_ms) << std::setw(12)
               << format_value(r.against_reference.error.rmse) << std::setw(10)
               << format_value(r.against_reference.error.max_error * 255.0)
-              << format_value(100.0 * r.against_reference.error.within_one_step) << " %\n";
+              << std::setw(15) << (format_value(100.0 * r.against_reference.error.within_one_step) + " %");
+    if (const auto& shadow = r.against_reference.shadow) {
+      std::cout << shadow->acne_pixels << " / " << shadow->aliasing_pixels << " / " << shadow->leak_pixels;
+    }
+    std::cout << "\n";
   }
   if (!images) {
     write_json_file(args.require("json"), doc);
@@ -97,7 +112,8 @@ int run_vary(const Args& args, bool images) {
     const std::string stem = label_to_file_stem(r.frame.recipe.get(variation.stage));
     write_png(dir / (stem + ".png"), columns.back().image);
     write_png(dir / ("error_" + stem + ".png"), columns.back().difference);
-    write_png(dir / ("lights_" + stem + ".png"), columns.back().depth_complexity);
+    write_png(dir / ((r.against_reference.shadow ? "shadow_error_" : "lights_") + stem + ".png"),
+              columns.back().depth_complexity);
   }
   for (const Frame& reference : e.references) {
     write_png(dir / ("reference_" + label_to_file_stem(reference.recipe.label()) + ".png"), reference.image());

@@ -31,6 +31,17 @@ nlohmann::ordered_json frame_json(const Frame& frame, const FrameComparison* aga
                   {"ssim", against->error.ssim},
                   {"within_one_step", against->error.within_one_step},
                   {"pixels_beyond_one_step", against->pixels_beyond_one_step}};
+    if (against->shadow) {
+      const ShadowComparison& s = *against->shadow;
+      j["error"]["shadow"] = {{"compared", s.compared},
+                              {"acne", s.acne},
+                              {"aliasing", s.aliasing},
+                              {"leaks", s.leaks},
+                              {"acne_pixels", s.acne_pixels},
+                              {"aliasing_pixels", s.aliasing_pixels},
+                              {"leak_pixels", s.leak_pixels},
+                              {"mean_abs_difference", s.mean_abs_difference}};
+    }
   }
   return j;
 }
