@@ -34,6 +34,8 @@ int run_texture_bench(const Args& args);
 int run_texture_scale_bench(const Args& args);
 // bench --family shading (shading_bench.cpp).
 int run_shading_bench(const Args& args);
+// bench --family shadow (shadow_bench.cpp).
+int run_shadow_bench(const Args& args);
 Command gui_command();         // workbench/gui/gui_commands.cpp
 Command screenshot_command();
 
