@@ -65,6 +65,7 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
 int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
   if (family == "texture") return run_texture_bench(args);
+  if (family == "shadow") return run_shadow_bench(args);
   if (family == "shading") {
     if (args.has("scale") && (args.has("levels") || args.has("algo"))) throw UsageError("--levels and --algo are not for --family shading --scale");
     return run_shading_bench(args);
@@ -75,8 +76,8 @@ int run_bench(const Args& args) {
   for (const char* flag : {"scale", "threads", "supersample", "gl-aniso-stride", "lanes"}) {
     if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale (or shading --scale)");
   }
-  if (family != "visibility" && family != "rays") {
-    throw UsageError("--family " + family + ": expected visibility, texture, shading or rays");
+  if (family != "visibility" && family != "rays" && family != "world-rays") {
+    throw UsageError("--family " + family + ": expected visibility, texture, shading, shadow, rays or world-rays");
   }
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
@@ -89,6 +90,10 @@ int run_bench(const Args& args) {
   if (family == "rays") {
     std::filesystem::create_directories(dir);
     return run_ray_bench(args, sizes, width, height, repeat, dir);
+  }
+  if (family == "world-rays") {
+    std::filesystem::create_directories(dir);
+    return run_world_ray_bench(args, args.has("sizes") ? sizes : world_ray_default_sizes(quick), dir);
   }
 
   std::vector<BenchScene> scenes;
@@ -224,7 +229,8 @@ Command bench_command() {
            {{"out", "DIR", "where bench.json, bench.csv and bench.svg go"},
             {"family", "NAME",
              "visibility (default); texture (filters on scenes/texture_*.json); rays "
-             "(raycast-kdtree against Embree: build, rays/s, hits); shading (flat, gouraud, phong on a "
+             "(raycast-kdtree against Embree: build, rays/s, hits); world-rays (the world-space kd-tree caster "
+             "against Embree's rtcIntersect1 and rtcOccluded1 on incoherent rays); shadow (shadow-zbuffer at a sweep of resolutions and biases, shadow-polygons, against shadow-rays: time against wrongly shadowed pixels); shading (flat, gouraud, phong on a "
              "sphere and a torus at tessellation levels: time against RMSE to the exact surface)"},
             {"levels", "LIST", "--family shading: the surfaces' slices (default 6,8,12,16,24,32,48,64,96)"},
             {"illumination", "NAME", "--family shading: the illumination model (default blinn)"},
