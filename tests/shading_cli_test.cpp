@@ -73,10 +73,11 @@ TEST_F(ShadingCli, ListJsonNamesEveryStageItsAlgorithmsAndItsReference) {
   const nlohmann::json j = nlohmann::json::parse(o.output);
   std::map<std::string, nlohmann::json> families;
   for (const nlohmann::json& f : j.at("families")) families[f.at("family")] = f;
-  for (const char* name : {"cull", "visibility", "texture", "shading", "illumination", "interpolation"}) {
+  for (const char* name : {"cull", "visibility", "texture", "shading", "illumination", "shadow", "transparency", "interpolation"}) {
     EXPECT_TRUE(families.count(name)) << name;
   }
   EXPECT_EQ(families["shading"].at("reference"), "exact");
+  EXPECT_EQ(families["shadow"].at("reference"), "shadow-rays");
   EXPECT_EQ(families["visibility"].at("reference"), "raycast");
   for (const nlohmann::json& a : families["visibility"].at("algorithms")) {
     for (const nlohmann::json& option : a.at("options")) EXPECT_NE(option.at("name"), "cull") << a.at("name");

@@ -7,6 +7,7 @@
 
 #include "frame/cull_stage.h"
 #include "shadow/shadow_method.h"
+#include "transparency/transparency_method.h"
 #include "illumination/light_terms.h"
 #include "measure/id_difference.h"
 #include "texture/registry.h"
@@ -230,6 +231,7 @@ const PaneFamily& pane_family_of(Stage stage) {
     case Stage::shading:
     case Stage::illumination:
     case Stage::shadow:
+    case Stage::transparency:
       return kShadingFamily;
   }
   return kVisibilityFamily;
@@ -249,6 +251,9 @@ std::vector<StageAlgorithm> stage_algorithms(Stage stage) {
       return out;
     case Stage::shadow:
       add_registry(out, ShadowRegistry::instance());
+      return out;
+    case Stage::transparency:
+      add_registry(out, TransparencyRegistry::instance());
       return out;
     case Stage::filter:
     case Stage::cull:
@@ -283,6 +288,7 @@ const Choice* stage_choice(const Recipe& recipe, Stage stage) {
     case Stage::shading: return &recipe.shading;
     case Stage::illumination: return &recipe.illumination;
     case Stage::shadow: return &recipe.shadow;
+    case Stage::transparency: return &recipe.transparency;
     case Stage::cull:
     case Stage::interpolation: return nullptr;
   }

@@ -4,6 +4,7 @@
 #include "illumination/illumination_model.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
+#include "transparency/transparency_method.h"
 #include "texture/registry.h"
 #include "visibility/registry.h"
 
@@ -29,6 +30,7 @@ const std::vector<StageDescription>& frame_stages() {
       {Stage::shading, "shading", "where the illumination equation is evaluated", "unlit"},
       {Stage::illumination, "illumination", "the illumination model", "blinn"},
       {Stage::shadow, "shadow", "how much of each light reaches a point: the S_i of the illumination equation", "none"},
+      {Stage::transparency, "transparency", "how surfaces behind a transparent one show through, and in which order", "opaque"},
   };
   return stages;
 }
@@ -63,6 +65,8 @@ std::vector<std::string> stage_values(Stage stage) {
       return IlluminationRegistry::instance().names();
     case Stage::shadow:
       return ShadowRegistry::instance().names();
+    case Stage::transparency:
+      return TransparencyRegistry::instance().names();
   }
   return {};
 }
@@ -98,6 +102,13 @@ void Recipe::set(Stage stage, const std::string& text) {
         info.create(resolve_options(info.name, info.options, shadow.options));
       }
       return;
+    case Stage::transparency:
+      transparency = parse_choice(TransparencyRegistry::instance(), text);
+      {
+        const TransparencyInfo& info = TransparencyRegistry::instance().get(transparency.name);
+        info.create(resolve_options(info.name, info.options, transparency.options));
+      }
+      return;
   }
 }
 
@@ -117,6 +128,8 @@ std::string Recipe::get(Stage stage) const {
       return illumination.label;
     case Stage::shadow:
       return shadow.label;
+    case Stage::transparency:
+      return transparency.label;
   }
   return {};
 }
@@ -143,6 +156,10 @@ Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied) {
   if (recipe.shadow.name != "none" || varied == Stage::shadow) {
     const std::string& rays = ShadowRegistry::instance().reference().name;
     r.shadow = {rays, {}, rays};
+  }
+  if (recipe.transparency.name != "opaque") {
+    r.transparency = parse_choice(TransparencyRegistry::instance(), recipe.transparency.name + ":order=a-buffer:max-layers=" +
+                                                                         std::to_string(kMaxTransparentLayers));
   }
   return r;
 }

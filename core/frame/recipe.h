@@ -8,6 +8,8 @@
 //   illumination  what light a point sends to the eye (lambert, phong, blinn)
 //   shadow        how much of each light reaches the point (none, shadow-zbuffer, shadow-polygons;
 //                 shadow-rays: the reference)
+//   transparency  how the surfaces behind a transparent one show through (opaque, interpolated,
+//                 filtered; each with an order, a-buffer: the reference)
 // Any stage can be varied while the others stay fixed (`compare --vary shading=flat,gouraud,phong`).
 #pragma once
 
@@ -21,7 +23,7 @@
 
 namespace cgw {
 
-enum class Stage { cull, visibility, interpolation, filter, shading, illumination, shadow };
+enum class Stage { cull, visibility, interpolation, filter, shading, illumination, shadow, transparency };
 
 struct StageDescription {
   Stage stage;
@@ -44,6 +46,7 @@ struct Recipe {
   Choice shading{"unlit", {}, "unlit"};
   Choice illumination{"blinn", {}, "blinn"};
   Choice shadow{"none", {}, "none"};
+  Choice transparency{"opaque", {}, "opaque"};
 
   // Sets one stage from its text ("phong", "zbuffer:depth-format=fixed16", "back+frustum"),
   // checked against the stage's registry (UsageError naming what is valid).
@@ -57,7 +60,8 @@ struct Recipe {
 // The recipe the reference draws for `recipe`: the same visibility, filter and illumination,
 // shaded `exact`ly with perspective-correct interpolation, and with the shadow family's reference
 // (shadow-rays) where the recipe casts shadows or its shadow stage is the one `varied` (so that
-// "none" is measured against the true shadows too).
+// "none" is measured against the true shadows too), and its transparency model's layers found
+// by the A-buffer, every one kept.
 Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied = std::nullopt);
 
 // "--vary STAGE=A,B,C": the stage and its values, each checked.

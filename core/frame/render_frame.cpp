@@ -4,6 +4,7 @@
 #include <chrono>
 
 #include "texture/texture_source.h"
+#include "transparency/composite.h"
 
 namespace cgw {
 
@@ -64,6 +65,19 @@ void publish(const Frame& f, CounterSet& c) {
       c.set("shadow/nodes_visited", double(q.nodes_visited));
     }
   }
+  if (!f.layers_per_pixel.empty()) {
+    std::uint64_t layered = 0, layers = 0;
+    for (std::uint32_t n : f.layers_per_pixel) layered += n > 0, layers += n;
+    const LayerCounts& t = f.layer_counts;
+    c.set("transparency/layers_per_pixel", layered ? double(layers) / double(layered) : 0.0);
+    c.set("transparency/max_layers", double(t.max_layers_seen));
+    c.set("transparency/layers_shaded", double(layers));
+    c.set("transparency/fragments", double(t.fragments));
+    c.set("transparency/fragments_sorted", double(t.fragments_sorted));
+    c.set("transparency/peeling_passes", double(t.peeling_passes));
+    c.set("transparency/pixels_truncated", double(t.pixels_truncated));
+    c.set("transparency/ms", f.transparency_ms);
+  }
 }
 }  // namespace
 
@@ -85,19 +99,17 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
 
   // 2. Texturing.
   std::vector<Texture> own_textures;
-  if (has_textures(scene)) {
-    const std::vector<Texture>* textures = options.textures;
-    if (!textures) {
-      own_textures = make_scene_textures(scene);
-      textures = &own_textures;
-    }
-    FilterChoice choice;
-    if (recipe.filter.name != "scene") {
-      choice.filter = recipe.filter.name;
-      choice.options = recipe.filter.options;
-    }
-    f.textured = render_textured(scene, screen, visible, *textures, choice);
+  const std::vector<Texture>* textures = has_textures(scene) ? options.textures : nullptr;
+  if (has_textures(scene) && !textures) {
+    own_textures = make_scene_textures(scene);
+    textures = &own_textures;
   }
+  FilterChoice filter;
+  if (recipe.filter.name != "scene") {
+    filter.filter = recipe.filter.name;
+    filter.options = recipe.filter.options;
+  }
+  if (textures) f.textured = render_textured(scene, screen, visible, *textures, filter);
 
   // 3. The surface buffer.
   const ShadingInfo& method_info = ShadingRegistry::instance().get(recipe.shading.name);
@@ -105,7 +117,8 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   // The buffer is built with the shading method's threads, when it has them.
   const int threads = method_options.count("threads") ? threads_from(method_info.name, method_options) : 1;
   const bool shadows = recipe.shadow.name != "none";
-  if (method_info.needs_surface || shadows) {
+  const bool needs_surface = method_info.needs_surface || shadows;
+  if (needs_surface) {
     std::vector<double> samples;
     for (int r = 0; r < repeat; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
@@ -124,15 +137,18 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
     f.shadows = prepare_shadows(scene, lighting, recipe.shadow.name, recipe.shadow.options);
     lighting.shadow = f.shadows.get();
   }
-  const ShadingContext context{scene,
-                               screen,
-                               visible,
-                               method_info.needs_surface ? &f.surface : nullptr,
-                               *model,
-                               lighting,
-                               f.textured ? &f.textured->color : nullptr,
-                               f.textured ? &f.textured->textured : nullptr,
-                               model_info.name};
+  auto context_for = [&](const VisibilityFrame& ids, const SurfaceBuffer& surface, const std::optional<TexturedFrame>& textured) {
+    return ShadingContext{scene,
+                          screen,
+                          ids,
+                          method_info.needs_surface ? &surface : nullptr,
+                          *model,
+                          lighting,
+                          textured ? &textured->color : nullptr,
+                          textured ? &textured->textured : nullptr,
+                          model_info.name};
+  };
+  const ShadingContext context = context_for(visible, f.surface, f.textured);
   std::vector<double> samples;
   for (int r = 0; r < repeat; ++r) {
     const auto t0 = std::chrono::steady_clock::now();
@@ -140,6 +156,36 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
     samples.push_back(ms_since(t0));
   }
   f.shading_time = summarize_times(samples);
+
+  // 5b. Transparency: every layer a pixel shows, each textured and shaded as the visible one is,
+  // then composited back to front.
+  const TransparencyInfo& transparency_info = TransparencyRegistry::instance().get(recipe.transparency.name);
+  const TransparencySettings transparency =
+      transparency_info.create(resolve_options(transparency_info.name, transparency_info.options, recipe.transparency.options));
+  if (transparency.blend && has_transparent_polygons(scene)) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Layers layers = collect_layers(screen, transparency.order, transparency.max_layers,
+                                         [&](PolygonId id) { return is_opaque(scene, id); });
+    std::vector<ShadedFrame> shaded_layers(layers.frames.size());
+    std::vector<const std::vector<glm::vec3>*> colours;
+    for (std::size_t l = 0; l < layers.frames.size(); ++l) {
+      if (l == 0 && layers.frames[0].ids == visible.ids) {
+        colours.push_back(&f.shaded.color);  // the visible surface, shaded already
+        continue;
+      }
+      std::optional<TexturedFrame> textured;
+      if (textures) textured = render_textured(scene, screen, layers.frames[l], *textures, filter);
+      SurfaceBuffer surface;
+      if (needs_surface) surface = build_surface_buffer(scene, screen, layers.frames[l], recipe.interpolation, threads);
+      shaded_layers[l] = method->shade(context_for(layers.frames[l], surface, textured));
+      f.shaded.counts += shaded_layers[l].counts;
+      colours.push_back(&shaded_layers[l].color);
+    }
+    f.shaded.color = composite_layers(scene, layers, colours, *transparency.blend);
+    f.layers_per_pixel = layers.per_pixel;
+    f.layer_counts = layers.counts;
+    f.transparency_ms = ms_since(t0);
+  }
 
   // 6. S_i at every pixel.
   if (f.shadows) f.shadow = shadow_factors(scene, f.surface, visible, lighting);

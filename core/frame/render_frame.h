@@ -6,7 +6,9 @@
 //   3. the surface buffer from the ids (shading/surface_buffer.h), unless the shading method
 //      needs none,
 //   4. the shadow stage prepared (depth maps, detail polygons, a ray caster), timed,
-//   5. shading with the chosen illumination model and shadows, timed,
+//   5. shading with the chosen illumination model and shadows, timed; with a transparency model
+//      and transparent polygons, every layer of each pixel found in the model's order, each
+//      shaded the same way, and the layers composited back to front,
 //   6. with shadows: each light's S_i at every pixel (frame/shadow_factors.h), untimed, for comparisons,
 //   7. every stage's counters into one CounterSet.
 #pragma once
@@ -22,6 +24,7 @@
 #include "measure/timing.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
+#include "transparency/layers.h"
 #include "texture/textured_render.h"
 #include "visibility/run.h"
 
@@ -42,7 +45,10 @@ struct Frame {
   SurfaceBuffer surface;                  // empty when neither shading nor shadows need one
   std::shared_ptr<const PreparedShadows> shadows;  // null without shadows
   ShadowFactors shadow;                   // S_i per pixel and light (empty without shadows)
-  ShadedFrame shaded;
+  ShadedFrame shaded;                     // with transparency: the composited colour
+  std::vector<std::uint32_t> layers_per_pixel;  // transparency: layers composited (empty when none)
+  LayerCounts layer_counts;
+  double transparency_ms = 0.0;           // finding, shading and compositing the layers
   CounterSet counters;                    // every stage's, visibility's included
   TimingStats surface_time, shading_time;
 

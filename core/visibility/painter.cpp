@@ -42,6 +42,7 @@
 #include <string>
 
 #include "common/cancel.h"
+#include "visibility/painter_log.h"
 #include "visibility/painter_order.h"
 #include "visibility/registry.h"
 
@@ -79,10 +80,12 @@ struct PainterCounts {
 // One run of the depth sort: the list L, its pieces, the chain of swaps, the frame painted.
 class DepthSort {
  public:
-  DepthSort(const ScreenScene& scene, const PainterOptions& options, Trace* trace)
+  DepthSort(const ScreenScene& scene, const PainterOptions& options, Trace* trace,
+            std::vector<PaintWrite>* log = nullptr)
       : scene_(scene),
         options_(options),
         trace_(trace),
+        log_(log),
         walker_(scene),
         frame_(scene.width(), scene.height()) {}
 
@@ -159,6 +162,7 @@ class DepthSort {
     walker_.walk<false>(piece, piece.box, [&](int i, int j, const EyeRay&) {
       const std::size_t at = frame_.index(i, j);
       frame_.ids[at] = poly.id;
+      if (log_) log_->push_back({static_cast<std::uint32_t>(at), poly.id});
       frame_.depth[at] = static_cast<float>(poly.depth.at_pixel_centre(i, j));
       ++frame_.depth_complexity[at];
       ++counts_.fragments;
@@ -330,6 +334,7 @@ class DepthSort {
   const ScreenScene& scene_;
   const PainterOptions& options_;
   Trace* trace_;
+  std::vector<PaintWrite>* log_;  // every write, when asked (paint_with_log)
   SampleWalker walker_;
   VisibilityFrame frame_;
   std::vector<Piece> pieces_;           // every piece ever made; list_ holds indices into it
@@ -353,6 +358,13 @@ class Painter final : public VisibilityAlgorithm {
 };
 
 }  // namespace
+
+PaintLog paint_with_log(const ScreenScene& scene) {
+  PaintLog log;
+  const PainterOptions options;
+  log.frame = DepthSort(scene, options, nullptr, &log.writes).run();
+  return log;
+}
 
 VisibilityAlgorithmInfo painter_info() {
   return {"painter",

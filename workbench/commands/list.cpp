@@ -6,6 +6,7 @@
 #include "illumination/illumination_model.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
+#include "transparency/transparency_method.h"
 #include "texture/registry.h"
 #include "visibility/registry.h"
 
@@ -74,6 +75,10 @@ nlohmann::ordered_json registry_json() {
   families.push_back(family_json("shading", &describe(Stage::shading), ShadingRegistry::instance()));
   families.push_back(family_json("illumination", &describe(Stage::illumination), IlluminationRegistry::instance()));
   families.push_back(family_json("shadow", &describe(Stage::shadow), ShadowRegistry::instance()));
+  nlohmann::ordered_json transparency =
+      family_json("transparency", &describe(Stage::transparency), TransparencyRegistry::instance());
+  transparency["reference"] = "the same model with order=a-buffer (every fragment of a pixel sorted by depth)";
+  families.push_back(transparency);
   nlohmann::ordered_json interpolation = {{"family", "interpolation"},
                                           {"summary", describe(Stage::interpolation).summary},
                                           {"default", describe(Stage::interpolation).default_value},
@@ -99,6 +104,8 @@ int run_list(const Args& args) {
   print_family("shading (--shading)", ShadingRegistry::instance());
   print_family("illumination (--illumination)", IlluminationRegistry::instance());
   print_family("shadow (--shadow; options as NAME:OPTION=VALUE)", ShadowRegistry::instance());
+  print_family("transparency (--transparency; reference: the same model with order=a-buffer)",
+               TransparencyRegistry::instance());
   return kExitOk;
 }
 

@@ -73,6 +73,13 @@ int run_render(const Args& args) {
     write_png(*error, error_heat_map(frame.color(), reference->color(), visible.width, visible.height,
                                      kErrorHeatFullScale));
   }
+  if (auto layers = args.get("layers-heat")) {
+    if (frame.layers_per_pixel.empty()) {
+      throw UsageError("--layers-heat shows a transparency model's layers per pixel; give --transparency "
+                       "interpolated or filtered on a scene with transparent materials");
+    }
+    write_png(*layers, heat_map(frame.layers_per_pixel, visible.width, visible.height));
+  }
   if (auto map = args.get("shadow-map")) {
     if (!frame.shadows || frame.shadows->depth_maps(0).empty()) {
       throw UsageError("--shadow-map shows shadow-zbuffer's depth maps; give --shadow shadow-zbuffer");
@@ -101,6 +108,10 @@ int run_render(const Args& args) {
   std::cout << frame.recipe.label() << ": " << visible.width << "x" << visible.height << " in "
             << frame.visibility.time.median_ms << " ms visibility";
   if (lit) std::cout << " + " << frame.surface_time.median_ms << " ms surface + " << frame.shading_time.median_ms << " ms shading";
+  if (!frame.layers_per_pixel.empty()) {
+    std::cout << " + " << frame.transparency_ms << " ms transparency (" << frame.counters.get("transparency/max_layers")
+              << " layers at most)";
+  }
   if (comparison) std::cout << "; RMSE " << comparison->error.rmse << " against " << reference->recipe.label();
   if (comparison && comparison->shadow) {
     const ShadowComparison& sc = *comparison->shadow;
@@ -121,7 +132,8 @@ Command render_command() {
            "--scene F --out color.png [--visibility NAME] [--shading NAME] [--illumination NAME] "
            "[--filter NAME] [--interpolation perspective|screen] [--size WxH] [--ids ids.tif] "
            "[--depth d.exr] [--heat complexity.png [--heat-counter NAME]] [--error-heat e.png] "
-           "[--lights-heat l.png] [--shadow NAME] [--shadow-map m.png] [--shadow-error s.png] [--stats s.json]",
+           "[--lights-heat l.png] [--shadow NAME] [--shadow-map m.png] [--shadow-error s.png] [--transparency NAME] "
+           "[--layers-heat l.png] [--stats s.json]",
            {scene_flag(),
             {"algo", "NAME", "the visibility stage's other name: --algo zbuffer is --visibility zbuffer"},
             {"out", "FILE", "colour image (PNG)"},
@@ -137,6 +149,7 @@ Command render_command() {
             {"trace-limit", "N", "at most N trace steps are kept (default 100000)"},
             {"error-heat", "FILE", "lit frames: per-pixel error against the shading reference (PNG, red = 16 steps)"},
             {"lights-heat", "FILE", "lit frames: lights that reached each pixel (PNG)"},
+            {"layers-heat", "FILE", "transparency: layers composited at each pixel (PNG)"},
             {"shadow-map", "FILE", "shadow-zbuffer: the first light's depth maps (PNG; a cube's six faces)"},
             {"shadow-error", "FILE",
              "lit frames: where the shadows differ from shadow-rays' (PNG: acne red, leaks blue, aliasing yellow)"},

@@ -26,7 +26,7 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
   const Frame& f = r.frame;
   c.title = f.recipe.label();
   c.lines.push_back("visibility " + format_ms(f.visibility.time.median_ms) + " ms, shading " +
-                    format_ms(f.surface_time.median_ms + f.shading_time.median_ms) + " ms");
+                    format_ms(f.surface_time.median_ms + f.shading_time.median_ms + f.transparency_ms) + " ms");
   c.lines.push_back("evaluations " + format_value(f.counters.get("shading/lighting_evaluations")) + ", pow " +
                     format_value(f.counters.get("shading/pow_calls")));
   c.lines.push_back("RMSE " + format_value(r.against_reference.error.rmse) + ", max " +
@@ -41,6 +41,14 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
                       format_value(double(shadow->leak_pixels)));
     c.depth_complexity = shadow_error_image(c.image, shadow->kind);
     c.depth_complexity_caption = "acne red, leaks blue, aliasing yellow";
+  } else if (!f.layers_per_pixel.empty()) {
+    // Transparency: how many layers each pixel composited, in place of lights per pixel.
+    c.lines.push_back("layers: mean " + format_value(f.counters.get("transparency/layers_per_pixel")) + ", max " +
+                      format_value(f.counters.get("transparency/max_layers")) + ", truncated px " +
+                      format_value(f.counters.get("transparency/pixels_truncated")) + ", passes " +
+                      format_value(f.counters.get("transparency/peeling_passes")));
+    c.depth_complexity = heat_map(f.layers_per_pixel, f.width(), f.height());
+    c.depth_complexity_caption = "layers per pixel";
   } else {
     c.depth_complexity = heat_map(f.shaded.lights, f.width(), f.height(), max_lights);
     c.depth_complexity_caption = "lights per pixel";
@@ -80,11 +88,16 @@ int run_vary(const Args& args, bool images) {
   const FrameExperiment e = run_frame_experiment(scene, screen, base, variation, options);
 
   const auto doc = frame_experiment_json(scene, e);
-  std::cout << std::left << std::setw(44) << "recipe" << std::setw(12) << "shading ms" << std::setw(12)
-            << "RMSE" << std::setw(10) << "max step" << std::setw(15) << "within 1 step" << "shadow px: acne/aliasing/leak\n";
+  int width = 44;
+  for (const FrameResult& r : e.results) width = std::max(width, int(r.frame.recipe.label().size()) + 2);
+  const bool shadows = std::any_of(e.results.begin(), e.results.end(),
+                                   [](const FrameResult& r) { return r.against_reference.shadow.has_value(); });
+  std::cout << std::left << std::setw(width) << "recipe" << std::setw(12) << "shading ms" << std::setw(12)
+            << "RMSE" << std::setw(10) << "max step" << std::setw(15) << "within 1 step" << (shadows ? "shadow px: acne/aliasing/leak" : "") << "\n";
   for (const FrameResult& r : e.results) {
-    std::cout << std::setw(44) << r.frame.recipe.label() << std::setw(12)
-              << format_ms(r.frame.surface_time.median_ms + r.frame.shading_time.median_ms) << std::setw(12)
+    std::cout << std::setw(width) << r.frame.recipe.label() << std::setw(12)
+              << format_ms(r.frame.surface_time.median_ms + r.frame.shading_time.median_ms + r.frame.transparency_ms)
+              << std::setw(12)
               << format_value(r.against_reference.error.rmse) << std::setw(10)
               << format_value(r.against_reference.error.max_error * 255.0)
               << std::setw(15) << (format_value(100.0 * r.against_reference.error.within_one_step) + " %");
@@ -112,8 +125,8 @@ int run_vary(const Args& args, bool images) {
     const std::string stem = label_to_file_stem(r.frame.recipe.get(variation.stage));
     write_png(dir / (stem + ".png"), columns.back().image);
     write_png(dir / ("error_" + stem + ".png"), columns.back().difference);
-    write_png(dir / ((r.against_reference.shadow ? "shadow_error_" : "lights_") + stem + ".png"),
-              columns.back().depth_complexity);
+    const char* second = r.against_reference.shadow ? "shadow_error_" : !r.frame.layers_per_pixel.empty() ? "layers_" : "lights_";
+    write_png(dir / (second + stem + ".png"), columns.back().depth_complexity);
   }
   for (const Frame& reference : e.references) {
     write_png(dir / ("reference_" + label_to_file_stem(reference.recipe.label()) + ".png"), reference.image());

@@ -17,6 +17,7 @@ nlohmann::ordered_json frame_json(const Frame& frame, const FrameComparison* aga
   j["time_ms"] = {{"visibility", frame.visibility.time.median_ms},
                   {"surface", frame.surface_time.median_ms},
                   {"shading", frame.shading_time.median_ms},
+                  {"transparency", frame.transparency_ms},
                   {"repeat", frame.shading_time.repeat}};
   nlohmann::ordered_json counters = nlohmann::ordered_json::object();
   for (const Counter& c : frame.counters.all()) counters[c.name] = c.value;
