@@ -6,6 +6,7 @@
 #include <limits>
 
 #include "frame/cull_stage.h"
+#include "shadow/shadow_images.h"
 #include "shadow/shadow_method.h"
 #include "transparency/transparency_method.h"
 #include "illumination/light_terms.h"
@@ -151,7 +152,8 @@ void measure_texture(PaneOutput& out, const Scene& scene, const ScreenScene& scr
 void measure_shading(PaneOutput& out, const Scene& scene, const ScreenScene& screen, std::uint64_t version,
                      PaneReferences& refs) {
   const Frame& f = *out.frame;
-  const Recipe reference = reference_recipe(out.recipe);
+  // The reference of the stage the pane varies (shadow-rays for a pane without shadows too).
+  const Recipe reference = reference_recipe(out.recipe, out.stage);
   out.reference = reference.label();
   out.reference_frame = reference.label() == out.recipe.label()
                             ? out.frame
@@ -177,6 +179,15 @@ void measure_shading(PaneOutput& out, const Scene& scene, const ScreenScene& scr
   out.counters.set("error/psnr_db", comparison.error.psnr_db);
   out.counters.set("error/ssim", comparison.error.ssim);
   out.counters.set("error/max", comparison.error.max_error);
+  if (comparison.shadow) {
+    // Where the shadows part from shadow-rays', first: the heat view a shadow pane opens with.
+    const ShadowComparison& sc = *comparison.shadow;
+    out.counters.set("error/shadow_acne_pixels", double(sc.acne_pixels));
+    out.counters.set("error/shadow_aliasing_pixels", double(sc.aliasing_pixels));
+    out.counters.set("error/shadow_leak_pixels", double(sc.leak_pixels));
+    out.layers.insert(out.layers.begin(),
+                      PixelLayer{"shadow errors (1 acne, 2 leak, 4 aliasing)", {sc.kind.begin(), sc.kind.end()}});
+  }
 }
 
 std::vector<PixelLayer> visibility_layers(const PaneOutput& out) {
@@ -199,9 +210,26 @@ std::vector<PixelLayer> texture_layers(const PaneOutput& out) {
   return {{"texel fetches", t.fetches}, {"level of detail (tenths, +1)", lod_codes(t)}};
 }
 
+// A light's depth maps (a cube's six faces in a grid) resampled to the pane's size, as grey levels.
+PixelLayer depth_map_layer(const PaneOutput& out) {
+  const Image8 maps = depth_maps_image(out.frame->shadows->depth_maps(0));
+  PixelLayer layer{"light 1 depth map (near bright)", std::vector<std::uint32_t>(std::size_t(out.width) * std::size_t(out.height))};
+  for (int j = 0; j < out.height; ++j) {
+    for (int i = 0; i < out.width; ++i) {
+      const int x = i * maps.width / out.width, y = j * maps.height / out.height;
+      layer.values[std::size_t(j) * std::size_t(out.width) + std::size_t(i)] =
+          maps.pixels[std::size_t(y) * std::size_t(maps.width) + std::size_t(x)].r;
+    }
+  }
+  return layer;
+}
+
 std::vector<PixelLayer> shading_layers(const PaneOutput& out) {
   if (!out.lit()) return {};  // unlit: no light reaches anything
-  return {{"lights per pixel", out.frame->shaded.lights}};
+  std::vector<PixelLayer> layers{{"lights per pixel", out.frame->shaded.lights}};
+  if (!out.frame->layers_per_pixel.empty()) layers.insert(layers.begin(), {"transparency layers per pixel", out.frame->layers_per_pixel});
+  if (out.frame->shadows && !out.frame->shadows->depth_maps(0).empty()) layers.push_back(depth_map_layer(out));
+  return layers;
 }
 
 }  // namespace
