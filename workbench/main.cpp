@@ -9,6 +9,7 @@
 #include "common/freed_memory.h"
 #include "gl/gl_peer.h"
 #include "gl/gl_shading_peer.h"
+#include "gl/gl_shadow_peer.h"
 #include "scene/scene_loader.h"
 
 namespace {
@@ -34,6 +35,7 @@ int main(int argc, char** argv) {
   cgw::keep_freed_memory_for_reuse();
   cgw::gl::register_gl_peer();
   cgw::gl::register_gl_shading_peer();
+  cgw::gl::register_gl_shadow_peer();
   const std::vector<Command> commands = all_commands();
   std::vector<std::string> args(argv + 1, argv + argc);
   // With a display and nothing asked, the workbench is its window.

@@ -134,7 +134,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   const auto method = method_info.create(method_options);
   Lighting lighting = scene_lighting(scene);
   if (shadows) {
-    f.shadows = prepare_shadows(scene, lighting, recipe.shadow.name, recipe.shadow.options);
+    f.shadows = prepare_shadows(scene, screen, lighting, recipe.shadow.name, recipe.shadow.options);
     lighting.shadow = f.shadows.get();
   }
   auto context_for = [&](const VisibilityFrame& ids, const SurfaceBuffer& surface, const std::optional<TexturedFrame>& textured) {

@@ -21,6 +21,7 @@
 #include "common/options.h"
 #include "family/registry.h"
 #include "illumination/illumination_model.h"
+#include "pipeline/screen_scene.h"
 
 namespace cgw {
 
@@ -52,8 +53,10 @@ class PreparedShadows : public ShadowFactor {
 class ShadowMethod {
  public:
   virtual ~ShadowMethod() = default;
-  // Null: no shadows (none). Throws AlgorithmError when a limit cannot be met.
-  virtual std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const Lighting& lighting) const = 0;
+  // Null: no shadows (none). `screen` is the frame's view (a peer that draws a screen-space
+  // shadow mask needs it). Throws AlgorithmError when a limit cannot be met.
+  virtual std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene& screen,
+                                                   const Lighting& lighting) const = 0;
 };
 
 struct ShadowInfo {
@@ -70,10 +73,11 @@ ShadowInfo none_shadow_info();
 ShadowInfo shadow_zbuffer_info();
 ShadowInfo shadow_polygons_info();
 ShadowInfo shadow_rays_info();
+// Peers outside core (OpenGL's shadow map) register with ShadowRegistry::instance().add().
 
 // Prepares the recipe's shadow choice (checked against the registry); null for none.
-std::unique_ptr<PreparedShadows> prepare_shadows(const Scene& scene, const Lighting& lighting, const std::string& name,
-                                                 const OptionValues& options);
+std::unique_ptr<PreparedShadows> prepare_shadows(const Scene& scene, const ScreenScene& screen, const Lighting& lighting,
+                                                 const std::string& name, const OptionValues& options);
 
 // A point's offset to the light: the unit vector towards it and the distance along it (infinity
 // for a directional light), the same for every method.

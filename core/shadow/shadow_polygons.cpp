@@ -176,7 +176,7 @@ class PreparedDetail final : public PreparedShadows {
 class ShadowPolygons final : public ShadowMethod {
  public:
   explicit ShadowPolygons(std::size_t limit) : limit_(limit) {}
-  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const Lighting& lighting) const override {
+  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&, const Lighting& lighting) const override {
     return std::make_unique<PreparedDetail>(scene, lighting, limit_);
   }
 

@@ -44,7 +44,7 @@ class PreparedRays final : public PreparedShadows {
 class ShadowRays final : public ShadowMethod {
  public:
   ShadowRays(std::string caster, double offset) : caster_(std::move(caster)), offset_(offset) {}
-  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const Lighting& lighting) const override {
+  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&, const Lighting& lighting) const override {
     return std::make_unique<PreparedRays>(scene, lighting, caster_, offset_);
   }
 

@@ -144,7 +144,7 @@ class PreparedMaps final : public PreparedShadows {
 class ShadowZBuffer final : public ShadowMethod {
  public:
   explicit ShadowZBuffer(PreparedMaps::Settings s) : settings_(s) {}
-  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const Lighting& lighting) const override {
+  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&, const Lighting& lighting) const override {
     return std::make_unique<PreparedMaps>(scene, lighting, settings_);
   }
 

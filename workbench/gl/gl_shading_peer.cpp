@@ -55,6 +55,7 @@
 #include <vector>
 
 #include "geometry/triangulate.h"
+#include "gl/gl_program.h"
 #include "gl/osmesa_context.h"
 #include "visibility/visibility_algorithm.h"
 
@@ -90,19 +91,6 @@ std::string method_name(Method m) {
       return "gl-blinn-glsl";
   }
   return "gl";
-}
-
-std::string renderer() {
-  const auto* name = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  return name != nullptr ? name : "unknown renderer";
-}
-
-template <class Fn>
-Fn gl_function(const char* name) {
-  const auto f = reinterpret_cast<Fn>(OSMesaGetProcAddress(name));
-  if (f == nullptr)
-    throw std::runtime_error(std::string("OpenGL (") + renderer() + ") lacks " + name);
-  return f;
 }
 
 std::array<GLfloat, 4> rgba(const glm::dvec3& c, double a = 1.0) {
@@ -276,75 +264,7 @@ void main() {
 }
 )";
 
-using MultiTexCoord4dFn = void (*)(GLenum, GLdouble, GLdouble, GLdouble, GLdouble);  // GL 1.3
-
-struct ShaderFunctions {
-  PFNGLCREATESHADERPROC create_shader = gl_function<PFNGLCREATESHADERPROC>("glCreateShader");
-  PFNGLSHADERSOURCEPROC shader_source = gl_function<PFNGLSHADERSOURCEPROC>("glShaderSource");
-  PFNGLCOMPILESHADERPROC compile_shader = gl_function<PFNGLCOMPILESHADERPROC>("glCompileShader");
-  PFNGLGETSHADERIVPROC get_shader_iv = gl_function<PFNGLGETSHADERIVPROC>("glGetShaderiv");
-  PFNGLGETSHADERINFOLOGPROC get_shader_log =
-      gl_function<PFNGLGETSHADERINFOLOGPROC>("glGetShaderInfoLog");
-  PFNGLDELETESHADERPROC delete_shader = gl_function<PFNGLDELETESHADERPROC>("glDeleteShader");
-  PFNGLCREATEPROGRAMPROC create_program = gl_function<PFNGLCREATEPROGRAMPROC>("glCreateProgram");
-  PFNGLATTACHSHADERPROC attach_shader = gl_function<PFNGLATTACHSHADERPROC>("glAttachShader");
-  PFNGLLINKPROGRAMPROC link_program = gl_function<PFNGLLINKPROGRAMPROC>("glLinkProgram");
-  PFNGLGETPROGRAMIVPROC get_program_iv = gl_function<PFNGLGETPROGRAMIVPROC>("glGetProgramiv");
-  PFNGLGETPROGRAMINFOLOGPROC get_program_log =
-      gl_function<PFNGLGETPROGRAMINFOLOGPROC>("glGetProgramInfoLog");
-  PFNGLUSEPROGRAMPROC use_program = gl_function<PFNGLUSEPROGRAMPROC>("glUseProgram");
-  PFNGLGETUNIFORMLOCATIONPROC uniform_location =
-      gl_function<PFNGLGETUNIFORMLOCATIONPROC>("glGetUniformLocation");
-  PFNGLUNIFORM1IPROC uniform1i = gl_function<PFNGLUNIFORM1IPROC>("glUniform1i");
-  PFNGLUNIFORM1FVPROC uniform1fv = gl_function<PFNGLUNIFORM1FVPROC>("glUniform1fv");
-  PFNGLUNIFORM3FVPROC uniform3fv = gl_function<PFNGLUNIFORM3FVPROC>("glUniform3fv");
-  PFNGLUNIFORM4FVPROC uniform4fv = gl_function<PFNGLUNIFORM4FVPROC>("glUniform4fv");
-  MultiTexCoord4dFn multi_tex_coord4d = gl_function<MultiTexCoord4dFn>("glMultiTexCoord4d");
-};
-
-const ShaderFunctions& shader_functions() {
-  static const ShaderFunctions f;
-  return f;
-}
-
-GLuint compile(GLenum kind, const char* source) {
-  const ShaderFunctions& gl = shader_functions();
-  const GLuint shader = gl.create_shader(kind);
-  gl.shader_source(shader, 1, &source, nullptr);
-  gl.compile_shader(shader);
-  GLint ok = GL_FALSE;
-  gl.get_shader_iv(shader, GL_COMPILE_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    std::array<GLchar, 4096> log{};
-    gl.get_shader_log(shader, GLsizei(log.size()), nullptr, log.data());
-    gl.delete_shader(shader);
-    throw std::runtime_error("gl-blinn-glsl: " + renderer() + " did not compile the " +
-                             (kind == GL_VERTEX_SHADER ? "vertex" : "fragment") +
-                             " shader: " + log.data());
-  }
-  return shader;
-}
-
-GLuint link_blinn_program() {
-  const ShaderFunctions& gl = shader_functions();
-  const GLuint vertex = compile(GL_VERTEX_SHADER, kVertexShader);
-  const GLuint fragment = compile(GL_FRAGMENT_SHADER, kFragmentShader);
-  const GLuint program = gl.create_program();
-  gl.attach_shader(program, vertex);
-  gl.attach_shader(program, fragment);
-  gl.link_program(program);
-  gl.delete_shader(vertex);
-  gl.delete_shader(fragment);
-  GLint ok = GL_FALSE;
-  gl.get_program_iv(program, GL_LINK_STATUS, &ok);
-  if (ok != GL_TRUE) {
-    std::array<GLchar, 4096> log{};
-    gl.get_program_log(program, GLsizei(log.size()), nullptr, log.data());
-    throw std::runtime_error("gl-blinn-glsl: " + renderer() +
-                             " did not link the program: " + log.data());
-  }
-  return program;
-}
+GLuint link_blinn_program() { return link_program(kVertexShader, kFragmentShader, "gl-blinn-glsl"); }
 
 // ---- The peer. ----
 

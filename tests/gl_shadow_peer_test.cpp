@@ -1,0 +1,59 @@
+// OpenGL's shadow map (gl-shadow-map) beside ours (shadow-zbuffer) at the same resolution and
+// bias: the lit and shadowed pixels they agree on, and where they part, which of the two
+// formulas of the slope bias is the reason.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "frame/render_frame.h"
+#include "gl/gl_shadow_peer.h"
+#include "scene/scene_loader.h"
+#include "visibility/visibility_algorithm.h"
+
+namespace cgw {
+namespace {
+
+const std::filesystem::path kScenes = std::filesystem::path(CGW_SOURCE_DIR) / "scenes";
+
+class GlShadowPeer : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() { gl::register_gl_shadow_peer(); }
+};
+
+Frame shadowed(const Scene& scene, const ScreenScene& screen, const std::string& shadow) {
+  Recipe r;
+  r.set(Stage::shading, "phong");
+  r.set(Stage::shadow, shadow);
+  return render_frame(scene, screen, r);
+}
+
+ShadowComparison between(const Frame& ours, const Frame& gl) {
+  return compare_shadow_factors(ours.shadow, gl.shadow, ours.visibility.frame, gl.visibility.frame);
+}
+
+TEST_F(GlShadowPeer, OurShadowZBufferAndGlsAgreeOnLitAndShadowedPixels) {
+  for (const char* name : {"shadow_cornell_box_30", "shadow_cornell_box_85", "shadow_grazing_light"}) {
+    const Scene scene = load_scene(kScenes / (std::string(name) + ".json"));
+    const ScreenScene screen = build_screen_scene(scene);
+    for (const char* bias : {"", ":slope-bias=1", ":bias=0.1"}) {
+      SCOPED_TRACE(std::string(name) + bias);
+      const Frame ours = shadowed(scene, screen, std::string("shadow-zbuffer:resolution=512") + bias);
+      const Frame gl = shadowed(scene, screen, std::string("gl-shadow-map:resolution=512") + bias);
+      const ShadowComparison c = between(ours, gl);
+      ASSERT_GT(c.compared, 10000u);
+      const double differing = double(c.acne + c.aliasing + c.leaks) / double(c.compared);
+      // The slope bias is the one place the formulas differ (GL: the larger of the x and y depth
+      // slopes; ours: the whole gradient), most where the light grazes.
+      EXPECT_LT(differing, std::string(bias) == ":slope-bias=1" ? 0.02 : 0.001);
+    }
+  }
+}
+
+TEST_F(GlShadowPeer, PointLightsAreRefused) {
+  const Scene scene = load_scene(kScenes / "shadow_pole.json");
+  const ScreenScene screen = build_screen_scene(scene);
+  EXPECT_THROW(shadowed(scene, screen, "gl-shadow-map"), AlgorithmError);
+}
+
+}  // namespace
+}  // namespace cgw
