@@ -158,8 +158,10 @@ Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied) {
     r.shadow = {rays, {}, rays};
   }
   if (recipe.transparency.name != "opaque") {
-    r.transparency = parse_choice(TransparencyRegistry::instance(), recipe.transparency.name + ":order=a-buffer:max-layers=" +
-                                                                         std::to_string(kMaxTransparentLayers));
+    const auto clamp = recipe.transparency.options.find("clamp");
+    r.transparency = parse_choice(TransparencyRegistry::instance(),
+                                  recipe.transparency.name + ":order=a-buffer:max-layers=" + std::to_string(kMaxTransparentLayers) +
+                                      (clamp != recipe.transparency.options.end() ? ":clamp=" + clamp->second : ""));
   }
   return r;
 }

@@ -181,7 +181,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
       f.shaded.counts += shaded_layers[l].counts;
       colours.push_back(&shaded_layers[l].color);
     }
-    f.shaded.color = composite_layers(scene, layers, colours, *transparency.blend);
+    f.shaded.color = composite_layers(scene, layers, colours, *transparency.blend, transparency.clamp_each);
     f.layers_per_pixel = layers.per_pixel;
     f.layer_counts = layers.counts;
     f.transparency_ms = ms_since(t0);

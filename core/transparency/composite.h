@@ -21,6 +21,6 @@ bool has_transparent_polygons(const Scene& scene);
 // colours[L][pixel]: layer L's shaded colour (linear RGB).
 std::vector<glm::vec3> composite_layers(const Scene& scene, const Layers& layers,
                                         const std::vector<const std::vector<glm::vec3>*>& colours,
-                                        const TransparencyBlend& blend);
+                                        const TransparencyBlend& blend, bool clamp_each = false);
 
 }  // namespace cgw

@@ -32,7 +32,10 @@ std::vector<OptionSpec> layer_options() {
            "polygons by farthest depth)",
            "a-buffer",
            {"a-buffer", "depth-peeling", "painter", "depth-sorted"}},
-          {"max-layers", "layers kept per pixel (depth-peeling: passes), 1..256", "16", {}}};
+          {"max-layers", "layers kept per pixel (depth-peeling: passes), 1..256", "16", {}},
+          {"clamp", "end: composite in float, clamp once on display; each: clamp every layer and blend to [0,1] as a "
+                    "fixed-point colour buffer does (GL's)",
+           "end", {"end", "each"}}};
 }
 
 TransparencySettings layer_settings(const std::string& owner, const OptionValues& values,
@@ -45,6 +48,7 @@ TransparencySettings layer_settings(const std::string& owner, const OptionValues
             : order == "depth-sorted" ? LayerOrder::depth_sorted
                                       : LayerOrder::a_buffer;
   s.max_layers = int(whole_number_option(owner, values, "max-layers", 1, kMaxTransparentLayers));
+  s.clamp_each = values.at("clamp") == "each";
   return s;
 }
 

@@ -53,6 +53,9 @@ struct TransparencySettings {
   std::shared_ptr<const TransparencyBlend> blend;  // null: opaque
   LayerOrder order = LayerOrder::a_buffer;
   int max_layers = 0;  // depth-peeling: passes; a-buffer, painter, depth-sorted: kept per pixel
+  // Clamp each layer's light and each blend's result to [0, 1], as a fixed-point colour buffer
+  // (GL's) does; by default the composite stays in linear float and is clamped once, on display.
+  bool clamp_each = false;
 };
 
 struct TransparencyInfo {

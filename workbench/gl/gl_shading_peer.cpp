@@ -57,6 +57,7 @@
 #include "geometry/triangulate.h"
 #include "gl/gl_program.h"
 #include "gl/osmesa_context.h"
+#include "transparency/composite.h"
 #include "visibility/visibility_algorithm.h"
 
 namespace cgw::gl {
@@ -80,6 +81,8 @@ const OptionSpec kColorBitsOption{
     {"16", "8"}};
 
 enum class Method { flat, gouraud, blinn_glsl };
+// gl-blinn-glsl's `blend`: none, or the transparency models drawn with GL's blending.
+enum class Blend { none, interpolated, filtered };
 
 std::string method_name(Method m) {
   switch (m) {
@@ -270,7 +273,7 @@ GLuint link_blinn_program() { return link_program(kVertexShader, kFragmentShader
 
 class GlShading final : public ShadingMethod {
  public:
-  GlShading(Method method, int bits) : method_(method), bits_(bits) {}
+  GlShading(Method method, int bits, Blend blend = Blend::none) : method_(method), bits_(bits), blend_(blend) {}
 
   ShadedFrame shade(const ShadingContext& c) const override {
     const std::string name = method_name(method_);
@@ -282,6 +285,14 @@ class GlShading final : public ShadingMethod {
       context_ = std::make_unique<ColourContext>(w, h, bits_);
     context_->make_current();
     set_up_frame(c, w, h);
+    if (blend_ != Blend::none) {
+      // Painting with blending, as the transparency stage's depth-sorted order does: no depth
+      // test, polygons far to near (draw()), the background as the first destination.
+      glDisable(GL_DEPTH_TEST);
+      const glm::dvec3 bg(c.scene.image.background);
+      glClearColor(GLclampf(bg.x), GLclampf(bg.y), GLclampf(bg.z), 0.0f);
+      glClear(GL_COLOR_BUFFER_BIT);
+    }
     if (method_ == Method::blinn_glsl) {
       set_up_shader(c);
     } else {
@@ -484,9 +495,22 @@ class GlShading final : public ShadingMethod {
   std::uint64_t draw(const ShadingContext& c, bool specular) const {
     const glm::dmat3 rotation(c.screen.view.view);
     std::uint64_t vertices = 0;
+    std::vector<const ScreenPolygon*> order;
+    for (const ScreenPolygon& sp : c.screen.polygons) order.push_back(&sp);
+    if (blend_ != Blend::none) {  // far to near by the farthest depth, as depth-sorted
+      std::stable_sort(order.begin(), order.end(), [](const ScreenPolygon* a, const ScreenPolygon* b) {
+        return a->z_max != b->z_max ? a->z_max > b->z_max : a->id < b->id;
+      });
+    }
     glBegin(GL_TRIANGLES);
-    for (const ScreenPolygon& sp : c.screen.polygons) {
+    for (const ScreenPolygon* spp : order) {
+      const ScreenPolygon& sp = *spp;
       const Polygon& p = c.scene.polygons[sp.id - 1];
+      if (blend_ != Blend::none) {
+        glEnd();  // blend state changes between primitives only
+        set_blending(c.scene, sp.id);
+        glBegin(GL_TRIANGLES);
+      }
       set_material(polygon_reflectance(c.scene, p), specular);
       const glm::dvec3 face = newell_normal_of(sp.eye_vertices);
       const bool face_normals = method_ == Method::flat || p.normals.empty();
@@ -501,6 +525,7 @@ class GlShading final : public ShadingMethod {
       }
     }
     glEnd();
+    glDisable(GL_BLEND);
     return vertices;
   }
 
@@ -521,8 +546,25 @@ class GlShading final : public ShadingMethod {
     }
   }
 
+  // With blending: a transparent polygon mixes with what is drawn behind it, by the notes'
+  // formulas as blend factors with a constant colour: interpolated C = (1 - Kt) src + Kt dst,
+  // filtered C = src + (Kt Ct) dst; an opaque one replaces it.
+  void set_blending(const Scene& scene, PolygonId id) const {
+    const glm::dvec3 kt = transmission_of(scene, id);
+    if (is_opaque(scene, id)) {
+      glDisable(GL_BLEND);
+      return;
+    }
+    static const auto blend_color = gl_function<PFNGLBLENDCOLORPROC>("glBlendColor");
+    const glm::dvec3 k = blend_ == Blend::filtered ? kt * filter_colour_of(scene, id) : kt;
+    glEnable(GL_BLEND);
+    blend_color(GLclampf(k.x), GLclampf(k.y), GLclampf(k.z), 0.0f);  // alpha: stays 1 where drawn
+    glBlendFunc(blend_ == Blend::filtered ? GL_ONE : GL_ONE_MINUS_CONSTANT_COLOR, GL_CONSTANT_COLOR);
+  }
+
   Method method_;
   int bits_;
+  Blend blend_;
   mutable std::unique_ptr<ColourContext> context_;  // reused across repeats of one frame
 };
 
@@ -533,8 +575,19 @@ ShadingInfo gl_info(Method method, std::string summary) {
   info.needs_surface = false;  // GL rasterises and interpolates for itself
   info.independent_peer = true;
   info.options = {kColorBitsOption};
+  if (method == Method::blinn_glsl) {
+    info.options.push_back({"blend",
+                            "none; or interpolated / filtered: transparent polygons drawn far to near (by their farthest "
+                            "depth, no depth test) with GL's blending, the peer of --transparency MODEL:order=depth-sorted",
+                            "none",
+                            {"none", "interpolated", "filtered"}});
+  }
   info.create = [method](const OptionValues& o) {
-    return std::make_unique<GlShading>(method, o.at(kColorBitsOption.name) == "8" ? 8 : 16);
+    const auto b = o.find("blend");
+    const Blend blend = b == o.end() || b->second == "none" ? Blend::none
+                        : b->second == "filtered"           ? Blend::filtered
+                                                            : Blend::interpolated;
+    return std::make_unique<GlShading>(method, o.at(kColorBitsOption.name) == "8" ? 8 : 16, blend);
   };
   return info;
 }
