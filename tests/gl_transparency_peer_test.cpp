@@ -40,7 +40,9 @@ TEST_F(GlTransparencyPeer, GlsBlendingInDepthOrderIsOursWithinOneStep) {
       // Composited in float and clamped once, the overexposed layers differ: a property, measured.
       const Frame unclamped = frame(scene, screen, "phong", std::string(model) + ":order=depth-sorted");
       const FrameComparison u = compare_frames(gl, unclamped);
-      if (std::string(name) == "transparency_glass_panes") EXPECT_LT(u.error.within_one_step, 0.95);
+      if (std::string(name) == "transparency_glass_panes") {
+        EXPECT_LT(u.error.within_one_step, 0.95);
+      }
     }
   }
 }
