@@ -1,7 +1,7 @@
 // The shadow family: each hard case as a shipped scene and the number it shows against the
 // reference (shadow-rays), and the family's invariants: shadow-polygons agrees with shadow-rays
 // but on shadow edges, a slope-scaled bias cures the shadow z-buffer's acne, a constant one makes
-// light leak, coarse maps alias, both ray casters cast the same shadows.
+// light leak, coarse maps alias, every ray caster casts the same shadows.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -127,11 +127,13 @@ TEST(ShadowFamily, BothCastersCastTheSameShadows) {
   r.set(Stage::shading, "phong");
   r.set(Stage::shadow, "shadow-rays:caster=brute-force");
   const Frame brute = render_frame(s.scene, s.screen, r);
-  r.set(Stage::shadow, "shadow-rays");
-  const Frame tree = render_frame(s.scene, s.screen, r);
-  EXPECT_EQ(brute.shadow.factor, tree.shadow.factor);
-  EXPECT_EQ(brute.color(), tree.color());
-  EXPECT_LT(tree.counters.get("shadow/triangle_tests"), brute.counters.get("shadow/triangle_tests") / 2);
+  for (const char* caster : {"shadow-rays", "shadow-rays:caster=kdtree"}) {  // the default: kdtree-fast
+    r.set(Stage::shadow, caster);
+    const Frame tree = render_frame(s.scene, s.screen, r);
+    EXPECT_EQ(brute.shadow.factor, tree.shadow.factor) << caster;
+    EXPECT_EQ(brute.color(), tree.color()) << caster;
+    EXPECT_LT(tree.counters.get("shadow/triangle_tests"), brute.counters.get("shadow/triangle_tests") / 2) << caster;
+  }
 }
 
 TEST(ShadowFamily, APointLightHasACubeOfSixMapsADirectionalOne) {

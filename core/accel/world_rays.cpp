@@ -14,59 +14,14 @@
 #include <span>
 
 #include "accel/kdtree.h"
+#include "accel/world_rays_detail.h"
+#include "accel/world_rays_fast.h"
 #include "accel/world_triangle_test.h"
 #include "common/options.h"
 #include "geometry/triangulate.h"
 
 namespace cgw {
-namespace {
-
-// What a caster reads per triangle during a query: the corners and the polygon (80 bytes).
-struct TriangleRecord {
-  glm::dvec3 a{0.0}, b{0.0}, c{0.0};
-  PolygonId polygon = kBackgroundId;
-  std::uint32_t index = 0;  // into WorldTriangles::triangles
-};
-
-std::vector<TriangleRecord> records_of(const WorldTriangles& triangles) {
-  std::vector<TriangleRecord> out;
-  out.reserve(triangles.triangles.size());
-  for (std::size_t k = 0; k < triangles.triangles.size(); ++k) {
-    const WorldTriangle& t = triangles.triangles[k];
-    out.push_back({t.a, t.b, t.c, t.polygon, static_cast<std::uint32_t>(k)});
-  }
-  return out;
-}
-
-// The nearest hit so far, by the tie rule: smaller t, then lower polygon id, then lower index.
-struct Nearest {
-  bool found = false;
-  TriangleHit hit;
-  PolygonId polygon = kBackgroundId;
-  std::uint32_t triangle = 0;
-
-  void offer(const TriangleHit& h, PolygonId p, std::uint32_t tri) {
-    if (found && (h.t > hit.t || (h.t == hit.t && (p > polygon || (p == polygon && tri > triangle))))) return;
-    found = true, hit = h, polygon = p, triangle = tri;
-  }
-};
-
-// Steps 3 and 4 for one candidate.
-inline void test_candidate(const TriangleRecord& r, const RaySpace& space, const WorldRay& ray,
-                           Nearest& nearest, std::uint64_t& tests) {
-  if (r.polygon == ray.exclude) return;
-  ++tests;
-  TriangleHit h;
-  if (intersect_triangle(space, r.a, r.b, r.c, ray.t_min, ray.t_max, h)) nearest.offer(h, r.polygon, r.index);
-}
-
-inline bool occludes(const TriangleRecord& r, const RaySpace& space, const WorldRay& ray,
-                     std::uint64_t& tests) {
-  if (r.polygon == ray.exclude) return false;
-  ++tests;
-  TriangleHit h;
-  return intersect_triangle(space, r.a, r.b, r.c, ray.t_min, ray.t_max, h);
-}
+namespace world_rays_detail {
 
 // Step 5.
 WorldHit make_hit(const WorldTriangles& triangles, const WorldRay& ray, const Nearest& n) {
@@ -99,6 +54,32 @@ WorldHit make_hit(const WorldTriangles& triangles, const WorldRay& ray, const Ne
              n.hit.b2 * poly->uvs[tri.corner[2]];
   }
   return out;
+}
+
+}  // namespace world_rays_detail
+
+namespace {
+
+using world_rays_detail::Nearest;
+using world_rays_detail::TriangleRecord;
+using world_rays_detail::make_hit;
+using world_rays_detail::records_of;
+
+// Steps 3 and 4 for one candidate.
+inline void test_candidate(const TriangleRecord& r, const RaySpace& space, const WorldRay& ray,
+                           Nearest& nearest, std::uint64_t& tests) {
+  if (r.polygon == ray.exclude) return;
+  ++tests;
+  TriangleHit h;
+  if (intersect_triangle(space, r.a, r.b, r.c, ray.t_min, ray.t_max, h)) nearest.offer(h, r.polygon, r.index);
+}
+
+inline bool occludes(const TriangleRecord& r, const RaySpace& space, const WorldRay& ray,
+                     std::uint64_t& tests) {
+  if (r.polygon == ray.exclude) return false;
+  ++tests;
+  TriangleHit h;
+  return intersect_triangle(space, r.a, r.b, r.c, ray.t_min, ray.t_max, h);
 }
 
 class BruteForceCaster final : public WorldRayCaster {
@@ -228,7 +209,8 @@ std::unique_ptr<WorldRayCaster> make_kdtree_caster(const Scene& scene) {
 std::unique_ptr<WorldRayCaster> make_world_caster(const std::string& name, const Scene& scene) {
   if (name == "brute-force") return make_brute_force_caster(scene);
   if (name == "kdtree") return make_kdtree_caster(scene);
-  throw UsageError("world ray caster '" + name + "': expected brute-force or kdtree");
+  if (name == "kdtree-fast") return make_fast_kdtree_caster(scene);
+  throw UsageError("world ray caster '" + name + "': expected brute-force, kdtree or kdtree-fast");
 }
 
 }  // namespace cgw

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <stdexcept>
 
+#include "family/experiment.h"
 #include "texture/texture_source.h"
 #include "transparency/composite.h"
 
@@ -226,26 +228,35 @@ FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& scre
   FrameExperiment e;
   e.base = base;
   e.variation = variation;
-  std::vector<std::string> reference_labels;
-  for (const std::string& value : variation.values) {
+  FrameOptions once = options;  // a reference is drawn once, untraced
+  once.repeat = 1;
+  once.trace = nullptr;
+  ExperimentSteps<std::string, FrameResult, Frame> steps;
+  steps.run = [&](const std::string& value) {
     Recipe recipe = base;
     recipe.set(variation.stage, value);
-    FrameResult result{render_frame(scene, screen, recipe, options), {}, {}};
-    const Recipe ref = reference_recipe(recipe, variation.stage);
-    result.reference_label = ref.label();
-    auto it = std::find(reference_labels.begin(), reference_labels.end(), result.reference_label);
-    if (it == reference_labels.end()) {
-      const bool same = result.frame.recipe.label() == result.reference_label;
-      FrameOptions once = options;
-      once.repeat = 1;
-      once.trace = nullptr;
-      e.references.push_back(same ? result.frame : render_frame(scene, screen, ref, once));
-      reference_labels.push_back(result.reference_label);
-      it = reference_labels.end() - 1;
+    return FrameResult{render_frame(scene, screen, recipe, options), {}, {}};
+  };
+  steps.reference_key = [&](const std::string&, const FrameResult& r) {
+    return reference_recipe(r.frame.recipe, variation.stage).label();
+  };
+  steps.make_reference = [&](const std::string& key, const std::vector<FrameResult>& results) {
+    for (const FrameResult& r : results) {
+      if (r.frame.recipe.label() == key) return r.frame;  // a variant that is its own reference
     }
-    result.against_reference = compare_frames(result.frame, e.references[std::size_t(it - reference_labels.begin())]);
-    e.results.push_back(std::move(result));
-  }
+    for (const FrameResult& r : results) {
+      const Recipe ref = reference_recipe(r.frame.recipe, variation.stage);
+      if (ref.label() == key) return render_frame(scene, screen, ref, once);
+    }
+    throw std::logic_error("frame experiment: no variant has the reference " + key);
+  };
+  steps.measure = [](FrameResult& r, const Frame& reference) {
+    r.reference_label = reference.recipe.label();
+    r.against_reference = compare_frames(r.frame, reference);
+  };
+  auto outcome = run_experiment(variation.values, steps);
+  e.results = std::move(outcome.results);
+  for (const std::string& key : outcome.key_order) e.references.push_back(std::move(outcome.references.at(key)));
   return e;
 }
 

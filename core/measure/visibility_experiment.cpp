@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "family/choice.h"
+#include "family/experiment.h"
 
 namespace cgw {
 namespace {
@@ -54,10 +55,13 @@ VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
                                   [&](const VisibilityChoice& c) { return declares(*c.info, name); });
     if (!used) throw UsageError("none of the chosen algorithms has an option --" + name);
   }
-  VisibilityExperiment experiment;
+  struct Reference {
+    std::string name;
+    VisibilityFrame frame;
+  };
   const VisibilityAlgorithmInfo& reference = VisibilityRegistry::instance().reference();
-  experiment.reference_name = reference.name;
-  for (const VisibilityChoice& choice : choices) {
+  ExperimentSteps<VisibilityChoice, VisibilityResult, Reference> steps;
+  steps.run = [&](const VisibilityChoice& choice) {
     OptionValues own;
     for (const auto& [name, value] : given) {
       if (declares(*choice.info, name)) own[name] = value;
@@ -65,35 +69,42 @@ VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
     for (const auto& [name, value] : choice.options) own[name] = value;
     VisibilityResult result{run_visibility(*choice.info, own, scene, repeat), {}};
     result.run.label = choice.label;
-    experiment.results.push_back(std::move(result));
-  }
-  // The reference is the truth: a result counts as the reference only if it ran with the
-  // defaults (a culled or otherwise varied raycast is just another result).
-  const OptionValues defaults = resolve_options(reference.name, reference.options, {});
-  auto ran_with_defaults = [&](const VisibilityResult& r, const VisibilityAlgorithmInfo& info) {
-    return r.run.algorithm == info.name && r.run.options == resolve_options(info.name, info.options, {});
+    return result;
   };
-  auto reference_result = std::find_if(experiment.results.begin(), experiment.results.end(),
-                                       [&](const VisibilityResult& r) { return ran_with_defaults(r, reference); });
-  // On large scenes brute force takes minutes; raycast-kdtree gives the same id buffer (it is
-  // exact and tested to match everywhere), so it stands in, and the name says so.
-  const VisibilityAlgorithmInfo* stand_in = VisibilityRegistry::instance().find(kReferenceStandIn);
-  if (reference_result == experiment.results.end() && stand_in != nullptr) {
-    const auto ran = std::find_if(experiment.results.begin(), experiment.results.end(),
-                                  [&](const VisibilityResult& r) { return ran_with_defaults(r, *stand_in); });
-    if (ran != experiment.results.end() || scene.polygons.size() > kBruteForceReferenceLimit) {
-      experiment.reference_name = std::string(kReferenceStandIn) + " (standing in for " + reference.name + ")";
-      experiment.reference = ran != experiment.results.end() ? ran->run.frame
-                                                             : run_visibility(*stand_in, {}, scene, 1).frame;
+  // One reference for all: the family's.
+  steps.reference_key = [&](const VisibilityChoice&, const VisibilityResult&) { return reference.name; };
+  steps.make_reference = [&](const std::string&, const std::vector<VisibilityResult>& results) {
+    // The reference is the truth: a result counts as the reference only if it ran with the
+    // defaults (a culled or otherwise varied raycast is just another result).
+    auto ran_with_defaults = [&](const VisibilityResult& r, const VisibilityAlgorithmInfo& info) {
+      return r.run.algorithm == info.name && r.run.options == resolve_options(info.name, info.options, {});
+    };
+    const auto reference_result = std::find_if(results.begin(), results.end(),
+                                               [&](const VisibilityResult& r) { return ran_with_defaults(r, reference); });
+    if (reference_result != results.end()) return Reference{reference.name, reference_result->run.frame};
+    // On large scenes brute force takes minutes; raycast-kdtree gives the same id buffer (it is
+    // exact and tested to match everywhere), so it stands in, and the name says so.
+    if (const VisibilityAlgorithmInfo* stand_in = VisibilityRegistry::instance().find(kReferenceStandIn)) {
+      const auto ran = std::find_if(results.begin(), results.end(),
+                                    [&](const VisibilityResult& r) { return ran_with_defaults(r, *stand_in); });
+      if (ran != results.end() || scene.polygons.size() > kBruteForceReferenceLimit) {
+        return Reference{std::string(kReferenceStandIn) + " (standing in for " + reference.name + ")",
+                         ran != results.end() ? ran->run.frame : run_visibility(*stand_in, {}, scene, 1).frame};
+      }
     }
-  }
-  if (experiment.reference.pixel_count() == 0) {
-    experiment.reference = reference_result != experiment.results.end()
-                               ? reference_result->run.frame
-                               : run_visibility(reference, defaults, scene, 1).frame;
-  }
-  for (VisibilityResult& r : experiment.results) {
-    r.error = compare_ids(r.run.frame, experiment.reference);
+    return Reference{reference.name,
+                     run_visibility(reference, resolve_options(reference.name, reference.options, {}), scene, 1).frame};
+  };
+  steps.measure = [](VisibilityResult& r, const Reference& ref) { r.error = compare_ids(r.run.frame, ref.frame); };
+  auto outcome = run_experiment(choices, steps);
+  VisibilityExperiment experiment;
+  experiment.results = std::move(outcome.results);
+  if (!outcome.key_order.empty()) {
+    Reference& ref = outcome.references.at(outcome.key_order.front());
+    experiment.reference_name = std::move(ref.name);
+    experiment.reference = std::move(ref.frame);
+  } else {
+    experiment.reference_name = reference.name;
   }
   return experiment;
 }

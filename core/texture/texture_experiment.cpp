@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "family/choice.h"
+#include "family/experiment.h"
 #include "texture/checker_closed_form.h"
 #include "texture/texture_source.h"
 #include "visibility/run.h"
@@ -65,8 +66,10 @@ std::string TextureExperiment::truth_label() const {
          " pixels, " + sampled + " elsewhere";
 }
 
-TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e, const TextureChoice& choice,
-                                 int repeat, Derivatives derivatives, int threads) {
+namespace {
+// Step 4's two halves: the filter over every textured pixel, timed; its error against the truths.
+TextureResult sample_choice(const Scene& scene, const TextureExperiment& e, const TextureChoice& choice, int repeat,
+                            Derivatives derivatives, int threads) {
   TextureResult r;
   r.choice = choice;
   std::vector<double> times;
@@ -76,6 +79,12 @@ TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e,
     times.push_back(r.frame.sample_ms);
   }
   r.time = summarize_times(times);
+  const double samples = r.frame.counters.get("texture/samples");
+  r.ns_per_sample = samples > 0 ? r.time.median_ms * 1e6 / samples : 0.0;
+  return r;
+}
+
+void measure_choice(TextureResult& r, const TextureExperiment& e) {
   r.error = image_error(r.frame.color, e.truth.color, e.truth.textured, e.truth.width, e.truth.height);
   r.error_supersampled = e.closed_form_pixels == 0 ? r.error
                                                    : image_error(r.frame.color, e.supersampled.color,
@@ -84,8 +93,13 @@ TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e,
     r.error_gaussian = image_error(r.frame.color, e.gaussian_truth->color, e.gaussian_truth->textured, e.truth.width,
                                    e.truth.height);
   }
-  const double samples = r.frame.counters.get("texture/samples");
-  r.ns_per_sample = samples > 0 ? r.time.median_ms * 1e6 / samples : 0.0;
+}
+}  // namespace
+
+TextureResult run_texture_choice(const Scene& scene, const TextureExperiment& e, const TextureChoice& choice,
+                                 int repeat, Derivatives derivatives, int threads) {
+  TextureResult r = sample_choice(scene, e, choice, repeat, derivatives, threads);
+  measure_choice(r, e);
   return r;
 }
 
@@ -93,7 +107,13 @@ TextureExperiment run_texture_experiment(const Scene& scene, const std::vector<T
                                          int supersample, int repeat, Derivatives derivatives,
                                          bool with_gaussian_truth, const Choice& visibility) {
   TextureExperiment e = prepare_texture_experiment(scene, supersample, with_gaussian_truth, visibility);
-  for (const TextureChoice& choice : choices) e.results.push_back(run_texture_choice(scene, e, choice, repeat, derivatives));
+  // The reference is the truth prepared above, the same for every filter.
+  ExperimentSteps<TextureChoice, TextureResult, const TextureExperiment*> steps;
+  steps.run = [&](const TextureChoice& c) { return sample_choice(scene, e, c, repeat, derivatives, 1); };
+  steps.reference_key = [](const TextureChoice&, const TextureResult&) { return std::string("truth"); };
+  steps.make_reference = [&](const std::string&, const std::vector<TextureResult>&) { return &e; };
+  steps.measure = [](TextureResult& r, const TextureExperiment* truth) { measure_choice(r, *truth); };
+  e.results = run_experiment(choices, steps).results;
   return e;
 }
 

@@ -1,13 +1,15 @@
-// workbench bench --family world-rays: the kd-tree world-space caster (accel/world_rays.h)
-// against Embree 3 on the same triangles and the same incoherent rays, in one run:
+// workbench bench --family world-rays: the kd-tree world-space casters (accel/world_rays.h),
+// the readable one and the fast one (accel/world_rays_fast.h), against Embree 3 on the same
+// triangles and the same incoherent rays, in one run:
 //  1. a triangle soup per size (depth complexity 10, as --family rays uses);
 //  2. rays as secondary rays are: from a random point of a random triangle, in a direction
 //     uniform on the sphere, leaving (excluding) that triangle's polygon; Embree, which has no
 //     exclusion, gets t_min = kEmbreeTMin instead;
-//  3. rounds, alternating ours and Embree's, closest hit then occlusion, with 1 and 2 threads;
-//     medians of the rounds;
-//  4. hits checked against brute force on a subsample, and against Embree on every ray, each
-//     disagreement with Embree judged by evaluating its triangle with our test in double.
+//  3. rounds, alternating the readable caster, the fast one and Embree, closest hit then
+//     occlusion, with 1 and 2 threads; medians of the rounds;
+//  4. hits checked against brute force on a subsample, the fast caster's against the readable
+//     one's on every ray, and against Embree on every ray, each disagreement with Embree judged
+//     by evaluating its triangle with our test in double.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -19,6 +21,7 @@
 #include <random>
 
 #include "accel/world_rays.h"
+#include "accel/world_rays_fast.h"
 #include "accel/world_triangle_test.h"
 #include "commands/bench_families.h"
 #include "common/bands.h"
@@ -85,7 +88,7 @@ double timed_pass(std::size_t rays, int threads, PerRay&& per_ray) {
 }
 
 struct Timing {
-  std::vector<double> ours_closest, embree_closest, ours_occluded, embree_occluded;
+  std::vector<double> ours_closest, fast_closest, embree_closest, ours_occluded, fast_occluded, embree_occluded;
 };
 
 struct EmbreeJudged {
@@ -104,13 +107,19 @@ struct EmbreeJudged {
 struct SizeResult {
   std::size_t triangles = 0;
   std::size_t rays = 0;
-  double ours_build_ms = 0, embree_build_ms = 0;
+  double ours_build_ms = 0, fast_build_ms = 0, embree_build_ms = 0;
   bool has_embree = false;
   // Per thread count: medians (ms) of the rounds.
   std::vector<int> threads;
   std::vector<double> ours_closest_ms, embree_closest_ms, ours_occluded_ms, embree_occluded_ms;
+  std::vector<double> fast_closest_ms, fast_occluded_ms;
   double closest_tests_per_ray = 0, closest_nodes_per_ray = 0;
   double occluded_tests_per_ray = 0, occluded_nodes_per_ray = 0;
+  double fast_closest_tests_per_ray = 0, fast_closest_nodes_per_ray = 0;
+  double fast_occluded_tests_per_ray = 0, fast_occluded_nodes_per_ray = 0;
+  // The fast caster against the readable one, every ray: a different triangle or t, or
+  // occlusion answer.
+  std::uint64_t fast_closest_differing = 0, fast_occluded_differing = 0;
   double hit_fraction = 0;
   std::size_t brute_checked = 0;
   std::uint64_t brute_closest_differing = 0, brute_occluded_differing = 0;
@@ -135,6 +144,9 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
   auto start = std::chrono::steady_clock::now();
   const std::unique_ptr<WorldRayCaster> ours = make_kdtree_caster(soup);
   out.ours_build_ms = ms_since(start);
+  start = std::chrono::steady_clock::now();
+  const std::unique_ptr<WorldRayCaster> fast = make_fast_kdtree_caster(soup);
+  out.fast_build_ms = ms_since(start);
   const WorldTriangles& triangles = ours->triangles();
   out.triangles = triangles.triangles.size();
   const std::unique_ptr<peers::EmbreeWorldScene> embree = peers::make_embree_world_scene(triangles);
@@ -146,12 +158,13 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
   for (WorldRay& r : embree_rays) r.t_min = kEmbreeTMin;
   out.rays = rays.size();
 
-  Answers mine = make_answers(rays.size()), theirs = make_answers(rays.size());
+  Answers mine = make_answers(rays.size()), quick = make_answers(rays.size()), theirs = make_answers(rays.size());
   std::vector<Timing> timing(std::size(kBenchThreads));
   for (int round = 0; round < rounds; ++round) {
     for (std::size_t ti = 0; ti < std::size(kBenchThreads); ++ti) {
       const int threads = kBenchThreads[ti];
       std::vector<WorldRayCounts> closest_counts(static_cast<std::size_t>(threads)), occluded_counts(closest_counts);
+      std::vector<WorldRayCounts> fast_closest_counts(closest_counts), fast_occluded_counts(closest_counts);
       timing[ti].ours_closest.push_back(timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
         WorldRayCounts& c = closest_counts[static_cast<std::size_t>(band)];
         for (int k = lo; k < hi; ++k) {
@@ -159,6 +172,15 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
           const std::optional<WorldHit> h = ours->closest(rays[i], c);
           mine.triangle[i] = h ? h->triangle : kNoHit;
           mine.t[i] = h ? h->t : 0.0;
+        }
+      }));
+      timing[ti].fast_closest.push_back(timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
+        WorldRayCounts& c = fast_closest_counts[static_cast<std::size_t>(band)];
+        for (int k = lo; k < hi; ++k) {
+          const auto i = static_cast<std::size_t>(k);
+          const std::optional<WorldHit> h = fast->closest(rays[i], c);
+          quick.triangle[i] = h ? h->triangle : kNoHit;
+          quick.t[i] = h ? h->t : 0.0;
         }
       }));
       if (embree) {
@@ -178,6 +200,13 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
           mine.occluded[i] = ours->occluded(rays[i], c) ? 1 : 0;
         }
       }));
+      timing[ti].fast_occluded.push_back(timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
+        WorldRayCounts& c = fast_occluded_counts[static_cast<std::size_t>(band)];
+        for (int k = lo; k < hi; ++k) {
+          const auto i = static_cast<std::size_t>(k);
+          quick.occluded[i] = fast->occluded(rays[i], c) ? 1 : 0;
+        }
+      }));
       if (embree) {
         timing[ti].embree_occluded.push_back(timed_pass(rays.size(), threads, [&](int, int lo, int hi) {
           for (int k = lo; k < hi; ++k) {
@@ -193,6 +222,10 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
         out.closest_nodes_per_ray = static_cast<double>(closest_counts[0].nodes_visited) / r;
         out.occluded_tests_per_ray = static_cast<double>(occluded_counts[0].triangle_tests) / r;
         out.occluded_nodes_per_ray = static_cast<double>(occluded_counts[0].nodes_visited) / r;
+        out.fast_closest_tests_per_ray = static_cast<double>(fast_closest_counts[0].triangle_tests) / r;
+        out.fast_closest_nodes_per_ray = static_cast<double>(fast_closest_counts[0].nodes_visited) / r;
+        out.fast_occluded_tests_per_ray = static_cast<double>(fast_occluded_counts[0].triangle_tests) / r;
+        out.fast_occluded_nodes_per_ray = static_cast<double>(fast_occluded_counts[0].nodes_visited) / r;
       }
     }
   }
@@ -201,11 +234,18 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
     out.ours_closest_ms.push_back(median(timing[ti].ours_closest));
     out.embree_closest_ms.push_back(median(timing[ti].embree_closest));
     out.ours_occluded_ms.push_back(median(timing[ti].ours_occluded));
+    out.fast_closest_ms.push_back(median(timing[ti].fast_closest));
+    out.fast_occluded_ms.push_back(median(timing[ti].fast_occluded));
     out.embree_occluded_ms.push_back(median(timing[ti].embree_occluded));
   }
   out.hit_fraction = static_cast<double>(std::count_if(mine.triangle.begin(), mine.triangle.end(),
                                                        [](std::uint32_t t) { return t != kNoHit; })) /
                      static_cast<double>(rays.size());
+
+  for (std::size_t i = 0; i < rays.size(); ++i) {
+    if (quick.triangle[i] != mine.triangle[i] || quick.t[i] != mine.t[i]) ++out.fast_closest_differing;
+    if (quick.occluded[i] != mine.occluded[i]) ++out.fast_occluded_differing;
+  }
 
   // Brute force on an evenly spaced subsample, on both threads.
   const auto budget_rays = static_cast<std::size_t>(kBruteForceBudget / static_cast<double>(std::max<std::size_t>(n, 1)));
@@ -275,25 +315,45 @@ double mrays(std::size_t rays, double ms) { return ms > 0 ? static_cast<double>(
 std::string two_places(double v) { return format_value(std::round(v * 100) / 100); }
 
 void print_results(const std::vector<SizeResult>& results) {
+  const auto ratio = [](const SizeResult& r, double ours_ms, double embree_ms) {
+    return r.has_embree && ours_ms > 0 ? two_places(embree_ms / ours_ms) : std::string("-");
+  };
   std::cout << std::right << std::setw(10) << "triangles" << std::setw(8) << "threads" << std::setw(10) << "build ms"
-            << std::setw(11) << "emb build" << std::setw(10) << "closest" << std::setw(10) << "emb isect"
-            << std::setw(8) << "ratio" << std::setw(10) << "occluded" << std::setw(10) << "emb occl" << std::setw(8)
-            << "ratio" << std::setw(18) << "tests/ray" << std::setw(18) << "nodes/ray" << "   (Mrays/s; tests and "
-            << "nodes: closest | occluded)\n";
+            << std::setw(10) << "fast bld" << std::setw(11) << "emb build" << std::setw(10) << "closest"
+            << std::setw(8) << "fast" << std::setw(10) << "emb isect" << std::setw(7) << "ratio" << std::setw(7)
+            << "fast" << std::setw(10) << "occluded" << std::setw(8) << "fast" << std::setw(10) << "emb occl"
+            << std::setw(7) << "ratio" << std::setw(7) << "fast" << std::setw(18) << "tests/ray" << std::setw(18)
+            << "fast tests" << std::setw(18) << "nodes/ray" << std::setw(18) << "fast nodes"
+            << "   (Mrays/s; ratio: ours / Embree; tests and nodes: closest | occluded)\n";
   for (const SizeResult& r : results) {
     for (std::size_t ti = 0; ti < r.threads.size(); ++ti) {
       const double oc = mrays(r.rays, r.ours_closest_ms[ti]), ec = mrays(r.rays, r.embree_closest_ms[ti]);
       const double oo = mrays(r.rays, r.ours_occluded_ms[ti]), eo = mrays(r.rays, r.embree_occluded_ms[ti]);
+      const double fc = mrays(r.rays, r.fast_closest_ms[ti]), fo = mrays(r.rays, r.fast_occluded_ms[ti]);
       std::cout << std::setw(10) << r.triangles << std::setw(8) << r.threads[ti] << std::setw(10)
-                << format_ms(r.ours_build_ms) << std::setw(11) << (r.has_embree ? format_ms(r.embree_build_ms) : "-")
-                << std::setw(10) << two_places(oc) << std::setw(10) << (r.has_embree ? two_places(ec) : "-")
-                << std::setw(8) << (r.has_embree ? two_places(oc / ec) : "-") << std::setw(10) << two_places(oo)
-                << std::setw(10) << (r.has_embree ? two_places(eo) : "-") << std::setw(8)
-                << (r.has_embree ? two_places(oo / eo) : "-") << std::setw(18)
-                << (two_places(r.closest_tests_per_ray) + " | " + two_places(r.occluded_tests_per_ray)) << std::setw(18)
-                << (two_places(r.closest_nodes_per_ray) + " | " + two_places(r.occluded_nodes_per_ray)) << "\n";
+                << format_ms(r.ours_build_ms) << std::setw(10) << format_ms(r.fast_build_ms) << std::setw(11)
+                << (r.has_embree ? format_ms(r.embree_build_ms) : "-") << std::setw(10) << two_places(oc)
+                << std::setw(8) << two_places(fc) << std::setw(10) << (r.has_embree ? two_places(ec) : "-")
+                << std::setw(7) << ratio(r, r.ours_closest_ms[ti], r.embree_closest_ms[ti]) << std::setw(7)
+                << ratio(r, r.fast_closest_ms[ti], r.embree_closest_ms[ti]) << std::setw(10) << two_places(oo)
+                << std::setw(8) << two_places(fo) << std::setw(10) << (r.has_embree ? two_places(eo) : "-")
+                << std::setw(7) << ratio(r, r.ours_occluded_ms[ti], r.embree_occluded_ms[ti]) << std::setw(7)
+                << ratio(r, r.fast_occluded_ms[ti], r.embree_occluded_ms[ti]) << std::setw(18)
+                << (two_places(r.closest_tests_per_ray) + " | " + two_places(r.occluded_tests_per_ray))
+                << std::setw(18)
+                << (two_places(r.fast_closest_tests_per_ray) + " | " + two_places(r.fast_occluded_tests_per_ray))
+                << std::setw(18)
+                << (two_places(r.closest_nodes_per_ray) + " | " + two_places(r.occluded_nodes_per_ray))
+                << std::setw(18)
+                << (two_places(r.fast_closest_nodes_per_ray) + " | " + two_places(r.fast_occluded_nodes_per_ray))
+                << "\n";
     }
   }
+  std::cout << "\nfast against readable, every ray (closest differing, occluded differing):";
+  for (const SizeResult& r : results) {
+    std::cout << "  " << r.triangles << ": " << r.fast_closest_differing << ", " << r.fast_occluded_differing;
+  }
+  std::cout << "\n";
   std::cout << "\nhits: against brute force (rays checked: closest differing, occluded differing), and against "
                "Embree on every ray\n";
   for (const SizeResult& r : results) {
@@ -322,7 +382,7 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
   const int rounds = args.get_int("repeat", quick ? 3 : 5, 1, kMaxRepeat);
   const std::size_t ray_count = quick ? kQuickRays : kRays;
   if (!peers::embree_available()) {
-    std::cout << "Embree was not found at build time (Debian: libembree-dev): timing the kd-tree caster alone\n";
+    std::cout << "Embree was not found at build time (Debian: libembree-dev): timing the kd-tree casters alone\n";
   }
   std::vector<SizeResult> results;
   for (std::size_t n : sizes) {
@@ -342,18 +402,26 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
          "kdtree_occluded_ms,embree_occluded_ms,closest_ratio,occluded_ratio,closest_tests_per_ray,"
          "closest_nodes_per_ray,occluded_tests_per_ray,occluded_nodes_per_ray,brute_force_checked,"
          "brute_force_closest_differing,brute_force_occluded_differing,embree_closest_differing,"
-         "embree_occluded_differing\n";
+         "embree_occluded_differing,fast_build_ms,fast_closest_ms,fast_occluded_ms,fast_closest_ratio,"
+         "fast_occluded_ratio,fast_closest_tests_per_ray,fast_closest_nodes_per_ray,fast_occluded_tests_per_ray,"
+         "fast_occluded_nodes_per_ray,fast_closest_differing,fast_occluded_differing\n";
   for (const SizeResult& r : results) {
     for (std::size_t ti = 0; ti < r.threads.size(); ++ti) {
       const double closest_ratio = r.has_embree ? r.embree_closest_ms[ti] / r.ours_closest_ms[ti] : 0.0;
       const double occluded_ratio = r.has_embree ? r.embree_occluded_ms[ti] / r.ours_occluded_ms[ti] : 0.0;
+      const double fast_closest_ratio = r.has_embree ? r.embree_closest_ms[ti] / r.fast_closest_ms[ti] : 0.0;
+      const double fast_occluded_ratio = r.has_embree ? r.embree_occluded_ms[ti] / r.fast_occluded_ms[ti] : 0.0;
       csv << r.triangles << "," << r.threads[ti] << "," << r.rays << "," << r.ours_build_ms << ","
           << r.embree_build_ms << "," << r.ours_closest_ms[ti] << "," << r.embree_closest_ms[ti] << ","
           << r.ours_occluded_ms[ti] << "," << r.embree_occluded_ms[ti] << "," << closest_ratio << ","
           << occluded_ratio << "," << r.closest_tests_per_ray << "," << r.closest_nodes_per_ray << ","
           << r.occluded_tests_per_ray << "," << r.occluded_nodes_per_ray << "," << r.brute_checked << ","
           << r.brute_closest_differing << "," << r.brute_occluded_differing << "," << r.embree.closest_differing
-          << "," << r.embree.occluded_differing << "\n";
+          << "," << r.embree.occluded_differing << "," << r.fast_build_ms << "," << r.fast_closest_ms[ti] << ","
+          << r.fast_occluded_ms[ti] << "," << fast_closest_ratio << "," << fast_occluded_ratio << ","
+          << r.fast_closest_tests_per_ray << "," << r.fast_closest_nodes_per_ray << ","
+          << r.fast_occluded_tests_per_ray << "," << r.fast_occluded_nodes_per_ray << ","
+          << r.fast_closest_differing << "," << r.fast_occluded_differing << "\n";
       nlohmann::ordered_json j;
       j["triangles"] = r.triangles;
       j["threads"] = r.threads[ti];
@@ -368,6 +436,17 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
       j["closest_nodes_per_ray"] = r.closest_nodes_per_ray;
       j["occluded_tests_per_ray"] = r.occluded_tests_per_ray;
       j["occluded_nodes_per_ray"] = r.occluded_nodes_per_ray;
+      j["fast"] = {{"build_ms", r.fast_build_ms},
+                   {"closest_ms", r.fast_closest_ms[ti]},
+                   {"occluded_ms", r.fast_occluded_ms[ti]},
+                   {"closest_mrays_per_s", mrays(r.rays, r.fast_closest_ms[ti])},
+                   {"occluded_mrays_per_s", mrays(r.rays, r.fast_occluded_ms[ti])},
+                   {"closest_tests_per_ray", r.fast_closest_tests_per_ray},
+                   {"closest_nodes_per_ray", r.fast_closest_nodes_per_ray},
+                   {"occluded_tests_per_ray", r.fast_occluded_tests_per_ray},
+                   {"occluded_nodes_per_ray", r.fast_occluded_nodes_per_ray},
+                   {"closest_differing_from_kdtree", r.fast_closest_differing},
+                   {"occluded_differing_from_kdtree", r.fast_occluded_differing}};
       j["brute_force"] = {{"rays_checked", r.brute_checked},
                           {"closest_differing", r.brute_closest_differing},
                           {"occluded_differing", r.brute_occluded_differing}};
@@ -380,6 +459,8 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
         j["embree_occluded_mrays_per_s"] = mrays(r.rays, r.embree_occluded_ms[ti]);
         j["closest_ratio"] = closest_ratio;
         j["occluded_ratio"] = occluded_ratio;
+        j["fast"]["closest_ratio"] = fast_closest_ratio;
+        j["fast"]["occluded_ratio"] = fast_occluded_ratio;
         j["embree"] = {{"closest_differing", e.closest_differing},
                        {"ours_right", e.ours_right},
                        {"embree_right", e.embree_right},
@@ -398,8 +479,8 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
   std::cout << "(incoherent rays: from a random point of a random triangle, uniform directions, the origin's "
                "polygon excluded; Embree: t_min "
             << kEmbreeTMin << " instead; medians of " << rounds
-            << " alternating rounds; ratio: ours / Embree; build: ours = triangulation + kd-tree on one thread, "
-               "Embree's BVH on all cores)\n"
+            << " alternating rounds; ratio: ours / Embree; fast: kdtree-fast, held to the same hits; build: ours = "
+               "triangulation + kd-tree (fast: and its compact copy) on one thread, Embree's BVH on all cores)\n"
             << "wrote " << (dir / "bench.json").string() << ", bench.csv\n";
   return kExitOk;
 }
