@@ -175,6 +175,9 @@ void measure_shading(PaneOutput& out, const Scene& scene, const ScreenScene& scr
   out.fraction_differing = covered > 0 ? double(differing) / double(covered) : 0.0;
   for (const Rgb8& c : out.image.pixels) out.identity.push_back(packed(c));
   out.time = f.shading_time;
+  // What the shadow and transparency stages add once per frame belongs to the pane's time too.
+  const double once = f.counters.get("shadow/build_ms") + f.transparency_ms;
+  out.time.median_ms += once, out.time.min_ms += once, out.time.max_ms += once;
   out.counters.set("error/rmse", comparison.error.rmse);
   out.counters.set("error/psnr_db", comparison.error.psnr_db);
   out.counters.set("error/ssim", comparison.error.ssim);
