@@ -45,7 +45,8 @@ TEST(TransparencyModels, TheNotesFormulas) {
     EXPECT_DOUBLE_EQ(i[c], (1.0 - 0.6) * own[c] + 0.6 * behind[c]);
     EXPECT_DOUBLE_EQ(f[c], own[c] + 0.6 * filter[c] * behind[c]);
   }
-  EXPECT_EQ(TransparencyRegistry::instance().get("opaque").create({}).blend, nullptr);
+  EXPECT_EQ(TransparencyRegistry::instance().get("opaque").create(resolve_options("opaque", {alpha_test_option()}, {})).blend,
+            nullptr);
 }
 
 TEST(TransparencyModels, OpaqueIsTheFrameWithoutTheStage) {
@@ -136,12 +137,44 @@ TEST(TransparencyScenes, ALayerIsShadedLikeTheVisibleSurface) {
   EXPECT_GT(checked, 1000);
 }
 
+TEST(TransparencyScenes, AlphaTestingCutsHolesBeforeTheDepthTest) {
+  const Loaded s("transparency_cutout");
+  const Frame solid = transparent(s, "opaque");
+  EXPECT_TRUE(solid.layers_per_pixel.empty()) << "no test: the screen is a solid panel";
+  EXPECT_EQ(transparent(s, "opaque:alpha-test=0").color(), solid.color());
+  const Frame cut = transparent(s, "opaque:alpha-test=0.5");
+  EXPECT_GT(cut.counters.get("transparency/fragments_cut"), 10000.0);
+  EXPECT_EQ(cut.counters.get("transparency/max_layers"), 1.0) << "opaque: the first fragment kept";
+  // Through the holes the wall shows: about half the screen's pixels change.
+  EXPECT_GT(pixels_beyond_one_step(cut, solid), 10000u);
+  // With glass behind the screen, every exact order cuts the same holes.
+  const Frame reference = transparent(s, "interpolated:alpha-test=0.5");
+  for (const char* order : {"painter", "depth-peeling", "depth-sorted"}) {
+    EXPECT_EQ(transparent(s, std::string("interpolated:alpha-test=0.5:order=") + order).color(), reference.color()) << order;
+  }
+  EXPECT_NE(reference.color(), cut.color()) << "the pane is seen through the holes";
+}
+
+TEST(TransparencyScenes, AlphaOfAProceduralTextureIsCheckedOnLoad) {
+  const std::string head = R"({"textures": [{"name": "t", "procedural": "checker", )";
+  const std::string tail = R"(}], "polygons": [{"vertices": [[0,0,0],[1,0,0],[0,1,0]], "uvs": [[0,0],[1,0],[0,1]], "texture": "t"}]})";
+  EXPECT_NO_THROW(parse_scene(head + R"("alpha_a": 1, "alpha_b": 0)" + tail, "alpha.json", "."));
+  try {
+    parse_scene(head + R"("alpha_b": 1.5)" + tail, "alpha.json", ".");
+    ADD_FAILURE() << "alpha 1.5 accepted";
+  } catch (const SceneError& e) {
+    EXPECT_NE(std::string(e.what()).find("alpha_b"), std::string::npos) << e.what();
+  }
+}
+
 TEST(TransparencyFamily, BadChoicesAreClearErrors) {
   Recipe r;
   EXPECT_THROW(r.set(Stage::transparency, "glass"), UsageError);
   EXPECT_THROW(r.set(Stage::transparency, "filtered:order=sideways"), UsageError);
   EXPECT_THROW(r.set(Stage::transparency, "filtered:max-layers=0"), UsageError);
   EXPECT_THROW(r.set(Stage::transparency, "filtered:max-layers=257"), UsageError);
+  EXPECT_THROW(r.set(Stage::transparency, "opaque:alpha-test=2"), UsageError);
+  EXPECT_THROW(r.set(Stage::transparency, "opaque:order=painter"), UsageError) << "opaque has no order";
   r.set(Stage::transparency, "filtered:order=depth-peeling:max-layers=3");
   EXPECT_EQ(reference_recipe(r).get(Stage::transparency), "filtered:order=a-buffer:max-layers=256");
 }

@@ -158,10 +158,12 @@ Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied) {
     r.shadow = {rays, {}, rays};
   }
   if (recipe.transparency.name != "opaque") {
-    const auto clamp = recipe.transparency.options.find("clamp");
-    r.transparency = parse_choice(TransparencyRegistry::instance(),
-                                  recipe.transparency.name + ":order=a-buffer:max-layers=" + std::to_string(kMaxTransparentLayers) +
-                                      (clamp != recipe.transparency.options.end() ? ":clamp=" + clamp->second : ""));
+    // The same model and options (clamp, alpha-test), every layer found by the A-buffer.
+    std::string text = recipe.transparency.name + ":order=a-buffer:max-layers=" + std::to_string(kMaxTransparentLayers);
+    for (const auto& [option, value] : recipe.transparency.options) {
+      if (option != "order" && option != "max-layers") text += ":" + option + "=" + value;
+    }
+    r.transparency = parse_choice(TransparencyRegistry::instance(), text);
   }
   return r;
 }

@@ -6,6 +6,7 @@
 
 #include "family/experiment.h"
 #include "texture/texture_source.h"
+#include "transparency/alpha_test.h"
 #include "transparency/composite.h"
 
 namespace cgw {
@@ -78,6 +79,7 @@ void publish(const Frame& f, CounterSet& c) {
     c.set("transparency/fragments_sorted", double(t.fragments_sorted));
     c.set("transparency/peeling_passes", double(t.peeling_passes));
     c.set("transparency/pixels_truncated", double(t.pixels_truncated));
+    c.set("transparency/fragments_cut", double(t.fragments_cut));
     c.set("transparency/ms", f.transparency_ms);
   }
 }
@@ -164,10 +166,13 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   const TransparencyInfo& transparency_info = TransparencyRegistry::instance().get(recipe.transparency.name);
   const TransparencySettings transparency =
       transparency_info.create(resolve_options(transparency_info.name, transparency_info.options, recipe.transparency.options));
-  if (transparency.blend && has_transparent_polygons(scene)) {
+  const bool alpha_test = transparency.alpha_cutoff > 0.0 && textures;
+  if ((transparency.blend && has_transparent_polygons(scene)) || alpha_test) {
     const auto t0 = std::chrono::steady_clock::now();
-    const Layers layers = collect_layers(screen, transparency.order, transparency.max_layers,
-                                         [&](PolygonId id) { return is_opaque(scene, id); });
+    const FragmentTest keep = alpha_test ? alpha_test_of(scene, screen, *textures, transparency.alpha_cutoff) : FragmentTest{};
+    const Layers layers = collect_layers(
+        screen, transparency.order, transparency.max_layers,
+        [&](PolygonId id) { return !transparency.blend || is_opaque(scene, id); }, keep);
     std::vector<ShadedFrame> shaded_layers(layers.frames.size());
     std::vector<const std::vector<glm::vec3>*> colours;
     for (std::size_t l = 0; l < layers.frames.size(); ++l) {
@@ -183,7 +188,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
       f.shaded.counts += shaded_layers[l].counts;
       colours.push_back(&shaded_layers[l].color);
     }
-    f.shaded.color = composite_layers(scene, layers, colours, *transparency.blend, transparency.clamp_each);
+    f.shaded.color = composite_layers(scene, layers, colours, transparency.blend.get(), transparency.clamp_each);
     f.layers_per_pixel = layers.per_pixel;
     f.layer_counts = layers.counts;
     f.transparency_ms = ms_since(t0);

@@ -41,6 +41,7 @@ struct TextureDesc {
   int cells = 8;                    // checker squares / grid cells / text lines per side
   glm::vec3 color_a{1.0f};          // procedural foreground and background, linear RGB
   glm::vec3 color_b{0.0f};
+  float alpha_a = 1.0f, alpha_b = 1.0f;  // procedural foreground and background alpha (cut-outs)
   std::optional<TextureColorSpace> color_space;  // files: default from the format
   TextureSampling sampling;
 };

@@ -16,13 +16,15 @@ constexpr std::string_view kSize = "size";
 constexpr std::string_view kCells = "cells";
 constexpr std::string_view kColorA = "color_a";
 constexpr std::string_view kColorB = "color_b";
+constexpr std::string_view kAlphaA = "alpha_a";
+constexpr std::string_view kAlphaB = "alpha_b";
 constexpr std::string_view kColorSpace = "color_space";
 constexpr std::string_view kWrap = "wrap";
 constexpr std::string_view kWrapS = "wrap_s";
 constexpr std::string_view kWrapT = "wrap_t";
 constexpr std::string_view kBorder = "border";
-constexpr std::array<std::string_view, 12> kTextureKeys = {
-    kName, kFile, kProcedural, kSize, kCells, kColorA, kColorB, kColorSpace, kWrap, kWrapS, kWrapT,
+constexpr std::array<std::string_view, 14> kTextureKeys = {
+    kName, kFile, kProcedural, kSize, kCells, kColorA, kColorB, kAlphaA, kAlphaB, kColorSpace, kWrap, kWrapS, kWrapT,
     kBorder};
 constexpr int kMaxCells = 4096;
 
@@ -90,6 +92,14 @@ TextureDesc read_texture(const JsonReader& reader, const Json& object, const std
   }
   if (const Json* a = find_member(object, kColorA)) t.color_a = reader.color(*a, key_path(path, kColorA));
   if (const Json* b = find_member(object, kColorB)) t.color_b = reader.color(*b, key_path(path, kColorB));
+  for (const auto& [key, alpha] : {std::pair{kAlphaA, &t.alpha_a}, std::pair{kAlphaB, &t.alpha_b}}) {
+    if (const Json* a = find_member(object, key)) {
+      if (file) reader.fail(key_path(path, key), "an image file has its own alpha; \"" + std::string(key) + "\" is for procedural textures");
+      const double v = reader.number(*a, key_path(path, key));
+      if (v < 0.0 || v > 1.0) reader.fail(key_path(path, key), "expected a number from 0 to 1");
+      *alpha = float(v);
+    }
+  }
   if (const Json* space = find_member(object, kColorSpace)) {
     t.color_space = read_enum<TextureColorSpace>(reader, *space, key_path(path, kColorSpace),
                                                  color_space_from_string, "srgb, linear");

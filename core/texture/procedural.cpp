@@ -27,7 +27,8 @@ TextureLevel fill(int w, int h, auto pattern) {
 }
 
 glm::vec4 mix(const TextureDesc& d, double t) {
-  return glm::vec4(glm::mix(d.color_b, d.color_a, static_cast<float>(t)), 1.0f);
+  return glm::vec4(glm::mix(d.color_b, d.color_a, static_cast<float>(t)),
+                   d.alpha_b + (d.alpha_a - d.alpha_b) * static_cast<float>(t));
 }
 
 // What the page says (our own words on chapter 8), repeated to fill it.

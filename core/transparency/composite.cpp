@@ -27,7 +27,7 @@ bool has_transparent_polygons(const Scene& scene) {
 
 std::vector<glm::vec3> composite_layers(const Scene& scene, const Layers& layers,
                                         const std::vector<const std::vector<glm::vec3>*>& colours,
-                                        const TransparencyBlend& blend, bool clamp_each) {
+                                        const TransparencyBlend* blend, bool clamp_each) {
   const std::size_t n = layers.per_pixel.size();
   std::vector<glm::vec3> out(n, scene.image.background);
   for (std::size_t k = 0; k < n; ++k) {
@@ -36,7 +36,7 @@ std::vector<glm::vec3> composite_layers(const Scene& scene, const Layers& layers
       const PolygonId id = layers.frames[l].ids[k];
       glm::dvec3 own((*colours[l])[k]);
       if (clamp_each) own = glm::clamp(own, 0.0, 1.0);
-      c = is_opaque(scene, id) ? own : blend.over(own, transmission_of(scene, id), filter_colour_of(scene, id), c);
+      c = !blend || is_opaque(scene, id) ? own : blend->over(own, transmission_of(scene, id), filter_colour_of(scene, id), c);
       if (clamp_each) c = glm::clamp(c, 0.0, 1.0);
     }
     out[k] = glm::vec3(c);

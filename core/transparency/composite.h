@@ -18,9 +18,9 @@ glm::dvec3 filter_colour_of(const Scene& scene, PolygonId id);
 bool is_opaque(const Scene& scene, PolygonId id);
 bool has_transparent_polygons(const Scene& scene);
 
-// colours[L][pixel]: layer L's shaded colour (linear RGB).
+// colours[L][pixel]: layer L's shaded colour (linear RGB). A null blend: every surface opaque.
 std::vector<glm::vec3> composite_layers(const Scene& scene, const Layers& layers,
                                         const std::vector<const std::vector<glm::vec3>*>& colours,
-                                        const TransparencyBlend& blend, bool clamp_each = false);
+                                        const TransparencyBlend* blend, bool clamp_each = false);
 
 }  // namespace cgw

@@ -16,14 +16,20 @@ struct Fragment {
 // Front first; an exact tie in depth goes to the lower id (the reference's rule, depth_wins).
 bool in_front(const Fragment& a, const Fragment& b) { return depth_wins(a.depth, a.id, b.depth, b.id); }
 
-// fn(pixel, fragment) for every pixel centre each polygon covers, polygons in `order`.
+// fn(pixel, fragment) for every pixel centre each polygon covers, polygons in `order`, but those
+// alpha testing discards (counted).
 template <typename Fn>
-void for_each_fragment(const ScreenScene& screen, const std::vector<std::size_t>& order, Fn&& fn) {
+void for_each_fragment(const ScreenScene& screen, const std::vector<std::size_t>& order, const FragmentTest& keep,
+                       LayerCounts& counts, Fn&& fn) {
   for (std::size_t p : order) {
     const ScreenPolygon& poly = screen.polygons[p];
     for (int j = poly.row_begin; j < poly.row_end; ++j) {
       for (int i = poly.col_begin; i < poly.col_end; ++i) {
         if (!covers_sample(poly.edges, i, j)) continue;
+        if (keep && !keep(poly.id, i, j)) {
+          ++counts.fragments_cut;
+          continue;
+        }
         fn(std::size_t(j) * std::size_t(screen.width()) + std::size_t(i),
            Fragment{ray_depth(poly, sample_ray(screen.view, i, j)), poly.id});
       }
@@ -59,10 +65,11 @@ Layers from_lists(const ScreenScene& screen, std::vector<std::vector<PolygonId>>
   return out;
 }
 
-Layers a_buffer(const ScreenScene& screen, int max_layers, const std::function<bool(PolygonId)>& opaque) {
+Layers a_buffer(const ScreenScene& screen, int max_layers, const std::function<bool(PolygonId)>& opaque,
+                const FragmentTest& keep) {
   std::vector<std::vector<Fragment>> fragments(std::size_t(screen.width()) * std::size_t(screen.height()));
   LayerCounts counts;
-  for_each_fragment(screen, id_order(screen), [&](std::size_t k, const Fragment& f) {
+  for_each_fragment(screen, id_order(screen), keep, counts, [&](std::size_t k, const Fragment& f) {
     fragments[k].push_back(f);
     ++counts.fragments;
   });
@@ -76,7 +83,8 @@ Layers a_buffer(const ScreenScene& screen, int max_layers, const std::function<b
 }
 
 // Pass L keeps, at each pixel still open, the nearest fragment behind pass L-1's.
-Layers depth_peeling(const ScreenScene& screen, int max_passes, const std::function<bool(PolygonId)>& opaque) {
+Layers depth_peeling(const ScreenScene& screen, int max_passes, const std::function<bool(PolygonId)>& opaque,
+                     const FragmentTest& keep) {
   const std::size_t n = std::size_t(screen.width()) * std::size_t(screen.height());
   std::vector<Fragment> last(n, Fragment{-std::numeric_limits<double>::infinity(), kBackgroundId});
   std::vector<std::uint8_t> open(n, 1);
@@ -86,7 +94,7 @@ Layers depth_peeling(const ScreenScene& screen, int max_passes, const std::funct
   for (int pass = 0; pass < max_passes + 1; ++pass) {
     // One pass more than kept tells which pixels had more layers than max_passes.
     std::vector<Fragment> nearest(n, Fragment{std::numeric_limits<double>::infinity(), kBackgroundId});
-    for_each_fragment(screen, order, [&](std::size_t k, const Fragment& f) {
+    for_each_fragment(screen, order, keep, counts, [&](std::size_t k, const Fragment& f) {
       ++counts.fragments;
       if (!open[k] || !in_front(last[k], f)) return;  // not behind the last layer peeled
       if (nearest[k].id == kBackgroundId || in_front(f, nearest[k])) nearest[k] = f;
@@ -110,15 +118,23 @@ Layers depth_peeling(const ScreenScene& screen, int max_passes, const std::funct
 
 // Writes in painting order are back to front; the lists are front to back.
 Layers painted(const ScreenScene& screen, const std::vector<PaintWrite>& writes, int max_layers,
-               const std::function<bool(PolygonId)>& opaque, LayerCounts counts) {
+               const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep, LayerCounts counts) {
   std::vector<std::vector<PolygonId>> lists(std::size_t(screen.width()) * std::size_t(screen.height()));
-  for (const PaintWrite& w : writes) lists[w.pixel].push_back(w.id);
-  counts.fragments += writes.size();
+  const std::size_t w = std::size_t(screen.width());
+  for (const PaintWrite& write : writes) {
+    if (keep && !keep(write.id, int(write.pixel % w), int(write.pixel / w))) {
+      ++counts.fragments_cut;
+      continue;
+    }
+    lists[write.pixel].push_back(write.id);
+    ++counts.fragments;
+  }
   for (std::vector<PolygonId>& list : lists) std::reverse(list.begin(), list.end());
   return from_lists(screen, lists, max_layers, opaque, counts);
 }
 
-Layers depth_sorted(const ScreenScene& screen, int max_layers, const std::function<bool(PolygonId)>& opaque) {
+Layers depth_sorted(const ScreenScene& screen, int max_layers, const std::function<bool(PolygonId)>& opaque,
+                    const FragmentTest& keep) {
   std::vector<std::size_t> order = id_order(screen);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const ScreenPolygon& pa = screen.polygons[a];
@@ -126,21 +142,23 @@ Layers depth_sorted(const ScreenScene& screen, int max_layers, const std::functi
     return pa.z_max != pb.z_max ? pa.z_max > pb.z_max : pa.id < pb.id;  // farthest first
   });
   std::vector<PaintWrite> writes;
-  for_each_fragment(screen, order, [&](std::size_t k, const Fragment& f) {
+  LayerCounts counts;
+  for_each_fragment(screen, order, keep, counts, [&](std::size_t k, const Fragment& f) {
     writes.push_back({std::uint32_t(k), f.id});
   });
-  return painted(screen, writes, max_layers, opaque, {});
+  return painted(screen, writes, max_layers, opaque, {}, counts);
 }
 }  // namespace
 
 Layers collect_layers(const ScreenScene& screen, LayerOrder order, int max_layers,
-                      const std::function<bool(PolygonId)>& opaque) {
+                      const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep) {
   max_layers = std::clamp(max_layers, 1, kMaxTransparentLayers);
   switch (order) {
-    case LayerOrder::a_buffer: return a_buffer(screen, max_layers, opaque);
-    case LayerOrder::depth_peeling: return depth_peeling(screen, max_layers, opaque);
-    case LayerOrder::painter: return painted(screen, paint_with_log(screen).writes, max_layers, opaque, {});
-    case LayerOrder::depth_sorted: return depth_sorted(screen, max_layers, opaque);
+    case LayerOrder::a_buffer: return a_buffer(screen, max_layers, opaque, keep);
+    case LayerOrder::depth_peeling: return depth_peeling(screen, max_layers, opaque, keep);
+    // The painter paints whole pieces; the cut-away fragments are left out of its writes.
+    case LayerOrder::painter: return painted(screen, paint_with_log(screen).writes, max_layers, opaque, keep, {});
+    case LayerOrder::depth_sorted: return depth_sorted(screen, max_layers, opaque, keep);
   }
   return {};
 }

@@ -20,6 +20,7 @@ struct LayerCounts {
   std::uint64_t fragments_sorted = 0;  // a-buffer: entries sorted in the pixels' lists
   std::uint64_t peeling_passes = 0;    // depth-peeling: z-buffer passes run
   std::uint64_t pixels_truncated = 0;  // pixels with more layers than max-layers (the rest lost)
+  std::uint64_t fragments_cut = 0;     // discarded by alpha testing
   std::uint32_t max_layers_seen = 0;   // the most layers any pixel kept
 };
 
@@ -29,8 +30,10 @@ struct Layers {
   LayerCounts counts;
 };
 
-// `opaque(id)` says whether a polygon ends a pixel's list.
+// `opaque(id)` says whether a polygon ends a pixel's list; `keep(id, i, j)`, when given, whether
+// polygon id's fragment at pixel (i, j) survives alpha testing (a discarded one is not there).
+using FragmentTest = std::function<bool(PolygonId, int, int)>;
 Layers collect_layers(const ScreenScene& screen, LayerOrder order, int max_layers,
-                      const std::function<bool(PolygonId)>& opaque);
+                      const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep = {});
 
 }  // namespace cgw

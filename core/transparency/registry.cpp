@@ -25,6 +25,14 @@ std::string_view to_string(LayerOrder order) {
   return "?";
 }
 
+OptionSpec alpha_test_option() {
+  return {"alpha-test",
+          "discard a textured polygon's fragment where its texel's alpha is below this, before the depth test "
+          "(cut-outs); 0: off (0..1)",
+          "0",
+          {}};
+}
+
 std::vector<OptionSpec> layer_options() {
   return {{"order",
            "how a pixel's layers are found: a-buffer (every fragment sorted by depth: the reference), "
@@ -35,7 +43,8 @@ std::vector<OptionSpec> layer_options() {
           {"max-layers", "layers kept per pixel (depth-peeling: passes), 1..256", "16", {}},
           {"clamp", "end: composite in float, clamp once on display; each: clamp every layer and blend to [0,1] as a "
                     "fixed-point colour buffer does (GL's)",
-           "end", {"end", "each"}}};
+           "end", {"end", "each"}},
+          alpha_test_option()};
 }
 
 TransparencySettings layer_settings(const std::string& owner, const OptionValues& values,
@@ -49,6 +58,7 @@ TransparencySettings layer_settings(const std::string& owner, const OptionValues
                                       : LayerOrder::a_buffer;
   s.max_layers = int(whole_number_option(owner, values, "max-layers", 1, kMaxTransparentLayers));
   s.clamp_each = values.at("clamp") == "each";
+  s.alpha_cutoff = number_option(owner, values, "alpha-test", 0.0, 1.0);
   return s;
 }
 

@@ -7,6 +7,7 @@
 //                 behind through and shows its own light with the rest
 //   filtered      I = I1 + Kt Ct I2, the notes' second: what is behind is seen through a filter
 //                 of colour Ct (the material's diffuse colour Kd), the surface's own light added
+// Every member also has `alpha-test` (alpha testing, cut-outs), which opaque uses alone.
 // The notes write the first as I = K_t1 I1 + (1 - K_t1) I2 with K_t1 and K_t2 in one formula;
 // it needs one Kt per surface — the near one's, how much of I2 it passes — and the second surface's
 // own Kt matters only for what lies behind it, in the same formula applied again. Both models
@@ -56,6 +57,10 @@ struct TransparencySettings {
   // Clamp each layer's light and each blend's result to [0, 1], as a fixed-point colour buffer
   // (GL's) does; by default the composite stays in linear float and is clamped once, on display.
   bool clamp_each = false;
+  // Alpha testing: a fragment of a textured polygon whose texel alpha (level 0, the texel the
+  // pixel centre falls in) is below this is discarded before any depth comparison, as if the
+  // polygon had a hole there (cut-outs: leaves, fences). 0: off.
+  double alpha_cutoff = 0.0;
 };
 
 struct TransparencyInfo {
@@ -72,8 +77,9 @@ TransparencyInfo opaque_transparency_info();
 TransparencyInfo interpolated_transparency_info();
 TransparencyInfo filtered_transparency_info();
 
-// The options interpolated and filtered share.
+// The options interpolated and filtered share (alpha_test_option() among them).
 std::vector<OptionSpec> layer_options();
+OptionSpec alpha_test_option();
 TransparencySettings layer_settings(const std::string& owner, const OptionValues& values,
                                     std::shared_ptr<const TransparencyBlend> blend);
 
