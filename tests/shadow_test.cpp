@@ -127,7 +127,7 @@ TEST(ShadowFamily, BothCastersCastTheSameShadows) {
   r.set(Stage::shading, "phong");
   r.set(Stage::shadow, "shadow-rays:caster=brute-force");
   const Frame brute = render_frame(s.scene, s.screen, r);
-  for (const char* caster : {"shadow-rays", "shadow-rays:caster=kdtree"}) {  // the default: kdtree-fast
+  for (const char* caster : {"shadow-rays", "shadow-rays:caster=kdtree"}) {  // the default: bvh-fast
     r.set(Stage::shadow, caster);
     const Frame tree = render_frame(s.scene, s.screen, r);
     EXPECT_EQ(brute.shadow.factor, tree.shadow.factor) << caster;

@@ -1,4 +1,4 @@
-// The fast world-space caster ("kdtree-fast", accel/world_rays_fast.h) against the readable
+// The fast world-space caster ("bvh-fast", accel/world_rays_fast.h) against the readable
 // kd-tree caster: every field of every hit identical (t bit for bit), and the same occlusion
 // answers, on random soups with random rays and on the rays where a float test is ambiguous —
 // through shared edges and vertices, axis-parallel, leaving a surface with `exclude`, grazing,
@@ -50,7 +50,7 @@ struct Pair {
   int rays = 0, hits = 0, differing = 0;
 
   explicit Pair(const Scene& scene)
-      : readable(make_world_caster("kdtree", scene)), fast(make_world_caster("kdtree-fast", scene)) {}
+      : readable(make_world_caster("kdtree", scene)), fast(make_world_caster("bvh-fast", scene)) {}
 
   // Returns the readable caster's hit.
   std::optional<WorldHit> check(const WorldRay& ray) {
@@ -240,12 +240,12 @@ TEST(WorldRaysFast, IsNamedAndListedWithTheOthers) {
     make_world_caster("bvh", s);
     FAIL() << "expected a UsageError";
   } catch (const UsageError& e) {
-    EXPECT_NE(std::string(e.what()).find("kdtree-fast"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("bvh-fast"), std::string::npos);
   }
-  EXPECT_EQ(make_world_caster("kdtree-fast", s)->name(), "kdtree-fast");
+  EXPECT_EQ(make_world_caster("bvh-fast", s)->name(), "bvh-fast");
   WorldRayCounts counts;
-  EXPECT_FALSE(make_world_caster("kdtree-fast", s)->closest(WorldRay{}, counts));  // an empty scene
-  EXPECT_FALSE(make_world_caster("kdtree-fast", s)->occluded(WorldRay{}, counts));
+  EXPECT_FALSE(make_world_caster("bvh-fast", s)->closest(WorldRay{}, counts));  // an empty scene
+  EXPECT_FALSE(make_world_caster("bvh-fast", s)->occluded(WorldRay{}, counts));
   // A ray with no direction, or one starting at infinity, is answered (in double) as the
   // readable caster answers it.
   add_polygon(s, {{-1, -1, 0}, {1, -1, 0}, {0, 1, 0}});

@@ -209,8 +209,8 @@ std::unique_ptr<WorldRayCaster> make_kdtree_caster(const Scene& scene) {
 std::unique_ptr<WorldRayCaster> make_world_caster(const std::string& name, const Scene& scene) {
   if (name == "brute-force") return make_brute_force_caster(scene);
   if (name == "kdtree") return make_kdtree_caster(scene);
-  if (name == "kdtree-fast") return make_fast_kdtree_caster(scene);
-  throw UsageError("world ray caster '" + name + "': expected brute-force, kdtree or kdtree-fast");
+  if (name == "bvh-fast") return make_fast_kdtree_caster(scene);
+  throw UsageError("world ray caster '" + name + "': expected brute-force, kdtree or bvh-fast");
 }
 
 }  // namespace cgw

@@ -2,14 +2,15 @@
 // (shadow/), and later reflection and refraction rays. Not a stage: stages call it.
 //
 // The scene's polygons are triangulated once (geometry/triangulate.h); every triangle keeps the
-// polygon it came from. Two casters answer the same two questions:
+// polygon it came from. Three casters answer the same two questions:
 //   closest(ray)   the nearest hit with t in (t_min, t_max): t, point, normals, uv, polygon
 //   occluded(ray)  whether any hit lies in (t_min, t_max) (a shadow ray: the first one found ends it)
 //   brute-force    every triangle tested: the reference
 //   kdtree         the kd-tree of accel/kdtree.h (SAH, bounded height) over the triangles' boxes
-//   kdtree-fast    the same kd-tree walked in float, four triangles tested at once in float with
-//                  error bounds, every case those cannot decide handed to the one test in double
-//                  (accel/world_rays_fast.h): the kdtree caster's answers, bit for bit, faster
+//   bvh-fast       a 4-wide bounding-volume hierarchy walked in float, four boxes and four
+//                  triangles at once, with error bounds; every case those cannot decide is handed
+//                  to the one test in double (accel/world_rays_fast.h): the kdtree caster's
+//                  answers, bit for bit, faster
 // All use one triangle test, so they give the same answers: watertight at shared edges (a ray
 // through an edge or a vertex shared by two triangles hits exactly one of them, never none), with
 // ties in t broken towards the lower polygon id, then the lower triangle index.
@@ -89,7 +90,7 @@ class WorldRayCaster {
 
 std::unique_ptr<WorldRayCaster> make_brute_force_caster(const Scene& scene);
 std::unique_ptr<WorldRayCaster> make_kdtree_caster(const Scene& scene);
-// "brute-force", "kdtree" or "kdtree-fast"; a UsageError names all three otherwise.
+// "brute-force", "kdtree" or "bvh-fast"; a UsageError names all three otherwise.
 std::unique_ptr<WorldRayCaster> make_world_caster(const std::string& name, const Scene& scene);
 
 }  // namespace cgw

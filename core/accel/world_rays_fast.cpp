@@ -1,13 +1,17 @@
-// The fast world-space caster, "kdtree-fast" (world_rays_fast.h): the readable kd-tree caster
-// (world_rays.cpp) re-laid for speed, with the readable double-precision test kept as the judge
-// of every hit. In the order a ray is answered:
-//  1. the same triangles and kd-tree build (accel/kdtree.h, larger leaves), stored compactly: 8-byte nodes
-//     with the split in float, in coordinates centred on the scene (so that a scene far from
-//     the origin keeps float's precision), and each leaf's triangles as packets of four, a,
-//     b - a and c - a in float, side by side (one lane per triangle);
-//  2. the walk in float, front to back, with the inverse direction computed once, a fixed
-//     stack, and every ray interval widened by a bound on float's rounding (split, origin and
-//     inverse direction), so that the float walk reaches every leaf the exact ray enters;
+// The fast world-space caster, "bvh-fast" (world_rays_fast.h): the readable kd-tree caster's
+// answers (world_rays.cpp), found through a tree laid out for speed, with the readable
+// double-precision test kept as the judge of every hit. In the order a ray is answered:
+//  1. the same triangles in a four-wide bounding volume hierarchy (world_rays_fast_bvh.h:
+//     binned SAH, leaves of up to 8 triangles), stored compactly: each node the four children's
+//     boxes in float, rounded outwards, side by side, in coordinates centred on the scene (so
+//     that a scene far from the origin keeps float's precision); each leaf's triangles as
+//     packets of four, a, b - a and c - a in float, side by side (one lane per triangle); and
+//     the double records again in lane order, a cold array only the double test reads;
+//  2. the walk in float, four boxes at a time, with the inverse direction computed once, a
+//     fixed stack, and every slab distance widened by a bound on float's rounding (plane,
+//     origin and inverse direction), so that the float walk enters every box the exact ray
+//     enters; the nearest child first for the closest hit, any order for occlusion, the
+//     children hit prefetched together;
 //  3. a float test of four triangles at once (Möller–Trumbore with the edges precomputed), each
 //     of its sums carrying an error bound: a lane is a clear miss only when an edge function
 //     or t is outside the triangle or the interval by more than the bound, and a clear hit
@@ -15,13 +19,14 @@
 //  4. every other lane — near an edge or a vertex, near t_min or t_max, near a tie in t with
 //     the nearest hit so far, seen edge on — goes to the readable watertight test in double
 //     (world_triangle_test.h), which alone decides the hit and gives t and the barycentrics;
-//  5. the nearest by the readable tie rule, the walk ending once every pending leaf begins
+//  5. the nearest by the readable tie rule, a pending box skipped once its widened entry lies
 //     after it, and the hit filled in by the same code as the readable casters.
 // Why the answers are identical: a clear miss is a triangle the double test misses too, since
 // the float values differ from the exact ones by less than the bound and the double test's by
-// far less (2^-53 against 2^-24); everything else the double test judges itself, and a leaf
-// is culled only when its (widened) entry lies after the nearest hit, so no hit tied with it
-// is lost. The culling is the readable walk's stopping rule, made tighter by the float entry.
+// far less (2^-53 against 2^-24); everything else the double test judges itself; a box is
+// skipped only when its (widened) entry lies after the nearest hit (rounded up), so no hit
+// tied with it is lost; and every triangle is in exactly one leaf and the tie rule is a total
+// order, so the order in which leaves are visited cannot change the answer.
 #include "accel/world_rays_fast.h"
 
 #include <algorithm>
@@ -30,7 +35,7 @@
 #include <cmath>
 #include <limits>
 
-#include "accel/kdtree.h"
+#include "accel/world_rays_fast_bvh.h"
 #include "accel/world_rays_detail.h"
 #include "accel/world_triangle_test.h"
 
@@ -52,25 +57,31 @@ constexpr float kUnitRoundoff = 0x1p-24f;
 constexpr float kTestErrorBound = 32.0f * kUnitRoundoff;
 // The comparison of t against an interval end: the rounding of a product and a difference.
 constexpr float kCompareErrorBound = 4.0f * kUnitRoundoff;
-// The walk's: a split distance (split, origin, difference, inverse, product) is within about
+// The walk's: a slab distance (plane, origin, difference, inverse, product) is within about
 // 5 roundoffs of the exact one; the widening is three times that.
 constexpr float kWalkErrorBound = 16.0f * kUnitRoundoff;
-// The tree's leaves: split no further at this many triangles, and the SAH's cost of testing one
-// triangle against visiting a node (the readable tree's: 2 and 1.5), measured best on the bench.
-constexpr int kLeafSize = 8;
-constexpr double kIntersectionCost = 0.3;
+// The tree's leaves and the SAH's costs (world_rays_fast_bvh.h): on the bench, leaves of 2-4 or
+// of 4-12 triangles and a packet test costing 0.7-2 node visits were no faster.
+constexpr int kLeafSize = 4;
+constexpr int kMaxLeaf = 8;
+constexpr double kTraversalCost = 1.0;
+constexpr double kIntersectionCost = 1.0;
+// The four-wide tree is at most this deep (world_rays_fast_bvh.cpp: 40 levels of SAH, then
+// median splits, each level of the binary tree at most one of the wide one); the walk's stack
+// holds three pending children per level.
+constexpr int kMaxWideDepth = 80;
 // A direction component below this, relative to the largest, is walked as parallel to the
 // planes across it (its inverse would not fit in a float).
 constexpr double kParallel = 0x1p-60;
 
-// Interior: the split (float bits, centred) and right child << 2 | axis; the left child is the
-// next node. Leaf: its first packet, and its triangle count << 2 | 3.
-struct FastNode {
-  std::uint32_t word = 0;
-  std::uint32_t info = 0;
+// Four children's boxes (centred, rounded outwards) side by side, and what each is: an inner
+// node (its index), a leaf (kLeafBit | first packet << 4 | triangle count) or none (kNoChild).
+struct alignas(16) WideNode {
+  v4f plane[6];  // lo along x, y, z, then hi
+  v4i child;
 };
-static_assert(sizeof(FastNode) == 8);
-
+constexpr std::uint32_t kLeafBit = 0x80000000u;
+constexpr std::int32_t kNoChild = -1;
 // Four triangles of one leaf, in float, centred; a lane past the leaf's count is zero.
 struct alignas(16) Packet {
   v4f ax, ay, az;     // vertex a
@@ -78,7 +89,7 @@ struct alignas(16) Packet {
   v4f e2x, e2y, e2z;  // c - a
   v4f size;           // the larger of |b - a|_1, |c - a|_1: the scale of the error bounds
   v4i polygon;
-  std::uint32_t triangle[kLanes];  // into WorldTriangles::triangles (and records_)
+  std::uint32_t triangle[kLanes];  // into WorldTriangles::triangles
 };
 
 inline v4f abs4(v4f x) { return reinterpret_cast<v4f>(reinterpret_cast<v4i>(x) & 0x7fffffff); }
@@ -107,6 +118,11 @@ struct FloatRay {
   float plane_margin[3] = {0, 0, 0};  // a parallel axis: distance from a plane that is "in" it
   bool parallel[3] = {false, false, false};
   bool positive[3] = {false, false, false};
+  bool any_parallel = false;
+  // The walk's per axis, splat: inverse direction, widening; and which of a node's planes
+  // (WideNode::plane) the ray enters and leaves by.
+  v4f vinv[3] = {}, vmargin[3] = {};
+  int entry_plane[3] = {0, 1, 2}, exit_plane[3] = {3, 4, 5};
   float t0 = 0, t1 = 0;  // the walk's interval in the scene's box
   double scale = 1.0;
   v4f ox{}, oy{}, oz{}, dx{}, dy{}, dz{};
@@ -167,20 +183,19 @@ class FastKdTreeCaster final : public WorldRayCaster {
       box.extend(r.a), box.extend(r.b), box.extend(r.c);
       boxes.push_back(box);
     }
-    KdTree tree;
-    // The readable caster's tree (SAH, rays in any direction, the bounded height), with larger
-    // leaves: a packet tests four triangles for about the cost of one.
-    KdTreeOptions options;
-    options.leaf_size = kLeafSize;
-    options.intersection_cost = kIntersectionCost;
-    tree.build(boxes, options);
-    if (tree.empty()) return;
-    const Aabb bounds = tree.bounds();
+    WideBvhOptions options;
+    options.leaf_size = kLeafSize, options.max_leaf = kMaxLeaf;
+    options.traversal_cost = kTraversalCost, options.intersection_cost = kIntersectionCost;
+    const WideBvh tree = build_wide_bvh(boxes, options);
+    if (tree.nodes.empty()) return;
+    assert(tree.depth <= kMaxWideDepth);
+    Aabb bounds;
+    for (const Aabb& box : boxes) bounds.extend(box);
     centre_ = bounds.centre();
     for (int a = 0; a < 3; ++a) {
       // Rounded outwards, so the float box holds the double one.
-      box_lo_[a] = std::nextafter(static_cast<float>(bounds.lo[a] - centre_[a]), -std::numeric_limits<float>::infinity());
-      box_hi_[a] = std::nextafter(static_cast<float>(bounds.hi[a] - centre_[a]), std::numeric_limits<float>::infinity());
+      box_lo_[a] = down(bounds.lo[a] - centre_[a]);
+      box_hi_[a] = up(bounds.hi[a] - centre_[a]);
       box_magnitude_ = std::max({box_magnitude_, std::abs(box_lo_[a]), std::abs(box_hi_[a])});
     }
     lay_out(tree);
@@ -190,7 +205,7 @@ class FastKdTreeCaster final : public WorldRayCaster {
     box_magnitude_ += centre_share;
     vertex_magnitude_ += 3.0f * centre_share;
   }
-  std::string name() const override { return "kdtree-fast"; }
+  std::string name() const override { return "bvh-fast"; }
 
   std::optional<WorldHit> closest(const WorldRay& ray, WorldRayCounts& counts) const override {
     ++counts.rays;
@@ -209,8 +224,9 @@ class FastKdTreeCaster final : public WorldRayCaster {
     } else {
       const float t_lo = to_float(ray.t_min * r.scale);
       float t_hi = to_float(ray.t_max * r.scale);
+      float t_cull = r.t1;  // a box entered after this holds nothing nearer (nor tied)
       std::uint64_t tests = 0;
-      counts.nodes_visited += walk(
+      counts.nodes_visited += walk_any<true>(
           r,
           [&](std::uint32_t first, std::uint32_t count) {
             for (std::uint32_t k = 0; k < count; k += kLanes) {
@@ -220,16 +236,17 @@ class FastKdTreeCaster final : public WorldRayCaster {
               tests += lanes_in(lanes);
               unsigned maybe = lanes & ~bits4(float_test(p, r, t_lo, t_hi).miss);
               for (; maybe != 0; maybe &= maybe - 1) {
-                const TriangleRecord& t = records_[p.triangle[std::countr_zero(maybe)]];
+                const TriangleRecord& t = lane_records_[(first + k / kLanes) * kLanes + std::countr_zero(maybe)];
                 TriangleHit h;
                 if (!intersect_triangle(space, t.a, t.b, t.c, ray.t_min, ray.t_max, h)) continue;
                 nearest.offer(h, t.polygon, t.index);
                 t_hi = to_float(nearest.hit.t * r.scale);
+                t_cull = std::min(t_cull, up(nearest.hit.t * r.scale));
               }
             }
             return false;
           },
-          [&](float entry) { return nearest.found && nearest.hit.t * r.scale < static_cast<double>(entry); });
+          [&] { return t_cull; });
       counts.triangle_tests += tests;
     }
     if (!nearest.found) return std::nullopt;
@@ -254,7 +271,7 @@ class FastKdTreeCaster final : public WorldRayCaster {
     const float t_lo = to_float(ray.t_min * r.scale), t_hi = to_float(ray.t_max * r.scale);
     bool hit = false;
     std::uint64_t tests = 0;
-    counts.nodes_visited += walk(
+    counts.nodes_visited += walk_any<false>(
         r,
         [&](std::uint32_t first, std::uint32_t count) {
           for (std::uint32_t k = 0; k < count; k += kLanes) {
@@ -269,13 +286,13 @@ class FastKdTreeCaster final : public WorldRayCaster {
             }
             tests += lanes_in(lanes);
             for (unsigned maybe = lanes & ~bits4(verdict.miss); maybe != 0; maybe &= maybe - 1) {
-              const TriangleRecord& t = records_[p.triangle[std::countr_zero(maybe)]];
+              const TriangleRecord& t = lane_records_[(first + k / kLanes) * kLanes + std::countr_zero(maybe)];
               if (intersect_triangle(space, t.a, t.b, t.c, ray.t_min, ray.t_max, h)) return hit = true;
             }
           }
           return false;
         },
-        [](float) { return false; });
+        [&] { return r.t1; });
     counts.triangle_tests += tests;
     return hit;
   }
@@ -288,40 +305,60 @@ class FastKdTreeCaster final : public WorldRayCaster {
     return v4i{0, 1, 2, 3} < n;
   }
 
+  // A double rounded to a float below it and above it.
+  static float down(double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  }
+  static float up(double x) {
+    const float f = static_cast<float>(x);
+    return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+  }
+
   // Step 1: the tree's nodes and leaves in the compact layout.
-  void lay_out(const KdTree& tree) {
-    const std::span<const KdNode> nodes = tree.nodes();
-    const std::span<const std::uint32_t> indices = tree.primitive_indices();
-    nodes_.resize(nodes.size());
-    for (std::size_t k = 0; k < nodes.size(); ++k) {
-      const KdNode& n = nodes[k];
-      FastNode& f = nodes_[k];
-      if (!n.is_leaf()) {
-        const float split = static_cast<float>(n.split - centre_[n.axis()]);
-        assert(n.index < (1u << 30));
-        f.word = std::bit_cast<std::uint32_t>(split);
-        f.info = n.index << 2 | static_cast<std::uint32_t>(n.axis());
-        continue;
-      }
-      f.word = static_cast<std::uint32_t>(packets_.size());
-      f.info = n.count() << 2 | 3u;
-      for (std::uint32_t i = 0; i < n.count(); i += kLanes) {
-        Packet p{};
-        for (std::uint32_t lane = 0; lane < kLanes && i + lane < n.count(); ++lane) {
-          const TriangleRecord& t = records_[indices[n.index + i + lane]];
-          const glm::dvec3 a = t.a - centre_, e1 = t.b - t.a, e2 = t.c - t.a;
-          p.ax[lane] = static_cast<float>(a.x), p.ay[lane] = static_cast<float>(a.y), p.az[lane] = static_cast<float>(a.z);
-          p.e1x[lane] = static_cast<float>(e1.x), p.e1y[lane] = static_cast<float>(e1.y), p.e1z[lane] = static_cast<float>(e1.z);
-          p.e2x[lane] = static_cast<float>(e2.x), p.e2y[lane] = static_cast<float>(e2.y), p.e2z[lane] = static_cast<float>(e2.z);
-          const float l1 = std::abs(p.e1x[lane]) + std::abs(p.e1y[lane]) + std::abs(p.e1z[lane]);
-          const float l2 = std::abs(p.e2x[lane]) + std::abs(p.e2y[lane]) + std::abs(p.e2z[lane]);
-          p.size[lane] = std::max(l1, l2);
-          p.polygon[lane] = static_cast<std::int32_t>(t.polygon);
-          p.triangle[lane] = t.index;
-          vertex_magnitude_ =
-              std::max(vertex_magnitude_, std::abs(p.ax[lane]) + std::abs(p.ay[lane]) + std::abs(p.az[lane]));
+  void lay_out(const WideBvh& tree) {
+    nodes_.resize(tree.nodes.size());
+    for (std::size_t k = 0; k < tree.nodes.size(); ++k) {
+      WideNode& f = nodes_[k];
+      for (int c = 0; c < 4; ++c) {
+        const WideBvh::Child& child = tree.nodes[k].child[c];
+        if (child.empty) {
+          for (int a = 0; a < 3; ++a) f.plane[a][c] = 0.0f, f.plane[3 + a][c] = 0.0f;
+          f.child[c] = kNoChild;
+          continue;
         }
-        packets_.push_back(p);
+        for (int a = 0; a < 3; ++a) {
+          f.plane[a][c] = down(child.box.lo[a] - centre_[a]);
+          f.plane[3 + a][c] = up(child.box.hi[a] - centre_[a]);
+        }
+        if (child.count == 0) {
+          assert(child.node < kLeafBit);
+          f.child[c] = static_cast<std::int32_t>(child.node);
+          continue;
+        }
+        assert(child.count < 16 && packets_.size() < (1u << 27));
+        f.child[c] = static_cast<std::int32_t>(kLeafBit | static_cast<std::uint32_t>(packets_.size()) << 4 | child.count);
+        for (std::uint32_t i = 0; i < child.count; i += kLanes) {
+          Packet p{};
+          for (std::uint32_t lane = 0; lane < kLanes && i + lane < child.count; ++lane) {
+            const TriangleRecord& t = records_[tree.order[child.first + i + lane]];
+            const glm::dvec3 a = t.a - centre_, e1 = t.b - t.a, e2 = t.c - t.a;
+            p.ax[lane] = static_cast<float>(a.x), p.ay[lane] = static_cast<float>(a.y), p.az[lane] = static_cast<float>(a.z);
+            p.e1x[lane] = static_cast<float>(e1.x), p.e1y[lane] = static_cast<float>(e1.y), p.e1z[lane] = static_cast<float>(e1.z);
+            p.e2x[lane] = static_cast<float>(e2.x), p.e2y[lane] = static_cast<float>(e2.y), p.e2z[lane] = static_cast<float>(e2.z);
+            const float l1 = std::abs(p.e1x[lane]) + std::abs(p.e1y[lane]) + std::abs(p.e1z[lane]);
+            const float l2 = std::abs(p.e2x[lane]) + std::abs(p.e2y[lane]) + std::abs(p.e2z[lane]);
+            p.size[lane] = std::max(l1, l2);
+            p.polygon[lane] = static_cast<std::int32_t>(t.polygon);
+            p.triangle[lane] = t.index;
+            vertex_magnitude_ =
+                std::max(vertex_magnitude_, std::abs(p.ax[lane]) + std::abs(p.ay[lane]) + std::abs(p.az[lane]));
+          }
+          packets_.push_back(p);
+          for (std::uint32_t lane = 0; lane < kLanes; ++lane) {
+            lane_records_.push_back(i + lane < child.count ? records_[tree.order[child.first + i + lane]] : TriangleRecord{});
+          }
+        }
       }
     }
   }
@@ -362,6 +399,7 @@ class FastKdTreeCaster final : public WorldRayCaster {
       // The root: the slab of the scene's box along this axis, widened as a split is.
       if (r.parallel[a]) {
         r.plane_margin[a] = reach_a + static_cast<float>(kParallel) * reach;
+        r.any_parallel = true;
         if (r.o[a] < box_lo_[a] - r.plane_margin[a] || r.o[a] > box_hi_[a] + r.plane_margin[a]) return Setup::no_hit;
         continue;
       }
@@ -375,6 +413,10 @@ class FastKdTreeCaster final : public WorldRayCaster {
     if (!(t0 <= t1)) return Setup::no_hit;
     r.t0 = t0, r.t1 = t1;
     r.ox = splat(r.o[0]), r.oy = splat(r.o[1]), r.oz = splat(r.o[2]);
+    for (int a = 0; a < 3; ++a) {
+      r.vinv[a] = splat(r.inv[a]), r.vmargin[a] = splat(r.margin[a]);
+      r.entry_plane[a] = r.positive[a] ? a : a + 3, r.exit_plane[a] = r.positive[a] ? a + 3 : a;
+    }
     r.dx = splat(d[0]), r.dy = splat(d[1]), r.dz = splat(d[2]);
     r.d1 = std::abs(d[0]) + std::abs(d[1]) + std::abs(d[2]);
     r.sigma = std::abs(r.o[0]) + std::abs(r.o[1]) + std::abs(r.o[2]) + vertex_magnitude_;
@@ -383,66 +425,93 @@ class FastKdTreeCaster final : public WorldRayCaster {
     return Setup::in_float;
   }
 
-  // Step 2: the leaves the ray passes through, nearest first; leaf(first packet, count) returns
-  // true to stop, culled(entry) whether a pending subtree entered at `entry` can be skipped.
-  template <typename Leaf, typename Culled>
-  std::uint32_t walk(const FloatRay& r, Leaf&& leaf, Culled&& culled) const {
+  // Step 2: the leaves the ray passes through, nearer boxes first; leaf(first packet, count)
+  // returns true to stop; bound() is the interval's current end (a box entered after it is
+  // skipped). Parallel: whether the ray has an axis walked as parallel.
+  template <bool Ordered, bool Parallel, typename Leaf, typename Bound>
+  std::uint32_t walk(const FloatRay& r, Leaf&& leaf, Bound&& bound) const {
     struct Pending {
-      std::uint32_t node;
-      float t0, t1;
+      std::int32_t code;
+      float near;
     };
-    Pending stack[kMaxKdDepth + 1];
+    Pending stack[3 * kMaxWideDepth + 1];
     int top = 0;
-    std::uint32_t node = 0, visited = 0;
-    float t0 = r.t0, t1 = r.t1;
+    std::int32_t code = 0;
+    std::uint32_t visited = 0;
+    const v4f t0 = splat(r.t0);
+    const v4f o[3] = {r.ox, r.oy, r.oz};
     for (;;) {
-      ++visited;
-      const FastNode n = nodes_[node];
-      const std::uint32_t axis = n.info & 3u;
-      if (axis != 3u) {
-        const float split = std::bit_cast<float>(n.word);
-        const std::uint32_t left = node + 1, right = n.info >> 2;
-        if (r.parallel[axis]) {
-          // The ray stays on its origin's side; near the plane, on both.
-          const float o = r.o[axis], m = r.plane_margin[axis];
-          if (o < split - m) {
-            node = left;
-          } else if (o > split + m) {
-            node = right;
-          } else {
-            stack[top++] = {right, t0, t1};
-            node = left;
+      if (code >= 0) {
+        ++visited;
+        const WideNode& n = nodes_[static_cast<std::uint32_t>(code)];
+        v4f near = t0, far = splat(bound());
+        v4i inside = n.child != kNoChild;
+        for (int a = 0; a < 3; ++a) {
+          if (Parallel && r.parallel[a]) {
+            inside &= (n.plane[a] - r.plane_margin[a] <= r.o[a]) & (n.plane[3 + a] + r.plane_margin[a] >= r.o[a]);
+            continue;
           }
-          continue;
+          const v4f entry = (n.plane[r.entry_plane[a]] - o[a]) * r.vinv[a] - r.vmargin[a];
+          const v4f exit = (n.plane[r.exit_plane[a]] - o[a]) * r.vinv[a] + r.vmargin[a];
+          near = near > entry ? near : entry;
+          far = far < exit ? far : exit;
         }
-        const float t_split = (split - r.o[axis]) * r.inv[axis];
-        const float m = r.margin[axis];
-        const std::uint32_t before = r.positive[axis] ? left : right, after = r.positive[axis] ? right : left;
-        if (t_split > t1 + m) {
-          node = before;
-        } else if (t_split < t0 - m) {
-          node = after;
-        } else {
-          stack[top++] = {after, std::max(t0, t_split - m), t1};
-          node = before;
-          t1 = std::min(t1, t_split + m);
+        unsigned hit = bits4(inside & (near <= far));
+        if (hit == 0) goto pop;
+        // The nearest child next, the others pending, farthest deepest (closest hit; occlusion
+        // takes them in any order).
+        Pending found[4];
+        int count = 0;
+        for (; hit != 0; hit &= hit - 1) {
+          const int c = std::countr_zero(hit);
+          Pending p{n.child[c], near[c]};
+          prefetch(p.code);  // every child hit at once: their cache misses overlap
+          int k = count++;
+          if (Ordered) {  // farthest first, so the nearest is taken next and the next nearest popped
+            for (; k > 0 && found[k - 1].near < p.near; --k) found[k] = found[k - 1];
+          }
+          found[k] = p;
         }
+        for (int k = 0; k < count - 1; ++k) stack[top++] = found[k];
+        code = found[count - 1].code;
         continue;
       }
-      if (leaf(n.word, n.info >> 2)) break;
+      {
+        const auto leaf_code = static_cast<std::uint32_t>(code);
+        if (leaf(leaf_code >> 4 & 0x7ffffffu, leaf_code & 15u)) return visited;
+      }
+    pop:
       for (;;) {
         if (top == 0) return visited;
         const Pending& p = stack[--top];
-        if (culled(p.t0)) continue;
-        node = p.node, t0 = p.t0, t1 = p.t1;
+        if (p.near > bound()) continue;
+        code = p.code;
         break;
       }
     }
-    return visited;
+  }
+
+  // The first cache lines of a child's node or of its leaf's first packet.
+  void prefetch(std::int32_t code) const {
+    const char* at;
+    if (code >= 0) {
+      at = reinterpret_cast<const char*>(&nodes_[static_cast<std::uint32_t>(code)]);
+    } else {
+      at = reinterpret_cast<const char*>(&packets_[static_cast<std::uint32_t>(code) >> 4 & 0x7ffffffu]);
+      __builtin_prefetch(at + 128);
+    }
+    __builtin_prefetch(at);
+    __builtin_prefetch(at + 64);
+  }
+
+  template <bool Ordered, typename Leaf, typename Bound>
+  std::uint32_t walk_any(const FloatRay& r, Leaf&& leaf, Bound&& bound) const {
+    return r.any_parallel ? walk<Ordered, true>(r, leaf, bound) : walk<Ordered, false>(r, leaf, bound);
   }
 
   std::vector<TriangleRecord> records_;  // by triangle: the double test's input
-  std::vector<FastNode> nodes_;
+  std::vector<TriangleRecord> lane_records_;  // the same by packet lane, a leaf's in one run
+  std::vector<WideNode> nodes_;
   std::vector<Packet> packets_;
   glm::dvec3 centre_{0.0};
   float box_lo_[3] = {0, 0, 0}, box_hi_[3] = {0, 0, 0};  // the scene's box, centred

@@ -1,4 +1,4 @@
-// The fast world-space caster, "kdtree-fast": the readable kd-tree caster's answers (the same
+// The fast world-space caster, "bvh-fast": the readable kd-tree caster's answers (the same
 // polygon, triangle and t, bit for bit), found in float. See world_rays_fast.cpp for how.
 #pragma once
 

@@ -479,8 +479,8 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
   std::cout << "(incoherent rays: from a random point of a random triangle, uniform directions, the origin's "
                "polygon excluded; Embree: t_min "
             << kEmbreeTMin << " instead; medians of " << rounds
-            << " alternating rounds; ratio: ours / Embree; fast: kdtree-fast, held to the same hits; build: ours = "
-               "triangulation + kd-tree (fast: and its compact copy) on one thread, Embree's BVH on all cores)\n"
+            << " alternating rounds; ratio: ours / Embree; fast: bvh-fast, held to the same hits; build: ours = "
+               "triangulation + kd-tree (fast: its own 4-wide BVH) on one thread, Embree's BVH on all cores)\n"
             << "wrote " << (dir / "bench.json").string() << ", bench.csv\n";
   return kExitOk;
 }
