@@ -59,9 +59,15 @@ TEST(GlShadingScenes, GouraudAndPerPixelBlinnAgreeWithLlvmpipeOnEveryLitScene) {
     SCOPED_TRACE(name);
     const Scene scene = load_scene(path);
     const ScreenScene screen = build_screen_scene(scene);
-    const ImageError blinn = agreement(shade(scene, screen, "phong"), shade(scene, screen, "gl-blinn-glsl"));
-    EXPECT_GT(blinn.pixels, 1000u);
-    EXPECT_GE(blinn.within_one_step, 0.999) << "phong against gl-blinn-glsl";
+    try {
+      const ImageError blinn = agreement(shade(scene, screen, "phong"), shade(scene, screen, "gl-blinn-glsl"));
+      EXPECT_GT(blinn.pixels, 1000u);
+      EXPECT_GE(blinn.within_one_step, 0.999) << "phong against gl-blinn-glsl";
+      ++compared;
+    } catch (const AlgorithmError& e) {
+      // The GLSL peer's texel would replace Ka and Kd inside the equation (transparency_cutout).
+      EXPECT_NE(std::string(e.what()).find("textured polygons are not drawn"), std::string::npos) << e.what();
+    }
     try {
       const ImageError gouraud = agreement(shade(scene, screen, "gouraud"), shade(scene, screen, "gl-gouraud"));
       EXPECT_GE(gouraud.within_one_step, 0.999) << "gouraud against gl-gouraud";
@@ -71,7 +77,7 @@ TEST(GlShadingScenes, GouraudAndPerPixelBlinnAgreeWithLlvmpipeOnEveryLitScene) {
       EXPECT_NE(std::string(e.what()).find("GL_SHININESS lies in [0, 128]"), std::string::npos) << e.what();
     }
   }
-  EXPECT_GE(compared, scenes.size() - 1) << "every scene but the one GL's fixed function cannot draw";
+  EXPECT_GE(compared, 2 * scenes.size() - 2) << "every scene and peer but the two GL refuses";
 }
 
 }  // namespace
