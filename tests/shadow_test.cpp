@@ -154,6 +154,16 @@ TEST(ShadowFamily, APointLightHasACubeOfSixMapsADirectionalOne) {
   EXPECT_EQ(light_view_of(light, {1, 2, -9}), 5u);
 }
 
+TEST(ShadowFamily, AnyVisibilityAlgorithmDrawsTheSameDepthMap) {
+  // The exact visibility algorithms give the same ids from the light, so the same shadows.
+  const Loaded s("shadow_thin_wall");
+  const Shadowed z = shadowed(s.scene, s.screen, "shadow-zbuffer:resolution=128:slope-bias=1");
+  for (const char* visibility : {"painter", "scanline", "warnock", "raycast-kdtree", "scanline-zbuffer"}) {
+    const Shadowed other = shadowed(s.scene, s.screen, std::string("shadow-zbuffer:resolution=128:slope-bias=1:visibility=") + visibility);
+    EXPECT_EQ(other.frame.shadow.factor, z.frame.shadow.factor) << visibility;
+  }
+}
+
 TEST(ShadowFamily, PercentageCloserFilteringSoftensTheEdge) {
   const Loaded s("shadow_pole");
   const Shadowed hard = shadowed(s.scene, s.screen, "shadow-zbuffer:slope-bias=3");
