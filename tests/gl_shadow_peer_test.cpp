@@ -1,6 +1,6 @@
 // OpenGL's shadow map (gl-shadow-map) beside ours (shadow-zbuffer) at the same resolution and
-// bias: the lit and shadowed pixels they agree on, and where they part, which of the two
-// formulas of the slope bias is the reason.
+// bias, a directional light's map and a point light's cube: the lit and shadowed pixels they agree
+// on, and where they part, which of the two formulas of the slope bias is the reason.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -49,10 +49,26 @@ TEST_F(GlShadowPeer, OurShadowZBufferAndGlsAgreeOnLitAndShadowedPixels) {
   }
 }
 
-TEST_F(GlShadowPeer, PointLightsAreRefused) {
+TEST_F(GlShadowPeer, APointLightsCubeAgreesOnceTheSlopeIsBiased) {
+  // At zero bias a perspective map's acne is decided below the depth buffer's step, where GL's
+  // rounding and ours part (a property, not a test); with the slope bias the two agree.
+  for (const char* name : {"shadow_thin_wall", "shadow_pole"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_scene(kScenes / (std::string(name) + ".json"));
+    const ScreenScene screen = build_screen_scene(scene);
+    const Frame ours = shadowed(scene, screen, "shadow-zbuffer:resolution=512:slope-bias=1:depth-format=fixed24");
+    const Frame gl = shadowed(scene, screen, "gl-shadow-map:resolution=512:slope-bias=1");
+    EXPECT_EQ(gl.counters.get("shadow/maps"), 6.0);
+    const ShadowComparison c = between(ours, gl);
+    ASSERT_GT(c.compared, 10000u);
+    EXPECT_LT(double(c.acne + c.aliasing + c.leaks) / double(c.compared), 0.001);
+  }
+}
+
+TEST_F(GlShadowPeer, AConstantBiasWithAPointLightIsRefused) {
   const Scene scene = load_scene(kScenes / "shadow_pole.json");
   const ScreenScene screen = build_screen_scene(scene);
-  EXPECT_THROW(shadowed(scene, screen, "gl-shadow-map"), AlgorithmError);
+  EXPECT_THROW(shadowed(scene, screen, "gl-shadow-map:bias=0.1"), AlgorithmError);
 }
 
 }  // namespace

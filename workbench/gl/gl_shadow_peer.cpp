@@ -16,7 +16,10 @@
 // distance); our slope bias s (texels x tan theta) is `factor` = s, GL's depth slope being the
 // larger of its x and y slopes per texel where ours is the whole gradient (up to sqrt 2 more):
 // where the two disagree is a property of the two formulas, counted, not a bug.
-// Directional lights only (one orthographic map); a point light's cube is refused.
+// A directional light has one orthographic map; a point light the same cube of six as ours, one
+// mask pass per face drawing the fragments that face holds. A constant bias with a point light
+// is refused: its maps are perspective, and glPolygonOffset's units are window depth, which is
+// not linear in distance there (the slope bias carries over).
 #include "gl/gl_shadow_peer.h"
 
 #include <GL/osmesa.h>
@@ -43,9 +46,12 @@ constexpr double kDepthStep = 2.0 / 16777216.0;
 
 constexpr const char* kMaskVertexShader = R"(#version 130
 uniform mat4 eye_to_light_clip;
+uniform mat4 eye_to_world;
 out vec4 light_clip;
+out vec3 world;
 void main() {
   light_clip = eye_to_light_clip * gl_Vertex;  // vertices come in the camera's eye space
+  world = (eye_to_world * gl_Vertex).xyz;
   gl_Position = ftransform();
 }
 )";
@@ -54,11 +60,22 @@ void main() {
 // (ndc + 1) / 2; the texture unit compares that depth with the stored one.
 // Green and blue carry the id the light's texel saw (its low 16 bits), so that a shadow can be
 // told from a surface shadowing itself.
+// A point light's cube: this pass draws only the fragments whose offset from the light is largest
+// along this face's axis (the rule of light_view_of(): x, then y, then z on ties).
 constexpr const char* kMaskFragmentShader = R"(#version 130
 uniform sampler2DShadow depth_map;
 uniform sampler2D id_map;
+uniform int face;  // -1: a directional light's one map
+uniform vec3 light_position;
 in vec4 light_clip;
+in vec3 world;
 void main() {
+  if (face >= 0) {
+    vec3 d = world - light_position;
+    vec3 a = abs(d);
+    int f = a.x >= a.y && a.x >= a.z ? (d.x >= 0.0 ? 0 : 1) : a.y >= a.z ? (d.y >= 0.0 ? 2 : 3) : (d.z >= 0.0 ? 4 : 5);
+    if (f != face) discard;
+  }
   vec3 ndc = light_clip.xyz / light_clip.w;
   vec3 coord = vec3(0.5 + 0.5 * ndc.x, 0.5 - 0.5 * ndc.y, 0.5 + 0.5 * ndc.z);
   float lit = texture(depth_map, coord);
@@ -117,16 +134,22 @@ class PreparedMask final : public PreparedShadows {
                double slope_bias)
       : view_(screen.view) {
     for (const Light& l : lighting.lights) {
-      if (l.kind != LightKind::directional) {
-        throw AlgorithmError("gl-shadow-map draws directional lights' maps only; " + l.origin +
-                             " is a " + std::string(to_string(l.kind)) + " light (shadow-zbuffer draws a cube)");
+      if (l.kind != LightKind::directional && bias != 0.0) {
+        throw AlgorithmError("gl-shadow-map: a constant bias has no glPolygonOffset equivalent for " + l.origin +
+                             ", a " + std::string(to_string(l.kind)) +
+                             " light (its maps are perspective: window depth is not linear in distance); use slope-bias");
       }
     }
     MaskContext context;
     const int w = screen.width(), h = screen.height();
     const ShaderFunctions& gl = shader_functions();
     for (std::size_t li = 0; li < lighting.lights.size(); ++li) {
-      const LightView light = light_views(scene, lighting.lights[li]).front();
+     const Light& l = lighting.lights[li];
+     Mask mask{std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h), 1),
+               std::vector<PolygonId>(std::size_t(w) * std::size_t(h), kBackgroundId)};
+     const std::vector<LightView> views = light_views(scene, l);
+     for (std::size_t face = 0; face < views.size(); ++face) {
+      const LightView& light = views[face];
       const ViewTransform lv = make_view_transform(light.camera, resolution, resolution);
       // 1. The depth map, biased by glPolygonOffset, into a comparing depth texture.
       context.bind(resolution, resolution);
@@ -170,6 +193,11 @@ class PreparedMask final : public PreparedShadows {
       gl.uniform_matrix4fv(gl.uniform_location(program, "eye_to_light_clip"), 1, GL_FALSE, glm::value_ptr(eye_to_light_clip));
       gl.uniform1i(gl.uniform_location(program, "depth_map"), 0);
       gl.uniform1i(gl.uniform_location(program, "id_map"), 1);
+      const glm::mat4 eye_to_world(glm::inverse(screen.view.view));
+      gl.uniform_matrix4fv(gl.uniform_location(program, "eye_to_world"), 1, GL_FALSE, glm::value_ptr(eye_to_world));
+      gl.uniform1i(gl.uniform_location(program, "face"), l.kind == LightKind::directional ? -1 : GLint(face));
+      const glm::vec3 light_position(l.position);
+      gl.uniform3fv(gl.uniform_location(program, "light_position"), 1, glm::value_ptr(light_position));
       glMatrixMode(GL_PROJECTION);
       glLoadMatrixd(glm::value_ptr(screen.view.projection));
       glMatrixMode(GL_MODELVIEW);
@@ -182,14 +210,13 @@ class PreparedMask final : public PreparedShadows {
       if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
         throw std::runtime_error("gl-shadow-map: OpenGL error " + std::to_string(error) + " (" + renderer() + ")");
       }
-      Mask mask{std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h), 1),
-                std::vector<PolygonId>(std::size_t(w) * std::size_t(h), kBackgroundId)};
-      for (std::size_t k = 0; k < mask.lit.size(); ++k) {
+      for (std::size_t k = 0; k < mask.lit.size(); ++k) {  // the pixels this face drew
         if (rgba[k * 4 + 3] == 0) continue;
         mask.lit[k] = rgba[k * 4] >= 128 ? 1 : 0;
-        if (!mask.lit[k]) mask.occluder[k] = PolygonId(rgba[k * 4 + 1]) << 8 | PolygonId(rgba[k * 4 + 2]);
+        mask.occluder[k] = mask.lit[k] ? kBackgroundId : PolygonId(rgba[k * 4 + 1]) << 8 | PolygonId(rgba[k * 4 + 2]);
       }
-      masks_.push_back(std::move(mask));
+     }
+     masks_.push_back(std::move(mask));
     }
   }
 
@@ -228,7 +255,7 @@ class GlShadowMap final : public ShadowMethod {
 ShadowInfo gl_shadow_map_info() {
   ShadowInfo info;
   info.name = "gl-shadow-map";
-  info.summary = "OpenGL's shadow map (depth texture compare, glPolygonOffset), directional lights; the peer of shadow-zbuffer";
+  info.summary = "OpenGL's shadow map (depth texture compare, glPolygonOffset, a cube for a point light); the peer of shadow-zbuffer";
   info.options = {{"resolution", "texels along each side of the depth map (16..4096)", "512", {}},
                   {"bias", "constant depth bias in world units, as glPolygonOffset's units (0..10)", "0", {}},
                   {"slope-bias", "glPolygonOffset's factor: texels of depth per texel of slope (0..100)", "0", {}}};
