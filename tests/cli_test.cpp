@@ -167,6 +167,17 @@ TEST_F(WorkbenchCli, BenchSkipsRunsPredictedOverItsBudget) {
   EXPECT_TRUE(skipped) << o.output;
 }
 
+TEST_F(WorkbenchCli, BenchSaysWhyAnotherAlgorithmStandsInForTheReference) {
+  // raycast not asked for: the stand-in says so, not "over budget".
+  const Outcome o = run("bench --quick --algo zbuffer,painter --sizes 10,100 --scenes " + scene("diagonal_split.json") +
+                        " --out " + path("b"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  EXPECT_NE(o.output.find("painter (exact; raycast not among --algo)"), std::string::npos) << o.output;
+  EXPECT_EQ(o.output.find("over budget"), std::string::npos) << o.output;
+  // No size of 1000 or more: no exponent, and the line says why instead of standing empty.
+  EXPECT_NE(o.output.find("not fitted: it needs two sizes of 1000 or more"), std::string::npos) << o.output;
+}
+
 TEST_F(WorkbenchCli, UnknownAlgorithmExitsTwoAndListsTheValidOnes) {
   const Outcome o = run("render --scene " + scene("default.json") + " --algo zbufer --out " + path("x.png"));
   EXPECT_EQ(o.exit_code, 2);

@@ -1,4 +1,5 @@
 // workbench bench: speed against error, per algorithm and scene, and how time grows with N.
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <iostream>
@@ -45,9 +46,10 @@ Scene load_bench_scene(const BenchScene& b) {
 }
 
 // The reference for a scene: the family's reference if it ran, else the first exact algorithm
-// that ran (reported as such), else none.
+// that ran, named with why it stands in (the reference was not asked for, or was skipped), else
+// none.
 const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, VisibilityRun>>& runs,
-                                    std::string& name) {
+                                    bool reference_asked, std::string& name) {
   const VisibilityRun* fallback = nullptr;
   for (const auto& [row, run] : runs) {
     const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get(run.algorithm);
@@ -58,7 +60,11 @@ const VisibilityRun* pick_reference(const std::vector<std::pair<std::size_t, Vis
     }
     if (info.exact && fallback == nullptr) fallback = &run;
   }
-  if (fallback != nullptr) name = fallback->label + " (exact; reference over budget)";
+  if (fallback != nullptr) {
+    const std::string reference = VisibilityRegistry::instance().reference().name;
+    name = fallback->label + (reference_asked ? " (exact; " + reference + " skipped: over budget or at its limit)"
+                                              : " (exact; " + reference + " not among --algo)");
+  }
   return fallback;
 }
 
@@ -178,7 +184,10 @@ int run_bench(const Args& args) {
       runs.emplace_back(index, std::move(run));
     }
     std::string reference_name;
-    if (const VisibilityRun* reference = pick_reference(runs, reference_name)) {
+    const bool reference_asked = std::any_of(choices.begin(), choices.end(), [](const VisibilityChoice& c) {
+      return c.info->is_reference && c.label == c.info->name;
+    });
+    if (const VisibilityRun* reference = pick_reference(runs, reference_asked, reference_name)) {
       for (auto& [index, run] : runs) {
         const IdDifference d = compare_ids(run.frame, reference->frame);
         rows[index].reference = reference_name;
@@ -194,10 +203,10 @@ int run_bench(const Args& args) {
   write_bench_svg(dir / "bench.svg", rows);
   print_bench_table(std::cout, rows);
   for (const std::string series : {"dc10", "px300"}) {
+    const auto exponents = fit_time_exponents(rows, series, 1000);
     std::cout << "time ~ N^b, " << series << " series (N >= 1000):";
-    for (const auto& [label, b] : fit_time_exponents(rows, series, 1000)) {
-      std::cout << " " << label << "=" << format_value(std::round(b * 100) / 100);
-    }
+    if (exponents.empty()) std::cout << " not fitted: it needs two sizes of 1000 or more that ran (--sizes)";
+    for (const auto& [label, b] : exponents) std::cout << " " << label << "=" << format_value(std::round(b * 100) / 100);
     std::cout << "\n";
   }
   // zbuffer against llvmpipe: fragments per second on the same scenes, same machine, same run.
