@@ -102,6 +102,21 @@ TEST_F(Screenshot, DrawsEachPanesImageInItsOwnColumn) {
   EXPECT_GT(distinct.size(), 40u) << "not blank: text, widgets, images";
 }
 
+TEST_F(Screenshot, ALayerIsNamedAsTheWindowOrTheCountersSpellItAndAnUnknownOneIsAnError) {
+  const std::string common = "screenshot --scene '" + (kScenes / "rooms.json").string() +
+                             "' --panes raycast-kdtree,zbuffer --size 640x400 --view heat --out '" +
+                             (dir / "l.png").string() + "' --layer ";
+  EXPECT_EQ(workbench(common + "nodes_visited").exit_code, 0);
+  EXPECT_EQ(workbench(common + "'nodes visited'").exit_code, 0);
+  const Outcome bogus = workbench(common + "bogus");
+  EXPECT_EQ(bogus.exit_code, 2);
+  EXPECT_NE(bogus.output.find("the panes keep: depth complexity, nodes visited"), std::string::npos) << bogus.output;
+  const Outcome channel = workbench("screenshot --scene '" + (kScenes / "default.json").string() +
+                                    "' --view channels --layer hsv/Q --out '" + (dir / "c.png").string() + "'");
+  EXPECT_EQ(channel.exit_code, 2);
+  EXPECT_NE(channel.output.find("hsv/S"), std::string::npos) << channel.output;
+}
+
 TEST_F(Screenshot, HeatViewShowsTheHeatRampInsteadOfThePolygons) {
   const fs::path image_png = dir / "image.png", heat_png = dir / "heat.png";
   const fs::path scene = kScenes / "default.json";

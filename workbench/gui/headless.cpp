@@ -1,5 +1,6 @@
 #include "gui/headless.h"
 
+#include <algorithm>
 #include <chrono>
 
 #include <GL/osmesa.h>
@@ -8,6 +9,8 @@
 
 #include "gl/osmesa_context.h"
 #include "gui/imgui_session.h"
+#include "gui/views.h"
+#include "color/channel_image.h"
 
 namespace cgw::gui {
 namespace {
@@ -56,11 +59,37 @@ Image8 HeadlessCanvas::draw(WorkbenchApp& app) {
   return read_back(parts_->gl, width_, height_);
 }
 
+namespace {
+// --layer must name a layer some pane keeps (heat view) or a colour model's channel (channels
+// view): an unknown name is a usage error listing the valid ones, not a silent fallback.
+void check_layer(const WorkbenchApp& app, const GuiOptions& options) {
+  if (options.layer.empty()) return;
+  if (options.view == ViewMode::channels) {
+    if (!channel_choice_from_string(options.layer)) {
+      throw UsageError("--layer " + options.layer + ": the channels view takes a colour model's channel: " +
+                       join(all_channel_choices(), ", "));
+    }
+    return;
+  }
+  std::vector<std::string> known;
+  for (int k = 0; k < app.pane_count(); ++k) {
+    const auto& out = app.pane(k).output;
+    if (!out) continue;
+    if (find_layer(*out, options.layer)) return;
+    for (const PixelLayer& l : out->layers) {
+      if (std::find(known.begin(), known.end(), l.name) == known.end()) known.push_back(l.name);
+    }
+  }
+  throw UsageError("--layer " + options.layer + ": no pane keeps it; the panes keep: " + join(known, ", "));
+}
+}  // namespace
+
 HeadlessFrame render_headless(const GuiOptions& options, int width, int height, int frames) {
   HeadlessCanvas canvas(width, height);
   HeadlessFrame result;
   WorkbenchApp app(options, canvas.gl());
   app.wait_for_results();
+  check_layer(app, options);
   const auto start = std::chrono::steady_clock::now();
   const int count = std::max(frames, 1);
   for (int k = 0; k < count; ++k) result.image = canvas.draw(app);

@@ -88,11 +88,22 @@ std::optional<ViewMode> view_mode_from_string(std::string_view name) {
   return std::nullopt;
 }
 
+// One set of names: a layer is asked for by its name as the window shows it ("nodes visited") or
+// as the counters spell it ("nodes_visited").
+bool same_layer_name(const std::string& shown, const std::string& asked) {
+  if (shown.size() != asked.size()) return false;
+  for (std::size_t k = 0; k < shown.size(); ++k) {
+    const char a = asked[k] == '_' ? ' ' : asked[k];
+    if (shown[k] != a) return false;
+  }
+  return true;
+}
+
 const PixelLayer* find_layer(const PaneOutput& out, const std::string& layer) {
   if (out.layers.empty()) return nullptr;
   if (layer.empty()) return &out.layers.front();
   for (const PixelLayer& l : out.layers) {
-    if (l.name == layer) return &l;
+    if (same_layer_name(l.name, layer)) return &l;
   }
   return nullptr;
 }
