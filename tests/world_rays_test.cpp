@@ -13,25 +13,13 @@
 #include "accel/world_rays.h"
 #include "common/options.h"
 #include "measure/triangle_soup.h"
+#include "world_rays_test_scenes.h"
 
 namespace cgw {
 namespace {
 
-PolygonId add_polygon(Scene& s, std::vector<glm::dvec3> vertices) {
-  Polygon p;
-  p.id = static_cast<PolygonId>(s.polygons.size() + 1);
-  p.vertices = std::move(vertices);
-  s.polygons.push_back(std::move(p));
-  return s.polygons.back().id;
-}
-
-glm::dvec3 random_direction(std::mt19937& rng) {
-  std::normal_distribution<double> g(0.0, 1.0);
-  for (;;) {
-    const glm::dvec3 d{g(rng), g(rng), g(rng)};
-    if (glm::length(d) > 1e-6) return d;
-  }
-}
+using test::add_polygon;
+using test::random_direction;
 
 void expect_same_hit(const std::optional<WorldHit>& a, const std::optional<WorldHit>& b, const WorldRay& ray) {
   ASSERT_EQ(a.has_value(), b.has_value())

@@ -63,6 +63,7 @@ namespace {
 using world_rays_detail::Nearest;
 using world_rays_detail::TriangleRecord;
 using world_rays_detail::make_hit;
+using world_rays_detail::boxes_of;
 using world_rays_detail::records_of;
 
 // Steps 3 and 4 for one candidate.
@@ -117,13 +118,7 @@ class KdTreeCaster final : public WorldRayCaster {
  public:
   explicit KdTreeCaster(WorldTriangles triangles)
       : WorldRayCaster(std::move(triangles)), records_(records_of(triangles_)) {
-    std::vector<Aabb> boxes;
-    boxes.reserve(records_.size());
-    for (const TriangleRecord& r : records_) {
-      Aabb box;
-      box.extend(r.a), box.extend(r.b), box.extend(r.c);
-      boxes.push_back(box);
-    }
+    const std::vector<Aabb> boxes = boxes_of(records_);
     tree_.build(boxes);  // SAH, rays in any direction, the bounded height: the defaults
     // The records again in leaf order, one per reference: a leaf's triangles are read from one
     // run of memory instead of through its indices.
@@ -209,7 +204,7 @@ std::unique_ptr<WorldRayCaster> make_kdtree_caster(const Scene& scene) {
 std::unique_ptr<WorldRayCaster> make_world_caster(const std::string& name, const Scene& scene) {
   if (name == "brute-force") return make_brute_force_caster(scene);
   if (name == "kdtree") return make_kdtree_caster(scene);
-  if (name == "bvh-fast") return make_fast_kdtree_caster(scene);
+  if (name == "bvh-fast") return make_fast_bvh_caster(scene);
   throw UsageError("world ray caster '" + name + "': expected brute-force, kdtree or bvh-fast");
 }
 

@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "accel/aabb.h"
 #include "accel/world_rays.h"
 #include "accel/world_triangle_test.h"
 
@@ -29,6 +30,18 @@ inline std::vector<TriangleRecord> records_of(const WorldTriangles& triangles) {
     out.push_back({t.a, t.b, t.c, t.polygon, static_cast<std::uint32_t>(k)});
   }
   return out;
+}
+
+// Each record's bounding box, for the trees' builds.
+inline std::vector<Aabb> boxes_of(const std::vector<TriangleRecord>& records) {
+  std::vector<Aabb> boxes;
+  boxes.reserve(records.size());
+  for (const TriangleRecord& r : records) {
+    Aabb box;
+    box.extend(r.a), box.extend(r.b), box.extend(r.c);
+    boxes.push_back(box);
+  }
+  return boxes;
 }
 
 // The nearest hit so far, by the tie rule: smaller t, then lower polygon id, then lower index.

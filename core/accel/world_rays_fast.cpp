@@ -172,17 +172,11 @@ inline LaneVerdict float_test(const Packet& p, const FloatRay& r, float t_lo, fl
   return {det_clear & (outside | beyond | before), det_clear & inside & below_hi & above_lo};
 }
 
-class FastKdTreeCaster final : public WorldRayCaster {
+class FastBvhCaster final : public WorldRayCaster {
  public:
-  explicit FastKdTreeCaster(WorldTriangles triangles)
+  explicit FastBvhCaster(WorldTriangles triangles)
       : WorldRayCaster(std::move(triangles)), records_(world_rays_detail::records_of(triangles_)) {
-    std::vector<Aabb> boxes;
-    boxes.reserve(records_.size());
-    for (const TriangleRecord& r : records_) {
-      Aabb box;
-      box.extend(r.a), box.extend(r.b), box.extend(r.c);
-      boxes.push_back(box);
-    }
+    const std::vector<Aabb> boxes = world_rays_detail::boxes_of(records_);
     WideBvhOptions options;
     options.leaf_size = kLeafSize, options.max_leaf = kMaxLeaf;
     options.traversal_cost = kTraversalCost, options.intersection_cost = kIntersectionCost;
@@ -521,8 +515,8 @@ class FastKdTreeCaster final : public WorldRayCaster {
 
 }  // namespace
 
-std::unique_ptr<WorldRayCaster> make_fast_kdtree_caster(const Scene& scene) {
-  return std::make_unique<FastKdTreeCaster>(world_triangles(scene));
+std::unique_ptr<WorldRayCaster> make_fast_bvh_caster(const Scene& scene) {
+  return std::make_unique<FastBvhCaster>(world_triangles(scene));
 }
 
 }  // namespace cgw

@@ -8,6 +8,6 @@
 
 namespace cgw {
 
-std::unique_ptr<WorldRayCaster> make_fast_kdtree_caster(const Scene& scene);
+std::unique_ptr<WorldRayCaster> make_fast_bvh_caster(const Scene& scene);
 
 }  // namespace cgw

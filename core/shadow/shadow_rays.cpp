@@ -60,7 +60,7 @@ ShadowInfo shadow_rays_info() {
   info.summary = "the reference: a ray from each point to each light (world-space ray casting)";
   info.is_reference = true;
   info.options = {{"caster",
-                   "bvh-fast: the kd-tree walked in float, hits decided in double (the same shadows); kdtree: the "
+                   "bvh-fast: a 4-wide BVH walked in float, hits decided in double (the same shadows); kdtree: the "
                    "readable kd-tree over the scene's triangles; brute-force: every triangle per ray",
                    "bvh-fast", {"bvh-fast", "kdtree", "brute-force"}},
                   {"offset", "where the ray starts, as a fraction of the scene's largest coordinate (0..1e-3)", "1e-9", {}}};

@@ -145,7 +145,7 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
   const std::unique_ptr<WorldRayCaster> ours = make_kdtree_caster(soup);
   out.ours_build_ms = ms_since(start);
   start = std::chrono::steady_clock::now();
-  const std::unique_ptr<WorldRayCaster> fast = make_fast_kdtree_caster(soup);
+  const std::unique_ptr<WorldRayCaster> fast = make_fast_bvh_caster(soup);
   out.fast_build_ms = ms_since(start);
   const WorldTriangles& triangles = ours->triangles();
   out.triangles = triangles.triangles.size();
