@@ -188,11 +188,12 @@ TEST(FrustumCulling, IsAnOptionOfEveryAlgorithmCombinableWithBackFaceCulling) {
   EXPECT_FALSE(e.results[2].run.frame.counters.has("visibility/frustum_objects_outside"));
 }
 
+// A program error, not the user's: no command builds a screen scene from a temporary.
 TEST(FrustumCulling, OfAScreenSceneBuiltFromATemporaryIsAClearError) {
   const ScreenScene screen = build_screen_scene(meshes_around_the_camera());
   EXPECT_EQ(screen.world, nullptr);
   EXPECT_THROW(run_visibility_experiment(screen, parse_visibility_choices("zbuffer:cull=frustum"), {}, 1),
-               AlgorithmError);
+               std::logic_error);
 }
 
 }  // namespace

@@ -24,9 +24,11 @@ const std::vector<std::string> kMustMatch{
     "depth_precision_1e1.json", "depth_precision_1e2.json", "depth_precision_1e3.json"};
 
 // Where 24 bits of depth cannot hold the scene's gaps: errors inside polygons are owed there.
+// (plane_through_eye.json's near distance of 1e-9 leaves GL none: at z = -3 every window depth
+// rounds to the cleared 1.0, so GL draws nothing there.)
 bool is_deep_precision_demo(const std::string& name) {
   return name == "depth_precision_1e4.json" || name == "depth_precision_1e5.json" ||
-         name == "depth_precision_1e6.json";
+         name == "depth_precision_1e6.json" || name == "plane_through_eye.json";
 }
 
 VisibilityExperiment run(const std::filesystem::path& scene, const std::string& algorithms) {

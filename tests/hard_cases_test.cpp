@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 
 #include "measure/visibility_experiment.h"
@@ -48,6 +49,32 @@ TEST(HardCases, MeshWithoutTJunctionsCoversItsOutlineOnceWithNoCrack) {
     const Coverage m = coverage(mesh, info.name);
     EXPECT_EQ(m.max_complexity, 1u) << info.name << ": a pixel drawn twice";
     EXPECT_EQ(m.covered, coverage(whole, info.name).covered) << info.name << ": a crack";
+  }
+}
+
+// Planes through the eye with near = 1e-9: clipped window points that divide by w ~ 0 must not
+// reach the fixed-point grid (they overflowed int64 there); such polygons are edge-on, not drawn,
+// and every algorithm draws the quad behind them as the reference does.
+TEST(HardCases, PlanesThroughTheEyeAtATinyNearDistanceAreEdgeOnNotUndefined) {
+  const Scene scene = load_scene(kScenes / "plane_through_eye.json");
+  const ScreenScene screen = build_screen_scene(scene);
+  EXPECT_EQ(screen.counts.polygons_degenerate, 2u);
+  for (const ScreenPolygon& p : screen.polygons) {
+    for (const glm::dvec3& w : p.window) {
+      EXPECT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) << "polygon " << p.id;
+      EXPECT_LE(std::abs(w.x), 4.0 * screen.width()) << "polygon " << p.id;
+    }
+    EXPECT_NE(p.id, 2u) << "the plane x = 0 holds the eye";
+    EXPECT_NE(p.id, 3u) << "the tilted plane holds the eye";
+  }
+  std::string ours;
+  for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
+    if (info.name != "gl") ours += (ours.empty() ? "" : ",") + info.name;
+  }
+  const VisibilityExperiment e = run_visibility_experiment(screen, parse_visibility_choices(ours), {}, 1);
+  for (const VisibilityResult& r : e.results) {
+    EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label;
+    EXPECT_EQ(r.run.frame.counters.get("visibility/pixels_covered"), 2688.0) << r.run.label;
   }
 }
 

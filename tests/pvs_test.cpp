@@ -176,7 +176,7 @@ TEST(PvsCulling, RegionPvsOnASceneWithoutCellsIsAClearError) {
   try {
     run_visibility_experiment(screen, parse_visibility_choices("zbuffer:cull=region-pvs"), {}, 1);
     ADD_FAILURE() << "no error";
-  } catch (const AlgorithmError& e) {
+  } catch (const UsageError& e) {  // the user's choice of cull for this scene: exit 2
     EXPECT_NE(std::string(e.what()).find("cells and portals"), std::string::npos) << e.what();
   }
 }

@@ -18,6 +18,7 @@
 #include "scene/scene_loader.h"
 #include "visibility/registry.h"
 #include "visibility/run.h"
+#include "workbench_runner.h"
 
 namespace {
 
@@ -29,21 +30,8 @@ const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
 // A pane's image, even scaled down into a column, covers many thousand pixels.
 constexpr std::size_t kMinPanePixels = 3000;
 
-struct Outcome {
-  int exit_code = -1;
-  std::string output;
-};
-
-Outcome run_shell(const std::string& command) {
-  Outcome o;
-  FILE* pipe = popen((command + " 2>&1").c_str(), "r");
-  if (pipe == nullptr) return o;
-  std::array<char, 4096> buffer{};
-  while (std::fgets(buffer.data(), static_cast<int>(buffer.size()), pipe) != nullptr) o.output += buffer.data();
-  const int status = pclose(pipe);
-  o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  return o;
-}
+using cgw::test::Outcome;
+using cgw::test::run_shell;
 
 Outcome workbench(const std::string& arguments) { return run_shell("'" + kWorkbench + "' " + arguments); }
 
@@ -218,10 +206,23 @@ TEST_F(Screenshot, ABrokenSceneIsShownInTheWindowNotACrash) {
   const fs::path scene = dir / "broken.json";
   std::ofstream(scene) << "{\"polygons\": [ {\"vertices\": [[0, 0, 0], [1, 0, 0]]} ]}";
   const fs::path out = dir / "broken.png";
-  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --out '" + out.string() + "' --size 640x400");
+  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --out '" + out.string() +
+                              "' --size 640x400 --draw-scene-error");
   EXPECT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("broken.json"), std::string::npos) << o.output;
   EXPECT_TRUE(fs::exists(out));
+}
+
+// Headless, a script asking for a picture of a scene that does not load gets the error.
+TEST_F(Screenshot, ABrokenSceneIsExitTwoUnlessItsErrorIsAskedFor) {
+  const fs::path scene = dir / "broken.json";
+  std::ofstream(scene) << "{\"polygons\": [ {\"vertices\": [[0, 0, 0], [1, 0, 0]]} ]}";
+  const fs::path out = dir / "broken.png";
+  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --out '" + out.string() + "' --size 320x200");
+  EXPECT_EQ(o.exit_code, 2) << o.output;
+  EXPECT_NE(o.output.find("broken.json: polygons[0].vertices"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("--draw-scene-error"), std::string::npos) << o.output;
+  EXPECT_FALSE(fs::exists(out));
 }
 
 TEST_F(Screenshot, UnknownPaneAlgorithmIsAUsageError) {

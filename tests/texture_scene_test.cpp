@@ -65,7 +65,7 @@ TEST(TextureScene, BadInputIsNamedByFileAndPlace) {
   EXPECT_EQ(error_of(std::string(R"({"polygons": [{)") + kQuad + R"(, "combine": "add"}]})"),
             "s.json: polygons[0].combine: unknown combine function \"add\"; valid: replace, decal, modulate");
   const std::string missing = error_of(R"({"textures": [{"name": "c", "file": "no_such_texture.png"}]})");
-  EXPECT_NE(missing.find("s.json: textures[0]: "), std::string::npos) << missing;
+  EXPECT_NE(missing.find("s.json: textures[0].file: "), std::string::npos) << missing;
   EXPECT_NE(missing.find("no_such_texture.png"), std::string::npos) << missing;
 }
 

@@ -21,9 +21,10 @@ struct Outcome {
   std::string output;  // stdout and stderr together
 };
 
-inline Outcome run_workbench(const std::string& arguments) {
+// A shell command line (ulimit, timeout, env around the workbench), stderr with stdout.
+inline Outcome run_shell(const std::string& command_line) {
   Outcome o;
-  const std::string command = std::string("'") + CGW_WORKBENCH_EXE + "' " + arguments + " 2>&1";
+  const std::string command = command_line + " 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   if (pipe == nullptr) return o;
   std::array<char, 4096> buffer{};
@@ -33,6 +34,21 @@ inline Outcome run_workbench(const std::string& arguments) {
   const int status = pclose(pipe);
   o.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
   return o;
+}
+
+inline Outcome run_workbench(const std::string& arguments) {
+  return run_shell(std::string("'") + CGW_WORKBENCH_EXE + "' " + arguments);
+}
+
+// AddressSanitizer reserves terabytes of address space: `ulimit -v` cannot be used with it.
+#if defined(__SANITIZE_ADDRESS__)
+inline constexpr bool kAddressSpaceLimitsWork = false;
+#else
+inline constexpr bool kAddressSpaceLimitsWork = true;
+#endif
+// "ulimit -v KB; " where limits work, else nothing.
+inline std::string address_space_limit(long kilobytes) {
+  return kAddressSpaceLimitsWork ? "ulimit -v " + std::to_string(kilobytes) + "; " : std::string();
 }
 
 // A shipped scene's path, quoted for the shell.

@@ -1,8 +1,8 @@
 #include "common/options.h"
 
 #include <algorithm>
-#include <charconv>
-#include <cmath>
+
+#include "common/number_text.h"
 
 namespace cgw {
 
@@ -40,32 +40,12 @@ OptionValues resolve_options(const std::string& owner, const std::vector<OptionS
 
 double number_option(const std::string& owner, const OptionValues& values, const std::string& name,
                      double lo, double hi) {
-  const std::string& text = values.at(name);
-  double v = 0.0;
-  std::size_t used = 0;
-  try {
-    v = std::stod(text, &used);
-  } catch (const std::exception&) {
-    used = 0;
-  }
-  if (used != text.size() || !std::isfinite(v) || v < lo || v > hi) {
-    throw UsageError(owner + ": --" + name + " " + text + ": expected a number in [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return v;
+  return parse_real_number(values.at(name), owner + ": --" + name, lo, hi);
 }
 
 std::int64_t whole_number_option(const std::string& owner, const OptionValues& values,
                                  const std::string& name, std::int64_t lo, std::int64_t hi) {
-  const std::string& text = values.at(name);
-  std::int64_t v = 0;
-  const char* end = text.data() + text.size();
-  const auto [stop, ec] = std::from_chars(text.data(), end, v);
-  if (text.empty() || ec != std::errc{} || stop != end || v < lo || v > hi) {
-    throw UsageError(owner + ": --" + name + " " + text + ": expected a whole number in [" +
-                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
-  }
-  return v;
+  return parse_whole_number(values.at(name), owner + ": --" + name, lo, hi);
 }
 
 }  // namespace cgw

@@ -5,11 +5,14 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include "io/file_guard.h"
+
 namespace cgw {
 namespace {
 
 void write_image(const std::filesystem::path& path, int width, int height, int channels,
                  OIIO::TypeDesc type, const void* data) {
+  check_output_path(path);
   std::unique_ptr<OIIO::ImageOutput> out = OIIO::ImageOutput::create(path.string());
   if (!out) {
     throw std::runtime_error(path.string() + ": cannot write this image format (" +
@@ -22,6 +25,7 @@ void write_image(const std::filesystem::path& path, int width, int height, int c
 }
 
 std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path) {
+  note_input_file(path);
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
   if (!in) throw std::runtime_error(path.string() + ": cannot read image: " + OIIO::geterror());
   return in;
@@ -32,6 +36,21 @@ std::unique_ptr<OIIO::ImageInput> open_image(const std::filesystem::path& path) 
 void write_png(const std::filesystem::path& path, const Image8& image) {
   static_assert(sizeof(Rgb8) == 3, "Rgb8 must be tightly packed");
   write_image(path, image.width, image.height, 3, OIIO::TypeDesc::UINT8, image.pixels.data());
+}
+
+ImageHeader read_image_header(const std::filesystem::path& path) {
+  ImageHeader header;
+  std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
+  if (!in) {
+    header.error = OIIO::geterror();
+    if (header.error.empty()) header.error = "not an image file OpenImageIO can read";
+    return header;
+  }
+  note_input_file(path);
+  header.width = in->spec().width;
+  header.height = in->spec().height;
+  header.channels = in->spec().nchannels;
+  return header;
 }
 
 Image8 read_png(const std::filesystem::path& path) {

@@ -4,6 +4,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <string>
 #include <vector>
 
 #include "io/image.h"
@@ -11,6 +12,13 @@
 namespace cgw {
 
 void write_png(const std::filesystem::path& path, const Image8& image);
+
+// An image file's size from its header alone (no texel is read), or the reader's error.
+struct ImageHeader {
+  int width = 0, height = 0, channels = 0;
+  std::string error;  // empty when the header was read
+};
+ImageHeader read_image_header(const std::filesystem::path& path);
 Image8 read_png(const std::filesystem::path& path);
 
 // One 32-bit unsigned integer channel (polygon ids), e.g. a TIFF.

@@ -61,6 +61,17 @@ std::int64_t twice_area(const std::vector<FixedPoint>& p) {
   return a;
 }
 
+// Clipping keeps every vertex inside the view volume, so window coordinates lie in the image up to
+// rounding. A vertex with w ~ 0 (a plane through the eye, near = 1e-9) can divide to infinity or
+// NaN; snapping that to the fixed grid would overflow. This margin keeps every product of
+// twice_area() far inside int64 (2^20 pixels * 2^8 subpixel steps, squared, is 2^56).
+constexpr double kWindowMargin = 1 << 16;
+bool snappable(const glm::dvec3& win, const ViewTransform& vt) {
+  return std::isfinite(win.x) && std::isfinite(win.y) && std::isfinite(win.z) &&
+         win.x >= -kWindowMargin && win.x <= vt.width + kWindowMargin &&
+         win.y >= -kWindowMargin && win.y <= vt.height + kWindowMargin;
+}
+
 int clamp_to(double v, int lo, int hi) {
   return static_cast<int>(std::clamp(v, static_cast<double>(lo), static_cast<double>(hi)));
 }
@@ -160,11 +171,21 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height,
     sp.eye_normal = rotation * world_normal;
     sp.eye_offset = glm::dot(world_normal, poly.vertices[0] - scene.camera.eye);
 
+    // Edge-on first: its window points may not even be finite.
+    if (plane_is_edge_on(vt, sp.eye_normal, sp.eye_offset)) {
+      ++out.counts.polygons_degenerate;
+      continue;
+    }
     sp.z_min = std::numeric_limits<double>::infinity();
     sp.z_max = -sp.z_min;
     double x_lo = sp.z_min, y_lo = sp.z_min, x_hi = sp.z_max, y_hi = sp.z_max;
+    bool representable = true;
     for (const glm::dvec4& c : clip) {
       const glm::dvec3 win = clip_to_window(vt, c);
+      if (!snappable(win, vt)) {
+        representable = false;
+        break;
+      }
       sp.window.push_back(win);
       sp.fixed.push_back(snap_to_grid(win.x, win.y));
       sp.z_min = std::min(sp.z_min, win.z);
@@ -172,8 +193,12 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height,
       x_lo = std::min(x_lo, win.x), x_hi = std::max(x_hi, win.x);
       y_lo = std::min(y_lo, win.y), y_hi = std::max(y_hi, win.y);
     }
+    if (!representable) {
+      ++out.counts.polygons_degenerate;
+      continue;
+    }
     sp.twice_signed_area = twice_area(sp.fixed);
-    if (sp.twice_signed_area == 0 || plane_is_edge_on(vt, sp.eye_normal, sp.eye_offset)) {
+    if (sp.twice_signed_area == 0) {
       ++out.counts.polygons_degenerate;
       continue;
     }

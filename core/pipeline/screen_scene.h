@@ -48,7 +48,9 @@ struct PipelineCounts {
   std::uint64_t polygons_in = 0;        // polygons in the scene
   std::uint64_t polygons_clipped = 0;   // cut by a view-volume plane (and kept)
   std::uint64_t polygons_outside = 0;   // wholly outside the view volume
-  std::uint64_t polygons_degenerate = 0;  // no area left on the sampling grid (edge-on, tiny)
+  // No area left on the sampling grid (edge-on, tiny), or window points that are not finite
+  // (a vertex at w ~ 0 after clipping with a tiny near distance): not drawn.
+  std::uint64_t polygons_degenerate = 0;
   // Frustum culling of whole objects (PipelineOptions::frustum_cull), before any clipping:
   std::uint64_t objects_tested = 0;       // meshes and lone polygons whose box was tested
   std::uint64_t objects_outside = 0;      // dropped with all their polygons

@@ -3,13 +3,14 @@
 #include <fstream>
 #include <system_error>
 
+#include "io/file_guard.h"
 #include "scene/scene_loader.h"
 
 namespace cgw::scene_io {
 
-std::string read_bounded_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
-                              const std::string& error_file, const std::string& location,
-                              std::string_view what) {
+std::uintmax_t check_bounded_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
+                                  const std::string& error_file, const std::string& location,
+                                  std::string_view what) {
   const auto fail = [&](const std::string& message) -> void {
     throw SceneError(error_file, location, std::string(what) + " " + message);
   };
@@ -29,6 +30,17 @@ std::string read_bounded_file(const std::filesystem::path& path, std::uintmax_t 
     fail("is " + std::to_string(size) +
          " bytes, over max_file_bytes = " + std::to_string(max_bytes));
   }
+  note_input_file(path);
+  return size;
+}
+
+std::string read_bounded_file(const std::filesystem::path& path, std::uintmax_t max_bytes,
+                              const std::string& error_file, const std::string& location,
+                              std::string_view what) {
+  const auto fail = [&](const std::string& message) -> void {
+    throw SceneError(error_file, location, std::string(what) + " " + message);
+  };
+  const std::uintmax_t size = check_bounded_file(path, max_bytes, error_file, location, what);
 
   std::ifstream in(path, std::ios::binary);
   if (!in) fail("cannot be opened for reading");

@@ -175,10 +175,10 @@ std::size_t read_obj_mesh(const JsonReader& reader, const Json& value, const std
   const std::string written = reader.string(value, location);
   if (written.empty()) reader.fail(location, "expected the path of an OBJ file, got \"\"");
   const std::filesystem::path file = base_dir / written;
+  const std::string obj_name = "OBJ file " + quoted_text(file.string(), std::string::npos);
   const std::string text =
-      read_bounded_file(file, limits.max_file_bytes, reader.source(), location,
-                        "OBJ file " + quoted_text(file.string(), std::string::npos));
-  const ObjGeometry obj = parse_obj(text, reader.source(), location);
+      read_bounded_file(file, limits.max_file_bytes, reader.source(), location, obj_name);
+  const ObjGeometry obj = parse_obj(text, reader.source(), location, obj_name);
 
   // Faces are numbered from 1 in file order, as OBJ numbers its vertices.
   const std::string origin_prefix = path + " (" + written + ") face ";

@@ -1,6 +1,7 @@
 // Loading and validating scene files. Every rejection names the file and the place in it.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <stdexcept>
 #include <string>
@@ -22,6 +23,10 @@ struct SceneLimits {
   double planarity_tolerance = 1e-6;
   int max_texture_side = 16384;  // texels, width and height each, files and procedural
   std::size_t max_textures = 256;
+  // Level-0 texels of all the scene's textures together (files and procedural), checked when the
+  // scene loads, before a texel is allocated: 2^24 is one 4096x4096 texture, 256 MiB as RGBA
+  // floats (341 MiB with its mipmap). Commands take --max-texels N to raise it.
+  std::uint64_t max_texels = std::uint64_t{1} << 24;
 };
 
 // A bad scene. what() is "FILE: LOCATION: MESSAGE" (LOCATION is "line L, column C" for

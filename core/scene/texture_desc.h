@@ -3,6 +3,8 @@
 // a description into texels; the scene only holds the description.
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -37,7 +39,7 @@ struct TextureDesc {
   std::string origin;               // "textures[2]", for messages
   std::filesystem::path file;       // image file (resolved), or empty for a procedural one
   ProceduralKind procedural = ProceduralKind::none;
-  int width = 256, height = 256;    // procedural size in texels
+  int width = 256, height = 256;    // size in texels: procedural, or the file's (from its header)
   int cells = 8;                    // checker squares / grid cells / text lines per side
   glm::vec3 color_a{1.0f};          // procedural foreground and background, linear RGB
   glm::vec3 color_b{0.0f};
@@ -45,6 +47,12 @@ struct TextureDesc {
   std::optional<TextureColorSpace> color_space;  // files: default from the format
   TextureSampling sampling;
 };
+
+// Texels are held as linear RGBA floats.
+inline constexpr std::size_t kBytesPerTexel = 4 * sizeof(float);
+inline std::uint64_t texel_count(const TextureDesc& t) {
+  return std::uint64_t(t.width) * std::uint64_t(t.height);
+}
 
 // How a polygon applies its texture colour T to its own colour C (course ch. 8, "Combine").
 enum class TextureCombine { replace, decal, modulate };

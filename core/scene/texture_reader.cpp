@@ -1,8 +1,12 @@
 // The "textures" section: named textures, each an image file or a procedural pattern, with its
 // wrap modes and border colour. Polygons refer to them by name (polygon_reader.cpp).
 #include <array>
+#include <cmath>
+#include <cstdint>
 #include <string_view>
 
+#include "io/image_io.h"
+#include "scene/bounded_file.h"
 #include "scene/message_text.h"
 #include "scene/scene_sections.h"
 
@@ -68,8 +72,23 @@ TextureDesc read_texture(const JsonReader& reader, const Json& object, const std
     reader.fail(path, "give exactly one of \"file\" (an image) or \"procedural\" (a pattern)");
   }
   if (file) {
-    const std::filesystem::path relative = reader.string(*file, key_path(path, kFile));
+    const std::string file_path = key_path(path, kFile);
+    const std::filesystem::path relative = reader.string(*file, file_path);
     t.file = relative.is_absolute() ? relative : base_dir / relative;
+    // Only a bounded regular file reaches the image reader (a FIFO or /dev/zero never ends), and
+    // its size is known here, from the header, so the texel budget is checked before any texel.
+    const std::string what = "texture file " + quoted_text(t.file.string(), std::string::npos);
+    check_bounded_file(t.file, limits.max_file_bytes, reader.source(), file_path, what);
+    const ImageHeader header = read_image_header(t.file);
+    if (!header.error.empty()) reader.fail(file_path, what + " cannot be read as an image: " + shorten(header.error, 200));
+    if (header.width < 1 || header.height < 1 || header.width > limits.max_texture_side ||
+        header.height > limits.max_texture_side) {
+      reader.fail(file_path, what + " is " + std::to_string(header.width) + "x" + std::to_string(header.height) +
+                                 "; each side must be in [1, max_texture_side = " +
+                                 std::to_string(limits.max_texture_side) + "]");
+    }
+    t.width = header.width;
+    t.height = header.height;
   } else {
     t.procedural = read_enum<ProceduralKind>(reader, *procedural, key_path(path, kProcedural),
                                              procedural_from_string,
@@ -114,6 +133,29 @@ TextureDesc read_texture(const JsonReader& reader, const Json& object, const std
   }
   return t;
 }
+std::string mebibytes(double bytes) {
+  return std::to_string(static_cast<long long>(std::ceil(bytes / double(1 << 20)))) + " MiB";
+}
+
+// Texels are held as linear RGBA floats, and a mipmap adds a third; the budget counts level 0.
+void check_texel_budget(const JsonReader& reader, const std::vector<TextureDesc>& textures,
+                        const SceneLimits& limits) {
+  std::uint64_t texels = 0;
+  const TextureDesc* largest = nullptr;
+  for (const TextureDesc& t : textures) {
+    const std::uint64_t n = texel_count(t);
+    texels += n;
+    if (largest == nullptr || n > texel_count(*largest)) largest = &t;
+  }
+  if (texels <= limits.max_texels) return;
+  const double bytes = double(texels) * double(kBytesPerTexel);
+  reader.fail("textures", "the " + std::to_string(textures.size()) + " texture(s) hold " + std::to_string(texels) +
+                              " texels, over the budget max_texels = " + std::to_string(limits.max_texels) +
+                              "; they would need " + mebibytes(bytes) + " as RGBA floats, " +
+                              mebibytes(bytes * 4.0 / 3.0) + " with mipmaps (the largest: " +
+                              quoted_text(largest->name) + ", " + std::to_string(largest->width) + "x" +
+                              std::to_string(largest->height) + "); raise it with --max-texels N");
+}
 }  // namespace
 
 std::vector<TextureDesc> read_textures(const JsonReader& reader, const Json& value,
@@ -136,6 +178,7 @@ std::vector<TextureDesc> read_textures(const JsonReader& reader, const Json& val
     }
     textures.push_back(std::move(t));
   }
+  check_texel_budget(reader, textures, limits);
   return textures;
 }
 

@@ -75,7 +75,8 @@ bool has_checker_closed_form(const TextureDesc& desc) {
          desc.sampling.wrap_t == WrapMode::repeat;
 }
 
-std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, const ProjectiveUv& map, int i, int j) {
+std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, const ProjectiveUv& map, int i, int j,
+                                                    std::size_t max_squares, double* needed) {
   const double x0 = i, y0 = j;
   const Polygon2 square = {{x0, y0}, {x0 + 1, y0}, {x0 + 1, y0 + 1}, {x0, y0 + 1}};
   // The footprint must be bounded: the whole pixel in front of the plane.
@@ -98,7 +99,10 @@ std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, con
   const long long n0 = s.square_index(s_lo), n1 = s.square_index(s_hi);
   const long long m0 = t.square_index(t_lo), m1 = t.square_index(t_hi);
   const double count = static_cast<double>(n1 - n0 + 1) * static_cast<double>(m1 - m0 + 1);
-  if (count > static_cast<double>(kMaxClosedFormSquares)) return std::nullopt;
+  if (count > static_cast<double>(std::min(max_squares, kMaxClosedFormSquares))) {
+    if (needed != nullptr) *needed = count;
+    return std::nullopt;
+  }
 
   const double total = area(square);
   double on_a = 0;
@@ -121,7 +125,8 @@ std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, con
   return out;
 }
 
-TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible) {
+TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
+                                        std::size_t square_budget) {
   TexturedFrame f = blank_textured_frame(scene, visible);
   const auto t_start = std::chrono::steady_clock::now();
   std::vector<std::optional<ProjectiveUv>> maps(scene.polygons.size() + 1);
@@ -132,7 +137,7 @@ TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& s
     }
     maps[sp.id] = SurfaceMapping(screen.view, p, sp).projective_uv();
   }
-  std::uint64_t samples = 0, squares = 0;
+  std::uint64_t samples = 0, squares = 0, over_budget = 0;
   for (int j = 0; j < f.height; ++j) {
     throw_if_cancelled();
     for (int i = 0; i < f.width; ++i) {
@@ -140,8 +145,15 @@ TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& s
       const PolygonId id = visible.ids[k];
       if (id == kBackgroundId || !maps[id]) continue;
       const Polygon& p = scene.polygons[id - 1];
-      const auto average = checker_pixel_average(scene.textures[static_cast<std::size_t>(p.texture)], *maps[id], i, j);
-      if (!average) continue;
+      const std::size_t left = square_budget - std::min<std::size_t>(squares, square_budget);
+      const TextureDesc& desc = scene.textures[static_cast<std::size_t>(p.texture)];
+      double needed = 0.0;
+      const auto average = checker_pixel_average(desc, *maps[id], i, j, left, &needed);
+      if (!average) {
+        // Within the per-pixel limit but past what the frame has left: counted, not silent.
+        if (needed > 0.0 && needed <= static_cast<double>(kMaxClosedFormSquares)) ++over_budget;
+        continue;
+      }
       f.color[k] = combine(p.texture_combine, p.color, glm::vec4(average->color, 1.0f));
       f.textured[k] = 1;
       ++samples;
@@ -151,6 +163,7 @@ TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& s
   f.sample_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   f.counters.set("texture/samples", static_cast<double>(samples));
   f.counters.set("texture/closed_form_squares", static_cast<double>(squares));
+  f.counters.set("texture/closed_form_over_budget_pixels", static_cast<double>(over_budget));
   return f;
 }
 

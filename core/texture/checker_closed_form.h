@@ -24,6 +24,10 @@
 namespace cgw {
 
 inline constexpr std::size_t kMaxClosedFormSquares = 1 << 18;
+// The squares one frame's closed form may clip in all (the shipped checker scenes need at most
+// 1.5e7): past it the remaining pixels take the supersampled truth, and the truth says so
+// (truth/closed_form_over_budget_pixels), so a uv of 2^31 costs seconds, not a quarter hour.
+inline constexpr std::size_t kClosedFormSquareBudget = std::size_t{1} << 25;
 
 // True when `desc` is a texture the closed form covers.
 bool has_checker_closed_form(const TextureDesc& desc);
@@ -33,11 +37,17 @@ struct CheckerAverage {
   std::size_t squares = 0;  // squares clipped (the work done)
 };
 // The checker of `desc` averaged over window pixel (i, j) of mapping `map`.
-std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, const ProjectiveUv& map, int i, int j);
+// nullopt too when the pixel would clip more than `max_squares` (then *needed, if given, is
+// how many it would).
+std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, const ProjectiveUv& map, int i, int j,
+                                                    std::size_t max_squares = kMaxClosedFormSquares,
+                                                    double* needed = nullptr);
 
 // The closed form at every seen pixel of a checker-textured polygon where it exists (`textured`
 // marks those pixels; the polygon's combine function applied, as in the supersampled truth).
-// texture/samples counts them, texture/closed_form_squares the squares clipped.
-TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible);
+// texture/samples counts them, texture/closed_form_squares the squares clipped,
+// texture/closed_form_over_budget_pixels those left out when kClosedFormSquareBudget ran out.
+TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
+                                        std::size_t square_budget = kClosedFormSquareBudget);
 
 }  // namespace cgw

@@ -33,6 +33,9 @@ constexpr double kMaxMinorTexels = 16.0;
 // Texels one ellipse may scan; beyond it (a max-lod clamp holding a huge footprint on a fine
 // level) the next coarser level is used instead.
 constexpr double kMaxTexelsPerEllipse = 65536.0;
+// The coarsest level's scan box: two of its periods each side of the centre, past which a
+// repeated (or clamped) level only adds more of the same texels.
+constexpr double kCoarsestPeriods = 2.0;
 
 std::vector<float> weight_table(double alpha) {
   std::vector<float> t(kWeights);
@@ -98,7 +101,7 @@ class Ewa final : public TextureFilter {
     const TextureLevel& level = levels_[static_cast<std::size_t>(index)];
     const glm::dvec2 size(level.width, level.height);
     const glm::dvec2 to_level = size / glm::dvec2(texture_.base().width, texture_.base().height);
-    const glm::dvec2 st = uv * size - 0.5;
+    glm::dvec2 st = uv * size - 0.5;
     d0 *= to_level;
     d1 *= to_level;
     double A = d0.y * d0.y + d1.y * d1.y + 1;
@@ -110,11 +113,22 @@ class Ewa final : public TextureFilter {
     C *= inv_f;
     const double det = -B * B + 4 * A * C;
     const double inv_det = 1 / det;
-    const double half_s = 2 * inv_det * std::sqrt(det * C), half_t = 2 * inv_det * std::sqrt(A * det);
+    double half_s = 2 * inv_det * std::sqrt(det * C), half_t = 2 * inv_det * std::sqrt(A * det);
     const bool coarser_exists = index + 1 < static_cast<int>(levels_.size());
-    if ((2 * half_s + 1) * (2 * half_t + 1) > kMaxTexelsPerEllipse && coarser_exists) {
+    if (!((2 * half_s + 1) * (2 * half_t + 1) <= kMaxTexelsPerEllipse) && coarser_exists) {
       --c.probes;
       return in_level(index + 1, uv, d0 / to_level, d1 / to_level, c);
+    }
+    // Only the coarsest level gets here with a bigger ellipse (a uv range of 1e9 across a pixel):
+    // it is read within kCoarsestPeriods of the level's size around its centre, where a level of
+    // a texel or two has repeated (or clamped to one value) over and over, and the centre is moved
+    // into range so the integer indices below stay small.
+    half_s = std::min(half_s, kCoarsestPeriods * level.width + 1.0);
+    half_t = std::min(half_t, kCoarsestPeriods * level.height + 1.0);
+    st.x = canonical_texel_centre(st.x, level.width, texture_.sampling.wrap_s, half_s);
+    st.y = canonical_texel_centre(st.y, level.height, texture_.sampling.wrap_t, half_t);
+    if (!std::isfinite(st.x) || !std::isfinite(st.y) || !std::isfinite(half_s) || !std::isfinite(half_t)) {
+      return sample_bilinear(level, texture_.sampling, uv, c.fetches);
     }
     const int s0 = static_cast<int>(std::ceil(st.x - half_s)), s1 = static_cast<int>(std::floor(st.x + half_s));
     const int t0 = static_cast<int>(std::ceil(st.y - half_t)), t1 = static_cast<int>(std::floor(st.y + half_t));

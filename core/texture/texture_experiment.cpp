@@ -43,6 +43,8 @@ TextureExperiment prepare_texture_experiment(const Scene& scene, int supersample
   e.truth.sample_ms += e.closed_form.sample_ms;
   e.truth.counters.set("truth/closed_form_pixels", static_cast<double>(e.closed_form_pixels));
   e.truth.counters.set("truth/closed_form_squares", e.closed_form.counters.get("texture/closed_form_squares"));
+  e.truth.counters.set("truth/closed_form_over_budget_pixels",
+                       e.closed_form.counters.get("texture/closed_form_over_budget_pixels"));
   if (e.closed_form_pixels > 0) {
     e.supersampled_vs_closed_form = image_error(e.supersampled.color, e.closed_form.color, e.closed_form.textured,
                                                 e.truth.width, e.truth.height);
@@ -60,10 +62,14 @@ std::string TextureExperiment::truth_label() const {
       static_cast<std::size_t>(std::count(truth.textured.begin(), truth.textured.end(), std::uint8_t{1}));
   const std::string n = std::to_string(static_cast<int>(supersampled.counters.get("texture/supersample_per_axis")));
   const std::string sampled = "supersampled " + n + "x" + n;
-  if (closed_form_pixels == 0) return sampled;
+  const auto over = static_cast<std::size_t>(closed_form.counters.get("texture/closed_form_over_budget_pixels"));
+  const std::string budget =
+      over == 0 ? "" : " (the closed form's budget of " + std::to_string(kClosedFormSquareBudget) + " squares ran out: " +
+                           std::to_string(over) + " pixels supersampled)";
+  if (closed_form_pixels == 0) return sampled + budget;
   if (closed_form_pixels >= textured) return "closed-form checker";
   return "closed-form checker on " + std::to_string(closed_form_pixels) + " of " + std::to_string(textured) +
-         " pixels, " + sampled + " elsewhere";
+         " pixels, " + sampled + " elsewhere" + budget;
 }
 
 namespace {

@@ -6,6 +6,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "color/srgb.h"
+#include "scene/bounded_file.h"
 #include "texture/procedural.h"
 
 namespace cgw {
@@ -16,6 +17,9 @@ namespace {
 }
 
 Texture read_texture_file(const TextureDesc& d, const std::string& source, const SceneLimits& limits) {
+  // A FIFO or a device would hang the image reader or never end: only bounded regular files.
+  scene_io::check_bounded_file(d.file, limits.max_file_bytes, source, d.origin,
+                               "texture file \"" + d.file.string() + "\"");
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(d.file.string());
   if (!in) fail(source, d, d.file.string() + ": cannot read image: " + OIIO::geterror());
   const OIIO::ImageSpec& spec = in->spec();

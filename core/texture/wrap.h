@@ -9,6 +9,7 @@
 #pragma once
 
 #include <algorithm>
+#include <cmath>
 
 #include "scene/texture_desc.h"
 
@@ -39,6 +40,26 @@ inline int wrap_texel(int i, int size, WrapMode mode) {
       return (i < 0 || i >= size) ? kBorderTexel : i;
   }
   return kBorderTexel;
+}
+
+// A footprint's centre x (texel units) moved to where its integer texel indices stay small and
+// every texel it reads is the same: by whole periods into [0, period) for repeat (size) and
+// mirrored_repeat (2 size), or for the clamp modes to within reach + 1 texels of the texture,
+// beyond which every texel of a footprint of half-width `reach` is the same edge or border.
+// A non-finite x is returned as it is (callers fall back).
+inline double canonical_texel_centre(double x, int size, WrapMode mode, double reach) {
+  if (!std::isfinite(x)) return x;
+  switch (mode) {
+    case WrapMode::repeat:
+    case WrapMode::mirrored_repeat: {
+      const double period = mode == WrapMode::repeat ? size : 2.0 * size;
+      return x - period * std::floor(x / period);
+    }
+    case WrapMode::clamp_to_edge:
+    case WrapMode::clamp_to_border:
+      return std::clamp(x, -(reach + 1.0), size + reach);
+  }
+  return x;
 }
 
 // wrap_texel of i and of i + 1, the pair a linear lookup reads: one modulo for repeat.

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <optional>
+#include <stdexcept>
 
 #include "accel/point_pvs.h"
+#include "common/options.h"
 #include "accel/region_pvs.h"
 #include "pipeline/backface_cull.h"
 
@@ -20,7 +22,7 @@ void keep_only(ScreenScene& scene, const std::vector<PolygonId>& sorted_ids) {
 // The camera's cell indexes its precomputed set; a camera in no cell culls nothing.
 CounterSet cull_to_region_pvs(ScreenScene& scene) {
   if (scene.world == nullptr || scene.world->cells.empty()) {
-    throw AlgorithmError("cull=region-pvs needs a scene divided into cells and portals (see "
+    throw UsageError("cull=region-pvs needs a scene divided into cells and portals (see "
                          "scenes/rooms.json and docs/acceleration.md)");
   }
   const Scene& world = *scene.world;
@@ -31,7 +33,7 @@ CounterSet cull_to_region_pvs(ScreenScene& scene) {
   if (cell) {
     const Cell& home = world.cells[*cell];
     if (home.pvs_polygons.empty() && !world.polygons.empty()) {
-      throw AlgorithmError("cull=region-pvs: the cells' visible sets were not computed "
+      throw std::logic_error("cull=region-pvs: the cells' visible sets were not computed "
                            "(precompute_region_pvs)");
     }
     keep_only(scene, home.pvs_polygons);
@@ -71,7 +73,7 @@ PreparedVisibility::PreparedVisibility(const VisibilityAlgorithmInfo& info, cons
     // Frustum culling is a pipeline stage: the screen scene is built again with it, from the
     // world scene, and the pipeline's counters and time then show what it saved.
     if (scene.world == nullptr) {
-      throw AlgorithmError("cull=frustum needs the world scene the screen scene came from "
+      throw std::logic_error("cull=frustum needs the world scene the screen scene came from "
                            "(build_screen_scene of a named Scene, not of a temporary)");
     }
     culled_ = build_screen_scene(*scene.world, scene.width(), scene.height(), {.frustum_cull = true});

@@ -3,9 +3,11 @@
 #include "family/choice.h"
 
 #include <algorithm>
-#include <charconv>
 #include <set>
 
+#include "common/number_text.h"
+#include "io/file_guard.h"
+#include "scene/scene_loader.h"
 #include "visibility/registry.h"
 
 namespace cgw::cli {
@@ -26,13 +28,6 @@ std::set<std::string> algorithm_option_names() {
   return names;
 }
 
-int parse_int(const std::string& text, const std::string& what) {
-  int value = 0;
-  const char* end = text.data() + text.size();
-  auto [ptr, ec] = std::from_chars(text.data(), end, value);
-  if (ec != std::errc() || ptr != end) throw UsageError(what + ": not an integer: '" + text + "'");
-  return value;
-}
 
 }  // namespace
 
@@ -69,6 +64,8 @@ Args::Args(const CommandSpec& spec, const std::vector<std::string>& argv) : spec
     } else if (inline_value) {
       throw UsageError("--" + name + " takes no value");
     }
+    // No flag of any command means something by an empty value ("--algo ''" is not "all").
+    if (wants_value && value.empty()) throw UsageError("--" + name + " needs a value, got an empty one");
     auto& target = is_option ? algorithm_options_ : values_;
     if (target.count(name) > 0) throw UsageError("--" + name + " given twice");
     target[name] = value;
@@ -89,12 +86,28 @@ std::string Args::require(const std::string& name) const {
 int Args::get_int(const std::string& name, int fallback, int min_value, int max_value) const {
   auto v = get(name);
   if (!v) return fallback;
-  const int value = parse_int(*v, "--" + name);
-  if (value < min_value || value > max_value) {
-    throw UsageError("--" + name + " " + *v + ": must be in [" + std::to_string(min_value) + ", " +
-                     std::to_string(max_value) + "]");
+  return static_cast<int>(parse_whole_number(*v, "--" + name, min_value, max_value));
+}
+
+double Args::get_number(const std::string& name, double fallback, double min_value,
+                        double max_value) const {
+  auto v = get(name);
+  if (!v) return fallback;
+  return parse_real_number(*v, "--" + name, min_value, max_value);
+}
+
+std::vector<std::string> Args::get_list(const std::string& name) const {
+  const std::optional<std::string> v = get(name);
+  if (!v) return {};
+  std::vector<std::string> items = split_list(*v);
+  if (items.empty()) throw UsageError("--" + name + " " + *v + ": expected a comma-separated list");
+  return items;
+}
+
+void Args::check_outputs() const {
+  for (const FlagSpec& f : spec_.flags) {
+    if (auto v = get(f.name); v && f.writes) check_output_path(*v);
   }
-  return value;
 }
 
 std::string help_text(const CommandSpec& spec) {
@@ -112,10 +125,24 @@ std::string help_text(const CommandSpec& spec) {
   return out;
 }
 
-std::pair<int, int> parse_size(const std::string& text) {
+namespace {
+std::pair<int, int> parse_named_pair(const std::string& text, const std::string& what, int lo, int hi,
+                                     const std::string& first, const std::string& second) {
   const auto x = text.find('x');
-  if (x == std::string::npos) throw UsageError("--size " + text + ": expected WxH, e.g. 640x480");
-  return {parse_int(text.substr(0, x), "--size width"), parse_int(text.substr(x + 1), "--size height")};
+  if (x == std::string::npos) {
+    throw UsageError(what + " " + text + ": expected " + first + "x" + second + ", e.g. 640x480");
+  }
+  return {static_cast<int>(parse_whole_number(text.substr(0, x), what + " " + first, lo, hi)),
+          static_cast<int>(parse_whole_number(text.substr(x + 1), what + " " + second, lo, hi))};
+}
+}  // namespace
+
+std::pair<int, int> parse_pair(const std::string& text, const std::string& what, int lo, int hi) {
+  return parse_named_pair(text, what, lo, hi, "X", "Y");
+}
+
+std::pair<int, int> parse_size(const std::string& text, const std::string& what) {
+  return parse_named_pair(text, what, 1, SceneLimits{}.max_image_side, "width", "height");
 }
 
 std::vector<std::string> split_list(const std::string& text) {

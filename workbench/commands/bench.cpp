@@ -29,20 +29,18 @@ struct BenchScene {
 
 std::vector<std::size_t> parse_sizes(const std::string& text) {
   std::vector<std::size_t> out;
-  for (const std::string& s : split_list(text)) {
-    try {
-      const double v = std::stod(s);
-      if (v < 1 || v > 1e7) throw std::out_of_range(s);
-      out.push_back(static_cast<std::size_t>(v));
-    } catch (const std::exception&) {
-      throw UsageError("--sizes: '" + s + "' is not a triangle count in [1, 1e7]");
-    }
+  const std::vector<std::string> items = split_list(text);
+  if (items.empty()) throw UsageError("--sizes " + text + ": expected triangle counts, e.g. 1000,1e5");
+  // A soup is a scene: it stays within the loader's polygon limit.
+  const auto max_triangles = static_cast<std::int64_t>(SceneLimits{}.max_polygons);
+  for (const std::string& s : items) {
+    out.push_back(static_cast<std::size_t>(parse_count(s, "--sizes item", 1, max_triangles)));
   }
   return out;
 }
 
-Scene load_bench_scene(const BenchScene& b) {
-  return b.series == "file" ? load_scene(b.file) : make_triangle_soup(b.soup);
+Scene load_bench_scene(const Args& args, const BenchScene& b) {
+  return b.series == "file" ? load_cli_scene_file(args, b.file) : make_triangle_soup(b.soup);
 }
 
 // The reference for a scene: the family's reference if it ran, else the first exact algorithm
@@ -88,7 +86,7 @@ int run_bench(const Args& args) {
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
   const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
-  const double budget_ms = args.get_int("budget-ms", static_cast<int>(kDefaultBudgetMs), 1, 3'600'000);
+  const double budget_ms = args.get_number("budget-ms", kDefaultBudgetMs, 1, 3'600'000);
   const auto [width, height] = parse_size(args.get("size").value_or(quick ? "256x192" : "1024x768"));
   const auto choices = parse_visibility_choices(args.get("algo").value_or("all"));
   const std::vector<std::size_t> sizes =
@@ -123,7 +121,7 @@ int run_bench(const Args& args) {
   // skipped, assuming at least linear growth in N.
   std::map<std::pair<std::string, std::string>, std::pair<double, double>> last;
   for (const BenchScene& b : scenes) {
-    const Scene scene = load_bench_scene(b);
+    const Scene scene = load_bench_scene(args, b);
     const auto t0 = std::chrono::steady_clock::now();
     const ScreenScene screen = build_screen_scene(scene);
     const double pipeline_ms =
@@ -245,6 +243,7 @@ Command bench_command() {
             {"illumination", "NAME", "--family shading: the illumination model (default blinn)"},
             {"algo", "LIST", "'all' (default) or NAME / NAME:OPTION=VALUE variants"},
             {"scenes", "FILES", "scene files to time besides the soups (default scenes/default.json)"},
+            max_texels_flag(),
             {"sizes", "LIST", "triangle counts of the soups (default 10,100,...,1000000)"},
             {"size", "WxH", "image size of the soups (default 1024x768)"},
             repeat_flag(kDefaultRepeat),
@@ -252,7 +251,8 @@ Command bench_command() {
             {"quick", "", "small sizes at 256x192, one repeat: a smoke test (--scale: texture and image at 1/8)"},
             {"scale", "", "--family shading: per-pixel Blinn, 8 point lights, 1024x768, ours (float path) against llvmpipe's GLSL "
                           "in alternating rounds, and its error; --family texture: a 2048² texture at 1024x768 (scenes/bench/texture_scale.json), "
-                          "every filter's samples/s beside llvmpipe's and OpenImageIO's, RMSE, issue 5's targets"},
+                          "every filter's samples/s beside llvmpipe's and OpenImageIO's, RMSE, and the targets (trilinear >= llvmpipe's rate, "
+                          "aniso >= 2x llvmpipe's at no more RMSE, every filter >= 10x OpenImageIO's matching mode)"},
             {"threads", "N", "--scale: threads of our filters and of OpenImageIO (default 2)"},
             {"supersample", "N", "--scale: the truth's sub-samples per pixel axis (default 32, --quick 4)"},
             {"gl-aniso-stride", "N",

@@ -11,6 +11,7 @@
 #include <optional>
 
 #include "commands/bench_families.h"
+#include "io/file_guard.h"
 #include "measure/exact_hit.h"
 #include "measure/triangle_soup.h"
 #include "measure/visibility_experiment.h"
@@ -187,7 +188,7 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
   doc["width"] = width;
   doc["height"] = height;
   doc["repeat"] = repeat;
-  std::ofstream csv(dir / "rays.csv");
+  std::ofstream csv = open_output_file(dir / "rays.csv");
   csv << "variant,triangles,threads,rays,kdtree_build_ms,kdtree_trace_ms,references_per_triangle,references_per_ray,"
          "tests_per_ray,nodes_per_ray,embree_build_ms,embree_trace_ms,pixels_differing\n";
   for (const RayRow& r : rows) {

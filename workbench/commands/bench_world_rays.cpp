@@ -25,6 +25,7 @@
 #include "accel/world_triangle_test.h"
 #include "commands/bench_families.h"
 #include "common/bands.h"
+#include "io/file_guard.h"
 #include "measure/triangle_soup.h"
 #include "peers/embree_peer.h"
 #include "peers/embree_world_peer.h"
@@ -397,7 +398,7 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
   doc["ray_seed"] = kRaySeed;
   doc["rounds"] = rounds;
   doc["embree_t_min"] = kEmbreeTMin;
-  std::ofstream csv(dir / "bench.csv");
+  std::ofstream csv = open_output_file(dir / "bench.csv");
   csv << "triangles,threads,rays,kdtree_build_ms,embree_build_ms,kdtree_closest_ms,embree_intersect_ms,"
          "kdtree_occluded_ms,embree_occluded_ms,closest_ratio,occluded_ratio,closest_tests_per_ray,"
          "closest_nodes_per_ray,occluded_tests_per_ray,occluded_nodes_per_ray,brute_force_checked,"

@@ -10,7 +10,9 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/args.h"
+#include "common/number_text.h"
 #include "scene/scene.h"
+#include "scene/scene_loader.h"
 
 namespace cgw::cli {
 
@@ -48,7 +50,11 @@ inline constexpr int kMaxTraceEvents = 10'000'000;
 
 // --scene F, with --size WxH overriding the scene's image size (checked against the limits).
 Scene load_cli_scene(const Args& args);
+// The loader's limits with --max-texels applied (every command that loads scenes takes it).
+SceneLimits scene_limits(const Args& args);
+Scene load_cli_scene_file(const Args& args, const std::filesystem::path& file);
 FlagSpec scene_flag();
+FlagSpec max_texels_flag();
 FlagSpec size_flag();
 // The median of a few runs hides the first run's cold caches and page faults.
 inline constexpr int kDefaultRepeat = 3;

@@ -80,7 +80,7 @@ Command compare_command() {
            "The main job: run visibility algorithms side by side on a scene and write one PNG per "
            "algorithm, a contact sheet, difference images against the reference and stats.json.",
            "--scene F --out DIR [--algo all|A,B] [--repeat N] [--size WxH]",
-           {scene_flag(),
+           {scene_flag(), max_texels_flag(),
             {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
             {"algo", "LIST",
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "

@@ -15,18 +15,9 @@ std::pair<int, int> parse_pixel(const std::string& text, int width, int height) 
                       " and 0 <= Y < " + std::to_string(height) + " (row 0 at the top)");
   };
   if (parts.size() != 2) throw bad();
-  int xy[2] = {0, 0};
-  for (int k = 0; k < 2; ++k) {
-    std::size_t used = 0;
-    try {
-      xy[k] = std::stoi(parts[static_cast<std::size_t>(k)], &used);
-    } catch (const std::exception&) {
-      throw bad();
-    }
-    if (used != parts[static_cast<std::size_t>(k)].size()) throw bad();
-  }
-  if (xy[0] < 0 || xy[0] >= width || xy[1] < 0 || xy[1] >= height) throw bad();
-  return {xy[0], xy[1]};
+  const int x = static_cast<int>(parse_whole_number(parts[0], "--pixel X", 0, width - 1));
+  const int y = static_cast<int>(parse_whole_number(parts[1], "--pixel Y", 0, height - 1));
+  return {x, y};
 }
 
 int run_pick(const Args& args) {
@@ -76,7 +67,7 @@ Command pick_command() {
            "Print the polygon under a pixel (its id, the world point and its distance from the "
            "eye), found by kd-tree ray casting.",
            "--scene F --pixel X,Y [--size WxH] [--json]",
-           {scene_flag(), size_flag(),
+           {scene_flag(), max_texels_flag(), size_flag(),
             {"pixel", "X,Y", "the pixel, column X and row Y (row 0 at the top)"},
             {"json", "", "print the answer as JSON"}}},
           run_pick};

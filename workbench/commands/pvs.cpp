@@ -91,10 +91,10 @@ Command pvs_command() {
            "Compute a scene's potentially visible sets (per cell, ahead of time; and for the "
            "camera) and check them against what ray casting sees.",
            "--scene F [--size WxH] [--positions N] [--face-size PX] [--json pvs.json]",
-           {scene_flag(), size_flag(),
+           {scene_flag(), max_texels_flag(), size_flag(),
             {"positions", "N", "viewpoints per axis inside each cell for the check (default 3)"},
             {"face-size", "PX", "pixels per side of the six views from each viewpoint (default 64)"},
-            {"json", "FILE", "write the sets and the check as JSON"}}},
+            {"json", "FILE", "write the sets and the check as JSON", true}}},
           run_pvs};
 }
 

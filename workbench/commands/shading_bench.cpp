@@ -33,16 +33,9 @@ std::string surface_scene_text(const std::string& kind, int slices, int width, i
 std::vector<int> parse_levels(const std::string& text) {
   std::vector<int> out;
   for (const std::string& item : split_list(text)) {
-    std::size_t used = 0;
-    int n = 0;
-    try {
-      n = std::stoi(item, &used);
-    } catch (const std::exception&) {
-      used = 0;
-    }
-    if (used != item.size() || n < 3 || n > 1024) throw UsageError("--levels " + text + ": slices in [3, 1024], e.g. 8,16,32");
-    out.push_back(n);
+    out.push_back(static_cast<int>(parse_whole_number(item, "--levels item (slices)", 3, 1024)));
   }
+  if (out.empty()) throw UsageError("--levels " + text + ": slices in [3, 1024], e.g. 8,16,32");
   return out;
 }
 
@@ -58,7 +51,7 @@ int run_shading_scale_bench(const Args& args) {
   const int threads = args.get_int("threads", 2, 1, 64);
   const int rounds = args.get_int("repeat", args.has("quick") ? 2 : 7, 1, kMaxRepeat);
   const std::string file = args.get("scenes").value_or("scenes/bench/shading_8_lights.json");
-  Scene scene = load_scene(file);
+  Scene scene = load_cli_scene_file(args, file);
   if (auto size = args.get("size")) {
     const auto [w, h] = parse_size(*size);
     scene.image.width = w, scene.image.height = h;

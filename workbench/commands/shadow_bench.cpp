@@ -42,12 +42,12 @@ int run_shadow_bench(const Args& args) {
   const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
   const std::string files =
       args.get("scenes").value_or("scenes/shadow_cornell_box_30.json,scenes/shadow_thin_wall.json,scenes/shadow_pole.json");
-  const std::vector<std::string> choices = args.has("algo") ? split_list(*args.get("algo")) : sweep(quick);
+  const std::vector<std::string> choices = args.has("algo") ? args.get_list("algo") : sweep(quick);
   const std::string shading = "phong";
 
   std::vector<BenchRow> rows;
   for (const std::string& file : split_list(files)) {
-    const Scene scene = load_scene(file);
+    const Scene scene = load_cli_scene_file(args, file);
     const ScreenScene screen = build_screen_scene(scene);
     Recipe recipe;
     recipe.set(Stage::shading, shading);

@@ -30,8 +30,8 @@ Command stats_command() {
            "Run visibility algorithms on a scene and dump, per algorithm, its counters, its time "
            "(median, min, max over --repeat runs) and its error against the reference.",
            "--scene F --json out.json [--algo all|A,B] [--repeat N] [--size WxH]",
-           {scene_flag(),
-            {"json", "FILE", "where to write the stats JSON (docs/stats-format.md)"},
+           {scene_flag(), max_texels_flag(),
+            {"json", "FILE", "where to write the stats JSON (docs/stats-format.md)", true},
             {"algo", "LIST",
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
              "e.g. zbuffer,zbuffer:depth-format=fixed16"},

@@ -117,7 +117,7 @@ Command texture_command() {
            "a contact sheet and stats.json.",
            "--scene F --out DIR [--filter all|A,B] [--supersample N] [--gaussian-truth] [--derivatives MODE] "
            "[--visibility NAME] [--repeat N] [--size WxH]",
-           {scene_flag(),
+           {scene_flag(), max_texels_flag(),
             {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
             {"filter", "LIST",
              "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE, "

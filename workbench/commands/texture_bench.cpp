@@ -65,11 +65,11 @@ int run_texture_bench(const Args& args) {
   const int supersample = quick ? kQuickSupersample : kDefaultSupersample;
   const auto choices = parse_texture_choices(args.get("algo").value_or("all"));
   const std::vector<std::string> files =
-      args.has("scenes") ? split_list(*args.get("scenes")) : default_texture_scenes();
+      args.has("scenes") ? args.get_list("scenes") : default_texture_scenes();
 
   std::vector<BenchRow> rows;
   for (const std::string& file : files) {
-    Scene scene = load_scene(file);
+    Scene scene = load_cli_scene_file(args, file);
     if (auto size = args.get("size")) {
       const auto [w, h] = parse_size(*size);
       scene.image.width = w;

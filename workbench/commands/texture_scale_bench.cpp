@@ -140,7 +140,7 @@ int run_texture_scale_bench(const Args& args) {
   const std::vector<std::string> files = split_list(args.get("scenes").value_or(kScaleScene));
   if (files.size() != 1) throw UsageError("--scale: one scene (--scenes F), not " + std::to_string(files.size()));
   if (!std::filesystem::exists(files[0])) throw UsageError("--scale: no " + files[0] + " here; give --scenes");
-  Scene scene = load_scene(files[0]);
+  Scene scene = load_cli_scene_file(args, files[0]);
   if (quick) shrink_for_quick(scene);
   if (auto size = args.get("size")) std::tie(scene.image.width, scene.image.height) = parse_size(*size);
   gl::set_llvmpipe_threads(kLlvmpipeThreads);

@@ -95,7 +95,7 @@ void WorkbenchApp::load_scene_file(const fs::path& path) {
   std::error_code ec;
   scene_mtime_ = fs::last_write_time(path, ec);
   try {
-    Scene loaded = load_scene(path);
+    Scene loaded = load_scene(path, options_.limits);
     precompute_region_pvs(loaded);  // a scene with cells: their visible sets, for cull=region-pvs
     if (!same_file || !scene_ || !same_camera(loaded.camera, home_camera_)) {
       home_camera_ = loaded.camera;

@@ -23,6 +23,7 @@
 #include "gui/gl_functions.h"
 #include "gui/pane.h"
 #include "gui/scatter_plot.h"
+#include "scene/scene_loader.h"
 
 namespace cgw::gui {
 
@@ -43,6 +44,7 @@ struct GuiOptions {
   int repeat = 3;  // timed runs per pane: the median hides the first run's cold caches
   std::optional<std::size_t> trace_step;  // replay every pane's trace, at this step
   std::optional<std::pair<int, int>> probe;  // a pixel to describe, as if hovered
+  SceneLimits limits;                         // the loader's (--max-texels)
 };
 
 // The scene files the picker offers: DIR's *.json, sorted.

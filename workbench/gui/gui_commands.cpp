@@ -20,8 +20,8 @@ constexpr int kMaxTraceStep = 100'000'000;
 std::pair<int, int> checked_size(const Args& args, const std::string& flag, int max_side, std::pair<int, int> fallback) {
   const auto text = args.get(flag);
   if (!text) return fallback;
-  const auto [w, h] = parse_size(*text);
-  if (w < 1 || h < 1 || w > max_side || h > max_side) {
+  const auto [w, h] = parse_size(*text, "--" + flag);
+  if (w > max_side || h > max_side) {
     throw UsageError("--" + flag + " " + *text + ": each side must be in [1, " + std::to_string(max_side) + "]");
   }
   return {w, h};
@@ -33,6 +33,7 @@ gui::GuiOptions gui_options(const Args& args) {
   if (auto dir = args.get("scenes")) o.scenes_dir = *dir;
   if (auto panes = args.get("panes")) o.panes = split_list(*panes);
   o.recipe = recipe_from_args(args);
+  o.limits = scene_limits(args);
   if (auto vary = args.get("vary")) {
     if (vary->find('=') != std::string::npos) {  // --vary STAGE=A,B,C: the panes too
       if (args.has("panes")) {
@@ -63,7 +64,7 @@ gui::GuiOptions gui_options(const Args& args) {
   if (auto bench = args.get("bench")) o.bench_json = *bench;
   o.repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
   if (args.has("trace-step")) o.trace_step = static_cast<std::size_t>(args.get_int("trace-step", 0, 0, kMaxTraceStep));
-  if (args.has("probe")) o.probe = parse_size(args.require("probe"));  // "XxY", as sizes are written
+  if (args.has("probe")) o.probe = parse_pair(args.require("probe"), "--probe", 0, kMaxWindowSide - 1);  // "XxY", as sizes are written
   return o;
 }
 
@@ -71,6 +72,7 @@ std::vector<FlagSpec> shared_flags() {
   std::vector<FlagSpec> flags = {
           {"scene", "FILE", "scene file (default: default.json of --scenes, else its first *.json)"},
           {"scenes", "DIR", "folder the scene picker lists (default: the scene's folder)"},
+          max_texels_flag(),
           {"panes", "LIST", "1 to 4 comma-separated panes: [FAMILY/]VALUE[:OPTION=VALUE...], each a value of the "
                             "stage --vary names (FAMILY/: of that family's stage: visibility/, texture/, shading/), "
                             "e.g. zbuffer,zbuffer:depth-format=fixed16,painter (default: the stage's first two)"},
@@ -105,6 +107,12 @@ int run_screenshot(const Args& args) {
   const auto [width, height] = checked_size(args, "size", kMaxWindowSide, {1280, 800});
   const int frames = args.get_int("frames", kDefaultScreenshotFrames, 1, kMaxFrames);
   const gui::HeadlessFrame frame = gui::render_headless(gui_options(args), width, height, frames);
+  // The window shows a bad scene's error in place of panes; a script asking for a picture of the
+  // scene gets the error and exit 2, unless it asked for the picture of the error.
+  if (!frame.scene_error.empty() && !args.has("draw-scene-error")) {
+    std::cerr << "error: " << frame.scene_error << "\n(--draw-scene-error writes the window showing it)\n";
+    return kExitBadInput;
+  }
   write_png(out, frame.image);
   if (!frame.scene_error.empty()) std::cerr << "warning: the window shows a scene error: " << frame.scene_error << "\n";
   std::cout << "wrote " << out.string() << " (" << width << "x" << height << "), " << frames << " frames, "
@@ -118,7 +126,7 @@ Command gui_command() {
   std::vector<FlagSpec> flags = shared_flags();
   flags.push_back({"size", "WxH", "window size (default 1400x900)"});
   flags.push_back({"frames", "N", "quit after N frames with every pane's result in (default: run until closed)"});
-  flags.push_back({"capture", "FILE", "write the last frame's pixels to this PNG (with --frames)"});
+  flags.push_back({"capture", "FILE", "write the last frame's pixels to this PNG (with --frames)", true});
   return {{"gui",
            "The workbench window: 1 to 4 panes side by side, each an algorithm with its options and "
            "view (image, heat map, error, difference), one camera, counters, a summary table, "
@@ -131,9 +139,11 @@ Command gui_command() {
 
 Command screenshot_command() {
   std::vector<FlagSpec> flags = shared_flags();
-  flags.push_back({"out", "FILE", "the PNG to write"});
+  flags.push_back({"out", "FILE", "the PNG to write", true});
   flags.push_back({"size", "WxH", "the picture's size, as a window of that size (default 1280x800)"});
   flags.push_back({"frames", "N", "frames drawn before the picture is taken (default 3)"});
+  flags.push_back({"draw-scene-error", "", "a scene that fails to load: write the window showing its error (exit 0) "
+                                           "instead of exit 2"});
   return {{"screenshot",
            "Draws the window's frame headless (the same ImGui code, into an OSMesa buffer) and writes it "
            "as a PNG.",

@@ -6,8 +6,11 @@
 #include <fstream>
 #include <numeric>
 #include <stdexcept>
+#include <system_error>
 
 #include <nlohmann/json.hpp>
+
+#include "io/file_guard.h"
 
 namespace cgw::gui {
 namespace {
@@ -24,6 +27,11 @@ constexpr ImU32 kAxisColor = IM_COL32(200, 200, 200, 255);
 }  // namespace
 
 std::vector<ScatterPoint> load_bench_points(const std::filesystem::path& path) {
+  std::error_code status_error;
+  if (!std::filesystem::is_regular_file(path, status_error)) {
+    throw std::runtime_error(path.string() + ": not a regular file");
+  }
+  note_input_file(path);
   std::ifstream in(path);
   if (!in) throw std::runtime_error(path.string() + ": cannot read file");
   nlohmann::json doc;

@@ -7,6 +7,7 @@
 #include <set>
 #include <stdexcept>
 
+#include "io/file_guard.h"
 #include "report/format.h"
 
 namespace cgw {
@@ -73,7 +74,7 @@ nlohmann::ordered_json bench_json(const std::vector<BenchRow>& rows) {
 }
 
 void write_bench_csv(const std::filesystem::path& path, const std::vector<BenchRow>& rows) {
-  std::ofstream out(path);
+  std::ofstream out = open_output_file(path);
   out << "scene,series,triangles,width,height,algorithm,ran,median_ms,min_ms,max_ms,repeat,"
          "fragments,pixels_differing,fraction,reference,skipped\n";
   for (const BenchRow& r : rows) {
@@ -106,7 +107,7 @@ void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchR
   auto py = [&](double e) {
     return kPlotMargin + ph - (std::log10(std::max(e, kErrorFloor)) - ly0) / (ly1 - ly0) * ph;
   };
-  std::ofstream out(path);
+  std::ofstream out = open_output_file(path);
   out << "<svg xmlns='http://www.w3.org/2000/svg' width='" << kPlotWidth + 220 << "' height='"
       << kPlotHeight << "' font-family='sans-serif' font-size='11'>\n"
       << "<rect width='100%' height='100%' fill='white'/>\n"

@@ -5,6 +5,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "io/file_guard.h"
+
 namespace cgw {
 
 namespace {
@@ -22,7 +24,7 @@ ProfileLine row_profile(const std::string& label, const Image8& image, int row) 
 }
 
 void write_profile_csv(const std::filesystem::path& path, const std::vector<ProfileLine>& lines) {
-  std::ofstream out(path);
+  std::ofstream out = open_output_file(path);
   out << "column";
   for (const ProfileLine& l : lines) out << "," << l.label;
   out << "\n";
@@ -36,7 +38,7 @@ void write_profile_csv(const std::filesystem::path& path, const std::vector<Prof
 }
 
 void write_profile_svg(const std::filesystem::path& path, const std::string& title, const std::vector<ProfileLine>& lines) {
-  std::ofstream out(path);
+  std::ofstream out = open_output_file(path);
   const std::size_t n = lines.empty() ? 0 : lines.front().values.size();
   const double x_scale = n > 1 ? double(kPlotWidth) / double(n - 1) : 1.0;
   const double y_scale = double(kPlotHeight) / 255.0;

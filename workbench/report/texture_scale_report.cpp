@@ -9,6 +9,8 @@
 #include <stdexcept>
 #include <utility>
 
+#include "io/file_guard.h"
+
 namespace cgw {
 namespace {
 
@@ -228,7 +230,7 @@ nlohmann::ordered_json scale_json(const ScaleRun& run, const std::vector<ScaleTa
 }
 
 void write_scale_csv(const std::filesystem::path& path, const ScaleRun& run) {
-  std::ofstream out(path);
+  std::ofstream out = open_output_file(path);
   out << "filter,ours_samples_per_s,llvmpipe_samples_per_s,oiio_samples_per_s,ours_over_llvmpipe,ours_over_oiio,"
          "ours_rmse,llvmpipe_rmse,oiio_rmse,ours_median_ms,llvmpipe_median_ms,oiio_median_ms,"
          "texel_fetches_per_sample,oiio_mode,llvmpipe_note\n";
