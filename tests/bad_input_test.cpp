@@ -190,4 +190,19 @@ TEST_F(BadInput, ACullTheSceneCannotHaveIsAUsageError) {
   EXPECT_NE(o.output.find("cull=region-pvs needs a scene divided into cells"), std::string::npos) << o.output;
 }
 
+// Issues 6 and 7: the long-running algorithms say how far they have got (every few seconds on a
+// terminal; CGW_PROGRESS_MS=0 makes a line of every report).
+TEST_F(BadInput, LongRunsReportTheirProgress) {
+  const std::string exe = "CGW_PROGRESS_MS=0 '" + std::string(CGW_WORKBENCH_EXE) + "' render --out " + path("o.png");
+  const Outcome painter = cgw::test::run_shell(exe + " --scene " + shipped_scene("painter_cycle.json") + " --algo painter");
+  EXPECT_EQ(painter.exit_code, 0) << painter.output;
+  EXPECT_NE(painter.output.find("pieces drawn, "), std::string::npos) << painter.output;
+  EXPECT_NE(painter.output.find("--painter-max-splits"), std::string::npos) << painter.output;
+  const Outcome raycast = cgw::test::run_shell(exe + " --scene " + shipped_scene("default.json") + " --algo raycast");
+  EXPECT_EQ(raycast.exit_code, 0) << raycast.output;
+  EXPECT_NE(raycast.output.find("raycast: row 100 of 360 after "), std::string::npos) << raycast.output;
+  EXPECT_NE(raycast.output.find("raycast-kdtree casts the same rays through a tree"), std::string::npos);
+  EXPECT_EQ(cgw::test::run_shell("CGW_PROGRESS_MS=0x1 '" + std::string(CGW_WORKBENCH_EXE) + "' list").exit_code, 2);
+}
+
 }  // namespace

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "measure/id_difference.h"
+#include "measure/triangle_soup.h"
 #include "pipeline/screen_scene.h"
 #include "test_scenes.h"
 #include "visibility/run.h"
@@ -276,6 +277,25 @@ TEST(Painter, ThreeHundredRandomScenesMatchRaycastPixelForPixel) {
   // The scenes are meant to be hard: cycles and interpenetration must have occurred.
   EXPECT_GT(cycles, 10.0);
   EXPECT_GT(splits, 10.0);
+}
+
+// On a scene of many small triangles most of L lies far from P on screen: the screen tiles
+// (painter_tiles.h) leave those pairs untested, and the order found is still the reference's.
+TEST(Painter, ScreenTilesSkipFarPairsOnLargeSoupsAndStillMatchRaycast) {
+  for (const double pixels_per_triangle : {0.0, 300.0}) {
+    TriangleSoupSpec spec;
+    spec.triangles = 1500;
+    spec.width = 320;
+    spec.height = 240;
+    spec.depth_complexity = pixels_per_triangle > 0 ? 0.0 : 10.0;
+    spec.pixels_per_triangle = pixels_per_triangle;
+    const Scene soup = make_triangle_soup(spec);
+    const VisibilityRun run = run_named("painter", soup, kSplit);
+    EXPECT_EQ(pixels_differing_from_raycast(soup, run), 0u) << triangle_soup_name(spec);
+    const double n = static_cast<double>(soup.polygons.size());
+    EXPECT_GT(counter(run, "pairs_skipped_by_tiles"), counter(run, "pairs_tested")) << triangle_soup_name(spec);
+    EXPECT_LT(counter(run, "pairs_tested"), n * n / 8) << triangle_soup_name(spec);
+  }
 }
 
 }  // namespace

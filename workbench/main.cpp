@@ -1,16 +1,20 @@
 // workbench: the CG Workbench command line. `workbench help` lists the sub-commands.
+#include <chrono>
 #include <cstdlib>
 #include <exception>
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "commands/commands.h"
 #include "common/freed_memory.h"
+#include "common/progress.h"
 #include "gl/gl_peer.h"
 #include "gl/gl_shading_peer.h"
 #include "gl/gl_shadow_peer.h"
 #include "scene/scene_loader.h"
+#include "visibility/visibility_algorithm.h"
 
 namespace {
 
@@ -22,6 +26,12 @@ std::vector<Command> all_commands() {
           cgw::cli::pick_command(), cgw::cli::pvs_command(), cgw::cli::texture_command(),
           cgw::cli::colour_command(), cgw::cli::color_command(),
           cgw::cli::gui_command(), cgw::cli::screenshot_command()};
+}
+
+std::optional<std::chrono::milliseconds> progress_interval() {
+  const char* text = std::getenv("CGW_PROGRESS_MS");
+  if (text == nullptr || *text == '\0') return std::nullopt;
+  return std::chrono::milliseconds(cgw::parse_whole_number(text, "CGW_PROGRESS_MS", 0, 3'600'000));
 }
 
 void print_usage(const std::vector<Command>& commands) {
@@ -53,11 +63,21 @@ int main(int argc, char** argv) {
       return cgw::cli::kExitOk;
     }
     try {
+      // A run that takes longer than a few seconds says how far it has got (common/progress.h);
+      // CGW_PROGRESS_MS sets both intervals (0: a line at every report, for tests).
+      const auto interval = progress_interval();
+      const cgw::ProgressScope progress([](const std::string& line) { std::cerr << line << std::endl; },
+                                        interval ? *interval : std::chrono::milliseconds(3000),
+                                        interval ? *interval : std::chrono::milliseconds(5000));
       return command.run(cgw::cli::Args(command.spec, rest));
     } catch (const cgw::SceneError& e) {
       std::cerr << "error: " << e.what() << "\n";
       return cgw::cli::kExitBadInput;
     } catch (const cgw::UsageError& e) {
+      std::cerr << "error: " << e.what() << "\n";
+      return cgw::cli::kExitBadInput;
+    } catch (const cgw::AlgorithmError& e) {
+      // A stated limit or requirement of the chosen algorithm that this input does not meet.
       std::cerr << "error: " << e.what() << "\n";
       return cgw::cli::kExitBadInput;
     } catch (const std::exception& e) {

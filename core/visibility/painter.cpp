@@ -42,8 +42,10 @@
 #include <string>
 
 #include "common/cancel.h"
+#include "common/progress.h"
 #include "visibility/painter_log.h"
 #include "visibility/painter_order.h"
+#include "visibility/painter_tiles.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -71,8 +73,17 @@ struct PainterOptions {
   std::uint64_t max_splits = kDefaultMaxSplits;
 };
 
+// List positions as numbers, so that the pieces the tiles find near P can be put in list order:
+// a piece moved to the head takes the head's key minus a gap, the two halves of a split share
+// the gap after their parent's key, and the keys are dealt afresh when a gap is used up.
+constexpr std::int64_t kKeyGap = std::int64_t{1} << 20;
+// A tile entry read costs about this many list steps (its liveness check, the de-duplication and
+// its share of the heap); measured on the soups of `bench --algo painter`.
+constexpr std::size_t kTileEntryCost = 4;
+
 struct PainterCounts {
   std::uint64_t pairs_tested = 0, swaps = 0, cycles = 0, splits = 0, polygons_drawn = 0;
+  std::uint64_t pairs_skipped_by_tiles = 0;
   std::uint64_t fragments = 0, forced_draws = 0;
   std::array<std::uint64_t, static_cast<std::size_t>(Settled::failed) + 1> settled{};  // by kind
 };
@@ -87,19 +98,27 @@ class DepthSort {
         trace_(trace),
         log_(log),
         walker_(scene),
-        frame_(scene.width(), scene.height()) {}
+        frame_(scene.width(), scene.height()),
+        tiles_(scene.width(), scene.height()) {}
 
   VisibilityFrame run() {
     make_list();
     while (!list_.empty()) {
       throw_if_cancelled();
+      report_progress([&](double seconds) {
+        return "painter: " + std::to_string(counts_.polygons_drawn) + " pieces drawn, " +
+               std::to_string(list_.size()) + " to go, " + std::to_string(counts_.splits) + " splits (at most " +
+               std::to_string(options_.max_splits) + ", --painter-max-splits), " +
+               std::to_string(counts_.pairs_tested) + " pair tests after " + std::to_string(static_cast<long>(seconds)) +
+               " s";
+      });
       const std::size_t p = list_.front();
       if (chain_.empty()) push_chain(p);
       assert(chain_.back() == p);
       const auto failed = first_failing_q(p);
       if (failed == list_.end()) {
         draw(p);
-        list_.pop_front();
+        pop_head();
         pop_chain();
       } else if (!on_chain_[*failed]) {
         swap(p, failed);
@@ -118,7 +137,28 @@ class DepthSort {
   std::size_t add_piece(Piece piece) {
     pieces_.push_back(std::move(piece));
     on_chain_.push_back(0);
+    in_list_.push_back(0);
+    where_.push_back(list_.end());
+    key_.push_back(0);
+    tiles_.add(pieces_.size() - 1, pieces_.back().box);
     return pieces_.size() - 1;
+  }
+
+  // list_ and the bookkeeping that mirrors it (in_list_, where_, key_) change only here.
+  void put_in_list(std::size_t piece, std::list<std::size_t>::iterator before, std::int64_t key) {
+    where_[piece] = list_.insert(before, piece);
+    in_list_[piece] = 1;
+    key_[piece] = key;
+  }
+  void take_from_list(std::size_t piece) {
+    list_.erase(where_[piece]);
+    where_[piece] = list_.end();
+    in_list_[piece] = 0;
+  }
+  void pop_head() { take_from_list(list_.front()); }
+  void deal_keys() {
+    std::int64_t key = 0;
+    for (const std::size_t piece : list_) key_[piece] = key += kKeyGap;
   }
 
   // Step 1.
@@ -133,27 +173,53 @@ class DepthSort {
       const ScreenPolygon& pb = scene_.polygons[b];
       return pa.z_max != pb.z_max ? pa.z_max > pb.z_max : pa.id < pb.id;
     });
-    list_.assign(sorted.begin(), sorted.end());
+    for (std::size_t k = 0; k < n; ++k) put_in_list(sorted[k], list_.end(), 0);
+    deal_keys();
   }
 
-  // Step 2: the first Q (in list order) that P is not known to be drawable before.
+  // Step 2: the first Q (in list order) that P is not known to be drawable before. Only pieces
+  // near P on screen can fail; the others pass test (a). L is walked from the head, which finds
+  // an early failure at once; once the walk has cost as much as reading the tiles P touches, the
+  // rest of L is left to the tiles: their pieces after the walked part, in list order. Either way
+  // the same Q is found.
   std::list<std::size_t>::iterator first_failing_q(std::size_t p) {
-    for (auto it = std::next(list_.begin()); it != list_.end(); ++it) {
-      if (!painter::depth_ranges_overlap(pieces_[p], pieces_[*it])) continue;
-      ++counts_.pairs_tested;
-      const Settled s = painter::compare(scene_, pieces_[p], pieces_[*it], walker_);
-      ++counts_.settled[static_cast<std::size_t>(s)];
-      if (tracing(trace_)) {
-        trace_->record({{"step", "compare"},
-                        {"p", id_of(p)},
-                        {"q", id_of(*it)},
-                        {"settled_by", painter::to_string(s)},
-                        {"p_piece", pieces_[p].number},
-                        {"q_piece", pieces_[*it].number}});
-      }
-      if (s == Settled::failed) return it;
+    const std::size_t walk_budget = tiles_.entries_near(pieces_[p].box) * kTileEntryCost;
+    auto it = std::next(list_.begin());
+    std::size_t walked = 0;
+    for (; it != list_.end() && walked < walk_budget; ++it, ++walked) {
+      if (painter::depth_ranges_overlap(pieces_[p], pieces_[*it]) && fails_against(p, *it)) return it;
+    }
+    if (it == list_.end()) return it;
+    const std::int64_t walked_to = key_[*std::prev(it)];
+    near_.clear();
+    tiles_.near(pieces_[p].box, [&](std::size_t q) { return in_list_[q] != 0; }, near_);
+    std::erase_if(near_, [&](std::size_t q) { return key_[q] <= walked_to; });  // walked already (P too)
+    counts_.pairs_skipped_by_tiles += list_.size() - 1 - walked - near_.size();
+    // In list order, lazily: when a failure comes it tends to come early.
+    const auto later = [&](std::size_t a, std::size_t b) { return key_[a] > key_[b]; };
+    std::make_heap(near_.begin(), near_.end(), later);
+    for (auto end = near_.end(); end != near_.begin(); --end) {
+      std::pop_heap(near_.begin(), end, later);
+      const std::size_t q = *(end - 1);
+      if (painter::depth_ranges_overlap(pieces_[p], pieces_[q]) && fails_against(p, q)) return where_[q];
     }
     return list_.end();
+  }
+
+  // Tests (a) to (d) for a pair whose depth ranges overlap: true when P cannot go before Q.
+  bool fails_against(std::size_t p, std::size_t q) {
+    ++counts_.pairs_tested;
+    const Settled s = painter::compare(scene_, pieces_[p], pieces_[q], walker_);
+    ++counts_.settled[static_cast<std::size_t>(s)];
+    if (tracing(trace_)) {
+      trace_->record({{"step", "compare"},
+                      {"p", id_of(p)},
+                      {"q", id_of(q)},
+                      {"settled_by", painter::to_string(s)},
+                      {"p_piece", pieces_[p].number},
+                      {"q_piece", pieces_[q].number}});
+    }
+    return s == Settled::failed;
   }
 
   void draw(std::size_t p) {
@@ -177,8 +243,8 @@ class DepthSort {
 
   void swap(std::size_t p, std::list<std::size_t>::iterator q) {
     const std::size_t moved = *q;
-    list_.erase(q);
-    list_.push_front(moved);
+    take_from_list(moved);
+    put_in_list(moved, list_.begin(), key_[list_.front()] - kKeyGap);
     push_chain(moved);
     ++counts_.swaps;
     if (tracing(trace_)) {
@@ -230,7 +296,7 @@ class DepthSort {
       // not a number; the scene loader never lets one through). Draw P and go on.
       ++counts_.forced_draws;
       draw(p);
-      list_.pop_front();
+      pop_head();
     }
     clear_chain();
   }
@@ -293,10 +359,14 @@ class DepthSort {
     halves.second.number = number++;
     const std::size_t first = add_piece(std::move(halves.first));
     const std::size_t second = add_piece(std::move(halves.second));
-    const auto at = std::find(list_.begin(), list_.end(), x);
-    list_.insert(at, first);
-    list_.insert(at, second);
-    list_.erase(at);
+    const auto at = where_[x];
+    const auto after = std::next(at);
+    if (after != list_.end() && key_[*after] - key_[x] < 2) deal_keys();
+    const std::int64_t key = key_[x];
+    const std::int64_t next_key = after == list_.end() ? key + kKeyGap : key_[*after];
+    put_in_list(first, at, key);
+    put_in_list(second, at, key + (next_key - key) / 2);
+    take_from_list(x);
     ++counts_.splits;
     if (tracing(trace_)) {
       nlohmann::ordered_json event{{"step", "split"}, {"p", id}};
@@ -313,6 +383,7 @@ class DepthSort {
     for (PolygonId id : frame_.ids) covered += id != kBackgroundId;
     CounterSet& c = frame_.counters;
     c.set("visibility/pairs_tested", static_cast<double>(counts_.pairs_tested));
+    c.set("visibility/pairs_skipped_by_tiles", static_cast<double>(counts_.pairs_skipped_by_tiles));
     const auto settled = [&](Settled s) {
       return static_cast<double>(counts_.settled[static_cast<std::size_t>(s)]);
     };
@@ -338,7 +409,12 @@ class DepthSort {
   SampleWalker walker_;
   VisibilityFrame frame_;
   std::vector<Piece> pieces_;           // every piece ever made; list_ holds indices into it
+  painter::PieceTiles tiles_;           // every piece by screen tile (painter_tiles.h)
   std::list<std::size_t> list_;         // L: the pieces still to draw, head first
+  std::vector<char> in_list_;           // by piece
+  std::vector<std::list<std::size_t>::iterator> where_;  // by piece: its place in list_
+  std::vector<std::int64_t> key_;       // by piece: increasing along list_
+  std::vector<std::size_t> near_;       // first_failing_q's candidates
   std::vector<std::size_t> chain_;      // the swaps since the last draw (see push_chain)
   std::vector<char> on_chain_;          // by piece
   std::vector<int> next_piece_number_;  // by polygon

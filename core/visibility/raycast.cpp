@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "common/cancel.h"
+#include "common/progress.h"
 #include "pipeline/ray_depth.h"
 #include "visibility/registry.h"
 
@@ -22,6 +23,13 @@ class RayCast final : public VisibilityAlgorithm {
     std::uint64_t rays = 0, tests = 0, hits = 0;
     for (int j = 0; j < frame.height; ++j) {
       throw_if_cancelled();
+      report_progress([&](double seconds) {
+        const double left = j > 0 ? seconds * (frame.height - j) / j : 0.0;
+        return "raycast: row " + std::to_string(j) + " of " + std::to_string(frame.height) + " after " +
+               std::to_string(static_cast<long>(seconds)) + " s, about " + std::to_string(static_cast<long>(left)) +
+               " s left (every ray tests all " + std::to_string(scene.polygons.size()) +
+               " polygons; raycast-kdtree casts the same rays through a tree)";
+      });
       for (int i = 0; i < frame.width; ++i) {
         const EyeRay ray = sample_ray(vt, i, j);
         ++rays;
