@@ -200,7 +200,7 @@ TEST(GlTexture, OpenGLsAnisotropicFilterBeatsItsTrilinearAgainstOurTruth) {
               e.results[0].error.rmse, e.results[1].error.rmse, gl_trilinear, gl_aniso);
   EXPECT_LT(gl_aniso, gl_trilinear);
   EXPECT_NEAR(gl_trilinear, e.results[0].error.rmse, 0.01);  // the same filter, up to LOD details
-  EXPECT_LE(e.results[1].error.rmse, gl_aniso);               // ours is no worse (issue 5's target)
+  EXPECT_LE(e.results[1].error.rmse, gl_aniso);               // ours is no worse (the bench's aniso target)
 }
 
 }  // namespace

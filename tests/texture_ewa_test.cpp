@@ -1,6 +1,6 @@
 // ewa, the family's quality reference: its ellipse, its Gaussian's width, and where it does and
 // does not beat aniso, against the box truth (the pixel's own box) and against a truth weighted
-// by ewa's own Gaussian. docs/texture.md ("Why ewa lost to aniso") has the numbers.
+// by ewa's own Gaussian. docs/measurements/texture-history.md ("Why ewa lost to aniso") has the numbers.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -11,8 +11,8 @@
 //
 // A lambda inside a cloned function is a function of its own and gets the baseline target: one
 // the compiler keeps out of line runs as SSE2 code in the AVX2 clone, its 32-byte vectors
-// through memory (a two-sample bilinear pass ran 1.6-1.7 times slower so, docs/texture.md
-// step 9). Mark a lambda that handles vectors __attribute__((always_inline)).
+// through memory (a two-sample bilinear pass ran 1.6-1.7 times slower so, docs/measurements/
+// texture-history.md, step 9). Mark a lambda that handles vectors __attribute__((always_inline)).
 #pragma once
 
 #if defined(__x86_64__) && defined(__GNUC__) && !defined(CGW_NO_VECTOR_CLONES)

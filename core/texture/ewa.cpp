@@ -1,6 +1,6 @@
 // ewa: elliptical weighted average (Heckbert 1989; Greene and Heckbert 1986), the quality
 // reference of the family, in the form pbrt-v3/v4 describe, with three differences measured in
-// docs/texture.md ("Why ewa lost to aniso"):
+// docs/measurements/texture-history.md ("Why ewa lost to aniso"):
 //   1. the ellipse spanned by the two derivative vectors, with its true semi-axes (J's singular
 //      values; pbrt takes the shorter derivative vector as the minor axis, which on a rolled
 //      view is far longer than the ellipse's minor axis and picks a level too coarse); its

@@ -52,7 +52,7 @@ template <MipMode kMode, int N>
 }
 
 // Samples i..i+N-1 in one level, all nearest or all bilinear: the lane loop below without its
-// per-lane choices (about a tenth of nearest-mip-nearest's frame, docs/texture.md step 13; the
+// per-lane choices (about a tenth of nearest-mip-nearest's frame, docs/measurements/texture-history.md, step 13; the
 // LODs are the caller's). False, with nothing written, where a lane is out of the vector path's
 // range.
 template <int N>

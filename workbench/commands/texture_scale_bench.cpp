@@ -1,6 +1,6 @@
-// workbench bench --family texture --scale: issue 5's "scale and speed" section. A 2048² texture
-// on the grazing plane at 1024x768 (scenes/bench/texture_scale.json), and for every filter, in
-// one run:
+// workbench bench --family texture --scale: texture filtering at scale, against llvmpipe and
+// OpenImageIO. A 2048² texture on the grazing plane at 1024x768
+// (scenes/bench/texture_scale.json), and for every filter, in one run:
 //   1. the truth once (supersampled, its time reported),
 //   2. --repeat (5) rounds, each one frame of every renderer in turn (so that all of them meet
 //      the same load on a shared machine, and a slow spell does not fall on one of them alone):
@@ -45,7 +45,7 @@ constexpr int kScaleRepeat = 5;           // medians of 5: the shared machine is
 // texture has left the caches, and back to back its frames find it there. Ours builds its
 // levels right before its timed frame.
 constexpr int kWarmFrames = 1;
-constexpr int kLlvmpipeThreads = 2;       // issue 5: "OSMesa/llvmpipe (2 threads)"
+constexpr int kLlvmpipeThreads = 2;       // llvmpipe with as many threads as ours
 constexpr int kDefaultThreads = 2;        // ours and OIIO's, to match
 // Whole frames. llvmpipe's anisotropic filter took minutes per frame when drawn into OSMesa's own
 // buffer with the upper-left origin (the plain peer's setup); into the framebuffer object the

@@ -1,6 +1,6 @@
 // The texture bench's scale section as people read it: one row per filter with our samples per
 // second beside llvmpipe's and OpenImageIO's, the ratios, each one's RMSE against the same truth,
-// and a line per target of issue 5 saying met or not met with the numbers. Printed, and written
+// and a line per speed target saying met or not met with the numbers. Printed, and written
 // as scale.json and scale.csv.
 #pragma once
 
