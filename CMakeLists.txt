@@ -11,13 +11,16 @@ endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
 option(CGW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(CGW_FUZZ "Build only the libFuzzer targets of fuzz/ (needs clang: preset fuzz)" OFF)
 option(CGW_WERROR "Treat warnings as errors" ON)
 # Only for measuring what trace sites cost when no trace is asked for (scripts/measure_trace_cost.sh).
 option(CGW_COMPILE_OUT_TRACES "Compile every algorithm's trace recording out" OFF)
 
 add_compile_options(-Wall -Wextra -Wpedantic -Wshadow -Wconversion -Wno-sign-conversion)
 # g++ 12 at -O3 reports std::string concatenations as overlapping memcpy (GCC bug 105329).
-add_compile_options(-Wno-restrict)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(-Wno-restrict)
+endif()
 # No fused multiply-add anywhere: GCC contracts a * b + c by default even under -std=c++20, so a build
 # for a CPU with FMA (-march=native, or a clone for x86-64-v3/v4: common/vector_clones.h) would round
 # the vector paths differently from the scalar code they must match bit for bit. (An x86-64-v4
@@ -47,6 +50,11 @@ find_package(glfw3 REQUIRED)
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 pkg_check_modules(IMGUI REQUIRED IMPORTED_TARGET imgui)
+
+if(CGW_FUZZ)
+  add_subdirectory(fuzz)
+  return()
+endif()
 
 add_subdirectory(core)
 add_subdirectory(workbench)

@@ -3,7 +3,8 @@
 #   ./bootstrap.sh compare   install what is missing, build (Release), run the side-by-side
 #                            comparison of every visibility algorithm on scenes/default.json -> out/
 #   ./bootstrap.sh test      install what is missing, build, run the whole test suite (ctest),
-#                            then build and run it again under AddressSanitizer + UBSan
+#                            run each libFuzzer target for 60 s (clang: fuzz/run.sh), then build
+#                            and run the suite again under AddressSanitizer + UBSan
 set -euo pipefail
 cd "$(dirname "$0")"
 
@@ -17,6 +18,7 @@ packages=(cmake ninja-build g++ pkg-config
           libglfw3-dev libosmesa6-dev libimgui-dev libglm-dev libopenimageio-dev
           libgtest-dev libbenchmark-dev nlohmann-json3-dev libtinyobjloader-dev
           libembree-dev
+          clang-14 libclang-rt-14-dev  # the libFuzzer targets (fuzz/)
           xvfb xauth)  # xvfb-run: the test that opens the GUI in a real window
 missing=()
 for p in "${packages[@]}"; do
@@ -43,6 +45,9 @@ fi
 
 echo "== tests (Release)"
 ctest --preset release -j "$jobs"
+echo "== fuzzing (clang 14, libFuzzer + ASan + UBSan + float-cast-overflow, 60 s per target)"
+build fuzz
+fuzz/run.sh 60
 echo "== tests (AddressSanitizer + UndefinedBehaviorSanitizer)"
 build asan
 ASAN_OPTIONS="detect_leaks=1:abort_on_error=1" UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1" \

@@ -5,5 +5,7 @@ target_link_libraries(cgw_tests PRIVATE cgw_core cgw_workbench GTest::gtest GTes
 target_compile_definitions(cgw_tests PRIVATE
   CGW_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
   CGW_WORKBENCH_EXE="$<TARGET_FILE:workbench>")
+# The fuzz targets' entry points (fuzz/fuzz_entry.h), replayed on their saved inputs.
+target_include_directories(cgw_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 add_dependencies(cgw_tests workbench)
 gtest_discover_tests(cgw_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)

@@ -20,8 +20,11 @@ OptionValues resolve_options(const std::string& owner, const std::vector<OptionS
   OptionValues out;
   for (const OptionSpec& spec : specs) out[spec.name] = spec.default_value;
   for (const auto& [name, value] : given) {
+    // (A structured binding captured by a lambda is C++20 that clang 14, the fuzz build's
+    // compiler, does not take: compare against a plain reference.)
+    const std::string& wanted = name;
     auto spec = std::find_if(specs.begin(), specs.end(),
-                             [&](const OptionSpec& s) { return s.name == name; });
+                             [&](const OptionSpec& s) { return s.name == wanted; });
     if (spec == specs.end()) {
       std::vector<std::string> names;
       for (const OptionSpec& s : specs) names.push_back("--" + s.name);
