@@ -10,7 +10,7 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 
-option(CGW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(CGW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (float-cast-overflow included)" OFF)
 option(CGW_FUZZ "Build only the libFuzzer targets of fuzz/ (needs clang: preset fuzz)" OFF)
 option(CGW_WERROR "Treat warnings as errors" ON)
 # Only for measuring what trace sites cost when no trace is asked for (scripts/measure_trace_cost.sh).
@@ -33,8 +33,10 @@ if(CGW_COMPILE_OUT_TRACES)
   add_compile_definitions(CGW_NO_TRACES)
 endif()
 if(CGW_SANITIZE)
-  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
-  add_link_options(-fsanitize=address,undefined)
+  # float-cast-overflow is not part of "undefined": a double too large for the int it is cast to.
+  add_compile_options(-fsanitize=address,undefined,float-cast-overflow -fno-omit-frame-pointer
+                      -fno-sanitize-recover=undefined,float-cast-overflow)
+  add_link_options(-fsanitize=address,undefined,float-cast-overflow)
 endif()
 
 # --- Dependencies: Debian 12 packages only, nothing vendored or downloaded. ---
