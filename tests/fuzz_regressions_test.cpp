@@ -7,7 +7,6 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <string>
 #include <vector>
 
@@ -70,15 +69,21 @@ TEST(FuzzRegressions, ACorruptOpenExrHeaderIsRefusedBeforeOpenExrReadsIt) {
 TEST(FuzzRegressions, TheDictionaryHoldsEveryKeyOfTheSceneFormat) {
   std::ifstream dict_in(kSource / "fuzz" / "scene.dict");
   const std::string dict((std::istreambuf_iterator<char>(dict_in)), std::istreambuf_iterator<char>());
-  const std::regex key(R"re(constexpr std::string_view k\w+ = "([a-z_0-9]+)")re");
+  // Each `constexpr std::string_view kName = "name"` of the readers (no std::regex: GCC 12 under
+  // the sanitizers warns inside it).
+  const std::string marker = "constexpr std::string_view k";
   std::size_t keys = 0;
   for (const fs::path& f : files_in({kSource / "core" / "scene"})) {
     std::ifstream in(f);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    for (std::sregex_iterator it(text.begin(), text.end(), key), end; it != end; ++it) {
+    for (std::size_t at = text.find(marker); at != std::string::npos; at = text.find(marker, at + 1)) {
+      const std::size_t open = text.find("= \"", at), close = text.find('"', open + 3);
+      if (open == std::string::npos || close == std::string::npos || text.find('\n', at) < open) continue;
+      const std::string word = text.substr(open + 3, close - open - 3);
+      if (word.empty() || word.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) continue;
       ++keys;
-      EXPECT_NE(dict.find("\"\\\"" + (*it)[1].str() + "\\\"\""), std::string::npos)
-          << (*it)[1] << " (" << f.filename() << ") is missing: run fuzz/make_dictionary.py";
+      EXPECT_NE(dict.find("\"\\\"" + word + "\\\"\""), std::string::npos)
+          << word << " (" << f.filename() << ") is missing: run fuzz/make_dictionary.py";
     }
   }
   EXPECT_GT(keys, 40u);
