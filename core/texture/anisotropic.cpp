@@ -45,7 +45,9 @@ class Anisotropic final : public TextureFilter {
     const TexelAxes a = texel_axes(f, texture_.base().width, texture_.base().height);
     const double px = glm::length(a.x), py = glm::length(a.y);
     const double p_max = std::max(px, py), p_min = std::min(px, py);
-    const int n = p_min > 0 ? std::clamp(static_cast<int>(std::ceil(p_max / p_min)), 1, max_aniso_)
+    // The ratio is compared before it is cast: a footprint of 1e300 texels makes it inf or NaN.
+    const double ratio = p_max / p_min;
+    const int n = p_min > 0 ? (ratio < max_aniso_ ? std::max(1, static_cast<int>(std::ceil(ratio))) : max_aniso_)
                             : (p_max > 0 ? max_aniso_ : 1);
     const double lambda = clamp_lod(p_max > 0 ? std::log2(p_max / n) : lod_.min_lod, lod_);
     c.lod = static_cast<float>(lambda);

@@ -102,8 +102,11 @@ inline double unclamped_lod(const Footprint& f, int width, int height) {
 // lambda = log2(rho^2) / 2 with log2(m 2^e) taken as e + (m - 1), m in [1, 2): piecewise linear,
 // up to 0.043 below the exact value. Used to compare with that GL; never a default.
 double piecewise_linear_lod(const Footprint& f, int width, int height);
+// A footprint with no size (derivatives of inf - inf) has a NaN lambda: it is taken as the
+// largest, so every level choice after this sees a number it can cast.
 inline double clamp_lod(double lambda_base, const LodOptions& options) {
-  return std::clamp(lambda_base + options.bias, options.min_lod, options.max_lod);
+  const double lambda = lambda_base + options.bias;
+  return lambda == lambda ? std::clamp(lambda, options.min_lod, options.max_lod) : options.max_lod;
 }
 
 struct LevelChoice {
