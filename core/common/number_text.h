@@ -1,7 +1,7 @@
 // One reading of the numbers a user types (command-line flags, algorithm options, list items):
 // plain decimal only, the whole text used, the value finite and inside a stated range. No hex
 // ("0x10"), no "nan" or "inf", no trailing characters ("1e7x"), no leading spaces or '+'.
-// Everything that reads a number from a person goes through these two, so every flag of every
+// Everything that reads a number from a person goes through these, so every flag of every
 // command refuses the same inputs with the same kind of message.
 #pragma once
 

@@ -1,5 +1,6 @@
 #include "io/exr_header_check.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -44,16 +45,11 @@ std::optional<std::string> name_at(const std::vector<unsigned char>& b, std::siz
 
 }  // namespace
 
-bool is_openexr_file(const std::filesystem::path& path) {
-  std::uintmax_t size = 0;
-  const std::vector<unsigned char> b = head_of(path, 4, size);
-  return b.size() == 4 && little_endian_u32(b, 0) == kMagic;
-}
-
 std::optional<std::string> openexr_header_problem(const std::filesystem::path& path) {
   std::uintmax_t file_size = 0;
   const std::vector<unsigned char> b = head_of(path, kMaxHeaderBytes, file_size);
-  if (b.size() < 8 || little_endian_u32(b, 0) != kMagic) return "not an OpenEXR file";
+  if (b.size() < 4 || little_endian_u32(b, 0) != kMagic) return std::nullopt;  // another format
+  if (b.size() < 8) return "its version field is cut off";
   const bool multipart = (little_endian_u32(b, 4) & kMultipartBit) != 0;
   std::size_t at = 8;
   for (int header = 0;; ++header) {

@@ -10,10 +10,8 @@
 
 namespace cgw {
 
-// True when the file starts with OpenEXR's magic number.
-bool is_openexr_file(const std::filesystem::path& path);
-
-// nullopt when the headers are well formed; otherwise what is wrong, for an error message.
+// nullopt when the file is not OpenEXR (no magic number) or its headers are well formed;
+// otherwise what is wrong, for an error message.
 std::optional<std::string> openexr_header_problem(const std::filesystem::path& path);
 
 }  // namespace cgw

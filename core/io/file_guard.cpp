@@ -19,8 +19,8 @@ std::set<std::filesystem::path>& inputs() {
   return paths;
 }
 
-// Canonical when the file exists; otherwise the canonical folder and the name (a file about to
-// be created through a link to the input's folder still compares equal to nothing).
+// Links, "." and ".." resolved as far as the path exists (weakly_canonical); an output that does
+// not exist yet keeps its name after its resolved folder, so it can equal no input.
 std::filesystem::path comparable(const std::filesystem::path& path) {
   std::error_code error;
   std::filesystem::path p = std::filesystem::weakly_canonical(path, error);
@@ -49,11 +49,6 @@ void check_output_path(const std::filesystem::path& output) {
 std::ofstream open_output_file(const std::filesystem::path& output) {
   check_output_path(output);
   return std::ofstream(output);
-}
-
-void forget_input_files() {
-  const std::lock_guard<std::mutex> lock(guard_mutex());
-  inputs().clear();
 }
 
 }  // namespace cgw

@@ -20,7 +20,4 @@ void check_output_path(const std::filesystem::path& output);
 // check_output_path, then the file opened for writing (the caller checks the stream).
 std::ofstream open_output_file(const std::filesystem::path& output);
 
-// Forgets every noted input (tests).
-void forget_input_files();
-
 }  // namespace cgw

@@ -41,11 +41,9 @@ void write_png(const std::filesystem::path& path, const Image8& image) {
 
 ImageHeader read_image_header(const std::filesystem::path& path) {
   ImageHeader header;
-  if (is_openexr_file(path)) {
-    if (const auto problem = openexr_header_problem(path)) {
-      header.error = "a corrupt OpenEXR file: " + *problem;
-      return header;
-    }
+  if (const auto problem = openexr_header_problem(path)) {
+    header.error = "a corrupt OpenEXR file: " + *problem;
+    return header;
   }
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(path.string());
   if (!in) {

@@ -7,7 +7,7 @@
 #include <OpenImageIO/imageio.h>
 
 #include "color/srgb.h"
-#include "io/image_io.h"
+#include "io/exr_header_check.h"
 #include "scene/bounded_file.h"
 #include "texture/procedural.h"
 
@@ -22,9 +22,9 @@ Texture read_texture_file(const TextureDesc& d, const std::string& source, const
   // A FIFO or a device would hang the image reader or never end: only bounded regular files.
   scene_io::check_bounded_file(d.file, limits.max_file_bytes, source, d.origin,
                                "texture file \"" + d.file.string() + "\"");
-  // The same header check as the loader's (io/image_io.h), for textures made without it.
-  if (const ImageHeader header = read_image_header(d.file); !header.error.empty()) {
-    fail(source, d, d.file.string() + ": cannot read image: " + header.error);
+  // The loader checked this too (read_image_header); a texture made without it is checked here.
+  if (const auto problem = openexr_header_problem(d.file)) {
+    fail(source, d, d.file.string() + ": cannot read image: a corrupt OpenEXR file: " + *problem);
   }
   std::unique_ptr<OIIO::ImageInput> in = OIIO::ImageInput::open(d.file.string());
   if (!in) fail(source, d, d.file.string() + ": cannot read image: " + OIIO::geterror());
@@ -36,8 +36,8 @@ Texture read_texture_file(const TextureDesc& d, const std::string& source, const
                         std::to_string(limits.max_texture_side) + "]");
   }
   // RGBA at most is kept, so at most four channels are read, however many the file has.
-  const int nc = std::clamp(spec.nchannels, 1, 4);
   if (spec.nchannels < 1) fail(source, d, d.file.string() + ": an image without channels");
+  const int nc = std::min(spec.nchannels, 4);
   std::vector<float> raw(std::size_t(spec.width) * std::size_t(spec.height) * std::size_t(nc));
   if (!in->read_image(0, 0, 0, nc, OIIO::TypeDesc::FLOAT, raw.data())) {
     fail(source, d, d.file.string() + ": cannot read image: " + in->geterror());

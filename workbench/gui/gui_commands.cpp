@@ -17,14 +17,10 @@ constexpr int kMaxFrames = 100'000;
 constexpr int kDefaultScreenshotFrames = 3;
 constexpr int kMaxTraceStep = 100'000'000;
 
-std::pair<int, int> checked_size(const Args& args, const std::string& flag, int max_side, std::pair<int, int> fallback) {
+// A window or image size: parse_size's range, which is the loader's image side (kMaxWindowSide).
+std::pair<int, int> checked_size(const Args& args, const std::string& flag, std::pair<int, int> fallback) {
   const auto text = args.get(flag);
-  if (!text) return fallback;
-  const auto [w, h] = parse_size(*text, "--" + flag);
-  if (w > max_side || h > max_side) {
-    throw UsageError("--" + flag + " " + *text + ": each side must be in [1, " + std::to_string(max_side) + "]");
-  }
-  return {w, h};
+  return text ? parse_size(*text, "--" + flag) : fallback;
 }
 
 gui::GuiOptions gui_options(const Args& args) {
@@ -54,7 +50,7 @@ gui::GuiOptions gui_options(const Args& args) {
   }
   o.light_editor = args.has("light-editor");
   o.weber_ramp = args.has("weber-ramp");
-  if (args.has("image-size")) o.image_size = checked_size(args, "image-size", SceneLimits{}.max_image_side, {0, 0});
+  if (args.has("image-size")) o.image_size = checked_size(args, "image-size", {0, 0});
   if (auto view = args.get("view")) {
     const auto mode = gui::view_mode_from_string(*view);
     if (!mode) throw UsageError("--view " + *view + ": expected image, heat, error, diff or channels");
@@ -95,7 +91,7 @@ std::vector<FlagSpec> shared_flags() {
 
 int run_gui(const Args& args) {
   gui::WindowOptions w;
-  std::tie(w.width, w.height) = checked_size(args, "size", kMaxWindowSide, {w.width, w.height});
+  std::tie(w.width, w.height) = checked_size(args, "size", {w.width, w.height});
   w.frames = args.get_int("frames", 0, 0, kMaxFrames);
   if (auto capture = args.get("capture")) w.capture = *capture;
   if (!w.capture.empty() && w.frames == 0) w.frames = 1;
@@ -104,7 +100,7 @@ int run_gui(const Args& args) {
 
 int run_screenshot(const Args& args) {
   const std::filesystem::path out = args.require("out");
-  const auto [width, height] = checked_size(args, "size", kMaxWindowSide, {1280, 800});
+  const auto [width, height] = checked_size(args, "size", {1280, 800});
   const int frames = args.get_int("frames", kDefaultScreenshotFrames, 1, kMaxFrames);
   const gui::HeadlessFrame frame = gui::render_headless(gui_options(args), width, height, frames);
   // The window shows a bad scene's error in place of panes; a script asking for a picture of the
