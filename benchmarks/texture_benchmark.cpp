@@ -32,7 +32,8 @@ struct HorizonFootprints {
 const HorizonFootprints& horizon() {
   static const HorizonFootprints h = [] {
     HorizonFootprints out;
-    const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "texture_checker_horizon.json");
+    const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" /
+                                   "texture_checker_horizon.json");
     out.experiment = run_texture_experiment(scene, {}, 1, 1);
     const auto mappings = surface_mappings(scene, out.experiment.screen);
     const VisibilityFrame& v = out.experiment.visible;
@@ -50,7 +51,8 @@ const HorizonFootprints& horizon() {
 
 void sample_filter(benchmark::State& state, const TextureFilterInfo* info) {
   const HorizonFootprints& h = horizon();
-  const auto filter = info->create(resolve_options(info->name, info->options, {}), h.experiment.textures.front());
+  const auto filter =
+      info->create(resolve_options(info->name, info->options, {}), h.experiment.textures.front());
   std::uint64_t fetches = 0;
   for (auto _ : state) {
     SampleCounters c;
@@ -60,7 +62,8 @@ void sample_filter(benchmark::State& state, const TextureFilterInfo* info) {
     fetches = c.fetches.texels;
   }
   const auto samples = static_cast<double>(h.footprints.size());
-  state.counters["samples/s"] = benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["samples/s"] =
+      benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
   state.counters["fetches/sample"] = static_cast<double>(fetches) / samples;
   state.counters["memory_KiB"] = static_cast<double>(filter->memory_bytes()) / 1024.0;
 }
@@ -75,9 +78,11 @@ struct ScaleSetUp {
 const ScaleSetUp& scale_set_up() {
   static const ScaleSetUp s = [] {
     ScaleSetUp out;
-    out.scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "bench" / "texture_scale.json");
+    out.scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "bench" /
+                           "texture_scale.json");
     out.screen = build_screen_scene(out.scene);
-    out.visible = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, out.screen).frame;
+    out.visible =
+        run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, out.screen).frame;
     out.textures = make_scene_textures(out.scene);
     return out;
   }();
@@ -95,7 +100,8 @@ void render_scale(benchmark::State& state, const TextureFilterInfo* info) {
     samples = f.counters.get("texture/samples");
     state.SetIterationTime(f.sample_ms / 1000.0);  // the loop alone, as the scale bench times it
   }
-  state.counters["samples/s"] = benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
+  state.counters["samples/s"] =
+      benchmark::Counter(samples, benchmark::Counter::kIsIterationInvariantRate);
 }
 
 // render_scale with the mip modes' lane count set (4, or 8 where the CPU has AVX-512): the two

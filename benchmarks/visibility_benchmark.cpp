@@ -27,7 +27,8 @@ void run_algorithm(benchmark::State& state, const VisibilityAlgorithmInfo* info,
     benchmark::DoNotOptimize(frame.ids.data());
   }
   if (fragments > 0) {
-    state.counters["fragments/s"] = benchmark::Counter(fragments, benchmark::Counter::kIsIterationInvariantRate);
+    state.counters["fragments/s"] =
+        benchmark::Counter(fragments, benchmark::Counter::kIsIterationInvariantRate);
   }
 }
 
@@ -83,7 +84,8 @@ void run_variant(benchmark::State& state, const VisibilityAlgorithmInfo* info,
 }
 
 // The z-buffer against llvmpipe at the bench's 1024x768 on its two series (`workbench bench`
-// prints the same ratio): filter with --benchmark_filter=^scale/ (texture/scale/ is the texture loop).
+// prints the same ratio): filter with --benchmark_filter=^scale/ (texture/scale/ is the texture
+// loop).
 void register_scale() {
   const VisibilityRegistry& registry = VisibilityRegistry::instance();
   const std::vector<std::pair<std::string, std::map<std::string, std::string>>> variants = {

@@ -34,7 +34,8 @@ inline SceneLimits small_limits() {
 
 // The scene loader on the bytes, then the view pipeline and the textures of what loads.
 // Relative OBJ paths resolve against `base_dir` (the shipped scenes, where the seeds come from).
-inline void scene_input(const std::uint8_t* data, std::size_t size, const std::filesystem::path& base_dir) {
+inline void scene_input(const std::uint8_t* data, std::size_t size,
+                        const std::filesystem::path& base_dir) {
   const std::string_view text(reinterpret_cast<const char*>(data), size);
   const SceneLimits limits = small_limits();
   try {
@@ -48,7 +49,8 @@ inline void scene_input(const std::uint8_t* data, std::size_t size, const std::f
 
 inline const std::filesystem::path& scratch_dir() {
   static const std::filesystem::path dir = [] {
-    const std::filesystem::path d = std::filesystem::temp_directory_path() / ("cgw_fuzz_" + std::to_string(getpid()));
+    const std::filesystem::path d =
+        std::filesystem::temp_directory_path() / ("cgw_fuzz_" + std::to_string(getpid()));
     std::filesystem::create_directories(d);
     return d;
   }();
@@ -65,8 +67,10 @@ inline void obj_texture_input(const std::uint8_t* data, std::size_t size) {
       (void)scene_io::parse_obj(text, "fuzz.json", "meshes[0].obj", "OBJ file \"fuzz.obj\"");
       return;
     }
-    static constexpr std::array<const char*, 7> kExtensions = {".png", ".tga", ".ppm", ".bmp", ".hdr", ".exr", ".tif"};
-    const std::filesystem::path file = scratch_dir() / (std::string("texture") + kExtensions[data[1] % kExtensions.size()]);
+    static constexpr std::array<const char*, 7> kExtensions = {".png", ".tga", ".ppm", ".bmp",
+                                                               ".hdr", ".exr", ".tif"};
+    const std::filesystem::path file =
+        scratch_dir() / (std::string("texture") + kExtensions[data[1] % kExtensions.size()]);
     {
       std::ofstream out(file, std::ios::binary | std::ios::trunc);
       out.write(reinterpret_cast<const char*>(data + 2), static_cast<std::streamsize>(size - 2));

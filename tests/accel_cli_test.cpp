@@ -42,8 +42,8 @@ TEST_F(AccelCli, PickOutsideTheImageOrMalformedIsAUsageError) {
 
 TEST_F(AccelCli, PvsTablesEveryCellAndFindsNoSetMissingWhatIsSeen) {
   const fs::path out = dir_ / "pvs.json";
-  const Outcome o = run("pvs --scene " + scene("rooms.json") + " --positions 1 --face-size 24 --json '" +
-                        out.string() + "'");
+  const Outcome o = run("pvs --scene " + scene("rooms.json") +
+                        " --positions 1 --face-size 24 --json '" + out.string() + "'");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("room_3_2"), std::string::npos);
   EXPECT_EQ(o.output.find("NOT A SUPERSET"), std::string::npos) << o.output;
@@ -56,18 +56,21 @@ TEST_F(AccelCli, PvsTablesEveryCellAndFindsNoSetMissingWhatIsSeen) {
 
 TEST_F(AccelCli, RenderDrawsAHeatMapOfKdTreeNodesVisited) {
   const fs::path heat = dir_ / "nodes.png";
-  const Outcome o = run("render --scene " + scene("default.json") + " --algo raycast-kdtree --out '" +
-                        (dir_ / "c.png").string() + "' --heat '" + heat.string() + "' --heat-counter nodes_visited");
+  const Outcome o = run("render --scene " + scene("default.json") +
+                        " --algo raycast-kdtree --out '" + (dir_ / "c.png").string() +
+                        "' --heat '" + heat.string() + "' --heat-counter nodes_visited");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_GT(fs::file_size(heat), 1000u);
   const Outcome bad = run("render --scene " + scene("default.json") + " --algo zbuffer --out '" +
-                          (dir_ / "c.png").string() + "' --heat '" + heat.string() + "' --heat-counter nodes_visited");
+                          (dir_ / "c.png").string() + "' --heat '" + heat.string() +
+                          "' --heat-counter nodes_visited");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_NE(bad.output.find("depth_complexity"), std::string::npos) << bad.output;
 }
 
 TEST_F(AccelCli, TheRayBenchTimesTheKdTreeBesideEmbreeAndCountsDisagreements) {
-  const Outcome o = run("bench --family rays --sizes 10,200 --size 64x48 --repeat 1 --out '" + dir_.string() + "'");
+  const Outcome o = run("bench --family rays --sizes 10,200 --size 64x48 --repeat 1 --out '" +
+                        dir_.string() + "'");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   std::ifstream in(dir_ / "rays.json");
   const nlohmann::json j = nlohmann::json::parse(in);
@@ -75,7 +78,8 @@ TEST_F(AccelCli, TheRayBenchTimesTheKdTreeBesideEmbreeAndCountsDisagreements) {
   for (const auto& row : j["rows"]) {
     EXPECT_GT(row["kdtree_trace_ms"].get<double>(), 0.0);
     if (row.contains("embree_trace_ms")) {
-      EXPECT_LT(row["pixels_differing"].get<double>(), 0.01 * 64 * 48) << "float hits differ only at edges";
+      EXPECT_LT(row["pixels_differing"].get<double>(), 0.01 * 64 * 48)
+          << "float hits differ only at edges";
     }
   }
   EXPECT_TRUE(fs::exists(dir_ / "rays.csv"));

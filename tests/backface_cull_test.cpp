@@ -1,12 +1,13 @@
 // Back-face culling by signed screen area, and the perspective case a view-direction test gets
 // wrong.
+#include "pipeline/backface_cull.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <filesystem>
 
 #include "measure/visibility_experiment.h"
-#include "pipeline/backface_cull.h"
 #include "scene/scene_loader.h"
 #include "test_scenes.h"
 
@@ -33,14 +34,15 @@ TEST(BackfaceCull, CounterClockwiseAsSeenIsFrontAndClockwiseIsBack) {
 TEST(BackfaceCull, KeepsAPanelFacingTheEyeThatAViewDirectionTestWouldCull) {
   const Scene scene = load_scene(kScenes / "backface_perspective.json");
   const Polygon& panel = scene.polygons[0];
-  const glm::dvec3 normal = glm::normalize(glm::cross(panel.vertices[1] - panel.vertices[0],
-                                                      panel.vertices[2] - panel.vertices[0]));
+  const glm::dvec3 normal = glm::normalize(
+      glm::cross(panel.vertices[1] - panel.vertices[0], panel.vertices[2] - panel.vertices[0]));
   const glm::dvec3 forward = glm::normalize(scene.camera.target - scene.camera.eye);
   ASSERT_GT(glm::dot(normal, forward), 0.0) << "the naive test calls this panel a back face";
   ASSERT_LT(glm::dot(normal, panel.vertices[0] - scene.camera.eye), 0.0) << "but it faces the eye";
 
   const auto choices = parse_visibility_choices("zbuffer,zbuffer:cull=back");
-  const VisibilityExperiment e = run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
+  const VisibilityExperiment e =
+      run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
   const VisibilityFrame& plain = e.results[0].run.frame;
   const VisibilityFrame& culled = e.results[1].run.frame;
   const auto count = [](const VisibilityFrame& f, PolygonId id) {
@@ -58,7 +60,8 @@ TEST(BackfaceCull, KeepsAPanelFacingTheEyeThatAViewDirectionTestWouldCull) {
 TEST(BackfaceCull, LeavesTheImageOfAClosedSolidUnchangedAndHalvesItsFragments) {
   const Scene scene = load_scene(kScenes / "backface_perspective.json");
   const auto choices = parse_visibility_choices("zbuffer,zbuffer:cull=back");
-  const VisibilityExperiment e = run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
+  const VisibilityExperiment e =
+      run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
   const VisibilityFrame& plain = e.results[0].run.frame;
   const VisibilityFrame& culled = e.results[1].run.frame;
   std::size_t mesh_pixels = 0;

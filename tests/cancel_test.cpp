@@ -1,12 +1,13 @@
 // Cooperative cancellation: algorithms stop within a row when the flag of their thread's
 // CancelScope is set, and never without a scope. The window's Cancel button relies on it.
+#include "common/cancel.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
 #include <filesystem>
 #include <thread>
 
-#include "common/cancel.h"
 #include "gui/background_runner.h"
 #include "measure/triangle_soup.h"
 #include "measure/visibility_experiment.h"
@@ -46,7 +47,8 @@ TEST(Cancel, EveryVisibilityAlgorithmOfCoreStopsWhenItsFlagIsSet) {
 }
 
 TEST(Cancel, TexturedFramesStopOnTheirCallersFlagAndTheThreadsAreFreeAfter) {
-  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "texture_checker_horizon.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "texture_checker_horizon.json");
   const TextureExperiment e = prepare_texture_experiment(scene, 1);
   FilterChoice choice;
   choice.filter = "trilinear";
@@ -68,7 +70,8 @@ TEST(Cancel, TheWindowsCancelStopsALongRunWithinMoments) {
   // Brute-force ray casting of 400,000 triangles at 320x240: 3e10 ray-polygon tests, some 25 s
   // at this machine's 0.8 ns per test, well past the deadline below, which only a stop inside
   // the run can meet.
-  const Scene soup = make_triangle_soup({.triangles = 400000, .width = 320, .height = 240, .seed = 5});
+  const Scene soup =
+      make_triangle_soup({.triangles = 400000, .width = 320, .height = 240, .seed = 5});
   const gui::PaneFamily* visibility = gui::pane_families().front();
   gui::BackgroundRunner runner;
   const auto start = std::chrono::steady_clock::now();

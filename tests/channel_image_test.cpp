@@ -1,8 +1,8 @@
 // An image seen through a colour model's channel (the window's "channels" view): each channel's
 // range over the RGB cube maps to black .. white, and the names are the models' own.
-#include <gtest/gtest.h>
-
 #include "color/channel_image.h"
+
+#include <gtest/gtest.h>
 
 namespace cgw {
 namespace {

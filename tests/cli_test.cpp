@@ -1,15 +1,13 @@
 // End to end: runs the built `workbench` and checks its files, its output and its exit codes.
-#include <algorithm>
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
 #include "common/vector_clones.h"
@@ -43,9 +41,10 @@ TEST_F(WorkbenchCli, ListNamesEveryVisibilityAlgorithm) {
 }
 
 TEST_F(WorkbenchCli, RenderWritesImageIdsDepthHeatAndStats) {
-  const Outcome o = run("render --scene " + scene("default.json") + " --algo zbuffer --size 160x120 --out " +
-                        path("c.png") + " --ids " + path("ids.tif") + " --depth " + path("d.exr") +
-                        " --heat " + path("h.png") + " --stats " + path("s.json"));
+  const Outcome o =
+      run("render --scene " + scene("default.json") + " --algo zbuffer --size 160x120 --out " +
+          path("c.png") + " --ids " + path("ids.tif") + " --depth " + path("d.exr") + " --heat " +
+          path("h.png") + " --stats " + path("s.json"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const cgw::Image8 color = cgw::read_png(dir_ / "c.png");
   EXPECT_EQ(color.width, 160);
@@ -65,8 +64,8 @@ TEST_F(WorkbenchCli, RenderWritesImageIdsDepthHeatAndStats) {
 }
 
 TEST_F(WorkbenchCli, RenderTraceRecordsZBufferFragmentsInOrderUpToTheLimit) {
-  const Outcome o = run("render --scene " + scene("diagonal_split.json") + " --algo zbuffer --out " +
-                        path("c.png") + " --trace " + path("t.json"));
+  const Outcome o = run("render --scene " + scene("diagonal_split.json") +
+                        " --algo zbuffer --out " + path("c.png") + " --trace " + path("t.json"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const auto t = read_json("t.json");
   EXPECT_EQ(t["algorithm"], "zbuffer");
@@ -74,9 +73,9 @@ TEST_F(WorkbenchCli, RenderTraceRecordsZBufferFragmentsInOrderUpToTheLimit) {
   EXPECT_EQ(t["events"][0]["step"], "fragment");
   EXPECT_EQ(t["events"][0]["id"], 1);
   EXPECT_EQ(t["events"].back()["id"], 2) << "polygons are drawn in id order";
-  const Outcome limited = run("render --scene " + scene("diagonal_split.json") +
-                              " --algo zbuffer --out " + path("c.png") + " --trace " +
-                              path("t2.json") + " --trace-limit 10");
+  const Outcome limited =
+      run("render --scene " + scene("diagonal_split.json") + " --algo zbuffer --out " +
+          path("c.png") + " --trace " + path("t2.json") + " --trace-limit 10");
   ASSERT_EQ(limited.exit_code, 0) << limited.output;
   const auto t2 = read_json("t2.json");
   EXPECT_EQ(t2["events"].size(), 10u);
@@ -85,8 +84,8 @@ TEST_F(WorkbenchCli, RenderTraceRecordsZBufferFragmentsInOrderUpToTheLimit) {
 }
 
 TEST_F(WorkbenchCli, StatsDumpsCountersTimesAndErrorsInTheDocumentedShape) {
-  const Outcome o = run("stats --scene " + scene("concave.json") + " --algo all --repeat 3 --json " +
-                        path("s.json"));
+  const Outcome o = run("stats --scene " + scene("concave.json") +
+                        " --algo all --repeat 3 --json " + path("s.json"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("px differing"), std::string::npos) << "prints the table";
   const auto s = read_json("s.json");
@@ -156,8 +155,9 @@ TEST_F(WorkbenchCli, QuickBenchWritesJsonCsvAndSvgWithEveryAlgorithmOnEveryScene
 }
 
 TEST_F(WorkbenchCli, BenchSkipsRunsPredictedOverItsBudget) {
-  const Outcome o = run("bench --quick --algo raycast,zbuffer --sizes 10,1000 --budget-ms 1 --scenes " +
-                        scene("diagonal_split.json") + " --out " + path("b"));
+  const Outcome o =
+      run("bench --quick --algo raycast,zbuffer --sizes 10,1000 --budget-ms 1 --scenes " +
+          scene("diagonal_split.json") + " --out " + path("b"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   bool skipped = false;
   const auto bench = read_json("b/bench.json");  // a named object: rows must not dangle
@@ -169,17 +169,20 @@ TEST_F(WorkbenchCli, BenchSkipsRunsPredictedOverItsBudget) {
 
 TEST_F(WorkbenchCli, BenchSaysWhyAnotherAlgorithmStandsInForTheReference) {
   // raycast not asked for: the stand-in says so, not "over budget".
-  const Outcome o = run("bench --quick --algo zbuffer,painter --sizes 10,100 --scenes " + scene("diagonal_split.json") +
-                        " --out " + path("b"));
+  const Outcome o = run("bench --quick --algo zbuffer,painter --sizes 10,100 --scenes " +
+                        scene("diagonal_split.json") + " --out " + path("b"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  EXPECT_NE(o.output.find("painter (exact; raycast not among --algo)"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("painter (exact; raycast not among --algo)"), std::string::npos)
+      << o.output;
   EXPECT_EQ(o.output.find("over budget"), std::string::npos) << o.output;
   // No size of 1000 or more: no exponent, and the line says why instead of standing empty.
-  EXPECT_NE(o.output.find("not fitted: it needs two sizes of 1000 or more"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("not fitted: it needs two sizes of 1000 or more"), std::string::npos)
+      << o.output;
 }
 
 TEST_F(WorkbenchCli, UnknownAlgorithmExitsTwoAndListsTheValidOnes) {
-  const Outcome o = run("render --scene " + scene("default.json") + " --algo zbufer --out " + path("x.png"));
+  const Outcome o =
+      run("render --scene " + scene("default.json") + " --algo zbufer --out " + path("x.png"));
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.output.find("unknown visibility algorithm 'zbufer'"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("raycast"), std::string::npos);
@@ -202,11 +205,12 @@ TEST_F(WorkbenchCli, UsageErrorsExitTwoAndHelpExitsZero) {
   unsetenv("DISPLAY");  // with a display, `workbench` alone opens the window
   EXPECT_EQ(run("").exit_code, 2);
   EXPECT_EQ(run("stats --scene " + scene("default.json")).exit_code, 2) << "--json is required";
-  EXPECT_EQ(run("stats --scene " + scene("default.json") + " --json " + path("s.json") + " --repeat 0")
-                .exit_code,
-            2);
-  EXPECT_EQ(run("render --scene " + scene("default.json") + " --algo zbuffer --out " + path("c.png") +
-                " --size 0x5")
+  EXPECT_EQ(
+      run("stats --scene " + scene("default.json") + " --json " + path("s.json") + " --repeat 0")
+          .exit_code,
+      2);
+  EXPECT_EQ(run("render --scene " + scene("default.json") + " --algo zbuffer --out " +
+                path("c.png") + " --size 0x5")
                 .exit_code,
             2);
   EXPECT_EQ(run("render --bogus 1").exit_code, 2);
@@ -225,12 +229,14 @@ TEST_F(WorkbenchCli, UnwritableOutputFailsWithoutCrashing) {
 }
 
 TEST_F(WorkbenchCli, TextureWritesImagesErrorsAndStatsPerFilter) {
-  const Outcome o = run("texture --scene " + scene("texture_checker_horizon.json") +
-                        " --filter trilinear,sat:precision=float32 --supersample 2 --repeat 1 --size 64x48 --out " +
-                        path("t"));
+  const Outcome o = run(
+      "texture --scene " + scene("texture_checker_horizon.json") +
+      " --filter trilinear,sat:precision=float32 --supersample 2 --repeat 1 --size 64x48 --out " +
+      path("t"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  for (const char* f : {"truth.png", "trilinear.png", "error_trilinear.png", "fetches_trilinear.png",
-                        "lod_trilinear.png", "sat_precision-float32.png", "contact_sheet.png"}) {
+  for (const char* f :
+       {"truth.png", "trilinear.png", "error_trilinear.png", "fetches_trilinear.png",
+        "lod_trilinear.png", "sat_precision-float32.png", "contact_sheet.png"}) {
     EXPECT_TRUE(fs::exists(dir_ / "t" / f)) << f;
   }
   std::ifstream in(dir_ / "t" / "stats.json");
@@ -243,7 +249,8 @@ TEST_F(WorkbenchCli, TextureWritesImagesErrorsAndStatsPerFilter) {
 }
 
 TEST_F(WorkbenchCli, TextureRefusesBadFiltersAndLimits) {
-  const std::string base = "texture --scene " + scene("texture_zone_plate.json") + " --out " + path("t");
+  const std::string base =
+      "texture --scene " + scene("texture_zone_plate.json") + " --out " + path("t");
   Outcome o = run(base + " --filter bicubic");
   EXPECT_EQ(o.exit_code, 2);
   EXPECT_NE(o.output.find("valid: nearest, bilinear"), std::string::npos) << o.output;
@@ -254,16 +261,19 @@ TEST_F(WorkbenchCli, TextureRefusesBadFiltersAndLimits) {
 }
 
 TEST_F(WorkbenchCli, BenchTextureFamilyWritesTheSpeedErrorFiles) {
-  const Outcome o = run("bench --family texture --quick --algo bilinear,trilinear --size 48x36 --scenes " +
-                        scene("texture_checker_horizon.json") + " --out " + path("b"));
+  const Outcome o =
+      run("bench --family texture --quick --algo bilinear,trilinear --size 48x36 --scenes " +
+          scene("texture_checker_horizon.json") + " --out " + path("b"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
-  for (const char* f : {"bench.json", "bench.csv", "bench.svg"}) EXPECT_TRUE(fs::exists(dir_ / "b" / f)) << f;
+  for (const char* f : {"bench.json", "bench.csv", "bench.svg"})
+    EXPECT_TRUE(fs::exists(dir_ / "b" / f)) << f;
   EXPECT_NE(o.output.find("trilinear"), std::string::npos);
 }
 
 TEST_F(WorkbenchCli, BenchTextureScaleQuickTimesEveryFilterBesideBothPeersAndReportsTheTargets) {
-  const Outcome o = run("bench --family texture --scale --quick --repeat 2 --gl-aniso-stride 8 --scenes " +
-                        scene("bench/texture_scale.json") + " --out " + path("s"));
+  const Outcome o =
+      run("bench --family texture --scale --quick --repeat 2 --gl-aniso-stride 8 --scenes " +
+          scene("bench/texture_scale.json") + " --out " + path("s"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const nlohmann::json doc = read_json("s/scale.json");
   EXPECT_EQ(doc["width"], 128);
@@ -283,13 +293,15 @@ TEST_F(WorkbenchCli, BenchTextureScaleQuickTimesEveryFilterBesideBothPeersAndRep
       EXPECT_EQ(row["llvmpipe"]["frame_ms"].size(), 2u) << filter;
     }
     if (filter == "aniso") {
-      EXPECT_NE(row["llvmpipe"]["note"].get<std::string>().find("one row in 8 (12 of 96 rows"), std::string::npos);
+      EXPECT_NE(row["llvmpipe"]["note"].get<std::string>().find("one row in 8 (12 of 96 rows"),
+                std::string::npos);
       EXPECT_TRUE(row.contains("ours_rmse_on_llvmpipe_rows"));
     }
   }
   ASSERT_EQ(doc["targets"].size(), 3u);
   for (const auto& t : doc["targets"]) EXPECT_FALSE(t["met"].is_null()) << t["target"];
-  EXPECT_NE(o.output.find("target: trilinear >= llvmpipe's trilinear rate: "), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("target: trilinear >= llvmpipe's trilinear rate: "), std::string::npos)
+      << o.output;
   EXPECT_NE(o.output.find("x (per round "), std::string::npos) << o.output;
   EXPECT_TRUE(fs::exists(dir_ / "s" / "scale.csv"));
   EXPECT_FALSE(fs::exists(dir_ / "s" / "oiio_textures"));  // OIIO's temporary files are gone
@@ -297,8 +309,9 @@ TEST_F(WorkbenchCli, BenchTextureScaleQuickTimesEveryFilterBesideBothPeersAndRep
 }
 
 TEST_F(WorkbenchCli, BenchTextureScaleTakesFourLanesWhenAskedAndSaysSo) {
-  const Outcome o = run("bench --family texture --scale --quick --lanes 4 --algo nearest --scenes " +
-                        scene("bench/texture_scale.json") + " --out " + path("s4"));
+  const Outcome o =
+      run("bench --family texture --scale --quick --lanes 4 --algo nearest --scenes " +
+          scene("bench/texture_scale.json") + " --out " + path("s4"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_EQ(read_json("s4/scale.json")["ours_lanes"], 4);
   EXPECT_NE(o.output.find("ours 4 lanes"), std::string::npos) << o.output;
@@ -317,7 +330,8 @@ TEST_F(WorkbenchCli, BenchTextureScaleRefusesBadInput) {
   EXPECT_NE(o.output.find("--lanes: 4 or 8, not 5"), std::string::npos) << o.output;
   o = run("bench --family texture --threads 2 --out " + path("s"));
   EXPECT_EQ(o.exit_code, 2);
-  EXPECT_NE(o.output.find("--threads belongs to --family texture --scale"), std::string::npos) << o.output;
+  EXPECT_NE(o.output.find("--threads belongs to --family texture --scale"), std::string::npos)
+      << o.output;
 }
 
 }  // namespace

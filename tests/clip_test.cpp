@@ -1,7 +1,8 @@
 // Clipping in homogeneous coordinates and the view pipeline around it.
+#include "pipeline/clip.h"
+
 #include <gtest/gtest.h>
 
-#include "pipeline/clip.h"
 #include "pipeline/screen_scene.h"
 #include "test_scenes.h"
 #include "visibility/registry.h"
@@ -61,7 +62,8 @@ TEST(ViewPipeline, PolygonCrossingTheNearPlaneKeepsItsIdAndIsCounted) {
   EXPECT_EQ(screen.polygons[0].id, 1u);
   EXPECT_TRUE(screen.polygons[0].clipped);
   EXPECT_EQ(screen.counts.polygons_clipped, 1u);
-  const VisibilityRun run = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, screen);
+  const VisibilityRun run =
+      run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, screen);
   // The floor fills the lower half of the image up to the horizon and nothing above it.
   EXPECT_EQ(run.frame.ids[run.frame.index(32, 47)], 1u);
   EXPECT_EQ(run.frame.ids[run.frame.index(32, 5)], kBackgroundId);

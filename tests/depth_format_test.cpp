@@ -1,5 +1,7 @@
 // Z-buffer depth formats: what each stores, and how much depth order each loses on the
 // depth-precision scenes (far/near from 1e1 to 1e6), against the exact reference.
+#include "raster/depth_format.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -7,7 +9,6 @@
 #include <limits>
 
 #include "measure/visibility_experiment.h"
-#include "raster/depth_format.h"
 #include "scene/scene_loader.h"
 
 namespace cgw {
@@ -16,8 +17,8 @@ namespace {
 const std::filesystem::path kScenes = std::filesystem::path(CGW_SOURCE_DIR) / "scenes";
 
 TEST(DepthFormat, NamesRoundTrip) {
-  for (DepthFormat f : {DepthFormat::float32, DepthFormat::fixed24, DepthFormat::fixed16,
-                        DepthFormat::reversed}) {
+  for (DepthFormat f :
+       {DepthFormat::float32, DepthFormat::fixed24, DepthFormat::fixed16, DepthFormat::reversed}) {
     EXPECT_EQ(depth_format_from_string(to_string(f)), f);
   }
   EXPECT_FALSE(depth_format_from_string("float64").has_value());
@@ -60,7 +61,8 @@ FormatErrors errors_at(int exponent) {
   const auto choices = parse_visibility_choices(
       "zbuffer:depth-format=float32,zbuffer:depth-format=fixed24,"
       "zbuffer:depth-format=fixed16,zbuffer:depth-format=reversed-z");
-  const VisibilityExperiment e = run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
+  const VisibilityExperiment e =
+      run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
   FormatErrors out;
   out.float32 = e.results[0].error.pixels_differing;
   out.fixed24 = e.results[1].error.pixels_differing;
@@ -115,8 +117,10 @@ namespace {
 
 TEST(ZBuffer, AnyThreadCountGivesTheSameIdsDepthsAndCounters) {
   const Scene scene = load_scene(kScenes / "default.json");
-  const auto choices = parse_visibility_choices("zbuffer:threads=1,zbuffer:threads=2,zbuffer:threads=8");
-  const VisibilityExperiment e = run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
+  const auto choices =
+      parse_visibility_choices("zbuffer:threads=1,zbuffer:threads=2,zbuffer:threads=8");
+  const VisibilityExperiment e =
+      run_visibility_experiment(build_screen_scene(scene), choices, {}, 1);
   for (std::size_t k = 1; k < e.results.size(); ++k) {
     EXPECT_EQ(e.results[k].run.frame.ids, e.results[0].run.frame.ids);
     EXPECT_EQ(e.results[k].run.frame.depth, e.results[0].run.frame.depth);

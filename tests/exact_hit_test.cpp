@@ -2,9 +2,10 @@
 // reference names (two independent implementations: snapped coverage with double depths
 // against binary128 determinants on the unsnapped triangles); on an edge or a depth tie it
 // declines to call.
+#include "measure/exact_hit.h"
+
 #include <gtest/gtest.h>
 
-#include "measure/exact_hit.h"
 #include "measure/triangle_soup.h"
 #include "measure/visibility_experiment.h"
 
@@ -12,9 +13,11 @@ namespace cgw {
 namespace {
 
 TEST(ExactHit, AwayFromEdgesItNamesTheReferencesPolygon) {
-  const Scene soup = make_triangle_soup({.triangles = 400, .width = 64, .height = 48, .depth_complexity = 6, .seed = 5});
+  const Scene soup = make_triangle_soup(
+      {.triangles = 400, .width = 64, .height = 48, .depth_complexity = 6, .seed = 5});
   const ScreenScene screen = build_screen_scene(soup);
-  const VisibilityRun reference = run_visibility(VisibilityRegistry::instance().get("raycast"), {}, screen);
+  const VisibilityRun reference =
+      run_visibility(VisibilityRegistry::instance().get("raycast"), {}, screen);
   std::vector<PixelAnswers> pixels;
   for (int j = 0; j < screen.height(); ++j) {
     for (int i = 0; i < screen.width(); ++i) {
@@ -30,7 +33,8 @@ TEST(ExactHit, AwayFromEdgesItNamesTheReferencesPolygon) {
       continue;
     }
     if (pixels[k].first == kBackgroundId) continue;  // nearest edge of no polygon: not checked
-    EXPECT_EQ(judged[k].verdict, ExactVerdict::first_right) << "pixel " << pixels[k].i << "," << pixels[k].j;
+    EXPECT_EQ(judged[k].verdict, ExactVerdict::first_right)
+        << "pixel " << pixels[k].i << "," << pixels[k].j;
     ++agreed;
   }
   EXPECT_GT(agreed, 1000);
@@ -50,7 +54,8 @@ TEST(ExactHit, DeclinesToCallARayThroughAnEdgeOrAtADepthTie) {
   s.polygons = {a, b};
   const ScreenScene screen = build_screen_scene(s);
   const std::vector<PixelAnswers> on_edge{{7, 7, 1, 2}, {3, 3, 1, 2}};
-  for (const Judgement& g : judge_pixels(screen, on_edge)) EXPECT_EQ(g.verdict, ExactVerdict::too_close);
+  for (const Judgement& g : judge_pixels(screen, on_edge))
+    EXPECT_EQ(g.verdict, ExactVerdict::too_close);
   const std::vector<PixelAnswers> off_edge{{9, 3, 1, 2}, {3, 9, 1, 2}};
   const std::vector<Judgement> off = judge_pixels(screen, off_edge);
   EXPECT_EQ(off[0].verdict, ExactVerdict::first_right);   // above the diagonal: triangle 1

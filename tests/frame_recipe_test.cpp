@@ -25,7 +25,9 @@ std::string usage_error(const std::function<void()>& f) {
   return "";
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 TEST(FrameRecipe, TheParserSplitsNameAndOptionsForEveryFamily) {
   const Choice c = parse_choice(VisibilityRegistry::instance(), "zbuffer:depth-format=fixed16");
@@ -33,26 +35,31 @@ TEST(FrameRecipe, TheParserSplitsNameAndOptionsForEveryFamily) {
   EXPECT_EQ(c.options.at("depth-format"), "fixed16");
   EXPECT_EQ(c.label, "zbuffer:depth-format=fixed16");
   EXPECT_EQ(parse_choice(ShadingRegistry::instance(), "phong").name, "phong");
-  EXPECT_TRUE(contains(usage_error([] { parse_choice(ShadingRegistry::instance(), "phong:bogus=1"); }), "bogus"));
-  EXPECT_TRUE(contains(usage_error([] { parse_choice_text("zbuffer:fixed16"); }), "expected NAME:OPTION=VALUE"));
+  EXPECT_TRUE(contains(
+      usage_error([] { parse_choice(ShadingRegistry::instance(), "phong:bogus=1"); }), "bogus"));
+  EXPECT_TRUE(contains(usage_error([] { parse_choice_text("zbuffer:fixed16"); }),
+                       "expected NAME:OPTION=VALUE"));
 }
 
 TEST(FrameRecipe, AnUnknownNameListsTheValidOnesOfItsFamily) {
   const std::string e = usage_error([] { IlluminationRegistry::instance().get("cook-torrance"); });
   EXPECT_TRUE(contains(e, "unknown illumination model 'cook-torrance'; valid: ")) << e;
-  for (const std::string& name : IlluminationRegistry::instance().names()) EXPECT_TRUE(contains(e, name)) << e;
+  for (const std::string& name : IlluminationRegistry::instance().names())
+    EXPECT_TRUE(contains(e, name)) << e;
 }
 
 TEST(FrameRecipe, AllMeansEveryMemberOnceInRegistryOrder) {
   const std::vector<Choice> all = parse_choices(ShadingRegistry::instance(), "all,phong");
   ASSERT_EQ(all.size(), ShadingRegistry::instance().all().size());
-  for (std::size_t i = 0; i < all.size(); ++i) EXPECT_EQ(all[i].name, ShadingRegistry::instance().all()[i].name);
+  for (std::size_t i = 0; i < all.size(); ++i)
+    EXPECT_EQ(all[i].name, ShadingRegistry::instance().all()[i].name);
 }
 
 TEST(FrameRecipe, EachFamilyHasItsReferenceWhereOneExists) {
   EXPECT_EQ(VisibilityRegistry::instance().reference().name, "raycast");
   EXPECT_EQ(ShadingRegistry::instance().reference().name, "exact");
-  EXPECT_EQ(TextureFilterRegistry::instance().find_reference(), nullptr);  // the truth is not a filter
+  EXPECT_EQ(TextureFilterRegistry::instance().find_reference(),
+            nullptr);  // the truth is not a filter
 }
 
 TEST(FrameRecipe, EveryStageIsSetFromTextAndReadBack) {
@@ -60,13 +67,16 @@ TEST(FrameRecipe, EveryStageIsSetFromTextAndReadBack) {
   for (const StageDescription& d : frame_stages()) {
     EXPECT_EQ(r.get(d.stage), d.default_value) << d.name;
     for (const std::string& value : stage_values(d.stage)) {
-      if (d.stage == Stage::cull && value == "region-pvs") continue;  // needs cells to run, not to parse
+      if (d.stage == Stage::cull && value == "region-pvs")
+        continue;  // needs cells to run, not to parse
       r.set(d.stage, value);
       EXPECT_EQ(r.get(d.stage), value) << d.name;
     }
   }
-  EXPECT_TRUE(contains(usage_error([&] { r.set(Stage::cull, "front"); }), "unknown cull stage 'front'"));
-  EXPECT_TRUE(contains(usage_error([&] { r.set(Stage::interpolation, "affine"); }), "valid: perspective, screen"));
+  EXPECT_TRUE(
+      contains(usage_error([&] { r.set(Stage::cull, "front"); }), "unknown cull stage 'front'"));
+  EXPECT_TRUE(contains(usage_error([&] { r.set(Stage::interpolation, "affine"); }),
+                       "valid: perspective, screen"));
 }
 
 TEST(FrameRecipe, TheReferenceRecipeChangesOnlyShadingAndInterpolation) {
@@ -88,17 +98,21 @@ TEST(FrameRecipe, AVariationNamesAStageAndItsCheckedValues) {
   EXPECT_EQ(v.stage, Stage::shading);
   EXPECT_EQ(v.values, (std::vector<std::string>{"flat", "gouraud", "phong"}));
   EXPECT_EQ(parse_variation("illumination=all").values, IlluminationRegistry::instance().names());
-  EXPECT_TRUE(contains(usage_error([] { parse_variation("lighting=phong"); }), "unknown stage 'lighting'"));
-  EXPECT_TRUE(contains(usage_error([] { parse_variation("shading=phong,toon"); }), "unknown shading method 'toon'"));
+  EXPECT_TRUE(
+      contains(usage_error([] { parse_variation("lighting=phong"); }), "unknown stage 'lighting'"));
+  EXPECT_TRUE(contains(usage_error([] { parse_variation("shading=phong,toon"); }),
+                       "unknown shading method 'toon'"));
   EXPECT_TRUE(contains(usage_error([] { parse_variation("shading"); }), "expected STAGE=A,B,C"));
 }
 
 TEST(FrameRecipe, VaryingOneStageKeepsTheOthersAndMeasuresEachAgainstItsReference) {
-  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/shading_spheres.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/shading_spheres.json");
   const ScreenScene screen = build_screen_scene(scene);
   Recipe base;
   base.set(Stage::illumination, "phong");
-  const FrameExperiment e = run_frame_experiment(scene, screen, base, parse_variation("shading=gouraud,exact"));
+  const FrameExperiment e =
+      run_frame_experiment(scene, screen, base, parse_variation("shading=gouraud,exact"));
   ASSERT_EQ(e.results.size(), 2u);
   ASSERT_EQ(e.references.size(), 1u);  // both share one reference recipe
   EXPECT_EQ(e.results[0].frame.recipe.get(Stage::illumination), "phong");
@@ -112,13 +126,15 @@ TEST(FrameRecipe, UnlitFramesLookAsVisibilityAloneShowsThem) {
   const Frame f = render_frame(scene, build_screen_scene(scene), Recipe{});
   for (std::size_t k = 0; k < f.color().size(); ++k) {
     const PolygonId id = f.visibility.frame.ids[k];
-    EXPECT_EQ(f.color()[k], id == kBackgroundId ? scene.image.background : scene.polygons[id - 1].color);
+    EXPECT_EQ(f.color()[k],
+              id == kBackgroundId ? scene.image.background : scene.polygons[id - 1].color);
   }
   EXPECT_TRUE(f.surface.ids.empty());  // unlit needs no surface buffer
 }
 
 TEST(FrameRecipe, TheCullStageReachesTheVisibilityAlgorithm) {
-  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/shading_spheres.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/shading_spheres.json");
   Recipe r;
   r.set(Stage::cull, "back");
   const Frame f = render_frame(scene, build_screen_scene(scene), r);
@@ -126,11 +142,13 @@ TEST(FrameRecipe, TheCullStageReachesTheVisibilityAlgorithm) {
 }
 
 TEST(FrameRecipe, TexturingFollowsAnyVisibilityAlgorithmAndExactOnesGiveTheSameTexels) {
-  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_checker_roll45.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_checker_roll45.json");
   const auto choices = parse_texture_choices("trilinear");
   const TextureExperiment z = run_texture_experiment(scene, choices, 2, 1);
-  const TextureExperiment painter = run_texture_experiment(scene, choices, 2, 1, Derivatives::analytic, false,
-                                                           parse_choice(VisibilityRegistry::instance(), "painter"));
+  const TextureExperiment painter =
+      run_texture_experiment(scene, choices, 2, 1, Derivatives::analytic, false,
+                             parse_choice(VisibilityRegistry::instance(), "painter"));
   EXPECT_EQ(painter.visible.ids, z.visible.ids);
   EXPECT_EQ(painter.results.at(0).frame.color, z.results.at(0).frame.color);
 }

@@ -1,11 +1,12 @@
 // The AABB-frustum test with a positive and a negative vertex per plane, and frustum culling of
 // whole objects in the pipeline: it changes the work, never the polygons that come out.
+#include "accel/frustum.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <random>
 
-#include "accel/frustum.h"
 #include "measure/visibility_experiment.h"
 #include "pipeline/clip.h"
 #include "scene/scene_loader.h"
@@ -168,8 +169,9 @@ TEST(FrustumCulling, NeverChangesThePolygonsOfAnyShippedScene) {
   for (const auto& entry : std::filesystem::directory_iterator(dir)) {
     if (entry.path().extension() != ".json") continue;
     const Scene s = load_scene(entry.path());
-    expect_same_polygons(build_screen_scene(s, s.image.width, s.image.height),
-                         build_screen_scene(s, s.image.width, s.image.height, {.frustum_cull = true}));
+    expect_same_polygons(
+        build_screen_scene(s, s.image.width, s.image.height),
+        build_screen_scene(s, s.image.width, s.image.height, {.frustum_cull = true}));
     ++scenes;
   }
   EXPECT_GT(scenes, 10);
@@ -179,8 +181,10 @@ TEST(FrustumCulling, IsAnOptionOfEveryAlgorithmCombinableWithBackFaceCulling) {
   const Scene s = meshes_around_the_camera();
   const ScreenScene screen = build_screen_scene(s, 64, 48);
   const VisibilityExperiment e = run_visibility_experiment(
-      screen, parse_visibility_choices("zbuffer:cull=frustum,painter:cull=back+frustum,warnock"), {}, 1);
-  for (const VisibilityResult& r : e.results) EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label;
+      screen, parse_visibility_choices("zbuffer:cull=frustum,painter:cull=back+frustum,warnock"),
+      {}, 1);
+  for (const VisibilityResult& r : e.results)
+    EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label;
   const CounterSet& z = e.results[0].run.frame.counters;
   EXPECT_EQ(z.get("visibility/frustum_objects_outside"), 5.0);
   EXPECT_EQ(z.get("visibility/polygons_culled_frustum"), 8.0);
@@ -192,8 +196,9 @@ TEST(FrustumCulling, IsAnOptionOfEveryAlgorithmCombinableWithBackFaceCulling) {
 TEST(FrustumCulling, OfAScreenSceneBuiltFromATemporaryIsAClearError) {
   const ScreenScene screen = build_screen_scene(meshes_around_the_camera());
   EXPECT_EQ(screen.world, nullptr);
-  EXPECT_THROW(run_visibility_experiment(screen, parse_visibility_choices("zbuffer:cull=frustum"), {}, 1),
-               std::logic_error);
+  EXPECT_THROW(
+      run_visibility_experiment(screen, parse_visibility_choices("zbuffer:cull=frustum"), {}, 1),
+      std::logic_error);
 }
 
 }  // namespace

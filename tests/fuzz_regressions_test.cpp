@@ -45,8 +45,8 @@ TEST(FuzzRegressions, SceneLoaderInputsEndInASceneOrASceneError) {
 }
 
 TEST(FuzzRegressions, ObjAndTextureInputsEndInAResultOrASceneError) {
-  const auto files =
-      files_in({kSource / "fuzz" / "regressions" / "obj_texture_fuzzer", kSource / "fuzz" / "seeds" / "obj_texture"});
+  const auto files = files_in({kSource / "fuzz" / "regressions" / "obj_texture_fuzzer",
+                               kSource / "fuzz" / "seeds" / "obj_texture"});
   ASSERT_GE(files.size(), 8u);
   for (const fs::path& f : files) {
     const std::vector<unsigned char> b = bytes_of(f);
@@ -56,11 +56,15 @@ TEST(FuzzRegressions, ObjAndTextureInputsEndInAResultOrASceneError) {
 
 // The OpenEXR file that made OpenEXR 3.1 allocate 1.8 GB is refused by its header's own numbers.
 TEST(FuzzRegressions, ACorruptOpenExrHeaderIsRefusedBeforeOpenExrReadsIt) {
-  const std::vector<unsigned char> b = bytes_of(kSource / "fuzz" / "regressions" / "obj_texture_fuzzer" / "exr_attribute_claims_1.8GB");
+  const std::vector<unsigned char> b = bytes_of(
+      kSource / "fuzz" / "regressions" / "obj_texture_fuzzer" / "exr_attribute_claims_1.8GB");
   const fs::path file = fs::temp_directory_path() / "cgw_corrupt.exr";
-  std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(b.data() + 2), static_cast<std::streamsize>(b.size() - 2));
+  std::ofstream(file, std::ios::binary)
+      .write(reinterpret_cast<const char*>(b.data() + 2),
+             static_cast<std::streamsize>(b.size() - 2));
   const cgw::ImageHeader header = cgw::read_image_header(file);
-  EXPECT_NE(header.error.find("a corrupt OpenEXR file: attribute "), std::string::npos) << header.error;
+  EXPECT_NE(header.error.find("a corrupt OpenEXR file: attribute "), std::string::npos)
+      << header.error;
   EXPECT_NE(header.error.find(" claims "), std::string::npos) << header.error;
   fs::remove(file);
 }
@@ -68,7 +72,8 @@ TEST(FuzzRegressions, ACorruptOpenExrHeaderIsRefusedBeforeOpenExrReadsIt) {
 // The dictionary names every key the loader reads (fuzz/make_dictionary.py writes it).
 TEST(FuzzRegressions, TheDictionaryHoldsEveryKeyOfTheSceneFormat) {
   std::ifstream dict_in(kSource / "fuzz" / "scene.dict");
-  const std::string dict((std::istreambuf_iterator<char>(dict_in)), std::istreambuf_iterator<char>());
+  const std::string dict((std::istreambuf_iterator<char>(dict_in)),
+                         std::istreambuf_iterator<char>());
   // Each `constexpr std::string_view kName = "name"` of the readers (no std::regex: GCC 12 under
   // the sanitizers warns inside it).
   const std::string marker = "constexpr std::string_view k";
@@ -76,11 +81,15 @@ TEST(FuzzRegressions, TheDictionaryHoldsEveryKeyOfTheSceneFormat) {
   for (const fs::path& f : files_in({kSource / "core" / "scene"})) {
     std::ifstream in(f);
     const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    for (std::size_t at = text.find(marker); at != std::string::npos; at = text.find(marker, at + 1)) {
+    for (std::size_t at = text.find(marker); at != std::string::npos;
+         at = text.find(marker, at + 1)) {
       const std::size_t open = text.find("= \"", at), close = text.find('"', open + 3);
-      if (open == std::string::npos || close == std::string::npos || text.find('\n', at) < open) continue;
+      if (open == std::string::npos || close == std::string::npos || text.find('\n', at) < open)
+        continue;
       const std::string word = text.substr(open + 3, close - open - 3);
-      if (word.empty() || word.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos) continue;
+      if (word.empty() ||
+          word.find_first_not_of("abcdefghijklmnopqrstuvwxyz0123456789_") != std::string::npos)
+        continue;
       ++keys;
       EXPECT_NE(dict.find("\"\\\"" + word + "\\\"\""), std::string::npos)
           << word << " (" << f.filename() << ") is missing: run fuzz/make_dictionary.py";

@@ -1,6 +1,8 @@
 // The OpenGL peer (llvmpipe through OSMesa) against our reference: where it must agree, and the
 // two measured ways it differs (24-bit depth, and its fill convention on edges through sample
 // rows).
+#include "gl/gl_peer.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +10,6 @@
 #include <string>
 #include <vector>
 
-#include "gl/gl_peer.h"
 #include "measure/visibility_experiment.h"
 #include "scene/scene_loader.h"
 
@@ -18,10 +19,15 @@ namespace {
 const std::filesystem::path kScenes = std::filesystem::path(CGW_SOURCE_DIR) / "scenes";
 
 // Scenes with no edge through a sample row and no near-tie in 24-bit depth: GL must agree.
-const std::vector<std::string> kMustMatch{
-    "default.json",           "concave.json",           "near_plane_crossing.json",
-    "huge_coordinates.json",  "backface_perspective.json", "diagonal_split.json",
-    "depth_precision_1e1.json", "depth_precision_1e2.json", "depth_precision_1e3.json"};
+const std::vector<std::string> kMustMatch{"default.json",
+                                          "concave.json",
+                                          "near_plane_crossing.json",
+                                          "huge_coordinates.json",
+                                          "backface_perspective.json",
+                                          "diagonal_split.json",
+                                          "depth_precision_1e1.json",
+                                          "depth_precision_1e2.json",
+                                          "depth_precision_1e3.json"};
 
 // Where 24 bits of depth cannot hold the scene's gaps: errors inside polygons are owed there.
 // (plane_through_eye.json's near distance of 1e-9 leaves GL none: at z = -3 every window depth

@@ -23,7 +23,8 @@ std::vector<std::filesystem::path> lit_scenes() {
   for (const auto& entry : std::filesystem::directory_iterator(kScenes)) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() != ".json") continue;
-    if (name.rfind("shading_", 0) == 0 || name.rfind("shadow_", 0) == 0 || name.rfind("transparency_", 0) == 0) {
+    if (name.rfind("shading_", 0) == 0 || name.rfind("shadow_", 0) == 0 ||
+        name.rfind("transparency_", 0) == 0) {
       out.push_back(entry.path());
     }
   }
@@ -41,7 +42,8 @@ Frame shade(const Scene& scene, const ScreenScene& screen, const std::string& sh
 ImageError agreement(const Frame& a, const Frame& b) {
   std::vector<std::uint8_t> mask(a.visibility.frame.ids.size());
   for (std::size_t k = 0; k < mask.size(); ++k) {
-    mask[k] = a.visibility.frame.ids[k] != kBackgroundId && b.visibility.frame.ids[k] != kBackgroundId;
+    mask[k] =
+        a.visibility.frame.ids[k] != kBackgroundId && b.visibility.frame.ids[k] != kBackgroundId;
   }
   return image_error(a.color(), b.color(), mask, a.width(), a.height());
 }
@@ -60,21 +62,25 @@ TEST(GlShadingScenes, GouraudAndPerPixelBlinnAgreeWithLlvmpipeOnEveryLitScene) {
     const Scene scene = load_scene(path);
     const ScreenScene screen = build_screen_scene(scene);
     try {
-      const ImageError blinn = agreement(shade(scene, screen, "phong"), shade(scene, screen, "gl-blinn-glsl"));
+      const ImageError blinn =
+          agreement(shade(scene, screen, "phong"), shade(scene, screen, "gl-blinn-glsl"));
       EXPECT_GT(blinn.pixels, 1000u);
       EXPECT_GE(blinn.within_one_step, 0.999) << "phong against gl-blinn-glsl";
       ++compared;
     } catch (const AlgorithmError& e) {
       // The GLSL peer's texel would replace Ka and Kd inside the equation (transparency_cutout).
-      EXPECT_NE(std::string(e.what()).find("textured polygons are not drawn"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("textured polygons are not drawn"), std::string::npos)
+          << e.what();
     }
     try {
-      const ImageError gouraud = agreement(shade(scene, screen, "gouraud"), shade(scene, screen, "gl-gouraud"));
+      const ImageError gouraud =
+          agreement(shade(scene, screen, "gouraud"), shade(scene, screen, "gl-gouraud"));
       EXPECT_GE(gouraud.within_one_step, 0.999) << "gouraud against gl-gouraud";
       ++compared;
     } catch (const AlgorithmError& e) {
       // Fixed-function GL cannot draw it (shading_missed_highlight's n = 200): it says why.
-      EXPECT_NE(std::string(e.what()).find("GL_SHININESS lies in [0, 128]"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("GL_SHININESS lies in [0, 128]"), std::string::npos)
+          << e.what();
     }
   }
   EXPECT_GE(compared, 2 * scenes.size() - 2) << "every scene and peer but the two GL refuses";

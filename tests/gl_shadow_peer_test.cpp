@@ -1,12 +1,13 @@
 // OpenGL's shadow map (gl-shadow-map) beside ours (shadow-zbuffer) at the same resolution and
 // bias, a directional light's map and a point light's cube: the lit and shadowed pixels they agree
 // on, and where they part, which of the two formulas of the slope bias is the reason.
+#include "gl/gl_shadow_peer.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 
 #include "frame/render_frame.h"
-#include "gl/gl_shadow_peer.h"
 #include "scene/scene_loader.h"
 #include "visibility/visibility_algorithm.h"
 
@@ -32,12 +33,14 @@ ShadowComparison between(const Frame& ours, const Frame& gl) {
 }
 
 TEST_F(GlShadowPeer, OurShadowZBufferAndGlsAgreeOnLitAndShadowedPixels) {
-  for (const char* name : {"shadow_cornell_box_30", "shadow_cornell_box_85", "shadow_grazing_light"}) {
+  for (const char* name :
+       {"shadow_cornell_box_30", "shadow_cornell_box_85", "shadow_grazing_light"}) {
     const Scene scene = load_scene(kScenes / (std::string(name) + ".json"));
     const ScreenScene screen = build_screen_scene(scene);
     for (const char* bias : {"", ":slope-bias=1", ":bias=0.1"}) {
       SCOPED_TRACE(std::string(name) + bias);
-      const Frame ours = shadowed(scene, screen, std::string("shadow-zbuffer:resolution=512") + bias);
+      const Frame ours =
+          shadowed(scene, screen, std::string("shadow-zbuffer:resolution=512") + bias);
       const Frame gl = shadowed(scene, screen, std::string("gl-shadow-map:resolution=512") + bias);
       const ShadowComparison c = between(ours, gl);
       ASSERT_GT(c.compared, 10000u);
@@ -56,7 +59,8 @@ TEST_F(GlShadowPeer, APointLightsCubeAgreesOnceTheSlopeIsBiased) {
     SCOPED_TRACE(name);
     const Scene scene = load_scene(kScenes / (std::string(name) + ".json"));
     const ScreenScene screen = build_screen_scene(scene);
-    const Frame ours = shadowed(scene, screen, "shadow-zbuffer:resolution=512:slope-bias=1:depth-format=fixed24");
+    const Frame ours =
+        shadowed(scene, screen, "shadow-zbuffer:resolution=512:slope-bias=1:depth-format=fixed24");
     const Frame gl = shadowed(scene, screen, "gl-shadow-map:resolution=512:slope-bias=1");
     EXPECT_EQ(gl.counters.get("shadow/maps"), 6.0);
     const ShadowComparison c = between(ours, gl);

@@ -5,8 +5,8 @@
 
 #include <cmath>
 #include <cstdio>
-#include <map>
 #include <filesystem>
+#include <map>
 
 #include "gl/gl_texture_peer.h"
 #include "gl/gl_texture_timing.h"
@@ -39,8 +39,10 @@ Agreement compare_with_gl(const Scene& scene, const std::string& filter, OptionV
   }
   const OptionValues options = resolve_options(info.name, info.options, given);
   const Derivatives d = as_llvmpipe && mipmapped ? Derivatives::quad_coarse : Derivatives::analytic;
-  const TexturedFrame ours = render_textured(scene, e.screen, e.visible, e.textures, {filter, options, "", d});
-  const gl::GlTexturedImage theirs = gl::draw_textured_gl(scene, e.screen, e.textures, filter, options);
+  const TexturedFrame ours =
+      render_textured(scene, e.screen, e.visible, e.textures, {filter, options, "", d});
+  const gl::GlTexturedImage theirs =
+      gl::draw_textured_gl(scene, e.screen, e.textures, filter, options);
   Agreement a;
   for (std::size_t k = 0; k < ours.color.size(); ++k) {
     if (!ours.textured[k] || !theirs.covered[k]) continue;
@@ -53,8 +55,9 @@ Agreement compare_with_gl(const Scene& scene, const std::string& filter, OptionV
     a.within_one_step += worst <= 1 ? 1 : 0;
     a.within_two_steps += worst <= 2 ? 1 : 0;
   }
-  std::printf("gl agreement %-32s %-20s %s: %.5f within 1 step, %.5f within 2 (%zu px)\n", scene.source.c_str(),
-              filter.c_str(), as_llvmpipe && mipmapped ? "as-llvmpipe" : "spec", a.fraction(), a.fraction2(),
+  std::printf("gl agreement %-32s %-20s %s: %.5f within 1 step, %.5f within 2 (%zu px)\n",
+              scene.source.c_str(), filter.c_str(),
+              as_llvmpipe && mipmapped ? "as-llvmpipe" : "spec", a.fraction(), a.fraction2(),
               a.compared);
   return a;
 }
@@ -65,19 +68,21 @@ Scene shipped(const std::string& name) {
 
 // A tilted NPOT grid with uvs from -1.3 to 2.4, so every wrap mode is exercised at every level.
 Scene wrap_scene(const std::string& wrap, int height = 120) {
-  const std::string json = R"({"image": {"width": 160, "height": )" + std::to_string(height) + R"(},
+  const std::string json =
+      R"({"image": {"width": 160, "height": )" + std::to_string(height) + R"(},
     "camera": {"eye": [0, 1.2, 2.5], "target": [0, 0, -1], "fovy": 60},
-    "textures": [{"name": "g", "procedural": "checker", "size": [37, 23], "cells": 5, "wrap": ")" + wrap +
-                           R"(", "border": [0.2, 0.9, 0.4], "color_a": [0.9, 0.3, 0.1], "color_b": [0.1, 0.2, 0.8]}],
+    "textures": [{"name": "g", "procedural": "checker", "size": [37, 23], "cells": 5, "wrap": ")" +
+      wrap +
+      R"(", "border": [0.2, 0.9, 0.4], "color_a": [0.9, 0.3, 0.1], "color_b": [0.1, 0.2, 0.8]}],
     "polygons": [{"vertices": [[-2, 0, 1.5], [2, 0, 1.5], [2, 0, -6], [-2, 0, -6]],
                   "uvs": [[-1.3, 2.4], [2.4, 2.4], [2.4, -1.3], [-1.3, -1.3]], "texture": "g"}]})";
   return parse_scene(json, "wrap_" + wrap + "_" + std::to_string(height), ".");
 }
 
-
 TEST(GlTexture, NearestAndBilinearMatchOpenGLOnTheShippedScenesAndEveryWrapMode) {
   std::vector<Scene> scenes;
-  for (const char* file : {"texture_checker_horizon.json", "texture_zone_plate.json", "texture_text_page.json"}) {
+  for (const char* file :
+       {"texture_checker_horizon.json", "texture_zone_plate.json", "texture_text_page.json"}) {
     scenes.push_back(shipped(file));
   }
   for (const char* wrap : {"repeat", "mirrored_repeat", "clamp_to_edge", "clamp_to_border"}) {
@@ -94,8 +99,8 @@ TEST(GlTexture, NearestAndBilinearMatchOpenGLOnTheShippedScenesAndEveryWrapMode)
 
 TEST(GlTexture, MipModesMatchOpenGLWhereItsApproximationsAreFollowed) {
   std::vector<Scene> scenes;
-  for (const char* file : {"texture_checker_horizon.json", "texture_zone_plate.json", "texture_text_page.json",
-                           "texture_mip_levels.json"}) {
+  for (const char* file : {"texture_checker_horizon.json", "texture_zone_plate.json",
+                           "texture_text_page.json", "texture_mip_levels.json"}) {
     scenes.push_back(shipped(file));
   }
   // The close-up floors put lambda near 0, where the levels blend with a small weight that any
@@ -106,7 +111,8 @@ TEST(GlTexture, MipModesMatchOpenGLWhereItsApproximationsAreFollowed) {
   }
   for (int odd_height : {119, 121}) scenes.push_back(wrap_scene("mirrored_repeat", odd_height));
   for (const Scene& scene : scenes) {
-    for (const std::string filter : {"nearest-mip-nearest", "linear-mip-nearest", "nearest-mip-linear", "trilinear"}) {
+    for (const std::string filter :
+         {"nearest-mip-nearest", "linear-mip-nearest", "nearest-mip-linear", "trilinear"}) {
       const Agreement a = compare_with_gl(scene, filter);
       EXPECT_GT(a.compared, 5000u) << scene.source << " " << filter;
       EXPECT_GE(a.fraction(), kRequiredAgreement) << scene.source << " " << filter;
@@ -116,11 +122,14 @@ TEST(GlTexture, MipModesMatchOpenGLWhereItsApproximationsAreFollowed) {
 
 TEST(GlTexture, LodBiasAndClampsMatchOpenGLOnTheColourCodedLevels) {
   const Scene scene = shipped("texture_mip_levels.json");
-  for (const OptionValues& o : std::vector<OptionValues>{{{"lod-bias", "1.5"}}, {{"min-lod", "2"}},
-                                                         {{"max-lod", "1.25"}}, {{"lod-bias", "-0.75"}}}) {
+  for (const OptionValues& o : std::vector<OptionValues>{{{"lod-bias", "1.5"}},
+                                                         {{"min-lod", "2"}},
+                                                         {{"max-lod", "1.25"}},
+                                                         {{"lod-bias", "-0.75"}}}) {
     for (const std::string filter : {"nearest-mip-nearest", "trilinear"}) {
       const Agreement a = compare_with_gl(scene, filter, o);
-      EXPECT_GE(a.fraction(), kRequiredAgreement) << filter << " " << o.begin()->first << "=" << o.begin()->second;
+      EXPECT_GE(a.fraction(), kRequiredAgreement)
+          << filter << " " << o.begin()->first << "=" << o.begin()->second;
     }
   }
 }
@@ -128,7 +137,8 @@ TEST(GlTexture, LodBiasAndClampsMatchOpenGLOnTheColourCodedLevels) {
 TEST(GlTexture, OurSpecLodDiffersFromLlvmpipesApproximationMeasurably) {
   // The spec's exact lambda and llvmpipe's differ by up to 0.043 levels: on the colour-coded
   // levels that is visible, which is why the checks above follow llvmpipe's choices.
-  const Agreement spec = compare_with_gl(shipped("texture_mip_levels.json"), "trilinear", {}, false);
+  const Agreement spec =
+      compare_with_gl(shipped("texture_mip_levels.json"), "trilinear", {}, false);
   EXPECT_LT(spec.fraction(), 0.9);
 }
 
@@ -136,17 +146,19 @@ TEST(GlTexture, OurSpecLodDiffersFromLlvmpipesApproximationMeasurably) {
 // and on every n-th row only when asked.
 TEST(GlTexture, TimedDrawInTheSrgbFramebufferMatchesOurBilinearWithinOneStep) {
   const Scene scene = shipped("texture_checker_horizon.json");
-  const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("bilinear"), 1, 1);
+  const TextureExperiment e =
+      run_texture_experiment(scene, parse_texture_choices("bilinear"), 1, 1);
   int between = 0;  // the scale bench times its other renderers there, one frame after each of GL's
-  const gl::GlTexturedTiming t = gl::time_textured_gl(scene, e.screen, e.textures, "bilinear", {},
-                                                      {2, 1}, [&] { ++between; });
+  const gl::GlTexturedTiming t =
+      gl::time_textured_gl(scene, e.screen, e.textures, "bilinear", {}, {2, 1}, [&] { ++between; });
   ASSERT_EQ(t.frame_ms.size(), 2u);
   EXPECT_EQ(between, 2);
   const TexturedFrame& ours = e.results[0].frame;
   std::vector<std::uint8_t> both(t.covered.size());
   for (std::size_t k = 0; k < both.size(); ++k) both[k] = t.covered[k] && ours.textured[k];
   const ImageError d = image_error(t.linear, ours.color, both, t.width, t.height);
-  std::printf("gl timed bilinear (sRGB8): %.5f within one step (%zu px)\n", d.within_one_step, d.pixels);
+  std::printf("gl timed bilinear (sRGB8): %.5f within one step (%zu px)\n", d.within_one_step,
+              d.pixels);
   EXPECT_GT(d.pixels, 30000u);
   EXPECT_GE(d.within_one_step, kRequiredAgreement);
   EXPECT_EQ(t.samples, static_cast<std::uint64_t>(ours.counters.get("texture/samples")));
@@ -157,8 +169,10 @@ TEST(GlTexture, TimedDrawOnEveryFourthRowDrawsThoseRowsAsTheWholeFrameDoes) {
   const TextureExperiment e = run_texture_experiment(scene, {}, 1, 1);
   const TextureFilterInfo& info = TextureFilterRegistry::instance().get("trilinear");
   const OptionValues options = resolve_options(info.name, info.options, {});
-  const gl::GlTexturedTiming whole = gl::time_textured_gl(scene, e.screen, e.textures, "trilinear", options, {1, 1});
-  const gl::GlTexturedTiming rows = gl::time_textured_gl(scene, e.screen, e.textures, "trilinear", options, {1, 4});
+  const gl::GlTexturedTiming whole =
+      gl::time_textured_gl(scene, e.screen, e.textures, "trilinear", options, {1, 1});
+  const gl::GlTexturedTiming rows =
+      gl::time_textured_gl(scene, e.screen, e.textures, "trilinear", options, {1, 4});
   std::uint64_t expected = 0;
   for (int j = 0; j < rows.height; ++j) {
     EXPECT_EQ(rows.row_drawn[std::size_t(j)], j % 4 == 2 ? 1 : 0) << j;
@@ -182,10 +196,12 @@ TEST(GlTexture, TimedDrawOnEveryFourthRowDrawsThoseRowsAsTheWholeFrameDoes) {
 // Drawn into an sRGB8 framebuffer object (gl_texture_timing.h), as the scale bench does: into
 // OSMesa's own buffer llvmpipe's anisotropic path took about 4 minutes for this 320x240 frame,
 // into the FBO a few seconds.
-double gl_rmse_against_truth(const TextureExperiment& e, const Scene& scene, const std::string& filter) {
+double gl_rmse_against_truth(const TextureExperiment& e, const Scene& scene,
+                             const std::string& filter) {
   const TextureFilterInfo& info = TextureFilterRegistry::instance().get(filter);
   const OptionValues options = resolve_options(info.name, info.options, {});
-  const gl::GlTexturedTiming theirs = gl::time_textured_gl(scene, e.screen, e.textures, filter, options, {1, 1});
+  const gl::GlTexturedTiming theirs =
+      gl::time_textured_gl(scene, e.screen, e.textures, filter, options, {1, 1});
   std::vector<std::uint8_t> mask(theirs.linear.size());
   for (std::size_t k = 0; k < mask.size(); ++k) mask[k] = e.truth.textured[k] && theirs.covered[k];
   return image_error(theirs.linear, e.truth.color, mask, e.truth.width, e.truth.height).rmse;
@@ -193,14 +209,16 @@ double gl_rmse_against_truth(const TextureExperiment& e, const Scene& scene, con
 
 TEST(GlTexture, OpenGLsAnisotropicFilterBeatsItsTrilinearAgainstOurTruth) {
   const Scene scene = shipped("texture_checker_horizon.json");
-  const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("trilinear,aniso"), 8, 1);
+  const TextureExperiment e =
+      run_texture_experiment(scene, parse_texture_choices("trilinear,aniso"), 8, 1);
   const double gl_trilinear = gl_rmse_against_truth(e, scene, "trilinear");
   const double gl_aniso = gl_rmse_against_truth(e, scene, "aniso");
-  std::printf("horizon RMSE vs truth: ours trilinear %.4f aniso %.4f; llvmpipe trilinear %.4f aniso %.4f\n",
-              e.results[0].error.rmse, e.results[1].error.rmse, gl_trilinear, gl_aniso);
+  std::printf(
+      "horizon RMSE vs truth: ours trilinear %.4f aniso %.4f; llvmpipe trilinear %.4f aniso %.4f\n",
+      e.results[0].error.rmse, e.results[1].error.rmse, gl_trilinear, gl_aniso);
   EXPECT_LT(gl_aniso, gl_trilinear);
   EXPECT_NEAR(gl_trilinear, e.results[0].error.rmse, 0.01);  // the same filter, up to LOD details
-  EXPECT_LE(e.results[1].error.rmse, gl_aniso);               // ours is no worse (the bench's aniso target)
+  EXPECT_LE(e.results[1].error.rmse, gl_aniso);  // ours is no worse (the bench's aniso target)
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // Pareto front and bench loading, camera moves, the trace player, the worker thread, and the app
 // itself drawn headless (lights edited, panes varying the shading stage).
 #include <gtest/gtest.h>
+#include <imgui.h>
 
 #include <chrono>
 #include <filesystem>
@@ -11,8 +12,7 @@
 #include <set>
 #include <thread>
 
-#include <imgui.h>
-
+#include "frame/pane_model.h"
 #include "gui/app.h"
 #include "gui/background_runner.h"
 #include "gui/camera_control.h"
@@ -20,7 +20,6 @@
 #include "gui/scatter_plot.h"
 #include "gui/summary_table.h"
 #include "gui/trace_player.h"
-#include "frame/pane_model.h"
 #include "gui/views.h"
 #include "report/bench_report.h"
 #include "scene/scene_loader.h"
@@ -35,8 +34,9 @@ using namespace cgw::gui;
 
 const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
 
-std::shared_ptr<const PaneOutput> run_spec(const std::string& spec_text, const Scene& scene, std::uint64_t version,
-                                           bool trace = true, const Recipe& recipe = {},
+std::shared_ptr<const PaneOutput> run_spec(const std::string& spec_text, const Scene& scene,
+                                           std::uint64_t version, bool trace = true,
+                                           const Recipe& recipe = {},
                                            Stage bare_stage = Stage::visibility) {
   const PaneSpec spec = parse_pane_spec(spec_text, bare_stage);
   PaneRequest request;
@@ -91,7 +91,8 @@ TEST(GuiVisibilityFamily, PaneShowsWhatRunVisibilityComputes) {
   const Scene scene = load_scene(kScenes / "default.json");
   const auto out = run_spec("painter", scene, new_scene_version());
   const ScreenScene screen = build_screen_scene(scene);
-  const VisibilityRun direct = run_visibility(VisibilityRegistry::instance().get("painter"), {}, screen);
+  const VisibilityRun direct =
+      run_visibility(VisibilityRegistry::instance().get("painter"), {}, screen);
   ASSERT_EQ(out->width, scene.image.width);
   ASSERT_EQ(out->identity.size(), direct.frame.ids.size());
   EXPECT_TRUE(std::equal(direct.frame.ids.begin(), direct.frame.ids.end(), out->identity.begin()));
@@ -113,7 +114,8 @@ TEST(GuiVisibilityFamily, ErrorIsNonZeroExactlyWhereTheIdDiffersFromRayCasting) 
   const Scene scene = load_scene(kScenes / "depth_precision_1e4.json");
   const auto out = run_spec("zbuffer:depth-format=fixed16", scene, new_scene_version(), false);
   const ScreenScene screen = build_screen_scene(scene);
-  const VisibilityRun reference = run_visibility(VisibilityRegistry::instance().get("raycast"), {}, screen);
+  const VisibilityRun reference =
+      run_visibility(VisibilityRegistry::instance().get("raycast"), {}, screen);
   std::uint64_t differing = 0;
   for (std::size_t k = 0; k < out->identity.size(); ++k) {
     const bool differs = out->identity[k] != reference.frame.ids[k];
@@ -143,7 +145,8 @@ TEST(GuiPaneRecipe, EveryStagesComboListsItsRegistrysValues) {
   EXPECT_EQ(pane_label(recipe, Stage::shading), "phong / illumination phong");
   set_stage(recipe, Stage::visibility, "zbuffer", {{"depth-format", "fixed16"}});
   EXPECT_EQ(recipe.visibility.label, "zbuffer:depth-format=fixed16");
-  EXPECT_EQ(stage_options(recipe, Stage::visibility).at("cull"), "none") << "completed with the defaults";
+  EXPECT_EQ(stage_options(recipe, Stage::visibility).at("cull"), "none")
+      << "completed with the defaults";
   EXPECT_THROW(set_stage(recipe, Stage::shading, "nosuch", {}), UsageError);
 }
 
@@ -234,20 +237,23 @@ TEST(GuiSummary, LabelsLeaveOutTheStagesEveryPaneShares) {
   a.label = "flat / illumination phong";
   b.label = "gouraud / illumination phong";
   c.label = "phong / illumination phong / filter ewa";
-  EXPECT_EQ(distinguishing_labels({&a, &b, &c}), (std::vector<std::string>{"flat", "gouraud", "phong / filter ewa"}));
+  EXPECT_EQ(distinguishing_labels({&a, &b, &c}),
+            (std::vector<std::string>{"flat", "gouraud", "phong / filter ewa"}));
   a.label = "zbuffer:depth-format=fixed16";
   b.label = "painter / shading phong";
   EXPECT_EQ(distinguishing_labels({&a, &b, nullptr}),
             (std::vector<std::string>{"zbuffer fixed16", "painter / shading phong", "-"}));
-  EXPECT_EQ(distinguishing_labels({&c}), (std::vector<std::string>{"phong / illumination phong / filter ewa"}))
+  EXPECT_EQ(distinguishing_labels({&c}),
+            (std::vector<std::string>{"phong / illumination phong / filter ewa"}))
       << "one pane keeps its whole label";
 }
 
 TEST(GuiScatter, ParetoFrontKeepsOnlyPointsNothingElseBeatsOnBothAxes) {
-  const std::vector<ScatterPoint> points = {
-      {"slow exact", "s", 10.0, 0.0, false}, {"fast rough", "s", 1.0, 0.2, false},
-      {"dominated", "s", 5.0, 0.3, false},   {"middle", "s", 3.0, 0.05, false},
-      {"same time, worse", "s", 3.0, 0.1, false}};
+  const std::vector<ScatterPoint> points = {{"slow exact", "s", 10.0, 0.0, false},
+                                            {"fast rough", "s", 1.0, 0.2, false},
+                                            {"dominated", "s", 5.0, 0.3, false},
+                                            {"middle", "s", 3.0, 0.05, false},
+                                            {"same time, worse", "s", 3.0, 0.1, false}};
   EXPECT_EQ(pareto_front(points), (std::vector<std::size_t>{1, 3, 0}));
 }
 
@@ -287,7 +293,8 @@ TEST(GuiCamera, OrbitKeepsTheDistanceAndTurnsByTheAngleAsked) {
   EXPECT_NEAR(pitched.eye.y, 5.0 * std::sin(glm::radians(30.0)), 1e-9);  // up, towards the pole
   const Camera over = orbit(c, 0.0, glm::radians(120.0));
   EXPECT_LT(glm::length(glm::cross(glm::normalize(over.eye), c.up)), 1.0);
-  EXPECT_GT(glm::length(glm::cross(glm::normalize(over.eye), c.up)), 0.0) << "stops short of the pole";
+  EXPECT_GT(glm::length(glm::cross(glm::normalize(over.eye), c.up)), 0.0)
+      << "stops short of the pole";
 }
 
 TEST(GuiCamera, PanMovesEyeAndTargetTogetherAndDollyApproaches) {
@@ -329,7 +336,8 @@ TEST(GuiTrace, WarnockLevelLayerHoldsEachDecidingWindowsLevel) {
     if (e.value("rule", "") == "subdivide") continue;
     ++leaves;
     const int x = e["x0"], y = e["y0"];  // leaves do not overlap: the corner is decided here
-    EXPECT_EQ(level->values[std::size_t(y) * out->width + x], e["level"].get<std::uint32_t>() + 1u) << e.dump();
+    EXPECT_EQ(level->values[std::size_t(y) * out->width + x], e["level"].get<std::uint32_t>() + 1u)
+        << e.dump();
   }
   EXPECT_GT(leaves, 10u);
 }
@@ -359,7 +367,8 @@ TEST(GuiBackgroundRunner, ANewBatchReplacesTheRunningOneAfterItsCurrentJob) {
   BackgroundRunner runner(slow_run);
   const auto batch = [&](const std::string& tag) {
     std::vector<PaneJob> jobs;
-    for (int k = 0; k < 4; ++k) jobs.push_back({k, 0, nullptr, Scene{}, {tag, {}, 0, 1, false, 0}, tag});
+    for (int k = 0; k < 4; ++k)
+      jobs.push_back({k, 0, nullptr, Scene{}, {tag, {}, 0, 1, false, 0}, tag});
     return jobs;
   };
   runner.start(batch("old"));
@@ -373,20 +382,23 @@ TEST(GuiBackgroundRunner, ANewBatchReplacesTheRunningOneAfterItsCurrentJob) {
   ASSERT_GE(results.size(), 4u);
   ASSERT_LE(results.size(), 5u);
   const std::size_t old = results.size() - 4;
-  for (std::size_t k = 0; k < results.size(); ++k) EXPECT_EQ(results[k].output->label, k < old ? "old" : "new");
+  for (std::size_t k = 0; k < results.size(); ++k)
+    EXPECT_EQ(results[k].output->label, k < old ? "old" : "new");
   EXPECT_FALSE(runner.status().busy);
 }
 
 TEST(GuiBackgroundRunner, CancelStopsBeforeTheNextJob) {
   BackgroundRunner runner(slow_run);
   std::vector<PaneJob> jobs;
-  for (int k = 0; k < 20; ++k) jobs.push_back({k, 0, nullptr, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"});
+  for (int k = 0; k < 20; ++k)
+    jobs.push_back({k, 0, nullptr, Scene{}, {"wait", {}, 0, 1, false, 0}, "wait"});
   const auto start = std::chrono::steady_clock::now();
   runner.start(std::move(jobs));
   std::this_thread::sleep_for(std::chrono::milliseconds(20));
   runner.cancel();
   runner.wait_idle();
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(500)) << "20 jobs take 1 s";
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(500))
+      << "20 jobs take 1 s";
 }
 
 TEST(GuiBackgroundRunner, CancellingAQueuedBatchLeavesTheRunnerIdle) {
@@ -470,7 +482,8 @@ TEST(GuiApp, DraggingOnAnImageOrbitsTheSharedCameraAndRerunsEveryPane) {
   app.wait_for_results();
   ASSERT_TRUE(app.pane(0).output && app.pane(1).output);
   EXPECT_NE(app.pane(0).output->identity, before->identity) << "the view turned";
-  EXPECT_EQ(app.pane(0).output->identity, app.pane(1).output->identity) << "both panes use the one camera";
+  EXPECT_EQ(app.pane(0).output->identity, app.pane(1).output->identity)
+      << "both panes use the one camera";
 }
 
 TEST(GuiApp, ImageSizeOverridesTheScenesForEveryPane) {
@@ -539,11 +552,13 @@ TEST(GuiApp, EditingALightRerunsEveryPaneUnderTheNewLight) {
   const auto after = app.pane(0).output;
   ASSERT_NE(after, before);
   EXPECT_NE(after->image.pixels, before->image.pixels);
-  EXPECT_NE(app.pane(1).output->image.pixels, before_ids->image.pixels) << "every pane is lit by the scene's lights";
+  EXPECT_NE(app.pane(1).output->image.pixels, before_ids->image.pixels)
+      << "every pane is lit by the scene's lights";
   EXPECT_EQ(after->scene->lights[0].c1, 0.3);
   EXPECT_EQ(after->scene->ambient, glm::dvec3(0.4));
   EXPECT_NE(after->reference_frame, before->reference_frame) << "the exact reference is lit anew";
-  EXPECT_EQ(app.pane(1).output->identity, before_ids->identity) << "the ids do not depend on the lights";
+  EXPECT_EQ(app.pane(1).output->identity, before_ids->identity)
+      << "the ids do not depend on the lights";
   canvas.draw(app);
 }
 

@@ -5,7 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-
 #include <filesystem>
 #include <set>
 
@@ -28,8 +27,9 @@ const fs::path kScenes = fs::path(CGW_SOURCE_DIR) / "scenes";
 constexpr std::size_t kMinPanePixels = 3000;
 constexpr std::uint32_t kDarkest = 96;  // channel values below this are also the window's own
 
-std::shared_ptr<const PaneOutput> run_spec(const std::string& spec_text, const Scene& scene, std::uint64_t version,
-                                           int repeat = 1, const Recipe& recipe = {}) {
+std::shared_ptr<const PaneOutput> run_spec(const std::string& spec_text, const Scene& scene,
+                                           std::uint64_t version, int repeat = 1,
+                                           const Recipe& recipe = {}) {
   const PaneSpec spec = parse_pane_spec(spec_text);
   PaneRequest request;
   request.recipe = recipe;
@@ -41,13 +41,16 @@ std::shared_ptr<const PaneOutput> run_spec(const std::string& spec_text, const S
   return cgw::run_pane(scene, *spec.family, request, cancel);
 }
 
-std::shared_ptr<const PaneOutput> run_texture_pane(const std::string& spec, const Scene& scene, std::uint64_t version) {
+std::shared_ptr<const PaneOutput> run_texture_pane(const std::string& spec, const Scene& scene,
+                                                   std::uint64_t version) {
   auto out = run_spec(spec, scene, version);
   if (!out || !out->texture_truth) throw std::runtime_error("not a texture output: " + spec);
   return out;
 }
 
-std::uint32_t pack(const Rgb8& c) { return std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b; }
+std::uint32_t pack(const Rgb8& c) {
+  return std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b;
+}
 
 TEST(GuiTextureFamily, OffersEveryRegisteredFilterWithItsOptions) {
   const PaneFamily* family = find_pane_family("texture");
@@ -107,7 +110,8 @@ TEST(GuiTextureFamily, PaneShowsWhatTheTextureExperimentComputes) {
     EXPECT_DOUBLE_EQ(out->counters.get("error/ssim"), r.error.ssim);
     EXPECT_DOUBLE_EQ(out->counters.get("texture/texel_fetches_per_sample"),
                      r.frame.counters.get("texture/texel_fetches_per_sample"));
-    EXPECT_DOUBLE_EQ(out->counters.get("texture/memory_bytes"), r.frame.counters.get("texture/memory_bytes"));
+    EXPECT_DOUBLE_EQ(out->counters.get("texture/memory_bytes"),
+                     r.frame.counters.get("texture/memory_bytes"));
     std::vector<float> expected = pixel_errors(r.frame.color, e.truth.color);
     float largest = 0.0f;
     for (std::size_t k = 0; k < expected.size(); ++k) {
@@ -130,7 +134,8 @@ TEST(GuiTextureFamily, HeatAndDiffViewsWork) {
   const auto nearest = run_texture_pane("texture/nearest", scene, version);
   const auto ewa = run_texture_pane("texture/ewa", scene, version);
   EXPECT_EQ(nearest->texture_truth, ewa->texture_truth) << "one truth per scene version";
-  const View heat = make_view(*ewa, {ViewMode::heat, "level of detail (tenths, +1)", 0, 0.0f, nullptr});
+  const View heat =
+      make_view(*ewa, {ViewMode::heat, "level of detail (tenths, +1)", 0, 0.0f, nullptr});
   EXPECT_NE(heat.caption.find("level of detail"), std::string::npos) << heat.caption;
   const View diff = make_view(*nearest, {ViewMode::diff, "", 0, 0.0f, ewa.get()});
   EXPECT_GT(diff.pixels_marked, 0u) << diff.caption;
@@ -181,9 +186,12 @@ TEST(GuiTextureFamily, SummaryPutsRmseRightAfterTimeAndCountsPixelsBeyondOneStep
   const std::vector<SummaryRow> rows = summary_rows({nearest.get(), ewa.get()});
   ASSERT_GE(rows.size(), 3u);
   EXPECT_EQ(rows[1].name, "error/rmse");
-  EXPECT_EQ(rows[1].best, (std::vector<bool>{false, true})) << "ewa, not nearest, is the better filter";
+  EXPECT_EQ(rows[1].best, (std::vector<bool>{false, true}))
+      << "ewa, not nearest, is the better filter";
   EXPECT_EQ(rows[2].name, "pixels beyond one step");
-  EXPECT_EQ(std::count_if(rows.begin(), rows.end(), [](const SummaryRow& r) { return r.name == "error/rmse"; }), 1);
+  EXPECT_EQ(std::count_if(rows.begin(), rows.end(),
+                          [](const SummaryRow& r) { return r.name == "error/rmse"; }),
+            1);
 }
 
 TEST(GuiTextureFamily, SceneWithoutTexturesGivesAMessageNotACrash) {
@@ -195,7 +203,8 @@ TEST(GuiTextureFamily, SceneWithoutTexturesGivesAMessageNotACrash) {
 }
 
 // `workbench screenshot` with two texture panes, found by the colours of their own images.
-std::size_t count_colours(const Image8& image, int x0, int x1, const std::set<std::uint32_t>& colours) {
+std::size_t count_colours(const Image8& image, int x0, int x1,
+                          const std::set<std::uint32_t>& colours) {
   std::size_t n = 0;
   for (int y = 0; y < image.height; ++y) {
     for (int x = x0; x < x1; ++x) n += colours.count(pack(image.at(x, y)));
@@ -207,9 +216,9 @@ class GuiTextureScreenshot : public cgw::test::WorkbenchTest {};
 
 TEST_F(GuiTextureScreenshot, DrawsBothTexturePanes) {
   const fs::path scene_file = kScenes / "texture_checker_horizon.json";
-  const cgw::test::Outcome o =
-      cgw::test::run_workbench("screenshot --scene " + cgw::test::shipped_scene("texture_checker_horizon.json") +
-                               " --panes texture/nearest,texture/ewa --out " + path("texture.png") + " --size 1000x700");
+  const cgw::test::Outcome o = cgw::test::run_workbench(
+      "screenshot --scene " + cgw::test::shipped_scene("texture_checker_horizon.json") +
+      " --panes texture/nearest,texture/ewa --out " + path("texture.png") + " --size 1000x700");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const Image8 image = read_png(dir_ / "texture.png");
   ASSERT_EQ(image.width, 1000);
@@ -225,11 +234,13 @@ TEST_F(GuiTextureScreenshot, DrawsBothTexturePanes) {
   // EWA's greys that nearest never gives; dark ones left out, they are the window's colours too.
   std::set<std::uint32_t> ewa_only;
   for (std::uint32_t c : ewa) {
-    const bool dark = ((c >> 16) & 0xFFu) < kDarkest && ((c >> 8) & 0xFFu) < kDarkest && (c & 0xFFu) < kDarkest;
+    const bool dark =
+        ((c >> 16) & 0xFFu) < kDarkest && ((c >> 8) & 0xFFu) < kDarkest && (c & 0xFFu) < kDarkest;
     if (nearest.count(c) == 0 && !dark) ewa_only.insert(c);
   }
   EXPECT_GT(count_colours(image, 0, 500, nearest), kMinPanePixels) << "left pane: nearest";
-  EXPECT_GT(count_colours(image, 500, 1000, ewa_only), kMinPanePixels) << "right pane: ewa's own colours";
+  EXPECT_GT(count_colours(image, 500, 1000, ewa_only), kMinPanePixels)
+      << "right pane: ewa's own colours";
   EXPECT_GT(count_colours(image, 500, 1000, ewa_only), 4 * count_colours(image, 0, 500, ewa_only))
       << "ewa's filtered greys are in its own pane";
 }

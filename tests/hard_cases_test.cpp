@@ -19,8 +19,8 @@ struct Coverage {
 };
 
 Coverage coverage(const Scene& scene, const std::string& algorithm) {
-  const VisibilityRun run = run_visibility(VisibilityRegistry::instance().get(algorithm), {},
-                                           build_screen_scene(scene));
+  const VisibilityRun run =
+      run_visibility(VisibilityRegistry::instance().get(algorithm), {}, build_screen_scene(scene));
   return {run.frame.counters.get("visibility/pixels_covered"),
           *std::max_element(run.frame.depth_complexity.begin(), run.frame.depth_complexity.end())};
 }
@@ -39,7 +39,8 @@ TEST(HardCases, MeshWithoutTJunctionsCoversItsOutlineOnceWithNoCrack) {
   double x0 = 1e9, x1 = -1e9, z0 = 1e9, z1 = -1e9;
   for (const Polygon& p : mesh.polygons) {
     for (const glm::dvec3& v : p.vertices) {
-      x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), z0 = std::min(z0, v.z), z1 = std::max(z1, v.z);
+      x0 = std::min(x0, v.x), x1 = std::max(x1, v.x), z0 = std::min(z0, v.z),
+      z1 = std::max(z1, v.z);
     }
   }
   Polygon outline;
@@ -61,7 +62,8 @@ TEST(HardCases, PlanesThroughTheEyeAtATinyNearDistanceAreEdgeOnNotUndefined) {
   EXPECT_EQ(screen.counts.polygons_degenerate, 2u);
   for (const ScreenPolygon& p : screen.polygons) {
     for (const glm::dvec3& w : p.window) {
-      EXPECT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z)) << "polygon " << p.id;
+      EXPECT_TRUE(std::isfinite(w.x) && std::isfinite(w.y) && std::isfinite(w.z))
+          << "polygon " << p.id;
       EXPECT_LE(std::abs(w.x), 4.0 * screen.width()) << "polygon " << p.id;
     }
     EXPECT_NE(p.id, 2u) << "the plane x = 0 holds the eye";
@@ -71,7 +73,8 @@ TEST(HardCases, PlanesThroughTheEyeAtATinyNearDistanceAreEdgeOnNotUndefined) {
   for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
     if (info.name != "gl") ours += (ours.empty() ? "" : ",") + info.name;
   }
-  const VisibilityExperiment e = run_visibility_experiment(screen, parse_visibility_choices(ours), {}, 1);
+  const VisibilityExperiment e =
+      run_visibility_experiment(screen, parse_visibility_choices(ours), {}, 1);
   for (const VisibilityResult& r : e.results) {
     EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label;
     EXPECT_EQ(r.run.frame.counters.get("visibility/pixels_covered"), 2688.0) << r.run.label;

@@ -1,12 +1,12 @@
 // The kept helper threads (common/helper_threads.h): a task that hands out its own work is
 // finished exactly once whoever joins in, and a second caller meanwhile runs its task alone.
+#include "common/helper_threads.h"
+
 #include <gtest/gtest.h>
 
 #include <atomic>
 #include <thread>
 #include <vector>
-
-#include "common/helper_threads.h"
 
 namespace cgw {
 namespace {

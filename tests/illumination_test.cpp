@@ -16,7 +16,9 @@ std::unique_ptr<IlluminationModel> model(const std::string& name) {
   return IlluminationRegistry::instance().get(name).create({});
 }
 
-Lighting one_light(const Light& light, glm::dvec3 ambient = glm::dvec3(0.0)) { return {{light}, ambient}; }
+Lighting one_light(const Light& light, glm::dvec3 ambient = glm::dvec3(0.0)) {
+  return {{light}, ambient};
+}
 
 Light directional(glm::dvec3 travels, glm::dvec3 intensity = glm::dvec3(1.0)) {
   Light l;
@@ -36,9 +38,11 @@ TEST(Illumination, LambertIsAmbientPlusTheCosineLaw) {
   r.kd = glm::dvec3(0.8, 0.4, 0.2);
   IlluminationCounts counts;
   // Light from 60 degrees off the normal: L.N = 1/2.
-  const Light light = directional(-glm::dvec3(std::sin(std::numbers::pi / 3), 0, std::cos(std::numbers::pi / 3)),
-                                  glm::dvec3(1.0, 0.5, 2.0));
-  const Illuminated lit = model("lambert")->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r), one_light(light, glm::dvec3(0.2)), counts);
+  const Light light =
+      directional(-glm::dvec3(std::sin(std::numbers::pi / 3), 0, std::cos(std::numbers::pi / 3)),
+                  glm::dvec3(1.0, 0.5, 2.0));
+  const Illuminated lit = model("lambert")->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r),
+                                                     one_light(light, glm::dvec3(0.2)), counts);
   const glm::dvec3 expected = 0.2 * r.ka + 0.5 * glm::dvec3(1.0, 0.5, 2.0) * r.kd;
   EXPECT_NEAR(glm::length(lit.color - expected), 0.0, 1e-15);
   EXPECT_EQ(lit.lights, 1);
@@ -51,7 +55,8 @@ TEST(Illumination, ALightBehindTheSurfaceAddsNothing) {
   r.kd = r.ks = glm::dvec3(1.0);
   IlluminationCounts counts;
   for (const std::string& name : IlluminationRegistry::instance().names()) {
-    const Illuminated lit = model(name)->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r), one_light(directional({0, 0, 1})), counts);
+    const Illuminated lit = model(name)->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r),
+                                                  one_light(directional({0, 0, 1})), counts);
     EXPECT_EQ(lit.color, glm::dvec3(0.0)) << name;
     EXPECT_EQ(lit.lights, 0) << name;
   }
@@ -64,12 +69,17 @@ TEST(Illumination, PhongAndBlinnGiveKsInTheMirrorDirectionAndDifferOffIt) {
   const Light light = directional({-1, 0, -1});  // L = (1, 0, 1)/sqrt 2
   IlluminationCounts counts;
   for (const char* name : {"phong", "blinn"}) {
-    const Illuminated mirror = model(name)->evaluate(at_origin({0, 0, 1}, {-1, 0, 1}, r), one_light(light), counts);
+    const Illuminated mirror =
+        model(name)->evaluate(at_origin({0, 0, 1}, {-1, 0, 1}, r), one_light(light), counts);
     EXPECT_NEAR(mirror.color.x, 0.6, 1e-14) << name;
   }
   // Seen along the normal: R.V = cos 45 degrees, N.H = cos 22.5 degrees.
-  const double phong = model("phong")->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r), one_light(light), counts).color.x;
-  const double blinn = model("blinn")->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r), one_light(light), counts).color.x;
+  const double phong = model("phong")
+                           ->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r), one_light(light), counts)
+                           .color.x;
+  const double blinn = model("blinn")
+                           ->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r), one_light(light), counts)
+                           .color.x;
   EXPECT_NEAR(phong, 0.6 * std::pow(std::cos(std::numbers::pi / 4), 10), 1e-14);
   EXPECT_NEAR(blinn, 0.6 * std::pow(std::cos(std::numbers::pi / 8), 10), 1e-14);
   EXPECT_GT(blinn, phong);  // Blinn's highlight is the wider for the same n
@@ -99,7 +109,8 @@ TEST(Illumination, ASpotLightsItsConeWithCosinePowerFalloffAndNothingOutside) {
   s.spot_exponent = 2;
   EXPECT_DOUBLE_EQ(light_term(s, {0, 0, 0}).factor, 1.0);
   const double inside = std::tan(20 * std::numbers::pi / 180);
-  EXPECT_NEAR(light_term(s, {inside, 0, 0}).factor, std::pow(std::cos(20 * std::numbers::pi / 180), 2), 1e-15);
+  EXPECT_NEAR(light_term(s, {inside, 0, 0}).factor,
+              std::pow(std::cos(20 * std::numbers::pi / 180), 2), 1e-15);
   const double outside = std::tan(31 * std::numbers::pi / 180);
   EXPECT_EQ(light_term(s, {outside, 0, 0}).factor, 0.0);
 }
@@ -107,10 +118,12 @@ TEST(Illumination, ASpotLightsItsConeWithCosinePowerFalloffAndNothingOutside) {
 TEST(Illumination, LightsAddUpChannelByChannel) {
   Reflectance r;
   r.kd = glm::dvec3(1.0);
-  Lighting lighting{{directional({0, 0, -1}, {1, 0, 0}), directional({0, 0, -1}, {0, 0.5, 0}), directional({0, 0, -1}, {0, 0, 0.25})},
+  Lighting lighting{{directional({0, 0, -1}, {1, 0, 0}), directional({0, 0, -1}, {0, 0.5, 0}),
+                     directional({0, 0, -1}, {0, 0, 0.25})},
                     glm::dvec3(0.0)};
   IlluminationCounts counts;
-  const Illuminated lit = model("lambert")->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r), lighting, counts);
+  const Illuminated lit =
+      model("lambert")->evaluate(at_origin({0, 0, 1}, {0, 0, 1}, r), lighting, counts);
   EXPECT_EQ(lit.color, glm::dvec3(1.0, 0.5, 0.25));
   EXPECT_EQ(lit.lights, 3);
   EXPECT_EQ(counts.light_terms, 3u);

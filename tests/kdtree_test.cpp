@@ -2,12 +2,13 @@
 // the hard rays: zero direction components, origins on split planes, boxes lying in a split
 // plane), the height bound holds, the node pool is recycled on rebuild; and raycast-kdtree
 // gives raycast's id buffer with far fewer ray-polygon tests.
+#include "accel/kdtree.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <set>
 
-#include "accel/kdtree.h"
 #include "accel/screen_ray_caster.h"
 #include "measure/triangle_soup.h"
 #include "measure/visibility_experiment.h"
@@ -65,7 +66,7 @@ TEST(KdTree, TraversalReachesEveryBoxTheRayHitsIncludingAxisParallelRays) {
     std::uniform_real_distribution<double> at(-12.0, 12.0), dir(-1.0, 1.0);
     for (int r = 0; r < 300; ++r) {
       glm::dvec3 d{dir(rng), dir(rng), dir(rng)};
-      if (r % 4 == 1) d.x = 0.0;            // zero components: no 0 * inf anywhere
+      if (r % 4 == 1) d.x = 0.0;  // zero components: no 0 * inf anywhere
       if (r % 4 == 2) d = {0.0, 0.0, dir(rng) < 0 ? -1.0 : 1.0};
       if (glm::length(d) == 0.0) d = {1, 0, 0};
       expect_reaches_every_box_hit(tree, boxes, {at(rng), at(rng), at(rng)}, d);
@@ -191,7 +192,8 @@ TEST(KdTree, LeavesSortedAlongAnAxisListTheirReferencesNearestFirst) {
   for (const KdNode& n : tree.nodes()) {
     if (!n.is_leaf() || n.count() < 2) continue;
     ++sorted_leaves;
-    for (std::uint32_t r = n.index + 1; r < n.index + n.count(); ++r) EXPECT_LE(bounds[r - 1].lo.z, bounds[r].lo.z);
+    for (std::uint32_t r = n.index + 1; r < n.index + n.count(); ++r)
+      EXPECT_LE(bounds[r - 1].lo.z, bounds[r].lo.z);
   }
   EXPECT_GT(sorted_leaves, 10);
   // Without a clipper a reference's bounds are its box cut to the leaf's cell (in floats).
@@ -219,15 +221,16 @@ TEST(KdTree, EmptyAndDegenerateInputsBuildAndTraverse) {
 // --- raycast-kdtree ---
 
 VisibilityExperiment kdtree_against_raycast(const Scene& scene, const std::string& choices) {
-  return run_visibility_experiment(build_screen_scene(scene), parse_visibility_choices(choices),
-                                   {}, 1);
+  return run_visibility_experiment(build_screen_scene(scene), parse_visibility_choices(choices), {},
+                                   1);
 }
 
 TEST(RayCastKdTree, MatchesRaycastOnTriangleSoupsInEveryBuildVariant) {
   const std::string variants =
       "raycast-kdtree,raycast-kdtree:split=median,raycast-kdtree:leaf-size=1,"
       "raycast-kdtree:max-depth=3,raycast-kdtree:threads=2,raycast-kdtree:cost=surface-area,"
-      "raycast-kdtree:clip=boxes,raycast-kdtree:clip=boxes:cost=surface-area,raycast-kdtree:build-threads=2";
+      "raycast-kdtree:clip=boxes,raycast-kdtree:clip=boxes:cost=surface-area,raycast-kdtree:build-"
+      "threads=2";
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     for (double dc : {2.0, 12.0}) {
       const Scene soup = make_triangle_soup(
@@ -248,7 +251,8 @@ TEST(RayCastKdTree, TestsFarFewerPolygonsPerRayThanBruteForce) {
   const CounterSet& brute = e.results[0].run.frame.counters;
   const CounterSet& tree = e.results[1].run.frame.counters;
   EXPECT_EQ(e.results[1].error.pixels_differing, 0u);
-  EXPECT_GT(brute.get("visibility/ray_polygon_tests"), 50 * tree.get("visibility/ray_polygon_tests"));
+  EXPECT_GT(brute.get("visibility/ray_polygon_tests"),
+            50 * tree.get("visibility/ray_polygon_tests"));
   EXPECT_GT(tree.get("kdtree/leaves"), 100.0);
   EXPECT_LE(tree.get("kdtree/max_depth"), tree.get("kdtree/depth_bound"));
   // Per-pixel images of the work, for heat maps.
@@ -264,7 +268,8 @@ TEST(RayCastKdTree, TestsFarFewerPolygonsPerRayThanBruteForce) {
 // Each triangle squashed into a needle across many rows, upright or slanted (`slant` columns
 // per row), thinner than a pixel: cells cut it into pieces that miss every pixel centre.
 Scene needle_soup(std::uint32_t seed, double slant) {
-  Scene needles = make_triangle_soup({.triangles = 400, .width = 96, .height = 72, .pixels_per_triangle = 40, .seed = seed});
+  Scene needles = make_triangle_soup(
+      {.triangles = 400, .width = 96, .height = 72, .pixels_per_triangle = 40, .seed = seed});
   for (Polygon& p : needles.polygons) {
     const glm::dvec3 c = (p.vertices[0] + p.vertices[1] + p.vertices[2]) / 3.0;
     for (glm::dvec3& v : p.vertices) {
@@ -277,14 +282,20 @@ Scene needle_soup(std::uint32_t seed, double slant) {
 
 TEST(RayCastKdTree, MatchesRaycastOnNeedlesAndLargeTriangles) {
   // Needles over many rows and large triangles are clipped as polygons, not row by row.
-  const std::string variants = "raycast-kdtree,raycast-kdtree:clip=boxes,raycast-kdtree:split=median";
+  const std::string variants =
+      "raycast-kdtree,raycast-kdtree:clip=boxes,raycast-kdtree:split=median";
   for (std::uint32_t seed = 1; seed <= 3; ++seed) {
     for (const Scene& scene :
-         {needle_soup(seed, 0.0), needle_soup(seed, 1.0), needle_soup(seed, 0.3), make_triangle_soup({.triangles = 60, .width = 96, .height = 72, .pixels_per_triangle = 900,
-                                                 .seed = seed})}) {
+         {needle_soup(seed, 0.0), needle_soup(seed, 1.0), needle_soup(seed, 0.3),
+          make_triangle_soup({.triangles = 60,
+          .width = 96,
+          .height = 72,
+          .pixels_per_triangle = 900,
+          .seed = seed})}) {
       const VisibilityExperiment e = kdtree_against_raycast(scene, variants);
       for (const VisibilityResult& r : e.results) {
-        EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label << " seed " << seed << " " << scene.source;
+        EXPECT_EQ(r.error.pixels_differing, 0u)
+            << r.run.label << " seed " << seed << " " << scene.source;
       }
     }
   }
@@ -294,7 +305,8 @@ TEST(RayCastKdTree, ABiggerSoupBuiltOnTwoThreadsMatchesRaycast) {
   // Enough polygons that subtrees and bounds are built on two threads.
   const Scene soup = make_triangle_soup(
       {.triangles = 20000, .width = 64, .height = 48, .depth_complexity = 10, .seed = 6});
-  const VisibilityExperiment e = kdtree_against_raycast(soup, "raycast-kdtree:build-threads=2:threads=2");
+  const VisibilityExperiment e =
+      kdtree_against_raycast(soup, "raycast-kdtree:build-threads=2:threads=2");
   ASSERT_EQ(e.results.size(), 1u);
   EXPECT_EQ(e.results[0].error.pixels_differing, 0u);
   EXPECT_EQ(e.results[0].run.frame.counters.get("kdtree/build_threads"), 2.0);
@@ -306,13 +318,14 @@ TEST(RayCastKdTree, ClippingToSamplesKeepsFewReferencesPerTriangle) {
   // where it covers one.
   const Scene soup = make_triangle_soup(
       {.triangles = 20000, .width = 256, .height = 192, .depth_complexity = 10, .seed = 7});
-  const VisibilityExperiment e =
-      kdtree_against_raycast(soup, "raycast-kdtree,raycast-kdtree:clip=boxes,raycast-kdtree:cost=surface-area:clip=boxes");
+  const VisibilityExperiment e = kdtree_against_raycast(
+      soup, "raycast-kdtree,raycast-kdtree:clip=boxes,raycast-kdtree:cost=surface-area:clip=boxes");
   ASSERT_EQ(e.results.size(), 3u);
   const auto per_triangle = [&](std::size_t k) {
     return e.results[k].run.frame.counters.get("kdtree/references") / 20000.0;
   };
-  for (const VisibilityResult& r : e.results) EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label;
+  for (const VisibilityResult& r : e.results)
+    EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label;
   // Measured: 2.9 clipped to samples; 4.1 with boxes; 36 with boxes and the surface-area cost,
   // which splits across depth too.
   EXPECT_LT(per_triangle(0), 3.5);
@@ -320,7 +333,8 @@ TEST(RayCastKdTree, ClippingToSamplesKeepsFewReferencesPerTriangle) {
   EXPECT_LT(5 * per_triangle(1), per_triangle(2));
   const CounterSet& samples = e.results[0].run.frame.counters;
   EXPECT_GT(samples.get("kdtree/clipped_away"), 0.0);
-  EXPECT_LT(samples.get("visibility/tests_per_ray"), 2.0) << "leaves read nearest first stop at the first hit";
+  EXPECT_LT(samples.get("visibility/tests_per_ray"), 2.0)
+      << "leaves read nearest first stop at the first hit";
 }
 
 TEST(ScreenRayCaster, RefusesImagesWiderThanItsPixelBoundsHold) {
@@ -340,7 +354,8 @@ TEST(RayCastKdTree, RejectsOptionsThatAreNotCountsInRange) {
 TEST(Pick, ReportsTheReferenceIdAndAPointOnThatPolygonUnderThePixel) {
   const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/default.json");
   const ScreenScene screen = build_screen_scene(scene);
-  const VisibilityExperiment e = run_visibility_experiment(screen, parse_visibility_choices("raycast"), {}, 1);
+  const VisibilityExperiment e =
+      run_visibility_experiment(screen, parse_visibility_choices("raycast"), {}, 1);
   const ScreenRayCaster caster(screen);
   int hits = 0;
   for (int j = 3; j < screen.height(); j += 37) {
@@ -351,12 +366,13 @@ TEST(Pick, ReportsTheReferenceIdAndAPointOnThatPolygonUnderThePixel) {
       ++hits;
       // The point lies on the picked polygon's plane...
       const Polygon& poly = scene.polygons[p.hit.id - 1];
-      const glm::dvec3 n = glm::normalize(glm::cross(poly.vertices[1] - poly.vertices[0],
-                                                     poly.vertices[2] - poly.vertices[0]));
+      const glm::dvec3 n = glm::normalize(
+          glm::cross(poly.vertices[1] - poly.vertices[0], poly.vertices[2] - poly.vertices[0]));
       EXPECT_NEAR(glm::dot(n, p.world_point - poly.vertices[0]), 0.0, 1e-9);
       // ...on the ray through the pixel centre, at the distance reported.
       EXPECT_NEAR(glm::length(p.world_point - scene.camera.eye), p.distance, 1e-9);
-      const glm::dvec4 clip = screen.view.projection * screen.view.view * glm::dvec4(p.world_point, 1.0);
+      const glm::dvec4 clip =
+          screen.view.projection * screen.view.view * glm::dvec4(p.world_point, 1.0);
       const glm::dvec3 win = clip_to_window(screen.view, clip);
       EXPECT_NEAR(win.x, i + 0.5, 1e-6);
       EXPECT_NEAR(win.y, j + 0.5, 1e-6);

@@ -293,7 +293,8 @@ TEST(Painter, ScreenTilesSkipFarPairsOnLargeSoupsAndStillMatchRaycast) {
     const VisibilityRun run = run_named("painter", soup, kSplit);
     EXPECT_EQ(pixels_differing_from_raycast(soup, run), 0u) << triangle_soup_name(spec);
     const double n = static_cast<double>(soup.polygons.size());
-    EXPECT_GT(counter(run, "pairs_skipped_by_tiles"), counter(run, "pairs_tested")) << triangle_soup_name(spec);
+    EXPECT_GT(counter(run, "pairs_skipped_by_tiles"), counter(run, "pairs_tested"))
+        << triangle_soup_name(spec);
     EXPECT_LT(counter(run, "pairs_tested"), n * n / 8) << triangle_soup_name(spec);
   }
 }

@@ -1,12 +1,13 @@
 // The pane model without the window (frame/pane_model.h): the probe's lighting at a pixel, term by
 // term, against the illumination equation worked out by hand on a one-light scene, and against
 // what phong shading gave the same pixels; and the probe's lines on a lit pane.
+#include "frame/pane_model.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 
-#include "frame/pane_model.h"
 #include "scene/scene_loader.h"
 
 namespace {
@@ -27,8 +28,8 @@ constexpr const char* kOneLightScene = R"({
                 "vertices": [[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]]}]
 })";
 constexpr int kCentre = 16;
-constexpr double kTight = 1e-9;   // double arithmetic, the same operations in another order
-constexpr double kFloat = 1e-6;   // the frame keeps colours as floats
+constexpr double kTight = 1e-9;  // double arithmetic, the same operations in another order
+constexpr double kFloat = 1e-6;  // the frame keeps colours as floats
 
 Scene one_light_scene() { return parse_scene(kOneLightScene, "one_light.json", "."); }
 
@@ -69,7 +70,8 @@ TEST(LightingProbe, CentrePixelMatchesTheIlluminationEquationWorkedByHand) {
   // The file's numbers, as the loader keeps them.
   const Material& clay = scene.materials.at(0);
   EXPECT_NEAR(clay.kd.y, 0.5, kFloat);
-  const glm::dvec3 ip = scene.lights.at(0).intensity, kd = clay.kd, ks = clay.ks, ka = clay.ka, ia = scene.ambient;
+  const glm::dvec3 ip = scene.lights.at(0).intensity, kd = clay.kd, ks = clay.ks, ka = clay.ka,
+                   ia = scene.ambient;
   const glm::dvec3 diffuse = f * ip * kd * n_dot_l;
   const glm::dvec3 specular = f * ip * ks * std::pow(h.z, 10.0);  // N.H = H.z
 
@@ -106,17 +108,21 @@ TEST(LightingProbe, TotalIsWhatPhongShadingGaveEveryPixelForEveryModel) {
         const auto p = describe_lighting_at(frame, scene, x, y);
         if (!p) continue;
         ++covered;
-        const glm::dvec3 sum = p->emission + p->ambient + p->lights[0].diffuse + p->lights[0].specular;
+        const glm::dvec3 sum =
+            p->emission + p->ambient + p->lights[0].diffuse + p->lights[0].specular;
         expect_near(p->total, sum, kTight, "terms add up");
-        expect_near(p->total, glm::dvec3(frame.color()[std::size_t(y * frame.width() + x)]), kFloat, "pixel");
+        expect_near(p->total, glm::dvec3(frame.color()[std::size_t(y * frame.width() + x)]), kFloat,
+                    "pixel");
       }
     }
     EXPECT_GT(covered, 100u);
   }
-  const auto lambert = describe_lighting_at(render(scene, "phong", "lambert"), scene, kCentre, kCentre);
+  const auto lambert =
+      describe_lighting_at(render(scene, "phong", "lambert"), scene, kCentre, kCentre);
   EXPECT_EQ(lambert->lights[0].specular, glm::dvec3(0.0)) << "lambert has no specular term";
   const auto phong = describe_lighting_at(render(scene, "phong", "phong"), scene, kCentre, kCentre);
-  EXPECT_NEAR(phong->lights[0].specular_base, 3.0 / std::sqrt(14.0), kTight) << "phong raises R.V to n";
+  EXPECT_NEAR(phong->lights[0].specular_base, 3.0 / std::sqrt(14.0), kTight)
+      << "phong raises R.V to n";
 }
 
 TEST(LightingProbe, SaysWhenALightMissesThePoint) {
@@ -139,13 +145,15 @@ TEST(LightingProbe, SaysWhenALightMissesThePoint) {
   EXPECT_FALSE(describe_lighting_at(render(scene, "unlit", "blinn"), scene, kCentre, kCentre))
       << "an unlit frame has no surface buffer";
   const Frame flat = render(scene, "flat", "blinn");
-  const SurfaceBuffer surface = build_surface_buffer(scene, build_screen_scene(scene), flat.visibility.frame,
-                                                     Interpolation::perspective);
+  const SurfaceBuffer surface = build_surface_buffer(
+      scene, build_screen_scene(scene), flat.visibility.frame, Interpolation::perspective);
   const auto at_flat = describe_lighting_at(flat, surface, scene, kCentre, kCentre);
   ASSERT_TRUE(at_flat) << "flat needs no buffer; the probe is given one";
-  expect_near(at_flat->shaded, glm::dvec3(flat.color()[std::size_t(kCentre * flat.width() + kCentre)]), 0.0,
+  expect_near(at_flat->shaded,
+              glm::dvec3(flat.color()[std::size_t(kCentre * flat.width() + kCentre)]), 0.0,
               "the flat pane's own colour");
-  EXPECT_FALSE(describe_lighting_at(render(scene, "phong", "blinn"), scene, 0, 0)) << "the background";
+  EXPECT_FALSE(describe_lighting_at(render(scene, "phong", "blinn"), scene, 0, 0))
+      << "the background";
 }
 
 TEST(LightingProbe, ALitPanesProbeListsEachLightsTerms) {
@@ -161,7 +169,8 @@ TEST(LightingProbe, ALitPanesProbeListsEachLightsTerms) {
   ASSERT_FALSE(lines.empty());
   EXPECT_EQ(lines[0].rfind("id 1 (square), depth ", 0), 0u) << lines[0];
   const auto has = [&](const std::string& start) {
-    return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.rfind(start, 0) == 0; });
+    return std::any_of(lines.begin(), lines.end(),
+                       [&](const std::string& l) { return l.rfind(start, 0) == 0; });
   };
   EXPECT_TRUE(has("light 0 (point, d 3.742, f(d) "));
   EXPECT_TRUE(has("  N.L 0.8018  R.V 0.8018  N.H "));

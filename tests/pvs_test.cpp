@@ -33,9 +33,11 @@ constexpr const char* kTwoCells =
                  {"name": "b", "min": [4, 0, 0], "max": [8, 3, 4]}])";
 
 TEST(SceneCells, ReadsCellsAndPortalsWhicheverComesFirst) {
-  const Scene s = parse_scene(std::string(R"({"portals": [{"between": ["a", "b"], "min": [4, 0, 1], "max": [4, 2, 2]}], )") +
-                                  kTwoCells + "}",
-                              "cells.json", std::filesystem::temp_directory_path());
+  const Scene s = parse_scene(
+      std::string(
+          R"({"portals": [{"between": ["a", "b"], "min": [4, 0, 1], "max": [4, 2, 2]}], )") +
+          kTwoCells + "}",
+      "cells.json", std::filesystem::temp_directory_path());
   ASSERT_EQ(s.cells.size(), 2u);
   ASSERT_EQ(s.portals.size(), 1u);
   EXPECT_EQ(s.cells[1].name, "b");
@@ -52,13 +54,17 @@ TEST(SceneCells, BadCellsAndPortalsAreErrorsThatNameThePlace) {
       {R"({"cells": [{"name": "a", "min": [0, 0, 0], "max": [0, 3, 4]}]})", "cells[0]", "below"},
       {R"({"cells": [{"name": "a", "min": [0, 0, 0], "max": [4, 3, 4]}, {"name": "b", "min": [2, 0, 0], "max": [6, 3, 4]}]})",
        "cells[1]", "overlaps cell \"a\""},
-      {"{" + cells + R"(, "portals": [{"between": ["a", "c"], "min": [4, 0, 1], "max": [4, 2, 2]}]})",
+      {"{" + cells +
+           R"(, "portals": [{"between": ["a", "c"], "min": [4, 0, 1], "max": [4, 2, 2]}]})",
        "portals[0].between[1]", "no cell is named \"c\""},
-      {"{" + cells + R"(, "portals": [{"between": ["a", "b"], "min": [3, 0, 1], "max": [3, 2, 2]}]})",
+      {"{" + cells +
+           R"(, "portals": [{"between": ["a", "b"], "min": [3, 0, 1], "max": [3, 2, 2]}]})",
        "portals[0]", "in the wall"},
-      {"{" + cells + R"(, "portals": [{"between": ["a", "b"], "min": [4, 0, 3], "max": [4, 2, 5]}]})",
+      {"{" + cells +
+           R"(, "portals": [{"between": ["a", "b"], "min": [4, 0, 3], "max": [4, 2, 5]}]})",
        "portals[0]", "within both cells"},
-      {"{" + cells + R"(, "portals": [{"between": ["a", "a"], "min": [4, 0, 1], "max": [4, 2, 2]}]})",
+      {"{" + cells +
+           R"(, "portals": [{"between": ["a", "a"], "min": [4, 0, 1], "max": [4, 2, 2]}]})",
        "portals[0].between", "two different cells"},
   };
   for (const Case& c : cases) {
@@ -85,8 +91,10 @@ Scene four_rooms_in_a_ring(bool add_door_a_d) {
   for (const Cell& c : s.cells) {
     Polygon p;
     p.id = static_cast<PolygonId>(s.polygons.size() + 1);
-    p.vertices = {{c.lo.x + 0.5, 0, c.lo.z + 0.5}, {c.lo.x + 0.5, 0, c.hi.z - 0.5},
-                  {c.hi.x - 0.5, 0, c.hi.z - 0.5}, {c.hi.x - 0.5, 0, c.lo.z + 0.5}};
+    p.vertices = {{c.lo.x + 0.5, 0, c.lo.z + 0.5},
+                  {c.lo.x + 0.5, 0, c.hi.z - 0.5},
+                  {c.hi.x - 0.5, 0, c.hi.z - 0.5},
+                  {c.hi.x - 0.5, 0, c.lo.z + 0.5}};
     s.polygons.push_back(p);
   }
   return s;
@@ -122,7 +130,8 @@ TEST(RegionPvs, OnTheRoomsSceneEachCellsSetHoldsEverythingSeenFromInsideIt) {
   std::size_t smaller = 0;
   for (std::size_t c = 0; c < s.cells.size(); ++c) {
     const std::vector<PolygonId>& pvs = s.cells[c].pvs_polygons;
-    const std::set<PolygonId> seen = visible_from_cell(s, c, {.face_resolution = 40, .positions_per_axis = 2});
+    const std::set<PolygonId> seen =
+        visible_from_cell(s, c, {.face_resolution = 40, .positions_per_axis = 2});
     ASSERT_FALSE(seen.empty());
     for (PolygonId id : seen) {
       EXPECT_TRUE(std::binary_search(pvs.begin(), pvs.end(), id))
@@ -137,13 +146,15 @@ TEST(RegionPvs, OnTheRoomsSceneEachCellsSetHoldsEverythingSeenFromInsideIt) {
 
 TEST(PointPvs, HoldsEveryPolygonSeenAtAPixelCentreAndHidesSome) {
   std::vector<ScreenScene> screens;
-  std::vector<Scene> scenes = {load_scene(kScenes / "rooms.json"), load_scene(kScenes / "default.json"),
-                               make_triangle_soup({.triangles = 3000, .width = 120, .height = 90,
-                                                   .depth_complexity = 8, .seed = 3})};
+  std::vector<Scene> scenes = {
+      load_scene(kScenes / "rooms.json"), load_scene(kScenes / "default.json"),
+      make_triangle_soup(
+          {.triangles = 3000, .width = 120, .height = 90, .depth_complexity = 8, .seed = 3})};
   for (const Scene& scene : scenes) {
     const ScreenScene screen = build_screen_scene(scene);
     const PointPvs pvs = compute_point_pvs(screen);
-    const VisibilityExperiment e = run_visibility_experiment(screen, parse_visibility_choices("raycast"), {}, 1);
+    const VisibilityExperiment e =
+        run_visibility_experiment(screen, parse_visibility_choices("raycast"), {}, 1);
     for (PolygonId id : e.reference.ids) {
       if (id == kBackgroundId) continue;
       ASSERT_TRUE(std::binary_search(pvs.polygons.begin(), pvs.polygons.end(), id))
@@ -160,14 +171,16 @@ TEST(PvsCulling, NeverChangesThePictureOfTheRoomsScene) {
   const ScreenScene screen = build_screen_scene(s);
   const VisibilityExperiment e = run_visibility_experiment(
       screen,
-      parse_visibility_choices("zbuffer:cull=region-pvs,scanline:cull=point-pvs,"
-                               "painter:cull=frustum+region-pvs,raycast-kdtree:cull=frustum+point-pvs"),
+      parse_visibility_choices(
+          "zbuffer:cull=region-pvs,scanline:cull=point-pvs,"
+          "painter:cull=frustum+region-pvs,raycast-kdtree:cull=frustum+point-pvs"),
       {}, 1);
   for (const VisibilityResult& r : e.results) {
     EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.label;
     EXPECT_GT(r.run.frame.counters.get("visibility/polygons_culled_pvs"), 0.0) << r.run.label;
   }
-  EXPECT_EQ(e.results[0].run.frame.counters.get("visibility/pvs_cell"), 0.0) << "the camera is in room_0_0";
+  EXPECT_EQ(e.results[0].run.frame.counters.get("visibility/pvs_cell"), 0.0)
+      << "the camera is in room_0_0";
 }
 
 TEST(PvsCulling, RegionPvsOnASceneWithoutCellsIsAClearError) {

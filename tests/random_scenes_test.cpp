@@ -75,7 +75,8 @@ TEST(RandomScenes, Float32ZBufferDiffersOnlyAtRareNearTies) {
   const auto zbuffer = select_visibility_algorithms("zbuffer");
   for (int k = 0; k < kScenes; ++k) {
     const Scene scene = random_scene(rng);
-    const VisibilityExperiment e = run_visibility_experiment(build_screen_scene(scene), zbuffer, {}, 1);
+    const VisibilityExperiment e =
+        run_visibility_experiment(build_screen_scene(scene), zbuffer, {}, 1);
     differing += e.results[0].error.pixels_differing;
     pixels += e.reference.pixel_count();
   }

@@ -2,12 +2,13 @@
 // cell never lose a pixel centre it covers there (against brute force over every pixel, with
 // random cells and depth slabs, on both ways of clipping), a box of one pixel always holds a
 // covered sample, and convexity on the grid is decided exactly.
+#include "accel/sample_clipper.h"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <random>
 
-#include "accel/sample_clipper.h"
 #include "accel/screen_ray_caster.h"
 #include "measure/triangle_soup.h"
 #include "scene/scene_loader.h"
@@ -16,13 +17,14 @@ namespace cgw {
 namespace {
 
 bool holds(const Aabb& box, double x, double y, double z) {
-  return box.lo.x <= x && x <= box.hi.x && box.lo.y <= y && y <= box.hi.y && box.lo.z <= z && z <= box.hi.z;
+  return box.lo.x <= x && x <= box.hi.x && box.lo.y <= y && y <= box.hi.y && box.lo.z <= z &&
+         z <= box.hi.z;
 }
 
 // Every covered pixel centre of polygon k inside `cell` (closed, depth included) lies in the
 // clipped box; a box of one pixel is a covered one. Returns the samples found.
-int expect_clip_keeps_every_sample(const ScreenScene& screen, const SampleClipper& clipper, std::uint32_t k,
-                                   const Aabb& cell) {
+int expect_clip_keeps_every_sample(const ScreenScene& screen, const SampleClipper& clipper,
+                                   std::uint32_t k, const Aabb& cell) {
   const ScreenPolygon& p = screen.polygons[k];
   const Aabb box = clipper.clip(k, window_box(p), cell);
   int samples = 0;
@@ -35,7 +37,8 @@ int expect_clip_keeps_every_sample(const ScreenScene& screen, const SampleClippe
     }
   }
   if (!box.empty() && box.lo.x == box.hi.x && box.lo.y == box.hi.y) {
-    EXPECT_TRUE(covers_sample(p.edges, static_cast<int>(box.lo.x), static_cast<int>(box.lo.y))) << "polygon " << k;
+    EXPECT_TRUE(covers_sample(p.edges, static_cast<int>(box.lo.x), static_cast<int>(box.lo.y)))
+        << "polygon " << k;
   }
   return samples;
 }
@@ -46,8 +49,8 @@ Aabb random_cell(std::mt19937& rng, const ScreenPolygon& p, int width, int heigh
   auto span = [&](double lo, double hi) {
     double a = lo + (hi - lo) * unit(rng), b = lo + (hi - lo) * unit(rng);
     if (a > b) std::swap(a, b);
-    if (kind(rng) == 0) a = std::floor(a), b = std::ceil(b);   // on pixel boundaries
-    if (kind(rng) == 0) a = std::floor(a) + 0.5;               // through a row of centres
+    if (kind(rng) == 0) a = std::floor(a), b = std::ceil(b);  // on pixel boundaries
+    if (kind(rng) == 0) a = std::floor(a) + 0.5;              // through a row of centres
     return std::pair{a, b};
   };
   const Aabb w = window_box(p);
@@ -69,10 +72,12 @@ void check_scene(const Scene& scene, int cells_per_polygon, std::uint32_t seed) 
   int samples = 0;
   for (std::uint32_t k = 0; k < screen.polygons.size(); ++k) {
     constexpr double kInf = std::numeric_limits<double>::infinity();
-    samples += expect_clip_keeps_every_sample(screen, clipper, k, {{-kInf, -kInf, -kInf}, {kInf, kInf, kInf}});
+    samples += expect_clip_keeps_every_sample(screen, clipper, k,
+                                              {{-kInf, -kInf, -kInf}, {kInf, kInf, kInf}});
     for (int c = 0; c < cells_per_polygon; ++c) {
-      samples += expect_clip_keeps_every_sample(screen, clipper, k,
-                                                random_cell(rng, screen.polygons[k], screen.width(), screen.height()));
+      samples += expect_clip_keeps_every_sample(
+          screen, clipper, k,
+          random_cell(rng, screen.polygons[k], screen.width(), screen.height()));
     }
   }
   EXPECT_GT(samples, 100) << scene.source;
@@ -80,17 +85,23 @@ void check_scene(const Scene& scene, int cells_per_polygon, std::uint32_t seed) 
 
 TEST(SampleClipper, NeverLosesACoveredSampleOfTheCellOnSmallTriangles) {
   // A few pixels each: clipped row by row.
-  check_scene(make_triangle_soup({.triangles = 300, .width = 48, .height = 40, .depth_complexity = 3, .seed = 2}), 20, 1);
+  check_scene(make_triangle_soup(
+                  {.triangles = 300, .width = 48, .height = 40, .depth_complexity = 3, .seed = 2}),
+              20, 1);
 }
 
 TEST(SampleClipper, NeverLosesACoveredSampleOfTheCellOnLargeTrianglesAndNeedles) {
   // Over many rows: clipped as polygons (Sutherland-Hodgman), boxes of one pixel checked.
-  check_scene(make_triangle_soup({.triangles = 40, .width = 64, .height = 64, .pixels_per_triangle = 300, .seed = 3}),
-              60, 2);
-  Scene needles = make_triangle_soup({.triangles = 60, .width = 64, .height = 64, .pixels_per_triangle = 40, .seed = 4});
+  check_scene(
+      make_triangle_soup(
+          {.triangles = 40, .width = 64, .height = 64, .pixels_per_triangle = 300, .seed = 3}),
+      60, 2);
+  Scene needles = make_triangle_soup(
+      {.triangles = 60, .width = 64, .height = 64, .pixels_per_triangle = 40, .seed = 4});
   for (Polygon& p : needles.polygons) {  // squash each triangle into a needle across many rows
     const glm::dvec3 c = (p.vertices[0] + p.vertices[1] + p.vertices[2]) / 3.0;
-    for (glm::dvec3& v : p.vertices) v = c + glm::dvec3(0.05 * (v.x - c.x), 6.0 * (v.y - c.y), v.z - c.z);
+    for (glm::dvec3& v : p.vertices)
+      v = c + glm::dvec3(0.05 * (v.x - c.x), 6.0 * (v.y - c.y), v.z - c.z);
   }
   check_scene(needles, 60, 3);
 }
@@ -106,9 +117,11 @@ TEST(SampleClipper, NeverLosesACoveredSampleOfConcaveAndClippedPolygons) {
 
 TEST(SampleClipper, APolygonThatCoversNoPixelCentreHasNoBounds) {
   // A triangle inside one pixel, away from its centre.
-  ScreenScene screen = build_screen_scene(make_triangle_soup({.triangles = 1, .width = 8, .height = 8, .seed = 1}));
+  ScreenScene screen =
+      build_screen_scene(make_triangle_soup({.triangles = 1, .width = 8, .height = 8, .seed = 1}));
   ScreenPolygon& p = screen.polygons.at(0);
-  p.fixed = {{2 * kSubpixelSteps + 10, 2 * kSubpixelSteps + 10}, {2 * kSubpixelSteps + 60, 2 * kSubpixelSteps + 10},
+  p.fixed = {{2 * kSubpixelSteps + 10, 2 * kSubpixelSteps + 10},
+             {2 * kSubpixelSteps + 60, 2 * kSubpixelSteps + 10},
              {2 * kSubpixelSteps + 10, 2 * kSubpixelSteps + 60}};
   p.edges = make_raster_edges(p.fixed);
   p.col_begin = 2, p.col_end = 3, p.row_begin = 2, p.row_end = 3;

@@ -1,4 +1,6 @@
 // The shared sampling rule: pixel centres, top-left fill, exact shared edges.
+#include "raster/sampling.h"
+
 #include <gtest/gtest.h>
 
 #include <optional>
@@ -7,7 +9,6 @@
 #include "pipeline/screen_scene.h"
 #include "raster/edge_stepper.h"
 #include "raster/integer_math.h"
-#include "raster/sampling.h"
 #include "test_scenes.h"
 #include "visibility/registry.h"
 #include "visibility/run.h"
@@ -94,8 +95,8 @@ TEST(FillRule, SpansAgreeWithThePointTestOnRandomConcavePolygons) {
 TEST(FillRule, TriangleFanAroundAnInteriorPointWritesEveryPixelExactlyOnce) {
   Scene s = test::pixel_scene(24, 24);
   const glm::dvec2 centre{11.5, 12.5};  // on a pixel centre: the hardest place for a shared vertex
-  const std::vector<glm::dvec2> ring{{3, 3}, {12, 1.5}, {21, 4}, {22.5, 12.5}, {20, 21}, {11.5, 22},
-                                     {2.5, 20}, {1.5, 12.5}};
+  const std::vector<glm::dvec2> ring{{3, 3},   {12, 1.5},  {21, 4},   {22.5, 12.5},
+                                     {20, 21}, {11.5, 22}, {2.5, 20}, {1.5, 12.5}};
   for (std::size_t k = 0; k < ring.size(); ++k) {
     test::add_window_polygon(s, {centre, ring[k], ring[(k + 1) % ring.size()]});
   }
@@ -230,7 +231,8 @@ TEST(Sampling, ThePerSampleEdgeTestEqualsTheCrossingIndexEverywhere) {
     if (k % 4 == 0) {  // on the sample grid: ties on the edge
       e.top = {(e.top.x / kSubpixelSteps) * kSubpixelSteps + kSubpixelSteps / 2,
                (e.top.y / kSubpixelSteps) * kSubpixelSteps + kSubpixelSteps / 2};
-      e.bottom = {e.top.x + near(rng) * kSubpixelSteps, e.top.y + (1 + near(rng) + 3) * kSubpixelSteps};
+      e.bottom = {e.top.x + near(rng) * kSubpixelSteps,
+                  e.top.y + (1 + near(rng) + 3) * kSubpixelSteps};
     }
     if (e.top.y > e.bottom.y) std::swap(e.top, e.bottom);
     if (e.top.y == e.bottom.y) continue;

@@ -590,7 +590,9 @@ TEST(SceneLoader, RejectsObjIndexZeroNamingTheLine) {
   dir.write("zero.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n");
   const SceneError e = parse_error(R"({"meshes": [{"obj": "zero.obj"}]})", {}, dir.path());
   EXPECT_EQ(e.location(), "meshes[0].obj");
-  EXPECT_TRUE(Contains(e.message(), "zero.obj\" line 4: face corner '0' has an index that is not a nonzero whole number"))
+  EXPECT_TRUE(Contains(
+      e.message(),
+      "zero.obj\" line 4: face corner '0' has an index that is not a nonzero whole number"))
       << e.message();
 }
 
@@ -599,10 +601,12 @@ TEST(SceneLoader, RejectsObjHugeIndexAndNonFiniteCoordinatesNamingTheLine) {
   const TempDir dir;
   dir.write("huge.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n\nf 1 2 99999999999999999999\n");
   const SceneError huge = parse_error(R"({"meshes": [{"obj": "huge.obj"}]})", {}, dir.path());
-  EXPECT_TRUE(Contains(huge.message(), "huge.obj\" line 5: face corner '99999999999999999999'")) << huge.message();
+  EXPECT_TRUE(Contains(huge.message(), "huge.obj\" line 5: face corner '99999999999999999999'"))
+      << huge.message();
   dir.write("nan.obj", "v 0 0 0\nv nan inf 0\nv 0 1 0\nf 1 2 3\n");
   const SceneError nan = parse_error(R"({"meshes": [{"obj": "nan.obj"}]})", {}, dir.path());
-  EXPECT_TRUE(Contains(nan.message(), "nan.obj\" line 2: 'nan' is not a finite number")) << nan.message();
+  EXPECT_TRUE(Contains(nan.message(), "nan.obj\" line 2: 'nan' is not a finite number"))
+      << nan.message();
   dir.write("normals.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvn 0 0 1e999\nf 1//1 2//1 3//1\n");
   const SceneError vn = parse_error(R"({"meshes": [{"obj": "normals.obj"}]})", {}, dir.path());
   EXPECT_TRUE(Contains(vn.message(), "line 4: '1e999' is not a finite number")) << vn.message();
@@ -668,7 +672,8 @@ TEST(SceneLoader, LoadsSceneFileResolvingObjPathsAgainstItsDirectory) {
 }
 
 TEST(SceneLoader, ReadsMaterialsAndLightsThatWereOnceReserved) {
-  const Scene scene = parse(R"({"materials": [{"name": "m"}], "lights": [{"position": [0, 5, 0]}], "polygons": []})");
+  const Scene scene = parse(
+      R"({"materials": [{"name": "m"}], "lights": [{"position": [0, 5, 0]}], "polygons": []})");
   EXPECT_TRUE(scene.warnings.empty());
   ASSERT_EQ(scene.materials.size(), 1u);
   ASSERT_EQ(scene.lights.size(), 1u);

@@ -3,7 +3,6 @@
 // found by the exact colours of the scene's polygons (or of the pane's own frame) in the pane's
 // column.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <array>
@@ -33,16 +32,20 @@ constexpr std::size_t kMinPanePixels = 3000;
 using cgw::test::Outcome;
 using cgw::test::run_shell;
 
-Outcome workbench(const std::string& arguments) { return run_shell("'" + kWorkbench + "' " + arguments); }
+Outcome workbench(const std::string& arguments) {
+  return run_shell("'" + kWorkbench + "' " + arguments);
+}
 
 std::set<std::uint32_t> packed(const std::vector<Rgb8>& colours) {
   std::set<std::uint32_t> out;
-  for (const Rgb8& c : colours) out.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
+  for (const Rgb8& c : colours)
+    out.insert(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b);
   return out;
 }
 
 // Pixels of `image` in columns [x0, x1) whose colour is one of `colours`.
-std::size_t count_colours(const Image8& image, int x0, int x1, const std::set<std::uint32_t>& colours) {
+std::size_t count_colours(const Image8& image, int x0, int x1,
+                          const std::set<std::uint32_t>& colours) {
   std::size_t n = 0;
   for (int y = 0; y < image.height; ++y) {
     for (int x = x0; x < x1; ++x) {
@@ -79,14 +82,16 @@ class Screenshot : public ::testing::Test {
 TEST_F(Screenshot, DrawsEachPanesImageInItsOwnColumn) {
   const fs::path out = dir / "gui.png";
   const fs::path scene = kScenes / "default.json";
-  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --panes zbuffer,painter --out '" +
-                              out.string() + "' --size 1000x700");
+  const Outcome o =
+      workbench("screenshot --scene '" + scene.string() + "' --panes zbuffer,painter --out '" +
+                out.string() + "' --size 1000x700");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("ms per frame headless"), std::string::npos) << o.output;
   const Image8 image = read_png(out);
   expect_two_panes(image, scene);
   std::set<std::uint32_t> distinct;
-  for (const Rgb8& p : image.pixels) distinct.insert(std::uint32_t(p.r) << 16 | std::uint32_t(p.g) << 8 | p.b);
+  for (const Rgb8& p : image.pixels)
+    distinct.insert(std::uint32_t(p.r) << 16 | std::uint32_t(p.g) << 8 | p.b);
   EXPECT_GT(distinct.size(), 40u) << "not blank: text, widgets, images";
 }
 
@@ -98,9 +103,11 @@ TEST_F(Screenshot, ALayerIsNamedAsTheWindowOrTheCountersSpellItAndAnUnknownOneIs
   EXPECT_EQ(workbench(common + "'nodes visited'").exit_code, 0);
   const Outcome bogus = workbench(common + "bogus");
   EXPECT_EQ(bogus.exit_code, 2);
-  EXPECT_NE(bogus.output.find("the panes keep: depth complexity, nodes visited"), std::string::npos) << bogus.output;
-  const Outcome channel = workbench("screenshot --scene '" + (kScenes / "default.json").string() +
-                                    "' --view channels --layer hsv/Q --out '" + (dir / "c.png").string() + "'");
+  EXPECT_NE(bogus.output.find("the panes keep: depth complexity, nodes visited"), std::string::npos)
+      << bogus.output;
+  const Outcome channel =
+      workbench("screenshot --scene '" + (kScenes / "default.json").string() +
+                "' --view channels --layer hsv/Q --out '" + (dir / "c.png").string() + "'");
   EXPECT_EQ(channel.exit_code, 2);
   EXPECT_NE(channel.output.find("hsv/S"), std::string::npos) << channel.output;
 }
@@ -108,14 +115,16 @@ TEST_F(Screenshot, ALayerIsNamedAsTheWindowOrTheCountersSpellItAndAnUnknownOneIs
 TEST_F(Screenshot, HeatViewShowsTheHeatRampInsteadOfThePolygons) {
   const fs::path image_png = dir / "image.png", heat_png = dir / "heat.png";
   const fs::path scene = kScenes / "default.json";
-  const std::string common = "screenshot --scene '" + scene.string() + "' --panes zbuffer --size 800x600 --out ";
+  const std::string common =
+      "screenshot --scene '" + scene.string() + "' --panes zbuffer --size 800x600 --out ";
   ASSERT_EQ(workbench(common + "'" + image_png.string() + "'").exit_code, 0);
   const Outcome o = workbench(common + "'" + heat_png.string() + "' --view heat");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   // The heat map of the pane's depth complexity, as the CLI draws it, must be on screen.
   const Scene loaded = load_scene(scene);
   const ScreenScene screen = build_screen_scene(loaded);
-  const VisibilityRun run = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, screen);
+  const VisibilityRun run =
+      run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, screen);
   const Image8 expected = heat_map(run.frame.depth_complexity, run.frame.width, run.frame.height);
   std::set<std::uint32_t> heat = packed(expected.pixels);
   heat.erase(0);  // black is everywhere in a dark window
@@ -129,8 +138,9 @@ TEST_F(Screenshot, PanesVaryingTheShadingStageShowEachItsOwnShading) {
   const fs::path out = dir / "shading.png";
   const fs::path scene = kScenes / "shading_spheres.json";
   const std::vector<std::string> methods = {"flat", "gouraud", "phong"};
-  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --vary shading --panes flat,gouraud,phong" +
-                              " --illumination phong --out '" + out.string() + "' --size 1200x700 --repeat 1");
+  const Outcome o = workbench(
+      "screenshot --scene '" + scene.string() + "' --vary shading --panes flat,gouraud,phong" +
+      " --illumination phong --out '" + out.string() + "' --size 1200x700 --repeat 1");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const Image8 image = read_png(out);
   ASSERT_EQ(image.width, 1200);
@@ -148,7 +158,8 @@ TEST_F(Screenshot, PanesVaryingTheShadingStageShowEachItsOwnShading) {
     std::set<std::uint32_t> own;
     for (std::uint32_t c : colours[k]) {
       bool elsewhere = false;
-      for (std::size_t j = 0; j < methods.size(); ++j) elsewhere |= j != k && colours[j].count(c) > 0;
+      for (std::size_t j = 0; j < methods.size(); ++j)
+        elsewhere |= j != k && colours[j].count(c) > 0;
       if (!elsewhere) own.insert(c);
     }
     const int column = image.width / 3;
@@ -158,13 +169,15 @@ TEST_F(Screenshot, PanesVaryingTheShadingStageShowEachItsOwnShading) {
     EXPECT_GT(here, 4 * (everywhere - here)) << methods[k] << "'s colours are in its own pane only";
   }
   // The same panes as --vary STAGE=A,B,C; with --panes too, that is a usage error.
-  const std::string common = "screenshot --scene '" + scene.string() + "' --size 800x500 --out '" + out.string() + "'";
+  const std::string common =
+      "screenshot --scene '" + scene.string() + "' --size 800x500 --out '" + out.string() + "'";
   EXPECT_EQ(workbench(common + " --vary shading=flat,phong").exit_code, 0);
   const Outcome both = workbench(common + " --vary shading=flat,phong --panes flat");
   EXPECT_EQ(both.exit_code, 2) << both.output;
   const Outcome bad = workbench(common + " --vary colour");
   EXPECT_EQ(bad.exit_code, 2) << bad.output;
-  EXPECT_NE(bad.output.find("illumination"), std::string::npos) << "lists the stages: " << bad.output;
+  EXPECT_NE(bad.output.find("illumination"), std::string::npos)
+      << "lists the stages: " << bad.output;
   const Outcome unknown = workbench(common + " --shading nosuch");
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
 }
@@ -183,7 +196,8 @@ TEST_F(Screenshot, TheLightEditorOpensOverThePanes) {
   std::size_t rows = 0;
   for (int y = kTop; y < kBottom; ++y) {
     bool differs = false;
-    for (int x = a.width - kFromRight; x < a.width - kMargin && !differs; ++x) differs = !(a.at(x, y) == b.at(x, y));
+    for (int x = a.width - kFromRight; x < a.width - kMargin && !differs; ++x)
+      differs = !(a.at(x, y) == b.at(x, y));
     rows += differs;
   }
   EXPECT_GT(rows, std::size_t(kBottom - kTop) * 3 / 4);
@@ -191,8 +205,9 @@ TEST_F(Screenshot, TheLightEditorOpensOverThePanes) {
 
 TEST_F(Screenshot, TheWeberRampWindowShowsItsGreyLevels) {
   const fs::path out = dir / "weber.png";
-  const Outcome o = workbench("screenshot --scene '" + (kScenes / "default.json").string() + "' --panes zbuffer --weber-ramp --out '" +
-                              out.string() + "' --size 1000x700");
+  const Outcome o =
+      workbench("screenshot --scene '" + (kScenes / "default.json").string() +
+                "' --panes zbuffer --weber-ramp --out '" + out.string() + "' --size 1000x700");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   // Its bars are flat greys: the darkest Weber level, sRGB of Y0 = 0.02, is among the pixels.
   const Image8 image = read_png(out);
@@ -218,7 +233,8 @@ TEST_F(Screenshot, ABrokenSceneIsExitTwoUnlessItsErrorIsAskedFor) {
   const fs::path scene = dir / "broken.json";
   std::ofstream(scene) << "{\"polygons\": [ {\"vertices\": [[0, 0, 0], [1, 0, 0]]} ]}";
   const fs::path out = dir / "broken.png";
-  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --out '" + out.string() + "' --size 320x200");
+  const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --out '" + out.string() +
+                              "' --size 320x200");
   EXPECT_EQ(o.exit_code, 2) << o.output;
   EXPECT_NE(o.output.find("broken.json: polygons[0].vertices"), std::string::npos) << o.output;
   EXPECT_NE(o.output.find("--draw-scene-error"), std::string::npos) << o.output;
@@ -234,31 +250,37 @@ TEST_F(Screenshot, UnknownPaneAlgorithmIsAUsageError) {
 }
 
 TEST_F(Screenshot, GuiWindowUnderXvfbDrawsThePanesAndQuits) {
-  if (run_shell("command -v xvfb-run").exit_code != 0) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  if (run_shell("command -v xvfb-run").exit_code != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
   const fs::path out = dir / "window.png";
   const fs::path scene = kScenes / "default.json";
   // Under AddressSanitizer, leak checking is off for this one process: Mesa's GLX driver keeps
   // allocations that glfwTerminate's dlclose leaves without symbols, so tests/lsan.supp cannot name
   // them (with dlclose disabled they are all suppressed as Mesa's). The same frame code is
   // leak-checked headless by the other tests.
-  const Outcome o = run_shell("ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" timeout 120 xvfb-run -a -s '-screen 0 1280x1024x24' '" +
-                              kWorkbench + "' gui --scene '" + scene.string() + "' --panes zbuffer,warnock --size 1000x700" +
-                              " --frames 5 --capture '" + out.string() + "'");
+  const Outcome o = run_shell(
+      "ASAN_OPTIONS=\"${ASAN_OPTIONS:-}:detect_leaks=0\" timeout 120 xvfb-run -a -s '-screen 0 "
+      "1280x1024x24' '" +
+      kWorkbench + "' gui --scene '" + scene.string() +
+      "' --panes zbuffer,warnock --size 1000x700" + " --frames 5 --capture '" + out.string() + "'");
   ASSERT_EQ(o.exit_code, 0) << o.output;
   EXPECT_NE(o.output.find("drew 5 frames"), std::string::npos) << o.output;
   expect_two_panes(read_png(out), scene);
 }
 
 TEST_F(Screenshot, GuiWithoutADisplayExitsOneAndSaysWhy) {
-  const Outcome o = run_shell("env -u DISPLAY -u WAYLAND_DISPLAY '" + kWorkbench + "' gui --frames 1");
+  const Outcome o =
+      run_shell("env -u DISPLAY -u WAYLAND_DISPLAY '" + kWorkbench + "' gui --frames 1");
   EXPECT_EQ(o.exit_code, 1) << o.output;
   EXPECT_NE(o.output.find("DISPLAY"), std::string::npos) << o.output;
 }
 
 TEST_F(Screenshot, BareWorkbenchWithADisplayOpensTheWindow) {
-  if (run_shell("command -v xvfb-run").exit_code != 0) GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
+  if (run_shell("command -v xvfb-run").exit_code != 0)
+    GTEST_SKIP() << "xvfb-run is not installed (apt-get install xvfb xauth)";
   // Still running when the timeout ends it (124), instead of printing its usage (exit 2).
-  const Outcome o = run_shell("cd '" + kScenes.parent_path().string() + "' && xvfb-run -a timeout 5 '" + kWorkbench + "'");
+  const Outcome o = run_shell("cd '" + kScenes.parent_path().string() +
+                              "' && xvfb-run -a timeout 5 '" + kWorkbench + "'");
   EXPECT_EQ(o.exit_code, 124) << o.output;
 }
 

@@ -6,13 +6,14 @@
 #include <filesystem>
 
 #include "frame/render_frame.h"
-#include "shading/phong_float.h"
 #include "scene/scene_loader.h"
+#include "shading/phong_float.h"
 
 namespace cgw {
 namespace {
 
-Frame render(const Scene& scene, const ScreenScene& screen, const std::string& shading, const std::string& illumination) {
+Frame render(const Scene& scene, const ScreenScene& screen, const std::string& shading,
+             const std::string& illumination) {
   Recipe r;
   r.set(Stage::shading, shading);
   r.set(Stage::illumination, illumination);
@@ -27,16 +28,19 @@ void expect_same_frame(const Scene& scene, const std::string& illumination) {
   EXPECT_EQ(c.error.within_one_step, 1.0) << scene.source << " " << illumination;
   EXPECT_LE(c.error.max_error, 1.0 / 255 + 1e-9) << scene.source << " " << illumination;
   EXPECT_EQ(fast.shaded.lights, readable.shaded.lights) << scene.source << " " << illumination;
-  for (const char* counter : {"shading/lighting_evaluations", "shading/light_terms", "shading/normalisations",
-                              "shading/pow_calls", "shading/pixels_lit"}) {
-    EXPECT_EQ(fast.counters.get(counter), readable.counters.get(counter)) << counter << " " << illumination;
+  for (const char* counter :
+       {"shading/lighting_evaluations", "shading/light_terms", "shading/normalisations",
+        "shading/pow_calls", "shading/pixels_lit"}) {
+    EXPECT_EQ(fast.counters.get(counter), readable.counters.get(counter))
+        << counter << " " << illumination;
   }
 }
 
 const std::filesystem::path kScenes = std::filesystem::path(CGW_SOURCE_DIR) / "scenes";
 
 TEST(ShadingFastPath, MatchesTheReadablePathWithinOneStepForEveryModelItKnows) {
-  const Scene scene = load_scene(kScenes / "shading_spheres.json");  // point, spot and directional lights
+  const Scene scene =
+      load_scene(kScenes / "shading_spheres.json");  // point, spot and directional lights
   for (const char* model : {"lambert", "phong", "blinn"}) expect_same_frame(scene, model);
 }
 
@@ -53,7 +57,8 @@ TEST(ShadingFastPath, LosesNothingFarFromTheOrigin) {
 
 TEST(ShadingFastPath, KnowsEveryRegisteredIlluminationModel) {
   // A model added to the registry needs its specular term in phong_float.cpp too, or this fails.
-  for (const std::string& name : IlluminationRegistry::instance().names()) EXPECT_TRUE(float_path_supports(name)) << name;
+  for (const std::string& name : IlluminationRegistry::instance().names())
+    EXPECT_TRUE(float_path_supports(name)) << name;
 }
 
 }  // namespace

@@ -12,7 +12,9 @@
 namespace cgw {
 namespace {
 
-Scene parse(const std::string& text) { return parse_scene(text, "shading.json", std::filesystem::temp_directory_path()); }
+Scene parse(const std::string& text) {
+  return parse_scene(text, "shading.json", std::filesystem::temp_directory_path());
+}
 
 std::string error_of(const std::string& text) {
   try {
@@ -24,13 +26,18 @@ std::string error_of(const std::string& text) {
   return "";
 }
 
-bool contains(const std::string& text, const std::string& part) { return text.find(part) != std::string::npos; }
+bool contains(const std::string& text, const std::string& part) {
+  return text.find(part) != std::string::npos;
+}
 
 constexpr const char* kTriangle = R"("vertices": [[0, 0, 0], [1, 0, 0], [0, 1, 0]])";
 
 TEST(ShadingSceneFormat, PolygonsNameMaterialsAndOthersGetTheDefaultFromTheirColour) {
-  const Scene s = parse(std::string(R"({"materials": [{"name": "gold", "diffuse": [0.8, 0.6, 0.2], "specular": [1, 1, 1], "exponent": 50}],
-      "polygons": [{)") + kTriangle + R"(, "material": "gold"}, {)" + kTriangle + R"(, "color": [0.5, 0.25, 1]}]})");
+  const Scene s = parse(
+      std::string(
+          R"({"materials": [{"name": "gold", "diffuse": [0.8, 0.6, 0.2], "specular": [1, 1, 1], "exponent": 50}],
+      "polygons": [{)") +
+      kTriangle + R"(, "material": "gold"}, {)" + kTriangle + R"(, "color": [0.5, 0.25, 1]}]})");
   ASSERT_EQ(s.polygons.size(), 2u);
   EXPECT_EQ(s.polygons[0].material, 0);
   EXPECT_EQ(s.materials[0].exponent, 50.0);
@@ -43,18 +50,24 @@ TEST(ShadingSceneFormat, PolygonsNameMaterialsAndOthersGetTheDefaultFromTheirCol
 }
 
 TEST(ShadingSceneFormat, AnUnknownMaterialIsAnErrorAtThePolygonThatNamesIt) {
-  const std::string e = error_of(std::string(R"({"materials": [{"name": "gold"}], "polygons": [{)") + kTriangle +
-                                 R"(}, {)" + kTriangle + R"(, "material": "glod"}]})");
+  const std::string e =
+      error_of(std::string(R"({"materials": [{"name": "gold"}], "polygons": [{)") + kTriangle +
+               R"(}, {)" + kTriangle + R"(, "material": "glod"}]})");
   EXPECT_TRUE(contains(e, "shading.json: polygons[1]")) << e;
   EXPECT_TRUE(contains(e, "unknown material \"glod\"; defined: gold")) << e;
 }
 
 TEST(ShadingSceneFormat, BadMaterialValuesAreErrorsAtTheirKey) {
-  EXPECT_TRUE(contains(error_of(R"({"materials": [{"name": "m", "exponent": -1}]})"), "materials[0].exponent: must lie in [0,"));
-  EXPECT_TRUE(contains(error_of(R"({"materials": [{"name": "m", "diffuse": [2, 0, 0]}]})"), "materials[0].diffuse"));
-  EXPECT_TRUE(contains(error_of(R"({"materials": [{"diffuse": [1, 0, 0]}]})"), "missing required key \"name\""));
-  EXPECT_TRUE(contains(error_of(R"({"materials": [{"name": "m"}, {"name": "m"}]})"), "also defined at materials[0]"));
-  EXPECT_TRUE(contains(error_of(R"({"materials": [{"name": "m", "shininess": 3}]})"), "materials[0]"));
+  EXPECT_TRUE(contains(error_of(R"({"materials": [{"name": "m", "exponent": -1}]})"),
+                       "materials[0].exponent: must lie in [0,"));
+  EXPECT_TRUE(contains(error_of(R"({"materials": [{"name": "m", "diffuse": [2, 0, 0]}]})"),
+                       "materials[0].diffuse"));
+  EXPECT_TRUE(contains(error_of(R"({"materials": [{"diffuse": [1, 0, 0]}]})"),
+                       "missing required key \"name\""));
+  EXPECT_TRUE(contains(error_of(R"({"materials": [{"name": "m"}, {"name": "m"}]})"),
+                       "also defined at materials[0]"));
+  EXPECT_TRUE(
+      contains(error_of(R"({"materials": [{"name": "m", "shininess": 3}]})"), "materials[0]"));
 }
 
 TEST(ShadingSceneFormat, ReadsTheThreeKindsOfLightAndTheAmbientIntensity) {
@@ -72,18 +85,31 @@ TEST(ShadingSceneFormat, ReadsTheThreeKindsOfLightAndTheAmbientIntensity) {
 }
 
 TEST(ShadingSceneFormat, LightsThatCannotBeAreErrorsThatSayWhy) {
-  EXPECT_TRUE(contains(error_of(R"({"lights": [{"type": "area", "position": [0, 0, 0]}]})"), "unknown light type \"area\"; valid: point, directional, spot"));
-  EXPECT_TRUE(contains(error_of(R"({"lights": [{"type": "directional", "position": [0, 0, 0], "direction": [0, 0, 1]}]})"), "a directional light has no position"));
-  EXPECT_TRUE(contains(error_of(R"({"lights": [{"type": "spot", "position": [0, 0, 0]}]})"), "needs \"direction\""));
-  EXPECT_TRUE(contains(error_of(R"({"lights": [{"position": [0, 0, 0], "attenuation": [0, 0, 0]}]})"), "must not all be 0"));
-  EXPECT_TRUE(contains(error_of(R"({"lights": [{"position": [0, 0, 0], "intensity": [-1, 0, 0]}]})"), "lights[0].intensity"));
-  EXPECT_TRUE(contains(error_of(R"({"lights": [{"type": "directional", "direction": [0, 0, 0]}]})"), "non-zero length"));
-  EXPECT_TRUE(contains(error_of(R"({"lights": [{"position": [0, 0, 0], "cutoff": 10}]})"), "only a spot light has a cone"));
-  EXPECT_TRUE(contains(error_of(R"({"lights": [{"position": [0, 0, "x"]}]})"), "lights[0].position"));
+  EXPECT_TRUE(contains(error_of(R"({"lights": [{"type": "area", "position": [0, 0, 0]}]})"),
+                       "unknown light type \"area\"; valid: point, directional, spot"));
+  EXPECT_TRUE(contains(
+      error_of(
+          R"({"lights": [{"type": "directional", "position": [0, 0, 0], "direction": [0, 0, 1]}]})"),
+      "a directional light has no position"));
+  EXPECT_TRUE(contains(error_of(R"({"lights": [{"type": "spot", "position": [0, 0, 0]}]})"),
+                       "needs \"direction\""));
+  EXPECT_TRUE(
+      contains(error_of(R"({"lights": [{"position": [0, 0, 0], "attenuation": [0, 0, 0]}]})"),
+               "must not all be 0"));
+  EXPECT_TRUE(
+      contains(error_of(R"({"lights": [{"position": [0, 0, 0], "intensity": [-1, 0, 0]}]})"),
+               "lights[0].intensity"));
+  EXPECT_TRUE(contains(error_of(R"({"lights": [{"type": "directional", "direction": [0, 0, 0]}]})"),
+                       "non-zero length"));
+  EXPECT_TRUE(contains(error_of(R"({"lights": [{"position": [0, 0, 0], "cutoff": 10}]})"),
+                       "only a spot light has a cone"));
+  EXPECT_TRUE(
+      contains(error_of(R"({"lights": [{"position": [0, 0, "x"]}]})"), "lights[0].position"));
 }
 
 TEST(ShadingSceneFormat, AZeroNormalIsAnErrorAtItsPolygon) {
-  const std::string e = error_of(std::string(R"({"polygons": [{)") + kTriangle + R"(, "normals": [[0, 0, 1], [0, 0, 0], [0, 0, 1]]}]})");
+  const std::string e = error_of(std::string(R"({"polygons": [{)") + kTriangle +
+                                 R"(, "normals": [[0, 0, 1], [0, 0, 0], [0, 0, 1]]}]})");
   EXPECT_TRUE(contains(e, "polygons[0]: normal 1")) << e;
 }
 
@@ -100,27 +126,37 @@ TEST(ShadingSceneFormat, SurfacesAreTessellatedOnTheirExactSurfaceWithExactNorma
     ASSERT_EQ(p.normals.size(), 3u);
     for (std::size_t i = 0; i < 3; ++i) {
       EXPECT_NEAR(implicit_value(a, p.vertices[i]), 0.0, 1e-12) << p.origin;
-      EXPECT_NEAR(glm::length(p.normals[i] - surface_normal(a, p.vertices[i])), 0.0, 1e-12) << p.origin;
+      EXPECT_NEAR(glm::length(p.normals[i] - surface_normal(a, p.vertices[i])), 0.0, 1e-12)
+          << p.origin;
     }
     // Outward: the winding's normal agrees with the surface's.
-    const glm::dvec3 face = glm::cross(p.vertices[1] - p.vertices[0], p.vertices[2] - p.vertices[0]);
+    const glm::dvec3 face =
+        glm::cross(p.vertices[1] - p.vertices[0], p.vertices[2] - p.vertices[0]);
     EXPECT_GT(glm::dot(face, p.normals[0] + p.normals[1] + p.normals[2]), 0.0) << p.origin;
   }
   EXPECT_NE(s.polygons.front().object, s.polygons.back().object);  // one object per surface
 }
 
 TEST(ShadingSceneFormat, BadSurfacesAreErrorsAtTheirKey) {
-  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "cone"}]})"), "unknown surface type \"cone\"; valid: sphere, cylinder, torus"));
-  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "sphere", "radius": 0}]})"), "surfaces[0].radius: must be positive"));
-  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "sphere", "slices": 2}]})"), "surfaces[0].slices: must be a whole number in [3, 4096]"));
-  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "torus", "radius": 1, "major_radius": 0.5}]})"), "major_radius > radius"));
-  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "sphere", "height": 1}]})"), "only a cylinder has a height"));
-  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "sphere", "material": "none"}]})"), "unknown material \"none\""));
+  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "cone"}]})"),
+                       "unknown surface type \"cone\"; valid: sphere, cylinder, torus"));
+  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "sphere", "radius": 0}]})"),
+                       "surfaces[0].radius: must be positive"));
+  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "sphere", "slices": 2}]})"),
+                       "surfaces[0].slices: must be a whole number in [3, 4096]"));
+  EXPECT_TRUE(
+      contains(error_of(R"({"surfaces": [{"type": "torus", "radius": 1, "major_radius": 0.5}]})"),
+               "major_radius > radius"));
+  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "sphere", "height": 1}]})"),
+                       "only a cylinder has a height"));
+  EXPECT_TRUE(contains(error_of(R"({"surfaces": [{"type": "sphere", "material": "none"}]})"),
+                       "unknown material \"none\""));
 }
 
 TEST(ShadingSceneFormat, TheCreaseAngleSmoothsWithinItAndSplitsAcrossIt) {
   // Two faces meeting at 90 degrees along the edge x = 0.
-  const std::string mesh = R"({"meshes": [{"vertices": [[-1, 0, 0], [0, 0, 0], [0, 1, 0], [-1, 1, 0], [0, 0, -1], [0, 1, -1]],
+  const std::string mesh =
+      R"({"meshes": [{"vertices": [[-1, 0, 0], [0, 0, 0], [0, 1, 0], [-1, 1, 0], [0, 0, -1], [0, 1, -1]],
       "faces": [[0, 1, 2, 3], [1, 4, 5, 2]], "crease_angle": )";
   const Scene smooth = parse(mesh + "100}]}");
   const Scene split = parse(mesh + "80}]}");
@@ -130,7 +166,8 @@ TEST(ShadingSceneFormat, TheCreaseAngleSmoothsWithinItAndSplitsAcrossIt) {
   EXPECT_EQ(split.polygons[0].normals[1], glm::dvec3(0, 0, 1));
   EXPECT_EQ(split.polygons[1].normals[0], glm::dvec3(1, 0, 0));
   EXPECT_EQ(smooth.polygons[0].normals[0], glm::dvec3(0, 0, 1));  // a corner on one face only
-  EXPECT_TRUE(contains(error_of(mesh + "200}]}"), "meshes[0].crease_angle: must be an angle in [0, 180]"));
+  EXPECT_TRUE(
+      contains(error_of(mesh + "200}]}"), "meshes[0].crease_angle: must be an angle in [0, 180]"));
 }
 
 TEST(ShadingSceneFormat, NewtonFindsTheExactHitOfARayOnEachSurface) {
@@ -146,7 +183,8 @@ TEST(ShadingSceneFormat, NewtonFindsTheExactHitOfARayOnEachSurface) {
   const auto s = exact_hit(sphere, {0, 0, 5}, {0, 0, -1}, 4.05, 1.0);
   ASSERT_TRUE(s.has_value());
   EXPECT_NEAR(*s, 4.0, 1e-12);
-  EXPECT_FALSE(exact_hit(sphere, {2, 0, 5}, {0, 0, -1}, 5.0, 0.5).has_value());  // passes the sphere by
+  EXPECT_FALSE(
+      exact_hit(sphere, {2, 0, 5}, {0, 0, -1}, 5.0, 0.5).has_value());  // passes the sphere by
 }
 
 }  // namespace

@@ -20,8 +20,10 @@ struct Rendered {
   Frame frame;
 };
 
-Frame render(const Scene& scene, const ScreenScene& screen, const std::string& shading, const std::string& illumination = "blinn",
-             const std::string& interpolation = "perspective", const std::string& visibility = "zbuffer") {
+Frame render(const Scene& scene, const ScreenScene& screen, const std::string& shading,
+             const std::string& illumination = "blinn",
+             const std::string& interpolation = "perspective",
+             const std::string& visibility = "zbuffer") {
   Recipe r;
   r.set(Stage::shading, shading);
   r.set(Stage::illumination, illumination);
@@ -30,7 +32,9 @@ Frame render(const Scene& scene, const ScreenScene& screen, const std::string& s
   return render_frame(scene, screen, r);
 }
 
-double brightness(const Frame& f, int i, int j) { return f.color()[std::size_t(j) * std::size_t(f.width()) + std::size_t(i)].x; }
+double brightness(const Frame& f, int i, int j) {
+  return f.color()[std::size_t(j) * std::size_t(f.width()) + std::size_t(i)].x;
+}
 
 double peak(const Frame& f) {
   double p = 0;
@@ -57,15 +61,21 @@ TEST(ShadingScenes, GouraudMissesTheHighlightInsideATrianglePhongFindsIt) {
 TEST(ShadingScenes, FlatShadingStepsAtEveryEdgeGouraudIsContinuousButKinked) {
   const Scene scene = load_scene(kScenes / "shading_mach_bands.json");
   const ScreenScene screen = build_screen_scene(scene);
-  const Frame flat = render(scene, screen, "flat", "lambert"), gouraud = render(scene, screen, "gouraud", "lambert");
+  const Frame flat = render(scene, screen, "flat", "lambert"),
+              gouraud = render(scene, screen, "gouraud", "lambert");
   const int row = 100;
   double flat_jump = 0, gouraud_jump = 0, gouraud_kink = 0;
   for (int i = 1; i + 1 < flat.width(); ++i) {
-    if (flat.visibility.frame.ids[std::size_t(row * flat.width() + i - 1)] == kBackgroundId) continue;
-    if (flat.visibility.frame.ids[std::size_t(row * flat.width() + i + 1)] == kBackgroundId) continue;
-    flat_jump = std::max(flat_jump, std::abs(brightness(flat, i + 1, row) - brightness(flat, i, row)));
-    gouraud_jump = std::max(gouraud_jump, std::abs(brightness(gouraud, i + 1, row) - brightness(gouraud, i, row)));
-    const double second = brightness(gouraud, i + 1, row) - 2 * brightness(gouraud, i, row) + brightness(gouraud, i - 1, row);
+    if (flat.visibility.frame.ids[std::size_t(row * flat.width() + i - 1)] == kBackgroundId)
+      continue;
+    if (flat.visibility.frame.ids[std::size_t(row * flat.width() + i + 1)] == kBackgroundId)
+      continue;
+    flat_jump =
+        std::max(flat_jump, std::abs(brightness(flat, i + 1, row) - brightness(flat, i, row)));
+    gouraud_jump = std::max(
+        gouraud_jump, std::abs(brightness(gouraud, i + 1, row) - brightness(gouraud, i, row)));
+    const double second = brightness(gouraud, i + 1, row) - 2 * brightness(gouraud, i, row) +
+                          brightness(gouraud, i - 1, row);
     gouraud_kink = std::max(gouraud_kink, std::abs(second));
   }
   EXPECT_GT(flat_jump, 0.05);      // a visible step between facets
@@ -97,12 +107,15 @@ TEST(ShadingScenes, AT_JunctionLeavesASeamUnderGouraudShading) {
   int edge = -1;
   for (int i = 1; i < g.width(); ++i) {
     const std::size_t k = std::size_t(row * g.width() + i);
-    if (g.visibility.frame.ids[k] != g.visibility.frame.ids[k - 1] && g.visibility.frame.ids[k - 1] == 1) edge = i;
+    if (g.visibility.frame.ids[k] != g.visibility.frame.ids[k - 1] &&
+        g.visibility.frame.ids[k - 1] == 1)
+      edge = i;
   }
   ASSERT_GT(edge, 0);
   const double seam = std::abs(brightness(g, edge, row) - brightness(g, edge - 1, row));
   EXPECT_GT(seam, 0.2) << "the T-vertex's colour (its own normal) against the large quad's edge";
-  EXPECT_LT(std::abs(brightness(flat, edge, row) - brightness(flat, edge - 1, row)), 1e-6);  // same plane, same light
+  EXPECT_LT(std::abs(brightness(flat, edge, row) - brightness(flat, edge - 1, row)),
+            1e-6);  // same plane, same light
 }
 
 TEST(ShadingScenes, UnrepresentativeVertexNormalsMakeACorrugatedStripLookFlat) {
@@ -120,7 +133,8 @@ TEST(ShadingScenes, UnrepresentativeVertexNormalsMakeACorrugatedStripLookFlat) {
     }
     return hi - lo;
   };
-  EXPECT_LT(spread(render(scene, screen, "gouraud", "lambert")), 1e-6);  // every inner vertex normal is (0, 0, 1)
+  EXPECT_LT(spread(render(scene, screen, "gouraud", "lambert")),
+            1e-6);  // every inner vertex normal is (0, 0, 1)
   EXPECT_LT(spread(render(scene, screen, "phong", "lambert")), 1e-6);
   EXPECT_GT(spread(render(scene, screen, "flat", "lambert")), 0.3);  // the faces' own normals
 }
@@ -128,8 +142,10 @@ TEST(ShadingScenes, UnrepresentativeVertexNormalsMakeACorrugatedStripLookFlat) {
 TEST(ShadingScenes, ScreenSpaceInterpolationDistortsPerspectiveCorrectDoesNot) {
   const Scene scene = load_scene(kScenes / "shading_perspective.json");
   const ScreenScene screen = build_screen_scene(scene);
-  const FrameComparison correct = against_exact(scene, screen, render(scene, screen, "phong", "lambert", "perspective"));
-  const FrameComparison affine = against_exact(scene, screen, render(scene, screen, "phong", "lambert", "screen"));
+  const FrameComparison correct =
+      against_exact(scene, screen, render(scene, screen, "phong", "lambert", "perspective"));
+  const FrameComparison affine =
+      against_exact(scene, screen, render(scene, screen, "phong", "lambert", "screen"));
   EXPECT_GE(correct.error.within_one_step, 0.999);
   EXPECT_GT(affine.error.rmse, 20 * std::max(correct.error.rmse, 1e-4));
   EXPECT_LT(affine.error.within_one_step, 0.5);
@@ -150,22 +166,27 @@ TEST(ShadingScenes, TheReferenceHitsTheTrueSurfaceAndBetterShadingIsCloserToIt) 
   const Scene scene = load_scene(kScenes / "shading_spheres.json");
   const ScreenScene screen = build_screen_scene(scene);
   const Frame exact = render(scene, screen, "exact");
-  const double hits = exact.counters.get("shading/exact_hits"), misses = exact.counters.get("shading/exact_fallbacks");
+  const double hits = exact.counters.get("shading/exact_hits"),
+               misses = exact.counters.get("shading/exact_fallbacks");
   EXPECT_GT(hits, 20 * misses);  // misses only along silhouettes
   const double flat = against_exact(scene, screen, render(scene, screen, "flat")).error.rmse;
   const double gouraud = against_exact(scene, screen, render(scene, screen, "gouraud")).error.rmse;
   const double phong = against_exact(scene, screen, render(scene, screen, "phong")).error.rmse;
   EXPECT_GT(flat, gouraud);
   EXPECT_GT(gouraud, phong);
-  EXPECT_GT(phong, 0.0);  // the tessellation still shows at the silhouettes and in the normals' interpolation
+  EXPECT_GT(
+      phong,
+      0.0);  // the tessellation still shows at the silhouettes and in the normals' interpolation
 }
 
 Scene sphere_scene(int slices) {
-  const std::string text = R"({"image": {"width": 160, "height": 120}, "camera": {"eye": [0, 0, 4], "fovy": 40},
+  const std::string text =
+      R"({"image": {"width": 160, "height": 120}, "camera": {"eye": [0, 0, 4], "fovy": 40},
     "materials": [{"name": "m", "diffuse": [0.7, 0.7, 0.7], "specular": [0.5, 0.5, 0.5], "exponent": 30}],
     "lights": [{"type": "point", "position": [3, 3, 4]}],
     "surfaces": [{"type": "sphere", "radius": 1, "slices": )" +
-                           std::to_string(slices) + R"(, "stacks": )" + std::to_string(slices / 2) + R"(, "material": "m"}]})";
+      std::to_string(slices) + R"(, "stacks": )" + std::to_string(slices / 2) +
+      R"(, "material": "m"}]})";
   return parse_scene(text, "sphere", std::filesystem::temp_directory_path());
 }
 
@@ -186,11 +207,15 @@ TEST(ShadingScenes, GouraudAndPhongConvergeToTheExactSurfaceAsTheTessellationIsR
 TEST(ShadingScenes, FlatLightsOncePerPolygonGouraudOncePerVertexPhongOncePerPixel) {
   const Scene scene = load_scene(kScenes / "shading_spheres.json");
   const ScreenScene screen = build_screen_scene(scene);
-  const Frame flat = render(scene, screen, "flat"), gouraud = render(scene, screen, "gouraud"), phong = render(scene, screen, "phong");
+  const Frame flat = render(scene, screen, "flat"), gouraud = render(scene, screen, "gouraud"),
+              phong = render(scene, screen, "phong");
   const double seen = flat.counters.get("visibility/pixels_covered");
-  EXPECT_EQ(flat.counters.get("shading/lighting_evaluations"), flat.counters.get("shading/polygons_lit"));
-  EXPECT_EQ(gouraud.counters.get("shading/lighting_evaluations"), gouraud.counters.get("shading/vertices_lit"));
-  EXPECT_EQ(gouraud.counters.get("shading/vertices_lit"), 3 * flat.counters.get("shading/polygons_lit") + 1);  // the floor quad: 4
+  EXPECT_EQ(flat.counters.get("shading/lighting_evaluations"),
+            flat.counters.get("shading/polygons_lit"));
+  EXPECT_EQ(gouraud.counters.get("shading/lighting_evaluations"),
+            gouraud.counters.get("shading/vertices_lit"));
+  EXPECT_EQ(gouraud.counters.get("shading/vertices_lit"),
+            3 * flat.counters.get("shading/polygons_lit") + 1);  // the floor quad: 4
   EXPECT_EQ(phong.counters.get("shading/lighting_evaluations"), seen);
   EXPECT_LE(phong.counters.get("shading/pow_calls"), 3 * seen);  // at most one per light
 }

@@ -58,7 +58,8 @@ TEST(ShadowScenes, AConstantBiasThickerThanTheWallLetsLightLeakUnderIt) {
   const Shadowed slope = shadowed(s.scene, s.screen, "shadow-zbuffer:slope-bias=1");
   std::uint64_t last = 0;
   for (const char* bias : {"0.02", "0.1", "0.3"}) {
-    const Shadowed b = shadowed(s.scene, s.screen, std::string("shadow-zbuffer:slope-bias=1:bias=") + bias);
+    const Shadowed b =
+        shadowed(s.scene, s.screen, std::string("shadow-zbuffer:slope-bias=1:bias=") + bias);
     EXPECT_GE(b.against_rays.leak_pixels, last) << "bias " << bias;
     last = b.against_rays.leak_pixels;
   }
@@ -97,8 +98,8 @@ bool differences_only_on_shadow_edges(const Frame& reference, const ShadowCompar
 }
 
 TEST(ShadowScenes, ShadowPolygonsAgreeWithShadowRaysButOnShadowEdges) {
-  for (const char* name : {"shadow_cornell_box_30", "shadow_cornell_box_85", "shadow_grazing_light", "shadow_thin_wall",
-                           "shadow_pole"}) {
+  for (const char* name : {"shadow_cornell_box_30", "shadow_cornell_box_85", "shadow_grazing_light",
+                           "shadow_thin_wall", "shadow_pole"}) {
     SCOPED_TRACE(name);
     const Loaded s(name);
     Recipe r;
@@ -127,13 +128,16 @@ TEST(ShadowFamily, BothCastersCastTheSameShadows) {
   r.set(Stage::shading, "phong");
   r.set(Stage::shadow, "shadow-rays:caster=brute-force");
   const Frame brute = render_frame(s.scene, s.screen, r);
-  for (const char* caster : {"shadow-rays", "shadow-rays:caster=kdtree"}) {  // the default: bvh-fast
+  for (const char* caster :
+       {"shadow-rays", "shadow-rays:caster=kdtree"}) {  // the default: bvh-fast
     r.set(Stage::shadow, caster);
     const Frame tree = render_frame(s.scene, s.screen, r);
     EXPECT_EQ(brute.shadow.factor, tree.shadow.factor) << caster;
     EXPECT_EQ(brute.color(), tree.color()) << caster;
-    if (std::string(caster) == "shadow-rays:caster=kdtree") {  // the fast one tests triangles four at a time
-      EXPECT_LT(tree.counters.get("shadow/triangle_tests"), brute.counters.get("shadow/triangle_tests") / 2);
+    if (std::string(caster) ==
+        "shadow-rays:caster=kdtree") {  // the fast one tests triangles four at a time
+      EXPECT_LT(tree.counters.get("shadow/triangle_tests"),
+                brute.counters.get("shadow/triangle_tests") / 2);
     }
   }
 }
@@ -158,8 +162,11 @@ TEST(ShadowFamily, AnyVisibilityAlgorithmDrawsTheSameDepthMap) {
   // The exact visibility algorithms give the same ids from the light, so the same shadows.
   const Loaded s("shadow_thin_wall");
   const Shadowed z = shadowed(s.scene, s.screen, "shadow-zbuffer:resolution=128:slope-bias=1");
-  for (const char* visibility : {"painter", "scanline", "warnock", "raycast-kdtree", "scanline-zbuffer"}) {
-    const Shadowed other = shadowed(s.scene, s.screen, std::string("shadow-zbuffer:resolution=128:slope-bias=1:visibility=") + visibility);
+  for (const char* visibility :
+       {"painter", "scanline", "warnock", "raycast-kdtree", "scanline-zbuffer"}) {
+    const Shadowed other = shadowed(
+        s.scene, s.screen,
+        std::string("shadow-zbuffer:resolution=128:slope-bias=1:visibility=") + visibility);
     EXPECT_EQ(other.frame.shadow.factor, z.frame.shadow.factor) << visibility;
   }
 }
@@ -175,7 +182,8 @@ TEST(ShadowFamily, PercentageCloserFilteringSoftensTheEdge) {
   };
   EXPECT_EQ(fractional(hard.frame), 0u);
   EXPECT_GT(fractional(soft.frame), 100u);
-  EXPECT_EQ(soft.frame.counters.get("shadow/depth_compares"), 25.0 * soft.frame.counters.get("shadow/queries"));
+  EXPECT_EQ(soft.frame.counters.get("shadow/depth_compares"),
+            25.0 * soft.frame.counters.get("shadow/queries"));
 }
 
 TEST(ShadowFamily, EveryShadingMethodAsksAtItsOwnPoints) {
@@ -188,11 +196,13 @@ TEST(ShadowFamily, EveryShadingMethodAsksAtItsOwnPoints) {
     const Frame without = render_frame(s.scene, s.screen, r);
     // The light side of the wall is lit either way; the floor behind it only without shadows.
     double darker = 0;
-    for (std::size_t k = 0; k < without.color().size(); ++k) darker += without.color()[k].x - with.frame.color()[k].x;
+    for (std::size_t k = 0; k < without.color().size(); ++k)
+      darker += without.color()[k].x - with.frame.color()[k].x;
     if (std::string(shading) == "flat") {
       // One evaluation at the floor's centroid, which the wall does not hide from the light.
-      EXPECT_EQ(with.frame.counters.get("shadow/queries"), with.frame.counters.get("shading/light_terms") +
-                                                               with.frame.counters.get("shadow/occluded"));
+      EXPECT_EQ(with.frame.counters.get("shadow/queries"),
+                with.frame.counters.get("shading/light_terms") +
+                    with.frame.counters.get("shadow/occluded"));
     } else {
       EXPECT_GT(darker, 100.0);
     }

@@ -2,9 +2,8 @@
 // onto window pixels (window y = height - world y), so vertex positions are pixel positions.
 #pragma once
 
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "scene/scene.h"
 
@@ -25,7 +24,8 @@ inline Scene pixel_scene(int width, int height) {
 }
 
 // Adds a polygon given in window pixels (x right, y down) at world depth z (nearer = larger z).
-inline PolygonId add_window_polygon(Scene& s, const std::vector<glm::dvec2>& window, double z = 0.0) {
+inline PolygonId add_window_polygon(Scene& s, const std::vector<glm::dvec2>& window,
+                                    double z = 0.0) {
   Polygon p;
   p.id = static_cast<PolygonId>(s.polygons.size() + 1);
   for (const glm::dvec2& w : window) p.vertices.push_back({w.x, s.image.height - w.y, z});
@@ -36,7 +36,8 @@ inline PolygonId add_window_polygon(Scene& s, const std::vector<glm::dvec2>& win
 // A pixels x pixels window filled by one square that shows a size² procedural checker of
 // cells² squares (texture 0) with `ratio` texels per pixel, pixel 0 starting `offset` texels in:
 // an axis-aligned view whose exact filtered value has a closed form. Returns the polygon.
-inline Polygon& add_checker_window(Scene& s, int pixels, int size, int cells, double ratio, double offset) {
+inline Polygon& add_checker_window(Scene& s, int pixels, int size, int cells, double ratio,
+                                   double offset) {
   TextureDesc d;
   d.name = "c";
   d.procedural = ProceduralKind::checker;

@@ -78,7 +78,8 @@ TEST(TextureWrap, NearestAppliesTheWrapAtEveryMipLevel) {
         if (wi == kBorderTexel) {
           EXPECT_EQ(got, glm::vec4(-1.0f)) << to_string(mode) << " level " << level << " i " << i;
         } else {
-          EXPECT_EQ(got, glm::vec4(float(level), float(wi), 0.0f, 1.0f)) << to_string(mode) << " i " << i;
+          EXPECT_EQ(got, glm::vec4(float(level), float(wi), 0.0f, 1.0f))
+              << to_string(mode) << " i " << i;
         }
         EXPECT_EQ(count.texels, 1u);
       }
@@ -87,8 +88,9 @@ TEST(TextureWrap, NearestAppliesTheWrapAtEveryMipLevel) {
 }
 
 // The filters take sample_nearest_repeat_pow2 and sample_bilinear_repeat_pow2 when every level
-// repeats and has power-of-two sides; they must read the same texels with the same weights, to the bit, at any uv
-// (negative, far out, exactly on texel centres), and the check must refuse every other case.
+// repeats and has power-of-two sides; they must read the same texels with the same weights, to the
+// bit, at any uv (negative, far out, exactly on texel centres), and the check must refuse every
+// other case.
 TEST(TextureWrap, RepeatPowerOfTwoFastPathsAreNearestAndBilinearToTheBitAndOnlyForThatCase) {
   const Texture tex = coded_levels(16, 4, WrapMode::repeat, WrapMode::repeat);
   ASSERT_TRUE(all_repeat_power_of_two(tex.levels, tex.sampling));
@@ -98,22 +100,27 @@ TEST(TextureWrap, RepeatPowerOfTwoFastPathsAreNearestAndBilinearToTheBitAndOnlyF
     return static_cast<double>(state % 8000000) / 100000.0 - 40.0;
   };
   for (int k = 0; k < 20000; ++k) {
-    const glm::dvec2 uv = k % 10 == 0 ? glm::dvec2(std::floor(next()) + 0.5 / 16, 0.125) : glm::dvec2(next(), next());
+    const glm::dvec2 uv =
+        k % 10 == 0 ? glm::dvec2(std::floor(next()) + 0.5 / 16, 0.125) : glm::dvec2(next(), next());
     for (const TextureLevel& level : tex.levels) {
       FetchCount general, fast;
       const glm::vec4 a = sample_bilinear(level, tex.sampling, uv, general);
       const glm::vec4 b = sample_bilinear_repeat_pow2(level, uv, fast);
-      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0) << uv.x << "," << uv.y << " level " << level.width;
+      ASSERT_EQ(std::memcmp(&a, &b, sizeof a), 0)
+          << uv.x << "," << uv.y << " level " << level.width;
       const glm::vec4 c = sample_nearest(level, tex.sampling, uv, general);
       const glm::vec4 d = sample_nearest_repeat_pow2(level, uv, fast);
-      ASSERT_EQ(std::memcmp(&c, &d, sizeof c), 0) << uv.x << "," << uv.y << " level " << level.width;
+      ASSERT_EQ(std::memcmp(&c, &d, sizeof c), 0)
+          << uv.x << "," << uv.y << " level " << level.width;
       ASSERT_EQ(general.texels, fast.texels);
     }
   }
-  EXPECT_FALSE(all_repeat_power_of_two(coded_levels(12, 4, WrapMode::repeat, WrapMode::repeat).levels,
-                                       tex.sampling));
-  for (WrapMode other : {WrapMode::mirrored_repeat, WrapMode::clamp_to_edge, WrapMode::clamp_to_border}) {
-    const Texture s = coded_levels(16, 4, other, WrapMode::repeat), t = coded_levels(16, 4, WrapMode::repeat, other);
+  EXPECT_FALSE(all_repeat_power_of_two(
+      coded_levels(12, 4, WrapMode::repeat, WrapMode::repeat).levels, tex.sampling));
+  for (WrapMode other :
+       {WrapMode::mirrored_repeat, WrapMode::clamp_to_edge, WrapMode::clamp_to_border}) {
+    const Texture s = coded_levels(16, 4, other, WrapMode::repeat),
+                  t = coded_levels(16, 4, WrapMode::repeat, other);
     EXPECT_FALSE(all_repeat_power_of_two(s.levels, s.sampling));
     EXPECT_FALSE(all_repeat_power_of_two(t.levels, t.sampling));
   }

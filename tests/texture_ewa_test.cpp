@@ -1,6 +1,7 @@
 // ewa, the family's quality reference: its ellipse, its Gaussian's width, and where it does and
 // does not beat aniso, against the box truth (the pixel's own box) and against a truth weighted
-// by ewa's own Gaussian. docs/measurements/texture-history.md ("Why ewa lost to aniso") has the numbers.
+// by ewa's own Gaussian. docs/measurements/texture-history.md ("Why ewa lost to aniso") has the
+// numbers.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -61,15 +62,18 @@ struct Errors {
 std::map<std::string, Errors> errors_on(const std::string& file) {
   const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / file);
   const TextureExperiment e = run_texture_experiment(
-      scene, parse_texture_choices("aniso,ewa,ewa:gauss-alpha=2:minor-texels=1"), 12, 1, Derivatives::analytic, true);
+      scene, parse_texture_choices("aniso,ewa,ewa:gauss-alpha=2:minor-texels=1"), 12, 1,
+      Derivatives::analytic, true);
   std::map<std::string, Errors> out;
-  for (const TextureResult& r : e.results) out[r.choice.label] = {r.error.rmse, r.error_gaussian->rmse};
+  for (const TextureResult& r : e.results)
+    out[r.choice.label] = {r.error.rmse, r.error_gaussian->rmse};
   return out;
 }
 
 TEST(TextureEwa, BeatsAnisoUnlessTheFootprintIsAxisAlignedAndTheTruthABox) {
-  for (const char* file : {"texture_checker_horizon.json", "texture_checker_roll225.json", "texture_checker_roll45.json",
-                           "texture_text_page.json", "texture_zone_plate.json"}) {
+  for (const char* file :
+       {"texture_checker_horizon.json", "texture_checker_roll225.json",
+        "texture_checker_roll45.json", "texture_text_page.json", "texture_zone_plate.json"}) {
     SCOPED_TRACE(file);
     const auto e = errors_on(file);
     // Against its own Gaussian weight, ewa is the better filter everywhere.

@@ -1,15 +1,15 @@
 // The texture filters against oracles that do not trust them: exact sums, closed-form averages,
 // the supersampled truth, and the measured error ordering on the shipped horizon scene.
-#include <cstring>
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <map>
 
+#include "common/vector_clones.h"
 #include "scene/scene_loader.h"
 #include "test_scenes.h"
-#include "common/vector_clones.h"
 #include "texture/mip_pyramid.h"
 #include "texture/registry.h"
 #include "texture/summed_area_table.h"
@@ -21,7 +21,8 @@ namespace cgw {
 namespace {
 
 std::uint32_t code_at(int i, int j) {
-  std::uint32_t x = static_cast<std::uint32_t>(i) * 73856093U ^ static_cast<std::uint32_t>(j) * 19349663U;
+  std::uint32_t x =
+      static_cast<std::uint32_t>(i) * 73856093U ^ static_cast<std::uint32_t>(j) * 19349663U;
   x ^= x >> 13;
   x *= 0x5bd1e995U;
   return (x ^ (x >> 15)) & 255U;
@@ -37,13 +38,13 @@ double brute_sum(int x0, int y0, int x1, int y1) {
 
 TEST(TextureSat, IntegerTableIsExactFor8BitTexturesOf8192Squared) {
   constexpr int kSide = 8192;
-  const SummedAreaTable<std::uint64_t> sat(kSide, kSide, 1, [](int i, int j, int) {
-    return static_cast<std::uint64_t>(code_at(i, j));
-  });
+  const SummedAreaTable<std::uint64_t> sat(
+      kSide, kSide, 1, [](int i, int j, int) { return static_cast<std::uint64_t>(code_at(i, j)); });
   // Small rectangles far from the origin: the corner sums there are ~8.6e9.
   for (const auto& [x0, y0] : {std::pair{8185, 8180}, std::pair{4000, 8190}, std::pair{0, 0}}) {
     const double expected = brute_sum(x0, y0, x0 + 3, y0 + 2);
-    EXPECT_EQ(static_cast<double>(sat.rectangle_sum(x0, y0, x0 + 3, y0 + 2, 0)), expected) << x0 << "," << y0;
+    EXPECT_EQ(static_cast<double>(sat.rectangle_sum(x0, y0, x0 + 3, y0 + 2, 0)), expected)
+        << x0 << "," << y0;
   }
   EXPECT_EQ(static_cast<double>(sat.rectangle_sum(0, 0, kSide, kSide, 0)),
             static_cast<double>(sat.at(kSide, kSide, 0)));
@@ -51,15 +52,18 @@ TEST(TextureSat, IntegerTableIsExactFor8BitTexturesOf8192Squared) {
 
 TEST(TextureSat, Float32TableIsNotEnoughAt4096Squared) {
   constexpr int kSide = 4096;
-  const SummedAreaTable<float> sat(kSide, kSide, 1, [](int i, int j, int) { return float(code_at(i, j)); });
+  const SummedAreaTable<float> sat(kSide, kSide, 1,
+                                   [](int i, int j, int) { return float(code_at(i, j)); });
   // The average of a 2x2 rectangle near the far corner must be within half a code; float32's
   // 24-bit mantissa at sums of ~2e9 has a spacing of 256 codes.
   double worst = 0;
   for (int k = 0; k < 16; ++k) {
     const int x0 = kSide - 40 + k, y0 = kSide - 20;
     const double exact = brute_sum(x0, y0, x0 + 2, y0 + 2) / 4;
-    const double from_float = static_cast<double>(sat.at(x0 + 2, y0 + 2, 0) - sat.at(x0, y0 + 2, 0) -
-                                                  sat.at(x0 + 2, y0, 0) + sat.at(x0, y0, 0)) / 4;
+    const double from_float =
+        static_cast<double>(sat.at(x0 + 2, y0 + 2, 0) - sat.at(x0, y0 + 2, 0) -
+                            sat.at(x0 + 2, y0, 0) + sat.at(x0, y0, 0)) /
+        4;
     worst = std::max(worst, std::abs(from_float - exact));
   }
   EXPECT_GT(worst, 0.5);
@@ -74,7 +78,8 @@ Texture checker(int side, int cells, WrapMode wrap = WrapMode::repeat) {
   return make_texture(d, "test");
 }
 
-std::unique_ptr<TextureFilter> make(const std::string& name, const Texture& t, OptionValues o = {}) {
+std::unique_ptr<TextureFilter> make(const std::string& name, const Texture& t,
+                                    OptionValues o = {}) {
   const TextureFilterInfo& info = TextureFilterRegistry::instance().get(name);
   return info.create(resolve_options(info.name, info.options, o), t);
 }
@@ -193,12 +198,15 @@ TEST(TextureAniso, AveragesItsProbesAlongTheMajorAxisWithEqualWeights) {
   const auto aniso = make("aniso", t);
   const auto trilinear = make("trilinear", t);
   const double texel = 1.0 / 64.0;
-  for (const glm::dvec2 uv : {glm::dvec2(0.3, 0.4), glm::dvec2(0.61, 0.07), glm::dvec2(-2.2, 5.3)}) {
+  for (const glm::dvec2 uv :
+       {glm::dvec2(0.3, 0.4), glm::dvec2(0.61, 0.07), glm::dvec2(-2.2, 5.3)}) {
     for (const bool major_along_x : {true, false}) {
       Footprint f;
       f.uv = uv;
-      const glm::dvec2 major = major_along_x ? glm::dvec2(12 * texel, 0.0) : glm::dvec2(0.0, 12 * texel);
-      const glm::dvec2 minor = major_along_x ? glm::dvec2(0.0, 3 * texel) : glm::dvec2(3 * texel, 0.0);
+      const glm::dvec2 major =
+          major_along_x ? glm::dvec2(12 * texel, 0.0) : glm::dvec2(0.0, 12 * texel);
+      const glm::dvec2 minor =
+          major_along_x ? glm::dvec2(0.0, 3 * texel) : glm::dvec2(3 * texel, 0.0);
       f.duv_dx = major_along_x ? major : minor;
       f.duv_dy = major_along_x ? minor : major;
       SampleCounters c;
@@ -215,7 +223,8 @@ TEST(TextureAniso, AveragesItsProbesAlongTheMajorAxisWithEqualWeights) {
         SampleCounters unused;
         expected += trilinear->sample(probe, unused) / 4.0f;
       }
-      for (int ch = 0; ch < 4; ++ch) EXPECT_NEAR(got[ch], expected[ch], 1e-5) << uv.x << "," << uv.y << " ch " << ch;
+      for (int ch = 0; ch < 4; ++ch)
+        EXPECT_NEAR(got[ch], expected[ch], 1e-5) << uv.x << "," << uv.y << " ch " << ch;
     }
   }
 }
@@ -235,7 +244,8 @@ TEST(TextureAniso, OneProbeIsTrilinear) {
     const glm::vec4 a = aniso->sample(f, ca), tri = trilinear->sample(f, ct);
     EXPECT_EQ(ca.probes, 1u);
     EXPECT_EQ(ca.fetches.texels, ct.fetches.texels) << major_texels;
-    for (int ch = 0; ch < 4; ++ch) EXPECT_NEAR(a[ch], tri[ch], 1e-6) << major_texels << " ch " << ch;
+    for (int ch = 0; ch < 4; ++ch)
+      EXPECT_NEAR(a[ch], tri[ch], 1e-6) << major_texels << " ch " << ch;
   }
 }
 
@@ -258,12 +268,14 @@ TEST(TextureTruth, AnExactFourToOneMinificationAveragesToTheClosedForm) {
 }
 
 TEST(TextureMapping, DerivativesMatchFiniteDifferencesAndVerticesKeepTheirUvs) {
-  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_text_page.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_text_page.json");
   const ScreenScene screen = build_screen_scene(scene);
   ASSERT_EQ(screen.polygons.size(), 1u);
   const SurfaceMapping m(screen.view, scene.polygons[0], screen.polygons[0]);
   constexpr double h = 1e-4;
-  for (const auto& [x, y] : {std::pair{160.5, 120.5}, std::pair{40.5, 150.5}, std::pair{300.5, 200.5}}) {
+  for (const auto& [x, y] :
+       {std::pair{160.5, 120.5}, std::pair{40.5, 150.5}, std::pair{300.5, 200.5}}) {
     const auto f = m.at(x, y);
     ASSERT_TRUE(f.has_value()) << x << "," << y;
     const glm::dvec2 ddx = (*m.uv_at(x + h, y) - *m.uv_at(x - h, y)) / (2 * h);
@@ -283,8 +295,9 @@ TEST(TextureMapping, DerivativesMatchFiniteDifferencesAndVerticesKeepTheirUvs) {
   }
   EXPECT_FALSE(m.at(40.5, 10.5).has_value());  // above the horizon the ray misses the plane
   // The far-left vertex (uv 0, 0), projected independently, maps back to its own uv.
-  const glm::dvec3 w = clip_to_window(
-      screen.view, screen.view.projection * screen.view.view * glm::dvec4(scene.polygons[0].vertices[3], 1.0));
+  const glm::dvec3 w =
+      clip_to_window(screen.view, screen.view.projection * screen.view.view *
+                                      glm::dvec4(scene.polygons[0].vertices[3], 1.0));
   const auto vertex = m.uv_at(w.x, w.y);
   ASSERT_TRUE(vertex.has_value());
   EXPECT_NEAR(glm::length(*vertex - glm::dvec2(0, 0)), 0.0, 1e-9);
@@ -294,7 +307,8 @@ TEST(TextureMapping, DerivativesMatchFiniteDifferencesAndVerticesKeepTheirUvs) {
 // they must be at()'s to the bit, and stop at the first pixel whose ray misses the plane. Both
 // lane counts, where the CPU has eight.
 TEST(TextureMapping, RowFootprintsAreAtsToTheBitAndStopWhereTheRayLeavesThePlane) {
-  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_text_page.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_text_page.json");
   const ScreenScene screen = build_screen_scene(scene);
   ASSERT_EQ(screen.polygons.size(), 1u);
   const SurfaceMapping m(screen.view, scene.polygons[0], screen.polygons[0]);
@@ -312,7 +326,8 @@ TEST(TextureMapping, RowFootprintsAreAtsToTheBitAndStopWhereTheRayLeavesThePlane
           const auto f = m.at(i0 + static_cast<double>(k) + 0.5, j + 0.5);
           ASSERT_TRUE(f.has_value()) << i0 << "+" << k << "," << j;
           const Footprint from_row = row.run(n)[k];
-          ASSERT_EQ(std::memcmp(&*f, &from_row, sizeof(Footprint)), 0) << i0 << "+" << k << "," << j;
+          ASSERT_EQ(std::memcmp(&*f, &from_row, sizeof(Footprint)), 0)
+              << i0 << "+" << k << "," << j;
         }
         if (valid < n) {
           EXPECT_FALSE(m.at(i0 + static_cast<double>(valid) + 0.5, j + 0.5).has_value()) << j;
@@ -326,7 +341,8 @@ TEST(TextureMapping, RowFootprintsAreAtsToTheBitAndStopWhereTheRayLeavesThePlane
 
 std::map<std::string, double> rmse_on(const std::string& scene_file, int supersample) {
   const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / scene_file);
-  const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("all"), supersample, 1);
+  const TextureExperiment e =
+      run_texture_experiment(scene, parse_texture_choices("all"), supersample, 1);
   std::map<std::string, double> out;
   for (const TextureResult& r : e.results) out[r.choice.label] = r.error.rmse;
   return out;
@@ -355,9 +371,10 @@ TEST(TextureFilters, RipmapAndSatLoseTheirEdgeWhenThePlaneIsRolled45Degrees) {
 }
 
 TEST(TextureFilters, EveryFilterRunsOnEveryShippedTextureSceneAndCountsItsFetches) {
-  for (const char* file : {"texture_checker_horizon.json", "texture_checker_roll225.json",
-                           "texture_checker_roll45.json", "texture_mip_levels.json", "texture_zone_plate.json",
-                           "texture_text_page.json", "texture_mesh.json"}) {
+  for (const char* file :
+       {"texture_checker_horizon.json", "texture_checker_roll225.json",
+        "texture_checker_roll45.json", "texture_mip_levels.json", "texture_zone_plate.json",
+        "texture_text_page.json", "texture_mesh.json"}) {
     const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / file);
     const TextureExperiment e = run_texture_experiment(scene, parse_texture_choices("all"), 2, 1);
     // The colour-coded levels differ from the base level (the truth) on purpose.
@@ -365,7 +382,8 @@ TEST(TextureFilters, EveryFilterRunsOnEveryShippedTextureSceneAndCountsItsFetche
     ASSERT_EQ(e.results.size(), TextureFilterRegistry::instance().all().size());
     for (const TextureResult& r : e.results) {
       EXPECT_GT(r.frame.counters.get("texture/samples"), 1000) << file << " " << r.choice.label;
-      EXPECT_GE(r.frame.counters.get("texture/texel_fetches_per_sample"), 1.0) << file << " " << r.choice.label;
+      EXPECT_GE(r.frame.counters.get("texture/texel_fetches_per_sample"), 1.0)
+          << file << " " << r.choice.label;
       EXPECT_TRUE(std::isfinite(r.error.rmse)) << file << " " << r.choice.label;
       if (!levels_differ) {
         EXPECT_LT(r.error.rmse, 0.5) << file << " " << r.choice.label;
@@ -376,7 +394,8 @@ TEST(TextureFilters, EveryFilterRunsOnEveryShippedTextureSceneAndCountsItsFetche
 
 TEST(TextureFilters, EveryFilterGivesTheSameFrameOnTwoThreadsAsOnOne) {
   // Threads take rows in chunks; each pixel is still sampled once, by the same code.
-  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "texture_checker_roll225.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "texture_checker_roll225.json");
   const TextureExperiment e = prepare_texture_experiment(scene, 1);
   for (const TextureChoice& choice : parse_texture_choices("all")) {
     const TextureResult one = run_texture_choice(scene, e, choice, 1, Derivatives::analytic, 1);
@@ -385,7 +404,8 @@ TEST(TextureFilters, EveryFilterGivesTheSameFrameOnTwoThreadsAsOnOne) {
     EXPECT_EQ(one.frame.fetches, two.frame.fetches) << choice.label;
     EXPECT_EQ(one.frame.lod, two.frame.lod) << choice.label;
     for (const char* counter : {"texture/samples", "texture/texel_fetches", "texture/probes"}) {
-      EXPECT_EQ(one.frame.counters.get(counter), two.frame.counters.get(counter)) << choice.label << " " << counter;
+      EXPECT_EQ(one.frame.counters.get(counter), two.frame.counters.get(counter))
+          << choice.label << " " << counter;
     }
   }
 }
@@ -425,11 +445,14 @@ TEST(TextureTruth, SupersamplingConvergesToTheClosedFormFilteredChecker) {
     const TextureExperiment e = run_texture_experiment(scene, {}, n, 1);
     for (int j = 0; j < kPixels; ++j) {
       for (int i = 0; i < kPixels; ++i) {
-        const double iu = integral_of_s(kOffset + i * kRatio, kOffset + (i + 1) * kRatio, kSquare, kSize);
-        const double iv = integral_of_s(kOffset + j * kRatio, kOffset + (j + 1) * kRatio, kSquare, kSize);
+        const double iu =
+            integral_of_s(kOffset + i * kRatio, kOffset + (i + 1) * kRatio, kSquare, kSize);
+        const double iv =
+            integral_of_s(kOffset + j * kRatio, kOffset + (j + 1) * kRatio, kSquare, kSize);
         const double exact = 0.5 + 0.5 * iu * iv / (kRatio * kRatio);
         const double got = e.supersampled.color[e.supersampled.index(i, j)].g;
-        (n == 16 ? worst16 : worst64) = std::max(n == 16 ? worst16 : worst64, std::abs(got - exact));
+        (n == 16 ? worst16 : worst64) =
+            std::max(n == 16 ? worst16 : worst64, std::abs(got - exact));
       }
     }
   }

@@ -40,8 +40,8 @@ TEST(TextureLimits, EveryFilterAnswersHugeFootprintsInBoundedWork) {
           const Footprint f{{at, -at}, {reach, 0.3 * reach}, {-0.2 * reach, reach}};
           SampleCounters c;
           const glm::vec4 v = filter->sample(f, c);
-          const std::string where = info.name + " " + std::string(to_string(wrap)) + " at " + std::to_string(at) +
-                                    " reach " + std::to_string(reach);
+          const std::string where = info.name + " " + std::string(to_string(wrap)) + " at " +
+                                    std::to_string(at) + " reach " + std::to_string(reach);
           EXPECT_TRUE(std::isfinite(v.r) && std::isfinite(v.g) && std::isfinite(v.b)) << where;
           EXPECT_GE(v.r, -1e-6f) << where;
           EXPECT_LE(v.r, 1.0f + 1e-6f) << where;
@@ -69,9 +69,11 @@ TEST(TextureLimits, TheClosedFormTruthKeepsItsSquareBudgetAndCountsWhatItLeftOut
   scene.image.width = 64;
   scene.image.height = 48;
   const ScreenScene screen = build_screen_scene(scene);
-  const VisibilityFrame visible = run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, screen).frame;
+  const VisibilityFrame visible =
+      run_visibility(VisibilityRegistry::instance().get("zbuffer"), {}, screen).frame;
   const TexturedFrame enough = checker_closed_form_truth(scene, screen, visible);
-  EXPECT_EQ(enough.counters.get("texture/closed_form_over_budget_pixels"), 0.0) << "the shipped scene fits";
+  EXPECT_EQ(enough.counters.get("texture/closed_form_over_budget_pixels"), 0.0)
+      << "the shipped scene fits";
   const double squares = enough.counters.get("texture/closed_form_squares");
   ASSERT_GT(squares, 1000.0);
   const auto budget = static_cast<std::size_t>(squares / 4);

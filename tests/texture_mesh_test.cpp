@@ -16,12 +16,15 @@ namespace {
 
 const std::filesystem::path kSource = CGW_SOURCE_DIR;
 constexpr const char* kTextures = R"("textures": [{"name": "c", "procedural": "checker"}])";
-constexpr const char* kSquare = R"("vertices": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "faces": [[0,1,2,3]])";
+constexpr const char* kSquare =
+    R"("vertices": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "faces": [[0,1,2,3]])";
 
 // A directory of its own for the OBJ files of one test, removed afterwards.
 class ObjDir {
  public:
-  ObjDir() : path_(std::filesystem::temp_directory_path() / ("cgw_texture_mesh_" + std::to_string(std::random_device{}()))) {
+  ObjDir()
+      : path_(std::filesystem::temp_directory_path() /
+              ("cgw_texture_mesh_" + std::to_string(std::random_device{}()))) {
     std::filesystem::create_directories(path_);
   }
   ~ObjDir() {
@@ -30,18 +33,22 @@ class ObjDir {
   }
   ObjDir(const ObjDir&) = delete;
   ObjDir& operator=(const ObjDir&) = delete;
-  void write(const std::string& name, const std::string& text) const { std::ofstream(path_ / name) << text; }
+  void write(const std::string& name, const std::string& text) const {
+    std::ofstream(path_ / name) << text;
+  }
   const std::filesystem::path& path() const { return path_; }
 
  private:
   std::filesystem::path path_;
 };
 
-Scene parse(const std::string& json, const std::filesystem::path& dir = std::filesystem::temp_directory_path()) {
+Scene parse(const std::string& json,
+            const std::filesystem::path& dir = std::filesystem::temp_directory_path()) {
   return parse_scene(json, "m.json", dir);
 }
 
-std::string error_of(const std::string& json, const std::filesystem::path& dir = std::filesystem::temp_directory_path()) {
+std::string error_of(const std::string& json,
+                     const std::filesystem::path& dir = std::filesystem::temp_directory_path()) {
   try {
     parse(json, dir);
     return "";
@@ -52,7 +59,9 @@ std::string error_of(const std::string& json, const std::filesystem::path& dir =
 
 TEST(TextureMesh, EveryGeometrySourceCarriesItsTextureToEveryFace) {
   const ObjDir dir;
-  dir.write("q.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 2 0\nvt 2 3\nvt 0 3\nf 1/1 2/2 3/3 4/4\nf 1/1 3/3 4/4\n");
+  dir.write("q.obj",
+            "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 2 0\nvt 2 3\nvt 0 3\nf 1/1 2/2 3/3 "
+            "4/4\nf 1/1 3/3 4/4\n");
   const Scene s = parse(std::string("{") + kTextures + R"(, "meshes": [
       {"obj": "q.obj", "texture": "c", "filter": "ewa", "combine": "modulate"},
       {)" + kSquare + R"(, "uvs": [[0,0],[1,0],[1,1],[0,1]], "texture": "c"},
@@ -77,41 +86,54 @@ TEST(TextureMesh, EveryGeometrySourceCarriesItsTextureToEveryFace) {
 TEST(TextureMesh, BadInputIsNamedByFileAndPlace) {
   const std::string head = std::string("{") + kTextures + R"(, "meshes": [{)";
   EXPECT_EQ(error_of(head + kSquare + R"(, "uvs": [[0,0],[1,0],[1,1]], "texture": "c"}]})"),
-            "m.json: meshes[0].uvs: has 3 entries, but the mesh has 4 vertices; give one [u, v] per vertex");
-  EXPECT_EQ(error_of(head + R"("triangles": [[[0,0,0],[1,0,0],[1,1,0]]], "uvs": [], "texture": "c"}]})"),
-            "m.json: meshes[0].uvs: has 0 entries, but the mesh has 1 triangle; give one [[u, v], [u, v], [u, v]] "
-            "per triangle");
-  EXPECT_EQ(error_of(head + R"("triangles": [[[0,0,0],[1,0,0],[1,1,0]]], "uvs": [[[0,0],[1,0]]], "texture": "c"}]})"),
-            "m.json: meshes[0].uvs[0]: expected the texture coordinates of the triangle's 3 corners, "
-            "[[u, v], [u, v], [u, v]], got an array of 2 elements");
-  EXPECT_EQ(error_of(head + kSquare + R"(, "uvs": [[0,0],[1,0],[1,1],[0,1]], "texture": "wood"}]})"),
-            "m.json: meshes[0].texture: no texture named \"wood\" in \"textures\"; defined: c");
+            "m.json: meshes[0].uvs: has 3 entries, but the mesh has 4 vertices; give one [u, v] "
+            "per vertex");
+  EXPECT_EQ(
+      error_of(head + R"("triangles": [[[0,0,0],[1,0,0],[1,1,0]]], "uvs": [], "texture": "c"}]})"),
+      "m.json: meshes[0].uvs: has 0 entries, but the mesh has 1 triangle; give one [[u, v], [u, "
+      "v], [u, v]] "
+      "per triangle");
+  EXPECT_EQ(
+      error_of(
+          head +
+          R"("triangles": [[[0,0,0],[1,0,0],[1,1,0]]], "uvs": [[[0,0],[1,0]]], "texture": "c"}]})"),
+      "m.json: meshes[0].uvs[0]: expected the texture coordinates of the triangle's 3 corners, "
+      "[[u, v], [u, v], [u, v]], got an array of 2 elements");
+  EXPECT_EQ(
+      error_of(head + kSquare + R"(, "uvs": [[0,0],[1,0],[1,1],[0,1]], "texture": "wood"}]})"),
+      "m.json: meshes[0].texture: no texture named \"wood\" in \"textures\"; defined: c");
   EXPECT_EQ(error_of(head + kSquare + R"(, "uvs": [[0,0],[1,0],[1,1],[0,1]]}]})"),
             "m.json: meshes[0].uvs: texture coordinates need a \"texture\" to apply them to");
   EXPECT_EQ(error_of(head + kSquare + R"(, "texture": "c"}]})"),
             "m.json: meshes[0]: is textured but has no \"uvs\"; give one [u, v] per vertex");
   EXPECT_EQ(error_of(head + kSquare + R"(, "filter": "ewa"}]})"),
             "m.json: meshes[0]: \"filter\" and \"combine\" need a \"texture\"");
-  EXPECT_EQ(error_of(head + kSquare + R"(, "uvs": [[0,0],[1,0],[1,1],[0,1]], "texture": "c", "combine": "add"}]})"),
-            "m.json: meshes[0].combine: unknown combine function \"add\"; valid: replace, decal, modulate");
+  EXPECT_EQ(error_of(head + kSquare +
+                     R"(, "uvs": [[0,0],[1,0],[1,1],[0,1]], "texture": "c", "combine": "add"}]})"),
+            "m.json: meshes[0].combine: unknown combine function \"add\"; valid: replace, decal, "
+            "modulate");
   EXPECT_EQ(error_of(head + kSquare + R"(, "uvs": [[0,0],[1,0],[1,1],[0,"v"]], "texture": "c"}]})"),
             "m.json: meshes[0].uvs[3][1]: expected a number, got a string");
 
   const ObjDir dir;
   dir.write("half.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nf 1/1 2/1 3/1\nf 1/1 2 3\n");
   EXPECT_EQ(error_of(head + R"("obj": "half.obj", "texture": "c"}]})", dir.path()),
-            "m.json: meshes[0] (half.obj) face 2: is textured (meshes[0].texture) but not every corner has a "
+            "m.json: meshes[0] (half.obj) face 2: is textured (meshes[0].texture) but not every "
+            "corner has a "
             "texture coordinate; write its corners as v/vt or v/vt/vn");
   EXPECT_EQ(error_of(head + R"("obj": "half.obj", "uvs": [], "texture": "c"}]})", dir.path()),
-            "m.json: meshes[0].uvs: an OBJ mesh takes its texture coordinates from the file's vt lines; \"uvs\" "
+            "m.json: meshes[0].uvs: an OBJ mesh takes its texture coordinates from the file's vt "
+            "lines; \"uvs\" "
             "is for \"triangles\" and \"vertices\" meshes");
   // Without a texture an OBJ's vt are still imported, as before: no error.
   EXPECT_EQ(error_of(head + R"("obj": "half.obj"}]})", dir.path()), "");
 }
 
 TEST(TextureMesh, AnUnknownFilterOnAMeshIsNamedAtTheMesh) {
-  const Scene s = parse(std::string("{") + kTextures + R"(, "camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
-      "meshes": [{)" + kSquare + R"(, "uvs": [[0,0],[1,0],[1,1],[0,1]], "texture": "c", "filter": "cubic"}]})");
+  const Scene s = parse(
+      std::string("{") + kTextures + R"(, "camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
+      "meshes": [{)" +
+      kSquare + R"(, "uvs": [[0,0],[1,0],[1,1],[0,1]], "texture": "c", "filter": "cubic"}]})");
   try {
     run_texture_experiment(s, parse_texture_choices("scene"), 1, 1);
     ADD_FAILURE() << "expected a SceneError";
@@ -139,9 +161,11 @@ TEST(TextureMesh, RendersAsTheSameFacesWrittenAsLonePolygons) {
   ASSERT_EQ(a.results.size(), b.results.size());
   for (std::size_t r = 0; r < a.results.size(); ++r) {
     EXPECT_EQ(a.results[r].frame.color, b.results[r].frame.color) << a.results[r].choice.label;
-    EXPECT_EQ(a.results[r].frame.textured, b.results[r].frame.textured) << a.results[r].choice.label;
+    EXPECT_EQ(a.results[r].frame.textured, b.results[r].frame.textured)
+        << a.results[r].choice.label;
   }
-  // The scene choice uses each mesh's own filter: aniso, trilinear and ewa read more than trilinear alone.
+  // The scene choice uses each mesh's own filter: aniso, trilinear and ewa read more than trilinear
+  // alone.
   EXPECT_GT(a.results[0].frame.counters.get("texture/texel_fetches"),
             a.results[1].frame.counters.get("texture/texel_fetches"));
 }

@@ -23,7 +23,7 @@ TEST(TextureProcedural, FontHasDistinctGlyphsForLettersDigitsAndPunctuation) {
   }
   EXPECT_EQ(glyph_5x7('\x7f'), nullptr);
   EXPECT_EQ(glyph_5x7(static_cast<char>(0xE4)), nullptr);  // beyond ASCII: no glyph, no crash
-  EXPECT_FALSE(glyph_dot(*glyph_5x7('A'), 7, 0));            // outside the cell
+  EXPECT_FALSE(glyph_dot(*glyph_5x7('A'), 7, 0));          // outside the cell
 }
 
 TEST(TextureProcedural, TextPageLinesStartWithTheWordsInTheFont) {
@@ -39,7 +39,8 @@ TEST(TextureProcedural, TextPageLinesStartWithTheWordsInTheFont) {
     const Glyph5x7& g = *glyph_5x7(first[k]);
     for (int row = 0; row < 10; ++row) {
       for (int col = 0; col < 6; ++col) {
-        ASSERT_EQ(ink(int(k) * 6 + col, row), glyph_dot(g, row, col)) << first[k] << " row " << row << " col " << col;
+        ASSERT_EQ(ink(int(k) * 6 + col, row), glyph_dot(g, row, col))
+            << first[k] << " row " << row << " col " << col;
       }
     }
   }

@@ -36,16 +36,29 @@ std::vector<Footprint> varied_footprints(std::size_t n) {
   for (std::size_t k = 0; k < n; ++k) {
     Footprint f;
     f.uv = {r.uniform(-50, 50), r.uniform(-50, 50)};
-    const double scale = std::pow(10.0, r.uniform(-6, 1)), angle = r.uniform(0, 6.3), stretch = r.uniform(1, 30);
+    const double scale = std::pow(10.0, r.uniform(-6, 1)), angle = r.uniform(0, 6.3),
+                 stretch = r.uniform(1, 30);
     f.duv_dx = scale * glm::dvec2(std::cos(angle), std::sin(angle)) * stretch;
     f.duv_dy = scale * glm::dvec2(-std::sin(angle), std::cos(angle));
     switch (k % 37) {
-      case 3: f.duv_dx = f.duv_dy = {0, 0}; break;             // lambda = -infinity: magnification
-      case 7: f.uv = {3e9, -2e12}; break;                      // beyond 2^30 texels
-      case 11: f.duv_dx = {1e-160, 0}, f.duv_dy = {0, 0}; break;  // rho^2 subnormal
-      case 13: f.duv_dx = {std::nan(""), 0}; break;
-      case 17: f.uv = {std::nan(""), 0.25}; break;
-      case 19: f.duv_dx = {1e200, 0}; break;                   // rho^2 overflows to infinity
+      case 3:
+        f.duv_dx = f.duv_dy = {0, 0};
+        break;  // lambda = -infinity: magnification
+      case 7:
+        f.uv = {3e9, -2e12};
+        break;  // beyond 2^30 texels
+      case 11:
+        f.duv_dx = {1e-160, 0}, f.duv_dy = {0, 0};
+        break;  // rho^2 subnormal
+      case 13:
+        f.duv_dx = {std::nan(""), 0};
+        break;
+      case 17:
+        f.uv = {std::nan(""), 0.25};
+        break;
+      case 19:
+        f.duv_dx = {1e200, 0};
+        break;  // rho^2 overflows to infinity
       case 23:  // dyadic coordinates: texel coordinates that are whole numbers, where floor steps
         f.uv = {std::ldexp(double(k % 97), -5), std::ldexp(double(k % 89), -6)};
         break;
@@ -56,7 +69,8 @@ std::vector<Footprint> varied_footprints(std::size_t n) {
         f.uv = {std::ldexp(double(k % 97), -6), std::ldexp(double(k % 89), -5)};
         f.duv_dx = {std::ldexp(1.0, int(k % 6)) / 64.0, 0}, f.duv_dy = {0, 0};
         break;
-      default: break;
+      default:
+        break;
     }
     out.push_back(f);
   }
@@ -71,7 +85,8 @@ Texture checker(int w, int h, WrapMode wrap) {
   return make_texture(d, "test");
 }
 
-void expect_run_is_sample(const Texture& tex, const std::string& filter, const OptionValues& given) {
+void expect_run_is_sample(const Texture& tex, const std::string& filter,
+                          const OptionValues& given) {
   const TextureFilterInfo& info = TextureFilterRegistry::instance().get(filter);
   const auto f = info.create(resolve_options(info.name, info.options, given), tex);
   const std::vector<Footprint> footprints = varied_footprints(1003);  // not a multiple of 4
@@ -105,8 +120,10 @@ TEST(TextureRuns, EveryFilterSamplesARunToTheBitAsItSamplesEachFootprint) {
     for (const TextureFilterInfo& info : TextureFilterRegistry::instance().all()) {
       for (const Texture* tex : {&pow2, &npot, &clamped}) expect_run_is_sample(*tex, info.name, {});
     }
-    for (const char* mode : {"nearest-mip-nearest", "linear-mip-nearest", "nearest-mip-linear", "trilinear"}) {
-      expect_run_is_sample(pow2, mode, {{"lod-bias", "1.5"}, {"min-lod", "0.75"}, {"max-lod", "3.25"}});
+    for (const char* mode :
+         {"nearest-mip-nearest", "linear-mip-nearest", "nearest-mip-linear", "trilinear"}) {
+      expect_run_is_sample(pow2, mode,
+                           {{"lod-bias", "1.5"}, {"min-lod", "0.75"}, {"max-lod", "3.25"}});
       expect_run_is_sample(pow2, mode, {{"mag-switch", "zero"}});
       expect_run_is_sample(pow2, mode, {{"lod-log2", "llvmpipe"}});
     }
@@ -135,7 +152,8 @@ TEST(TextureRuns, ARunEndsAtTheFirstOtherIdFromAnyStartAndLength) {
     for (int i = 0; i < end; ++i) {
       int expected = i;
       while (expected < end && ids[std::size_t(expected)] == ids[std::size_t(i)]) ++expected;
-      ASSERT_EQ(run_end(ids.data(), i, end, ids[std::size_t(i)]), expected) << "from " << i << " to " << end;
+      ASSERT_EQ(run_end(ids.data(), i, end, ids[std::size_t(i)]), expected)
+          << "from " << i << " to " << end;
     }
   }
 }
@@ -145,13 +163,15 @@ TEST(TextureLod, Log2IsWithinFourUnitsInTheLastPlaceAndExactAtPowersOfTwo) {
   for (int k = 0; k < 200000; ++k) {
     const double x = std::exp2(r.uniform(-1070, 1020));
     const double exact = std::log2(x);
-    EXPECT_NEAR(lod_log2(x), exact, 4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(exact)))
+    EXPECT_NEAR(lod_log2(x), exact,
+                4 * std::numeric_limits<double>::epsilon() * std::max(1.0, std::fabs(exact)))
         << x;
   }
   for (int e = -1074; e <= 1023; ++e) ASSERT_EQ(lod_log2(std::ldexp(1.0, e)), e);
   EXPECT_EQ(lod_log2(0.0), -std::numeric_limits<double>::infinity());
   EXPECT_EQ(lod_log2(-2.0), -std::numeric_limits<double>::infinity());
-  EXPECT_EQ(lod_log2(std::numeric_limits<double>::infinity()), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(lod_log2(std::numeric_limits<double>::infinity()),
+            std::numeric_limits<double>::infinity());
   EXPECT_TRUE(std::isnan(lod_log2(std::nan(""))));
 }
 

@@ -13,9 +13,12 @@
 namespace cgw {
 namespace {
 
-constexpr const char* kQuad = R"("vertices": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "uvs": [[0,0],[1,0],[1,1],[0,1]])";
+constexpr const char* kQuad =
+    R"("vertices": [[0,0,0],[1,0,0],[1,1,0],[0,1,0]], "uvs": [[0,0],[1,0],[1,1],[0,1]])";
 
-Scene parse(const std::string& json) { return parse_scene(json, "s.json", std::filesystem::temp_directory_path()); }
+Scene parse(const std::string& json) {
+  return parse_scene(json, "s.json", std::filesystem::temp_directory_path());
+}
 
 std::string error_of(const std::string& json) {
   try {
@@ -28,10 +31,12 @@ std::string error_of(const std::string& json) {
 }
 
 TEST(TextureScene, ReadsTexturesAndPolygonBindingsWithDefaults) {
-  const Scene s = parse(std::string(R"({"textures": [{"name": "c", "procedural": "checker", "size": [6, 10],
+  const Scene s =
+      parse(std::string(R"({"textures": [{"name": "c", "procedural": "checker", "size": [6, 10],
       "wrap": "clamp_to_border", "wrap_t": "mirrored_repeat", "border": [1, 0, 0]}],
-      "polygons": [{)") + kQuad + R"(, "texture": "c", "filter": "ewa", "combine": "modulate"}, {)" + kQuad +
-                      R"(, "texture": "c"}]})");
+      "polygons": [{)") +
+            kQuad + R"(, "texture": "c", "filter": "ewa", "combine": "modulate"}, {)" + kQuad +
+            R"(, "texture": "c"}]})");
   ASSERT_EQ(s.textures.size(), 1u);
   EXPECT_EQ(s.textures[0].width, 6);
   EXPECT_EQ(s.textures[0].sampling.wrap_s, WrapMode::clamp_to_border);
@@ -49,22 +54,31 @@ TEST(TextureScene, ReadsTexturesAndPolygonBindingsWithDefaults) {
 
 TEST(TextureScene, BadInputIsNamedByFileAndPlace) {
   EXPECT_EQ(error_of(std::string(R"({"polygons": [{)") + kQuad + R"(, "texture": "nope"}]})"),
-            "s.json: polygons[0].texture: no texture named \"nope\" in \"textures\" (the scene has none)");
-  EXPECT_EQ(error_of(R"({"textures": [{"name": "c", "procedural": "checker", "size": [20000, 4]}]})"),
-            "s.json: textures[0].size[0]: expected a texture side from 1 to max_texture_side = 16384, got 20000");
+            "s.json: polygons[0].texture: no texture named \"nope\" in \"textures\" (the scene has "
+            "none)");
+  EXPECT_EQ(
+      error_of(R"({"textures": [{"name": "c", "procedural": "checker", "size": [20000, 4]}]})"),
+      "s.json: textures[0].size[0]: expected a texture side from 1 to max_texture_side = 16384, "
+      "got 20000");
   EXPECT_EQ(error_of(R"({"textures": [{"name": "c", "procedural": "checker", "wrap": "clamp"}]})"),
-            "s.json: textures[0].wrap: unknown value \"clamp\"; valid: repeat, mirrored_repeat, clamp_to_edge, "
+            "s.json: textures[0].wrap: unknown value \"clamp\"; valid: repeat, mirrored_repeat, "
+            "clamp_to_edge, "
             "clamp_to_border");
-  EXPECT_EQ(error_of(R"({"textures": [{"name": "c"}]})"),
-            "s.json: textures[0]: give exactly one of \"file\" (an image) or \"procedural\" (a pattern)");
-  EXPECT_EQ(error_of(R"({"textures": [{"name": "c", "procedural": "grid"}, {"name": "c", "procedural": "grid"}]})"),
-            "s.json: textures[1].name: texture \"c\" is already defined at textures[0]");
+  EXPECT_EQ(
+      error_of(R"({"textures": [{"name": "c"}]})"),
+      "s.json: textures[0]: give exactly one of \"file\" (an image) or \"procedural\" (a pattern)");
+  EXPECT_EQ(
+      error_of(
+          R"({"textures": [{"name": "c", "procedural": "grid"}, {"name": "c", "procedural": "grid"}]})"),
+      "s.json: textures[1].name: texture \"c\" is already defined at textures[0]");
   EXPECT_EQ(error_of(R"({"textures": [{"name": "c", "procedural": "grid"}],
       "polygons": [{"vertices": [[0,0,0],[1,0,0],[1,1,0]], "texture": "c"}]})"),
             "s.json: polygons[0]: is textured but has no \"uvs\"; give one [u, v] per vertex");
   EXPECT_EQ(error_of(std::string(R"({"polygons": [{)") + kQuad + R"(, "combine": "add"}]})"),
-            "s.json: polygons[0].combine: unknown combine function \"add\"; valid: replace, decal, modulate");
-  const std::string missing = error_of(R"({"textures": [{"name": "c", "file": "no_such_texture.png"}]})");
+            "s.json: polygons[0].combine: unknown combine function \"add\"; valid: replace, decal, "
+            "modulate");
+  const std::string missing =
+      error_of(R"({"textures": [{"name": "c", "file": "no_such_texture.png"}]})");
   EXPECT_NE(missing.find("s.json: textures[0].file: "), std::string::npos) << missing;
   EXPECT_NE(missing.find("no_such_texture.png"), std::string::npos) << missing;
 }
@@ -72,24 +86,28 @@ TEST(TextureScene, BadInputIsNamedByFileAndPlace) {
 TEST(TextureScene, UnknownFilterOnAPolygonIsNamedWhenRendering) {
   const Scene s = parse(std::string(R"({"textures": [{"name": "c", "procedural": "checker"}],
       "camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
-      "polygons": [{)") + kQuad + R"(, "texture": "c", "filter": "cubic"}]})");
+      "polygons": [{)") +
+                        kQuad + R"(, "texture": "c", "filter": "cubic"}]})");
   try {
     run_texture_experiment(s, parse_texture_choices("scene"), 1, 1);
     ADD_FAILURE() << "expected a SceneError";
   } catch (const SceneError& e) {
     EXPECT_EQ(e.location(), "polygons[0].filter");
-    EXPECT_NE(std::string(e.what()).find("valid: nearest, bilinear"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("valid: nearest, bilinear"), std::string::npos)
+        << e.what();
   }
 }
 
 TEST(TextureScene, ImageFilesLoadThroughOiioAsSrgbAndNpotSizesWork) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "cgw_texture_scene_test";
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / "cgw_texture_scene_test";
   std::filesystem::create_directories(dir);
   Image8 img(5, 3, Rgb8{188, 188, 188});  // sRGB code 188 decodes to linear 0.5029
   img.at(4, 2) = Rgb8{255, 0, 0};
   write_png(dir / "t.png", img);
   const Scene s = parse_scene(R"({"textures": [{"name": "a", "file": "t.png"},
-      {"name": "b", "file": "t.png", "color_space": "linear"}]})", "s.json", dir);
+      {"name": "b", "file": "t.png", "color_space": "linear"}]})",
+                              "s.json", dir);
   const std::vector<Texture> t = make_scene_textures(s);
   EXPECT_EQ(t[0].base().width, 5);
   EXPECT_EQ(t[0].base().height, 3);
@@ -108,8 +126,16 @@ TEST(TextureScene, ImageFilesLoadThroughOiioAsSrgbAndNpotSizesWork) {
 
 TEST(TextureScene, TheRegistryListsEveryFilterOnce) {
   const std::vector<std::string> names = TextureFilterRegistry::instance().names();
-  const std::vector<std::string> expected = {"nearest",   "bilinear", "nearest-mip-nearest", "linear-mip-nearest",
-                                             "nearest-mip-linear", "trilinear", "ripmap", "sat", "aniso", "ewa"};
+  const std::vector<std::string> expected = {"nearest",
+                                             "bilinear",
+                                             "nearest-mip-nearest",
+                                             "linear-mip-nearest",
+                                             "nearest-mip-linear",
+                                             "trilinear",
+                                             "ripmap",
+                                             "sat",
+                                             "aniso",
+                                             "ewa"};
   EXPECT_EQ(names, expected);
   EXPECT_THROW(parse_texture_choices("trilinear:colour=red"), UsageError);
   EXPECT_THROW(parse_texture_choices("bicubic"), UsageError);
@@ -129,7 +155,8 @@ TEST(TextureScene, TheSceneChoiceUsesEachPolygonsFilter) {
   const auto run_with = [](const std::string& filter_key) {
     const Scene s = parse(std::string(R"({"textures": [{"name": "c", "procedural": "checker"}],
         "camera": {"eye": [0.5, 0.5, 3], "target": [0.5, 0.5, 0]},
-        "polygons": [{)") + kQuad + R"(, "texture": "c")" + filter_key + "}]}");
+        "polygons": [{)") +
+                          kQuad + R"(, "texture": "c")" + filter_key + "}]}");
     const TextureExperiment e = run_texture_experiment(s, parse_texture_choices("scene"), 1, 1);
     return e.results[0].frame.counters.get("texture/texel_fetches_per_sample");
   };

@@ -40,7 +40,8 @@ TEST(TextureTruth, ClosedFormMatchesTheSeparableAreaOfAnAxisAlignedView) {
   for (int j = 0; j < kPixels; ++j) {
     for (int i = 0; i < kPixels; ++i) {
       const double x0 = kOffset + i * kRatio, y0 = kOffset + j * kRatio;
-      const double ex = even_length(x0, x0 + kRatio, kSquare), ey = even_length(y0, y0 + kRatio, kSquare);
+      const double ex = even_length(x0, x0 + kRatio, kSquare),
+                   ey = even_length(y0, y0 + kRatio, kSquare);
       // color_a where both or neither square index is even.
       const double share_a = (ex * ey + (kRatio - ex) * (kRatio - ey)) / (kRatio * kRatio);
       const double expected = 0.1 + 0.8 * share_a;
@@ -51,10 +52,11 @@ TEST(TextureTruth, ClosedFormMatchesTheSeparableAreaOfAnAxisAlignedView) {
 }
 
 TEST(TextureTruth, CheckerClosedFormAndSupersamplingAgreeWithinABoundThatShrinksWithTheRate) {
-  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_checker_horizon.json");
+  const Scene scene =
+      load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/texture_checker_horizon.json");
   const TextureExperiment e = prepare_texture_experiment(scene, 16);
-  const std::size_t textured =
-      static_cast<std::size_t>(std::count(e.truth.textured.begin(), e.truth.textured.end(), std::uint8_t{1}));
+  const std::size_t textured = static_cast<std::size_t>(
+      std::count(e.truth.textured.begin(), e.truth.textured.end(), std::uint8_t{1}));
   EXPECT_EQ(e.closed_form_pixels, textured);  // the whole floor, horizon rows included
   // Supersampling the same squares (nearest reconstruction) approaches the closed form: the
   // measured sRGB RMSE is 0.062, 0.028, 0.014, 0.0079 at 4, 8, 16, 32 sub-samples per axis.
@@ -63,7 +65,8 @@ TEST(TextureTruth, CheckerClosedFormAndSupersamplingAgreeWithinABoundThatShrinks
     TruthOptions o{n};
     o.reconstruction = TruthReconstruction::nearest;
     const TexturedFrame s = supersampled_truth(scene, e.screen, e.visible, e.textures, o);
-    const double rmse = image_error(s.color, e.closed_form.color, e.closed_form.textured, s.width, s.height).rmse;
+    const double rmse =
+        image_error(s.color, e.closed_form.color, e.closed_form.textured, s.width, s.height).rmse;
     EXPECT_LT(rmse, 0.3 / n) << n;
     EXPECT_LT(rmse, previous) << n;
     previous = rmse;
@@ -79,7 +82,8 @@ TEST(TextureTruth, TheClosedFormCoversOnlyRepeatedCheckers) {
     return prepare_texture_experiment(scene, 2).truth_label();
   };
   EXPECT_EQ(label_of("texture_text_page.json"), "supersampled 2x2");
-  const std::string mixed = label_of("texture_mesh.json");  // a checker floor beside a grid and text
+  const std::string mixed =
+      label_of("texture_mesh.json");  // a checker floor beside a grid and text
   EXPECT_NE(mixed.find("closed-form checker on "), std::string::npos) << mixed;
   EXPECT_NE(mixed.find(", supersampled 2x2 elsewhere"), std::string::npos) << mixed;
 }

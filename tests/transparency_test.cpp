@@ -22,7 +22,8 @@ struct Loaded {
       : scene(load_scene(kScenes / (name + ".json"))), screen(build_screen_scene(scene)) {}
 };
 
-Frame transparent(const Loaded& s, const std::string& transparency, const std::string& shading = "phong") {
+Frame transparent(const Loaded& s, const std::string& transparency,
+                  const std::string& shading = "phong") {
   Recipe r;
   r.set(Stage::shading, shading);
   r.set(Stage::transparency, transparency);
@@ -35,17 +36,24 @@ std::size_t pixels_beyond_one_step(const Frame& f, const Frame& reference) {
 
 TEST(TransparencyModels, TheNotesFormulas) {
   const glm::dvec3 own(0.8, 0.2, 0.1), behind(0.1, 0.5, 0.9), kt(0.6), filter(0.9, 0.15, 0.1);
-  const TransparencySettings interpolated = TransparencyRegistry::instance().get("interpolated").create(
-      resolve_options("interpolated", layer_options(), {}));
+  const TransparencySettings interpolated =
+      TransparencyRegistry::instance()
+          .get("interpolated")
+          .create(resolve_options("interpolated", layer_options(), {}));
   const TransparencySettings filtered =
-      TransparencyRegistry::instance().get("filtered").create(resolve_options("filtered", layer_options(), {}));
+      TransparencyRegistry::instance()
+          .get("filtered")
+          .create(resolve_options("filtered", layer_options(), {}));
   const glm::dvec3 i = interpolated.blend->over(own, kt, filter, behind);
   const glm::dvec3 f = filtered.blend->over(own, kt, filter, behind);
   for (int c = 0; c < 3; ++c) {
     EXPECT_DOUBLE_EQ(i[c], (1.0 - 0.6) * own[c] + 0.6 * behind[c]);
     EXPECT_DOUBLE_EQ(f[c], own[c] + 0.6 * filter[c] * behind[c]);
   }
-  EXPECT_EQ(TransparencyRegistry::instance().get("opaque").create(resolve_options("opaque", {alpha_test_option()}, {})).blend,
+  EXPECT_EQ(TransparencyRegistry::instance()
+                .get("opaque")
+                .create(resolve_options("opaque", {alpha_test_option()}, {}))
+                .blend,
             nullptr);
 }
 
@@ -62,7 +70,8 @@ TEST(TransparencyModels, OpaqueIsTheFrameWithoutTheStage) {
 }
 
 TEST(TransparencyOrders, EveryExactOrderIsTheABuffersToTheBit) {
-  for (const char* name : {"transparency_glass_panes", "transparency_interpenetration", "transparency_many_layers"}) {
+  for (const char* name :
+       {"transparency_glass_panes", "transparency_interpenetration", "transparency_many_layers"}) {
     SCOPED_TRACE(name);
     const Loaded s(name);
     for (const char* model : {"interpolated", "filtered"}) {
@@ -79,7 +88,8 @@ TEST(TransparencyOrders, EveryExactOrderIsTheABuffersToTheBit) {
 
 TEST(TransparencyOrders, TheFirstLayerIsWhatVisibilitySees) {
   const Loaded s("transparency_interpenetration");
-  const VisibilityFrame raycast = run_visibility(VisibilityRegistry::instance().get("raycast"), {}, s.screen).frame;
+  const VisibilityFrame raycast =
+      run_visibility(VisibilityRegistry::instance().get("raycast"), {}, s.screen).frame;
   for (LayerOrder order : {LayerOrder::a_buffer, LayerOrder::depth_peeling, LayerOrder::painter}) {
     const Layers layers = collect_layers(s.screen, order, 16, [](PolygonId) { return false; });
     ASSERT_FALSE(layers.frames.empty());
@@ -94,7 +104,8 @@ TEST(TransparencyScenes, WholePolygonsSortedByDepthBlendInterpenetrationWrong) {
   EXPECT_GT(pixels_beyond_one_step(sorted, reference), 1000u);
   // Parallel panes at distinct depths: sorting whole polygons is right there.
   const Loaded panes("transparency_glass_panes");
-  EXPECT_EQ(transparent(panes, "filtered:order=depth-sorted").color(), transparent(panes, "filtered").color());
+  EXPECT_EQ(transparent(panes, "filtered:order=depth-sorted").color(),
+            transparent(panes, "filtered").color());
 }
 
 TEST(TransparencyScenes, DepthPeelingLosesTheLayersBehindItsLastPass) {
@@ -117,7 +128,8 @@ TEST(TransparencyScenes, ALayerIsShadedLikeTheVisibleSurface) {
   const Frame glass = transparent(s, "interpolated", "flat");
   Scene without_panes = s.scene;
   for (Polygon& p : without_panes.polygons) {
-    if (p.name.find("pane") != std::string::npos) p.vertices = {{0, 0, 50}, {0.001, 0, 50}, {0, 0.001, 50}};  // behind the eye
+    if (p.name.find("pane") != std::string::npos)
+      p.vertices = {{0, 0, 50}, {0.001, 0, 50}, {0, 0.001, 50}};  // behind the eye
   }
   const ScreenScene wall_screen = build_screen_scene(without_panes);
   Recipe r;
@@ -130,7 +142,8 @@ TEST(TransparencyScenes, ALayerIsShadedLikeTheVisibleSurface) {
     const PolygonId pane = opaque.visibility.frame.ids[k];
     const double kt = transmission_of(s.scene, pane).x;
     for (int c = 0; c < 3; ++c) {
-      EXPECT_NEAR(glass.color()[k][c], (1 - kt) * opaque.color()[k][c] + kt * wall.color()[k][c], 1e-5);
+      EXPECT_NEAR(glass.color()[k][c], (1 - kt) * opaque.color()[k][c] + kt * wall.color()[k][c],
+                  1e-5);
     }
     ++checked;
   }
@@ -150,14 +163,17 @@ TEST(TransparencyScenes, AlphaTestingCutsHolesBeforeTheDepthTest) {
   // With glass behind the screen, every exact order cuts the same holes.
   const Frame reference = transparent(s, "interpolated:alpha-test=0.5");
   for (const char* order : {"painter", "depth-peeling", "depth-sorted"}) {
-    EXPECT_EQ(transparent(s, std::string("interpolated:alpha-test=0.5:order=") + order).color(), reference.color()) << order;
+    EXPECT_EQ(transparent(s, std::string("interpolated:alpha-test=0.5:order=") + order).color(),
+              reference.color())
+        << order;
   }
   EXPECT_NE(reference.color(), cut.color()) << "the pane is seen through the holes";
 }
 
 TEST(TransparencyScenes, AlphaOfAProceduralTextureIsCheckedOnLoad) {
   const std::string head = R"({"textures": [{"name": "t", "procedural": "checker", )";
-  const std::string tail = R"(}], "polygons": [{"vertices": [[0,0,0],[1,0,0],[0,1,0]], "uvs": [[0,0],[1,0],[0,1]], "texture": "t"}]})";
+  const std::string tail =
+      R"(}], "polygons": [{"vertices": [[0,0,0],[1,0,0],[0,1,0]], "uvs": [[0,0],[1,0],[0,1]], "texture": "t"}]})";
   EXPECT_NO_THROW(parse_scene(head + R"("alpha_a": 1, "alpha_b": 0)" + tail, "alpha.json", "."));
   try {
     parse_scene(head + R"("alpha_b": 1.5)" + tail, "alpha.json", ".");
@@ -174,7 +190,8 @@ TEST(TransparencyFamily, BadChoicesAreClearErrors) {
   EXPECT_THROW(r.set(Stage::transparency, "filtered:max-layers=0"), UsageError);
   EXPECT_THROW(r.set(Stage::transparency, "filtered:max-layers=257"), UsageError);
   EXPECT_THROW(r.set(Stage::transparency, "opaque:alpha-test=2"), UsageError);
-  EXPECT_THROW(r.set(Stage::transparency, "opaque:order=painter"), UsageError) << "opaque has no order";
+  EXPECT_THROW(r.set(Stage::transparency, "opaque:order=painter"), UsageError)
+      << "opaque has no order";
   r.set(Stage::transparency, "filtered:order=depth-peeling:max-layers=3");
   EXPECT_EQ(reference_recipe(r).get(Stage::transparency), "filtered:order=a-buffer:max-layers=256");
 }

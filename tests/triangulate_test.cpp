@@ -1,8 +1,8 @@
+#include "geometry/triangulate.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
-
-#include "geometry/triangulate.h"
 
 namespace cgw {
 namespace {
@@ -22,9 +22,9 @@ double triangles_area(const std::vector<glm::dvec3>& v, const std::vector<Triang
 }
 
 TEST(Triangulate, ConcaveCombGivesNMinusTwoTrianglesWithTheSameSignedArea) {
-  const std::vector<glm::dvec3> comb{{0, 0, 0}, {5, 0, 0}, {5, 3, 0}, {4, 3, 0}, {4, 1, 0},
-                                     {3, 1, 0}, {3, 3, 0}, {2, 3, 0}, {2, 1, 0}, {1, 1, 0},
-                                     {1, 3, 0}, {0, 3, 0}};
+  const std::vector<glm::dvec3> comb{{0, 0, 0}, {5, 0, 0}, {5, 3, 0}, {4, 3, 0},
+                                     {4, 1, 0}, {3, 1, 0}, {3, 3, 0}, {2, 3, 0},
+                                     {2, 1, 0}, {1, 1, 0}, {1, 3, 0}, {0, 3, 0}};
   const auto t = triangulate_polygon(comb);
   EXPECT_EQ(t.size(), comb.size() - 2);
   EXPECT_NEAR(triangles_area(comb, t), shoelace(comb), 1e-12);

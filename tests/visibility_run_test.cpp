@@ -12,7 +12,9 @@
 namespace cgw {
 namespace {
 
-Scene shipped(const char* name) { return load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / name); }
+Scene shipped(const char* name) {
+  return load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / name);
+}
 
 TEST(VisibilityRun, AlgorithmsRunInTurnsGiveTheFramesAndCountersEachGivesAlone) {
   const Scene scene = shipped("painter_interpenetration.json");
@@ -21,19 +23,22 @@ TEST(VisibilityRun, AlgorithmsRunInTurnsGiveTheFramesAndCountersEachGivesAlone) 
   std::vector<std::unique_ptr<PreparedVisibility>> prepared;
   const OptionValues back{{"cull", "back"}};  // culling is done once, at preparation
   for (const char* name : names) {
-    prepared.push_back(std::make_unique<PreparedVisibility>(VisibilityRegistry::instance().get(name), back, screen));
+    prepared.push_back(std::make_unique<PreparedVisibility>(
+        VisibilityRegistry::instance().get(name), back, screen));
   }
   for (int round = 0; round < 3; ++round) {
     for (auto& p : prepared) EXPECT_GE(p->run_once(), 0.0);
   }
   for (std::size_t k = 0; k < names.size(); ++k) {
     const VisibilityRun in_turns = prepared[k]->finish();
-    const VisibilityRun alone = run_visibility(VisibilityRegistry::instance().get(names[k]), back, screen, 3);
+    const VisibilityRun alone =
+        run_visibility(VisibilityRegistry::instance().get(names[k]), back, screen, 3);
     EXPECT_EQ(in_turns.time.repeat, 3u) << names[k];
     EXPECT_EQ(in_turns.frame.ids, alone.frame.ids) << names[k];
     EXPECT_GT(in_turns.frame.counters.get("visibility/pixels_covered"), 0.0) << names[k];
     for (const Counter& c : alone.frame.counters.all()) {
-      if (c.name.find("_ms") != std::string::npos || c.name.find("bytes") != std::string::npos) continue;
+      if (c.name.find("_ms") != std::string::npos || c.name.find("bytes") != std::string::npos)
+        continue;
       EXPECT_EQ(in_turns.frame.counters.get(c.name), c.value) << names[k] << " " << c.name;
     }
   }
@@ -42,7 +47,8 @@ TEST(VisibilityRun, AlgorithmsRunInTurnsGiveTheFramesAndCountersEachGivesAlone) 
 TEST(VisibilityRun, AnAlgorithmThatStopsAtItsLimitStopsInItsRunNotBefore) {
   const Scene scene = shipped("painter_cycle.json");
   const ScreenScene screen = build_screen_scene(scene);
-  PreparedVisibility painter(VisibilityRegistry::instance().get("painter"), {{"painter-cycles", "error"}}, screen);
+  PreparedVisibility painter(VisibilityRegistry::instance().get("painter"),
+                             {{"painter-cycles", "error"}}, screen);
   EXPECT_THROW(painter.run_once(), AlgorithmError);
 }
 

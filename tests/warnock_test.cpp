@@ -111,7 +111,8 @@ TEST(WarnockDepth, ASurrounderInFrontAtTheCornersIsInFrontEverywhere) {
   std::uint64_t comparisons = 0;
   const Window w{0, 0, 16, 16};
   EXPECT_TRUE(warnock::in_front_everywhere(screen.polygons[0], screen.polygons[1], w, comparisons));
-  EXPECT_FALSE(warnock::in_front_everywhere(screen.polygons[1], screen.polygons[0], w, comparisons));
+  EXPECT_FALSE(
+      warnock::in_front_everywhere(screen.polygons[1], screen.polygons[0], w, comparisons));
   EXPECT_GT(comparisons, 0u);
 }
 
@@ -123,7 +124,8 @@ TEST(WarnockDepth, EqualPlanesLetTheLowerIdBeInFrontAndNeverTheHigher) {
   std::uint64_t comparisons = 0;
   const Window w{0, 0, 16, 16};
   EXPECT_TRUE(warnock::in_front_everywhere(screen.polygons[0], screen.polygons[1], w, comparisons));
-  EXPECT_FALSE(warnock::in_front_everywhere(screen.polygons[1], screen.polygons[0], w, comparisons));
+  EXPECT_FALSE(
+      warnock::in_front_everywhere(screen.polygons[1], screen.polygons[0], w, comparisons));
 }
 
 TEST(WarnockDepth, PlanesCrossingInsideTheWindowAreNotInFrontEitherWay) {
@@ -136,10 +138,12 @@ TEST(WarnockDepth, PlanesCrossingInsideTheWindowAreNotInFrontEitherWay) {
   const ScreenScene screen = build_screen_scene(s);
   std::uint64_t comparisons = 0;
   const Window w{0, 0, 16, 16};
-  EXPECT_FALSE(warnock::in_front_everywhere(screen.polygons[0], screen.polygons[1], w, comparisons));
-  EXPECT_FALSE(warnock::in_front_everywhere(screen.polygons[1], screen.polygons[0], w, comparisons));
-  EXPECT_TRUE(warnock::in_front_everywhere(screen.polygons[1], screen.polygons[0],
-                                           {9, 0, 16, 16}, comparisons));
+  EXPECT_FALSE(
+      warnock::in_front_everywhere(screen.polygons[0], screen.polygons[1], w, comparisons));
+  EXPECT_FALSE(
+      warnock::in_front_everywhere(screen.polygons[1], screen.polygons[0], w, comparisons));
+  EXPECT_TRUE(warnock::in_front_everywhere(screen.polygons[1], screen.polygons[0], {9, 0, 16, 16},
+                                           comparisons));
 }
 
 // ---- whole runs ---------------------------------------------------------------------------
@@ -313,8 +317,8 @@ TEST(Warnock, RecordsOneTraceEventPerWindowEachWithABoundedPolygonList) {
 Scene random_scene(std::uint32_t seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const int sizes[][2] = {{37, 29}, {31, 41}, {17, 9}, {1, 23}, {23, 1}, {45, 45}, {64, 48},
-                          {13, 13}, {2, 19}};
+  const int sizes[][2] = {{37, 29}, {31, 41}, {17, 9},  {1, 23}, {23, 1},
+                          {45, 45}, {64, 48}, {13, 13}, {2, 19}};
   const auto& size = sizes[seed % std::size(sizes)];
   Scene s;
   s.source = "random " + std::to_string(seed);
@@ -333,9 +337,15 @@ Scene random_scene(std::uint32_t seed) {
     Polygon p;
     p.id = static_cast<PolygonId>(k + 1);
     switch (rng() % 3) {
-      case 0: p.vertices = {a, a + u, a + v}; break;
-      case 1: p.vertices = {a, a + u, a + u + v, a + v}; break;
-      default: p.vertices = {a, a + u, a + 0.3 * (u + v), a + v}; break;  // reflex corner
+      case 0:
+        p.vertices = {a, a + u, a + v};
+        break;
+      case 1:
+        p.vertices = {a, a + u, a + u + v, a + v};
+        break;
+      default:
+        p.vertices = {a, a + u, a + 0.3 * (u + v), a + v};
+        break;  // reflex corner
     }
     s.polygons.push_back(p);
   }

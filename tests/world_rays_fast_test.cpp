@@ -26,8 +26,9 @@ using test::random_direction;
 std::string describe(const WorldRay& r) {
   std::ostringstream s;
   s.precision(17);
-  s << "o=(" << r.origin.x << "," << r.origin.y << "," << r.origin.z << ") d=(" << r.direction.x << ","
-    << r.direction.y << "," << r.direction.z << ") t=(" << r.t_min << "," << r.t_max << ") exclude=" << r.exclude;
+  s << "o=(" << r.origin.x << "," << r.origin.y << "," << r.origin.z << ") d=(" << r.direction.x
+    << "," << r.direction.y << "," << r.direction.z << ") t=(" << r.t_min << "," << r.t_max
+    << ") exclude=" << r.exclude;
   return s.str();
 }
 
@@ -50,15 +51,18 @@ struct Pair {
     bool same = a.has_value() == b.has_value() && occluded_a == occluded_b;
     if (same && a) {
       same = a->t == b->t && a->point == b->point && a->geometric_normal == b->geometric_normal &&
-             a->shading_normal == b->shading_normal && a->uv == b->uv && a->barycentric == b->barycentric &&
-             a->polygon == b->polygon && a->triangle == b->triangle;
+             a->shading_normal == b->shading_normal && a->uv == b->uv &&
+             a->barycentric == b->barycentric && a->polygon == b->polygon &&
+             a->triangle == b->triangle;
     }
     if (a) ++hits;
     if (!same && ++differing <= 5) {
       ADD_FAILURE() << "casters differ on " << describe(ray) << ": readable "
-                    << (a ? std::to_string(a->triangle) + " t=" + std::to_string(a->t) : std::string("miss"))
+                    << (a ? std::to_string(a->triangle) + " t=" + std::to_string(a->t)
+                          : std::string("miss"))
                     << (occluded_a ? " occluded" : " free") << ", fast "
-                    << (b ? std::to_string(b->triangle) + " t=" + std::to_string(b->t) : std::string("miss"))
+                    << (b ? std::to_string(b->triangle) + " t=" + std::to_string(b->t)
+                          : std::string("miss"))
                     << (occluded_b ? " occluded" : " free");
     }
     return a;
@@ -69,7 +73,8 @@ struct Pair {
   void check_with_ends(const WorldRay& ray) {
     const std::optional<WorldHit> h = check(ray);
     if (!h) return;
-    for (const double t : {h->t, std::nextafter(h->t, 0.0), std::nextafter(h->t, 2.0 * h->t + 1.0)}) {
+    for (const double t :
+         {h->t, std::nextafter(h->t, 0.0), std::nextafter(h->t, 2.0 * h->t + 1.0)}) {
       WorldRay r = ray;
       r.t_max = t;
       check(r);
@@ -109,7 +114,7 @@ void random_rays(Pair& pair, const glm::dvec3& centre, std::uint32_t seed, int c
     ray.origin = centre + glm::dvec3{x(rng), y(rng), z(rng)};
     ray.direction = random_direction(rng);
     if (k % 5 == 1) ray.direction[k % 3] = 0.0;  // in a plane of two axes
-    if (k % 5 == 2) {                             // along an axis
+    if (k % 5 == 2) {                            // along an axis
       ray.direction = glm::dvec3(0.0);
       ray.direction[k % 3] = k % 2 ? 1.0 : -1.0;
     }
@@ -143,7 +148,8 @@ TEST(WorldRaysFast, GivesTheReadableCastersHitsOnRandomSoups) {
     EXPECT_EQ(pair.fast_counts.rays, pair.readable_counts.rays);
     EXPECT_GT(pair.fast_counts.nodes_visited, 0u);
     EXPECT_GT(pair.fast_counts.triangle_tests, 0u);
-    const auto all_tests = static_cast<std::uint64_t>(pair.rays) * 2 * pair.fast->triangles().triangles.size();
+    const auto all_tests =
+        static_cast<std::uint64_t>(pair.rays) * 2 * pair.fast->triangles().triangles.size();
     EXPECT_LT(pair.fast_counts.triangle_tests * 10, all_tests) << "the tree should save work";
   }
 }
@@ -172,7 +178,9 @@ TEST(WorldRaysFast, GivesTheReadableCastersHitsThroughSharedEdgesVerticesAndGraz
         grid.push_back(at + glm::dvec3{0.37 * i - 2.1, 0.41 * j - 2.3, h});
       }
     }
-    const auto vertex = [&](int i, int j) { return grid[static_cast<std::size_t>(j * (kGrid + 1) + i)]; };
+    const auto vertex = [&](int i, int j) {
+      return grid[static_cast<std::size_t>(j * (kGrid + 1) + i)];
+    };
     Scene s;
     for (int j = 0; j < kGrid; ++j) {
       for (int i = 0; i < kGrid; ++i) {
@@ -184,10 +192,13 @@ TEST(WorldRaysFast, GivesTheReadableCastersHitsThroughSharedEdgesVerticesAndGraz
     const WorldTriangles& tris = pair.readable->triangles();
     for (int k = 0; k < 1500; ++k) {
       const WorldTriangle& t = tris.triangles[static_cast<std::size_t>(k) % tris.triangles.size()];
-      const glm::dvec3 target = k % 3 == 0 ? t.a : (k % 3 == 1 ? t.a + (t.b - t.a) * unit(rng) : t.b + (t.c - t.b) * 0.5);
+      const glm::dvec3 target =
+          k % 3 == 0 ? t.a : (k % 3 == 1 ? t.a + (t.b - t.a) * unit(rng) : t.b + (t.c - t.b) * 0.5);
       WorldRay ray;
-      ray.origin = at + glm::dvec3{spread(rng), spread(rng), (k % 2 ? 1.0 : -1.0) * (0.5 + std::abs(spread(rng)))};
-      if (k % 5 == 0) ray.origin = {target.x, target.y, ray.origin.z};  // along z, exactly through it
+      ray.origin = at + glm::dvec3{spread(rng), spread(rng),
+                                   (k % 2 ? 1.0 : -1.0) * (0.5 + std::abs(spread(rng)))};
+      if (k % 5 == 0)
+        ray.origin = {target.x, target.y, ray.origin.z};  // along z, exactly through it
       ray.direction = target - ray.origin;
       pair.check_with_ends(ray);
     }

@@ -3,6 +3,8 @@
 // origins on split planes); the shared triangle test is watertight on shared edges and
 // vertices; exclude, t_min and t_max mean what they say; the hit's normals and uv are the
 // polygon's; ties go to the lower polygon id.
+#include "accel/world_rays.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -10,7 +12,6 @@
 #include <random>
 
 #include "accel/kdtree.h"
-#include "accel/world_rays.h"
 #include "common/options.h"
 #include "measure/triangle_soup.h"
 #include "world_rays_test_scenes.h"
@@ -21,10 +22,11 @@ namespace {
 using test::add_polygon;
 using test::random_direction;
 
-void expect_same_hit(const std::optional<WorldHit>& a, const std::optional<WorldHit>& b, const WorldRay& ray) {
+void expect_same_hit(const std::optional<WorldHit>& a, const std::optional<WorldHit>& b,
+                     const WorldRay& ray) {
   ASSERT_EQ(a.has_value(), b.has_value())
-      << "ray o=(" << ray.origin.x << "," << ray.origin.y << "," << ray.origin.z << ") d=(" << ray.direction.x << ","
-      << ray.direction.y << "," << ray.direction.z << ")";
+      << "ray o=(" << ray.origin.x << "," << ray.origin.y << "," << ray.origin.z << ") d=("
+      << ray.direction.x << "," << ray.direction.y << "," << ray.direction.z << ")";
   if (!a) return;
   EXPECT_EQ(a->polygon, b->polygon);
   EXPECT_EQ(a->triangle, b->triangle);
@@ -72,7 +74,7 @@ TEST(WorldRays, KdTreeGivesBruteForcesHitsOnRandomSoupsWithHardRays) {
       ray.origin = {x(rng), y(rng), z(rng)};
       ray.direction = random_direction(rng);
       if (k % 5 == 1) ray.direction[k % 3] = 0.0;  // in a plane of two axes
-      if (k % 5 == 2) {                             // along an axis
+      if (k % 5 == 2) {                            // along an axis
         ray.direction = glm::dvec3(0.0);
         ray.direction[k % 3] = k % 2 ? 1.0 : -1.0;
       }
@@ -94,7 +96,8 @@ TEST(WorldRays, KdTreeGivesBruteForcesHitsOnRandomSoupsWithHardRays) {
       EXPECT_EQ(kd->occluded(ray, kd_counts), b.has_value());
     }
     EXPECT_GT(hits, 300);
-    EXPECT_LT(kd_counts.triangle_tests * 10, brute_counts.triangle_tests) << "the tree should save work";
+    EXPECT_LT(kd_counts.triangle_tests * 10, brute_counts.triangle_tests)
+        << "the tree should save work";
     EXPECT_GT(kd_counts.nodes_visited, 0u);
     EXPECT_EQ(brute_counts.nodes_visited, 0u);
   }
@@ -116,7 +119,9 @@ TEST(WorldRays, OccludedAgreesWithClosestAndStopsNoLaterThanIt) {
       ray.origin = {0.0, 0.0, -6.0};
       ray.direction = random_direction(rng);
       ray.t_max = t_end(rng);  // a shadow ray to a light at a finite distance
-      EXPECT_EQ(caster->occluded(ray, occluded_counts), caster->closest(ray, closest_counts).has_value()) << name;
+      EXPECT_EQ(caster->occluded(ray, occluded_counts),
+                caster->closest(ray, closest_counts).has_value())
+          << name;
     }
     EXPECT_LE(occluded_counts.triangle_tests, closest_counts.triangle_tests) << name;
   }
@@ -142,13 +147,15 @@ void expect_no_cracks(const Scene& scene, const std::vector<glm::dvec3>& targets
         if (!caster->closest(ray, counts)) ++missed;
       }
     }
-    EXPECT_EQ(missed, 0) << name << ": " << missed << " of " << rays << " rays through shared edges missed";
+    EXPECT_EQ(missed, 0) << name << ": " << missed << " of " << rays
+                         << " rays through shared edges missed";
   }
 }
 
 // Points of segment p q at k / n, 0 < k < n (its ends may be on the polygon's outline, where a
 // ray may rightly miss).
-void add_edge_points(std::vector<glm::dvec3>& out, const glm::dvec3& p, const glm::dvec3& q, int n) {
+void add_edge_points(std::vector<glm::dvec3>& out, const glm::dvec3& p, const glm::dvec3& q,
+                     int n) {
   for (int k = 1; k < n; ++k) out.push_back(p + (q - p) * (static_cast<double>(k) / n));
 }
 
@@ -187,7 +194,9 @@ TEST(WorldRays, RaysThroughTheSpokesAndCentreOfAFanAlwaysHit) {
     rim.push_back(centre + glm::dvec3{x, y, 0.31 * x - 0.17 * y});
   }
   Scene fan;
-  for (int k = 0; k < kSpokes; ++k) add_polygon(fan, {centre, rim[static_cast<std::size_t>(k)], rim[static_cast<std::size_t>((k + 1) % kSpokes)]});
+  for (int k = 0; k < kSpokes; ++k)
+    add_polygon(fan, {centre, rim[static_cast<std::size_t>(k)],
+                      rim[static_cast<std::size_t>((k + 1) % kSpokes)]});
   std::vector<glm::dvec3> targets{centre};
   for (const glm::dvec3& r : rim) add_edge_points(targets, centre, r, 40);
   expect_no_cracks(fan, targets, 40);
@@ -273,7 +282,7 @@ TEST(WorldRays, TheHitCarriesThePolygonsInterpolatedNormalAndUv) {
     const auto caster = make_world_caster(name, s);
     WorldRayCounts counts;
     WorldRay ray;
-    ray.origin = {0.5, 1.0, 3.0};  // barycentrics 0.25 (vertex 1) and 0.5 (vertex 2)
+    ray.origin = {0.5, 1.0, 3.0};      // barycentrics 0.25 (vertex 1) and 0.5 (vertex 2)
     ray.direction = {0.0, 0.0, -2.0};  // not unit: t in its units
     const auto hit = caster->closest(ray, counts);
     ASSERT_TRUE(hit) << name;
@@ -283,8 +292,8 @@ TEST(WorldRays, TheHitCarriesThePolygonsInterpolatedNormalAndUv) {
     EXPECT_NEAR(hit->barycentric.y, 0.5, 1e-15);
     EXPECT_NEAR(hit->uv.x, 0.25, 1e-15);
     EXPECT_NEAR(hit->uv.y, 0.5, 1e-15);
-    const glm::dvec3 expected = glm::normalize(0.25 * glm::dvec3(0, 0, 1) + 0.25 * glm::dvec3(1, 0, 1) +
-                                               0.5 * glm::dvec3(0, 1, 1));
+    const glm::dvec3 expected = glm::normalize(
+        0.25 * glm::dvec3(0, 0, 1) + 0.25 * glm::dvec3(1, 0, 1) + 0.5 * glm::dvec3(0, 1, 1));
     EXPECT_NEAR(glm::length(hit->shading_normal - expected), 0.0, 1e-15) << name;
     EXPECT_NEAR(glm::length(hit->geometric_normal - glm::dvec3(0, 0, 1)), 0.0, 1e-15) << name;
     EXPECT_EQ(hit->polygon, 1u);

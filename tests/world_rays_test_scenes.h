@@ -1,10 +1,9 @@
 // What the world-space ray tests build their scenes and rays from.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <random>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "scene/scene.h"
 

@@ -1,23 +1,27 @@
 // The z-buffer's bins (visibility/zbuffer_bins.h): every polygon lands in exactly the bands its
 // rows reach, in scene order, chunk after chunk within the stated bound; and a z-buffer drawn
 // over several chunks and bands still covers each pixel exactly as the exact ray caster does.
+#include "visibility/zbuffer_bins.h"
+
 #include <gtest/gtest.h>
 
 #include <map>
 
 #include "measure/triangle_soup.h"
 #include "measure/visibility_experiment.h"
-#include "visibility/zbuffer_bins.h"
 
 namespace cgw {
 namespace {
 
 TEST(ZBufferBins, EachPolygonLandsInTheBandsItsRowsReachInOrderChunkByChunk) {
-  const ScreenScene scene = build_screen_scene(make_triangle_soup(
-      {.triangles = BandBins::kChunkEntries + 30000, .width = 96, .height = 72,
-       .depth_complexity = 40, .seed = 3}));
+  const ScreenScene scene =
+      build_screen_scene(make_triangle_soup({.triangles = BandBins::kChunkEntries + 30000,
+                                             .width = 96,
+                                             .height = 72,
+                                             .depth_complexity = 40,
+                                             .seed = 3}));
   constexpr int kBandRows = 10;  // 72 rows: 7 full bands and a last one of 2 rows
-  for (int parts : {1, 3}) {  // one thread binning, or three binning consecutive shares
+  for (int parts : {1, 3}) {     // one thread binning, or three binning consecutive shares
     BandBins bins(scene.height(), kBandRows, parts);
     ASSERT_EQ(bins.bands(), 8);
     EXPECT_EQ(bins.row_end(7), 72);
@@ -65,9 +69,12 @@ TEST(ZBufferBins, ManyChunksAndBandsCoverPixelsAsTheScanlineZBufferAndFindTheExa
   // (depth complexity) must equal the scanline z-buffer's (its own edge tables, one sweep)
   // pixel for pixel, the ids may differ from the exact ray caster's only where two depths
   // round to one float, and the thread count changes nothing.
-  const ScreenScene scene = build_screen_scene(make_triangle_soup(
-      {.triangles = BandBins::kChunkEntries + 20000, .width = 256, .height = 600,
-       .depth_complexity = 12, .seed = 9}));
+  const ScreenScene scene =
+      build_screen_scene(make_triangle_soup({.triangles = BandBins::kChunkEntries + 20000,
+                                             .width = 256,
+                                             .height = 600,
+                                             .depth_complexity = 12,
+                                             .seed = 9}));
   const VisibilityExperiment e = run_visibility_experiment(
       scene, parse_visibility_choices("scanline-zbuffer,zbuffer,zbuffer:threads=2"), {}, 1);
   ASSERT_EQ(e.results.size(), 3u);
@@ -79,7 +86,8 @@ TEST(ZBufferBins, ManyChunksAndBandsCoverPixelsAsTheScanlineZBufferAndFindTheExa
   EXPECT_LT(e.results[1].error.fraction, 1e-3) << e.results[1].error.pixels_differing;
   EXPECT_EQ(two.ids, one.ids);
   EXPECT_EQ(two.depth, one.depth);
-  EXPECT_EQ(two.counters.get("visibility/depth_writes"), one.counters.get("visibility/depth_writes"));
+  EXPECT_EQ(two.counters.get("visibility/depth_writes"),
+            one.counters.get("visibility/depth_writes"));
   std::uint64_t fragments = 0;
   for (std::uint32_t c : one.depth_complexity) fragments += c;
   EXPECT_EQ(static_cast<double>(fragments), one.counters.get("visibility/fragments"));

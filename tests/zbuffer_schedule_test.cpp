@@ -1,12 +1,13 @@
 // The z-buffer's schedule (visibility/zbuffer_schedule.h), driven by hand from one thread as
 // two workers would take its items: the frame is prepared first, the shares are binned, then
 // each worker draws the bands of its own half of the image before it takes the other's.
+#include "visibility/zbuffer_schedule.h"
+
 #include <gtest/gtest.h>
 
 #include <vector>
 
 #include "measure/triangle_soup.h"
-#include "visibility/zbuffer_schedule.h"
 
 namespace cgw {
 namespace {

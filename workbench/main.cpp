@@ -21,11 +21,10 @@ namespace {
 using cgw::cli::Command;
 
 std::vector<Command> all_commands() {
-  return {cgw::cli::list_command(), cgw::cli::render_command(), cgw::cli::stats_command(),
-          cgw::cli::compare_command(), cgw::cli::bench_command(),
-          cgw::cli::pick_command(), cgw::cli::pvs_command(), cgw::cli::texture_command(),
-          cgw::cli::colour_command(), cgw::cli::color_command(),
-          cgw::cli::gui_command(), cgw::cli::screenshot_command()};
+  return {cgw::cli::list_command(),    cgw::cli::render_command(),  cgw::cli::stats_command(),
+          cgw::cli::compare_command(), cgw::cli::bench_command(),   cgw::cli::pick_command(),
+          cgw::cli::pvs_command(),     cgw::cli::texture_command(), cgw::cli::colour_command(),
+          cgw::cli::color_command(),   cgw::cli::gui_command(),     cgw::cli::screenshot_command()};
 }
 
 std::optional<std::chrono::milliseconds> progress_interval() {
@@ -36,7 +35,8 @@ std::optional<std::chrono::milliseconds> progress_interval() {
 
 void print_usage(const std::vector<Command>& commands) {
   std::cout << "usage: workbench COMMAND [options]   (workbench COMMAND --help for details)\n\n";
-  for (const Command& c : commands) std::cout << "  " << c.spec.name << "\n      " << c.spec.summary << "\n";
+  for (const Command& c : commands)
+    std::cout << "  " << c.spec.name << "\n      " << c.spec.summary << "\n";
 }
 
 }  // namespace
@@ -66,9 +66,10 @@ int main(int argc, char** argv) {
       // A run that takes longer than a few seconds says how far it has got (common/progress.h);
       // CGW_PROGRESS_MS sets both intervals (0: a line at every report, for tests).
       const auto interval = progress_interval();
-      const cgw::ProgressScope progress([](const std::string& line) { std::cerr << line << std::endl; },
-                                        interval ? *interval : std::chrono::milliseconds(3000),
-                                        interval ? *interval : std::chrono::milliseconds(5000));
+      const cgw::ProgressScope progress(
+          [](const std::string& line) { std::cerr << line << std::endl; },
+          interval ? *interval : std::chrono::milliseconds(3000),
+          interval ? *interval : std::chrono::milliseconds(5000));
       return command.run(cgw::cli::Args(command.spec, rest));
     } catch (const cgw::SceneError& e) {
       std::cerr << "error: " << e.what() << "\n";

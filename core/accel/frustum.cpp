@@ -6,9 +6,12 @@ namespace cgw {
 
 std::string_view to_string(FrustumSide side) {
   switch (side) {
-    case FrustumSide::outside: return "outside";
-    case FrustumSide::intersecting: return "intersecting";
-    case FrustumSide::inside: return "inside";
+    case FrustumSide::outside:
+      return "outside";
+    case FrustumSide::intersecting:
+      return "intersecting";
+    case FrustumSide::inside:
+      return "inside";
   }
   return "?";
 }

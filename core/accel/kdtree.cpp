@@ -8,9 +8,9 @@
 #include <limits>
 #include <memory>
 #include <new>
+#include <span>
 #include <stdexcept>
 #include <string>
-#include <span>
 #include <thread>
 
 namespace cgw {
@@ -50,7 +50,8 @@ float round_down(double x) {
   if (x > kMax) return std::numeric_limits<float>::max();
   if (x < -kMax) return -std::numeric_limits<float>::infinity();
   const auto f = static_cast<float>(x);
-  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+  return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity())
+                                    : f;
 }
 float round_up(double x) { return -round_down(-x); }
 
@@ -75,7 +76,9 @@ struct UninitialisedAllocator : HugePageAllocator<T> {
 };
 using Arena = std::vector<Entry, UninitialisedAllocator<Entry>>;
 
-Entry make_entry(const Aabb& b, const Entry& from) { return {KdBox::enclosing(b), from.prim, from.fill}; }
+Entry make_entry(const Aabb& b, const Entry& from) {
+  return {KdBox::enclosing(b), from.prim, from.fill};
+}
 
 // How likely a ray through a cell of this extent is (up to a constant): its surface area for
 // rays in any direction, its area across the rays for rays all along one axis.
@@ -84,7 +87,9 @@ double chance_measure(const glm::dvec3& e, int ray_axis) {
   return e[(ray_axis + 1) % 3] * e[(ray_axis + 2) % 3];
 }
 
-Aabb intersection(const Aabb& a, const Aabb& b) { return {glm::max(a.lo, b.lo), glm::min(a.hi, b.hi)}; }
+Aabb intersection(const Aabb& a, const Aabb& b) {
+  return {glm::max(a.lo, b.lo), glm::min(a.hi, b.hi)};
+}
 
 // One build's output: a subtree in depth-first order, its nodes and leaf references numbered
 // from 0, and the tallies of its leaves. Subtrees built on other threads are spliced in.
@@ -195,12 +200,14 @@ struct KdTree::Build {
     int axis = -1;
     for (int a = 0; a < 3; ++a) {
       const double w = node.extent()[a];
-      if (w > 0.0 && w >= options.min_split_extent[a] && (axis < 0 || w > node.extent()[axis])) axis = a;
+      if (w > 0.0 && w >= options.min_split_extent[a] && (axis < 0 || w > node.extent()[axis]))
+        axis = a;
     }
     if (axis < 0) return {};
     std::vector<double> centres;
     centres.reserve(entries.size());
-    for (const Entry& e : entries) centres.push_back(0.5 * (static_cast<double>(e.box.lo[axis]) + e.box.hi[axis]));
+    for (const Entry& e : entries)
+      centres.push_back(0.5 * (static_cast<double>(e.box.lo[axis]) + e.box.hi[axis]));
     const auto middle = centres.begin() + static_cast<std::ptrdiff_t>(centres.size() / 2);
     std::nth_element(centres.begin(), middle, centres.end());
     double position = std::clamp(*middle, node.lo[axis], node.hi[axis]);
@@ -215,7 +222,9 @@ struct KdTree::Build {
   // (1 - (1 - c)^N) / c for N references each covering a fraction c of it (their mean: each
   // box's area across the rays over the leaf's, times how much of its box the primitive fills;
   // on a split grid each box counts one step wider, the pixel centres it spans), not all N.
-  bool sorted_along_rays() const { return options.ray_axis >= 0 && options.leaf_order_axis == options.ray_axis; }
+  bool sorted_along_rays() const {
+    return options.ray_axis >= 0 && options.leaf_order_axis == options.ray_axis;
+  }
   template <typename Box>
   double across_rays(const Box& box) const {
     const int u = (options.ray_axis + 1) % 3, v = (options.ray_axis + 2) % 3;
@@ -244,10 +253,12 @@ struct KdTree::Build {
   // In the sorted-leaf model (one level of lookahead): is splitting cheaper than stopping?
   // Always, for leaves that are not sorted along the rays (the split search decided).
   bool split_pays(const Aabb& cell, const Aabb& left_cell, std::size_t left, double left_covered,
-                  const Aabb& right_cell, std::size_t right, double right_covered, double leaf_cost) const {
+                  const Aabb& right_cell, std::size_t right, double right_covered,
+                  double leaf_cost) const {
     const double area = across_rays(cell);
     if (!sorted_along_rays() || !(area > 0.0)) return true;
-    return options.traversal_cost + across_rays(left_cell) / area * sorted_leaf_cost(left, left_covered) +
+    return options.traversal_cost +
+               across_rays(left_cell) / area * sorted_leaf_cost(left, left_covered) +
                across_rays(right_cell) / area * sorted_leaf_cost(right, right_covered) <
            leaf_cost;
   }
@@ -269,7 +280,8 @@ struct KdTree::Build {
     ++out.leaves;
     if (entries.empty()) ++out.empty_leaves;
     out.max_depth = std::max(out.max_depth, depth);
-    out.max_primitives_per_leaf = std::max<std::uint64_t>(out.max_primitives_per_leaf, entries.size());
+    out.max_primitives_per_leaf =
+        std::max<std::uint64_t>(out.max_primitives_per_leaf, entries.size());
     out.leaf_depth_sum += static_cast<std::uint64_t>(depth);
   }
 
@@ -283,12 +295,13 @@ struct KdTree::Build {
     const bool in_plane = b.lo[a] == at && b.hi[a] == at;
     return {b.lo[a] < at || in_plane, b.hi[a] > at || in_plane};
   }
-  SplitEstimate estimate(std::span<const Entry> entries, const SplitChoice& split, const Aabb& left_cell,
-                         const Aabb& right_cell) const {
+  SplitEstimate estimate(std::span<const Entry> entries, const SplitChoice& split,
+                         const Aabb& left_cell, const Aabb& right_cell) const {
     const int a = split.axis;
     const double at = split.position;
     const bool sorted = sorted_along_rays();
-    const double left_area = sorted ? across_rays(left_cell) : 0.0, right_area = sorted ? across_rays(right_cell) : 0.0;
+    const double left_area = sorted ? across_rays(left_cell) : 0.0,
+                 right_area = sorted ? across_rays(right_cell) : 0.0;
     SplitEstimate e;
     for (const Entry& x : entries) {
       const auto [to_left, to_right] = sides(x.box, a, at);
@@ -317,13 +330,14 @@ struct KdTree::Build {
   // Each entry of arena[begin, end) into the children it reaches, appended to the arena:
   // first the left child's entries, then the right's; a straddler into both, clipped to each
   // cell. At most `left_count` go left and `right_count` right.
-  Children partition(Output& out, Arena& arena, std::size_t begin, std::size_t end, std::size_t left_count,
-                     std::size_t right_count, const SplitChoice& split, const Aabb& left_cell,
-                     const Aabb& right_cell) const {
+  Children partition(Output& out, Arena& arena, std::size_t begin, std::size_t end,
+                     std::size_t left_count, std::size_t right_count, const SplitChoice& split,
+                     const Aabb& left_cell, const Aabb& right_cell) const {
     const int a = split.axis;
     const double at = split.position;
     const bool sorted = sorted_along_rays();
-    const double left_area = sorted ? across_rays(left_cell) : 0.0, right_area = sorted ? across_rays(right_cell) : 0.0;
+    const double left_area = sorted ? across_rays(left_cell) : 0.0,
+                 right_area = sorted ? across_rays(right_cell) : 0.0;
     // Room for all of both children first, so that no entry moves while they are written.
     const std::size_t left_begin = arena.size();
     arena.resize(left_begin + left_count + right_count);
@@ -332,7 +346,9 @@ struct KdTree::Build {
     Children c;
     auto put = [&](std::size_t& slot, const Entry& e, bool left) {
       arena[slot++] = e;
-      if (sorted) (left ? c.left_covered : c.right_covered) += covered_fraction(e, left ? left_area : right_area);
+      if (sorted)
+        (left ? c.left_covered : c.right_covered) +=
+            covered_fraction(e, left ? left_area : right_area);
     };
     for (std::size_t k = begin; k < end; ++k) {
       const Entry& e = arena[k];
@@ -361,8 +377,10 @@ struct KdTree::Build {
     }
     // Entries clipped away on the left leave a gap before the right child's: close it.
     const std::size_t gap = right_begin - l;
-    if (gap > 0) std::copy(arena.begin() + static_cast<std::ptrdiff_t>(right_begin),
-                           arena.begin() + static_cast<std::ptrdiff_t>(r), arena.begin() + static_cast<std::ptrdiff_t>(l));
+    if (gap > 0)
+      std::copy(arena.begin() + static_cast<std::ptrdiff_t>(right_begin),
+                arena.begin() + static_cast<std::ptrdiff_t>(r),
+                arena.begin() + static_cast<std::ptrdiff_t>(l));
     arena.resize(r - gap);
     c.right_begin = l;
     return c;
@@ -372,8 +390,9 @@ struct KdTree::Build {
   // sorted-leaf model (when sorted_along_rays()). The arena is scratch shared down the
   // recursion: children's entries are appended to it and dropped again on return, so that the
   // build allocates only while the arena grows to its high-water mark.
-  void build_node(Output& out, Arena& arena, std::uint32_t node, const Aabb& cell, std::size_t begin,
-                  std::size_t end, double leaf_cost, int depth, int threads) const {
+  void build_node(Output& out, Arena& arena, std::uint32_t node, const Aabb& cell,
+                  std::size_t begin, std::size_t end, double leaf_cost, int depth,
+                  int threads) const {
     const auto entries = [&arena](std::size_t from, std::size_t to) {
       return std::span<Entry>(arena.data() + from, to - from);
     };
@@ -382,8 +401,9 @@ struct KdTree::Build {
       make_leaf(out, node, entries(begin, end), depth);
       return;
     }
-    const SplitChoice split = options.split == KdSplit::sah ? sah_split(cell, entries(begin, end))
-                                                            : median_split(cell, entries(begin, end));
+    const SplitChoice split = options.split == KdSplit::sah
+                                  ? sah_split(cell, entries(begin, end))
+                                  : median_split(cell, entries(begin, end));
     if (!split.found) {
       make_leaf(out, node, entries(begin, end), depth);
       return;
@@ -396,13 +416,14 @@ struct KdTree::Build {
     // makes children costlier in the sorted-leaf model, so the guess is the hopeful one.)
     const SplitEstimate guess = estimate(entries(begin, end), split, left_cell, right_cell);
     if ((guess.left == count && guess.right == count) ||  // all on both sides only adds work
-        !split_pays(cell, left_cell, guess.left, guess.left_covered, right_cell, guess.right, guess.right_covered,
-                    leaf_cost)) {
+        !split_pays(cell, left_cell, guess.left, guess.left_covered, right_cell, guess.right,
+                    guess.right_covered, leaf_cost)) {
       make_leaf(out, node, entries(begin, end), depth);
       return;
     }
     const std::size_t mark = arena.size();
-    const Children children = partition(out, arena, begin, end, guess.left, guess.right, split, left_cell, right_cell);
+    const Children children =
+        partition(out, arena, begin, end, guess.left, guess.right, split, left_cell, right_cell);
     const std::size_t left_begin = mark, left_end = children.right_begin;
     const std::size_t right_begin = children.right_begin, right_end = arena.size();
     const std::size_t left_count = left_end - left_begin, right_count = right_end - right_begin;
@@ -428,15 +449,15 @@ struct KdTree::Build {
       std::exception_ptr failure;
       std::thread worker([&] {
         try {
-          build_node(right_out, right_arena, right_out.new_node(), right_cell, 0, right_count, right_cost, depth + 1,
-                     threads / 2);
+          build_node(right_out, right_arena, right_out.new_node(), right_cell, 0, right_count,
+                     right_cost, depth + 1, threads / 2);
         } catch (...) {
           failure = std::current_exception();
         }
       });
       try {
-        build_node(out, arena, out.new_node(), left_cell, left_begin, left_end, left_cost, depth + 1,
-                   threads - threads / 2);
+        build_node(out, arena, out.new_node(), left_cell, left_begin, left_end, left_cost,
+                   depth + 1, threads - threads / 2);
       } catch (...) {
         worker.join();
         throw;
@@ -445,9 +466,11 @@ struct KdTree::Build {
       if (failure) std::rethrow_exception(failure);
       right_node = out.splice(right_out);
     } else {
-      build_node(out, arena, out.new_node(), left_cell, left_begin, left_end, left_cost, depth + 1, 1);
+      build_node(out, arena, out.new_node(), left_cell, left_begin, left_end, left_cost, depth + 1,
+                 1);
       right_node = out.new_node();
-      build_node(out, arena, right_node, right_cell, right_begin, right_end, right_cost, depth + 1, 1);
+      build_node(out, arena, right_node, right_cell, right_begin, right_end, right_cost, depth + 1,
+                 1);
     }
     arena.resize(mark);
     KdNode& n = out.nodes[node];
@@ -457,15 +480,15 @@ struct KdTree::Build {
   }
 };
 
-void KdTree::build(std::span<const Aabb> boxes, const KdTreeOptions& options, const KdClipper* clipper,
-                   std::span<const float> fill) {
+void KdTree::build(std::span<const Aabb> boxes, const KdTreeOptions& options,
+                   const KdClipper* clipper, std::span<const float> fill) {
   std::vector<KdBox> enclosing(boxes.size());
   for (std::size_t k = 0; k < boxes.size(); ++k) enclosing[k] = KdBox::enclosing(boxes[k]);
   build(enclosing, options, clipper, fill);
 }
 
-void KdTree::build(std::span<const KdBox> boxes, const KdTreeOptions& options, const KdClipper* clipper,
-                   std::span<const float> fill) {
+void KdTree::build(std::span<const KdBox> boxes, const KdTreeOptions& options,
+                   const KdClipper* clipper, std::span<const float> fill) {
   const auto start = std::chrono::steady_clock::now();
   if (boxes.size() >= (std::size_t{1} << 30)) {
     throw std::length_error("kd-tree: " + std::to_string(boxes.size()) +
@@ -503,8 +526,11 @@ void KdTree::build(std::span<const KdBox> boxes, const KdTreeOptions& options, c
   if (primitives > 0) {
     out.indices.reserve(kReferencesPerPrimitive * primitives);
     if (options.keep_reference_bounds) out.bounds.reserve(kReferencesPerPrimitive * primitives);
-    const double root_cost = b.sorted_along_rays() ? b.sorted_leaf_cost(std::span(arena.data(), primitives), bounds_) : 0.0;
-    b.build_node(out, arena, out.new_node(), bounds_, 0, primitives, root_cost, 0, stats_.build_threads);
+    const double root_cost = b.sorted_along_rays()
+                                 ? b.sorted_leaf_cost(std::span(arena.data(), primitives), bounds_)
+                                 : 0.0;
+    b.build_node(out, arena, out.new_node(), bounds_, 0, primitives, root_cost, 0,
+                 stats_.build_threads);
   }
   nodes_ = std::move(out.nodes);
   indices_ = std::move(out.indices);
@@ -521,10 +547,11 @@ void KdTree::build(std::span<const KdBox> boxes, const KdTreeOptions& options, c
     s.mean_leaf_depth = static_cast<double>(out.leaf_depth_sum) / static_cast<double>(s.leaves);
   }
   if (s.leaves > s.empty_leaves) {
-    s.mean_primitives_per_leaf = static_cast<double>(indices_.size()) /
-                                 static_cast<double>(s.leaves - s.empty_leaves);
+    s.mean_primitives_per_leaf =
+        static_cast<double>(indices_.size()) / static_cast<double>(s.leaves - s.empty_leaves);
   }
-  s.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  s.build_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
 }
 
 }  // namespace cgw

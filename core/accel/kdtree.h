@@ -31,9 +31,9 @@ std::string_view to_string(KdSplit split);
 
 struct KdTreeOptions {
   KdSplit split = KdSplit::sah;
-  int max_depth = 0;           // 0: 8 + 1.3 log2 N (the height bound); at most kMaxKdDepth
-  int leaf_size = 2;           // a node with this many primitives or fewer becomes a leaf
-  double traversal_cost = 1.0; // SAH: cost of visiting a node, relative to...
+  int max_depth = 0;               // 0: 8 + 1.3 log2 N (the height bound); at most kMaxKdDepth
+  int leaf_size = 2;               // a node with this many primitives or fewer becomes a leaf
+  double traversal_cost = 1.0;     // SAH: cost of visiting a node, relative to...
   double intersection_cost = 1.5;  // ...testing one primitive
   // No split across an axis along which the node is narrower than this. Rays sampled on a
   // grid (pixel centres, one pixel apart) gain nothing from cells finer than the grid, and
@@ -92,18 +92,18 @@ struct KdNode {
 struct KdBuildStats {
   double build_ms = 0.0;
   std::uint64_t nodes = 0, leaves = 0, empty_leaves = 0;
-  int max_depth = 0;          // deepest leaf
-  int depth_bound = 0;        // the bound it was built under
+  int max_depth = 0;    // deepest leaf
+  int depth_bound = 0;  // the bound it was built under
   double mean_leaf_depth = 0.0;
   double mean_primitives_per_leaf = 0.0;  // over non-empty leaves
   std::uint64_t max_primitives_per_leaf = 0;
-  std::uint64_t references = 0;           // primitive entries in leaves (straddlers count twice)
-  std::uint64_t clips = 0;                // KdClipper calls (perfect splits)
-  std::uint64_t clipped_away = 0;         // straddlers a child did not get: box, not primitive
-  std::uint64_t pool_cells_reused = 0;    // nodes built into cells kept from the last build
-  std::uint64_t pool_cells_new = 0;       // nodes that needed the pool to grow
-  std::uint64_t builds = 0;               // how many times this tree has been built
-  int build_threads = 1;                  // threads that built subtrees
+  std::uint64_t references = 0;         // primitive entries in leaves (straddlers count twice)
+  std::uint64_t clips = 0;              // KdClipper calls (perfect splits)
+  std::uint64_t clipped_away = 0;       // straddlers a child did not get: box, not primitive
+  std::uint64_t pool_cells_reused = 0;  // nodes built into cells kept from the last build
+  std::uint64_t pool_cells_new = 0;     // nodes that needed the pool to grow
+  std::uint64_t builds = 0;             // how many times this tree has been built
+  int build_threads = 1;                // threads that built subtrees
 };
 
 class KdTree {
@@ -147,8 +147,8 @@ class KdTree {
 };
 
 template <typename Visit>
-std::uint32_t KdTree::traverse(const glm::dvec3& origin, const glm::dvec3& direction,
-                               double t_min, double t_max, Visit&& visit, double slack) const {
+std::uint32_t KdTree::traverse(const glm::dvec3& origin, const glm::dvec3& direction, double t_min,
+                               double t_max, Visit&& visit, double slack) const {
   if (nodes_.empty()) return 0;
   const glm::dvec3 inv = 1.0 / direction;  // +-inf for a zero component; ray_box handles it
   double t0 = 0.0, t1 = 0.0;

@@ -16,7 +16,9 @@ constexpr double kMargin = 1e-9;
 class OcclusionWalk {
  public:
   OcclusionWalk(const ScreenScene& scene, const KdTree& tree, PointPvs& out)
-      : scene_(scene), tree_(tree), out_(out),
+      : scene_(scene),
+        tree_(tree),
+        out_(out),
         depth_(static_cast<std::size_t>(scene.width()) * static_cast<std::size_t>(scene.height()),
                std::numeric_limits<double>::infinity()),
         added_(scene.polygons.size(), false) {}
@@ -87,7 +89,8 @@ class OcclusionWalk {
   }
 
   std::size_t index(int i, int j) const {
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(scene_.width()) + static_cast<std::size_t>(i);
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(scene_.width()) +
+           static_cast<std::size_t>(i);
   }
 
   const ScreenScene& scene_;

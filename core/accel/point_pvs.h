@@ -22,9 +22,9 @@ struct PointPvs {
   double build_ms = 0.0;            // tree build included
   std::uint64_t nodes_visited = 0;
   std::uint64_t nodes_occluded = 0;
-  std::uint64_t polygons_occluded = 0;    // tested on their own and found hidden
-  std::uint64_t occlusion_samples = 0;    // buffer reads made by the occlusion tests
-  std::uint64_t samples_drawn = 0;        // buffer writes attempted by drawn polygons
+  std::uint64_t polygons_occluded = 0;  // tested on their own and found hidden
+  std::uint64_t occlusion_samples = 0;  // buffer reads made by the occlusion tests
+  std::uint64_t samples_drawn = 0;      // buffer writes attempted by drawn polygons
 };
 
 PointPvs compute_point_pvs(const ScreenScene& scene);

@@ -46,7 +46,8 @@ class Stabber {
     for (const CrossedPortal& p : portals) {
       points.push_back(p.left);
       points.push_back(p.right);
-      scale = std::max({scale, std::abs(p.left.x), std::abs(p.left.y), std::abs(p.right.x), std::abs(p.right.y)});
+      scale = std::max({scale, std::abs(p.left.x), std::abs(p.left.y), std::abs(p.right.x),
+                        std::abs(p.right.y)});
     }
     const double eps = 1e-12 * scale * scale;
     for (std::size_t i = 0; i < points.size(); ++i) {

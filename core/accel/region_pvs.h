@@ -28,7 +28,8 @@ struct RegionPvsStats {
 };
 
 struct RegionPvsOptions {
-  int max_portals = 32;  // longest portal sequence followed; beyond it, everything reachable is kept
+  int max_portals =
+      32;  // longest portal sequence followed; beyond it, everything reachable is kept
 };
 
 // Fills Cell::pvs_cells and Cell::pvs_polygons of every cell. A polygon belongs to each cell

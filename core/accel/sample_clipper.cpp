@@ -2,9 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
-
 #include <glm/glm.hpp>
+#include <limits>
 
 namespace cgw {
 namespace {
@@ -41,11 +40,13 @@ CentreRange columns_in_depth(int lo, int hi, double z_lo, double dz, double z0, 
   if (a > b) std::swap(a, b);
   a = std::clamp(a, lo - 2.0, hi + 2.0);
   b = std::clamp(b, lo - 2.0, hi + 2.0);
-  return {std::max(lo, static_cast<int>(std::floor(a)) - 1), std::min(hi, static_cast<int>(std::ceil(b)) + 1)};
+  return {std::max(lo, static_cast<int>(std::floor(a)) - 1),
+          std::min(hi, static_cast<int>(std::ceil(b)) + 1)};
 }
 
 // Sutherland-Hodgman: the part of a convex polygon where f(p) = dot(n, p) + c >= 0.
-void clip_half_plane(const std::vector<glm::dvec2>& in, const glm::dvec2& n, double c, std::vector<glm::dvec2>& out) {
+void clip_half_plane(const std::vector<glm::dvec2>& in, const glm::dvec2& n, double c,
+                     std::vector<glm::dvec2>& out) {
   out.clear();
   for (std::size_t k = 0; k < in.size(); ++k) {
     const glm::dvec2& p = in[k];
@@ -86,12 +87,14 @@ SampleClipper::SampleClipper(const ScreenScene& scene) : scene_(scene) {}
 
 double SampleClipper::depth_pad(std::uint32_t prim) const {
   const DepthPlane& d = scene_.polygons[prim].depth;
-  const double largest = std::abs(d.dzdx) * (scene_.width() + 1.0) + std::abs(d.dzdy) * (scene_.height() + 1.0) +
-                         std::abs(d.z0) + 1.0;
+  const double largest = std::abs(d.dzdx) * (scene_.width() + 1.0) +
+                         std::abs(d.dzdy) * (scene_.height() + 1.0) + std::abs(d.z0) + 1.0;
   return kDepthMargin + kDepthRoundings * std::numeric_limits<double>::epsilon() * largest;
 }
 
-bool SampleClipper::convex(std::uint32_t prim) const { return convex_on_grid(scene_.polygons[prim].fixed); }
+bool SampleClipper::convex(std::uint32_t prim) const {
+  return convex_on_grid(scene_.polygons[prim].fixed);
+}
 
 Aabb SampleClipper::samples_bounds(std::uint32_t prim) const {
   constexpr double kInf = std::numeric_limits<double>::infinity();
@@ -136,10 +139,12 @@ Aabb SampleClipper::clip_rows(std::uint32_t prim, int col0, int col1, int row0, 
       CentreRange run{std::max(s.begin, col0), std::min(s.end - 1, col1)};
       if (run.empty()) continue;
       if (depth_clipped) {
-        run = columns_in_depth(run.first, run.last, p.depth.at_pixel_centre(run.first, j), p.depth.dzdx, z0, z1);
+        run = columns_in_depth(run.first, run.last, p.depth.at_pixel_centre(run.first, j),
+                               p.depth.dzdx, z0, z1);
         if (run.empty()) continue;
       }
-      const double za = p.depth.at_pixel_centre(run.first, j), zb = p.depth.at_pixel_centre(run.last, j);
+      const double za = p.depth.at_pixel_centre(run.first, j),
+                   zb = p.depth.at_pixel_centre(run.last, j);
       z_min = std::min({z_min, za, zb});
       z_max = std::max({z_max, za, zb});
       out.extend(glm::dvec3(run.first + 0.5, j + 0.5, 0.0));
@@ -154,8 +159,8 @@ Aabb SampleClipper::clip_rows(std::uint32_t prim, int col0, int col1, int row0, 
   return out;
 }
 
-Aabb SampleClipper::clip_polygon(std::uint32_t prim, int col0, int col1, int row0, int row1, double z0,
-                                 double z1) const {
+Aabb SampleClipper::clip_polygon(std::uint32_t prim, int col0, int col1, int row0, int row1,
+                                 double z0, double z1) const {
   const ScreenPolygon& p = scene_.polygons[prim];
   thread_local std::vector<glm::dvec2> polygon, scratch;
   polygon.clear();
@@ -173,7 +178,8 @@ Aabb SampleClipper::clip_polygon(std::uint32_t prim, int col0, int col1, int row
   // The depth slab z0 <= z(x, y) <= z1 (z = slope . (x, y) + z0 of the plane), when finite.
   if (std::isfinite(z0) && !cut(slope, p.depth.z0 - z0)) return {};
   if (std::isfinite(z1) && !cut(-slope, z1 - p.depth.z0)) return {};
-  glm::dvec2 lo(std::numeric_limits<double>::infinity()), hi(-std::numeric_limits<double>::infinity());
+  glm::dvec2 lo(std::numeric_limits<double>::infinity()),
+      hi(-std::numeric_limits<double>::infinity());
   double z_min = std::numeric_limits<double>::infinity(), z_max = -z_min;
   for (const glm::dvec2& v : polygon) {
     lo = glm::min(lo, v), hi = glm::max(hi, v);
@@ -187,11 +193,14 @@ Aabb SampleClipper::clip_polygon(std::uint32_t prim, int col0, int col1, int row
   if (cols.empty() || rows.empty()) return {};
   // One pixel centre left: decided exactly, so that a box of one pixel always holds a
   // covered sample, whichever way it was found.
-  if (cols.first == cols.last && rows.first == rows.last && !covers_sample(p.edges, cols.first, rows.first)) return {};
+  if (cols.first == cols.last && rows.first == rows.last &&
+      !covers_sample(p.edges, cols.first, rows.first))
+    return {};
   // Over the clipped polygon the plane's depths lie between those at its vertices; the depth
   // slab was cut with the pad already, and the pad covers the vertices' rounding.
   const double pad = depth_pad(prim);
-  return {{cols.first + 0.5, rows.first + 0.5, z_min - pad}, {cols.last + 0.5, rows.last + 0.5, z_max + pad}};
+  return {{cols.first + 0.5, rows.first + 0.5, z_min - pad},
+          {cols.last + 0.5, rows.last + 0.5, z_max + pad}};
 }
 
 }  // namespace cgw

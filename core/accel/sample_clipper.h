@@ -39,8 +39,10 @@ class SampleClipper final : public KdClipper {
   bool convex(std::uint32_t prim) const;  // convex_on_grid() of the polygon
 
  private:
-  Aabb clip_rows(std::uint32_t prim, int col0, int col1, int row0, int row1, double z0, double z1) const;
-  Aabb clip_polygon(std::uint32_t prim, int col0, int col1, int row0, int row1, double z0, double z1) const;
+  Aabb clip_rows(std::uint32_t prim, int col0, int col1, int row0, int row1, double z0,
+                 double z1) const;
+  Aabb clip_polygon(std::uint32_t prim, int col0, int col1, int row0, int row1, double z0,
+                    double z1) const;
 
   double depth_pad(std::uint32_t prim) const;  // window-depth rounding, plus a margin
 

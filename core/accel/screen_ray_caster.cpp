@@ -38,7 +38,8 @@ std::pair<int, int> centres_in(double lo, double hi, int size) {
 }
 
 double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 }  // namespace
@@ -74,9 +75,9 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
     : scene_(scene) {
   const auto start = std::chrono::steady_clock::now();
   if (scene.width() > kMaxRayCasterSide || scene.height() > kMaxRayCasterSide) {
-    throw std::length_error("kd-tree ray casting: images up to " + std::to_string(kMaxRayCasterSide) +
-                            " pixels a side, not " + std::to_string(scene.width()) + "x" +
-                            std::to_string(scene.height()));
+    throw std::length_error("kd-tree ray casting: images up to " +
+                            std::to_string(kMaxRayCasterSide) + " pixels a side, not " +
+                            std::to_string(scene.width()) + "x" + std::to_string(scene.height()));
   }
   const bool clipped = options.clip == KdClip::samples;
   const SampleClipper clipper(scene);
@@ -87,11 +88,13 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   in_chunks(threads, n, [&](std::size_t begin, std::size_t end) {
     for (std::size_t k = begin; k < end; ++k) {
       const ScreenPolygon& p = scene.polygons[k];
-      const Aabb box = clipped ? clipper.samples_bounds(static_cast<std::uint32_t>(k)) : window_box(p);
+      const Aabb box =
+          clipped ? clipper.samples_bounds(static_cast<std::uint32_t>(k)) : window_box(p);
       boxes[k] = KdBox::enclosing(box);
       // How much of its box the polygon fills: its area over the pixel centres the box spans
       // (one more than its width and height), so that slivers do not count as covering it.
-      const double area = std::abs(static_cast<double>(p.twice_signed_area)) / (2.0 * kSubpixelSteps * kSubpixelSteps);
+      const double area = std::abs(static_cast<double>(p.twice_signed_area)) /
+                          (2.0 * kSubpixelSteps * kSubpixelSteps);
       const double spanned = (box.extent().x + 1.0) * (box.extent().y + 1.0);
       fill[k] = box.empty() ? 0.0f : static_cast<float>(std::min(1.0, area / spanned));
     }
@@ -106,7 +109,9 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   o.keep_reference_bounds = true;
   tree_.build(boxes, o, clipped ? &clipper : nullptr, fill);
   refs_.resize(tree_.primitive_indices().size());
-  in_chunks(threads, refs_.size(), [&](std::size_t begin, std::size_t end) { make_leaf_refs(clipper, clipped, begin, end); });
+  in_chunks(threads, refs_.size(), [&](std::size_t begin, std::size_t end) {
+    make_leaf_refs(clipper, clipped, begin, end);
+  });
   tree_.release_reference_bounds();
   planes_.resize(n);
   in_chunks(threads, n, [&](std::size_t begin, std::size_t end) {
@@ -118,7 +123,8 @@ ScreenRayCaster::ScreenRayCaster(const ScreenScene& scene, const ScreenTreeOptio
   setup_ms_ = ms_since(start);
 }
 
-void ScreenRayCaster::make_leaf_refs(const SampleClipper& clipper, bool clipped, std::size_t begin, std::size_t end) {
+void ScreenRayCaster::make_leaf_refs(const SampleClipper& clipper, bool clipped, std::size_t begin,
+                                     std::size_t end) {
   const std::span<const std::uint32_t> prims = tree_.primitive_indices();
   const std::span<const KdBox> bounds = tree_.reference_bounds();
   for (std::size_t r = begin; r < end; ++r) {
@@ -191,7 +197,9 @@ ScreenHit ScreenRayCaster::cast(int i, int j, std::vector<std::uint32_t>& mailbo
     for (; r < end; ++r) {
       const LeafRef& ref = refs_[r];
       // Nearest first: once the best hit is before this reference, it is before the rest.
-      if (best.id != kBackgroundId && static_cast<double>(ref.z_near) > best_window_depth + kDepthMargin) break;
+      if (best.id != kBackgroundId &&
+          static_cast<double>(ref.z_near) > best_window_depth + kDepthMargin)
+        break;
       ++work.references_read;
       if (!ref.holds(i, j)) continue;
       const std::uint32_t k = ref.polygon & ~LeafRef::kCoversBox;
@@ -200,7 +208,9 @@ ScreenHit ScreenRayCaster::cast(int i, int j, std::vector<std::uint32_t>& mailbo
         mailbox[k] = ray_number;
       }
       ++work.primitives_tested;
-      if ((ref.polygon & LeafRef::kCoversBox) == 0 && !covers_sample(scene_.polygons[k].edges, i, j)) continue;
+      if ((ref.polygon & LeafRef::kCoversBox) == 0 &&
+          !covers_sample(scene_.polygons[k].edges, i, j))
+        continue;
       ++best.hits;
       if (!have_ray) ray = sample_ray(scene_.view, i, j), have_ray = true;
       const RayPlane& p = planes_[k];

@@ -104,7 +104,8 @@ class ScreenRayCaster {
     DepthPlane depth;
     PolygonId id = kBackgroundId;
   };
-  void make_leaf_refs(const SampleClipper& clipper, bool clipped, std::size_t begin, std::size_t end);
+  void make_leaf_refs(const SampleClipper& clipper, bool clipped, std::size_t begin,
+                      std::size_t end);
 
   const ScreenScene& scene_;
   KdTree tree_;

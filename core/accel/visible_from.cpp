@@ -6,7 +6,8 @@
 
 namespace cgw {
 
-std::set<PolygonId> visible_from_point(const Scene& scene, const glm::dvec3& eye, int face_resolution) {
+std::set<PolygonId> visible_from_point(const Scene& scene, const glm::dvec3& eye,
+                                       int face_resolution) {
   const std::array<glm::dvec3, 6> directions = {glm::dvec3{1, 0, 0},  {-1, 0, 0}, {0, 1, 0},
                                                 glm::dvec3{0, -1, 0}, {0, 0, 1},  {0, 0, -1}};
   std::set<PolygonId> seen;

@@ -40,11 +40,13 @@ WorldHit make_hit(const WorldTriangles& triangles, const WorldRay& ray, const Ne
   out.geometric_normal = g;
   out.shading_normal = g;
   const Polygon* poly = nullptr;
-  if (triangles.scene != nullptr && n.polygon != kBackgroundId && n.polygon <= triangles.scene->polygons.size()) {
+  if (triangles.scene != nullptr && n.polygon != kBackgroundId &&
+      n.polygon <= triangles.scene->polygons.size()) {
     poly = &triangles.scene->polygons[n.polygon - 1];
   }
   if (poly != nullptr && !poly->normals.empty()) {
-    const glm::dvec3 s = b0 * poly->normals[tri.corner[0]] + n.hit.b1 * poly->normals[tri.corner[1]] +
+    const glm::dvec3 s = b0 * poly->normals[tri.corner[0]] +
+                         n.hit.b1 * poly->normals[tri.corner[1]] +
                          n.hit.b2 * poly->normals[tri.corner[2]];
     const double s_length = glm::length(s);
     if (s_length > 0.0) out.shading_normal = glm::dot(s, g) < 0.0 ? -s / s_length : s / s_length;
@@ -60,11 +62,11 @@ WorldHit make_hit(const WorldTriangles& triangles, const WorldRay& ray, const Ne
 
 namespace {
 
-using world_rays_detail::Nearest;
-using world_rays_detail::TriangleRecord;
-using world_rays_detail::make_hit;
 using world_rays_detail::boxes_of;
+using world_rays_detail::make_hit;
+using world_rays_detail::Nearest;
 using world_rays_detail::records_of;
+using world_rays_detail::TriangleRecord;
 
 // Steps 3 and 4 for one candidate.
 inline void test_candidate(const TriangleRecord& r, const RaySpace& space, const WorldRay& ray,
@@ -72,7 +74,8 @@ inline void test_candidate(const TriangleRecord& r, const RaySpace& space, const
   if (r.polygon == ray.exclude) return;
   ++tests;
   TriangleHit h;
-  if (intersect_triangle(space, r.a, r.b, r.c, ray.t_min, ray.t_max, h)) nearest.offer(h, r.polygon, r.index);
+  if (intersect_triangle(space, r.a, r.b, r.c, ray.t_min, ray.t_max, h))
+    nearest.offer(h, r.polygon, r.index);
 }
 
 inline bool occludes(const TriangleRecord& r, const RaySpace& space, const WorldRay& ray,
@@ -93,7 +96,8 @@ class BruteForceCaster final : public WorldRayCaster {
     ++counts.rays;
     const RaySpace space(ray.origin, ray.direction);
     Nearest nearest;
-    for (const TriangleRecord& r : records_) test_candidate(r, space, ray, nearest, counts.triangle_tests);
+    for (const TriangleRecord& r : records_)
+      test_candidate(r, space, ray, nearest, counts.triangle_tests);
     if (!nearest.found) return std::nullopt;
     return make_hit(triangles_, ray, nearest);
   }
@@ -137,7 +141,8 @@ class KdTreeCaster final : public WorldRayCaster {
     counts.nodes_visited += tree_.traverse(
         ray.origin, ray.direction, ray.t_min, ray.t_max,
         [&](std::span<const std::uint32_t> prims, double, double t1) {
-          for (const TriangleRecord& r : in_leaf(prims)) test_candidate(r, space, ray, nearest, tests);
+          for (const TriangleRecord& r : in_leaf(prims))
+            test_candidate(r, space, ray, nearest, tests);
           // Stop once the hit is before where the next leaf can begin (its entry is the split
           // distance less the slack): a hit there, even one tied in t, is then in this leaf too.
           return nearest.found && nearest.hit.t < t1 - 3.0 * kTraversalSlack * (1.0 + std::abs(t1));
@@ -186,7 +191,8 @@ WorldTriangles world_triangles(const Scene& scene) {
       WorldTriangle w;
       w.a = poly.vertices[t[0]], w.b = poly.vertices[t[1]], w.c = poly.vertices[t[2]];
       w.polygon = poly.id;
-      for (int k = 0; k < 3; ++k) w.corner[k] = static_cast<std::uint32_t>(t[static_cast<std::size_t>(k)]);
+      for (int k = 0; k < 3; ++k)
+        w.corner[k] = static_cast<std::uint32_t>(t[static_cast<std::size_t>(k)]);
       out.triangles.push_back(w);
     }
   }

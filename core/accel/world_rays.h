@@ -4,10 +4,10 @@
 // The scene's polygons are triangulated once (geometry/triangulate.h); every triangle keeps the
 // polygon it came from. Three casters answer the same two questions:
 //   closest(ray)   the nearest hit with t in (t_min, t_max): t, point, normals, uv, polygon
-//   occluded(ray)  whether any hit lies in (t_min, t_max) (a shadow ray: the first one found ends it)
-//   brute-force    every triangle tested: the reference
-//   kdtree         the kd-tree of accel/kdtree.h (SAH, bounded height) over the triangles' boxes
-//   bvh-fast       a 4-wide bounding-volume hierarchy walked in float, four boxes and four
+//   occluded(ray)  whether any hit lies in (t_min, t_max) (a shadow ray: the first one found ends
+//   it) brute-force    every triangle tested: the reference kdtree         the kd-tree of
+//   accel/kdtree.h (SAH, bounded height) over the triangles' boxes bvh-fast       a 4-wide
+//   bounding-volume hierarchy walked in float, four boxes and four
 //                  triangles at once, with error bounds; every case those cannot decide is handed
 //                  to the one test in double (accel/world_rays_fast.h): the kdtree caster's
 //                  answers, bit for bit, faster
@@ -21,13 +21,12 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "scene/scene.h"
 
@@ -45,11 +44,12 @@ struct WorldHit {
   double t = 0.0;
   glm::dvec3 point{0.0};
   glm::dvec3 geometric_normal{0.0};  // unit, the triangle's, facing the ray's origin
-  glm::dvec3 shading_normal{0.0};    // unit; the vertex normals interpolated where the polygon has them
-  glm::dvec2 uv{0.0};                // the polygon's uv interpolated (0 without uvs)
-  glm::dvec2 barycentric{0.0};       // of vertices 1 and 2 of the triangle
+  glm::dvec3 shading_normal{
+      0.0};                     // unit; the vertex normals interpolated where the polygon has them
+  glm::dvec2 uv{0.0};           // the polygon's uv interpolated (0 without uvs)
+  glm::dvec2 barycentric{0.0};  // of vertices 1 and 2 of the triangle
   PolygonId polygon = kBackgroundId;
-  std::uint32_t triangle = 0;        // index into WorldTriangles::triangles
+  std::uint32_t triangle = 0;  // index into WorldTriangles::triangles
 };
 
 // Plain counts; the caller adds them up per thread.

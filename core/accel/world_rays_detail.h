@@ -5,9 +5,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "accel/aabb.h"
 #include "accel/world_rays.h"
@@ -52,7 +51,9 @@ struct Nearest {
   std::uint32_t triangle = 0;
 
   void offer(const TriangleHit& h, PolygonId p, std::uint32_t tri) {
-    if (found && (h.t > hit.t || (h.t == hit.t && (p > polygon || (p == polygon && tri > triangle))))) return;
+    if (found &&
+        (h.t > hit.t || (h.t == hit.t && (p > polygon || (p == polygon && tri > triangle)))))
+      return;
     found = true, hit = h, polygon = p, triangle = tri;
   }
 };

@@ -35,8 +35,8 @@
 #include <cmath>
 #include <limits>
 
-#include "accel/world_rays_fast_bvh.h"
 #include "accel/world_rays_detail.h"
+#include "accel/world_rays_fast_bvh.h"
 #include "accel/world_triangle_test.h"
 
 namespace cgw {
@@ -94,9 +94,7 @@ struct alignas(16) Packet {
 
 inline v4f abs4(v4f x) { return reinterpret_cast<v4f>(reinterpret_cast<v4i>(x) & 0x7fffffff); }
 inline v4f flip4(v4f x, v4i sign) { return reinterpret_cast<v4f>(reinterpret_cast<v4i>(x) ^ sign); }
-inline unsigned bits4(v4i m) {
-  return (m[0] & 1u) | (m[1] & 2u) | (m[2] & 4u) | (m[3] & 8u);
-}
+inline unsigned bits4(v4i m) { return (m[0] & 1u) | (m[1] & 2u) | (m[2] & 4u) | (m[3] & 8u); }
 inline v4f splat(float x) { return v4f{x, x, x, x}; }
 
 // A double as a float, overflowing to infinity (a plain conversion is undefined beyond it).
@@ -107,7 +105,9 @@ float to_float(double x) {
   return static_cast<float>(x);
 }
 // Lanes set in a mask of four (baseline x86-64 has no popcount instruction).
-inline unsigned lanes_in(unsigned bits) { return (bits & 1u) + (bits >> 1 & 1u) + (bits >> 2 & 1u) + (bits >> 3 & 1u); }
+inline unsigned lanes_in(unsigned bits) {
+  return (bits & 1u) + (bits >> 1 & 1u) + (bits >> 2 & 1u) + (bits >> 3 & 1u);
+}
 
 // Step 2's and step 3's view of one ray, in float: the origin centred, the direction divided
 // by its largest component (so t runs in units of the ray's t times `scale`).
@@ -140,10 +140,12 @@ struct LaneVerdict {
 // crossed. (Möller and Trumbore, "Fast, Minimum Storage Ray/Triangle Intersection", 1997.)
 inline LaneVerdict float_test(const Packet& p, const FloatRay& r, float t_lo, float t_hi) {
   const v4f sx = r.ox - p.ax, sy = r.oy - p.ay, sz = r.oz - p.az;
-  const v4f px = r.dy * p.e2z - r.dz * p.e2y, py = r.dz * p.e2x - r.dx * p.e2z, pz = r.dx * p.e2y - r.dy * p.e2x;
+  const v4f px = r.dy * p.e2z - r.dz * p.e2y, py = r.dz * p.e2x - r.dx * p.e2z,
+            pz = r.dx * p.e2y - r.dy * p.e2x;
   v4f det = p.e1x * px + p.e1y * py + p.e1z * pz;
   v4f u = sx * px + sy * py + sz * pz;
-  const v4f qx = sy * p.e1z - sz * p.e1y, qy = sz * p.e1x - sx * p.e1z, qz = sx * p.e1y - sy * p.e1x;
+  const v4f qx = sy * p.e1z - sz * p.e1y, qy = sz * p.e1x - sx * p.e1z,
+            qz = sx * p.e1y - sy * p.e1x;
   v4f v = r.dx * qx + r.dy * qy + r.dz * qz;
   v4f tn = p.e2x * qx + p.e2y * qy + p.e2z * qz;
   // Error bounds: u and v are triple products of s, d and an edge (s carries the rounding of
@@ -195,7 +197,8 @@ class FastBvhCaster final : public WorldRayCaster {
     lay_out(tree);
     // Centring in double rounds by up to 2^-53 of the uncentred coordinate; counted here in
     // the magnitudes the float bounds scale with (as 2^-26 of the centre's, in float's units).
-    const float centre_share = static_cast<float>((std::abs(centre_.x) + std::abs(centre_.y) + std::abs(centre_.z)) * 0x1p-26);
+    const float centre_share = static_cast<float>(
+        (std::abs(centre_.x) + std::abs(centre_.y) + std::abs(centre_.z)) * 0x1p-26);
     box_magnitude_ += centre_share;
     vertex_magnitude_ += 3.0f * centre_share;
   }
@@ -213,7 +216,8 @@ class FastBvhCaster final : public WorldRayCaster {
         if (t.polygon == ray.exclude) continue;
         ++counts.triangle_tests;
         TriangleHit h;
-        if (intersect_triangle(space, t.a, t.b, t.c, ray.t_min, ray.t_max, h)) nearest.offer(h, t.polygon, t.index);
+        if (intersect_triangle(space, t.a, t.b, t.c, ray.t_min, ray.t_max, h))
+          nearest.offer(h, t.polygon, t.index);
       }
     } else {
       const float t_lo = to_float(ray.t_min * r.scale);
@@ -230,7 +234,8 @@ class FastBvhCaster final : public WorldRayCaster {
               tests += lanes_in(lanes);
               unsigned maybe = lanes & ~bits4(float_test(p, r, t_lo, t_hi).miss);
               for (; maybe != 0; maybe &= maybe - 1) {
-                const TriangleRecord& t = lane_records_[(first + k / kLanes) * kLanes + std::countr_zero(maybe)];
+                const TriangleRecord& t =
+                    lane_records_[(first + k / kLanes) * kLanes + std::countr_zero(maybe)];
                 TriangleHit h;
                 if (!intersect_triangle(space, t.a, t.b, t.c, ray.t_min, ray.t_max, h)) continue;
                 nearest.offer(h, t.polygon, t.index);
@@ -280,8 +285,10 @@ class FastBvhCaster final : public WorldRayCaster {
             }
             tests += lanes_in(lanes);
             for (unsigned maybe = lanes & ~bits4(verdict.miss); maybe != 0; maybe &= maybe - 1) {
-              const TriangleRecord& t = lane_records_[(first + k / kLanes) * kLanes + std::countr_zero(maybe)];
-              if (intersect_triangle(space, t.a, t.b, t.c, ray.t_min, ray.t_max, h)) return hit = true;
+              const TriangleRecord& t =
+                  lane_records_[(first + k / kLanes) * kLanes + std::countr_zero(maybe)];
+              if (intersect_triangle(space, t.a, t.b, t.c, ray.t_min, ray.t_max, h))
+                return hit = true;
             }
           }
           return false;
@@ -302,11 +309,13 @@ class FastBvhCaster final : public WorldRayCaster {
   // A double rounded to a float below it and above it.
   static float down(double x) {
     const float f = static_cast<float>(x);
-    return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity()) : f;
+    return static_cast<double>(f) > x ? std::nextafter(f, -std::numeric_limits<float>::infinity())
+                                      : f;
   }
   static float up(double x) {
     const float f = static_cast<float>(x);
-    return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity()) : f;
+    return static_cast<double>(f) < x ? std::nextafter(f, std::numeric_limits<float>::infinity())
+                                      : f;
   }
 
   // Step 1: the tree's nodes and leaves in the compact layout.
@@ -331,26 +340,33 @@ class FastBvhCaster final : public WorldRayCaster {
           continue;
         }
         assert(child.count < 16 && packets_.size() < (1u << 27));
-        f.child[c] = static_cast<std::int32_t>(kLeafBit | static_cast<std::uint32_t>(packets_.size()) << 4 | child.count);
+        f.child[c] = static_cast<std::int32_t>(
+            kLeafBit | static_cast<std::uint32_t>(packets_.size()) << 4 | child.count);
         for (std::uint32_t i = 0; i < child.count; i += kLanes) {
           Packet p{};
           for (std::uint32_t lane = 0; lane < kLanes && i + lane < child.count; ++lane) {
             const TriangleRecord& t = records_[tree.order[child.first + i + lane]];
             const glm::dvec3 a = t.a - centre_, e1 = t.b - t.a, e2 = t.c - t.a;
-            p.ax[lane] = static_cast<float>(a.x), p.ay[lane] = static_cast<float>(a.y), p.az[lane] = static_cast<float>(a.z);
-            p.e1x[lane] = static_cast<float>(e1.x), p.e1y[lane] = static_cast<float>(e1.y), p.e1z[lane] = static_cast<float>(e1.z);
-            p.e2x[lane] = static_cast<float>(e2.x), p.e2y[lane] = static_cast<float>(e2.y), p.e2z[lane] = static_cast<float>(e2.z);
+            p.ax[lane] = static_cast<float>(a.x), p.ay[lane] = static_cast<float>(a.y),
+            p.az[lane] = static_cast<float>(a.z);
+            p.e1x[lane] = static_cast<float>(e1.x), p.e1y[lane] = static_cast<float>(e1.y),
+            p.e1z[lane] = static_cast<float>(e1.z);
+            p.e2x[lane] = static_cast<float>(e2.x), p.e2y[lane] = static_cast<float>(e2.y),
+            p.e2z[lane] = static_cast<float>(e2.z);
             const float l1 = std::abs(p.e1x[lane]) + std::abs(p.e1y[lane]) + std::abs(p.e1z[lane]);
             const float l2 = std::abs(p.e2x[lane]) + std::abs(p.e2y[lane]) + std::abs(p.e2z[lane]);
             p.size[lane] = std::max(l1, l2);
             p.polygon[lane] = static_cast<std::int32_t>(t.polygon);
             p.triangle[lane] = t.index;
             vertex_magnitude_ =
-                std::max(vertex_magnitude_, std::abs(p.ax[lane]) + std::abs(p.ay[lane]) + std::abs(p.az[lane]));
+                std::max(vertex_magnitude_,
+                         std::abs(p.ax[lane]) + std::abs(p.ay[lane]) + std::abs(p.az[lane]));
           }
           packets_.push_back(p);
           for (std::uint32_t lane = 0; lane < kLanes; ++lane) {
-            lane_records_.push_back(i + lane < child.count ? records_[tree.order[child.first + i + lane]] : TriangleRecord{});
+            lane_records_.push_back(i + lane < child.count
+                                        ? records_[tree.order[child.first + i + lane]]
+                                        : TriangleRecord{});
           }
         }
       }
@@ -365,8 +381,8 @@ class FastBvhCaster final : public WorldRayCaster {
     if (!(ray.t_min < ray.t_max) || nodes_.empty()) return Setup::no_hit;
     const glm::dvec3 m = glm::abs(ray.direction);
     const double largest = std::max({m.x, m.y, m.z});
-    const bool finite = std::isfinite(largest) && std::isfinite(ray.origin.x) && std::isfinite(ray.origin.y) &&
-                        std::isfinite(ray.origin.z);
+    const bool finite = std::isfinite(largest) && std::isfinite(ray.origin.x) &&
+                        std::isfinite(ray.origin.y) && std::isfinite(ray.origin.z);
     if (!finite || !(largest > 0.0)) return Setup::in_double;
     r.scale = largest;  // o + t d = o + (t largest) (d / largest)
     const double inv_largest = 1.0 / largest;
@@ -394,7 +410,8 @@ class FastBvhCaster final : public WorldRayCaster {
       if (r.parallel[a]) {
         r.plane_margin[a] = reach_a + static_cast<float>(kParallel) * reach;
         r.any_parallel = true;
-        if (r.o[a] < box_lo_[a] - r.plane_margin[a] || r.o[a] > box_hi_[a] + r.plane_margin[a]) return Setup::no_hit;
+        if (r.o[a] < box_lo_[a] - r.plane_margin[a] || r.o[a] > box_hi_[a] + r.plane_margin[a])
+          return Setup::no_hit;
         continue;
       }
       r.inv[a] = 1.0f / d[a];
@@ -442,7 +459,8 @@ class FastBvhCaster final : public WorldRayCaster {
         v4i inside = n.child != kNoChild;
         for (int a = 0; a < 3; ++a) {
           if (Parallel && r.parallel[a]) {
-            inside &= (n.plane[a] - r.plane_margin[a] <= r.o[a]) & (n.plane[3 + a] + r.plane_margin[a] >= r.o[a]);
+            inside &= (n.plane[a] - r.plane_margin[a] <= r.o[a]) &
+                      (n.plane[3 + a] + r.plane_margin[a] >= r.o[a]);
             continue;
           }
           const v4f entry = (n.plane[r.entry_plane[a]] - o[a]) * r.vinv[a] - r.vmargin[a];
@@ -461,7 +479,8 @@ class FastBvhCaster final : public WorldRayCaster {
           Pending p{n.child[c], near[c]};
           prefetch(p.code);  // every child hit at once: their cache misses overlap
           int k = count++;
-          if (Ordered) {  // farthest first, so the nearest is taken next and the next nearest popped
+          if (Ordered) {  // farthest first, so the nearest is taken next and the next nearest
+                          // popped
             for (; k > 0 && found[k - 1].near < p.near; --k) found[k] = found[k - 1];
           }
           found[k] = p;
@@ -491,7 +510,8 @@ class FastBvhCaster final : public WorldRayCaster {
     if (code >= 0) {
       at = reinterpret_cast<const char*>(&nodes_[static_cast<std::uint32_t>(code)]);
     } else {
-      at = reinterpret_cast<const char*>(&packets_[static_cast<std::uint32_t>(code) >> 4 & 0x7ffffffu]);
+      at = reinterpret_cast<const char*>(
+          &packets_[static_cast<std::uint32_t>(code) >> 4 & 0x7ffffffu]);
       __builtin_prefetch(at + 128);
     }
     __builtin_prefetch(at);
@@ -500,10 +520,11 @@ class FastBvhCaster final : public WorldRayCaster {
 
   template <bool Ordered, typename Leaf, typename Bound>
   std::uint32_t walk_any(const FloatRay& r, Leaf&& leaf, Bound&& bound) const {
-    return r.any_parallel ? walk<Ordered, true>(r, leaf, bound) : walk<Ordered, false>(r, leaf, bound);
+    return r.any_parallel ? walk<Ordered, true>(r, leaf, bound)
+                          : walk<Ordered, false>(r, leaf, bound);
   }
 
-  std::vector<TriangleRecord> records_;  // by triangle: the double test's input
+  std::vector<TriangleRecord> records_;       // by triangle: the double test's input
   std::vector<TriangleRecord> lane_records_;  // the same by packet lane, a leaf's in one run
   std::vector<WideNode> nodes_;
   std::vector<Packet> packets_;

@@ -87,15 +87,18 @@ struct Builder {
           n += bin_count[static_cast<std::size_t>(b)];
           const std::uint32_t rn = right_count[static_cast<std::size_t>(b + 1)];
           if (n == 0 || rn == 0) continue;
-          const double cost = acc.surface_area() * packets(n) + right_area[static_cast<std::size_t>(b + 1)] * packets(rn);
+          const double cost = acc.surface_area() * packets(n) +
+                              right_area[static_cast<std::size_t>(b + 1)] * packets(rn);
           if (cost < best_cost) best_cost = cost, best_axis = axis, best_split = b + 1;
         }
       }
       const double area = box.surface_area();
       const double leaf_cost = options.intersection_cost * packets(count);
       const double split_cost =
-          options.traversal_cost + (area > 0.0 ? options.intersection_cost * best_cost / area : leaf_cost);
-      if (best_axis < 0 || (split_cost >= leaf_cost && count <= static_cast<std::uint32_t>(options.max_leaf))) {
+          options.traversal_cost +
+          (area > 0.0 ? options.intersection_cost * best_cost / area : leaf_cost);
+      if (best_axis < 0 ||
+          (split_cost >= leaf_cost && count <= static_cast<std::uint32_t>(options.max_leaf))) {
         if (best_axis < 0 && count > static_cast<std::uint32_t>(options.max_leaf)) {
           mid = begin + count / 2;
         } else {
@@ -104,7 +107,8 @@ struct Builder {
       } else {
         const double lo = cbox.lo[best_axis], scale = bins / cbox.extent()[best_axis];
         mid = std::partition(begin, end, [&](std::uint32_t p) {
-          return std::min(bins - 1, static_cast<int>((centroid[p][best_axis] - lo) * scale)) < best_split;
+          return std::min(bins - 1, static_cast<int>((centroid[p][best_axis] - lo) * scale)) <
+                 best_split;
         });
         if (mid == begin || mid == end) mid = begin + count / 2;
       }
@@ -129,7 +133,8 @@ WideBvh::Child child_of(const Binary& b, std::uint32_t index) {
 }
 
 // The binary node `index` (not a leaf) as a four-wide node, and its inner children after it.
-std::uint32_t widen(const std::vector<Binary>& binary, std::uint32_t index, WideBvh& out, int depth) {
+std::uint32_t widen(const std::vector<Binary>& binary, std::uint32_t index, WideBvh& out,
+                    int depth) {
   out.depth = std::max(out.depth, depth);
   const auto w = static_cast<std::uint32_t>(out.nodes.size());
   out.nodes.emplace_back();
@@ -143,7 +148,8 @@ std::uint32_t widen(const std::vector<Binary>& binary, std::uint32_t index, Wide
     int pick = -1;
     double area = -1.0;
     for (int k = 0; k < n; ++k) {
-      if (children[k].count == 0 && children[k].box.surface_area() > area) area = children[k].box.surface_area(), pick = k;
+      if (children[k].count == 0 && children[k].box.surface_area() > area)
+        area = children[k].box.surface_area(), pick = k;
     }
     if (pick < 0) break;
     const Binary& o = binary[children[pick].node];

@@ -14,8 +14,8 @@
 namespace cgw {
 
 struct WideBvhOptions {
-  int leaf_size = 4;      // a node with this many primitives or fewer becomes a leaf
-  int max_leaf = 8;       // a node with more is always split
+  int leaf_size = 4;               // a node with this many primitives or fewer becomes a leaf
+  int max_leaf = 8;                // a node with more is always split
   double traversal_cost = 1.0;     // SAH: visiting a node, relative to...
   double intersection_cost = 1.0;  // ...testing a packet of four primitives
   int bins = 16;
@@ -32,9 +32,9 @@ struct WideBvh {
   struct Node {
     Child child[4];
   };
-  std::vector<Node> nodes;  // 0: the root (whose children cover the scene)
+  std::vector<Node> nodes;           // 0: the root (whose children cover the scene)
   std::vector<std::uint32_t> order;  // the primitives, leaves' ranges into it
-  int depth = 0;  // of the four-wide tree, the root at depth 1
+  int depth = 0;                     // of the four-wide tree, the root at depth 1
 };
 
 WideBvh build_wide_bvh(std::span<const Aabb> boxes, const WideBvhOptions& options = {});

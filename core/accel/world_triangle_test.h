@@ -19,16 +19,15 @@
 
 #include <cmath>
 #include <cstdint>
-#include <utility>
-
 #include <glm/glm.hpp>
+#include <utility>
 
 namespace cgw {
 
 // What step 1 needs from the ray, computed once per ray.
 struct RaySpace {
   glm::dvec3 origin{0.0};
-  int kx = 0, ky = 1, kz = 2;    // kz: the direction's largest component
+  int kx = 0, ky = 1, kz = 2;           // kz: the direction's largest component
   double sx = 0.0, sy = 0.0, sz = 1.0;  // shear of x and y by z, and the scale of z
 
   RaySpace() = default;

@@ -18,7 +18,8 @@ std::optional<ChannelChoice> channel_choice_from_string(std::string_view text) {
 }
 
 std::string to_string(const ChannelChoice& choice) {
-  return std::string(to_string(choice.model)) + "/" + std::string(channel_names(choice.model)[std::size_t(choice.channel)]);
+  return std::string(to_string(choice.model)) + "/" +
+         std::string(channel_names(choice.model)[std::size_t(choice.channel)]);
 }
 
 std::vector<std::string> all_channel_choices() {
@@ -35,7 +36,8 @@ Image8 channel_image(const Image8& image, const ChannelChoice& choice) {
   for (std::size_t k = 0; k < image.pixels.size(); ++k) {
     const Rgb8& p = image.pixels[k];
     const glm::dvec3 value = rgb_to_model(choice.model, glm::dvec3(p.r, p.g, p.b) / 255.0);
-    const double t = std::clamp((value[choice.channel] - range.min) / (range.max - range.min), 0.0, 1.0);
+    const double t =
+        std::clamp((value[choice.channel] - range.min) / (range.max - range.min), 0.0, 1.0);
     const auto grey = static_cast<std::uint8_t>(std::lround(255.0 * t));
     out.pixels[k] = {grey, grey, grey};
   }

@@ -15,7 +15,8 @@ void run_in_bands(int height, int bands, Work&& work) {
   bands = std::clamp(bands, 1, std::max(height, 1));
   std::vector<std::jthread> workers;
   for (int b = 0; b + 1 < bands; ++b) {
-    workers.emplace_back([&work, b, height, bands] { work(b, height * b / bands, height * (b + 1) / bands); });
+    workers.emplace_back(
+        [&work, b, height, bands] { work(b, height * b / bands, height * (b + 1) / bands); });
   }
   work(bands - 1, height * (bands - 1) / bands, height);
 }

@@ -27,7 +27,8 @@ class HelperPool {
     }
     {
       const std::lock_guard lock(mutex_);
-      while (static_cast<int>(threads_.size()) < helpers) threads_.emplace_back([this] { serve(); });
+      while (static_cast<int>(threads_.size()) < helpers)
+        threads_.emplace_back([this] { serve(); });
       task_ = &task;
       wanted_ = helpers;
     }

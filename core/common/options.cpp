@@ -28,8 +28,9 @@ OptionValues resolve_options(const std::string& owner, const std::vector<OptionS
     if (spec == specs.end()) {
       std::vector<std::string> names;
       for (const OptionSpec& s : specs) names.push_back("--" + s.name);
-      throw UsageError("algorithm '" + owner + "' has no option --" + name +
-                       (names.empty() ? " (it takes none)" : "; its options: " + join(names, ", ")));
+      throw UsageError(
+          "algorithm '" + owner + "' has no option --" + name +
+          (names.empty() ? " (it takes none)" : "; its options: " + join(names, ", ")));
     }
     if (!spec->choices.empty() &&
         std::find(spec->choices.begin(), spec->choices.end(), value) == spec->choices.end()) {

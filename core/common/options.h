@@ -11,7 +11,7 @@
 namespace cgw {
 
 struct OptionSpec {
-  std::string name;                  // as on the command line, without "--"
+  std::string name;  // as on the command line, without "--"
   std::string help;
   std::string default_value;
   std::vector<std::string> choices;  // empty: any value; otherwise the allowed values

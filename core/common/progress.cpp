@@ -7,7 +7,8 @@ namespace {
 thread_local ProgressScope* current_scope = nullptr;
 }  // namespace
 
-ProgressScope::ProgressScope(Sink sink, std::chrono::milliseconds first_after, std::chrono::milliseconds every)
+ProgressScope::ProgressScope(Sink sink, std::chrono::milliseconds first_after,
+                             std::chrono::milliseconds every)
     : sink_(std::move(sink)),
       start_(std::chrono::steady_clock::now()),
       next_(start_ + first_after),

@@ -38,7 +38,8 @@ ProgressScope* current_progress_scope();
 template <typename Describe>
 void report_progress(Describe&& describe) {
   ProgressScope* scope = current_progress_scope();
-  if (scope == nullptr || !scope->due()) [[likely]] return;
+  if (scope == nullptr || !scope->due()) [[likely]]
+    return;
   scope->emit(describe(scope->seconds_elapsed()));
 }
 

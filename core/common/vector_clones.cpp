@@ -19,7 +19,9 @@ namespace {
 std::atomic<bool> g_wide_lanes_allowed{true};
 }  // namespace
 
-bool wide_lanes_enabled() { return g_wide_lanes_allowed.load(std::memory_order_relaxed) && cpu_has_wide_lanes(); }
+bool wide_lanes_enabled() {
+  return g_wide_lanes_allowed.load(std::memory_order_relaxed) && cpu_has_wide_lanes();
+}
 int vector_lanes() { return wide_lanes_enabled() ? 8 : 4; }
 bool allow_wide_lanes(bool allow) { return g_wide_lanes_allowed.exchange(allow); }
 

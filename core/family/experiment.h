@@ -22,22 +22,26 @@ template <class Variant, class Result, class Reference>
 struct ExperimentSteps {
   std::function<Result(const Variant&)> run;
   std::function<std::string(const Variant&, const Result&)> reference_key;
-  std::function<Reference(const std::string& key, const std::vector<Result>& results)> make_reference;
+  std::function<Reference(const std::string& key, const std::vector<Result>& results)>
+      make_reference;
   std::function<void(Result&, const Reference&)> measure;
 };
 
 template <class Result, class Reference>
 struct ExperimentOutcome {
-  std::vector<Result> results;             // in the order of the variants
+  std::vector<Result> results;              // in the order of the variants
   std::vector<std::string> reference_keys;  // each result's
-  std::vector<std::string> key_order;      // the keys in order of first use
+  std::vector<std::string> key_order;       // the keys in order of first use
   std::map<std::string, Reference> references;
-  const Reference& reference_of(std::size_t result) const { return references.at(reference_keys[result]); }
+  const Reference& reference_of(std::size_t result) const {
+    return references.at(reference_keys[result]);
+  }
 };
 
 template <class Variant, class Result, class Reference>
-ExperimentOutcome<Result, Reference> run_experiment(const std::vector<Variant>& variants,
-                                                    const ExperimentSteps<Variant, Result, Reference>& steps) {
+ExperimentOutcome<Result, Reference> run_experiment(
+    const std::vector<Variant>& variants,
+    const ExperimentSteps<Variant, Result, Reference>& steps) {
   ExperimentOutcome<Result, Reference> out;
   for (const Variant& v : variants) out.results.push_back(steps.run(v));
   for (std::size_t k = 0; k < variants.size(); ++k) {
@@ -48,7 +52,8 @@ ExperimentOutcome<Result, Reference> run_experiment(const std::vector<Variant>& 
       out.key_order.push_back(key);
     }
   }
-  for (std::size_t k = 0; k < variants.size(); ++k) steps.measure(out.results[k], out.reference_of(k));
+  for (std::size_t k = 0; k < variants.size(); ++k)
+    steps.measure(out.results[k], out.reference_of(k));
   return out;
 }
 

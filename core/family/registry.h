@@ -33,24 +33,28 @@ class Registry {
       : noun_(std::move(noun)), on_add_(std::move(on_add)) {}
 
   void add(Info info) {
-    if (find(info.name) != nullptr) throw std::logic_error(noun_ + " registered twice: " + info.name);
+    if (find(info.name) != nullptr)
+      throw std::logic_error(noun_ + " registered twice: " + info.name);
     if (on_add_) on_add_(info);
     infos_.push_back(std::move(info));
   }
   const std::string& noun() const { return noun_; }
   const std::vector<Info>& all() const { return infos_; }
   const Info* find(std::string_view name) const {
-    const auto it = std::find_if(infos_.begin(), infos_.end(), [&](const Info& i) { return i.name == name; });
+    const auto it =
+        std::find_if(infos_.begin(), infos_.end(), [&](const Info& i) { return i.name == name; });
     return it == infos_.end() ? nullptr : &*it;
   }
   // Throws UsageError naming the valid members.
   const Info& get(std::string_view name) const {
     if (const Info* info = find(name)) return *info;
-    throw UsageError("unknown " + noun_ + " '" + std::string(name) + "'; valid: " + join(names(), ", "));
+    throw UsageError("unknown " + noun_ + " '" + std::string(name) +
+                     "'; valid: " + join(names(), ", "));
   }
   // The member marked is_reference, or null (the texture family's truth is not a filter).
   const Info* find_reference() const {
-    const auto it = std::find_if(infos_.begin(), infos_.end(), [](const Info& i) { return i.is_reference; });
+    const auto it =
+        std::find_if(infos_.begin(), infos_.end(), [](const Info& i) { return i.is_reference; });
     return it == infos_.end() ? nullptr : &*it;
   }
   const Info& reference() const {

@@ -9,10 +9,23 @@ template <>
 CullRegistry& CullRegistry::instance() {
   static CullRegistry registry = [] {
     CullRegistry r("cull stage");
-    r.add({"back", "back faces, by their signed area on screen (a view-direction test is wrong in perspective)", false, {}});
-    r.add({"frustum", "whole objects whose bounding box is outside the view frustum, before clipping", false, {}});
-    r.add({"region-pvs", "polygons outside the camera cell's precomputed potentially visible set", false, {}});
-    r.add({"point-pvs", "polygons outside a visible set found for this viewpoint by occlusion tests", false, {}});
+    r.add({"back",
+           "back faces, by their signed area on screen (a view-direction test is wrong in "
+           "perspective)",
+           false,
+           {}});
+    r.add({"frustum",
+           "whole objects whose bounding box is outside the view frustum, before clipping",
+           false,
+           {}});
+    r.add({"region-pvs",
+           "polygons outside the camera cell's precomputed potentially visible set",
+           false,
+           {}});
+    r.add({"point-pvs",
+           "polygons outside a visible set found for this viewpoint by occlusion tests",
+           false,
+           {}});
     return r;
   }();
   return registry;
@@ -22,7 +35,8 @@ std::string parse_cull_stage(const std::string& text) {
   if (text.empty() || text == "none") return "none";
   for (const std::string& part : split_list(text, '+')) CullRegistry::instance().get(part);
   if (!cull_mode_from_string(text)) {
-    throw UsageError("cull '" + text + "': stages are joined by '+' in the order back, frustum, region-pvs or "
+    throw UsageError("cull '" + text +
+                     "': stages are joined by '+' in the order back, frustum, region-pvs or "
                      "point-pvs (at most one of the two), e.g. back+frustum+point-pvs");
   }
   return text;

@@ -6,12 +6,12 @@
 #include <limits>
 
 #include "frame/cull_stage.h"
-#include "shadow/shadow_images.h"
-#include "shadow/shadow_method.h"
-#include "transparency/transparency_method.h"
 #include "illumination/light_terms.h"
 #include "measure/id_difference.h"
+#include "shadow/shadow_images.h"
+#include "shadow/shadow_method.h"
 #include "texture/registry.h"
+#include "transparency/transparency_method.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -30,20 +30,25 @@ constexpr std::size_t kTextureCacheSize = 4;
 // A trace step printed under the slider, at most this long.
 constexpr std::size_t kMaxDescription = 160;
 
-const PaneFamily kVisibilityFamily{"visibility", Stage::visibility,
-                                   "where the polygon seen differs from ray casting's, by how much depth"};
-const PaneFamily kTextureFamily{"texture", Stage::filter,
-                                "the filter's texels against the texture truth (closed form or supersampled)"};
-const PaneFamily kShadingFamily{"shading", Stage::shading,
-                                "the colour against the same recipe shaded exactly (the shading reference)"};
+const PaneFamily kVisibilityFamily{
+    "visibility", Stage::visibility,
+    "where the polygon seen differs from ray casting's, by how much depth"};
+const PaneFamily kTextureFamily{
+    "texture", Stage::filter,
+    "the filter's texels against the texture truth (closed form or supersampled)"};
+const PaneFamily kShadingFamily{
+    "shading", Stage::shading,
+    "the colour against the same recipe shaded exactly (the shading reference)"};
 
 template <class Info>
 void add_registry(std::vector<StageAlgorithm>& out, const Registry<Info>& registry) {
-  for (const Info& info : registry.all()) out.push_back({info.name, info.summary, info.options, info.is_reference});
+  for (const Info& info : registry.all())
+    out.push_back({info.name, info.summary, info.options, info.is_reference});
 }
 
 bool has_textured_polygon(const Scene& scene) {
-  return std::any_of(scene.polygons.begin(), scene.polygons.end(), [](const Polygon& p) { return p.texture >= 0; });
+  return std::any_of(scene.polygons.begin(), scene.polygons.end(),
+                     [](const Polygon& p) { return p.texture >= 0; });
 }
 
 std::uint32_t packed(const Rgb8& c) {
@@ -60,7 +65,8 @@ std::string vec3_text(const char* name, const glm::dvec3& v) {
 
 std::string rgb_line(const char* what, const Rgb8& c) {
   char text[64];
-  std::snprintf(text, sizeof text, "%s %u %u %u", what, unsigned(c.r), unsigned(c.g), unsigned(c.b));
+  std::snprintf(text, sizeof text, "%s %u %u %u", what, unsigned(c.r), unsigned(c.g),
+                unsigned(c.b));
   return text;
 }
 
@@ -89,14 +95,16 @@ void make_room(Map& map, std::size_t limit) {
 }
 
 // The views of each family: its own layers first, its reference and error, its identity.
-void measure_visibility(PaneOutput& out, const ScreenScene& screen, std::uint64_t version, PaneReferences& refs) {
+void measure_visibility(PaneOutput& out, const ScreenScene& screen, std::uint64_t version,
+                        PaneReferences& refs) {
   const VisibilityFrame& f = out.frame->visibility.frame;
   const VisibilityAlgorithmInfo& reference = VisibilityRegistry::instance().reference();
   const Choice& chosen = out.recipe.visibility;
   const bool is_reference =
       chosen.name == reference.name && chosen.label == reference.name && out.recipe.cull == "none";
   out.reference = reference.name;
-  out.reference_ids = is_reference ? std::make_shared<const VisibilityFrame>(f) : refs.visibility(version, screen);
+  out.reference_ids =
+      is_reference ? std::make_shared<const VisibilityFrame>(f) : refs.visibility(version, screen);
   const IdDifference difference = compare_ids(f, *out.reference_ids);
   out.pixels_differing = difference.pixels_differing;
   out.fraction_differing = difference.fraction;
@@ -122,7 +130,8 @@ void measure_texture(PaneOutput& out, const Scene& scene, const ScreenScene& scr
     choice.options = out.recipe.filter.options;
   }
   for (int r = 1; r < repeat; ++r) {
-    samples.push_back(render_textured(scene, screen, out.frame->visibility.frame, e.textures, choice).sample_ms);
+    samples.push_back(
+        render_textured(scene, screen, out.frame->visibility.frame, e.textures, choice).sample_ms);
   }
   out.time = summarize_times(samples);
   out.reference = "truth: " + e.truth_label();
@@ -140,7 +149,8 @@ void measure_texture(PaneOutput& out, const Scene& scene, const ScreenScene& scr
   out.pixels_differing = differing;
   out.fraction_differing = textured > 0 ? double(differing) / double(textured) : 0.0;
   for (const Rgb8& c : out.image.pixels) out.identity.push_back(packed(c));
-  const ImageError error = image_error(f.color, truth.color, truth.textured, truth.width, truth.height);
+  const ImageError error =
+      image_error(f.color, truth.color, truth.textured, truth.width, truth.height);
   const double count = f.counters.get("texture/samples");
   out.counters.set("texture/ns_per_sample", count > 0 ? out.time.median_ms * 1e6 / count : 0.0);
   out.counters.set("error/rmse", error.rmse);
@@ -149,8 +159,8 @@ void measure_texture(PaneOutput& out, const Scene& scene, const ScreenScene& scr
   out.counters.set("error/max", error.max_error);
 }
 
-void measure_shading(PaneOutput& out, const Scene& scene, const ScreenScene& screen, std::uint64_t version,
-                     PaneReferences& refs) {
+void measure_shading(PaneOutput& out, const Scene& scene, const ScreenScene& screen,
+                     std::uint64_t version, PaneReferences& refs) {
   const Frame& f = *out.frame;
   // The reference of the stage the pane varies (shadow-rays for a pane without shadows too).
   const Recipe reference = reference_recipe(out.recipe, out.stage);
@@ -163,7 +173,8 @@ void measure_shading(PaneOutput& out, const Scene& scene, const ScreenScene& scr
   out.error = pixel_errors(f.color(), ref.color());
   std::uint64_t differing = 0, covered = 0;
   for (std::size_t k = 0; k < out.error.size(); ++k) {
-    if (f.visibility.frame.ids[k] == kBackgroundId && ref.visibility.frame.ids[k] == kBackgroundId) {
+    if (f.visibility.frame.ids[k] == kBackgroundId &&
+        ref.visibility.frame.ids[k] == kBackgroundId) {
       out.error[k] = 0.0f;
       continue;
     }
@@ -188,8 +199,8 @@ void measure_shading(PaneOutput& out, const Scene& scene, const ScreenScene& scr
     out.counters.set("error/shadow_acne_pixels", double(sc.acne_pixels));
     out.counters.set("error/shadow_aliasing_pixels", double(sc.aliasing_pixels));
     out.counters.set("error/shadow_leak_pixels", double(sc.leak_pixels));
-    out.layers.insert(out.layers.begin(),
-                      PixelLayer{"shadow errors (1 acne, 2 leak, 4 aliasing)", {sc.kind.begin(), sc.kind.end()}});
+    out.layers.insert(out.layers.begin(), PixelLayer{"shadow errors (1 acne, 2 leak, 4 aliasing)",
+                                                     {sc.kind.begin(), sc.kind.end()}});
   }
 }
 
@@ -202,7 +213,8 @@ std::vector<PixelLayer> visibility_layers(const PaneOutput& out) {
     layers.push_back({name, counter.values});
   }
   if (out.trace) {
-    for (PixelLayer& layer : layers_from_trace(*out.trace, f.width, f.height)) layers.push_back(std::move(layer));
+    for (PixelLayer& layer : layers_from_trace(*out.trace, f.width, f.height))
+      layers.push_back(std::move(layer));
   }
   return layers;
 }
@@ -216,7 +228,8 @@ std::vector<PixelLayer> texture_layers(const PaneOutput& out) {
 // A light's depth maps (a cube's six faces in a grid) resampled to the pane's size, as grey levels.
 PixelLayer depth_map_layer(const PaneOutput& out) {
   const Image8 maps = depth_maps_image(out.frame->shadows->depth_maps(0));
-  PixelLayer layer{"light 1 depth map (near bright)", std::vector<std::uint32_t>(std::size_t(out.width) * std::size_t(out.height))};
+  PixelLayer layer{"light 1 depth map (near bright)",
+                   std::vector<std::uint32_t>(std::size_t(out.width) * std::size_t(out.height))};
   for (int j = 0; j < out.height; ++j) {
     for (int i = 0; i < out.width; ++i) {
       const int x = i * maps.width / out.width, y = j * maps.height / out.height;
@@ -230,8 +243,10 @@ PixelLayer depth_map_layer(const PaneOutput& out) {
 std::vector<PixelLayer> shading_layers(const PaneOutput& out) {
   if (!out.lit()) return {};  // unlit: no light reaches anything
   std::vector<PixelLayer> layers{{"lights per pixel", out.frame->shaded.lights}};
-  if (!out.frame->layers_per_pixel.empty()) layers.insert(layers.begin(), {"transparency layers per pixel", out.frame->layers_per_pixel});
-  if (out.frame->shadows && !out.frame->shadows->depth_maps(0).empty()) layers.push_back(depth_map_layer(out));
+  if (!out.frame->layers_per_pixel.empty())
+    layers.insert(layers.begin(), {"transparency layers per pixel", out.frame->layers_per_pixel});
+  if (out.frame->shadows && !out.frame->shadows->depth_maps(0).empty())
+    layers.push_back(depth_map_layer(out));
   return layers;
 }
 
@@ -240,7 +255,8 @@ std::vector<PixelLayer> shading_layers(const PaneOutput& out) {
 // 1. Families and stages.
 
 const std::vector<const PaneFamily*>& pane_families() {
-  static const std::vector<const PaneFamily*> families = {&kVisibilityFamily, &kTextureFamily, &kShadingFamily};
+  static const std::vector<const PaneFamily*> families = {&kVisibilityFamily, &kTextureFamily,
+                                                          &kShadingFamily};
   return families;
 }
 
@@ -301,7 +317,8 @@ std::vector<StageAlgorithm> stage_algorithms(Stage stage) {
         a = {info->name, info->summary, info->options, false};
       }
     } else if (stage == Stage::cull) {
-      if (const CullStageInfo* info = CullRegistry::instance().find(value)) a.summary = info->summary;
+      if (const CullStageInfo* info = CullRegistry::instance().find(value))
+        a.summary = info->summary;
     }
     out.push_back(std::move(a));
   }
@@ -314,19 +331,27 @@ Choice* stage_choice(Recipe& recipe, Stage stage) {
 
 const Choice* stage_choice(const Recipe& recipe, Stage stage) {
   switch (stage) {
-    case Stage::visibility: return &recipe.visibility;
-    case Stage::filter: return &recipe.filter;
-    case Stage::shading: return &recipe.shading;
-    case Stage::illumination: return &recipe.illumination;
-    case Stage::shadow: return &recipe.shadow;
-    case Stage::transparency: return &recipe.transparency;
+    case Stage::visibility:
+      return &recipe.visibility;
+    case Stage::filter:
+      return &recipe.filter;
+    case Stage::shading:
+      return &recipe.shading;
+    case Stage::illumination:
+      return &recipe.illumination;
+    case Stage::shadow:
+      return &recipe.shadow;
+    case Stage::transparency:
+      return &recipe.transparency;
     case Stage::cull:
-    case Stage::interpolation: return nullptr;
+    case Stage::interpolation:
+      return nullptr;
   }
   return nullptr;
 }
 
-void set_stage(Recipe& recipe, Stage stage, const std::string& algorithm, const OptionValues& options) {
+void set_stage(Recipe& recipe, Stage stage, const std::string& algorithm,
+               const OptionValues& options) {
   recipe.set(stage, algorithm);  // checks the name (UsageError listing the valid ones)
   Choice* choice = stage_choice(recipe, stage);
   if (choice == nullptr) return;
@@ -352,7 +377,8 @@ std::string pane_label(const std::string& algorithm, const OptionValues& options
   std::string label = algorithm;
   for (const OptionSpec& s : specs) {
     const auto it = options.find(s.name);
-    if (it != options.end() && it->second != s.default_value) label += ":" + s.name + "=" + it->second;
+    if (it != options.end() && it->second != s.default_value)
+      label += ":" + s.name + "=" + it->second;
   }
   return label;
 }
@@ -362,7 +388,8 @@ std::string pane_label(const Recipe& recipe, Stage stage) {
   for (const StageDescription& d : frame_stages()) {
     if (d.stage == stage) continue;
     const std::string value = recipe.get(d.stage);
-    if (value != d.default_value) parts.push_back(d.name + " " + value);  // "phong" is a method and a model
+    if (value != d.default_value)
+      parts.push_back(d.name + " " + value);  // "phong" is a method and a model
   }
   return join(parts, " / ");
 }
@@ -389,7 +416,8 @@ PaneSpec parse_pane_spec(const std::string& text, Stage bare_stage) {
     if (spec.family == nullptr) {
       std::vector<std::string> names;
       for (const PaneFamily* f : pane_families()) names.push_back(f->name);
-      throw UsageError("pane '" + text + "': unknown family '" + family + "'; families: " + join(names, ", "));
+      throw UsageError("pane '" + text + "': unknown family '" + family +
+                       "'; families: " + join(names, ", "));
     }
     spec.stage = spec.family->stage;
     rest = rest.substr(slash + 1);
@@ -431,12 +459,13 @@ std::uint64_t new_scene_version() {
 
 // 5. Lighting at a pixel.
 
-std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const Scene& scene, int x, int y) {
+std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const Scene& scene, int x,
+                                                    int y) {
   return describe_lighting_at(frame, frame.surface, scene, x, y);
 }
 
-std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const SurfaceBuffer& s, const Scene& scene,
-                                                    int x, int y) {
+std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const SurfaceBuffer& s,
+                                                    const Scene& scene, int x, int y) {
   if (s.ids.empty() || x < 0 || y < 0 || x >= s.width || y >= s.height) return std::nullopt;
   const std::size_t k = std::size_t(y) * std::size_t(s.width) + std::size_t(x);
   const PolygonId id = s.ids[k];
@@ -463,8 +492,10 @@ std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const Su
     out.textured = true;
   }
   out.reflectance = r;
-  const IlluminationInfo& info = IlluminationRegistry::instance().get(frame.recipe.illumination.name);
-  const auto model = info.create(resolve_options(info.name, info.options, frame.recipe.illumination.options));
+  const IlluminationInfo& info =
+      IlluminationRegistry::instance().get(frame.recipe.illumination.name);
+  const auto model =
+      info.create(resolve_options(info.name, info.options, frame.recipe.illumination.options));
   out.model = frame.recipe.illumination.label;
   const Lighting lighting = scene_lighting(scene);
   out.emission = r.emission;
@@ -516,12 +547,13 @@ std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const Su
 std::vector<std::string> lighting_lines(const LightingAtPixel& p) {
   std::vector<std::string> lines;
   char text[160];
-  lines.push_back("lit by " + p.model + ", material " + p.material + (p.textured ? ", texel as Ka, Kd" : ""));
+  lines.push_back("lit by " + p.model + ", material " + p.material +
+                  (p.textured ? ", texel as Ka, Kd" : ""));
   lines.push_back(vec3_text("P", p.position));
   lines.push_back(vec3_text("N", p.normal) + "  " + vec3_text("V", p.to_eye));
-  std::snprintf(text, sizeof text, "Kd (%.3f %.3f %.3f)  Ks (%.3f %.3f %.3f)  n %.4g", p.reflectance.kd.x,
-                p.reflectance.kd.y, p.reflectance.kd.z, p.reflectance.ks.x, p.reflectance.ks.y, p.reflectance.ks.z,
-                p.reflectance.exponent);
+  std::snprintf(text, sizeof text, "Kd (%.3f %.3f %.3f)  Ks (%.3f %.3f %.3f)  n %.4g",
+                p.reflectance.kd.x, p.reflectance.kd.y, p.reflectance.kd.z, p.reflectance.ks.x,
+                p.reflectance.ks.y, p.reflectance.ks.z, p.reflectance.exponent);
   lines.push_back(text);
   lines.push_back(vec3_text("E + Ia Ka", p.emission + p.ambient));
   for (const LightAtPixel& l : p.lights) {
@@ -536,17 +568,21 @@ std::vector<std::string> lighting_lines(const LightingAtPixel& p) {
     }
     lines.push_back(head + ")");
     lines.push_back("  " + vec3_text("L", l.to_light) + "  " + vec3_text("H", l.halfway));
-    std::snprintf(text, sizeof text, "  N.L %.4f  R.V %.4f  N.H %.4f", l.n_dot_l, l.r_dot_v, l.n_dot_h);
+    std::snprintf(text, sizeof text, "  N.L %.4f  R.V %.4f  N.H %.4f", l.n_dot_l, l.r_dot_v,
+                  l.n_dot_h);
     lines.push_back(text);
     if (!l.reaches) {
-      lines.push_back(l.cone <= 0.0 ? "  outside the spot's cone: no light" : "  N.L <= 0: lights the other side");
+      lines.push_back(l.cone <= 0.0 ? "  outside the spot's cone: no light"
+                                    : "  N.L <= 0: lights the other side");
       continue;
     }
     lines.push_back("  " + vec3_text("diffuse", l.diffuse));
     lines.push_back("  " + vec3_text("specular", l.specular));
   }
-  lines.push_back(vec3_text("total", p.total) + " " + rgb_line("sRGB", linear_to_srgb8(glm::vec3(p.total))));
-  if (glm::length(p.total - p.shaded) > 1e-6) lines.push_back(vec3_text("this pane's shading", p.shaded));
+  lines.push_back(vec3_text("total", p.total) + " " +
+                  rgb_line("sRGB", linear_to_srgb8(glm::vec3(p.total))));
+  if (glm::length(p.total - p.shaded) > 1e-6)
+    lines.push_back(vec3_text("this pane's shading", p.shaded));
   return lines;
 }
 
@@ -557,8 +593,8 @@ std::optional<LightingAtPixel> PaneOutput::lighting(int x, int y) const {
   if (!frame->surface.ids.empty()) return describe_lighting_at(*frame, *scene, x, y);
   if (!screen) return std::nullopt;
   if (!surface_) {
-    surface_ = std::make_shared<const SurfaceBuffer>(
-        build_surface_buffer(*scene, *screen, frame->visibility.frame, frame->recipe.interpolation));
+    surface_ = std::make_shared<const SurfaceBuffer>(build_surface_buffer(
+        *scene, *screen, frame->visibility.frame, frame->recipe.interpolation));
   }
   return describe_lighting_at(*frame, *surface_, *scene, x, y);
 }
@@ -579,13 +615,14 @@ std::vector<std::string> PaneOutput::probe(int x, int y) const {
     if (screen && !lit()) {  // a lit pane gives the point as P below
       if (!picker_) picker_ = std::make_shared<const ScreenRayCaster>(*screen);
       const PickResult hit = pick(*picker_, x, y);
-      std::snprintf(text, sizeof text, "point (%.3f, %.3f, %.3f), distance %.3f", hit.world_point.x, hit.world_point.y,
-                    hit.world_point.z, hit.distance);
+      std::snprintf(text, sizeof text, "point (%.3f, %.3f, %.3f), distance %.3f", hit.world_point.x,
+                    hit.world_point.y, hit.world_point.z, hit.distance);
       lines.push_back(text);
     }
   }
   std::vector<std::string> counts;
-  for (const PixelLayer& layer : layers) counts.push_back(layer.name + " " + std::to_string(layer.values[at]));
+  for (const PixelLayer& layer : layers)
+    counts.push_back(layer.name + " " + std::to_string(layer.values[at]));
   if (!counts.empty()) lines.push_back(join(counts, ", "));
   if (reference_ids && reference_ids->ids[at] != id) {
     lines.push_back("differs: " + reference + " sees id " + std::to_string(reference_ids->ids[at]));
@@ -593,7 +630,8 @@ std::vector<std::string> PaneOutput::probe(int x, int y) const {
   if (frame->textured && frame->textured->textured[at]) {
     const TexturedFrame& t = *frame->textured;
     std::string line = rgb_line("texel sRGB", linear_to_srgb8(t.color[at]));
-    if (texture_truth) line += ", " + rgb_line("truth", linear_to_srgb8(texture_truth->truth.color[at]));
+    if (texture_truth)
+      line += ", " + rgb_line("truth", linear_to_srgb8(texture_truth->truth.color[at]));
     char text[64];
     std::snprintf(text, sizeof text, ", lod %.2f", static_cast<double>(t.lod[at]));
     lines.push_back(line + text);
@@ -613,8 +651,8 @@ std::string PaneOutput::trace_note() const {
   if (!trace) return "no trace recorded";
   if (trace->events().empty()) return "this algorithm records no steps";
   if (!trace->truncated()) return std::to_string(trace->events().size()) + " steps";
-  return "first " + std::to_string(trace->events().size()) + " of " + std::to_string(trace->events_seen()) +
-         " steps kept";
+  return "first " + std::to_string(trace->events().size()) + " of " +
+         std::to_string(trace->events_seen()) + " steps kept";
 }
 
 std::string PaneOutput::describe_step(std::size_t step) const {
@@ -625,13 +663,15 @@ std::string PaneOutput::describe_step(std::size_t step) const {
 }
 
 std::optional<std::size_t> PaneOutput::step_for_row(int row) const {
-  if (row < 0 || static_cast<std::size_t>(row) >= row_steps.size() || row_steps[std::size_t(row)] == kNone) {
+  if (row < 0 || static_cast<std::size_t>(row) >= row_steps.size() ||
+      row_steps[std::size_t(row)] == kNone) {
     return std::nullopt;
   }
   return row_steps[std::size_t(row)];
 }
 
-std::shared_ptr<const PaneOutput> failed_output(const std::string& label, const std::string& message) {
+std::shared_ptr<const PaneOutput> failed_output(const std::string& label,
+                                                const std::string& message) {
   auto out = std::make_shared<PaneOutput>();
   out->label = label;
   out->failure = message.empty() ? "failed" : message;
@@ -640,11 +680,13 @@ std::shared_ptr<const PaneOutput> failed_output(const std::string& label, const 
 
 // 3. References.
 
-std::shared_ptr<const VisibilityFrame> PaneReferences::visibility(std::uint64_t version, const ScreenScene& screen) {
+std::shared_ptr<const VisibilityFrame> PaneReferences::visibility(std::uint64_t version,
+                                                                  const ScreenScene& screen) {
   {
     const std::lock_guard lock(mutex_);
     const auto it = visibility_.find(version);
-    if (it != visibility_.end() && it->second->width == screen.width() && it->second->height == screen.height()) {
+    if (it != visibility_.end() && it->second->width == screen.width() &&
+        it->second->height == screen.height()) {
       return it->second;
     }
   }
@@ -656,7 +698,8 @@ std::shared_ptr<const VisibilityFrame> PaneReferences::visibility(std::uint64_t 
   return frame;
 }
 
-std::shared_ptr<const TextureExperiment> PaneReferences::texture(std::uint64_t version, const Scene& scene) {
+std::shared_ptr<const TextureExperiment> PaneReferences::texture(std::uint64_t version,
+                                                                 const Scene& scene) {
   {
     const std::lock_guard lock(mutex_);
     const auto it = texture_.find(version);
@@ -673,13 +716,15 @@ std::shared_ptr<const TextureExperiment> PaneReferences::texture(std::uint64_t v
 }
 
 std::shared_ptr<const Frame> PaneReferences::shading(std::uint64_t version, const Scene& scene,
-                                                     const ScreenScene& screen, const Recipe& recipe,
+                                                     const ScreenScene& screen,
+                                                     const Recipe& recipe,
                                                      const std::vector<Texture>* textures) {
   const auto key = std::pair{version, recipe.label() + "|" + lighting_key(scene)};
   {
     const std::lock_guard lock(mutex_);
     const auto it = shading_.find(key);
-    if (it != shading_.end() && it->second->width() == screen.width() && it->second->height() == screen.height()) {
+    if (it != shading_.end() && it->second->width() == screen.width() &&
+        it->second->height() == screen.height()) {
       return it->second;
     }
   }
@@ -699,32 +744,37 @@ PaneReferences& shared_pane_references() {
 
 // 2. Running a pane.
 
-std::shared_ptr<const PaneOutput> run_pane(const Scene& scene, const PaneFamily& family, const PaneRequest& request,
-                                           const std::atomic<bool>& cancel, PaneReferences& references) {
+std::shared_ptr<const PaneOutput> run_pane(const Scene& scene, const PaneFamily& family,
+                                           const PaneRequest& request,
+                                           const std::atomic<bool>& cancel,
+                                           PaneReferences& references) {
   auto out = std::make_shared<PaneOutput>();
   out->family = &family;
   out->stage = request.stage.value_or(family.stage);
   out->recipe = request.recipe;
   set_stage(out->recipe, out->stage, request.algorithm, request.options);
   out->label = pane_label(out->recipe, out->stage);
-  if (&family == &kTextureFamily && !has_textured_polygon(scene)) return failed_output(out->label, kNoTexturesMessage);
+  if (&family == &kTextureFamily && !has_textured_polygon(scene))
+    return failed_output(out->label, kNoTexturesMessage);
   const int repeat = std::max(request.repeat, 1);
   out->scene = std::make_shared<const Scene>(scene);
   out->screen = std::make_shared<const ScreenScene>(build_screen_scene(scene));
-  if (&family == &kTextureFamily) out->texture_truth = references.texture(request.scene_version, scene);
+  if (&family == &kTextureFamily)
+    out->texture_truth = references.texture(request.scene_version, scene);
   if (cancel) return nullptr;
 
   // The frame, then the steps from a run of their own: recording costs time.
   FrameOptions options;
   options.repeat = repeat;
   if (out->texture_truth) options.textures = &out->texture_truth->textures;
-  out->frame = std::make_shared<const Frame>(render_frame(scene, *out->screen, out->recipe, options));
+  out->frame =
+      std::make_shared<const Frame>(render_frame(scene, *out->screen, out->recipe, options));
   if (cancel) return nullptr;
   const VisibilityFrame& f = out->frame->visibility.frame;
   if (request.record_trace) {
     Trace trace(request.trace_limit);
-    run_visibility(VisibilityRegistry::instance().get(out->recipe.visibility.name), out->frame->visibility.options,
-                   *out->screen, 1, &trace);
+    run_visibility(VisibilityRegistry::instance().get(out->recipe.visibility.name),
+                   out->frame->visibility.options, *out->screen, 1, &trace);
     out->row_steps = scanline_steps_by_row(trace, f.height);
     out->trace = std::move(trace);
   }
@@ -777,7 +827,9 @@ std::vector<PixelLayer> layers_from_trace(const Trace& trace, int width, int hei
   if (trace.truncated() || trace.events().empty() || width <= 0 || height <= 0) return {};
   const std::size_t n = std::size_t(width) * std::size_t(height);
   const auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < width && y < height; };
-  const auto at = [&](int x, int y) { return std::size_t(y) * std::size_t(width) + std::size_t(x); };
+  const auto at = [&](int x, int y) {
+    return std::size_t(y) * std::size_t(width) + std::size_t(x);
+  };
   const std::string kind = kind_of(trace.events().front());
   if (kind == "fragment") {
     PixelLayer writes{"depth writes", std::vector<std::uint32_t>(n, 0)};

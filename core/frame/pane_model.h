@@ -17,6 +17,7 @@
 
 #include <atomic>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -24,8 +25,6 @@
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "accel/screen_ray_caster.h"
 #include "frame/render_frame.h"
@@ -36,9 +35,9 @@ namespace cgw {
 
 // 1. Families: which stage a pane is about and what it is measured against.
 struct PaneFamily {
-  std::string name;       // as in a pane spec: "texture/trilinear"
-  Stage stage;            // the stage its algorithms are
-  std::string summary;    // one line: what the pane's error is
+  std::string name;     // as in a pane spec: "texture/trilinear"
+  Stage stage;          // the stage its algorithms are
+  std::string summary;  // one line: what the pane's error is
 };
 // visibility, texture, shading: in combo-box order; the first is the default.
 const std::vector<const PaneFamily*>& pane_families();
@@ -60,7 +59,8 @@ Choice* stage_choice(Recipe& recipe, Stage stage);
 const Choice* stage_choice(const Recipe& recipe, Stage stage);
 // Sets `stage` to `algorithm` with `options` (completed with the defaults; UsageError when one is
 // not valid); the choice's label names the options that differ from the defaults.
-void set_stage(Recipe& recipe, Stage stage, const std::string& algorithm, const OptionValues& options);
+void set_stage(Recipe& recipe, Stage stage, const std::string& algorithm,
+               const OptionValues& options);
 // The options of the stage's choice, defaults included.
 OptionValues stage_options(const Recipe& recipe, Stage stage);
 
@@ -71,7 +71,8 @@ std::string pane_label(const std::string& algorithm, const OptionValues& options
 // its default, named ("warnock", "flat / illumination phong" ...), as the summary table and the
 // plot name it.
 std::string pane_label(const Recipe& recipe, Stage stage);
-// For narrow places (table headers, plot points): "zbuffer:depth-format=fixed16" -> "zbuffer fixed16".
+// For narrow places (table headers, plot points): "zbuffer:depth-format=fixed16" -> "zbuffer
+// fixed16".
 std::string short_label(const std::string& label);
 
 // "[FAMILY/]ALGORITHM[:OPTION=VALUE...]", e.g. "zbuffer:depth-format=fixed16", "texture/ewa",
@@ -96,13 +97,13 @@ struct PaneRequest {
   std::string algorithm;
   OptionValues options;
   std::uint64_t scene_version = 0;
-  int repeat = 1;             // timed runs; the time shown is their median
-  bool record_trace = true;   // one more, untimed run records the visibility algorithm's steps
+  int repeat = 1;            // timed runs; the time shown is their median
+  bool record_trace = true;  // one more, untimed run records the visibility algorithm's steps
   // Steps kept. A step is a small JSON object (some 300 bytes), so this bounds a pane's trace to
   // a few tens of MB; it is `workbench render --trace`'s default too.
   std::size_t trace_limit = 100'000;
-  Recipe recipe{};                      // the other stages
-  std::optional<Stage> stage{};         // the stage `algorithm` sets; empty: the family's
+  Recipe recipe{};               // the other stages
+  std::optional<Stage> stage{};  // the stage `algorithm` sets; empty: the family's
 };
 
 // A per-pixel counter as an image of counts (shown as a heat map).
@@ -117,44 +118,47 @@ struct PixelLayer {
 // normal renormalised, the vector to the eye, the polygon's reflectance (a texel in place of Ka
 // and Kd where the pixel is textured), the frame's illumination model and the scene's lights.
 struct LightAtPixel {
-  std::string light;               // "light 0" (its index), or "headlight" for a scene without lights
+  std::string light;  // "light 0" (its index), or "headlight" for a scene without lights
   LightKind kind = LightKind::point;
-  glm::dvec3 to_light{0.0};        // L, unit
-  glm::dvec3 halfway{0.0};         // H = (L + V) / |L + V|
-  glm::dvec3 reflected{0.0};       // R = 2 (N . L) N - L
-  double distance = 0.0;           // to the light; 0 for a directional light
+  glm::dvec3 to_light{0.0};   // L, unit
+  glm::dvec3 halfway{0.0};    // H = (L + V) / |L + V|
+  glm::dvec3 reflected{0.0};  // R = 2 (N . L) N - L
+  double distance = 0.0;      // to the light; 0 for a directional light
   double n_dot_l = 0.0, r_dot_v = 0.0, n_dot_h = 0.0;
-  double attenuation = 1.0;        // f(d) = min(1 / (c0 + c1 d + c2 d^2), 1); 1 for a directional light
-  double cone = 1.0;               // a spot light's S: 0 outside the cutoff, else cos^exponent; 1 otherwise
-  bool reaches = false;            // N . L > 0 and inside the cone: the light's terms count
-  double specular_base = 0.0;      // what the model raises to n: R . V (phong), N . H (blinn), none (lambert)
-  glm::dvec3 diffuse{0.0};         // f(d) S Ip Kd (N . L)
-  glm::dvec3 specular{0.0};        // f(d) S Ip Ks base^n
+  double attenuation = 1.0;  // f(d) = min(1 / (c0 + c1 d + c2 d^2), 1); 1 for a directional light
+  double cone = 1.0;     // a spot light's S: 0 outside the cutoff, else cos^exponent; 1 otherwise
+  bool reaches = false;  // N . L > 0 and inside the cone: the light's terms count
+  double specular_base =
+      0.0;  // what the model raises to n: R . V (phong), N . H (blinn), none (lambert)
+  glm::dvec3 diffuse{0.0};   // f(d) S Ip Kd (N . L)
+  glm::dvec3 specular{0.0};  // f(d) S Ip Ks base^n
 };
 
 struct LightingAtPixel {
   int x = 0, y = 0;
   PolygonId id = kBackgroundId;
-  std::string polygon;             // its name, else where it comes from in the file
-  std::string material;            // its material's name, or "default (its colour)"
-  bool textured = false;           // Ka and Kd are the texel
-  std::string model;               // the illumination model
-  glm::dvec3 position{0.0};        // world space
-  glm::dvec3 normal{0.0};          // N: interpolated, renormalised, facing the eye
-  glm::dvec3 to_eye{0.0};          // V
+  std::string polygon;       // its name, else where it comes from in the file
+  std::string material;      // its material's name, or "default (its colour)"
+  bool textured = false;     // Ka and Kd are the texel
+  std::string model;         // the illumination model
+  glm::dvec3 position{0.0};  // world space
+  glm::dvec3 normal{0.0};    // N: interpolated, renormalised, facing the eye
+  glm::dvec3 to_eye{0.0};    // V
   Reflectance reflectance;
-  glm::dvec3 emission{0.0};        // E
-  glm::dvec3 ambient{0.0};         // Ia Ka
+  glm::dvec3 emission{0.0};  // E
+  glm::dvec3 ambient{0.0};   // Ia Ka
   std::vector<LightAtPixel> lights;
-  glm::dvec3 total{0.0};           // E + Ia Ka + the lights' terms, linear, not clamped
-  glm::dvec3 shaded{0.0};          // what the frame's shading method gave the pixel
+  glm::dvec3 total{0.0};   // E + Ia Ka + the lights' terms, linear, not clamped
+  glm::dvec3 shaded{0.0};  // what the frame's shading method gave the pixel
 };
 
 // Null where the frame has no surface buffer (its shading method needs none) or the pixel sees no
 // polygon. `scene` is the one the frame was rendered from.
-std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const Scene& scene, int x, int y);
+std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const Scene& scene, int x,
+                                                    int y);
 // The same from `surface`, built for the frame's ids (for a method that needs no buffer: flat).
-std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame, const SurfaceBuffer& surface,
+std::optional<LightingAtPixel> describe_lighting_at(const Frame& frame,
+                                                    const SurfaceBuffer& surface,
                                                     const Scene& scene, int x, int y);
 // The same as lines of text, for the probe.
 std::vector<std::string> lighting_lines(const LightingAtPixel& lighting);
@@ -168,30 +172,31 @@ class PaneOutput {
   Stage stage = Stage::visibility;
   Recipe recipe;
   int width = 0, height = 0;
-  Image8 image;                    // render_frame's, sRGB
-  std::vector<PixelLayer> layers;  // per-pixel counters; [0], the family's own, is the default heat map
-  std::string reference;           // what the error is measured against
-  std::vector<float> error;        // per pixel, 0 where the pixel agrees with the reference
-  std::string error_meaning;       // what the error values are, for the legend
+  Image8 image;  // render_frame's, sRGB
+  std::vector<PixelLayer>
+      layers;                 // per-pixel counters; [0], the family's own, is the default heat map
+  std::string reference;      // what the error is measured against
+  std::vector<float> error;   // per pixel, 0 where the pixel agrees with the reference
+  std::string error_meaning;  // what the error values are, for the legend
   std::uint64_t pixels_differing = 0;
   double fraction_differing = 0.0;
   // What "the same pixel" means between two panes of this family (visibility: the polygon id;
   // texture and shading: the colour).
   std::vector<std::uint32_t> identity;
   CounterSet counters;
-  TimingStats time;                // of the family's stage
+  TimingStats time;  // of the family's stage
 
   // What it was made from (null in a failed output).
   std::shared_ptr<const Scene> scene;
   std::shared_ptr<const ScreenScene> screen;
   std::shared_ptr<const Frame> frame;
-  std::shared_ptr<const VisibilityFrame> reference_ids;          // visibility
-  std::shared_ptr<const TextureExperiment> texture_truth;        // texture
-  std::shared_ptr<const Frame> reference_frame;                  // shading
-  std::vector<Rgb8> polygon_colors;      // by id - 1, as unlit
+  std::shared_ptr<const VisibilityFrame> reference_ids;    // visibility
+  std::shared_ptr<const TextureExperiment> texture_truth;  // texture
+  std::shared_ptr<const Frame> reference_frame;            // shading
+  std::vector<Rgb8> polygon_colors;                        // by id - 1, as unlit
   std::vector<std::string> polygon_names;  // by id - 1: the file's name, else its origin
   std::optional<Trace> trace;
-  std::vector<std::size_t> row_steps;    // by image row: first scanline step there, or npos
+  std::vector<std::size_t> row_steps;  // by image row: first scanline step there, or npos
 
   // Lines that describe pixel (x, y): "id 3 (name), depth 0.5123", ... and on a lit pane the
   // lighting there (lighting_lines()).
@@ -201,7 +206,7 @@ class PaneOutput {
   std::optional<LightingAtPixel> lighting(int x, int y) const;
   bool lit() const { return frame && frame->shaded.counts.evaluations > 0; }
   std::size_t trace_steps() const { return trace ? trace->events().size() : 0; }
-  std::string trace_note() const;                  // e.g. "first 200000 of 512000 steps kept"
+  std::string trace_note() const;  // e.g. "first 200000 of 512000 steps kept"
   std::string describe_step(std::size_t step) const;
   // The step that shows image row `row` (a scanline's), when the trace has one.
   std::optional<std::size_t> step_for_row(int row) const;
@@ -214,7 +219,8 @@ class PaneOutput {
 };
 
 // A run that failed: only its label and message.
-std::shared_ptr<const PaneOutput> failed_output(const std::string& label, const std::string& message);
+std::shared_ptr<const PaneOutput> failed_output(const std::string& label,
+                                                const std::string& message);
 
 // The message a texture pane shows for a scene without textured polygons.
 inline constexpr const char* kNoTexturesMessage =
@@ -223,11 +229,13 @@ inline constexpr const char* kNoTexturesMessage =
 // 3. The families' references, kept per scene version (linked panes share one), thread-safe.
 class PaneReferences {
  public:
-  std::shared_ptr<const VisibilityFrame> visibility(std::uint64_t version, const ScreenScene& screen);
+  std::shared_ptr<const VisibilityFrame> visibility(std::uint64_t version,
+                                                    const ScreenScene& screen);
   std::shared_ptr<const TextureExperiment> texture(std::uint64_t version, const Scene& scene);
   // The frame of `recipe` (a reference recipe), by its label and the visibility options.
-  std::shared_ptr<const Frame> shading(std::uint64_t version, const Scene& scene, const ScreenScene& screen,
-                                       const Recipe& recipe, const std::vector<Texture>* textures);
+  std::shared_ptr<const Frame> shading(std::uint64_t version, const Scene& scene,
+                                       const ScreenScene& screen, const Recipe& recipe,
+                                       const std::vector<Texture>* textures);
 
  private:
   std::mutex mutex_;
@@ -240,7 +248,8 @@ PaneReferences& shared_pane_references();
 
 // 2. Runs one pane. Returns null when `cancel` was set between its steps; throws UsageError for
 // bad options and AlgorithmError when an algorithm refuses.
-std::shared_ptr<const PaneOutput> run_pane(const Scene& scene, const PaneFamily& family, const PaneRequest& request,
+std::shared_ptr<const PaneOutput> run_pane(const Scene& scene, const PaneFamily& family,
+                                           const PaneRequest& request,
                                            const std::atomic<bool>& cancel,
                                            PaneReferences& references = shared_pane_references());
 

@@ -4,8 +4,8 @@
 #include "illumination/illumination_model.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
-#include "transparency/transparency_method.h"
 #include "texture/registry.h"
+#include "transparency/transparency_method.h"
 #include "visibility/registry.h"
 
 namespace cgw {
@@ -22,15 +22,19 @@ std::vector<std::string> with(std::vector<std::string> first, const Registry<Inf
 
 const std::vector<StageDescription>& frame_stages() {
   static const std::vector<StageDescription> stages = {
-      {Stage::cull, "cull", "drop polygons before visibility: none, or stages joined by '+'", "none"},
+      {Stage::cull, "cull", "drop polygons before visibility: none, or stages joined by '+'",
+       "none"},
       {Stage::visibility, "visibility", "which polygon each pixel centre sees", "zbuffer"},
-      {Stage::interpolation, "interpolation", "vertex attributes across a polygon: perspective-correct or screen-affine",
-       "perspective"},
-      {Stage::filter, "filter", "texture filter of textured polygons ('scene': each polygon's own)", "scene"},
+      {Stage::interpolation, "interpolation",
+       "vertex attributes across a polygon: perspective-correct or screen-affine", "perspective"},
+      {Stage::filter, "filter", "texture filter of textured polygons ('scene': each polygon's own)",
+       "scene"},
       {Stage::shading, "shading", "where the illumination equation is evaluated", "unlit"},
       {Stage::illumination, "illumination", "the illumination model", "blinn"},
-      {Stage::shadow, "shadow", "how much of each light reaches a point: the S_i of the illumination equation", "none"},
-      {Stage::transparency, "transparency", "how surfaces behind a transparent one show through, and in which order", "opaque"},
+      {Stage::shadow, "shadow",
+       "how much of each light reaches a point: the S_i of the illumination equation", "none"},
+      {Stage::transparency, "transparency",
+       "how surfaces behind a transparent one show through, and in which order", "opaque"},
   };
   return stages;
 }
@@ -86,8 +90,9 @@ void Recipe::set(Stage stage, const std::string& text) {
       return;
     }
     case Stage::filter:
-      filter = text == kSceneFilter ? Choice{std::string(kSceneFilter), {}, std::string(kSceneFilter)}
-                                    : parse_choice(TextureFilterRegistry::instance(), text);
+      filter = text == kSceneFilter
+                   ? Choice{std::string(kSceneFilter), {}, std::string(kSceneFilter)}
+                   : parse_choice(TextureFilterRegistry::instance(), text);
       return;
     case Stage::shading:
       shading = parse_choice(ShadingRegistry::instance(), text);
@@ -141,8 +146,8 @@ std::string Recipe::label() const {
     // Visibility and shading always show, and the illumination model of a lit frame; the rest
     // when they differ from their defaults.
     const bool lit = shading.name != "unlit";
-    if (d.stage == Stage::visibility || d.stage == Stage::shading || (d.stage == Stage::illumination && lit) ||
-        value != d.default_value) {
+    if (d.stage == Stage::visibility || d.stage == Stage::shading ||
+        (d.stage == Stage::illumination && lit) || value != d.default_value) {
       parts.push_back(value);
     }
   }
@@ -151,7 +156,9 @@ std::string Recipe::label() const {
 
 Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied) {
   Recipe r = recipe;
-  r.shading = {ShadingRegistry::instance().reference().name, {}, ShadingRegistry::instance().reference().name};
+  r.shading = {ShadingRegistry::instance().reference().name,
+               {},
+               ShadingRegistry::instance().reference().name};
   r.interpolation = Interpolation::perspective;
   if (recipe.shadow.name != "none" || varied == Stage::shadow) {
     const std::string& rays = ShadowRegistry::instance().reference().name;
@@ -159,7 +166,8 @@ Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied) {
   }
   if (recipe.transparency.name != "opaque") {
     // The same model and options (clamp, alpha-test), every layer found by the A-buffer.
-    std::string text = recipe.transparency.name + ":order=a-buffer:max-layers=" + std::to_string(kMaxTransparentLayers);
+    std::string text = recipe.transparency.name +
+                       ":order=a-buffer:max-layers=" + std::to_string(kMaxTransparentLayers);
     for (const auto& [option, value] : recipe.transparency.options) {
       if (option != "order" && option != "max-layers") text += ":" + option + "=" + value;
     }
@@ -170,7 +178,9 @@ Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied) {
 
 Variation parse_variation(const std::string& text) {
   const auto eq = text.find('=');
-  if (eq == std::string::npos) throw UsageError("--vary '" + text + "': expected STAGE=A,B,C, e.g. shading=flat,gouraud,phong");
+  if (eq == std::string::npos)
+    throw UsageError("--vary '" + text +
+                     "': expected STAGE=A,B,C, e.g. shading=flat,gouraud,phong");
   const std::string name = text.substr(0, eq);
   const auto stage = stage_from_string(name);
   if (!stage) {
@@ -180,7 +190,8 @@ Variation parse_variation(const std::string& text) {
   }
   Variation v{*stage, {}};
   const std::string list = text.substr(eq + 1);
-  const std::vector<std::string> items = list == "all" ? stage_values(*stage) : split_list(list, ',');
+  const std::vector<std::string> items =
+      list == "all" ? stage_values(*stage) : split_list(list, ',');
   for (const std::string& item : items) {
     if (item.empty()) continue;
     Recipe probe;

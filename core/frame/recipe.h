@@ -2,15 +2,16 @@
 // render_frame() (frame/render_frame.h):
 //   cull          what may be dropped first (back, frustum, region-pvs, point-pvs)
 //   visibility    which polygon each pixel centre sees (raycast, zbuffer, painter, ...)
-//   interpolation how vertex attributes spread over a polygon (perspective-correct or screen-affine)
-//   filter        how a textured polygon's texture is sampled (nearest ... ewa)
+//   interpolation how vertex attributes spread over a polygon (perspective-correct or
+//   screen-affine) filter        how a textured polygon's texture is sampled (nearest ... ewa)
 //   shading       where light is evaluated (unlit, flat, gouraud, phong; exact: the reference)
 //   illumination  what light a point sends to the eye (lambert, phong, blinn)
 //   shadow        how much of each light reaches the point (none, shadow-zbuffer, shadow-polygons;
 //                 shadow-rays: the reference)
 //   transparency  how the surfaces behind a transparent one show through (opaque, interpolated,
 //                 filtered; each with an order, a-buffer: the reference)
-// Any stage can be varied while the others stay fixed (`compare --vary shading=flat,gouraud,phong`).
+// Any stage can be varied while the others stay fixed (`compare --vary
+// shading=flat,gouraud,phong`).
 #pragma once
 
 #include <optional>
@@ -23,11 +24,20 @@
 
 namespace cgw {
 
-enum class Stage { cull, visibility, interpolation, filter, shading, illumination, shadow, transparency };
+enum class Stage {
+  cull,
+  visibility,
+  interpolation,
+  filter,
+  shading,
+  illumination,
+  shadow,
+  transparency
+};
 
 struct StageDescription {
   Stage stage;
-  std::string name;     // as on the command line: --visibility, --vary visibility=...
+  std::string name;  // as on the command line: --visibility, --vary visibility=...
   std::string summary;
   std::string default_value;
 };

@@ -17,7 +17,8 @@ double ms_since(std::chrono::steady_clock::time_point t0) {
 }
 
 bool has_textures(const Scene& scene) {
-  return std::any_of(scene.polygons.begin(), scene.polygons.end(), [](const Polygon& p) { return p.texture >= 0; });
+  return std::any_of(scene.polygons.begin(), scene.polygons.end(),
+                     [](const Polygon& p) { return p.texture >= 0; });
 }
 
 void publish(const Frame& f, CounterSet& c) {
@@ -87,7 +88,8 @@ void publish(const Frame& f, CounterSet& c) {
 
 Image8 Frame::image() const { return encode_srgb(shaded.color, shaded.width, shaded.height); }
 
-Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& recipe, const FrameOptions& options) {
+Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& recipe,
+                   const FrameOptions& options) {
   Frame f;
   f.recipe = recipe;
   const int repeat = std::max(1, options.repeat);
@@ -117,31 +119,37 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
 
   // 3. The surface buffer.
   const ShadingInfo& method_info = ShadingRegistry::instance().get(recipe.shading.name);
-  const OptionValues method_options = resolve_options(method_info.name, method_info.options, recipe.shading.options);
+  const OptionValues method_options =
+      resolve_options(method_info.name, method_info.options, recipe.shading.options);
   // The buffer is built with the shading method's threads, when it has them.
-  const int threads = method_options.count("threads") ? threads_from(method_info.name, method_options) : 1;
+  const int threads =
+      method_options.count("threads") ? threads_from(method_info.name, method_options) : 1;
   const bool shadows = recipe.shadow.name != "none";
   const bool needs_surface = method_info.needs_surface || shadows;
   if (needs_surface) {
     std::vector<double> samples;
     for (int r = 0; r < repeat; ++r) {
       const auto t0 = std::chrono::steady_clock::now();
-      f.surface = build_surface_buffer(scene, screen, visible, recipe.interpolation, threads, std::move(f.surface));
+      f.surface = build_surface_buffer(scene, screen, visible, recipe.interpolation, threads,
+                                       std::move(f.surface));
       samples.push_back(ms_since(t0));
     }
     f.surface_time = summarize_times(samples);
   }
 
   // 4-5. Shadows and shading.
-  const IlluminationInfo& model_info = IlluminationRegistry::instance().get(recipe.illumination.name);
-  const auto model = model_info.create(resolve_options(model_info.name, model_info.options, recipe.illumination.options));
+  const IlluminationInfo& model_info =
+      IlluminationRegistry::instance().get(recipe.illumination.name);
+  const auto model = model_info.create(
+      resolve_options(model_info.name, model_info.options, recipe.illumination.options));
   const auto method = method_info.create(method_options);
   Lighting lighting = scene_lighting(scene);
   if (shadows) {
     f.shadows = prepare_shadows(scene, screen, lighting, recipe.shadow.name, recipe.shadow.options);
     lighting.shadow = f.shadows.get();
   }
-  auto context_for = [&](const VisibilityFrame& ids, const SurfaceBuffer& surface, const std::optional<TexturedFrame>& textured) {
+  auto context_for = [&](const VisibilityFrame& ids, const SurfaceBuffer& surface,
+                         const std::optional<TexturedFrame>& textured) {
     return ShadingContext{scene,
                           screen,
                           ids,
@@ -163,13 +171,16 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
 
   // 5b. Transparency: every layer a pixel shows, each textured and shaded as the visible one is,
   // then composited back to front.
-  const TransparencyInfo& transparency_info = TransparencyRegistry::instance().get(recipe.transparency.name);
-  const TransparencySettings transparency =
-      transparency_info.create(resolve_options(transparency_info.name, transparency_info.options, recipe.transparency.options));
+  const TransparencyInfo& transparency_info =
+      TransparencyRegistry::instance().get(recipe.transparency.name);
+  const TransparencySettings transparency = transparency_info.create(resolve_options(
+      transparency_info.name, transparency_info.options, recipe.transparency.options));
   const bool alpha_test = transparency.alpha_cutoff > 0.0 && textures;
   if ((transparency.blend && has_transparent_polygons(scene)) || alpha_test) {
     const auto t0 = std::chrono::steady_clock::now();
-    const FragmentTest keep = alpha_test ? alpha_test_of(scene, screen, *textures, transparency.alpha_cutoff) : FragmentTest{};
+    const FragmentTest keep =
+        alpha_test ? alpha_test_of(scene, screen, *textures, transparency.alpha_cutoff)
+                   : FragmentTest{};
     const Layers layers = collect_layers(
         screen, transparency.order, transparency.max_layers,
         [&](PolygonId id) { return !transparency.blend || is_opaque(scene, id); }, keep);
@@ -183,12 +194,15 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
       std::optional<TexturedFrame> textured;
       if (textures) textured = render_textured(scene, screen, layers.frames[l], *textures, filter);
       SurfaceBuffer surface;
-      if (needs_surface) surface = build_surface_buffer(scene, screen, layers.frames[l], recipe.interpolation, threads);
+      if (needs_surface)
+        surface =
+            build_surface_buffer(scene, screen, layers.frames[l], recipe.interpolation, threads);
       shaded_layers[l] = method->shade(context_for(layers.frames[l], surface, textured));
       f.shaded.counts += shaded_layers[l].counts;
       colours.push_back(&shaded_layers[l].color);
     }
-    f.shaded.color = composite_layers(scene, layers, colours, transparency.blend.get(), transparency.clamp_each);
+    f.shaded.color =
+        composite_layers(scene, layers, colours, transparency.blend.get(), transparency.clamp_each);
     f.layers_per_pixel = layers.per_pixel;
     f.layer_counts = layers.counts;
     f.transparency_ms = ms_since(t0);
@@ -211,9 +225,11 @@ FrameComparison compare_frames(const Frame& frame, const Frame& reference) {
   const std::size_t n = frame.shaded.color.size();
   std::vector<std::uint8_t> mask(n, 0);
   for (std::size_t k = 0; k < n; ++k) {
-    mask[k] = frame.visibility.frame.ids[k] != kBackgroundId || reference.visibility.frame.ids[k] != kBackgroundId;
+    mask[k] = frame.visibility.frame.ids[k] != kBackgroundId ||
+              reference.visibility.frame.ids[k] != kBackgroundId;
   }
-  c.error = image_error(frame.shaded.color, reference.shaded.color, mask, frame.width(), frame.height());
+  c.error =
+      image_error(frame.shaded.color, reference.shaded.color, mask, frame.width(), frame.height());
   c.pixels_beyond_one_step =
       static_cast<std::size_t>(double(c.error.pixels) * (1.0 - c.error.within_one_step) + 0.5);
   if (reference.shadows) {
@@ -223,13 +239,15 @@ FrameComparison compare_frames(const Frame& frame, const Frame& reference) {
       lit = reference.shadow;
       for (float& v : lit.factor) v = v == kLightFacesAway ? v : 1.0f;
     }
-    c.shadow = compare_shadow_factors(lit, reference.shadow, frame.visibility.frame, reference.visibility.frame);
+    c.shadow = compare_shadow_factors(lit, reference.shadow, frame.visibility.frame,
+                                      reference.visibility.frame);
   }
   return c;
 }
 
-FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& screen, const Recipe& base,
-                                     const Variation& variation, const FrameOptions& options) {
+FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& screen,
+                                     const Recipe& base, const Variation& variation,
+                                     const FrameOptions& options) {
   FrameExperiment e;
   e.base = base;
   e.variation = variation;
@@ -261,7 +279,8 @@ FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& scre
   };
   auto outcome = run_experiment(variation.values, steps);
   e.results = std::move(outcome.results);
-  for (const std::string& key : outcome.key_order) e.references.push_back(std::move(outcome.references.at(key)));
+  for (const std::string& key : outcome.key_order)
+    e.references.push_back(std::move(outcome.references.at(key)));
   return e;
 }
 

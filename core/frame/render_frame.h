@@ -9,7 +9,8 @@
 //   5. shading with the chosen illumination model and shadows, timed; with a transparency model
 //      and transparent polygons, every layer of each pixel found in the model's order, each
 //      shaded the same way, and the layers composited back to front,
-//   6. with shadows: each light's S_i at every pixel (frame/shadow_factors.h), untimed, for comparisons,
+//   6. with shadows: each light's S_i at every pixel (frame/shadow_factors.h), untimed, for
+//   comparisons,
 //   7. every stage's counters into one CounterSet.
 #pragma once
 
@@ -24,15 +25,15 @@
 #include "measure/timing.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
-#include "transparency/layers.h"
 #include "texture/textured_render.h"
+#include "transparency/layers.h"
 #include "visibility/run.h"
 
 namespace cgw {
 
 struct FrameOptions {
-  int repeat = 1;              // of the visibility and shading steps (timings: medians)
-  Trace* trace = nullptr;      // the visibility algorithm's steps, when wanted
+  int repeat = 1;          // of the visibility and shading steps (timings: medians)
+  Trace* trace = nullptr;  // the visibility algorithm's steps, when wanted
   // The scene's textures, made once by the caller for many frames; null: made here when needed.
   const std::vector<Texture>* textures = nullptr;
   OptionValues visibility_options;  // experiment-wide options for the visibility algorithm
@@ -44,12 +45,12 @@ struct Frame {
   std::optional<TexturedFrame> textured;  // when the scene has textured polygons
   SurfaceBuffer surface;                  // empty when neither shading nor shadows need one
   std::shared_ptr<const PreparedShadows> shadows;  // null without shadows
-  ShadowFactors shadow;                   // S_i per pixel and light (empty without shadows)
-  ShadedFrame shaded;                     // with transparency: the composited colour
+  ShadowFactors shadow;                         // S_i per pixel and light (empty without shadows)
+  ShadedFrame shaded;                           // with transparency: the composited colour
   std::vector<std::uint32_t> layers_per_pixel;  // transparency: layers composited (empty when none)
   LayerCounts layer_counts;
-  double transparency_ms = 0.0;           // finding, shading and compositing the layers
-  CounterSet counters;                    // every stage's, visibility's included
+  double transparency_ms = 0.0;  // finding, shading and compositing the layers
+  CounterSet counters;           // every stage's, visibility's included
   TimingStats surface_time, shading_time;
 
   int width() const { return shaded.width; }
@@ -82,7 +83,8 @@ struct FrameExperiment {
   std::vector<FrameResult> results;
   std::vector<Frame> references;  // one per distinct reference recipe, in order of first use
 };
-FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& screen, const Recipe& base,
-                                     const Variation& variation, const FrameOptions& options = {});
+FrameExperiment run_frame_experiment(const Scene& scene, const ScreenScene& screen,
+                                     const Recipe& base, const Variation& variation,
+                                     const FrameOptions& options = {});
 
 }  // namespace cgw

@@ -6,8 +6,8 @@
 
 namespace cgw {
 
-ShadowFactors shadow_factors(const Scene& scene, const SurfaceBuffer& surface, const VisibilityFrame& visible,
-                             const Lighting& lighting) {
+ShadowFactors shadow_factors(const Scene& scene, const SurfaceBuffer& surface,
+                             const VisibilityFrame& visible, const Lighting& lighting) {
   ShadowFactors out;
   out.lights = lighting.lights.size();
   out.factor.assign(visible.pixel_count() * out.lights, kLightFacesAway);
@@ -33,7 +33,8 @@ ShadowFactors shadow_factors(const Scene& scene, const SurfaceBuffer& surface, c
 }
 
 ShadowComparison compare_shadow_factors(const ShadowFactors& method, const ShadowFactors& reference,
-                                        const VisibilityFrame& method_ids, const VisibilityFrame& reference_ids) {
+                                        const VisibilityFrame& method_ids,
+                                        const VisibilityFrame& reference_ids) {
   ShadowComparison c;
   const std::size_t pixels = method_ids.pixel_count();
   c.kind.assign(pixels, 0);
@@ -50,7 +51,8 @@ ShadowComparison compare_shadow_factors(const ShadowFactors& method, const Shado
       ++c.compared;
       sum += std::abs(double(s) - double(r));
       if (r - s >= 0.5f) {
-        const bool self = method.occluder.empty() || method.occluder[k * method.lights + i] == method_ids.ids[k];
+        const bool self =
+            method.occluder.empty() || method.occluder[k * method.lights + i] == method_ids.ids[k];
         ++(self ? c.acne : c.aliasing);
         c.kind[k] |= self ? kShadowAcne : kShadowAliasing;
       } else if (s - r >= 0.5f) {

@@ -43,10 +43,12 @@ SurfacePoint point_at(const AnalyticSurface& s, double a, double b) {
 
 // Both poles of a sphere are single points: the grid's triangles there that have two corners at
 // the pole have no area and are not emitted.
-bool collapsed(const AnalyticSurface& s, int row) { return s.kind == SurfaceKind::sphere && (row == 0 || row == s.stacks); }
+bool collapsed(const AnalyticSurface& s, int row) {
+  return s.kind == SurfaceKind::sphere && (row == 0 || row == s.stacks);
+}
 
-void add_triangle(std::vector<Polygon>& out, const AnalyticSurface& s, const SurfacePoint& a, const SurfacePoint& b,
-                  const SurfacePoint& c) {
+void add_triangle(std::vector<Polygon>& out, const AnalyticSurface& s, const SurfacePoint& a,
+                  const SurfacePoint& b, const SurfacePoint& c) {
   Polygon p;
   p.vertices = {a.position, b.position, c.position};
   p.normals = {a.normal, b.normal, c.normal};
@@ -145,10 +147,11 @@ glm::dvec3 implicit_gradient(const AnalyticSurface& s, const glm::dvec3& p) {
   return q;
 }
 
-std::optional<double> exact_hit(const AnalyticSurface& s, const glm::dvec3& o, const glm::dvec3& d, double t0,
-                                double max_shift) {
+std::optional<double> exact_hit(const AnalyticSurface& s, const glm::dvec3& o, const glm::dvec3& d,
+                                double t0, double max_shift) {
   double t = t0;
-  const double tolerance = 1e-13 * (std::abs(t0) + glm::length(o - s.center) + s.radius + s.major_radius);
+  const double tolerance =
+      1e-13 * (std::abs(t0) + glm::length(o - s.center) + s.radius + s.major_radius);
   for (int step = 0; step < kMaxNewtonSteps; ++step) {
     const glm::dvec3 p = o + t * d;
     const double slope = glm::dot(implicit_gradient(s, p), d);
@@ -157,7 +160,8 @@ std::optional<double> exact_hit(const AnalyticSurface& s, const glm::dvec3& o, c
     t -= dt;
     if (!std::isfinite(t) || std::abs(t - t0) * glm::length(d) > max_shift) return std::nullopt;
     if (std::abs(dt) <= tolerance) {
-      if (s.kind == SurfaceKind::cylinder && std::abs((o + t * d - s.center).y) > 0.5 * s.height) return std::nullopt;
+      if (s.kind == SurfaceKind::cylinder && std::abs((o + t * d - s.center).y) > 0.5 * s.height)
+        return std::nullopt;
       return t;
     }
   }

@@ -4,10 +4,9 @@
 // cost.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <optional>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "scene/scene.h"
 
@@ -31,8 +30,8 @@ glm::dvec3 implicit_gradient(const AnalyticSurface& surface, const glm::dvec3& p
 // on f(o + t d) from t0. nullopt where it does not converge within kMaxNewtonSteps or lands more
 // than `max_shift` from t0 (a ray through a polygon near the silhouette may miss the true surface).
 inline constexpr int kMaxNewtonSteps = 32;
-std::optional<double> exact_hit(const AnalyticSurface& surface, const glm::dvec3& o, const glm::dvec3& d, double t0,
-                                double max_shift);
+std::optional<double> exact_hit(const AnalyticSurface& surface, const glm::dvec3& o,
+                                const glm::dvec3& d, double t0, double max_shift);
 
 // How far a tessellation of `surface` can lie from it (its largest chord's sagitta, a bound for
 // exact_hit's max_shift).

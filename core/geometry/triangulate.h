@@ -5,9 +5,8 @@
 
 #include <array>
 #include <cstddef>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 namespace cgw {
 

@@ -1,6 +1,7 @@
 // The illumination family: what light a surface point sends to the eye (the notes' equation,
 // per RGB channel, any number of coloured lights):
-//   I = E + Ia Ka + sum_i f(d_i) S_i Ip_i [ Kd (L_i . N) + Ks spec_i^n ],   spec only where L_i . N > 0
+//   I = E + Ia Ka + sum_i f(d_i) S_i Ip_i [ Kd (L_i . N) + Ks spec_i^n ],   spec only where L_i . N
+//   > 0
 // with the attenuation f(d) = min(1 / (c0 + c1 d + c2 d^2), 1) (times a spot light's cone,
 // light_terms.h) and the shadow factor S_i (shadow_factor.h; 1 without a shadow stage). The models
 // differ only in spec_i: none (lambert), R . V (phong), N . H (blinn).
@@ -10,11 +11,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "common/options.h"
 #include "family/registry.h"
@@ -26,7 +26,7 @@ namespace cgw {
 // The lights a frame is lit by (the scene's, or the headlight of a scene without any).
 struct Lighting {
   std::vector<Light> lights;
-  glm::dvec3 ambient{0.2};  // Ia
+  glm::dvec3 ambient{0.2};               // Ia
   const ShadowFactor* shadow = nullptr;  // S_i; null: every light reaches every point it faces
 };
 // A scene without "lights" is lit by one white directional light from the eye (a headlight),
@@ -74,11 +74,12 @@ class IlluminationModel {
  public:
   virtual ~IlluminationModel() = default;
   // The specular term's base for one light (L, N, V unit), before the power n.
-  virtual double specular_base(const glm::dvec3& to_light, const glm::dvec3& normal, const glm::dvec3& to_eye,
-                               IlluminationCounts& counts) const = 0;
+  virtual double specular_base(const glm::dvec3& to_light, const glm::dvec3& normal,
+                               const glm::dvec3& to_eye, IlluminationCounts& counts) const = 0;
   virtual bool has_specular() const { return true; }
   // The whole equation; the same for every model but for specular_base().
-  Illuminated evaluate(const SurfacePointInput& in, const Lighting& lighting, IlluminationCounts& counts) const;
+  Illuminated evaluate(const SurfacePointInput& in, const Lighting& lighting,
+                       IlluminationCounts& counts) const;
 };
 
 struct IlluminationInfo {

@@ -7,7 +7,8 @@ namespace cgw {
 namespace {
 class Lambert final : public IlluminationModel {
  public:
-  double specular_base(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&, IlluminationCounts&) const override {
+  double specular_base(const glm::dvec3&, const glm::dvec3&, const glm::dvec3&,
+                       IlluminationCounts&) const override {
     return 0.0;
   }
   bool has_specular() const override { return false; }

@@ -26,7 +26,8 @@ LightTerm light_term(const Light& light, const glm::dvec3& point) {
   if (light.kind == LightKind::spot) {
     const double c = glm::dot(-t.to_light, light.direction);
     const double cutoff = std::cos(light.spot_cutoff_deg * std::numbers::pi / 180.0);
-    t.factor *= c < cutoff ? 0.0 : (light.spot_exponent == 0.0 ? 1.0 : std::pow(c, light.spot_exponent));
+    t.factor *=
+        c < cutoff ? 0.0 : (light.spot_exponent == 0.0 ? 1.0 : std::pow(c, light.spot_exponent));
   }
   return t;
 }

@@ -5,7 +5,6 @@
 #pragma once
 
 #include <cstdint>
-
 #include <glm/glm.hpp>
 
 #include "scene/scene.h"
@@ -30,8 +29,10 @@ struct ShadowCounts {
   std::uint64_t depth_compares = 0;  // shadow-zbuffer: map texels compared
   std::uint64_t polygon_tests = 0;   // shadow-polygons: point-in-shadow-polygon tests
   ShadowCounts& operator+=(const ShadowCounts& o) {
-    queries += o.queries, occluded += o.occluded, rays += o.rays, triangle_tests += o.triangle_tests;
-    nodes_visited += o.nodes_visited, depth_compares += o.depth_compares, polygon_tests += o.polygon_tests;
+    queries += o.queries, occluded += o.occluded, rays += o.rays,
+        triangle_tests += o.triangle_tests;
+    nodes_visited += o.nodes_visited, depth_compares += o.depth_compares,
+        polygon_tests += o.polygon_tests;
     return *this;
   }
 };
@@ -48,7 +49,8 @@ class ShadowFactor {
   virtual ~ShadowFactor() = default;
   // S_i for light `light` (an index into the frame's Lighting::lights) at `sample`. Called from
   // several threads at once: it must not change shared state.
-  virtual ShadowAnswer query(std::size_t light, const ShadowSample& sample, ShadowCounts& counts) const = 0;
+  virtual ShadowAnswer query(std::size_t light, const ShadowSample& sample,
+                             ShadowCounts& counts) const = 0;
   double visible(std::size_t light, const ShadowSample& sample, ShadowCounts& counts) const {
     return query(light, sample, counts).visible;
   }

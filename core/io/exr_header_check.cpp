@@ -9,7 +9,7 @@
 namespace cgw {
 namespace {
 
-constexpr std::uint32_t kMagic = 20000630;       // 0x762f3101, little-endian on disk
+constexpr std::uint32_t kMagic = 20000630;         // 0x762f3101, little-endian on disk
 constexpr std::uint32_t kMultipartBit = 1u << 12;  // version field flags (OpenEXR file layout)
 constexpr std::size_t kMaxNameBytes = 256;
 constexpr std::size_t kMaxHeaderBytes = 1u << 20;  // only the headers are read here
@@ -25,7 +25,8 @@ std::vector<unsigned char> head_of(const std::filesystem::path& path, std::size_
   file_size = std::filesystem::file_size(path, error);
   if (error) file_size = 0;
   std::ifstream in(path, std::ios::binary);
-  std::vector<unsigned char> bytes(static_cast<std::size_t>(std::min<std::uintmax_t>(file_size, max_bytes)));
+  std::vector<unsigned char> bytes(
+      static_cast<std::size_t>(std::min<std::uintmax_t>(file_size, max_bytes)));
   in.read(reinterpret_cast<char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
   bytes.resize(static_cast<std::size_t>(in.gcount()));
   return bytes;
@@ -62,12 +63,14 @@ std::optional<std::string> openexr_header_problem(const std::filesystem::path& p
       const auto name = name_at(b, at);
       const auto type = name ? name_at(b, at) : std::nullopt;
       if (!name || !type || at + 4 > b.size()) {
-        return "attribute " + std::to_string(attribute) + " of header " + std::to_string(header) + " is cut off";
+        return "attribute " + std::to_string(attribute) + " of header " + std::to_string(header) +
+               " is cut off";
       }
       const std::uint32_t size = little_endian_u32(b, at);
       at += 4;
       if (size > file_size - std::min<std::uintmax_t>(at, file_size)) {
-        return "attribute \"" + *name + "\" claims " + std::to_string(size) + " bytes where the file has " +
+        return "attribute \"" + *name + "\" claims " + std::to_string(size) +
+               " bytes where the file has " +
                std::to_string(file_size - std::min<std::uintmax_t>(at, file_size)) + " left";
       }
       at += size;

@@ -2,9 +2,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "color/srgb.h"
 
@@ -21,7 +20,8 @@ struct Image8 {
   std::vector<Rgb8> pixels;
 
   Image8() = default;
-  Image8(int w, int h, Rgb8 fill = {}) : width(w), height(h), pixels(std::size_t(w) * std::size_t(h), fill) {}
+  Image8(int w, int h, Rgb8 fill = {})
+      : width(w), height(h), pixels(std::size_t(w) * std::size_t(h), fill) {}
   Rgb8& at(int i, int j) { return pixels[std::size_t(j) * std::size_t(width) + std::size_t(i)]; }
   const Rgb8& at(int i, int j) const {
     return pixels[std::size_t(j) * std::size_t(width) + std::size_t(i)];

@@ -1,9 +1,9 @@
 #include "io/image_io.h"
 
+#include <OpenImageIO/imageio.h>
+
 #include <memory>
 #include <stdexcept>
-
-#include <OpenImageIO/imageio.h>
 
 #include "io/exr_header_check.h"
 #include "io/file_guard.h"

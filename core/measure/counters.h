@@ -18,7 +18,7 @@ class CounterSet {
  public:
   void set(std::string_view name, double value);  // adds the counter or overwrites it
   bool has(std::string_view name) const;
-  double get(std::string_view name) const;        // 0 when absent
+  double get(std::string_view name) const;  // 0 when absent
   const std::vector<Counter>& all() const { return counters_; }
 
  private:

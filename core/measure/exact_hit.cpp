@@ -22,7 +22,9 @@ struct QuadVector {
   Quad x, y, z;
 };
 QuadVector to_quad(const glm::dvec3& v) { return {v.x, v.y, v.z}; }
-QuadVector minus(const QuadVector& a, const QuadVector& b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+QuadVector minus(const QuadVector& a, const QuadVector& b) {
+  return {a.x - b.x, a.y - b.y, a.z - b.z};
+}
 QuadVector cross(const QuadVector& a, const QuadVector& b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
@@ -83,8 +85,9 @@ Depth plane_depth(const std::vector<glm::dvec3>& v, const QuadVector& o, const Q
 // Sign of a - b for two depths (positive denominators made so by the caller): 0 when too close.
 int compare(const Depth& a, const Depth& b) {
   const Quad lhs = a.num * b.den, rhs = b.num * a.den;
-  const Quad error = magnitude(a.num) * b.den_error + a.num_error * magnitude(b.den) + magnitude(b.num) * a.den_error +
-                     b.num_error * magnitude(a.den) + kRoundings * kQuadEpsilon * (magnitude(lhs) + magnitude(rhs));
+  const Quad error = magnitude(a.num) * b.den_error + a.num_error * magnitude(b.den) +
+                     magnitude(b.num) * a.den_error + b.num_error * magnitude(a.den) +
+                     kRoundings * kQuadEpsilon * (magnitude(lhs) + magnitude(rhs));
   const Quad diff = lhs - rhs;
   return diff > error ? 1 : (diff < -error ? -1 : 0);
 }
@@ -109,15 +112,20 @@ double edge_distance(const ScreenPolygon& p, int i, int j) {
 
 const char* to_string(ExactVerdict verdict) {
   switch (verdict) {
-    case ExactVerdict::first_right: return "first right";
-    case ExactVerdict::second_right: return "second right";
-    case ExactVerdict::neither_right: return "neither right";
-    case ExactVerdict::too_close: return "too close to call";
+    case ExactVerdict::first_right:
+      return "first right";
+    case ExactVerdict::second_right:
+      return "second right";
+    case ExactVerdict::neither_right:
+      return "neither right";
+    case ExactVerdict::too_close:
+      return "too close to call";
   }
   return "?";
 }
 
-std::vector<Judgement> judge_pixels(const ScreenScene& scene, std::span<const PixelAnswers> pixels) {
+std::vector<Judgement> judge_pixels(const ScreenScene& scene,
+                                    std::span<const PixelAnswers> pixels) {
   struct State {
     EyeRay ray;
     bool certain = true;
@@ -126,10 +134,12 @@ std::vector<Judgement> judge_pixels(const ScreenScene& scene, std::span<const Pi
     bool first_met = false, second_met = false;  // certainly met
   };
   std::vector<State> states(pixels.size());
-  std::vector<std::vector<std::size_t>> by_row(static_cast<std::size_t>(std::max(scene.height(), 0)));
+  std::vector<std::vector<std::size_t>> by_row(
+      static_cast<std::size_t>(std::max(scene.height(), 0)));
   for (std::size_t k = 0; k < pixels.size(); ++k) {
     states[k].ray = sample_ray(scene.view, pixels[k].i, pixels[k].j);
-    if (pixels[k].j >= 0 && pixels[k].j < scene.height()) by_row[static_cast<std::size_t>(pixels[k].j)].push_back(k);
+    if (pixels[k].j >= 0 && pixels[k].j < scene.height())
+      by_row[static_cast<std::size_t>(pixels[k].j)].push_back(k);
   }
   const Quad near = scene.view.camera.near, far = scene.view.camera.far;
   const Depth near_depth{near, 1, 0, 0}, far_depth{far, 1, 0, 0};
@@ -143,7 +153,8 @@ std::vector<Judgement> judge_pixels(const ScreenScene& scene, std::span<const Pi
         State& st = states[k];
         const QuadVector o = to_quad(st.ray.origin), d = to_quad(st.ray.direction);
         // Triangles only: the edge test is the convex one (a polygon of more vertices is unsure).
-        const Side side = p.eye_vertices.size() == 3 ? through_polygon(p.eye_vertices, o, d) : Side::unsure;
+        const Side side =
+            p.eye_vertices.size() == 3 ? through_polygon(p.eye_vertices, o, d) : Side::unsure;
         if (side == Side::outside) continue;
         Depth t = plane_depth(p.eye_vertices, o, d);
         if (t.den < 0) t.num = -t.num, t.den = -t.den;
@@ -177,13 +188,18 @@ std::vector<Judgement> judge_pixels(const ScreenScene& scene, std::span<const Pi
     const PixelAnswers& px = pixels[k];
     Judgement& r = out[k];
     const ScreenPolygon *a = polygon(px.first), *b = polygon(px.second);
-    const bool snapped_cover_both = a != nullptr && b != nullptr && covers_sample(a->edges, px.i, px.j) &&
+    const bool snapped_cover_both = a != nullptr && b != nullptr &&
+                                    covers_sample(a->edges, px.i, px.j) &&
                                     covers_sample(b->edges, px.i, px.j);
-    r.kind = snapped_cover_both && st.first_met && st.second_met ? Disagreement::depth : Disagreement::coverage;
-    r.edge_distance = std::min(a ? edge_distance(*a, px.i, px.j) : kInfinity, b ? edge_distance(*b, px.i, px.j) : kInfinity);
+    r.kind = snapped_cover_both && st.first_met && st.second_met ? Disagreement::depth
+                                                                 : Disagreement::coverage;
+    r.edge_distance = std::min(a ? edge_distance(*a, px.i, px.j) : kInfinity,
+                               b ? edge_distance(*b, px.i, px.j) : kInfinity);
     if (!st.certain) continue;
     r.exact = st.best ? scene.polygons[*st.best].id : kBackgroundId;
-    if (st.best) r.edge_distance = std::min(r.edge_distance, edge_distance(scene.polygons[*st.best], px.i, px.j));
+    if (st.best)
+      r.edge_distance =
+          std::min(r.edge_distance, edge_distance(scene.polygons[*st.best], px.i, px.j));
     r.verdict = r.exact == px.first    ? ExactVerdict::first_right
                 : r.exact == px.second ? ExactVerdict::second_right
                                        : ExactVerdict::neither_right;

@@ -10,8 +10,8 @@ namespace cgw {
 
 struct IdDifference {
   std::uint64_t pixels_differing = 0;
-  double fraction = 0.0;            // of all pixels
-  std::vector<std::uint8_t> mask;   // 1 where the ids differ
+  double fraction = 0.0;           // of all pixels
+  std::vector<std::uint8_t> mask;  // 1 where the ids differ
 };
 
 // Frames must have the same size (std::invalid_argument otherwise).

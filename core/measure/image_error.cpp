@@ -23,7 +23,8 @@ double luma(const glm::dvec3& c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 *
 
 }  // namespace
 
-ImageError image_error(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference,
+ImageError image_error(const std::vector<glm::vec3>& linear,
+                       const std::vector<glm::vec3>& reference,
                        const std::vector<std::uint8_t>& mask, int width, int height) {
   ImageError e;
   const std::size_t n = std::size_t(width) * std::size_t(height);
@@ -44,7 +45,8 @@ ImageError image_error(const std::vector<glm::vec3>& linear, const std::vector<g
   }
   if (e.pixels == 0) return e;
   e.rmse = std::sqrt(sq / (3.0 * static_cast<double>(e.pixels)));
-  e.psnr_db = e.rmse > 0 ? 20.0 * std::log10(1.0 / e.rmse) : std::numeric_limits<double>::infinity();
+  e.psnr_db =
+      e.rmse > 0 ? 20.0 * std::log10(1.0 / e.rmse) : std::numeric_limits<double>::infinity();
   e.within_one_step = static_cast<double>(close) / static_cast<double>(e.pixels);
 
   double ssim_sum = 0.0;
@@ -56,20 +58,23 @@ ImageError image_error(const std::vector<glm::vec3>& linear, const std::vector<g
       for (int y = std::max(0, j - kSsimRadius); y <= std::min(height - 1, j + kSsimRadius); ++y) {
         for (int x = std::max(0, i - kSsimRadius); x <= std::min(width - 1, i + kSsimRadius); ++x) {
           const std::size_t k = std::size_t(y) * std::size_t(width) + std::size_t(x);
-          ma += ya[k], mb += yb[k], vaa += ya[k] * ya[k], vbb += yb[k] * yb[k], vab += ya[k] * yb[k];
+          ma += ya[k], mb += yb[k], vaa += ya[k] * ya[k], vbb += yb[k] * yb[k],
+              vab += ya[k] * yb[k];
           ++count;
         }
       }
       ma /= count, mb /= count;
       vaa = vaa / count - ma * ma, vbb = vbb / count - mb * mb, vab = vab / count - ma * mb;
-      ssim_sum += ((2 * ma * mb + kC1) * (2 * vab + kC2)) / ((ma * ma + mb * mb + kC1) * (vaa + vbb + kC2));
+      ssim_sum +=
+          ((2 * ma * mb + kC1) * (2 * vab + kC2)) / ((ma * ma + mb * mb + kC1) * (vaa + vbb + kC2));
     }
   }
   e.ssim = ssim_sum / static_cast<double>(e.pixels);
   return e;
 }
 
-std::vector<float> pixel_errors(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference) {
+std::vector<float> pixel_errors(const std::vector<glm::vec3>& linear,
+                                const std::vector<glm::vec3>& reference) {
   std::vector<float> out(std::min(linear.size(), reference.size()), 0.0f);
   for (std::size_t k = 0; k < out.size(); ++k) {
     const glm::dvec3 d = glm::abs(encoded(linear[k]) - encoded(reference[k]));

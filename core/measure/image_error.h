@@ -6,9 +6,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "io/image.h"
 
@@ -23,15 +22,18 @@ struct ImageError {
   double within_one_step = 1.0;  // fraction of pixels with every channel within 1/255
 };
 
-ImageError image_error(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference_linear,
+ImageError image_error(const std::vector<glm::vec3>& linear,
+                       const std::vector<glm::vec3>& reference_linear,
                        const std::vector<std::uint8_t>& mask, int width, int height);
 
 // |error| per pixel: the largest channel's, both encoded to [0, 1] (0 where they agree).
-std::vector<float> pixel_errors(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference_linear);
+std::vector<float> pixel_errors(const std::vector<glm::vec3>& linear,
+                                const std::vector<glm::vec3>& reference_linear);
 
 // |error| per pixel (largest channel, encoded) as a heat map, full scale at `full_scale`.
-Image8 error_heat_map(const std::vector<glm::vec3>& linear, const std::vector<glm::vec3>& reference_linear,
-                      int width, int height, double full_scale);
+Image8 error_heat_map(const std::vector<glm::vec3>& linear,
+                      const std::vector<glm::vec3>& reference_linear, int width, int height,
+                      double full_scale);
 
 Image8 encode_srgb(const std::vector<glm::vec3>& linear, int width, int height);
 

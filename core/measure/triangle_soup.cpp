@@ -7,7 +7,7 @@
 namespace cgw {
 namespace {
 
-constexpr double kNearestDepth = 2.0;   // eye-space distance range of the triangles
+constexpr double kNearestDepth = 2.0;  // eye-space distance range of the triangles
 constexpr double kFarthestDepth = 10.0;
 constexpr double kFovyDeg = 60.0;
 

@@ -18,7 +18,8 @@ bool declares(const VisibilityAlgorithmInfo& info, const std::string& option) {
 std::vector<VisibilityChoice> parse_visibility_choices(const std::string& list) {
   const VisibilityRegistry& registry = VisibilityRegistry::instance();
   std::vector<VisibilityChoice> out;
-  for (Choice& c : parse_choices(registry, list)) out.push_back({&registry.get(c.name), std::move(c.options), c.label});
+  for (Choice& c : parse_choices(registry, list))
+    out.push_back({&registry.get(c.name), std::move(c.options), c.label});
   return out;
 }
 
@@ -51,8 +52,9 @@ VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
                                                const std::vector<VisibilityChoice>& choices,
                                                const OptionValues& given, int repeat) {
   for (const auto& [name, value] : given) {
-    const bool used = std::any_of(choices.begin(), choices.end(),
-                                  [&](const VisibilityChoice& c) { return declares(*c.info, name); });
+    const bool used = std::any_of(choices.begin(), choices.end(), [&](const VisibilityChoice& c) {
+      return declares(*c.info, name);
+    });
     if (!used) throw UsageError("none of the chosen algorithms has an option --" + name);
   }
   struct Reference {
@@ -72,30 +74,42 @@ VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
     return result;
   };
   // One reference for all: the family's.
-  steps.reference_key = [&](const VisibilityChoice&, const VisibilityResult&) { return reference.name; };
+  steps.reference_key = [&](const VisibilityChoice&, const VisibilityResult&) {
+    return reference.name;
+  };
   steps.make_reference = [&](const std::string&, const std::vector<VisibilityResult>& results) {
     // The reference is the truth: a result counts as the reference only if it ran with the
     // defaults (a culled or otherwise varied raycast is just another result).
     auto ran_with_defaults = [&](const VisibilityResult& r, const VisibilityAlgorithmInfo& info) {
-      return r.run.algorithm == info.name && r.run.options == resolve_options(info.name, info.options, {});
+      return r.run.algorithm == info.name &&
+             r.run.options == resolve_options(info.name, info.options, {});
     };
-    const auto reference_result = std::find_if(results.begin(), results.end(),
-                                               [&](const VisibilityResult& r) { return ran_with_defaults(r, reference); });
-    if (reference_result != results.end()) return Reference{reference.name, reference_result->run.frame};
+    const auto reference_result =
+        std::find_if(results.begin(), results.end(),
+                     [&](const VisibilityResult& r) { return ran_with_defaults(r, reference); });
+    if (reference_result != results.end())
+      return Reference{reference.name, reference_result->run.frame};
     // On large scenes brute force takes minutes; raycast-kdtree gives the same id buffer (it is
     // exact and tested to match everywhere), so it stands in, and the name says so.
-    if (const VisibilityAlgorithmInfo* stand_in = VisibilityRegistry::instance().find(kReferenceStandIn)) {
-      const auto ran = std::find_if(results.begin(), results.end(),
-                                    [&](const VisibilityResult& r) { return ran_with_defaults(r, *stand_in); });
+    if (const VisibilityAlgorithmInfo* stand_in =
+            VisibilityRegistry::instance().find(kReferenceStandIn)) {
+      const auto ran = std::find_if(results.begin(), results.end(), [&](const VisibilityResult& r) {
+        return ran_with_defaults(r, *stand_in);
+      });
       if (ran != results.end() || scene.polygons.size() > kBruteForceReferenceLimit) {
-        return Reference{std::string(kReferenceStandIn) + " (standing in for " + reference.name + ")",
-                         ran != results.end() ? ran->run.frame : run_visibility(*stand_in, {}, scene, 1).frame};
+        return Reference{
+            std::string(kReferenceStandIn) + " (standing in for " + reference.name + ")",
+            ran != results.end() ? ran->run.frame : run_visibility(*stand_in, {}, scene, 1).frame};
       }
     }
-    return Reference{reference.name,
-                     run_visibility(reference, resolve_options(reference.name, reference.options, {}), scene, 1).frame};
+    return Reference{
+        reference.name,
+        run_visibility(reference, resolve_options(reference.name, reference.options, {}), scene, 1)
+            .frame};
   };
-  steps.measure = [](VisibilityResult& r, const Reference& ref) { r.error = compare_ids(r.run.frame, ref.frame); };
+  steps.measure = [](VisibilityResult& r, const Reference& ref) {
+    r.error = compare_ids(r.run.frame, ref.frame);
+  };
   auto outcome = run_experiment(choices, steps);
   VisibilityExperiment experiment;
   experiment.results = std::move(outcome.results);

@@ -14,12 +14,12 @@ constexpr float kGreyedBrightness = 0.45f;
 
 Rgb8 heat_color(double t) {
   static constexpr std::array<Rgb8, 7> kRamp{{{0, 0, 0},
-                                             {20, 40, 200},
-                                             {0, 190, 220},
-                                             {40, 200, 60},
-                                             {240, 220, 30},
-                                             {230, 40, 20},
-                                             {255, 255, 255}}};
+                                              {20, 40, 200},
+                                              {0, 190, 220},
+                                              {40, 200, 60},
+                                              {240, 220, 30},
+                                              {230, 40, 20},
+                                              {255, 255, 255}}};
   const double x = std::clamp(t, 0.0, 1.0) * (kRamp.size() - 1);
   const std::size_t k = std::min(static_cast<std::size_t>(x), kRamp.size() - 2);
   const double f = x - static_cast<double>(k);
@@ -32,7 +32,8 @@ Rgb8 heat_color(double t) {
 
 Image8 heat_map(const std::vector<std::uint32_t>& values, int width, int height,
                 std::uint32_t max_value) {
-  if (max_value == 0 && !values.empty()) max_value = *std::max_element(values.begin(), values.end());
+  if (max_value == 0 && !values.empty())
+    max_value = *std::max_element(values.begin(), values.end());
   Image8 image(width, height);
   for (std::size_t k = 0; k < values.size() && k < image.pixels.size(); ++k) {
     if (values[k] == 0 || max_value == 0) continue;
@@ -51,7 +52,8 @@ Image8 difference_image(const Image8& reference, const std::vector<std::uint8_t>
       continue;
     }
     const Rgb8& p = image.pixels[k];
-    const auto grey = static_cast<std::uint8_t>(kGreyedBrightness * (0.3f * p.r + 0.59f * p.g + 0.11f * p.b));
+    const auto grey =
+        static_cast<std::uint8_t>(kGreyedBrightness * (0.3f * p.r + 0.59f * p.g + 0.11f * p.b));
     image.pixels[k] = {grey, grey, grey};
   }
   return image;

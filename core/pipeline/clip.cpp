@@ -8,12 +8,18 @@ namespace {
 // Signed distances to the six planes; >= 0 is inside.
 double plane_distance(const glm::dvec4& v, int plane) {
   switch (plane) {
-    case 0: return v.w + v.x;
-    case 1: return v.w - v.x;
-    case 2: return v.w + v.y;
-    case 3: return v.w - v.y;
-    case 4: return v.w + v.z;  // near
-    default: return v.w - v.z; // far
+    case 0:
+      return v.w + v.x;
+    case 1:
+      return v.w - v.x;
+    case 2:
+      return v.w + v.y;
+    case 3:
+      return v.w - v.y;
+    case 4:
+      return v.w + v.z;  // near
+    default:
+      return v.w - v.z;  // far
   }
 }
 

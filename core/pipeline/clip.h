@@ -3,9 +3,8 @@
 // makes polygons crossing the near plane (w <= 0 behind the eye) come out right.
 #pragma once
 
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 namespace cgw {
 

@@ -31,14 +31,16 @@ DepthPlane depth_plane_from_eye_plane(const ViewTransform& vt, const glm::dvec3&
   const double hw = vt.half_width, hh = vt.half_height;
   const double near = vt.camera.near, far = vt.camera.far;
   if (vt.camera.projection == Projection::perspective) {
-    // u = 1/s = dot(n, r(x, y)) / d with r = (x_ndc hw, y_ndc hh, -1); z_w = far (1 - near u) / (far - near).
+    // u = 1/s = dot(n, r(x, y)) / d with r = (x_ndc hw, y_ndc hh, -1); z_w = far (1 - near u) /
+    // (far - near).
     const double k = far * near / (far - near);
     const double ux = 2.0 * n.x * hw / w / d;
     const double uy = -2.0 * n.y * hh / h / d;
     const double u0 = (-n.x * hw + n.y * hh - n.z) / d;
     return {-k * ux, -k * uy, far / (far - near) - k * u0};
   }
-  // s = (n.x x_e + n.y y_e - d) / n.z with x_e = x_ndc hw, y_e = y_ndc hh; z_w = (s - near)/(far - near).
+  // s = (n.x x_e + n.y y_e - d) / n.z with x_e = x_ndc hw, y_e = y_ndc hh; z_w = (s - near)/(far -
+  // near).
   const double inv = 1.0 / (n.z * (far - near));
   const double sx = 2.0 * n.x * hw / w;
   const double sy = -2.0 * n.y * hh / h;
@@ -68,8 +70,8 @@ std::int64_t twice_area(const std::vector<FixedPoint>& p) {
 constexpr double kWindowMargin = 1 << 16;
 bool snappable(const glm::dvec3& win, const ViewTransform& vt) {
   return std::isfinite(win.x) && std::isfinite(win.y) && std::isfinite(win.z) &&
-         win.x >= -kWindowMargin && win.x <= vt.width + kWindowMargin &&
-         win.y >= -kWindowMargin && win.y <= vt.height + kWindowMargin;
+         win.x >= -kWindowMargin && win.x <= vt.width + kWindowMargin && win.y >= -kWindowMargin &&
+         win.y <= vt.height + kWindowMargin;
 }
 
 int clamp_to(double v, int lo, int hi) {

@@ -8,9 +8,8 @@
 #pragma once
 
 #include <cstdint>
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "pipeline/view_transform.h"
 #include "raster/sampling.h"
@@ -31,31 +30,31 @@ struct DepthPlane {
 struct ScreenPolygon {
   PolygonId id = kBackgroundId;
   std::vector<glm::dvec3> eye_vertices;  // the whole polygon in eye space, before clipping
-  std::vector<glm::dvec3> window;       // clipped vertices: window x, y (pixels) and z_w
-  std::vector<FixedPoint> fixed;        // the same x, y snapped to the sampling grid
-  std::vector<RasterEdge> edges;        // non-horizontal edges of `fixed`
+  std::vector<glm::dvec3> window;        // clipped vertices: window x, y (pixels) and z_w
+  std::vector<FixedPoint> fixed;         // the same x, y snapped to the sampling grid
+  std::vector<RasterEdge> edges;         // non-horizontal edges of `fixed`
   DepthPlane depth;
-  glm::dvec3 eye_normal{0.0};           // plane in eye space: dot(eye_normal, P) = eye_offset
+  glm::dvec3 eye_normal{0.0};  // plane in eye space: dot(eye_normal, P) = eye_offset
   double eye_offset = 0.0;
-  std::int64_t twice_signed_area = 0;   // on the fixed grid, y down; > 0 is clockwise on screen
-  bool clipped = false;                 // cut by the view volume
+  std::int64_t twice_signed_area = 0;  // on the fixed grid, y down; > 0 is clockwise on screen
+  bool clipped = false;                // cut by the view volume
   // Conservative pixel bounds of possibly covered samples, clamped to the image: [begin, end).
   int col_begin = 0, col_end = 0, row_begin = 0, row_end = 0;
-  double z_min = 0.0, z_max = 0.0;      // window depth range over the clipped vertices
+  double z_min = 0.0, z_max = 0.0;  // window depth range over the clipped vertices
 };
 
 struct PipelineCounts {
-  std::uint64_t polygons_in = 0;        // polygons in the scene
-  std::uint64_t polygons_clipped = 0;   // cut by a view-volume plane (and kept)
-  std::uint64_t polygons_outside = 0;   // wholly outside the view volume
+  std::uint64_t polygons_in = 0;       // polygons in the scene
+  std::uint64_t polygons_clipped = 0;  // cut by a view-volume plane (and kept)
+  std::uint64_t polygons_outside = 0;  // wholly outside the view volume
   // No area left on the sampling grid (edge-on, tiny), or window points that are not finite
   // (a vertex at w ~ 0 after clipping with a tiny near distance): not drawn.
   std::uint64_t polygons_degenerate = 0;
   // Frustum culling of whole objects (PipelineOptions::frustum_cull), before any clipping:
-  std::uint64_t objects_tested = 0;       // meshes and lone polygons whose box was tested
-  std::uint64_t objects_outside = 0;      // dropped with all their polygons
-  std::uint64_t objects_inside = 0;       // their polygons skip clipping
-  std::uint64_t objects_intersecting = 0; // clipped polygon by polygon, as without culling
+  std::uint64_t objects_tested = 0;        // meshes and lone polygons whose box was tested
+  std::uint64_t objects_outside = 0;       // dropped with all their polygons
+  std::uint64_t objects_inside = 0;        // their polygons skip clipping
+  std::uint64_t objects_intersecting = 0;  // clipped polygon by polygon, as without culling
   std::uint64_t frustum_plane_tests = 0;
   std::uint64_t polygons_culled_frustum = 0;  // in outside objects (also in polygons_outside)
   std::uint64_t polygons_clip_skipped = 0;    // in inside objects

@@ -1,9 +1,8 @@
 #include "pipeline/view_transform.h"
 
 #include <cmath>
-#include <numbers>
-
 #include <glm/gtc/matrix_transform.hpp>
+#include <numbers>
 
 namespace cgw {
 
@@ -23,7 +22,8 @@ ViewTransform make_view_transform(const Camera& camera, int width, int height) {
   } else {
     vt.half_height = camera.ortho_height / 2.0;
     vt.half_width = vt.half_height * aspect;
-    vt.projection = glm::ortho(-vt.half_width, vt.half_width, -vt.half_height, vt.half_height, n, f);
+    vt.projection =
+        glm::ortho(-vt.half_width, vt.half_width, -vt.half_height, vt.half_height, n, f);
   }
   return vt;
 }

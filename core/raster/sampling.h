@@ -16,7 +16,6 @@
 #include <vector>
 
 #include "raster/integer_math.h"
-
 #include "scene/scene.h"
 
 namespace cgw {

@@ -19,10 +19,11 @@ constexpr std::size_t kMaxCells = 4096;
 constexpr std::size_t kMaxPortals = 16384;
 
 std::pair<glm::dvec3, glm::dvec3> read_box(const JsonReader& reader, const Json& object,
-                                            const std::string& path) {
+                                           const std::string& path) {
   const Json* lo = find_member(object, kMin);
   const Json* hi = find_member(object, kMax);
-  if (lo == nullptr || hi == nullptr) reader.fail(path, "needs \"min\" and \"max\" corners [x, y, z]");
+  if (lo == nullptr || hi == nullptr)
+    reader.fail(path, "needs \"min\" and \"max\" corners [x, y, z]");
   return {reader.point(*lo, key_path(path, kMin)), reader.point(*hi, key_path(path, kMax))};
 }
 
@@ -55,7 +56,8 @@ std::vector<Cell> read_cells(const JsonReader& reader, const Json& value) {
       reader.fail(path, "\"min\" must be below \"max\" in x, y and z");
     }
     for (const Cell& other : cells) {
-      if (other.name == cell.name) reader.fail(key_path(path, kName), "a second cell named \"" + cell.name + "\"");
+      if (other.name == cell.name)
+        reader.fail(key_path(path, kName), "a second cell named \"" + cell.name + "\"");
       if (interiors_overlap(other, cell)) {
         reader.fail(path, "overlaps cell \"" + other.name + "\"; cells may share walls, not space");
       }
@@ -92,7 +94,8 @@ std::vector<Portal> read_portals(const JsonReader& reader, const Json& value,
       for (std::size_t c = 0; c < cells.size(); ++c) {
         if (cells[c].name == name) found = c;
       }
-      if (found == cells.size()) reader.fail(index_path(between_path, e), "no cell is named \"" + name + "\"");
+      if (found == cells.size())
+        reader.fail(index_path(between_path, e), "no cell is named \"" + name + "\"");
       ends[e] = found;
     }
     if (ends[0] == ends[1]) reader.fail(between_path, "a portal joins two different cells");
@@ -114,8 +117,8 @@ std::vector<Portal> read_portals(const JsonReader& reader, const Json& value,
       inside_wall = lo <= portal.lo[k] && portal.lo[k] < portal.hi[k] && portal.hi[k] <= hi;
     }
     if (!inside_wall) {
-      reader.fail(path, "must be a rectangle in the wall that cells \"" + a.name + "\" and \"" + b.name +
-                            "\" share (flat in x or z at the wall, within both cells)");
+      reader.fail(path, "must be a rectangle in the wall that cells \"" + a.name + "\" and \"" +
+                            b.name + "\" share (flat in x or z at the wall, within both cells)");
     }
     portals.push_back(portal);
   }

@@ -25,9 +25,9 @@ constexpr std::string_view kTransform = "transform";
 constexpr std::string_view kColor = "color";
 constexpr std::string_view kName = "name";
 constexpr std::string_view kCreaseAngle = "crease_angle";
-constexpr std::array<std::string_view, 13> kMeshKeys = {kObj,   kTriangles,  kVertices,  kFaces,      kUvs,
-                                                        kTransform, kColor,  kName,      kTextureKey, kFilterKey,
-                                                        kCombineKey, kMaterialKey, kCreaseAngle};
+constexpr std::array<std::string_view, 13> kMeshKeys = {
+    kObj,  kTriangles,  kVertices,  kFaces,      kUvs,         kTransform,  kColor,
+    kName, kTextureKey, kFilterKey, kCombineKey, kMaterialKey, kCreaseAngle};
 constexpr std::size_t kTriangleCorners = 3;
 
 // What a mesh gives all of its faces.
@@ -66,19 +66,21 @@ struct UvUnit {
 constexpr UvUnit kPerVertex{"vertex", "vertices", "[u, v]"};
 constexpr UvUnit kPerTriangle{"triangle", "triangles", "[[u, v], [u, v], [u, v]]"};
 
-void expect_uv_count(const JsonReader& reader, const Json& uvs, const std::string& uvs_path, std::size_t count,
-                     const UvUnit& unit) {
+void expect_uv_count(const JsonReader& reader, const Json& uvs, const std::string& uvs_path,
+                     std::size_t count, const UvUnit& unit) {
   reader.expect_array(uvs, uvs_path, unit.entry);
   if (uvs.size() != count) {
     reader.fail(uvs_path, "has " + std::to_string(uvs.size()) + " entries, but the mesh has " +
-                              std::to_string(count) + " " + std::string(count == 1 ? unit.one : unit.many) + "; give one " +
+                              std::to_string(count) + " " +
+                              std::string(count == 1 ? unit.one : unit.many) + "; give one " +
                               std::string(unit.entry) + " per " + std::string(unit.one));
   }
 }
 
 // Each reader returns the number of faces it read. `uvs` is the mesh's "uvs" or nullptr.
-std::size_t read_triangles(const JsonReader& reader, const Json& value, const Json* uvs, const std::string& path,
-                           const std::string& uvs_path, const MeshStyle& style, PolygonCollector& collector) {
+std::size_t read_triangles(const JsonReader& reader, const Json& value, const Json* uvs,
+                           const std::string& path, const std::string& uvs_path,
+                           const MeshStyle& style, PolygonCollector& collector) {
   reader.expect_array(value, path, "triangles [[x, y, z], [x, y, z], [x, y, z]]");
   if (uvs) expect_uv_count(reader, *uvs, uvs_path, value.size(), kPerTriangle);
   for (std::size_t t = 0; t < value.size(); ++t) {
@@ -97,8 +99,10 @@ std::size_t read_triangles(const JsonReader& reader, const Json& value, const Js
       const Json& corners = (*uvs)[t];
       const std::string corners_path = index_path(uvs_path, t);
       if (!corners.is_array() || corners.size() != kTriangleCorners) {
-        reader.fail(corners_path, "expected the texture coordinates of the triangle's 3 corners, "
-                                  "[[u, v], [u, v], [u, v]], got " + describe(corners));
+        reader.fail(corners_path,
+                    "expected the texture coordinates of the triangle's 3 corners, "
+                    "[[u, v], [u, v], [u, v]], got " +
+                        describe(corners));
       }
       for (std::size_t i = 0; i < kTriangleCorners; ++i) {
         polygon.uvs.push_back(reader.uv(corners[i], index_path(corners_path, i)));
@@ -109,8 +113,9 @@ std::size_t read_triangles(const JsonReader& reader, const Json& value, const Js
   return value.size();
 }
 
-std::size_t read_indexed(const JsonReader& reader, const Json& vertices, const Json& faces, const Json* uvs,
-                         const std::string& path, const MeshStyle& style, PolygonCollector& collector) {
+std::size_t read_indexed(const JsonReader& reader, const Json& vertices, const Json& faces,
+                         const Json* uvs, const std::string& path, const MeshStyle& style,
+                         PolygonCollector& collector) {
   const std::string vertices_path = key_path(path, kVertices);
   reader.expect_array(vertices, vertices_path, "vertices [x, y, z]");
   std::vector<glm::dvec3> points;
@@ -122,7 +127,8 @@ std::size_t read_indexed(const JsonReader& reader, const Json& vertices, const J
   if (uvs) {
     const std::string uvs_path = key_path(path, kUvs);
     expect_uv_count(reader, *uvs, uvs_path, points.size(), kPerVertex);
-    for (std::size_t i = 0; i < uvs->size(); ++i) vertex_uvs.push_back(reader.uv((*uvs)[i], index_path(uvs_path, i)));
+    for (std::size_t i = 0; i < uvs->size(); ++i)
+      vertex_uvs.push_back(reader.uv((*uvs)[i], index_path(uvs_path, i)));
   }
 
   const std::string faces_path = key_path(path, kFaces);
@@ -198,9 +204,10 @@ std::size_t read_obj_mesh(const JsonReader& reader, const Json& value, const std
     polygon.uvs =
         obj_attribute(reader, obj.uvs, corners, &ObjCorner::uv, "texture coordinate", origin);
     if (style.binding.textured() && polygon.uvs.empty()) {
-      reader.fail(origin, "is textured (" + key_path(style.binding.origin, kTextureKey) +
-                              ") but not every corner has a texture coordinate; write its corners as "
-                              "v/vt or v/vt/vn");
+      reader.fail(origin,
+                  "is textured (" + key_path(style.binding.origin, kTextureKey) +
+                      ") but not every corner has a texture coordinate; write its corners as "
+                      "v/vt or v/vt/vn");
     }
     emit(std::move(polygon), style, collector);
   }
@@ -225,7 +232,8 @@ MeshStyle read_style(const JsonReader& reader, const Json& mesh, const std::stri
   if (const Json* c = find_member(mesh, kCreaseAngle)) {
     const double deg = reader.number(*c, key_path(path, kCreaseAngle));
     if (deg < 0 || deg > 180) {
-      reader.fail(key_path(path, kCreaseAngle), "must be an angle in [0, 180] degrees, got " + format_number(deg));
+      reader.fail(key_path(path, kCreaseAngle),
+                  "must be an angle in [0, 180] degrees, got " + format_number(deg));
     }
     style.crease_deg = deg;
   }
@@ -255,21 +263,23 @@ void check_one_source(const JsonReader& reader, const Json& mesh, const std::str
 
 // Where texture coordinates come from, and that a textured mesh has them (OBJ faces are checked
 // one by one as they are read).
-void check_uvs(const JsonReader& reader, const Json& mesh, const std::string& path, const TextureBinding& binding) {
+void check_uvs(const JsonReader& reader, const Json& mesh, const std::string& path,
+               const TextureBinding& binding) {
   const bool obj = find_member(mesh, kObj), triangles = find_member(mesh, kTriangles);
   const bool uvs = find_member(mesh, kUvs);
   if (uvs && obj) {
-    reader.fail(key_path(path, kUvs),
-                "an OBJ mesh takes its texture coordinates from the file's vt lines; \"uvs\" is for "
-                "\"triangles\" and \"vertices\" meshes");
+    reader.fail(
+        key_path(path, kUvs),
+        "an OBJ mesh takes its texture coordinates from the file's vt lines; \"uvs\" is for "
+        "\"triangles\" and \"vertices\" meshes");
   }
   if (uvs && !binding.textured()) {
     reader.fail(key_path(path, kUvs), "texture coordinates need a \"texture\" to apply them to");
   }
   if (binding.textured() && !obj && !uvs) {
     const UvUnit& unit = triangles ? kPerTriangle : kPerVertex;
-    reader.fail(path, "is textured but has no \"uvs\"; give one " + std::string(unit.entry) + " per " +
-                          std::string(unit.one));
+    reader.fail(path, "is textured but has no \"uvs\"; give one " + std::string(unit.entry) +
+                          " per " + std::string(unit.one));
   }
 }
 }  // namespace
@@ -293,11 +303,11 @@ void read_meshes(const JsonReader& reader, const Json& value, const std::filesys
     if (const Json* obj = find_member(mesh, kObj)) {
       faces = read_obj_mesh(reader, *obj, path, base_dir, limits, style, collector);
     } else if (const Json* triangles = find_member(mesh, kTriangles)) {
-      faces = read_triangles(reader, *triangles, uvs, key_path(path, kTriangles), key_path(path, kUvs), style,
-                             collector);
+      faces = read_triangles(reader, *triangles, uvs, key_path(path, kTriangles),
+                             key_path(path, kUvs), style, collector);
     } else {
-      faces = read_indexed(reader, *find_member(mesh, kVertices), *find_member(mesh, kFaces), uvs, path, style,
-                           collector);
+      faces = read_indexed(reader, *find_member(mesh, kVertices), *find_member(mesh, kFaces), uvs,
+                           path, style, collector);
     }
     if (style.crease_deg) {
       compute_vertex_normals(held, *style.crease_deg);

@@ -28,8 +28,8 @@ struct ObjGeometry {
 
 // Parses OBJ text with tinyobjloader. Throws SceneError(error_file, location, ...) carrying
 // tinyobjloader's error text when it rejects the input, and naming `obj_name` and the line for a
-// coordinate that is not a finite number or an index beyond int. Corner indices are not range-checked
-// here: the mesh reader reports a bad index with the face it belongs to.
+// coordinate that is not a finite number or an index beyond int. Corner indices are not
+// range-checked here: the mesh reader reports a bad index with the face it belongs to.
 ObjGeometry parse_obj(const std::string& text, const std::string& error_file,
                       const std::string& location, const std::string& obj_name);
 

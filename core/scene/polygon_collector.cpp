@@ -62,8 +62,9 @@ void PolygonCollector::add(Polygon polygon, bool has_color) {
   for (std::size_t i = 0; i < polygon.normals.size(); ++i) {
     const double length = glm::length(polygon.normals[i]);
     if (!(length > 0) || !std::isfinite(length)) {
-      reader_.fail(where, "normal " + std::to_string(i) + " " + format_point(polygon.normals[i]) +
-                              " has no direction (zero or not finite); give a non-zero normal or none");
+      reader_.fail(where,
+                   "normal " + std::to_string(i) + " " + format_point(polygon.normals[i]) +
+                       " has no direction (zero or not finite); give a non-zero normal or none");
     }
   }
 

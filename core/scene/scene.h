@@ -75,15 +75,15 @@ struct Polygon {
 // ior). Colours are linear RGB per channel.
 struct Material {
   std::string name;
-  glm::dvec3 ka{0.2};          // ambient reflectance
-  glm::dvec3 kd{0.8};          // diffuse reflectance
-  glm::dvec3 ks{0.0};          // specular reflectance
-  double exponent = 32.0;      // specular exponent n, >= 0
-  glm::dvec3 emission{0.0};    // light the surface gives off itself
-  glm::dvec3 kt{0.0};          // transparency (transmitted fraction)
-  glm::dvec3 kr{0.0};          // mirror reflectance
-  double ior = 1.0;            // index of refraction
-  std::string origin;          // "materials[2]"
+  glm::dvec3 ka{0.2};        // ambient reflectance
+  glm::dvec3 kd{0.8};        // diffuse reflectance
+  glm::dvec3 ks{0.0};        // specular reflectance
+  double exponent = 32.0;    // specular exponent n, >= 0
+  glm::dvec3 emission{0.0};  // light the surface gives off itself
+  glm::dvec3 kt{0.0};        // transparency (transmitted fraction)
+  glm::dvec3 kr{0.0};        // mirror reflectance
+  double ior = 1.0;          // index of refraction
+  std::string origin;        // "materials[2]"
 };
 
 // A polygon that names no material: Ka = Kd = its colour, no specular term (so a lit scene
@@ -150,8 +150,8 @@ struct Scene {
   std::string description;  // free text from the file's "description", shown to users
   ImageSpec image;
   Camera camera;
-  std::vector<Polygon> polygons;      // polygons[i].id == i + 1
-  std::vector<Cell> cells;            // empty unless the file divides the scene into cells
+  std::vector<Polygon> polygons;  // polygons[i].id == i + 1
+  std::vector<Cell> cells;        // empty unless the file divides the scene into cells
   std::vector<Portal> portals;
   std::vector<TextureDesc> textures;  // in file order; polygons refer to them by index
   std::vector<Material> materials;    // in file order; polygons refer to them by index

@@ -8,7 +8,8 @@
 //        cells and portals                            cell_reader.cpp
 //        textures (descriptions only)                 texture_reader.cpp
 //        materials, lights, ambient                   shading_reader.cpp
-//        surfaces (read; tessellated after the rest)  surface_reader.cpp, geometry/analytic_surface.cpp
+//        surfaces (read; tessellated after the rest)  surface_reader.cpp,
+//        geometry/analytic_surface.cpp
 //   4. check each polygon, number and colour them     polygon_collector.cpp
 //   5. resolve polygons' texture and material names   texture_reader.cpp, shading_reader.cpp
 #include "scene/scene_loader.h"
@@ -40,9 +41,9 @@ constexpr std::string_view kMaterials = "materials";
 constexpr std::string_view kLights = "lights";
 constexpr std::string_view kAmbient = "ambient";
 constexpr std::string_view kSurfaces = "surfaces";
-constexpr std::array<std::string_view, 12> kTopLevelKeys = {kDescription, kImage,    kCamera,   kPolygons,
-                                                            kMeshes,      kCells,    kPortals,  kTextures,
-                                                            kMaterials,   kLights,   kAmbient,  kSurfaces};
+constexpr std::array<std::string_view, 12> kTopLevelKeys = {
+    kDescription, kImage,    kCamera,    kPolygons, kMeshes,  kCells,
+    kPortals,     kTextures, kMaterials, kLights,   kAmbient, kSurfaces};
 
 std::string error_text(const std::string& file, const std::string& location,
                        const std::string& message) {
@@ -96,7 +97,8 @@ Scene read_document(const Json& document, const std::string& source,
   if (portals != nullptr) scene.portals = scene_io::read_portals(reader, *portals, scene.cells);
   if (!surfaces.empty()) {
     const auto* meshes = document.contains(kMeshes) ? &document[std::string(kMeshes)] : nullptr;
-    const std::uint32_t first_object = 1 + static_cast<std::uint32_t>(meshes && meshes->is_array() ? meshes->size() : 0);
+    const std::uint32_t first_object =
+        1 + static_cast<std::uint32_t>(meshes && meshes->is_array() ? meshes->size() : 0);
     scene_io::add_surfaces(std::move(surfaces), first_object, scene, collector);
   }
   collector.finish(scene);

@@ -29,7 +29,8 @@ struct TextureBinding {
 };
 // Reads the three keys of `object` at `path` (texture_binding.cpp); "filter" or "combine"
 // without "texture" is an error.
-TextureBinding read_texture_binding(const JsonReader& reader, const Json& object, const std::string& path);
+TextureBinding read_texture_binding(const JsonReader& reader, const Json& object,
+                                    const std::string& path);
 void apply_texture_binding(const TextureBinding& binding, Polygon& polygon);
 
 ImageSpec read_image(const JsonReader& reader, const Json& value, const SceneLimits& limits);

@@ -20,12 +20,12 @@ constexpr std::string_view kSlices = "slices";
 constexpr std::string_view kStacks = "stacks";
 constexpr std::string_view kColor = "color";
 constexpr std::string_view kName = "name";
-constexpr std::array<std::string_view, 10> kSurfaceKeys = {kType,   kCenter, kRadius, kMajorRadius, kHeight,
-                                                           kSlices, kStacks, kColor,  kName,        kMaterialKey};
+constexpr std::array<std::string_view, 10> kSurfaceKeys = {
+    kType, kCenter, kRadius, kMajorRadius, kHeight, kSlices, kStacks, kColor, kName, kMaterialKey};
 constexpr std::int64_t kMaxSubdivisions = 4096;  // slices and stacks each
 
-double positive(const JsonReader& reader, const Json& object, std::string_view key, const std::string& path,
-                double fallback) {
+double positive(const JsonReader& reader, const Json& object, std::string_view key,
+                const std::string& path, double fallback) {
   const Json* v = find_member(object, key);
   if (!v) return fallback;
   const double x = reader.coordinate(*v, key_path(path, key));
@@ -33,14 +33,15 @@ double positive(const JsonReader& reader, const Json& object, std::string_view k
   return x;
 }
 
-int subdivisions(const JsonReader& reader, const Json& object, std::string_view key, const std::string& path,
-                 int fallback, std::int64_t lo) {
+int subdivisions(const JsonReader& reader, const Json& object, std::string_view key,
+                 const std::string& path, int fallback, std::int64_t lo) {
   const Json* v = find_member(object, key);
   if (!v) return fallback;
   const std::int64_t n = reader.integer(*v, key_path(path, key));
   if (n < lo || n > kMaxSubdivisions) {
     reader.fail(key_path(path, key), "must be a whole number in [" + std::to_string(lo) + ", " +
-                                         std::to_string(kMaxSubdivisions) + "], got " + std::to_string(n));
+                                         std::to_string(kMaxSubdivisions) + "], got " +
+                                         std::to_string(n));
   }
   return static_cast<int>(n);
 }
@@ -61,26 +62,37 @@ std::vector<PendingSurface> read_surfaces(const JsonReader& reader, const Json& 
     if (!type) reader.fail(path, "missing required key \"type\": sphere, cylinder or torus");
     const std::string name = reader.string(*type, key_path(path, kType));
     const auto kind = surface_kind_from_string(name);
-    if (!kind) reader.fail(key_path(path, kType), "unknown surface type " + quoted_text(name) + "; valid: sphere, cylinder, torus");
+    if (!kind)
+      reader.fail(key_path(path, kType),
+                  "unknown surface type " + quoted_text(name) + "; valid: sphere, cylinder, torus");
     s.kind = *kind;
-    if (const Json* c = find_member(object, kCenter)) s.center = reader.point(*c, key_path(path, kCenter));
+    if (const Json* c = find_member(object, kCenter))
+      s.center = reader.point(*c, key_path(path, kCenter));
     s.radius = positive(reader, object, kRadius, path, s.radius);
     const bool torus = s.kind == SurfaceKind::torus, cylinder = s.kind == SurfaceKind::cylinder;
-    if (!torus && find_member(object, kMajorRadius)) reader.fail(key_path(path, kMajorRadius), "only a torus has a major radius");
-    if (!cylinder && find_member(object, kHeight)) reader.fail(key_path(path, kHeight), "only a cylinder has a height");
+    if (!torus && find_member(object, kMajorRadius))
+      reader.fail(key_path(path, kMajorRadius), "only a torus has a major radius");
+    if (!cylinder && find_member(object, kHeight))
+      reader.fail(key_path(path, kHeight), "only a cylinder has a height");
     s.major_radius = positive(reader, object, kMajorRadius, path, s.major_radius);
     if (torus && s.major_radius <= s.radius) {
-      reader.fail(path, "a torus needs major_radius > radius (the tube must not cross the axis), got " +
-                            format_number(s.major_radius) + " and " + format_number(s.radius));
+      reader.fail(path,
+                  "a torus needs major_radius > radius (the tube must not cross the axis), got " +
+                      format_number(s.major_radius) + " and " + format_number(s.radius));
     }
     s.height = positive(reader, object, kHeight, path, s.height);
     s.slices = subdivisions(reader, object, kSlices, path, s.slices, 3);
-    s.stacks = subdivisions(reader, object, kStacks, path, s.stacks, s.kind == SurfaceKind::sphere ? 2 : 1);
+    s.stacks = subdivisions(reader, object, kStacks, path, s.stacks,
+                            s.kind == SurfaceKind::sphere ? 2 : 1);
     if (torus && !find_member(object, kStacks)) s.stacks = s.slices / 2 > 3 ? s.slices / 2 : 3;
-    if (torus && s.stacks < 3) reader.fail(key_path(path, kStacks), "a torus's tube needs at least 3 stacks");
-    if (const Json* c = find_member(object, kColor)) pending.color = reader.color(*c, key_path(path, kColor));
-    if (const Json* n = find_member(object, kName)) pending.name = reader.string(*n, key_path(path, kName));
-    if (const Json* m = find_member(object, kMaterialKey)) pending.material_name = reader.string(*m, key_path(path, kMaterialKey));
+    if (torus && s.stacks < 3)
+      reader.fail(key_path(path, kStacks), "a torus's tube needs at least 3 stacks");
+    if (const Json* c = find_member(object, kColor))
+      pending.color = reader.color(*c, key_path(path, kColor));
+    if (const Json* n = find_member(object, kName))
+      pending.name = reader.string(*n, key_path(path, kName));
+    if (const Json* m = find_member(object, kMaterialKey))
+      pending.material_name = reader.string(*m, key_path(path, kMaterialKey));
     out.push_back(std::move(pending));
   }
   return out;

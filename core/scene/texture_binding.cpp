@@ -7,7 +7,8 @@
 
 namespace cgw::scene_io {
 
-TextureBinding read_texture_binding(const JsonReader& reader, const Json& object, const std::string& path) {
+TextureBinding read_texture_binding(const JsonReader& reader, const Json& object,
+                                    const std::string& path) {
   TextureBinding b;
   b.origin = path;
   // Texture names resolve once every section is read; filter names are checked by the texture
@@ -15,7 +16,8 @@ TextureBinding read_texture_binding(const JsonReader& reader, const Json& object
   const Json* texture = find_member(object, kTextureKey);
   if (texture) b.texture_name = reader.string(*texture, key_path(path, kTextureKey));
   if (texture && b.texture_name.empty()) {
-    reader.fail(key_path(path, kTextureKey), "expected the name of an entry of \"textures\", got \"\"");
+    reader.fail(key_path(path, kTextureKey),
+                "expected the name of an entry of \"textures\", got \"\"");
   }
   if (const Json* filter = find_member(object, kFilterKey)) {
     b.filter = reader.string(*filter, key_path(path, kFilterKey));
@@ -24,8 +26,8 @@ TextureBinding read_texture_binding(const JsonReader& reader, const Json& object
     const std::string text = reader.string(*combine, key_path(path, kCombineKey));
     const std::optional<TextureCombine> parsed = combine_from_string(text);
     if (!parsed) {
-      reader.fail(key_path(path, kCombineKey),
-                  "unknown combine function " + quoted_text(text) + "; valid: replace, decal, modulate");
+      reader.fail(key_path(path, kCombineKey), "unknown combine function " + quoted_text(text) +
+                                                   "; valid: replace, decal, modulate");
     }
     b.combine = *parsed;
   }

@@ -50,7 +50,9 @@ constexpr std::array<std::pair<TextureCombine, std::string_view>, 3> kCombineNam
 }  // namespace
 
 std::string_view to_string(WrapMode mode) { return name_of(kWrapNames, mode); }
-std::optional<WrapMode> wrap_mode_from_string(std::string_view name) { return parse(kWrapNames, name); }
+std::optional<WrapMode> wrap_mode_from_string(std::string_view name) {
+  return parse(kWrapNames, name);
+}
 std::string_view to_string(TextureColorSpace space) { return name_of(kSpaceNames, space); }
 std::optional<TextureColorSpace> color_space_from_string(std::string_view name) {
   return parse(kSpaceNames, name);

@@ -6,11 +6,10 @@
 #include <cstddef>
 #include <cstdint>
 #include <filesystem>
+#include <glm/glm.hpp>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <glm/glm.hpp>
 
 namespace cgw {
 
@@ -35,13 +34,13 @@ struct TextureSampling {
 };
 
 struct TextureDesc {
-  std::string name;                 // polygons refer to it by this name
-  std::string origin;               // "textures[2]", for messages
-  std::filesystem::path file;       // image file (resolved), or empty for a procedural one
+  std::string name;            // polygons refer to it by this name
+  std::string origin;          // "textures[2]", for messages
+  std::filesystem::path file;  // image file (resolved), or empty for a procedural one
   ProceduralKind procedural = ProceduralKind::none;
-  int width = 256, height = 256;    // size in texels: procedural, or the file's (from its header)
-  int cells = 8;                    // checker squares / grid cells / text lines per side
-  glm::vec3 color_a{1.0f};          // procedural foreground and background, linear RGB
+  int width = 256, height = 256;  // size in texels: procedural, or the file's (from its header)
+  int cells = 8;                  // checker squares / grid cells / text lines per side
+  glm::vec3 color_a{1.0f};        // procedural foreground and background, linear RGB
   glm::vec3 color_b{0.0f};
   float alpha_a = 1.0f, alpha_b = 1.0f;  // procedural foreground and background alpha (cut-outs)
   std::optional<TextureColorSpace> color_space;  // files: default from the format

@@ -28,8 +28,8 @@ constexpr std::string_view kWrapS = "wrap_s";
 constexpr std::string_view kWrapT = "wrap_t";
 constexpr std::string_view kBorder = "border";
 constexpr std::array<std::string_view, 14> kTextureKeys = {
-    kName, kFile, kProcedural, kSize, kCells, kColorA, kColorB, kAlphaA, kAlphaB, kColorSpace, kWrap, kWrapS, kWrapT,
-    kBorder};
+    kName,   kFile,   kProcedural, kSize, kCells, kColorA, kColorB,
+    kAlphaA, kAlphaB, kColorSpace, kWrap, kWrapS, kWrapT,  kBorder};
 constexpr int kMaxCells = 4096;
 
 template <typename E, typename Parse>
@@ -37,7 +37,8 @@ E read_enum(const JsonReader& reader, const Json& value, const std::string& path
             std::string_view valid) {
   const std::string text = reader.string(value, path);
   const std::optional<E> parsed = parse(text);
-  if (!parsed) reader.fail(path, "unknown value " + quoted_text(text) + "; valid: " + std::string(valid));
+  if (!parsed)
+    reader.fail(path, "unknown value " + quoted_text(text) + "; valid: " + std::string(valid));
   return *parsed;
 }
 
@@ -51,7 +52,8 @@ int read_side(const JsonReader& reader, const Json& value, const std::string& pa
   const std::int64_t side = reader.integer(value, path);
   if (side < 1 || side > limits.max_texture_side) {
     reader.fail(path, "expected a texture side from 1 to max_texture_side = " +
-                          std::to_string(limits.max_texture_side) + ", got " + std::to_string(side));
+                          std::to_string(limits.max_texture_side) + ", got " +
+                          std::to_string(side));
   }
   return static_cast<int>(side);
 }
@@ -80,10 +82,12 @@ TextureDesc read_texture(const JsonReader& reader, const Json& object, const std
     const std::string what = "texture file " + quoted_text(t.file.string(), std::string::npos);
     check_bounded_file(t.file, limits.max_file_bytes, reader.source(), file_path, what);
     const ImageHeader header = read_image_header(t.file);
-    if (!header.error.empty()) reader.fail(file_path, what + " cannot be read as an image: " + shorten(header.error, 200));
+    if (!header.error.empty())
+      reader.fail(file_path, what + " cannot be read as an image: " + shorten(header.error, 200));
     if (header.width < 1 || header.height < 1 || header.width > limits.max_texture_side ||
         header.height > limits.max_texture_side) {
-      reader.fail(file_path, what + " is " + std::to_string(header.width) + "x" + std::to_string(header.height) +
+      reader.fail(file_path, what + " is " + std::to_string(header.width) + "x" +
+                                 std::to_string(header.height) +
                                  "; each side must be in [1, max_texture_side = " +
                                  std::to_string(limits.max_texture_side) + "]");
     }
@@ -98,22 +102,29 @@ TextureDesc read_texture(const JsonReader& reader, const Json& object, const std
     const std::string size_path = key_path(path, kSize);
     reader.expect_array(*size, size_path, "two integers [width, height]");
     if (size->size() != 2) reader.fail(size_path, "expected [width, height]");
-    if (file) reader.fail(size_path, "an image file has its own size; \"size\" is for procedural textures");
+    if (file)
+      reader.fail(size_path, "an image file has its own size; \"size\" is for procedural textures");
     t.width = read_side(reader, (*size)[0], index_path(size_path, 0), limits);
     t.height = read_side(reader, (*size)[1], index_path(size_path, 1), limits);
   }
   if (const Json* cells = find_member(object, kCells)) {
     const std::int64_t n = reader.integer(*cells, key_path(path, kCells));
     if (n < 1 || n > kMaxCells) {
-      reader.fail(key_path(path, kCells), "expected an integer from 1 to " + std::to_string(kMaxCells));
+      reader.fail(key_path(path, kCells),
+                  "expected an integer from 1 to " + std::to_string(kMaxCells));
     }
     t.cells = static_cast<int>(n);
   }
-  if (const Json* a = find_member(object, kColorA)) t.color_a = reader.color(*a, key_path(path, kColorA));
-  if (const Json* b = find_member(object, kColorB)) t.color_b = reader.color(*b, key_path(path, kColorB));
-  for (const auto& [key, alpha] : {std::pair{kAlphaA, &t.alpha_a}, std::pair{kAlphaB, &t.alpha_b}}) {
+  if (const Json* a = find_member(object, kColorA))
+    t.color_a = reader.color(*a, key_path(path, kColorA));
+  if (const Json* b = find_member(object, kColorB))
+    t.color_b = reader.color(*b, key_path(path, kColorB));
+  for (const auto& [key, alpha] :
+       {std::pair{kAlphaA, &t.alpha_a}, std::pair{kAlphaB, &t.alpha_b}}) {
     if (const Json* a = find_member(object, key)) {
-      if (file) reader.fail(key_path(path, key), "an image file has its own alpha; \"" + std::string(key) + "\" is for procedural textures");
+      if (file)
+        reader.fail(key_path(path, key), "an image file has its own alpha; \"" + std::string(key) +
+                                             "\" is for procedural textures");
       const double v = reader.number(*a, key_path(path, key));
       if (v < 0.0 || v > 1.0) reader.fail(key_path(path, key), "expected a number from 0 to 1");
       *alpha = float(v);
@@ -126,8 +137,10 @@ TextureDesc read_texture(const JsonReader& reader, const Json& object, const std
   if (const Json* wrap = find_member(object, kWrap)) {
     t.sampling.wrap_s = t.sampling.wrap_t = read_wrap(reader, *wrap, key_path(path, kWrap));
   }
-  if (const Json* s = find_member(object, kWrapS)) t.sampling.wrap_s = read_wrap(reader, *s, key_path(path, kWrapS));
-  if (const Json* w = find_member(object, kWrapT)) t.sampling.wrap_t = read_wrap(reader, *w, key_path(path, kWrapT));
+  if (const Json* s = find_member(object, kWrapS))
+    t.sampling.wrap_s = read_wrap(reader, *s, key_path(path, kWrapS));
+  if (const Json* w = find_member(object, kWrapT))
+    t.sampling.wrap_t = read_wrap(reader, *w, key_path(path, kWrapT));
   if (const Json* border = find_member(object, kBorder)) {
     t.sampling.border = glm::vec4(reader.color(*border, key_path(path, kBorder)), 1.0f);
   }
@@ -149,11 +162,13 @@ void check_texel_budget(const JsonReader& reader, const std::vector<TextureDesc>
   }
   if (texels <= limits.max_texels) return;
   const double bytes = double(texels) * double(kBytesPerTexel);
-  reader.fail("textures", "the " + std::to_string(textures.size()) + " texture(s) hold " + std::to_string(texels) +
-                              " texels, over the budget max_texels = " + std::to_string(limits.max_texels) +
-                              "; they would need " + mebibytes(bytes) + " as RGBA floats, " +
-                              mebibytes(bytes * 4.0 / 3.0) + " with mipmaps (the largest: " +
-                              quoted_text(largest->name) + ", " + std::to_string(largest->width) + "x" +
+  reader.fail("textures", "the " + std::to_string(textures.size()) + " texture(s) hold " +
+                              std::to_string(texels) + " texels, over the budget max_texels = " +
+                              std::to_string(limits.max_texels) + "; they would need " +
+                              mebibytes(bytes) + " as RGBA floats, " +
+                              mebibytes(bytes * 4.0 / 3.0) +
+                              " with mipmaps (the largest: " + quoted_text(largest->name) + ", " +
+                              std::to_string(largest->width) + "x" +
                               std::to_string(largest->height) + "); raise it with --max-texels N");
 }
 }  // namespace
@@ -164,16 +179,17 @@ std::vector<TextureDesc> read_textures(const JsonReader& reader, const Json& val
   const std::string section = "textures";
   reader.expect_array(value, section, "texture objects");
   if (value.size() > limits.max_textures) {
-    reader.fail(section, "has " + std::to_string(value.size()) + " textures, more than max_textures = " +
-                             std::to_string(limits.max_textures));
+    reader.fail(section,
+                "has " + std::to_string(value.size()) +
+                    " textures, more than max_textures = " + std::to_string(limits.max_textures));
   }
   std::vector<TextureDesc> textures;
   for (std::size_t k = 0; k < value.size(); ++k) {
     TextureDesc t = read_texture(reader, value[k], index_path(section, k), base_dir, limits);
     for (const TextureDesc& earlier : textures) {
       if (earlier.name == t.name) {
-        reader.fail(key_path(t.origin, kName), "texture " + quoted_text(t.name) + " is already defined at " +
-                                                   earlier.origin);
+        reader.fail(key_path(t.origin, kName),
+                    "texture " + quoted_text(t.name) + " is already defined at " + earlier.origin);
       }
     }
     textures.push_back(std::move(t));
@@ -191,9 +207,10 @@ void resolve_texture_names(const JsonReader& reader, Scene& scene) {
     if (polygon.texture < 0) {
       std::string names;
       for (const TextureDesc& t : scene.textures) names += (names.empty() ? "" : ", ") + t.name;
-      reader.fail(key_path(polygon.texture_origin, kTextureKey),
-                  "no texture named " + quoted_text(polygon.texture_name) + " in \"textures\"" +
-                      (names.empty() ? std::string(" (the scene has none)") : "; defined: " + names));
+      reader.fail(
+          key_path(polygon.texture_origin, kTextureKey),
+          "no texture named " + quoted_text(polygon.texture_name) + " in \"textures\"" +
+              (names.empty() ? std::string(" (the scene has none)") : "; defined: " + names));
     }
     if (polygon.uvs.empty()) {
       reader.fail(polygon.origin, "is textured but has no \"uvs\"; give one [u, v] per vertex");

@@ -12,7 +12,8 @@ glm::dvec3 newell_normal(const std::vector<glm::dvec3>& v) {
   for (std::size_t i = 0; i < v.size(); ++i) {
     const glm::dvec3& a = v[i];
     const glm::dvec3& b = v[(i + 1) % v.size()];
-    n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    n +=
+        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
   }
   return n;
 }

@@ -4,9 +4,8 @@
 // 180 smooths every shared vertex, 0 gives each face its plane normal.
 #pragma once
 
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "scene/scene.h"
 

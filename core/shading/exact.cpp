@@ -27,10 +27,12 @@ class Exact final : public ShadingMethod {
     const SurfaceBuffer& s = *c.surface;
     const glm::dmat4 eye_to_world = glm::inverse(c.screen.view.view);
     std::vector<double> gap(c.scene.surfaces.size());
-    for (std::size_t i = 0; i < gap.size(); ++i) gap[i] = kHitSlack * tessellation_gap(c.scene.surfaces[i]);
+    for (std::size_t i = 0; i < gap.size(); ++i)
+      gap[i] = kHitSlack * tessellation_gap(c.scene.surfaces[i]);
     for_each_covered_pixel(c, f, threads_, [&](std::size_t k, int i, int j, BandCounts& counts) {
       const Polygon& p = c.scene.polygons[c.visible.ids[k] - 1];
-      if (p.surface < 0) return light_pixel(c, f, k, s.position[k], unit_normal(s, k, counts), counts);
+      if (p.surface < 0)
+        return light_pixel(c, f, k, s.position[k], unit_normal(s, k, counts), counts);
       // 1-2. The eye ray, in world space, and its exact hit near the polygon's.
       const AnalyticSurface& a = c.scene.surfaces[std::size_t(p.surface)];
       const EyeRay eye = eye_ray_through(c.screen.view, i + 0.5, j + 0.5);
@@ -61,10 +63,13 @@ class Exact final : public ShadingMethod {
 ShadingInfo exact_shading_info() {
   ShadingInfo info;
   info.name = "exact";
-  info.summary = "reference: per pixel in double at the exact hit on the analytic surface, its exact normal";
+  info.summary =
+      "reference: per pixel in double at the exact hit on the analytic surface, its exact normal";
   info.is_reference = true;
   info.options = {threads_option()};
-  info.create = [](const OptionValues& o) { return std::make_unique<Exact>(threads_from("exact", o)); };
+  info.create = [](const OptionValues& o) {
+    return std::make_unique<Exact>(threads_from("exact", o));
+  };
   return info;
 }
 

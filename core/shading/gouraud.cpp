@@ -1,5 +1,6 @@
 // Gouraud shading (Gouraud 1971), the notes' intensity interpolation:
-//   1. a normal at each vertex (given, or averaged from the faces around it: scene/vertex_normals.h),
+//   1. a normal at each vertex (given, or averaged from the faces around it:
+//   scene/vertex_normals.h),
 //   2. the illumination equation at each vertex, clamped to [0, 1] as OpenGL clamps a lit vertex
 //      colour before it is interpolated (an over-exposed vertex would otherwise spread light
 //      over the whole triangle),
@@ -22,14 +23,16 @@ class Gouraud final : public ShadingMethod {
     // 1-2. Every vertex of every polygon seen.
     std::vector<LitVertices> lit(c.scene.polygons.size() + 1);
     for (PolygonId id : c.visible.ids) {
-      if (id != kBackgroundId && id <= c.scene.polygons.size() && lit[id].color.empty()) lit[id] = light_vertices(c, id, f);
+      if (id != kBackgroundId && id <= c.scene.polygons.size() && lit[id].color.empty())
+        lit[id] = light_vertices(c, id, f);
     }
     // 3. Interpolated at every pixel, as any vertex attribute is (SurfaceBuffer::interpolate).
     for_each_covered_pixel(c, f, threads_, [&](std::size_t k, int, int, BandCounts&) {
       const LitVertices& v = lit[c.visible.ids[k]];
       const Triangle& corner = s.corners(k);
       f.color[k] = glm::vec3(s.interpolate(k, v.color));
-      f.lights[k] = std::uint32_t(std::max({v.lights[corner[0]], v.lights[corner[1]], v.lights[corner[2]]}));
+      f.lights[k] =
+          std::uint32_t(std::max({v.lights[corner[0]], v.lights[corner[1]], v.lights[corner[2]]}));
       if (c.textured && (*c.textured)[k]) f.color[k] *= (*c.texel)[k];  // GL_MODULATE
     });
     return f;
@@ -68,7 +71,9 @@ ShadingInfo gouraud_shading_info() {
   info.name = "gouraud";
   info.summary = "once per vertex with its normal; colours interpolated across the triangles";
   info.options = {threads_option()};
-  info.create = [](const OptionValues& o) { return std::make_unique<Gouraud>(threads_from("gouraud", o)); };
+  info.create = [](const OptionValues& o) {
+    return std::make_unique<Gouraud>(threads_from("gouraud", o));
+  };
   return info;
 }
 

@@ -3,9 +3,9 @@
 //   2. the normals interpolated across the polygon (the surface buffer's weights) and
 //      renormalised at each pixel,
 //   3. the illumination equation at each pixel with its own normal, point and view direction.
-// A highlight inside a triangle is found; the cost is one evaluation per pixel instead of per vertex.
-// precision=float takes the fast path (phong_float.h): the same equation in single precision,
-// vectorised, within one 8-bit step of this one.
+// A highlight inside a triangle is found; the cost is one evaluation per pixel instead of per
+// vertex. precision=float takes the fast path (phong_float.h): the same equation in single
+// precision, vectorised, within one 8-bit step of this one.
 #include "shading/phong_float.h"
 #include "shading/shading_method.h"
 
@@ -19,9 +19,11 @@ class Phong final : public ShadingMethod {
     ShadedFrame f = blank_shaded_frame(c);
     if (single_) {
       if (!float_path_supports(c.illumination_name)) {
-        throw UsageError("phong:precision=float knows lambert, phong and blinn, not '" + c.illumination_name + "'");
+        throw UsageError("phong:precision=float knows lambert, phong and blinn, not '" +
+                         c.illumination_name + "'");
       }
-      if (c.lighting.shadow) throw UsageError("phong:precision=float casts no shadows; use precision=double");
+      if (c.lighting.shadow)
+        throw UsageError("phong:precision=float casts no shadows; use precision=double");
       shade_phong_float(c, f, threads_);
       return f;
     }
@@ -42,9 +44,12 @@ ShadingInfo phong_shading_info() {
   ShadingInfo info;
   info.name = "phong";
   info.summary = "normals interpolated and renormalised; once per pixel";
-  info.options = {threads_option(),
-                  {"precision", "double: the readable path; float: the vectorised fast path (within one 8-bit step)",
-                   "double", {"double", "float"}}};
+  info.options = {
+      threads_option(),
+      {"precision",
+       "double: the readable path; float: the vectorised fast path (within one 8-bit step)",
+       "double",
+       {"double", "float"}}};
   info.create = [](const OptionValues& o) {
     return std::make_unique<Phong>(threads_from("phong", o), o.at("precision") == "float");
   };

@@ -51,17 +51,21 @@ inline f8 fast_log2(f8 x) {
   const f8 e = __builtin_convertvector(((bits >> 23) & 0xff) - 127, f8);
   const f8 m = (f8)((bits & 0x7fffff) | 0x3f800000);
   const f8 t = (m - 1.0f) / (m + 1.0f), t2 = t * t;
-  const f8 series = t * (1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9)))));
+  const f8 series =
+      t * (1.0f + t2 * (1.0f / 3 + t2 * (1.0f / 5 + t2 * (1.0f / 7 + t2 * (1.0f / 9)))));
   return e + 2.8853900817779268f * series;  // 2 / ln 2
 }
 
 inline f8 fast_exp2(f8 y) {
   y = vmax(y, splat(-126.0f));
-  i8 i = __builtin_convertvector(y, i8);     // towards zero
+  i8 i = __builtin_convertvector(y, i8);      // towards zero
   i += (__builtin_convertvector(i, f8) > y);  // a true comparison is -1: floor
   const f8 f = (y - __builtin_convertvector(i, f8)) * 0.6931471805599453f;
   const f8 p =
-      1.0f + f * (1.0f + f * (0.5f + f * (1.0f / 6 + f * (1.0f / 24 + f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
+      1.0f +
+      f * (1.0f + f * (0.5f + f * (1.0f / 6 +
+                                   f * (1.0f / 24 +
+                                        f * (1.0f / 120 + f * (1.0f / 720 + f * (1.0f / 5040)))))));
   return p * (f8)((i + 127) << 23);
 }
 
@@ -76,8 +80,8 @@ struct RowFields {
   // the pixel, specular powers taken, Blinn's H normalised.
   std::vector<float> lights, pows, halves;
   void resize(std::size_t size) {
-    for (auto* v : {&px, &py, &pz, &nx, &ny, &nz, &vx, &vy, &vz, &kdr, &kdg, &kdb, &ksr, &ksg, &ksb, &n, &r, &g, &b,
-                    &lights, &pows, &halves}) {
+    for (auto* v : {&px,  &py,  &pz,  &nx,  &ny, &nz, &vx, &vy, &vz,     &kdr,  &kdg,
+                    &kdb, &ksr, &ksg, &ksb, &n,  &r,  &g,  &b,  &lights, &pows, &halves}) {
       v->resize(size);
     }
   }
@@ -95,7 +99,8 @@ struct FloatLight {
 // fields are padded), one instance per kind of light and specular term so that the loop has no
 // branch.
 template <bool positioned, bool spot, Specular specular>
-__attribute__((always_inline)) inline void add_light_of(RowFields& row, std::size_t count, const FloatLight& l) noexcept {
+__attribute__((always_inline)) inline void add_light_of(RowFields& row, std::size_t count,
+                                                        const FloatLight& l) noexcept {
   const f8 tiny = splat(1e-30f), zero = splat(0.0f), one = splat(1.0f);
   for (std::size_t m = 0; m < count; m += kLanes) {
     const f8 nx = load(&row.nx[m]), ny = load(&row.ny[m]), nz = load(&row.nz[m]);
@@ -109,7 +114,8 @@ __attribute__((always_inline)) inline void add_light_of(RowFields& row, std::siz
       factor = select(d2 > 0.0f, vmin(1.0f / (l.c0 + l.c1 * d + l.c2 * d2), one), zero);
       if constexpr (spot) {
         const f8 c = -(lx * l.sx + ly * l.sy + lz * l.sz);
-        factor = select(c < l.cos_cutoff, zero, factor * fast_pow(vmax(c, tiny), splat(l.spot_exponent)));
+        factor = select(c < l.cos_cutoff, zero,
+                        factor * fast_pow(vmax(c, tiny), splat(l.spot_exponent)));
       }
     }
     const f8 ndotl = nx * lx + ny * ly + nz * lz;
@@ -123,7 +129,8 @@ __attribute__((always_inline)) inline void add_light_of(RowFields& row, std::siz
       f8 base;
       if constexpr (specular == Specular::blinn) {
         const f8 hx = lx + vx, hy = ly + vy, hz = lz + vz;
-        base = (nx * hx + ny * hy + nz * hz) * rsqrt(vmax(hx * hx + hy * hy + hz * hz, tiny));  // H = 0: N.H = 0
+        base = (nx * hx + ny * hy + nz * hz) *
+               rsqrt(vmax(hx * hx + hy * hy + hz * hz, tiny));  // H = 0: N.H = 0
       } else {
         base = 2.0f * ndotl * (nx * vx + ny * vy + nz * vz) - (lx * vx + ly * vy + lz * vz);  // R.V
       }
@@ -143,7 +150,8 @@ __attribute__((always_inline)) inline void add_light_of(RowFields& row, std::siz
 }
 
 template <Specular specular>
-__attribute__((always_inline)) inline void add_light_for(RowFields& row, std::size_t count, const FloatLight& l) noexcept {
+__attribute__((always_inline)) inline void add_light_for(RowFields& row, std::size_t count,
+                                                         const FloatLight& l) noexcept {
   switch (l.kind) {
     case LightKind::directional:
       return add_light_of<false, false, specular>(row, count, l);
@@ -154,7 +162,8 @@ __attribute__((always_inline)) inline void add_light_for(RowFields& row, std::si
   }
 }
 
-CGW_VECTOR_CLONES void add_light(RowFields& row, std::size_t count, const FloatLight& l, Specular specular) noexcept {
+CGW_VECTOR_CLONES void add_light(RowFields& row, std::size_t count, const FloatLight& l,
+                                 Specular specular) noexcept {
   switch (specular) {
     case Specular::none:
       return add_light_for<Specular::none>(row, count, l);
@@ -187,7 +196,8 @@ void shade_phong_float(const ShadingContext& c, ShadedFrame& f, int threads) {
   for (const Light& l : c.lighting.lights) {
     FloatLight fl{};
     fl.kind = l.kind;
-    const glm::vec3 p = l.kind == LightKind::directional ? glm::vec3(-l.direction) : glm::vec3(l.position - eye);
+    const glm::vec3 p =
+        l.kind == LightKind::directional ? glm::vec3(-l.direction) : glm::vec3(l.position - eye);
     fl.lx = p.x, fl.ly = p.y, fl.lz = p.z;
     fl.ir = float(l.intensity.x), fl.ig = float(l.intensity.y), fl.ib = float(l.intensity.z);
     fl.c0 = float(l.c0), fl.c1 = float(l.c1), fl.c2 = float(l.c2);
@@ -198,7 +208,8 @@ void shade_phong_float(const ShadingContext& c, ShadedFrame& f, int threads) {
   }
   // Reflectances per polygon, once.
   std::vector<Reflectance> reflectance(c.scene.polygons.size() + 1);
-  for (std::size_t id = 1; id <= c.scene.polygons.size(); ++id) reflectance[id] = polygon_reflectance(c.scene, c.scene.polygons[id - 1]);
+  for (std::size_t id = 1; id <= c.scene.polygons.size(); ++id)
+    reflectance[id] = polygon_reflectance(c.scene, c.scene.polygons[id - 1]);
 
   std::vector<BandCounts> bands(std::size_t(std::max(threads, 1)));
   run_in_bands(f.height, threads, [&](int band, int row_begin, int row_end) {
@@ -224,8 +235,10 @@ void shade_phong_float(const ShadingContext& c, ShadedFrame& f, int threads) {
         row.px[count] = float(p.x), row.py[count] = float(p.y), row.pz[count] = float(p.z);
         row.nx[count] = n.x, row.ny[count] = n.y, row.nz[count] = n.z;
         row.vx[count] = v.x, row.vy[count] = v.y, row.vz[count] = v.z;
-        row.kdr[count] = float(r.kd.x), row.kdg[count] = float(r.kd.y), row.kdb[count] = float(r.kd.z);
-        row.ksr[count] = float(r.ks.x), row.ksg[count] = float(r.ks.y), row.ksb[count] = float(r.ks.z);
+        row.kdr[count] = float(r.kd.x), row.kdg[count] = float(r.kd.y),
+        row.kdb[count] = float(r.kd.z);
+        row.ksr[count] = float(r.ks.x), row.ksg[count] = float(r.ks.y),
+        row.ksb[count] = float(r.ks.z);
         row.n[count] = float(r.exponent);
         row.r[count] = base.x, row.g[count] = base.y, row.b[count] = base.z;
         row.lights[count] = row.pows[count] = row.halves[count] = 0.0f;
@@ -245,7 +258,8 @@ void shade_phong_float(const ShadingContext& c, ShadedFrame& f, int threads) {
       counts.pixels_lit += count;
       // N and V, and L of every point and spot light.
       std::uint64_t per_pixel_normalisations = 2;
-      for (const FloatLight& l : lights) per_pixel_normalisations += l.kind != LightKind::directional ? 1 : 0;
+      for (const FloatLight& l : lights)
+        per_pixel_normalisations += l.kind != LightKind::directional ? 1 : 0;
       counts.counts.normalisations += count * per_pixel_normalisations;
     }
   });

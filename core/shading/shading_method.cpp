@@ -25,8 +25,8 @@ Reflectance pixel_reflectance(const ShadingContext& c, std::size_t k, const Poly
   return r;
 }
 
-void light_pixel(const ShadingContext& c, ShadedFrame& f, std::size_t k, const glm::dvec3& p, const glm::dvec3& n,
-                 BandCounts& counts) {
+void light_pixel(const ShadingContext& c, ShadedFrame& f, std::size_t k, const glm::dvec3& p,
+                 const glm::dvec3& n, BandCounts& counts) {
   SurfacePointInput in;
   in.position = p;
   in.normal = n;
@@ -47,7 +47,9 @@ glm::dvec3 unit_normal(const SurfaceBuffer& s, std::size_t k, BandCounts& counts
   return length > 0 ? n / length : s.face_normal(k);
 }
 
-OptionSpec threads_option() { return {"threads", "rows in bands, one thread each (1..64)", "1", {}}; }
+OptionSpec threads_option() {
+  return {"threads", "rows in bands, one thread each (1..64)", "1", {}};
+}
 
 int threads_from(const std::string& owner, const OptionValues& values) {
   return static_cast<int>(whole_number_option(owner, values, "threads", 1, 64));

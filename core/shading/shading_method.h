@@ -12,11 +12,10 @@
 
 #include <cstdint>
 #include <functional>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "common/bands.h"
 #include "common/options.h"
@@ -38,19 +37,21 @@ struct ShadingContext {
   // Texturing's result (linear RGB) and where it applies; null when nothing is textured.
   const std::vector<glm::vec3>* texel = nullptr;
   const std::vector<std::uint8_t>* textured = nullptr;
-  std::string illumination_name;  // the model's registry name ("blinn"), for peers that draw one model only
+  std::string
+      illumination_name;  // the model's registry name ("blinn"), for peers that draw one model only
 };
 
 struct ShadedFrame {
   int width = 0, height = 0;
-  std::vector<glm::vec3> color;        // linear RGB, not clamped; the background where nothing is seen
-  std::vector<std::uint32_t> lights;   // lights that reached the pixel's evaluation(s)
+  std::vector<glm::vec3> color;  // linear RGB, not clamped; the background where nothing is seen
+  std::vector<std::uint32_t> lights;  // lights that reached the pixel's evaluation(s)
   IlluminationCounts counts;
-  std::uint64_t polygons_lit = 0;      // flat: polygons evaluated
-  std::uint64_t vertices_lit = 0;      // gouraud: vertices evaluated
-  std::uint64_t pixels_lit = 0;        // phong, exact: pixels evaluated
-  std::uint64_t exact_hits = 0;        // exact: pixels whose ray met the analytic surface
-  std::uint64_t exact_fallbacks = 0;   // exact: ray missed it near the silhouette (closest point used)
+  std::uint64_t polygons_lit = 0;  // flat: polygons evaluated
+  std::uint64_t vertices_lit = 0;  // gouraud: vertices evaluated
+  std::uint64_t pixels_lit = 0;    // phong, exact: pixels evaluated
+  std::uint64_t exact_hits = 0;    // exact: pixels whose ray met the analytic surface
+  std::uint64_t exact_fallbacks =
+      0;  // exact: ray missed it near the silhouette (closest point used)
 };
 
 class ShadingMethod {
@@ -87,8 +88,8 @@ struct BandCounts {
 };
 // The per-pixel methods' last step: the illumination equation at pixel k for the point p with
 // unit normal n (facing the eye), with the pixel's reflectance; writes its colour and lights.
-void light_pixel(const ShadingContext& c, ShadedFrame& f, std::size_t k, const glm::dvec3& p, const glm::dvec3& n,
-                 BandCounts& counts);
+void light_pixel(const ShadingContext& c, ShadedFrame& f, std::size_t k, const glm::dvec3& p,
+                 const glm::dvec3& n, BandCounts& counts);
 // The surface buffer's interpolated normal at pixel k renormalised (the plane's where it vanishes).
 glm::dvec3 unit_normal(const SurfaceBuffer& s, std::size_t k, BandCounts& counts);
 
@@ -98,7 +99,8 @@ int threads_from(const std::string& owner, const OptionValues& values);
 
 // per_pixel(k, i, j, counts) for every pixel that sees a polygon, in `threads` bands of rows.
 template <typename PerPixel>
-void for_each_covered_pixel(const ShadingContext& c, ShadedFrame& f, int threads, PerPixel&& per_pixel) {
+void for_each_covered_pixel(const ShadingContext& c, ShadedFrame& f, int threads,
+                            PerPixel&& per_pixel) {
   std::vector<BandCounts> bands(std::size_t(std::max(threads, 1)));
   run_in_bands(f.height, threads, [&](int band, int row_begin, int row_end) {
     BandCounts& counts = bands[std::size_t(band)];
@@ -113,12 +115,14 @@ void for_each_covered_pixel(const ShadingContext& c, ShadedFrame& f, int threads
   });
   for (const BandCounts& b : bands) {
     f.counts += b.counts;
-    f.pixels_lit += b.pixels_lit, f.exact_hits += b.exact_hits, f.exact_fallbacks += b.exact_fallbacks;
+    f.pixels_lit += b.pixels_lit, f.exact_hits += b.exact_hits,
+        f.exact_fallbacks += b.exact_fallbacks;
   }
 }
 // The polygon's reflectance (its material, else the default made from its colour).
 Reflectance polygon_reflectance(const Scene& scene, const Polygon& polygon);
 // The same at a pixel, with a texel in place of Ka and Kd where the pixel is textured.
-Reflectance pixel_reflectance(const ShadingContext& context, std::size_t pixel, const Polygon& polygon);
+Reflectance pixel_reflectance(const ShadingContext& context, std::size_t pixel,
+                              const Polygon& polygon);
 
 }  // namespace cgw

@@ -10,7 +10,9 @@
 
 namespace cgw {
 
-std::string_view to_string(Interpolation i) { return i == Interpolation::screen ? "screen" : "perspective"; }
+std::string_view to_string(Interpolation i) {
+  return i == Interpolation::screen ? "screen" : "perspective";
+}
 
 std::optional<Interpolation> interpolation_from_string(std::string_view name) {
   if (name == "perspective") return Interpolation::perspective;
@@ -19,7 +21,8 @@ std::optional<Interpolation> interpolation_from_string(std::string_view name) {
 }
 
 glm::dvec3 toward_eye(const Camera& camera, const glm::dvec3& p) {
-  if (camera.projection == Projection::orthographic) return glm::normalize(camera.eye - camera.target);
+  if (camera.projection == Projection::orthographic)
+    return glm::normalize(camera.eye - camera.target);
   return glm::normalize(camera.eye - p);
 }
 
@@ -32,8 +35,9 @@ PolygonGeometry polygon_geometry(const Polygon& polygon, const Camera& camera) {
   g.centroid /= double(polygon.vertices.size());
   // Which side is seen is the same all over a plane (for a perspective camera, the side the eye
   // is on; for an orthographic one, the side the view direction comes from).
-  const glm::dvec3 v = camera.projection == Projection::orthographic ? camera.eye - camera.target
-                                                                     : camera.eye - polygon.vertices[0];
+  const glm::dvec3 v = camera.projection == Projection::orthographic
+                           ? camera.eye - camera.target
+                           : camera.eye - polygon.vertices[0];
   g.facing = glm::dot(g.plane_normal, v) < 0 ? -1.0 : 1.0;
   return g;
 }
@@ -41,7 +45,8 @@ PolygonGeometry polygon_geometry(const Polygon& polygon, const Camera& camera) {
 namespace {
 
 // Barycentric weights of p in triangle (a, b, c), p in (or near) its plane; 2D points take z = 0.
-glm::dvec3 barycentric(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+glm::dvec3 barycentric(const glm::dvec3& p, const glm::dvec3& a, const glm::dvec3& b,
+                       const glm::dvec3& c) {
   const glm::dvec3 v0 = b - a, v1 = c - a, v2 = p - a;
   const double d00 = glm::dot(v0, v0), d01 = glm::dot(v0, v1), d11 = glm::dot(v1, v1);
   const double d20 = glm::dot(v2, v0), d21 = glm::dot(v2, v1);
@@ -61,7 +66,8 @@ struct PreparedPolygon {
 // The polygon's vertices as the weights are taken in: eye space (perspective-correct), or window
 // x, y (screen-affine; not when a vertex is behind the eye, where window space has no meaning:
 // such a polygon falls back to eye space).
-PreparedPolygon prepare(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& sp, Interpolation i) {
+PreparedPolygon prepare(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& sp,
+                        Interpolation i) {
   PreparedPolygon p;
   p.space = sp.eye_vertices;
   if (!polygon.uvs.empty()) p.mapping.emplace(view, polygon, sp);
@@ -80,8 +86,9 @@ PreparedPolygon prepare(const ViewTransform& view, const Polygon& polygon, const
 
 }  // namespace
 
-SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                                   Interpolation interpolation, int threads, SurfaceBuffer b) {
+SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen,
+                                   const VisibilityFrame& visible, Interpolation interpolation,
+                                   int threads, SurfaceBuffer b) {
   b.width = visible.width, b.height = visible.height;
   b.interpolation = interpolation;
   const std::size_t n = visible.pixel_count();
@@ -135,7 +142,8 @@ SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen
         if (!pp.affine) {
           const EyeRay ray = eye_ray_through(screen.view, i + 0.5, j + 0.5);
           const double den = glm::dot(sp.eye_normal, ray.direction);
-          const double s = den != 0.0 ? (sp.eye_offset - glm::dot(sp.eye_normal, ray.origin)) / den : 0.0;
+          const double s =
+              den != 0.0 ? (sp.eye_offset - glm::dot(sp.eye_normal, ray.origin)) / den : 0.0;
           point = ray.origin + s * ray.direction;
         }
         // The triangle that holds it: the first whose weights are all >= 0, else (a point just
@@ -161,7 +169,8 @@ SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen
           return best_weights.x * v[c[0]] + best_weights.y * v[c[1]] + best_weights.z * v[c[2]];
         };
         b.position[k] = mix(polygon.vertices);
-        b.normal[k] = glm::vec3(polygon.normals.empty() ? g.facing_normal() : g.facing * mix(polygon.normals));
+        b.normal[k] = glm::vec3(polygon.normals.empty() ? g.facing_normal()
+                                                        : g.facing * mix(polygon.normals));
         if (!polygon.uvs.empty()) {
           b.uv[k] = glm::vec2(mix(polygon.uvs));
           if (const auto f = pp.mapping->at(i + 0.5, j + 0.5)) {

@@ -13,11 +13,10 @@
 
 #include <array>
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <optional>
 #include <string_view>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "geometry/triangulate.h"
 #include "pipeline/screen_scene.h"
@@ -43,19 +42,21 @@ PolygonGeometry polygon_geometry(const Polygon& polygon, const Camera& camera);
 struct SurfaceBuffer {
   int width = 0, height = 0;
   Interpolation interpolation = Interpolation::perspective;
-  std::vector<PolygonId> ids;            // as the visibility stage found them
-  std::vector<std::uint32_t> triangle;   // index into geometry[id].triangles
-  std::vector<glm::vec3> weights;        // barycentric weights of that triangle's corners
-  std::vector<glm::dvec3> position;      // world space (double: scenes far from the origin)
-  std::vector<glm::vec3> normal;         // interpolated vertex normals (not renormalised), facing the eye
+  std::vector<PolygonId> ids;           // as the visibility stage found them
+  std::vector<std::uint32_t> triangle;  // index into geometry[id].triangles
+  std::vector<glm::vec3> weights;       // barycentric weights of that triangle's corners
+  std::vector<glm::dvec3> position;     // world space (double: scenes far from the origin)
+  std::vector<glm::vec3> normal;  // interpolated vertex normals (not renormalised), facing the eye
   // Where the polygon has uvs (empty when no polygon seen has any): uv and its exact window
   // derivatives (texture/surface_mapping.h).
   std::vector<glm::vec2> uv, duv_dx, duv_dy;
-  std::vector<PolygonGeometry> geometry; // by polygon id (empty for unseen polygons)
-  std::uint64_t triangle_tests = 0;      // barycentric tests to find each pixel's triangle
+  std::vector<PolygonGeometry> geometry;  // by polygon id (empty for unseen polygons)
+  std::uint64_t triangle_tests = 0;       // barycentric tests to find each pixel's triangle
 
   std::size_t pixel_count() const { return ids.size(); }
-  const Triangle& corners(std::size_t pixel) const { return geometry[ids[pixel]].triangles[triangle[pixel]]; }
+  const Triangle& corners(std::size_t pixel) const {
+    return geometry[ids[pixel]].triangles[triangle[pixel]];
+  }
   glm::dvec3 face_normal(std::size_t pixel) const { return geometry[ids[pixel]].facing_normal(); }
   // `values` per vertex of the pixel's polygon, weighted (a pixel with a polygon only).
   template <typename T>
@@ -71,7 +72,8 @@ glm::dvec3 toward_eye(const Camera& camera, const glm::dvec3& p);
 
 // `threads` bands of rows; `reuse` keeps its storage (a frame rendered again need not fault
 // fresh pages in).
-SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                                   Interpolation interpolation, int threads = 1, SurfaceBuffer reuse = {});
+SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen,
+                                   const VisibilityFrame& visible, Interpolation interpolation,
+                                   int threads = 1, SurfaceBuffer reuse = {});
 
 }  // namespace cgw

@@ -47,7 +47,8 @@ std::vector<LightView> light_views(const Scene& scene, const Light& light) {
   }
   double far = 0.0;
   for (int k = 0; k < 8; ++k) {
-    const glm::dvec3 corner(k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y, k & 4 ? box.hi.z : box.lo.z);
+    const glm::dvec3 corner(k & 1 ? box.hi.x : box.lo.x, k & 2 ? box.hi.y : box.lo.y,
+                            k & 4 ? box.hi.z : box.lo.z);
     far = std::max(far, glm::length(corner - light.position));
   }
   far = std::max(far * 1.01, 1e-6);

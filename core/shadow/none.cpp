@@ -7,7 +7,10 @@ namespace cgw {
 namespace {
 class NoShadows final : public ShadowMethod {
  public:
-  std::unique_ptr<PreparedShadows> prepare(const Scene&, const ScreenScene&, const Lighting&) const override { return nullptr; }
+  std::unique_ptr<PreparedShadows> prepare(const Scene&, const ScreenScene&,
+                                           const Lighting&) const override {
+    return nullptr;
+  }
 };
 }  // namespace
 

@@ -20,14 +20,16 @@ ShadowRegistry& ShadowRegistry::instance() {
   return registry;
 }
 
-std::unique_ptr<PreparedShadows> prepare_shadows(const Scene& scene, const ScreenScene& screen, const Lighting& lighting,
-                                                 const std::string& name, const OptionValues& options) {
+std::unique_ptr<PreparedShadows> prepare_shadows(const Scene& scene, const ScreenScene& screen,
+                                                 const Lighting& lighting, const std::string& name,
+                                                 const OptionValues& options) {
   const ShadowInfo& info = ShadowRegistry::instance().get(name);
   const auto method = info.create(resolve_options(info.name, info.options, options));
   const auto t0 = std::chrono::steady_clock::now();
   std::unique_ptr<PreparedShadows> prepared = method->prepare(scene, screen, lighting);
   if (prepared) {
-    prepared->build.build_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    prepared->build.build_ms =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   }
   return prepared;
 }

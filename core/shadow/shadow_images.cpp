@@ -22,7 +22,8 @@ Image8 depth_maps_image(const std::vector<ShadowMapView>& maps) {
   }
   const float range = hi > lo ? hi - lo : 1.0f;
   for (std::size_t f = 0; f < maps.size(); ++f) {
-    const int x0 = int(f % std::size_t(columns)) * (w + kGap), y0 = int(f / std::size_t(columns)) * (h + kGap);
+    const int x0 = int(f % std::size_t(columns)) * (w + kGap),
+              y0 = int(f / std::size_t(columns)) * (h + kGap);
     for (int j = 0; j < h; ++j) {
       for (int i = 0; i < w; ++i) {
         const float d = maps[f].depth[std::size_t(j) * std::size_t(w) + std::size_t(i)];
@@ -45,11 +46,21 @@ Image8 shadow_error_image(const Image8& frame, const std::vector<std::uint8_t>& 
     Rgb8& p = out.pixels[k];
     const auto grey = std::uint8_t((int(p.r) + int(p.g) + int(p.b)) / 6 + 40);
     switch (kind[k]) {
-      case 0: p = {grey, grey, grey}; break;
-      case 1: p = {230, 30, 30}; break;   // acne
-      case 2: p = {40, 90, 240}; break;   // leak
-      case 4: p = {240, 210, 30}; break;  // aliasing
-      default: p = {220, 40, 220}; break; // more than one kind (several lights)
+      case 0:
+        p = {grey, grey, grey};
+        break;
+      case 1:
+        p = {230, 30, 30};
+        break;  // acne
+      case 2:
+        p = {40, 90, 240};
+        break;  // leak
+      case 4:
+        p = {240, 210, 30};
+        break;  // aliasing
+      default:
+        p = {220, 40, 220};
+        break;  // more than one kind (several lights)
     }
   }
   return out;

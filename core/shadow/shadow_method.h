@@ -28,8 +28,8 @@ namespace cgw {
 // What preparing cost: published as shadow/... counters beside the queries' ShadowCounts.
 struct ShadowBuild {
   double build_ms = 0.0;
-  std::uint64_t maps = 0;             // shadow-zbuffer: depth maps drawn (cube faces count one each)
-  std::uint64_t texels_written = 0;   // shadow-zbuffer: map texels that got a depth
+  std::uint64_t maps = 0;            // shadow-zbuffer: depth maps drawn (cube faces count one each)
+  std::uint64_t texels_written = 0;  // shadow-zbuffer: map texels that got a depth
   std::uint64_t detail_polygons = 0;  // shadow-polygons: shadow polygons cast onto receivers
   std::uint64_t pairs_tested = 0;     // shadow-polygons: occluder/receiver pairs looked at
   std::uint64_t triangles = 0;        // shadow-rays: triangles in the caster
@@ -76,8 +76,9 @@ ShadowInfo shadow_rays_info();
 // Peers outside core (OpenGL's shadow map) register with ShadowRegistry::instance().add().
 
 // Prepares the recipe's shadow choice (checked against the registry); null for none.
-std::unique_ptr<PreparedShadows> prepare_shadows(const Scene& scene, const ScreenScene& screen, const Lighting& lighting,
-                                                 const std::string& name, const OptionValues& options);
+std::unique_ptr<PreparedShadows> prepare_shadows(const Scene& scene, const ScreenScene& screen,
+                                                 const Lighting& lighting, const std::string& name,
+                                                 const OptionValues& options);
 
 // A point's offset to the light: the unit vector towards it and the distance along it (infinity
 // for a directional light), the same for every method.

@@ -32,7 +32,8 @@ Plane plane_of(const Polygon& p) {
   for (std::size_t i = 0; i < m; ++i) {  // Newell's normal: robust for any planar polygon
     const glm::dvec3& a = p.vertices[i];
     const glm::dvec3& b = p.vertices[(i + 1) % m];
-    n += glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
+    n +=
+        glm::dvec3((a.y - b.y) * (a.z + b.z), (a.z - b.z) * (a.x + b.x), (a.x - b.x) * (a.y + b.y));
   }
   const double length = glm::length(n);
   n = length > 0 ? n / length : glm::dvec3(0, 0, 1);
@@ -40,7 +41,8 @@ Plane plane_of(const Polygon& p) {
 }
 
 // The part of `v` where lo <= distance <= hi (Sutherland-Hodgman against two parallel planes).
-std::vector<glm::dvec3> clip_slab(const std::vector<glm::dvec3>& v, const Plane& plane, double lo, double hi) {
+std::vector<glm::dvec3> clip_slab(const std::vector<glm::dvec3>& v, const Plane& plane, double lo,
+                                  double hi) {
   auto clip = [&](const std::vector<glm::dvec3>& in, double bound, double sign) {
     std::vector<glm::dvec3> out;
     for (std::size_t i = 0; i < in.size(); ++i) {
@@ -112,7 +114,8 @@ class PreparedDetail final : public PreparedShadows {
     }
   }
 
-  ShadowAnswer query(std::size_t light, const ShadowSample& s, ShadowCounts& counts) const override {
+  ShadowAnswer query(std::size_t light, const ShadowSample& s,
+                     ShadowCounts& counts) const override {
     if (s.polygon == kBackgroundId || s.polygon > flatten_.size()) return {};
     const glm::dvec2 p = flatten_[s.polygon - 1](s.position);
     for (const ShadowPolygon& shadow : shadows_[light][s.polygon]) {
@@ -123,8 +126,9 @@ class PreparedDetail final : public PreparedShadows {
   }
 
  private:
-  void cast_onto(const Scene& scene, const std::vector<Plane>& planes, const std::vector<Aabb>& boxes, const Light& light,
-                 std::size_t r, std::vector<ShadowPolygon>& out) {
+  void cast_onto(const Scene& scene, const std::vector<Plane>& planes,
+                 const std::vector<Aabb>& boxes, const Light& light, std::size_t r,
+                 std::vector<ShadowPolygon>& out) {
     Plane plane = planes[r];
     const bool directional = light.kind == LightKind::directional;
     const glm::dvec3 u = directional ? glm::normalize(light.direction) : glm::dvec3(0.0);
@@ -142,7 +146,8 @@ class PreparedDetail final : public PreparedShadows {
       if (q == r) continue;
       ++build.pairs_tested;
       // 1. The part of Q between P's plane and the light.
-      const double hi = directional ? std::numeric_limits<double>::infinity() : light_side * (1.0 - 1e-9);
+      const double hi =
+          directional ? std::numeric_limits<double>::infinity() : light_side * (1.0 - 1e-9);
       const std::vector<glm::dvec3> part = clip_slab(scene.polygons[q].vertices, plane, 0.0, hi);
       if (part.empty()) continue;
       double far = 0.0;
@@ -155,15 +160,17 @@ class PreparedDetail final : public PreparedShadows {
       s.hi = -s.lo;
       for (const glm::dvec3& v : part) {
         const double d = plane.distance(v);
-        const glm::dvec3 cast = directional ? v + u * (d / light_side)
-                                            : light.position + (v - light.position) * (light_side / (light_side - d));
+        const glm::dvec3 cast =
+            directional ? v + u * (d / light_side)
+                        : light.position + (v - light.position) * (light_side / (light_side - d));
         const glm::dvec2 p = flat(cast);
         s.outline.push_back(p);
         s.lo = glm::min(s.lo, p);
         s.hi = glm::max(s.hi, p);
       }
       const glm::dvec2 rlo = flat(boxes[r].lo), rhi = flat(boxes[r].hi);
-      if (s.hi.x < rlo.x || s.lo.x > rhi.x || s.hi.y < rlo.y || s.lo.y > rhi.y) continue;  // misses P
+      if (s.hi.x < rlo.x || s.lo.x > rhi.x || s.hi.y < rlo.y || s.lo.y > rhi.y)
+        continue;  // misses P
       out.push_back(std::move(s));
       ++build.detail_polygons;
     }
@@ -176,7 +183,8 @@ class PreparedDetail final : public PreparedShadows {
 class ShadowPolygons final : public ShadowMethod {
  public:
   explicit ShadowPolygons(std::size_t limit) : limit_(limit) {}
-  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&, const Lighting& lighting) const override {
+  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&,
+                                           const Lighting& lighting) const override {
     return std::make_unique<PreparedDetail>(scene, lighting, limit_);
   }
 
@@ -188,10 +196,16 @@ class ShadowPolygons final : public ShadowMethod {
 ShadowInfo shadow_polygons_info() {
   ShadowInfo info;
   info.name = "shadow-polygons";
-  info.summary = "shadow detail polygons: the others' outlines cast onto each polygon from the light (object space)";
-  info.options = {{"max-polygons", "refuse scenes with more polygons than this (the pairs grow as its square)", "4000", {}}};
+  info.summary =
+      "shadow detail polygons: the others' outlines cast onto each polygon from the light (object "
+      "space)";
+  info.options = {{"max-polygons",
+                   "refuse scenes with more polygons than this (the pairs grow as its square)",
+                   "4000",
+                   {}}};
   info.create = [](const OptionValues& o) {
-    return std::make_unique<ShadowPolygons>(std::size_t(whole_number_option("shadow-polygons", o, "max-polygons", 1, 100000)));
+    return std::make_unique<ShadowPolygons>(
+        std::size_t(whole_number_option("shadow-polygons", o, "max-polygons", 1, 100000)));
   };
   return info;
 }

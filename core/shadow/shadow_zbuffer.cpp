@@ -29,9 +29,11 @@ enum class DepthFormat { float32, fixed24, fixed16 };
 struct DepthMap {
   std::string label;
   ViewTransform view;
-  std::vector<float> depth;  // eye depth along the view's axis; infinity where nothing is seen
+  std::vector<float> depth;    // eye depth along the view's axis; infinity where nothing is seen
   std::vector<PolygonId> ids;  // the polygon each texel sees
-  std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(view.width) + std::size_t(i); }
+  std::size_t index(int i, int j) const {
+    return std::size_t(j) * std::size_t(view.width) + std::size_t(i);
+  }
 };
 
 double stored(const ViewTransform& vt, double eye_depth, DepthFormat format) {
@@ -41,16 +43,18 @@ double stored(const ViewTransform& vt, double eye_depth, DepthFormat format) {
   return window_to_eye_depth(vt, std::round(z * steps) / steps);
 }
 
-DepthMap draw_depth_map(const Scene& scene, const Camera& camera, int resolution, const VisibilityAlgorithmInfo& algorithm,
-                        DepthFormat format, ShadowBuild& build) {
+DepthMap draw_depth_map(const Scene& scene, const Camera& camera, int resolution,
+                        const VisibilityAlgorithmInfo& algorithm, DepthFormat format,
+                        ShadowBuild& build) {
   Scene from_light = scene;
   from_light.camera = camera;
   const ScreenScene screen = build_screen_scene(from_light, resolution, resolution);
   const VisibilityRun run = run_visibility(algorithm, {}, screen, 1);
   std::vector<const ScreenPolygon*> by_id(scene.polygons.size() + 1, nullptr);
   for (const ScreenPolygon& p : screen.polygons) by_id[p.id] = &p;
-  DepthMap map{"", screen.view, std::vector<float>(std::size_t(resolution) * std::size_t(resolution),
-                                               std::numeric_limits<float>::infinity()),
+  DepthMap map{"", screen.view,
+               std::vector<float>(std::size_t(resolution) * std::size_t(resolution),
+                                  std::numeric_limits<float>::infinity()),
                run.frame.ids};
   for (int j = 0; j < resolution; ++j) {
     for (int i = 0; i < resolution; ++i) {
@@ -85,7 +89,8 @@ class PreparedMaps final : public PreparedShadows {
     for (const Light& light : lights_) {
       std::vector<DepthMap> maps;
       for (const LightView& v : light_views(scene, light)) {
-        maps.push_back(draw_depth_map(scene, v.camera, settings.resolution, *settings.visibility, settings.format, build));
+        maps.push_back(draw_depth_map(scene, v.camera, settings.resolution, *settings.visibility,
+                                      settings.format, build));
         maps.back().label = v.label;
       }
       maps_.push_back(std::move(maps));
@@ -93,7 +98,8 @@ class PreparedMaps final : public PreparedShadows {
   }
 
   // The occluder: the polygon of the first texel that failed, the centre's first.
-  ShadowAnswer query(std::size_t light, const ShadowSample& s, ShadowCounts& counts) const override {
+  ShadowAnswer query(std::size_t light, const ShadowSample& s,
+                     ShadowCounts& counts) const override {
     const Light& l = lights_[light];
     const DepthMap& map = maps_[light][light_view_of(l, s.position)];
     const glm::dvec4 eye = map.view.view * glm::dvec4(s.position, 1.0);
@@ -104,17 +110,20 @@ class PreparedMaps final : public PreparedShadows {
     const double texel = map.view.camera.projection == Projection::perspective
                              ? 2.0 * map.view.half_height * depth / n
                              : map.view.camera.ortho_height / n;
-    const double cos_theta = std::clamp(std::abs(glm::dot(s.normal, toward_light(l, s.position).direction)), 1e-9, 1.0);
+    const double cos_theta =
+        std::clamp(std::abs(glm::dot(s.normal, toward_light(l, s.position).direction)), 1e-9, 1.0);
     const double tan_theta = std::min(std::sqrt(1.0 - cos_theta * cos_theta) / cos_theta, 20.0);
     const double limit = depth - settings_.bias - settings_.slope_bias * texel * tan_theta;
-    const int ci = std::clamp(int(std::floor(w.x)), 0, n - 1), cj = std::clamp(int(std::floor(w.y)), 0, n - 1);
+    const int ci = std::clamp(int(std::floor(w.x)), 0, n - 1),
+              cj = std::clamp(int(std::floor(w.y)), 0, n - 1);
     const int r = settings_.pcf / 2;
     int lit = 0, compared = 0;
     ShadowAnswer answer;
     if (limit > double(map.depth[map.index(ci, cj)])) answer.occluder = map.ids[map.index(ci, cj)];
     for (int dj = -r; dj <= r; ++dj) {
       for (int di = -r; di <= r; ++di) {
-        const std::size_t k = map.index(std::clamp(ci + di, 0, n - 1), std::clamp(cj + dj, 0, n - 1));
+        const std::size_t k =
+            map.index(std::clamp(ci + di, 0, n - 1), std::clamp(cj + dj, 0, n - 1));
         ++compared;
         if (limit <= double(map.depth[k])) {
           ++lit;
@@ -131,7 +140,8 @@ class PreparedMaps final : public PreparedShadows {
   std::vector<ShadowMapView> depth_maps(std::size_t light) const override {
     std::vector<ShadowMapView> out;
     if (light >= maps_.size()) return out;
-    for (const DepthMap& m : maps_[light]) out.push_back({m.label, m.view.width, m.view.height, m.depth});
+    for (const DepthMap& m : maps_[light])
+      out.push_back({m.label, m.view.width, m.view.height, m.depth});
     return out;
   }
 
@@ -144,7 +154,8 @@ class PreparedMaps final : public PreparedShadows {
 class ShadowZBuffer final : public ShadowMethod {
  public:
   explicit ShadowZBuffer(PreparedMaps::Settings s) : settings_(s) {}
-  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&, const Lighting& lighting) const override {
+  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&,
+                                           const Lighting& lighting) const override {
     return std::make_unique<PreparedMaps>(scene, lighting, settings_);
   }
 
@@ -156,15 +167,27 @@ class ShadowZBuffer final : public ShadowMethod {
 ShadowInfo shadow_zbuffer_info() {
   ShadowInfo info;
   info.name = "shadow-zbuffer";
-  info.summary = "a depth map from each light (six for a point light); lit where not behind it, less a bias";
+  info.summary =
+      "a depth map from each light (six for a point light); lit where not behind it, less a bias";
   info.options = {
       {"resolution", "texels along each side of a light's depth map (16..4096)", "512", {}},
       {"bias", "constant depth bias, in world units (0..10)", "0", {}},
-      {"slope-bias", "depth bias in texels along the slope the light sees: texel size x tan(theta) (0..100)", "0", {}},
-      {"pcf", "percentage-closer filtering: the comparison averaged over N x N texels (odd, 1..9)", "1", {}},
-      {"depth-format", "float32: eye depth as a float; fixed24, fixed16: window depth in 2^24 or 2^16 steps",
-       "float32", {"float32", "fixed24", "fixed16"}},
-      {"visibility", "the visibility algorithm that draws the maps (any registered one)", "zbuffer", {}},
+      {"slope-bias",
+       "depth bias in texels along the slope the light sees: texel size x tan(theta) (0..100)",
+       "0",
+       {}},
+      {"pcf",
+       "percentage-closer filtering: the comparison averaged over N x N texels (odd, 1..9)",
+       "1",
+       {}},
+      {"depth-format",
+       "float32: eye depth as a float; fixed24, fixed16: window depth in 2^24 or 2^16 steps",
+       "float32",
+       {"float32", "fixed24", "fixed16"}},
+      {"visibility",
+       "the visibility algorithm that draws the maps (any registered one)",
+       "zbuffer",
+       {}},
   };
   info.create = [](const OptionValues& o) {
     PreparedMaps::Settings s;
@@ -172,9 +195,12 @@ ShadowInfo shadow_zbuffer_info() {
     s.bias = number_option("shadow-zbuffer", o, "bias", 0.0, 10.0);
     s.slope_bias = number_option("shadow-zbuffer", o, "slope-bias", 0.0, 100.0);
     s.pcf = int(whole_number_option("shadow-zbuffer", o, "pcf", 1, 9));
-    if (s.pcf % 2 == 0) throw UsageError("shadow-zbuffer: pcf must be odd (1, 3, 5, 7 or 9), not " + o.at("pcf"));
+    if (s.pcf % 2 == 0)
+      throw UsageError("shadow-zbuffer: pcf must be odd (1, 3, 5, 7 or 9), not " + o.at("pcf"));
     const std::string& f = o.at("depth-format");
-    s.format = f == "fixed24" ? DepthFormat::fixed24 : f == "fixed16" ? DepthFormat::fixed16 : DepthFormat::float32;
+    s.format = f == "fixed24"   ? DepthFormat::fixed24
+               : f == "fixed16" ? DepthFormat::fixed16
+                                : DepthFormat::float32;
     s.visibility = &VisibilityRegistry::instance().get(o.at("visibility"));
     return std::make_unique<ShadowZBuffer>(s);
   };

@@ -24,7 +24,10 @@ constexpr std::int64_t kMaxAnisoLimit = 256;
 class Anisotropic final : public TextureFilter {
  public:
   Anisotropic(const Texture& t, const MipBuildOptions& build, const LodOptions& lod, int max_aniso)
-      : texture_(t), lod_(lod), max_aniso_(max_aniso), levels_(build_mip_levels(t, build)),
+      : texture_(t),
+        lod_(lod),
+        max_aniso_(max_aniso),
+        levels_(build_mip_levels(t, build)),
         repeat_pow2_(all_repeat_power_of_two(levels_, t.sampling)) {}
 
   glm::vec4 sample(const Footprint& f, SampleCounters& c) const override {
@@ -36,9 +39,9 @@ class Anisotropic final : public TextureFilter {
   // The rest is public for the run loops (aniso_run_lanes.inc); the class is this file's alone.
   static constexpr std::size_t kBatch = 32;
   struct Setup {
-    int n = 1;             // probes
-    glm::dvec2 major{0};   // the line of anisotropy, in uv
-    MipLookup lookup;      // every probe has the same lambda: its levels are chosen once
+    int n = 1;            // probes
+    glm::dvec2 major{0};  // the line of anisotropy, in uv
+    MipLookup lookup;     // every probe has the same lambda: its levels are chosen once
   };
   // Steps 1 and 2.
   Setup setup(const Footprint& f, SampleCounters& c) const {
@@ -47,7 +50,8 @@ class Anisotropic final : public TextureFilter {
     const double p_max = std::max(px, py), p_min = std::min(px, py);
     // The ratio is compared before it is cast: a footprint of 1e300 texels makes it inf or NaN.
     const double ratio = p_max / p_min;
-    const int n = p_min > 0 ? (ratio < max_aniso_ ? std::max(1, static_cast<int>(std::ceil(ratio))) : max_aniso_)
+    const int n = p_min > 0 ? (ratio < max_aniso_ ? std::max(1, static_cast<int>(std::ceil(ratio)))
+                                                  : max_aniso_)
                             : (p_max > 0 ? max_aniso_ : 1);
     const double lambda = clamp_lod(p_max > 0 ? std::log2(p_max / n) : lod_.min_lod, lod_);
     c.lod = static_cast<float>(lambda);
@@ -64,22 +68,27 @@ class Anisotropic final : public TextureFilter {
   // Probes k0..n-1, one at a time, added to the two levels' sums. Always inlined, so that each
   // run loop (and each clone of one) gets its own copy (common/vector_clones.h).
   template <bool kRepeatPow2>
-  [[gnu::always_inline]] void probe_sums(const Footprint& f, const Setup& s, int k0, glm::vec4& sum0,
-                                         glm::vec4& sum1, SampleCounters& c) const {
+  [[gnu::always_inline]] void probe_sums(const Footprint& f, const Setup& s, int k0,
+                                         glm::vec4& sum0, glm::vec4& sum1,
+                                         SampleCounters& c) const {
     const LevelChoice& choice = s.lookup.levels;
     const bool blend = blends_levels(choice);
     const double spacing = 1.0 / s.n;  // probe k at (k + 1/2) / n - 1/2 of the major axis
     for (int k = k0; k < s.n; ++k) {
       const glm::dvec2 uv = f.uv + s.major * ((k + 0.5) * spacing - 0.5);
-      sum0 += sample_mip_level<kRepeatPow2>(levels_, texture_.sampling, uv, s.lookup, choice.level0, c.fetches);
+      sum0 += sample_mip_level<kRepeatPow2>(levels_, texture_.sampling, uv, s.lookup, choice.level0,
+                                            c.fetches);
       if (blend) {
-        sum1 += sample_mip_level<kRepeatPow2>(levels_, texture_.sampling, uv, s.lookup, choice.level1, c.fetches);
+        sum1 += sample_mip_level<kRepeatPow2>(levels_, texture_.sampling, uv, s.lookup,
+                                              choice.level1, c.fetches);
       }
     }
   }
-  [[gnu::always_inline]] static glm::vec4 average(const Setup& s, const glm::vec4& sum0, const glm::vec4& sum1) {
+  [[gnu::always_inline]] static glm::vec4 average(const Setup& s, const glm::vec4& sum0,
+                                                  const glm::vec4& sum1) {
     const LevelChoice& choice = s.lookup.levels;
-    return (blends_levels(choice) ? blend_levels(choice, sum0, sum1) : sum0) / static_cast<float>(s.n);
+    return (blends_levels(choice) ? blend_levels(choice, sum0, sum1) : sum0) /
+           static_cast<float>(s.n);
   }
 
   const Texture& texture_;
@@ -94,7 +103,8 @@ namespace aniso_lanes_four {
 namespace lanes = texel_lanes;
 #include "texture/aniso_run_lanes.inc"
 }  // namespace aniso_lanes_four
-CGW_VECTOR_CLONES void anisotropic_run_four(const Anisotropic& filter, const FootprintRun& footprints,
+CGW_VECTOR_CLONES void anisotropic_run_four(const Anisotropic& filter,
+                                            const FootprintRun& footprints,
                                             RunResults& out) noexcept {
   aniso_lanes_four::run_lanes<4>(filter, footprints, out);
 }
@@ -104,7 +114,8 @@ namespace aniso_lanes_eight {
 namespace lanes = texel_lanes_wide;
 #include "texture/aniso_run_lanes.inc"
 }  // namespace aniso_lanes_eight
-void anisotropic_run_eight(const Anisotropic& filter, const FootprintRun& footprints, RunResults& out) noexcept {
+void anisotropic_run_eight(const Anisotropic& filter, const FootprintRun& footprints,
+                           RunResults& out) noexcept {
   aniso_lanes_eight::run_lanes<8>(filter, footprints, out);
 }
 CGW_END_WIDE_LANES
@@ -122,11 +133,15 @@ void Anisotropic::sample_run(const FootprintRun& footprints, RunResults& out) co
 TextureFilterInfo anisotropic_info() {
   return {"aniso", "trilinear probes along the footprint's major axis, level from the minor axis",
           mip_filter_option_specs(
-              {{"max-aniso", "most trilinear probes per sample (OpenGL MAX_ANISOTROPY), 1 to 256", "16", {}}}),
+              {{"max-aniso",
+                "most trilinear probes per sample (OpenGL MAX_ANISOTROPY), 1 to 256",
+                "16",
+                {}}}),
           [](const OptionValues& v, const Texture& t) {
-            const int max_aniso = static_cast<int>(whole_number_option("aniso", v, "max-aniso", 1, kMaxAnisoLimit));
-            return std::make_unique<Anisotropic>(t, parse_mip_build_options(v), parse_lod_options("aniso", v),
-                                                 max_aniso);
+            const int max_aniso =
+                static_cast<int>(whole_number_option("aniso", v, "max-aniso", 1, kMaxAnisoLimit));
+            return std::make_unique<Anisotropic>(t, parse_mip_build_options(v),
+                                                 parse_lod_options("aniso", v), max_aniso);
           }};
 }
 

@@ -24,7 +24,9 @@ class Bilinear final : public TextureFilter {
 }  // namespace
 
 TextureFilterInfo bilinear_info() {
-  return {"bilinear", "bilinear interpolation of the base level (OpenGL LINEAR); no mip-maps", {},
+  return {"bilinear",
+          "bilinear interpolation of the base level (OpenGL LINEAR); no mip-maps",
+          {},
           [](const OptionValues&, const Texture& t) { return std::make_unique<Bilinear>(t); }};
 }
 

@@ -13,7 +13,9 @@ namespace {
 
 using Polygon2 = std::vector<glm::dvec2>;
 
-double eval(const glm::dvec3& affine, const glm::dvec2& p) { return affine.x * p.x + affine.y * p.y + affine.z; }
+double eval(const glm::dvec3& affine, const glm::dvec2& p) {
+  return affine.x * p.x + affine.y * p.y + affine.z;
+}
 
 // Sutherland-Hodgman against the half-plane h(x, y) >= 0 (h affine): exact but for the rounding
 // of the crossing points.
@@ -75,7 +77,8 @@ bool has_checker_closed_form(const TextureDesc& desc) {
          desc.sampling.wrap_t == WrapMode::repeat;
 }
 
-std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, const ProjectiveUv& map, int i, int j,
+std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc,
+                                                    const ProjectiveUv& map, int i, int j,
                                                     std::size_t max_squares, double* needed) {
   const double x0 = i, y0 = j;
   const Polygon2 square = {{x0, y0}, {x0 + 1, y0}, {x0 + 1, y0 + 1}, {x0, y0 + 1}};
@@ -84,16 +87,18 @@ std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, con
     if (!(eval(map.front, c) > 0) || !(eval(map.w, c) > 0)) return std::nullopt;
   }
   const Axis s{desc.width, desc.cells}, t{desc.height, desc.cells};
-  const glm::dvec3 sx = map.u * static_cast<double>(desc.width), tx = map.v * static_cast<double>(desc.height);
+  const glm::dvec3 sx = map.u * static_cast<double>(desc.width),
+                   tx = map.v * static_cast<double>(desc.height);
   // A projective map keeps the pixel's image convex: its corners bound the squares it reaches.
   double s_lo = std::numeric_limits<double>::infinity(), s_hi = -s_lo, t_lo = s_lo, t_hi = -s_lo;
   for (const glm::dvec2& c : square) {
     const double w = eval(map.w, c), sc = eval(sx, c) / w, tc = eval(tx, c) / w;
-    s_lo = std::min(s_lo, sc), s_hi = std::max(s_hi, sc), t_lo = std::min(t_lo, tc), t_hi = std::max(t_hi, tc);
+    s_lo = std::min(s_lo, sc), s_hi = std::max(s_hi, sc), t_lo = std::min(t_lo, tc),
+    t_hi = std::max(t_hi, tc);
   }
   constexpr double kIndexLimit = 1e15;  // beyond this the texel coordinates have lost their phase
-  if (!(std::abs(s_lo) < kIndexLimit && std::abs(s_hi) < kIndexLimit && std::abs(t_lo) < kIndexLimit &&
-        std::abs(t_hi) < kIndexLimit)) {
+  if (!(std::abs(s_lo) < kIndexLimit && std::abs(s_hi) < kIndexLimit &&
+        std::abs(t_lo) < kIndexLimit && std::abs(t_hi) < kIndexLimit)) {
     return std::nullopt;
   }
   const long long n0 = s.square_index(s_lo), n1 = s.square_index(s_hi);
@@ -125,14 +130,15 @@ std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, con
   return out;
 }
 
-TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                                        std::size_t square_budget) {
+TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& screen,
+                                        const VisibilityFrame& visible, std::size_t square_budget) {
   TexturedFrame f = blank_textured_frame(scene, visible);
   const auto t_start = std::chrono::steady_clock::now();
   std::vector<std::optional<ProjectiveUv>> maps(scene.polygons.size() + 1);
   for (const ScreenPolygon& sp : screen.polygons) {
     const Polygon& p = scene.polygons[sp.id - 1];
-    if (p.texture < 0 || p.uvs.empty() || !has_checker_closed_form(scene.textures[static_cast<std::size_t>(p.texture)])) {
+    if (p.texture < 0 || p.uvs.empty() ||
+        !has_checker_closed_form(scene.textures[static_cast<std::size_t>(p.texture)])) {
       continue;
     }
     maps[sp.id] = SurfaceMapping(screen.view, p, sp).projective_uv();
@@ -160,7 +166,8 @@ TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& s
       squares += average->squares;
     }
   }
-  f.sample_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+  f.sample_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   f.counters.set("texture/samples", static_cast<double>(samples));
   f.counters.set("texture/closed_form_squares", static_cast<double>(squares));
   f.counters.set("texture/closed_form_over_budget_pixels", static_cast<double>(over_budget));

@@ -13,9 +13,8 @@
 #pragma once
 
 #include <cstddef>
-#include <optional>
-
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "scene/texture_desc.h"
 #include "texture/surface_mapping.h"
@@ -33,13 +32,14 @@ inline constexpr std::size_t kClosedFormSquareBudget = std::size_t{1} << 25;
 bool has_checker_closed_form(const TextureDesc& desc);
 
 struct CheckerAverage {
-  glm::vec3 color{0.0f};  // linear
+  glm::vec3 color{0.0f};    // linear
   std::size_t squares = 0;  // squares clipped (the work done)
 };
 // The checker of `desc` averaged over window pixel (i, j) of mapping `map`.
 // nullopt too when the pixel would clip more than `max_squares` (then *needed, if given, is
 // how many it would).
-std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, const ProjectiveUv& map, int i, int j,
+std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc,
+                                                    const ProjectiveUv& map, int i, int j,
                                                     std::size_t max_squares = kMaxClosedFormSquares,
                                                     double* needed = nullptr);
 
@@ -47,7 +47,8 @@ std::optional<CheckerAverage> checker_pixel_average(const TextureDesc& desc, con
 // marks those pixels; the polygon's combine function applied, as in the supersampled truth).
 // texture/samples counts them, texture/closed_form_squares the squares clipped,
 // texture/closed_form_over_budget_pixels those left out when kClosedFormSquareBudget ran out.
-TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
+TexturedFrame checker_closed_form_truth(const Scene& scene, const ScreenScene& screen,
+                                        const VisibilityFrame& visible,
                                         std::size_t square_budget = kClosedFormSquareBudget);
 
 }  // namespace cgw

@@ -26,9 +26,11 @@
 namespace cgw {
 namespace {
 
-constexpr int kWeights = 128;  // 4096 entries change no RMSE on the shipped scenes by more than 1e-4
+constexpr int kWeights =
+    128;  // 4096 entries change no RMSE on the shipped scenes by more than 1e-4
 constexpr std::int64_t kMaxAnisoLimit = 256;
-constexpr double kMinAlpha = 0.5, kMaxAlpha = 32.0;  // beyond: nearly flat over the disc, or nearly a point
+constexpr double kMinAlpha = 0.5,
+                 kMaxAlpha = 32.0;  // beyond: nearly flat over the disc, or nearly a point
 constexpr double kMaxMinorTexels = 16.0;
 // Texels one ellipse may scan; beyond it (a max-lod clamp holding a huge footprint on a fine
 // level) the next coarser level is used instead.
@@ -64,8 +66,8 @@ Ellipse principal_axes(glm::dvec2 a, glm::dvec2 b) {
 
 class Ewa final : public TextureFilter {
  public:
-  Ewa(const Texture& t, const MipBuildOptions& build, const LodOptions& lod, double max_aniso, double alpha,
-      double minor_texels)
+  Ewa(const Texture& t, const MipBuildOptions& build, const LodOptions& lod, double max_aniso,
+      double alpha, double minor_texels)
       : texture_(t),
         lod_(lod),
         max_aniso_(max_aniso),
@@ -80,7 +82,8 @@ class Ewa final : public TextureFilter {
     const double major_len = glm::length(major);
     double minor_len = glm::length(minor);
     if (minor_len * max_aniso_ < major_len) {
-      const glm::dvec2 dir = minor_len > 0 ? minor / minor_len : glm::dvec2(-major.y, major.x) / major_len;
+      const glm::dvec2 dir =
+          minor_len > 0 ? minor / minor_len : glm::dvec2(-major.y, major.x) / major_len;
       minor_len = major_len / max_aniso_;  // lengthen the minor axis
       minor = dir * minor_len;
     }
@@ -90,13 +93,15 @@ class Ewa final : public TextureFilter {
     const LevelChoice choice = linear_levels(lambda, static_cast<int>(levels_.size()) - 1);
     const glm::vec4 t0 = in_level(choice.level0, f.uv, major, minor, c);
     if (choice.weight1 == 0.0f) return t0;
-    return (1.0f - choice.weight1) * t0 + choice.weight1 * in_level(choice.level1, f.uv, major, minor, c);
+    return (1.0f - choice.weight1) * t0 +
+           choice.weight1 * in_level(choice.level1, f.uv, major, minor, c);
   }
   std::size_t memory_bytes() const override { return total_bytes(levels_); }
 
  private:
   // d0, d1 span the ellipse in base-level texels.
-  glm::vec4 in_level(int index, glm::dvec2 uv, glm::dvec2 d0, glm::dvec2 d1, SampleCounters& c) const {
+  glm::vec4 in_level(int index, glm::dvec2 uv, glm::dvec2 d0, glm::dvec2 d1,
+                     SampleCounters& c) const {
     ++c.probes;
     const TextureLevel& level = levels_[static_cast<std::size_t>(index)];
     const glm::dvec2 size(level.width, level.height);
@@ -127,11 +132,14 @@ class Ewa final : public TextureFilter {
     half_t = std::min(half_t, kCoarsestPeriods * level.height + 1.0);
     st.x = canonical_texel_centre(st.x, level.width, texture_.sampling.wrap_s, half_s);
     st.y = canonical_texel_centre(st.y, level.height, texture_.sampling.wrap_t, half_t);
-    if (!std::isfinite(st.x) || !std::isfinite(st.y) || !std::isfinite(half_s) || !std::isfinite(half_t)) {
+    if (!std::isfinite(st.x) || !std::isfinite(st.y) || !std::isfinite(half_s) ||
+        !std::isfinite(half_t)) {
       return sample_bilinear(level, texture_.sampling, uv, c.fetches);
     }
-    const int s0 = static_cast<int>(std::ceil(st.x - half_s)), s1 = static_cast<int>(std::floor(st.x + half_s));
-    const int t0 = static_cast<int>(std::ceil(st.y - half_t)), t1 = static_cast<int>(std::floor(st.y + half_t));
+    const int s0 = static_cast<int>(std::ceil(st.x - half_s)),
+              s1 = static_cast<int>(std::floor(st.x + half_s));
+    const int t0 = static_cast<int>(std::ceil(st.y - half_t)),
+              t1 = static_cast<int>(std::floor(st.y + half_t));
     glm::vec4 sum(0.0f);
     float total = 0.0f;
     for (int t = t0; t <= t1; ++t) {
@@ -140,7 +148,8 @@ class Ewa final : public TextureFilter {
         const double ss = s - st.x;
         const double r2 = A * ss * ss + B * ss * tt + C * tt * tt;
         if (r2 >= 1) continue;
-        const float w = weights_[static_cast<std::size_t>(std::min(r2 * (kWeights - 1), kWeights - 1.0))];
+        const float w =
+            weights_[static_cast<std::size_t>(std::min(r2 * (kWeights - 1), kWeights - 1.0))];
         sum += w * fetch_texel(level, texture_.sampling, s, t, c.fetches);
         total += w;
       }
@@ -161,25 +170,28 @@ class Ewa final : public TextureFilter {
 
 TextureFilterInfo ewa_info() {
   return {"ewa", "elliptical weighted average with a Gaussian weight table (the quality reference)",
-          mip_filter_option_specs({{"max-aniso",
-                                    "largest ellipse eccentricity before the minor axis is lengthened, 1 to 256",
-                                    "16",
-                                    {}},
-                                   {"gauss-alpha",
-                                    "Gaussian weight exp(-alpha r^2) - exp(-alpha): 6 has the pixel box's variance, "
-                                    "2 is pbrt's wider one; 0.5 to 32",
-                                    "6",
-                                    {}},
-                                   {"minor-texels",
-                                    "texels the ellipse's minor axis spans at least on the finer level read "
-                                    "(1 is pbrt's level choice; each doubling doubles the fetches), 1 to 16",
-                                    "2",
-                                    {}}}),
+          mip_filter_option_specs(
+              {{"max-aniso",
+                "largest ellipse eccentricity before the minor axis is lengthened, 1 to 256",
+                "16",
+                {}},
+               {"gauss-alpha",
+                "Gaussian weight exp(-alpha r^2) - exp(-alpha): 6 has the pixel box's variance, "
+                "2 is pbrt's wider one; 0.5 to 32",
+                "6",
+                {}},
+               {"minor-texels",
+                "texels the ellipse's minor axis spans at least on the finer level read "
+                "(1 is pbrt's level choice; each doubling doubles the fetches), 1 to 16",
+                "2",
+                {}}}),
           [](const OptionValues& v, const Texture& t) {
-            const auto max_aniso = static_cast<double>(whole_number_option("ewa", v, "max-aniso", 1, kMaxAnisoLimit));
-            return std::make_unique<Ewa>(t, parse_mip_build_options(v), parse_lod_options("ewa", v), max_aniso,
-                                         number_option("ewa", v, "gauss-alpha", kMinAlpha, kMaxAlpha),
-                                         number_option("ewa", v, "minor-texels", 1, kMaxMinorTexels));
+            const auto max_aniso =
+                static_cast<double>(whole_number_option("ewa", v, "max-aniso", 1, kMaxAnisoLimit));
+            return std::make_unique<Ewa>(
+                t, parse_mip_build_options(v), parse_lod_options("ewa", v), max_aniso,
+                number_option("ewa", v, "gauss-alpha", kMinAlpha, kMaxAlpha),
+                number_option("ewa", v, "minor-texels", 1, kMaxMinorTexels));
           }};
 }
 

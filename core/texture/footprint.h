@@ -3,17 +3,17 @@
 // The level of detail follows OpenGL 4.6 section 8.14.1 (equations 8.4-8.8):
 //   rho = max( |d(u w, v h)/dx|, |d(u w, v h)/dy| )      (lengths in base-level texels)
 //   lambda = clamp(log2(rho) + bias, min_lod, max_lod)
-// and level selection section 8.14.3: nearest mip  d = 0 if lambda <= 1/2, else ceil(lambda + 1/2) - 1;
-// linear mip  d1 = floor(lambda), d2 = d1 + 1, blend by frac(lambda); both clamped to the last level.
+// and level selection section 8.14.3: nearest mip  d = 0 if lambda <= 1/2, else ceil(lambda + 1/2)
+// - 1; linear mip  d1 = floor(lambda), d2 = d1 + 1, blend by frac(lambda); both clamped to the last
+// level.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <glm/glm.hpp>
 #include <limits>
 #include <span>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "texture/lod_log2.h"
 
@@ -37,7 +37,9 @@ struct FootprintRun {
   const double* dv_dy = nullptr;
   std::size_t count = 0;
   std::size_t size() const { return count; }
-  Footprint operator[](std::size_t k) const { return {{u[k], v[k]}, {du_dx[k], dv_dx[k]}, {du_dy[k], dv_dy[k]}}; }
+  Footprint operator[](std::size_t k) const {
+    return {{u[k], v[k]}, {du_dx[k], dv_dx[k]}, {du_dy[k], dv_dy[k]}};
+  }
 };
 
 // Room for runs of up to `capacity` footprints.
@@ -47,7 +49,8 @@ class FootprintBuffer {
     double *u, *v, *du_dx, *dv_dx, *du_dy, *dv_dy;
   };
   explicit FootprintBuffer(std::size_t capacity) : capacity_(capacity), data_(6 * capacity) {}
-  explicit FootprintBuffer(std::span<const Footprint> footprints) : FootprintBuffer(footprints.size()) {
+  explicit FootprintBuffer(std::span<const Footprint> footprints)
+      : FootprintBuffer(footprints.size()) {
     for (std::size_t k = 0; k < footprints.size(); ++k) set(k, footprints[k]);
   }
   std::size_t capacity() const { return capacity_; }

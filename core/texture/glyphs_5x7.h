@@ -9,7 +9,8 @@
 namespace cgw {
 
 inline constexpr int kGlyphColumns = 5, kGlyphRows = 7;
-using Glyph5x7 = std::array<std::uint8_t, kGlyphRows>;  // a row's dots in its low 5 bits, left first
+using Glyph5x7 =
+    std::array<std::uint8_t, kGlyphRows>;  // a row's dots in its low 5 bits, left first
 
 // The glyph of c, or nullptr for a character the font does not have.
 const Glyph5x7* glyph_5x7(char c);

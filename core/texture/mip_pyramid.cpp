@@ -12,8 +12,8 @@
 namespace cgw {
 namespace {
 
-constexpr std::array<std::pair<MipKernel, std::string_view>, 3> kKernelNames = {{
-    {MipKernel::box, "box"}, {MipKernel::gauss, "gauss"}, {MipKernel::lanczos, "lanczos"}}};
+constexpr std::array<std::pair<MipKernel, std::string_view>, 3> kKernelNames = {
+    {{MipKernel::box, "box"}, {MipKernel::gauss, "gauss"}, {MipKernel::lanczos, "lanczos"}}};
 
 // Kernel half-widths and shape, in units of destination texels.
 constexpr double kGaussSigma = 0.5;
@@ -41,7 +41,9 @@ double kernel_weight(MipKernel kernel, double k, double c, double scale) {
 }
 
 double kernel_radius(MipKernel kernel, double scale) {
-  const double r = kernel == MipKernel::box ? 0.5 : kernel == MipKernel::gauss ? kGaussRadius : kLanczosA;
+  const double r = kernel == MipKernel::box     ? 0.5
+                   : kernel == MipKernel::gauss ? kGaussRadius
+                                                : kLanczosA;
   return r * std::max(scale, 1.0) + 1.0;
 }
 
@@ -51,7 +53,8 @@ struct Tap {
 };
 
 // The normalised taps of each destination texel, computed once per axis.
-std::vector<std::vector<Tap>> axis_taps(int old_size, int new_size, MipKernel kernel, WrapMode wrap) {
+std::vector<std::vector<Tap>> axis_taps(int old_size, int new_size, MipKernel kernel,
+                                        WrapMode wrap) {
   const double scale = static_cast<double>(old_size) / new_size;
   // Border colour has no place in a pyramid: edges then behave as clamp-to-edge.
   const WrapMode edge = wrap == WrapMode::clamp_to_border ? WrapMode::clamp_to_edge : wrap;
@@ -61,7 +64,8 @@ std::vector<std::vector<Tap>> axis_taps(int old_size, int new_size, MipKernel ke
     const double r = kernel_radius(kernel, scale);
     double sum = 0.0;
     std::vector<std::pair<int, double>> raw;
-    for (int k = static_cast<int>(std::floor(c - r)); k <= static_cast<int>(std::ceil(c + r)); ++k) {
+    for (int k = static_cast<int>(std::floor(c - r)); k <= static_cast<int>(std::ceil(c + r));
+         ++k) {
       const double w = kernel_weight(kernel, k, c, scale);
       if (w == 0.0) continue;
       raw.emplace_back(wrap_texel(k, old_size, edge), w);

@@ -23,16 +23,18 @@ enum class MipMode { nearest_mip_nearest, linear_mip_nearest, nearest_mip_linear
 // spec: c as above; zero: c = 0 for every mode, as Mesa's llvmpipe does (to compare with it).
 enum class MagSwitch { spec, zero };
 
-// sample_mip (below) in its two steps, for filters that probe one level of detail at several points (aniso):
-// the levels and texel filter for lambda, decided once, then a lookup at each point. Counters
-// are the caller's (sample_mip adds one probe and sets the LOD).
+// sample_mip (below) in its two steps, for filters that probe one level of detail at several points
+// (aniso): the levels and texel filter for lambda, decided once, then a lookup at each point.
+// Counters are the caller's (sample_mip adds one probe and sets the LOD).
 struct MipLookup {
   bool nearest_texel = false;  // nearest, else bilinear, in the chosen level(s)
   LevelChoice levels;          // level1 blended in when weight1 > 0
 };
 // Inline, with the lookup below: the inner loop of every mip filter.
-inline MipLookup mip_lookup(int level_count, double lambda, MipMode mode, MagSwitch mag_switch = MagSwitch::spec) {
-  const bool nearest_texel = mode == MipMode::nearest_mip_nearest || mode == MipMode::nearest_mip_linear;
+inline MipLookup mip_lookup(int level_count, double lambda, MipMode mode,
+                            MagSwitch mag_switch = MagSwitch::spec) {
+  const bool nearest_texel =
+      mode == MipMode::nearest_mip_nearest || mode == MipMode::nearest_mip_linear;
   const bool linear_mip = mode == MipMode::nearest_mip_linear || mode == MipMode::trilinear;
   const double c = nearest_texel && mag_switch == MagSwitch::spec ? 0.5 : 0.0;
   if (lambda <= c) return {false, {0, 0, 0.0f}};  // magnification: bilinear on level 0
@@ -43,14 +45,16 @@ inline MipLookup mip_lookup(int level_count, double lambda, MipMode mode, MagSwi
 // The texel of one of a lookup's levels, nearest or bilinear as the lookup says.
 // kRepeatPow2: the caller checked repeats_power_of_two() for every level (texel_sampling.h).
 template <bool kRepeatPow2 = false>
-inline glm::vec4 sample_mip_level(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                                  glm::dvec2 uv, const MipLookup& lookup, int level, FetchCount& fetches) {
+inline glm::vec4 sample_mip_level(const std::vector<TextureLevel>& levels,
+                                  const TextureSampling& sampling, glm::dvec2 uv,
+                                  const MipLookup& lookup, int level, FetchCount& fetches) {
   const TextureLevel& l = levels[static_cast<std::size_t>(level)];
   if constexpr (kRepeatPow2) {
     return lookup.nearest_texel ? sample_nearest_repeat_pow2(l, uv, fetches)
                                 : sample_bilinear_repeat_pow2(l, uv, fetches);
   }
-  return lookup.nearest_texel ? sample_nearest(l, sampling, uv, fetches) : sample_bilinear(l, sampling, uv, fetches);
+  return lookup.nearest_texel ? sample_nearest(l, sampling, uv, fetches)
+                              : sample_bilinear(l, sampling, uv, fetches);
 }
 // Whether a lookup blends in its second level.
 inline bool blends_levels(const LevelChoice& choice) {
@@ -62,26 +66,32 @@ inline glm::vec4 blend_levels(const LevelChoice& choice, const glm::vec4& t0, co
 }
 
 template <bool kRepeatPow2 = false>
-inline glm::vec4 sample_mip_lookup(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                                   glm::dvec2 uv, const MipLookup& lookup, FetchCount& fetches) {
+inline glm::vec4 sample_mip_lookup(const std::vector<TextureLevel>& levels,
+                                   const TextureSampling& sampling, glm::dvec2 uv,
+                                   const MipLookup& lookup, FetchCount& fetches) {
   const LevelChoice& choice = lookup.levels;
-  const glm::vec4 t0 = sample_mip_level<kRepeatPow2>(levels, sampling, uv, lookup, choice.level0, fetches);
+  const glm::vec4 t0 =
+      sample_mip_level<kRepeatPow2>(levels, sampling, uv, lookup, choice.level0, fetches);
   if (!blends_levels(choice)) return t0;
-  return blend_levels(choice, t0, sample_mip_level<kRepeatPow2>(levels, sampling, uv, lookup, choice.level1, fetches));
+  return blend_levels(
+      choice, t0,
+      sample_mip_level<kRepeatPow2>(levels, sampling, uv, lookup, choice.level1, fetches));
 }
 
 // mip_lookup for one probe of one sample, counted: the LOD it used and one probe more.
-inline MipLookup counted_mip_lookup(int level_count, double lambda, MipMode mode, MagSwitch mag_switch,
-                                    SampleCounters& counters) {
+inline MipLookup counted_mip_lookup(int level_count, double lambda, MipMode mode,
+                                    MagSwitch mag_switch, SampleCounters& counters) {
   counters.lod = static_cast<float>(lambda);
   ++counters.probes;
   return mip_lookup(level_count, lambda, mode, mag_switch);
 }
 
-inline glm::vec4 sample_mip(const std::vector<TextureLevel>& levels, const TextureSampling& sampling,
-                            glm::dvec2 uv, double lambda, MipMode mode, SampleCounters& counters,
+inline glm::vec4 sample_mip(const std::vector<TextureLevel>& levels,
+                            const TextureSampling& sampling, glm::dvec2 uv, double lambda,
+                            MipMode mode, SampleCounters& counters,
                             MagSwitch mag_switch = MagSwitch::spec) {
-  const MipLookup lookup = counted_mip_lookup(static_cast<int>(levels.size()), lambda, mode, mag_switch, counters);
+  const MipLookup lookup =
+      counted_mip_lookup(static_cast<int>(levels.size()), lambda, mode, mag_switch, counters);
   return sample_mip_lookup(levels, sampling, uv, lookup, counters.fetches);
 }
 
@@ -103,7 +113,8 @@ struct MipSamplingSetup {
 // set (common/vector_clones.h): in batches, every lambda and level choice first, then the texel
 // reads, which no longer wait on their own log2 one by one.
 // all_repeat_power_of_two(): whether MipSamplingSetup::repeat_pow2 may be set for these levels.
-bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels, const TextureSampling& sampling);
+bool all_repeat_power_of_two(const std::vector<TextureLevel>& levels,
+                             const TextureSampling& sampling);
 // The repeat / power-of-two case with the exact log2 takes its samples eight at a time where the
 // CPU has AVX-512, else four, with the same results; WideLanesAllowed(false)
 // (common/vector_clones.h) makes it, and every other eight-lane path, take four anyway.
@@ -115,8 +126,8 @@ void sample_mip_run(const std::vector<TextureLevel>& levels, const TextureSampli
 // bilinear) lookups eight or four at a time as above, from the run's first sample; returns how
 // many it took (whole groups, up to the first one out of the vector path's range), with the
 // scalar lookups' numbers.
-std::size_t sample_level_run_lanes(const TextureLevel& level, bool nearest, const FootprintRun& footprints,
-                                   RunResults& out) noexcept;
+std::size_t sample_level_run_lanes(const TextureLevel& level, bool nearest,
+                                   const FootprintRun& footprints, RunResults& out) noexcept;
 
 // --mip-kernel box|gauss|lanczos and --gamma correct|ignore, for every filter that builds levels.
 std::vector<OptionSpec> mip_build_option_specs();

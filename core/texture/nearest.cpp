@@ -24,7 +24,9 @@ class Nearest final : public TextureFilter {
 }  // namespace
 
 TextureFilterInfo nearest_info() {
-  return {"nearest", "nearest texel of the base level (OpenGL NEAREST); no mip-maps", {},
+  return {"nearest",
+          "nearest texel of the base level (OpenGL NEAREST); no mip-maps",
+          {},
           [](const OptionValues&, const Texture& t) { return std::make_unique<Nearest>(t); }};
 }
 

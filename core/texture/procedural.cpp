@@ -15,7 +15,7 @@
 namespace cgw {
 namespace {
 
-constexpr int kGridLineDivisor = 64;  // line width = cell / 64, at least one texel
+constexpr int kGridLineDivisor = 64;                 // line width = cell / 64, at least one texel
 constexpr int kGlyphSpacingX = 1, kLineSpacing = 3;  // dots between glyphs and between lines
 
 TextureLevel fill(int w, int h, auto pattern) {
@@ -61,7 +61,8 @@ std::vector<std::string> page_lines(int lines, int columns) {
       const std::string_view word = word_at(next);
       const std::size_t need = line.size() + (line.empty() ? 0 : 1) + word.size();
       if (need > static_cast<std::size_t>(columns) && !line.empty()) break;
-      line += (line.empty() ? "" : " ") + std::string(word.substr(0, static_cast<std::size_t>(columns)));
+      line += (line.empty() ? "" : " ") +
+              std::string(word.substr(0, static_cast<std::size_t>(columns)));
       at = next;
     }
     out.push_back(std::move(line));
@@ -77,7 +78,8 @@ TextureLevel text_level(const TextureDesc& d) {
   const std::vector<std::string> lines = page_lines(d.cells, columns);
   return fill(d.width, d.height, [&](int i, int j) {
     const int dy = static_cast<int>(j / dot), dx = static_cast<int>(i / dot);
-    const std::size_t line = static_cast<std::size_t>(dy / line_dots), column = static_cast<std::size_t>(dx / glyph_dots);
+    const std::size_t line = static_cast<std::size_t>(dy / line_dots),
+                      column = static_cast<std::size_t>(dx / glyph_dots);
     if (line >= lines.size() || column >= lines[line].size()) return mix(d, 0.0);
     const Glyph5x7* g = glyph_5x7(lines[line][column]);
     return mix(d, g && glyph_dot(*g, dy % line_dots, dx % glyph_dots) ? 1.0 : 0.0);

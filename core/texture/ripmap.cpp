@@ -16,19 +16,22 @@ namespace {
 
 class Ripmap final : public TextureFilter {
  public:
-  Ripmap(const Texture& t, const MipBuildOptions& build, const LodOptions& lod) : texture_(t), lod_(lod) {
+  Ripmap(const Texture& t, const MipBuildOptions& build, const LodOptions& lod)
+      : texture_(t), lod_(lod) {
     // Column a of the grid: width halved a times; each column then halves its height.
     TextureLevel column = texture_.base();
     for (;;) {
       std::vector<TextureLevel> levels{column};
       TextureLevel current = column;
       while (current.height > 1) {
-        current = resample_axis(current, 1, next_level_side(current.height), build.kernel, t.sampling.wrap_t);
+        current = resample_axis(current, 1, next_level_side(current.height), build.kernel,
+                                t.sampling.wrap_t);
         levels.push_back(current);
       }
       grid_.push_back(std::move(levels));
       if (column.width == 1) break;
-      column = resample_axis(column, 0, next_level_side(column.width), build.kernel, t.sampling.wrap_s);
+      column =
+          resample_axis(column, 0, next_level_side(column.width), build.kernel, t.sampling.wrap_s);
     }
   }
 
@@ -46,7 +49,8 @@ class Ripmap final : public TextureFilter {
       const LevelChoice b = linear_levels(lv, static_cast<int>(levels.size()) - 1);
       const auto probe = [&](int row) {
         ++c.probes;
-        return sample_bilinear(levels[static_cast<std::size_t>(row)], texture_.sampling, f.uv, c.fetches);
+        return sample_bilinear(levels[static_cast<std::size_t>(row)], texture_.sampling, f.uv,
+                               c.fetches);
       };
       const glm::vec4 t0 = probe(b.level0);
       return b.weight1 == 0.0f ? t0 : (1.0f - b.weight1) * t0 + b.weight1 * probe(b.level1);
@@ -71,10 +75,12 @@ class Ripmap final : public TextureFilter {
 
 TextureFilterInfo ripmap_info() {
   std::vector<OptionSpec> options = mip_filter_option_specs();
-  std::erase_if(options, [](const OptionSpec& o) { return o.name == "gamma"; });  // always linear light
-  return {"ripmap", "u and v downsampled separately; four bilinear lookups blended", std::move(options),
-          [](const OptionValues& v, const Texture& t) {
-            return std::make_unique<Ripmap>(t, parse_mip_build_options(v), parse_lod_options("ripmap", v));
+  std::erase_if(options,
+                [](const OptionSpec& o) { return o.name == "gamma"; });  // always linear light
+  return {"ripmap", "u and v downsampled separately; four bilinear lookups blended",
+          std::move(options), [](const OptionValues& v, const Texture& t) {
+            return std::make_unique<Ripmap>(t, parse_mip_build_options(v),
+                                            parse_lod_options("ripmap", v));
           }};
 }
 

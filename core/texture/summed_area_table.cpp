@@ -9,18 +9,19 @@
 //      mirrored_repeat: the rectangle is clamped to the texture (an approximation),
 //   4. average = four-corner sum / area.
 // A rotated footprint's bounding box is larger than the footprint: sat blurs at 45 degrees.
+#include "texture/summed_area_table.h"
+
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
 #include "texture/registry.h"
-#include "texture/summed_area_table.h"
 
 namespace cgw {
 namespace {
 
 constexpr int kChannels = 4;
-constexpr double kMaxPeriods = 32.0;  // keeps periodic sums inside 64-bit range
+constexpr double kMaxPeriods = 32.0;              // keeps periodic sums inside 64-bit range
 constexpr double kMagnificationHalfExtent = 0.5;  // texels
 
 std::int64_t floor_div(std::int64_t a, std::int64_t n) {
@@ -55,10 +56,14 @@ class Sat final : public TextureFilter {
       return sample_bilinear(texture_.base(), texture_.sampling, f.uv, c.fetches);
     }
     // At least half a texel, at most kMaxPeriods sizes; a NaN extent is taken as the most.
-    const auto extent = [](double raw, double most) { return !(raw <= most) ? most : std::max(raw, 0.5); };
+    const auto extent = [](double raw, double most) {
+      return !(raw <= most) ? most : std::max(raw, 0.5);
+    };
     const double hx = extent(raw_hx, kMaxPeriods * w), hy = extent(raw_hy, kMaxPeriods * h);
-    auto x0 = static_cast<std::int64_t>(std::lround(cx - hx)), x1 = static_cast<std::int64_t>(std::lround(cx + hx));
-    auto y0 = static_cast<std::int64_t>(std::lround(cy - hy)), y1 = static_cast<std::int64_t>(std::lround(cy + hy));
+    auto x0 = static_cast<std::int64_t>(std::lround(cx - hx)),
+         x1 = static_cast<std::int64_t>(std::lround(cx + hx));
+    auto y0 = static_cast<std::int64_t>(std::lround(cy - hy)),
+         y1 = static_cast<std::int64_t>(std::lround(cy + hy));
     if (x1 <= x0) x1 = x0 + 1;
     if (y1 <= y0) y1 = y0 + 1;
     const TextureSampling& s = texture_.sampling;
@@ -67,7 +72,8 @@ class Sat final : public TextureFilter {
     if (!periodic) {
       const auto cx0 = std::clamp<std::int64_t>(x0, 0, w), cx1 = std::clamp<std::int64_t>(x1, 0, w);
       const auto cy0 = std::clamp<std::int64_t>(y0, 0, h), cy1 = std::clamp<std::int64_t>(y1, 0, h);
-      const bool border = s.wrap_s == WrapMode::clamp_to_border || s.wrap_t == WrapMode::clamp_to_border;
+      const bool border =
+          s.wrap_s == WrapMode::clamp_to_border || s.wrap_t == WrapMode::clamp_to_border;
       if (border) {
         const double inside = static_cast<double>((cx1 - cx0) * (cy1 - cy0));
         glm::vec4 sum = inside > 0 ? box_sum(cx0, cy0, cx1, cy1, c) : glm::vec4(0.0f);
@@ -82,7 +88,8 @@ class Sat final : public TextureFilter {
     // first period, the periodic sums stay small wherever the footprint lies (far out, qx qy of
     // extended() would overflow 64 bits).
     const std::int64_t shift_x = floor_div(x0, w) * w, shift_y = floor_div(y0, h) * h;
-    return box_sum(x0 - shift_x, y0 - shift_y, x1 - shift_x, y1 - shift_y, c) / static_cast<float>(area);
+    return box_sum(x0 - shift_x, y0 - shift_y, x1 - shift_x, y1 - shift_y, c) /
+           static_cast<float>(area);
   }
 
   std::size_t memory_bytes() const override { return table_.bytes() + texture_.base().bytes(); }

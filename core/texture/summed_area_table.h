@@ -22,14 +22,16 @@ class SummedAreaTable {
  public:
   SummedAreaTable() = default;
   // value(i, j, channel) is the texel value in the units that are summed.
-  SummedAreaTable(int width, int height, int channels, const std::function<Sum(int, int, int)>& value);
+  SummedAreaTable(int width, int height, int channels,
+                  const std::function<Sum(int, int, int)>& value);
 
   // Sum over texels [x0, x1) x [y0, y1) of one channel; 0 <= x0 <= x1 <= width, likewise y.
   Sum rectangle_sum(int x0, int y0, int x1, int y1, int channel) const {
     return at(x1, y1, channel) - at(x0, y1, channel) - at(x1, y0, channel) + at(x0, y0, channel);
   }
   Sum at(int x, int y, int channel) const {
-    return sums_[(std::size_t(y) * std::size_t(width_ + 1) + std::size_t(x)) * std::size_t(channels_) +
+    return sums_[(std::size_t(y) * std::size_t(width_ + 1) + std::size_t(x)) *
+                     std::size_t(channels_) +
                  std::size_t(channel)];
   }
   int width() const { return width_; }

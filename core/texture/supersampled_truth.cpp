@@ -8,12 +8,14 @@
 
 namespace cgw {
 
-TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                                 const std::vector<Texture>& textures, const TruthOptions& options) {
+TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen,
+                                 const VisibilityFrame& visible,
+                                 const std::vector<Texture>& textures,
+                                 const TruthOptions& options) {
   const int per_axis = options.per_axis;
   if (per_axis < 1 || per_axis > kMaxSupersample) {
-    throw UsageError("supersample: " + std::to_string(per_axis) + " sub-samples per axis; expected 1 to " +
-                     std::to_string(kMaxSupersample));
+    throw UsageError("supersample: " + std::to_string(per_axis) +
+                     " sub-samples per axis; expected 1 to " + std::to_string(kMaxSupersample));
   }
   const bool gaussian = options.weight == TruthWeight::gaussian;
   TexturedFrame f = blank_textured_frame(scene, visible);
@@ -37,7 +39,8 @@ TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen, 
           // around the centre holding the Gaussian's disc.
           const double dx = gaussian ? 2 * (a + 0.5) / per_axis - 1 : (a + 0.5) / per_axis - 0.5;
           const double dy = gaussian ? 2 * (b + 0.5) / per_axis - 1 : (b + 0.5) / per_axis - 0.5;
-          const double weight = gaussian ? gaussian_pixel_weight(dx * dx + dy * dy, options.gaussian_alpha) : 1.0;
+          const double weight =
+              gaussian ? gaussian_pixel_weight(dx * dx + dy * dy, options.gaussian_alpha) : 1.0;
           if (weight <= 0) continue;
           const auto uv = mappings[id]->uv_at(i + 0.5 + dx, j + 0.5 + dy);
           if (!uv) continue;
@@ -56,7 +59,8 @@ TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen, 
       ++samples;
     }
   }
-  f.sample_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
+  f.sample_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   f.counters.set("texture/samples", static_cast<double>(samples));
   f.counters.set("texture/texel_fetches", static_cast<double>(fetches));
   f.counters.set("texture/supersample_per_axis", per_axis);

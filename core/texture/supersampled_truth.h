@@ -32,10 +32,13 @@ struct TruthOptions {
 };
 
 // Throws UsageError unless 1 <= per_axis <= kMaxSupersample.
-TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
+TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen,
+                                 const VisibilityFrame& visible,
                                  const std::vector<Texture>& textures, const TruthOptions& options);
-inline TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                                        const std::vector<Texture>& textures, int per_axis = kDefaultSupersample) {
+inline TexturedFrame supersampled_truth(const Scene& scene, const ScreenScene& screen,
+                                        const VisibilityFrame& visible,
+                                        const std::vector<Texture>& textures,
+                                        int per_axis = kDefaultSupersample) {
   return supersampled_truth(scene, screen, visible, textures, TruthOptions{per_axis});
 }
 

@@ -19,11 +19,12 @@ struct PlaneFit {
   glm::dvec3 o0{0.0}, ox{0.0}, oy{0.0};  // ray origin at window (0,0) and its x, y steps
   glm::dvec3 d0{0.0}, dx{0.0}, dy{0.0};  // ray direction likewise
   glm::dvec3 p0{0.0}, e1{0.0}, e2{0.0};  // plane basis
-  glm::dmat3x2 k{0.0};                     // uv = k * (a, b, 1), (a, b) plane coordinates
+  glm::dmat3x2 k{0.0};                   // uv = k * (a, b, 1), (a, b) plane coordinates
 
   PlaneFit(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& screen)
       : normal(screen.eye_normal), offset(screen.eye_offset) {
-    const EyeRay r0 = eye_ray_through(view, 0, 0), rx = eye_ray_through(view, 1, 0), ry = eye_ray_through(view, 0, 1);
+    const EyeRay r0 = eye_ray_through(view, 0, 0), rx = eye_ray_through(view, 1, 0),
+                 ry = eye_ray_through(view, 0, 1);
     o0 = r0.origin, ox = rx.origin - r0.origin, oy = ry.origin - r0.origin;
     d0 = r0.direction, dx = rx.direction - r0.direction, dy = ry.direction - r0.direction;
 
@@ -54,7 +55,9 @@ struct PlaneFit {
     const glm::dvec3 q = p - p0;
     return k[0] * glm::dot(q, e1) + k[1] * glm::dot(q, e2) + k[2];
   }
-  glm::dvec2 duv_of(const glm::dvec3& dp) const { return k[0] * glm::dot(dp, e1) + k[1] * glm::dot(dp, e2); }
+  glm::dvec2 duv_of(const glm::dvec3& dp) const {
+    return k[0] * glm::dot(dp, e1) + k[1] * glm::dot(dp, e2);
+  }
 
   ProjectiveUv projective() const {
     // The ray o + s d meets the plane at s = N / D, N = offset - n.o, D = n.d, and
@@ -83,7 +86,8 @@ struct PlaneFit {
 
 }  // namespace
 
-SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon, const ScreenPolygon& screen)
+SurfaceMapping::SurfaceMapping(const ViewTransform& view, const Polygon& polygon,
+                               const ScreenPolygon& screen)
     : projective_(PlaneFit(view, polygon, screen).projective()) {}
 
 namespace {

@@ -11,9 +11,8 @@
 #pragma once
 
 #include <cmath>
-#include <optional>
-
 #include <glm/glm.hpp>
+#include <optional>
 
 #include "pipeline/screen_scene.h"
 #include "scene/scene.h"
@@ -64,7 +63,8 @@ inline bool meets_plane(const ProjectiveUv& p, double x, double y) {
 inline Footprint projective_footprint(const ProjectiveUv& p, double x, double y) {
   const double r = 1.0 / affine(p.w, x, y);
   const double u = affine(p.u, x, y) * r, v = affine(p.v, x, y) * r;
-  return Footprint{{u, v}, {(p.u.x - u * p.w.x) * r, (p.v.x - v * p.w.x) * r},
+  return Footprint{{u, v},
+                   {(p.u.x - u * p.w.x) * r, (p.v.x - v * p.w.x) * r},
                    {(p.u.y - u * p.w.y) * r, (p.v.y - v * p.w.y) * r}};
 }
 }  // namespace surface_detail
@@ -72,7 +72,8 @@ inline Footprint projective_footprint(const ProjectiveUv& p, double x, double y)
 inline std::optional<glm::dvec2> SurfaceMapping::uv_at(double x, double y) const {
   if (!surface_detail::meets_plane(projective_, x, y)) return std::nullopt;
   const double r = 1.0 / surface_detail::affine(projective_.w, x, y);
-  return glm::dvec2(surface_detail::affine(projective_.u, x, y) * r, surface_detail::affine(projective_.v, x, y) * r);
+  return glm::dvec2(surface_detail::affine(projective_.u, x, y) * r,
+                    surface_detail::affine(projective_.v, x, y) * r);
 }
 
 inline std::optional<Footprint> SurfaceMapping::at(double x, double y) const {

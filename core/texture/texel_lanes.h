@@ -20,10 +20,9 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <glm/glm.hpp>
 #include <limits>
 #include <type_traits>
-
-#include <glm/glm.hpp>
 
 #include "common/vector_clones.h"
 #include "texture/footprint.h"

@@ -6,7 +6,6 @@
 
 #include <cmath>
 #include <cstdint>
-
 #include <glm/glm.hpp>
 
 #include "texture/texture.h"
@@ -18,8 +17,8 @@ struct FetchCount {
   std::uint64_t texels = 0;
 };
 
-inline glm::vec4 fetch_texel(const TextureLevel& level, const TextureSampling& sampling, int i, int j,
-                             FetchCount& count) {
+inline glm::vec4 fetch_texel(const TextureLevel& level, const TextureSampling& sampling, int i,
+                             int j, FetchCount& count) {
   ++count.texels;
   const int wi = wrap_texel(i, level.width, sampling.wrap_s);
   const int wj = wrap_texel(j, level.height, sampling.wrap_t);
@@ -40,15 +39,15 @@ inline int clamp_to_int(double floored) {
 }  // namespace texel_detail
 
 // u, v in normalised coordinates: i = floor(u w).
-inline glm::vec4 sample_nearest(const TextureLevel& level, const TextureSampling& sampling, glm::dvec2 uv,
-                                FetchCount& count) {
+inline glm::vec4 sample_nearest(const TextureLevel& level, const TextureSampling& sampling,
+                                glm::dvec2 uv, FetchCount& count) {
   return fetch_texel(level, sampling, texel_detail::clamp_to_int(std::floor(uv.x * level.width)),
                      texel_detail::clamp_to_int(std::floor(uv.y * level.height)), count);
 }
 
 // i0 = floor(u w - 1/2), i1 = i0 + 1, weight frac(u w - 1/2); likewise for v.
-inline glm::vec4 sample_bilinear(const TextureLevel& level, const TextureSampling& sampling, glm::dvec2 uv,
-                                 FetchCount& count) {
+inline glm::vec4 sample_bilinear(const TextureLevel& level, const TextureSampling& sampling,
+                                 glm::dvec2 uv, FetchCount& count) {
   const double x = uv.x * level.width - 0.5;
   const double y = uv.y * level.height - 0.5;
   const double fx = std::floor(x), fy = std::floor(y);
@@ -73,16 +72,18 @@ inline glm::vec4 sample_bilinear(const TextureLevel& level, const TextureSamplin
 // wrap-mode switch and the border checks.
 inline bool repeats_power_of_two(const TextureLevel& level, const TextureSampling& sampling) {
   const auto pow2 = [](int n) { return n > 0 && (n & (n - 1)) == 0; };
-  return sampling.wrap_s == WrapMode::repeat && sampling.wrap_t == WrapMode::repeat && pow2(level.width) &&
-         pow2(level.height);
+  return sampling.wrap_s == WrapMode::repeat && sampling.wrap_t == WrapMode::repeat &&
+         pow2(level.width) && pow2(level.height);
 }
-inline glm::vec4 sample_nearest_repeat_pow2(const TextureLevel& level, glm::dvec2 uv, FetchCount& count) {
+inline glm::vec4 sample_nearest_repeat_pow2(const TextureLevel& level, glm::dvec2 uv,
+                                            FetchCount& count) {
   ++count.texels;
   const int i = texel_detail::clamp_to_int(std::floor(uv.x * level.width)) & (level.width - 1);
   const int j = texel_detail::clamp_to_int(std::floor(uv.y * level.height)) & (level.height - 1);
   return level.texels[std::size_t(j) * std::size_t(level.width) + std::size_t(i)];
 }
-inline glm::vec4 sample_bilinear_repeat_pow2(const TextureLevel& level, glm::dvec2 uv, FetchCount& count) {
+inline glm::vec4 sample_bilinear_repeat_pow2(const TextureLevel& level, glm::dvec2 uv,
+                                             FetchCount& count) {
   const double x = uv.x * level.width - 0.5;
   const double y = uv.y * level.height - 0.5;
   const double fx = std::floor(x), fy = std::floor(y);
@@ -94,8 +95,8 @@ inline glm::vec4 sample_bilinear_repeat_pow2(const TextureLevel& level, glm::dve
   count.texels += 4;
   const glm::vec4* row0 = level.texels.data() + std::size_t(j0) * std::size_t(level.width);
   const glm::vec4* row1 = level.texels.data() + std::size_t(j1) * std::size_t(level.width);
-  return (1.0f - a) * (1.0f - b) * row0[i0] + a * (1.0f - b) * row0[i1] + (1.0f - a) * b * row1[i0] +
-         a * b * row1[i1];
+  return (1.0f - a) * (1.0f - b) * row0[i0] + a * (1.0f - b) * row0[i1] +
+         (1.0f - a) * b * row1[i0] + a * b * row1[i1];
 }
 
 }  // namespace cgw

@@ -6,10 +6,9 @@
 #pragma once
 
 #include <cstddef>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "common/huge_pages.h"
 #include "scene/scene.h"
@@ -26,7 +25,9 @@ struct TextureLevel {
   TextureLevel() = default;
   TextureLevel(int w, int h, glm::vec4 fill = glm::vec4(0.0f))
       : width(w), height(h), texels(std::size_t(w) * std::size_t(h), fill) {}
-  glm::vec4& at(int i, int j) { return texels[std::size_t(j) * std::size_t(width) + std::size_t(i)]; }
+  glm::vec4& at(int i, int j) {
+    return texels[std::size_t(j) * std::size_t(width) + std::size_t(i)];
+  }
   const glm::vec4& at(int i, int j) const {
     return texels[std::size_t(j) * std::size_t(width) + std::size_t(i)];
   }
@@ -36,8 +37,8 @@ struct TextureLevel {
 struct Texture {
   std::string name;
   TextureColorSpace color_space = TextureColorSpace::srgb;  // of the source; texels are linear
-  TextureSampling sampling;                                  // wrap modes, border colour
-  std::vector<TextureLevel> levels;                          // [0] = base; more only if given
+  TextureSampling sampling;                                 // wrap modes, border colour
+  std::vector<TextureLevel> levels;                         // [0] = base; more only if given
   bool levels_given() const { return levels.size() > 1; }
   const TextureLevel& base() const { return levels.front(); }
 };

@@ -19,12 +19,14 @@ void TextureFilter::sample_run(const FootprintRun& footprints, RunResults& out) 
   }
 }
 
-CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
-                                        const FootprintRun& footprints, RunResults& out) noexcept {
+CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const TextureSampling& sampling,
+                                        LevelLookup lookup, const FootprintRun& footprints,
+                                        RunResults& out) noexcept {
   const bool fast = repeats_power_of_two(level, sampling);
   // Eight or four samples at a time (mip_sampling.h), the same numbers as the fast lookups;
   // groups out of their range, and the tail, go on below.
-  std::size_t k = fast ? sample_level_run_lanes(level, lookup == LevelLookup::nearest, footprints, out) : 0;
+  std::size_t k =
+      fast ? sample_level_run_lanes(level, lookup == LevelLookup::nearest, footprints, out) : 0;
   for (; k < footprints.size(); ++k) {
     SampleCounters c;
     ++c.probes;
@@ -32,9 +34,11 @@ CGW_VECTOR_CLONES void sample_level_run(const TextureLevel& level, const Texture
     FetchCount& fetches = c.fetches;
     glm::vec4 texel;
     if (lookup == LevelLookup::nearest) {
-      texel = fast ? sample_nearest_repeat_pow2(level, uv, fetches) : sample_nearest(level, sampling, uv, fetches);
+      texel = fast ? sample_nearest_repeat_pow2(level, uv, fetches)
+                   : sample_nearest(level, sampling, uv, fetches);
     } else {
-      texel = fast ? sample_bilinear_repeat_pow2(level, uv, fetches) : sample_bilinear(level, sampling, uv, fetches);
+      texel = fast ? sample_bilinear_repeat_pow2(level, uv, fetches)
+                   : sample_bilinear(level, sampling, uv, fetches);
     }
     out.record(k, texel, c);
   }

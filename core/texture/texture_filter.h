@@ -59,8 +59,8 @@ class TextureFilter {
 // The one-level filters' run (nearest, bilinear): sample_nearest or sample_bilinear at each
 // footprint's uv, one probe each, compiled per instruction set (common/vector_clones.h).
 enum class LevelLookup { nearest, bilinear };
-void sample_level_run(const TextureLevel& level, const TextureSampling& sampling, LevelLookup lookup,
-                      const FootprintRun& footprints, RunResults& out) noexcept;
+void sample_level_run(const TextureLevel& level, const TextureSampling& sampling,
+                      LevelLookup lookup, const FootprintRun& footprints, RunResults& out) noexcept;
 
 struct TextureFilterInfo {
   std::string name;     // registry key, as typed on the command line and in scene files

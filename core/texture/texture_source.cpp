@@ -1,10 +1,10 @@
 #include "texture/texture_source.h"
 
+#include <OpenImageIO/imageio.h>
+
 #include <algorithm>
 #include <array>
 #include <memory>
-
-#include <OpenImageIO/imageio.h>
 
 #include "color/srgb.h"
 #include "io/exr_header_check.h"
@@ -14,11 +14,13 @@
 namespace cgw {
 namespace {
 
-[[noreturn]] void fail(const std::string& source, const TextureDesc& d, const std::string& message) {
+[[noreturn]] void fail(const std::string& source, const TextureDesc& d,
+                       const std::string& message) {
   throw SceneError(source, d.origin, message);
 }
 
-Texture read_texture_file(const TextureDesc& d, const std::string& source, const SceneLimits& limits) {
+Texture read_texture_file(const TextureDesc& d, const std::string& source,
+                          const SceneLimits& limits) {
   // A FIFO or a device would hang the image reader or never end: only bounded regular files.
   scene_io::check_bounded_file(d.file, limits.max_file_bytes, source, d.origin,
                                "texture file \"" + d.file.string() + "\"");
@@ -31,9 +33,10 @@ Texture read_texture_file(const TextureDesc& d, const std::string& source, const
   const OIIO::ImageSpec& spec = in->spec();
   if (spec.width < 1 || spec.height < 1 || spec.width > limits.max_texture_side ||
       spec.height > limits.max_texture_side) {
-    fail(source, d, d.file.string() + " is " + std::to_string(spec.width) + "x" +
-                        std::to_string(spec.height) + "; each side must be in [1, max_texture_side = " +
-                        std::to_string(limits.max_texture_side) + "]");
+    fail(source, d,
+         d.file.string() + " is " + std::to_string(spec.width) + "x" + std::to_string(spec.height) +
+             "; each side must be in [1, max_texture_side = " +
+             std::to_string(limits.max_texture_side) + "]");
   }
   // RGBA at most is kept, so at most four channels are read, however many the file has.
   if (spec.nchannels < 1) fail(source, d, d.file.string() + ": an image without channels");
@@ -46,7 +49,8 @@ Texture read_texture_file(const TextureDesc& d, const std::string& source, const
                         spec.format.basetype == OIIO::TypeDesc::HALF ||
                         spec.format.basetype == OIIO::TypeDesc::DOUBLE;
   Texture t;
-  t.color_space = d.color_space.value_or(is_float ? TextureColorSpace::linear : TextureColorSpace::srgb);
+  t.color_space =
+      d.color_space.value_or(is_float ? TextureColorSpace::linear : TextureColorSpace::srgb);
   TextureLevel level(spec.width, spec.height);
   for (std::size_t k = 0; k < level.texels.size(); ++k) {
     const float* p = &raw[k * std::size_t(nc)];
@@ -61,10 +65,22 @@ Texture read_texture_file(const TextureDesc& d, const std::string& source, const
 }  // namespace
 
 glm::vec4 mip_level_color(int level) {
-  static constexpr std::array<glm::vec3, 16> kPalette = {{
-      {1, 0, 0}, {0, 1, 0}, {0, 0, 1}, {1, 1, 0}, {1, 0, 1}, {0, 1, 1}, {1, 1, 1}, {0.5f, 0, 0},
-      {0, 0.5f, 0}, {0, 0, 0.5f}, {0.5f, 0.5f, 0}, {0.5f, 0, 0.5f}, {0, 0.5f, 0.5f},
-      {0.5f, 0.5f, 0.5f}, {1, 0.5f, 0}, {0, 0, 0}}};
+  static constexpr std::array<glm::vec3, 16> kPalette = {{{1, 0, 0},
+                                                          {0, 1, 0},
+                                                          {0, 0, 1},
+                                                          {1, 1, 0},
+                                                          {1, 0, 1},
+                                                          {0, 1, 1},
+                                                          {1, 1, 1},
+                                                          {0.5f, 0, 0},
+                                                          {0, 0.5f, 0},
+                                                          {0, 0, 0.5f},
+                                                          {0.5f, 0.5f, 0},
+                                                          {0.5f, 0, 0.5f},
+                                                          {0, 0.5f, 0.5f},
+                                                          {0.5f, 0.5f, 0.5f},
+                                                          {1, 0.5f, 0},
+                                                          {0, 0, 0}}};
   return glm::vec4(kPalette[static_cast<std::size_t>(level) % kPalette.size()], 1.0f);
 }
 
@@ -75,8 +91,8 @@ Texture make_texture(const TextureDesc& desc, const std::string& scene_source,
     t = read_texture_file(desc, scene_source, limits);
   } else {
     if (desc.width > limits.max_texture_side || desc.height > limits.max_texture_side) {
-      fail(scene_source, desc, "procedural size exceeds max_texture_side = " +
-                                   std::to_string(limits.max_texture_side));
+      fail(scene_source, desc,
+           "procedural size exceeds max_texture_side = " + std::to_string(limits.max_texture_side));
     }
     t.color_space = TextureColorSpace::linear;
     t.levels = procedural_levels(desc);

@@ -3,10 +3,9 @@
 // procedural pattern. Errors throw SceneError naming the scene file and the texture's place.
 #pragma once
 
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "scene/scene.h"
 #include "scene/scene_loader.h"

@@ -55,7 +55,8 @@ inline int run_end(const PolygonId* ids, int i, int end, PolygonId id) {
 }
 
 template <typename VisitRun>
-void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std::optional<SurfaceMapping>>& mappings,
+void for_each_textured_run(const VisibilityFrame& visible,
+                           const std::vector<std::optional<SurfaceMapping>>& mappings,
                            Derivatives derivatives, int threads, VisitRun&& visit) {
   threads = std::clamp(threads, 1, kMaxTextureThreads);
   const int width = visible.width, height = visible.height;
@@ -94,13 +95,15 @@ void for_each_textured_run(const VisibilityFrame& visible, const std::vector<std
             i += static_cast<int>(n);
           } else {
             for (; i < width && visible.ids[row + std::size_t(i)] == id; ++i) {
-              const std::optional<Footprint> fp = pixel_footprint(*mappings[id], i, j, height, derivatives);
+              const std::optional<Footprint> fp =
+                  pixel_footprint(*mappings[id], i, j, height, derivatives);
               if (!fp) break;
               footprints.set(n++, *fp);
             }
           }
           if (n > 0) visit(t, row + std::size_t(first), id, footprints.run(n));
-          if (i < width && visible.ids[row + std::size_t(i)] == id) ++i;  // the pixel without a footprint
+          if (i < width && visible.ids[row + std::size_t(i)] == id)
+            ++i;  // the pixel without a footprint
         }
       }
     }

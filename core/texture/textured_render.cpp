@@ -14,7 +14,8 @@
 
 namespace cgw {
 
-std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, const ScreenScene& screen) {
+std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene,
+                                                            const ScreenScene& screen) {
   std::vector<std::optional<SurfaceMapping>> out(scene.polygons.size() + 1);
   for (const ScreenPolygon& sp : screen.polygons) {
     const Polygon& p = scene.polygons[sp.id - 1];
@@ -37,9 +38,12 @@ TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& vi
 
 std::string_view to_string(Derivatives d) {
   switch (d) {
-    case Derivatives::analytic: return "analytic";
-    case Derivatives::quad_fine: return "quad_fine";
-    case Derivatives::quad_coarse: return "quad_coarse";
+    case Derivatives::analytic:
+      return "analytic";
+    case Derivatives::quad_fine:
+      return "quad_fine";
+    case Derivatives::quad_coarse:
+      return "quad_coarse";
   }
   return "?";
 }
@@ -55,7 +59,8 @@ namespace {
 
 // combine() over a run, the mode chosen once.
 template <TextureCombine kMode>
-[[gnu::always_inline]] inline void combine_each(const glm::vec3& surface, std::span<const glm::vec4> texels,
+[[gnu::always_inline]] inline void combine_each(const glm::vec3& surface,
+                                                std::span<const glm::vec4> texels,
                                                 glm::vec3* color) {
   for (std::size_t m = 0; m < texels.size(); ++m) color[m] = combine(kMode, surface, texels[m]);
 }
@@ -64,9 +69,12 @@ template <TextureCombine kMode>
 CGW_VECTOR_CLONES void combine_run(TextureCombine mode, const glm::vec3& surface,
                                    std::span<const glm::vec4> texels, glm::vec3* color) noexcept {
   switch (mode) {
-    case TextureCombine::replace: return combine_each<TextureCombine::replace>(surface, texels, color);
-    case TextureCombine::modulate: return combine_each<TextureCombine::modulate>(surface, texels, color);
-    case TextureCombine::decal: return combine_each<TextureCombine::decal>(surface, texels, color);
+    case TextureCombine::replace:
+      return combine_each<TextureCombine::replace>(surface, texels, color);
+    case TextureCombine::modulate:
+      return combine_each<TextureCombine::modulate>(surface, texels, color);
+    case TextureCombine::decal:
+      return combine_each<TextureCombine::decal>(surface, texels, color);
   }
 }
 
@@ -83,9 +91,10 @@ class FilterCache {
       name = p.texture_filter.empty() ? choice_.fallback : p.texture_filter;
       given.clear();
       if (TextureFilterRegistry::instance().find(name) == nullptr) {
-        throw SceneError(scene_.source, (p.texture_origin.empty() ? p.origin : p.texture_origin) + ".filter",
-                         "unknown texture filter '" + name + "'; valid: " +
-                             join(TextureFilterRegistry::instance().names(), ", "));
+        throw SceneError(scene_.source,
+                         (p.texture_origin.empty() ? p.origin : p.texture_origin) + ".filter",
+                         "unknown texture filter '" + name +
+                             "'; valid: " + join(TextureFilterRegistry::instance().names(), ", "));
       }
     }
     auto& slot = filters_[{p.texture, name}];
@@ -109,8 +118,9 @@ class FilterCache {
 
 }  // namespace
 
-TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                              const std::vector<Texture>& textures, const FilterChoice& choice) {
+TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen,
+                              const VisibilityFrame& visible, const std::vector<Texture>& textures,
+                              const FilterChoice& choice) {
   TexturedFrame f = blank_textured_frame(scene, visible);
   const auto mappings = surface_mappings(scene, screen);
 
@@ -125,26 +135,28 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
     std::vector<glm::vec4> texels;
     std::uint64_t samples = 0, fetches = 0, probes = 0;
   };
-  std::vector<ThreadState> threads(static_cast<std::size_t>(std::clamp(choice.threads, 1, kMaxTextureThreads)));
+  std::vector<ThreadState> threads(
+      static_cast<std::size_t>(std::clamp(choice.threads, 1, kMaxTextureThreads)));
   for (ThreadState& t : threads) t.texels.resize(static_cast<std::size_t>(f.width));
   const auto t_start = std::chrono::steady_clock::now();
-  for_each_textured_run(visible, mappings, choice.derivatives, choice.threads,
-                        [&](int thread, std::size_t first, PolygonId id, const FootprintRun& footprints) {
-                          ThreadState& t = threads[static_cast<std::size_t>(thread)];
-                          const std::size_t n = footprints.size();
-                          // The fetch and LOD counts go straight into the frame's images.
-                          RunResults run{std::span(t.texels.data(), n), std::span(f.fetches.data() + first, n),
-                                         std::span(f.lod.data() + first, n)};
-                          filter_of[id]->sample_run(footprints, run);
-                          const Polygon& p = scene.polygons[id - 1];
-                          combine_run(p.texture_combine, p.color, run.texels, f.color.data() + first);
-                          std::fill_n(f.textured.data() + first, n, std::uint8_t{1});
-                          std::uint64_t fetch_sum = 0;
-                          for (const std::uint32_t k : run.fetches) fetch_sum += k;
-                          t.fetches += fetch_sum;
-                          t.probes += run.probes;
-                          t.samples += n;
-                        });
+  for_each_textured_run(
+      visible, mappings, choice.derivatives, choice.threads,
+      [&](int thread, std::size_t first, PolygonId id, const FootprintRun& footprints) {
+        ThreadState& t = threads[static_cast<std::size_t>(thread)];
+        const std::size_t n = footprints.size();
+        // The fetch and LOD counts go straight into the frame's images.
+        RunResults run{std::span(t.texels.data(), n), std::span(f.fetches.data() + first, n),
+                       std::span(f.lod.data() + first, n)};
+        filter_of[id]->sample_run(footprints, run);
+        const Polygon& p = scene.polygons[id - 1];
+        combine_run(p.texture_combine, p.color, run.texels, f.color.data() + first);
+        std::fill_n(f.textured.data() + first, n, std::uint8_t{1});
+        std::uint64_t fetch_sum = 0;
+        for (const std::uint32_t k : run.fetches) fetch_sum += k;
+        t.fetches += fetch_sum;
+        t.probes += run.probes;
+        t.samples += n;
+      });
   const auto t_end = std::chrono::steady_clock::now();
   std::uint64_t samples = 0, fetches = 0, probes = 0;
   for (const ThreadState& t : threads) {
@@ -156,7 +168,8 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
   const double prepare_ms = std::chrono::duration<double, std::milli>(t_start - t_prepare).count();
   f.counters.set("texture/samples", static_cast<double>(samples));
   f.counters.set("texture/texel_fetches", static_cast<double>(fetches));
-  f.counters.set("texture/texel_fetches_per_sample", samples ? static_cast<double>(fetches) / static_cast<double>(samples) : 0.0);
+  f.counters.set("texture/texel_fetches_per_sample",
+                 samples ? static_cast<double>(fetches) / static_cast<double>(samples) : 0.0);
   f.counters.set("texture/probes", static_cast<double>(probes));
   f.counters.set("texture/memory_bytes", static_cast<double>(cache.memory()));
   f.counters.set("texture/prepare_ms", prepare_ms);
@@ -166,7 +179,8 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, con
 std::vector<std::uint32_t> lod_codes(const TexturedFrame& f) {
   std::vector<std::uint32_t> out(f.lod.size(), 0);
   for (std::size_t k = 0; k < out.size(); ++k) {
-    if (f.textured[k]) out[k] = 1 + static_cast<std::uint32_t>(std::lround(10.0 * std::max(0.0f, f.lod[k])));
+    if (f.textured[k])
+      out[k] = 1 + static_cast<std::uint32_t>(std::lround(10.0 * std::max(0.0f, f.lod[k])));
   }
   return out;
 }

@@ -7,10 +7,9 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "measure/counters.h"
 #include "pipeline/screen_scene.h"
@@ -30,7 +29,9 @@ struct TexturedFrame {
   std::vector<float> lod;              // level of detail used (0 where none)
   CounterSet counters;                 // texture/samples, texture/texel_fetches, ...
   double sample_ms = 0.0;              // the filtering loop alone
-  std::size_t index(int i, int j) const { return std::size_t(j) * std::size_t(width) + std::size_t(i); }
+  std::size_t index(int i, int j) const {
+    return std::size_t(j) * std::size_t(width) + std::size_t(i);
+  }
 };
 
 // The level of detail per pixel as counts for a heat map: tenths of a level, 1 added so that
@@ -63,7 +64,8 @@ struct FilterChoice {
 inline constexpr int kMaxTextureThreads = 64;
 
 // The per-polygon mappings, indexed by polygon id (empty for untextured or unseen polygons).
-std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene, const ScreenScene& screen);
+std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene,
+                                                            const ScreenScene& screen);
 
 // A frame of the visibility frame's size: background colour, nothing textured, no counts.
 TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& visible);
@@ -83,15 +85,19 @@ inline glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const gl
 
 // The footprint at pixel (i, j) of an image `height` rows tall by the chosen derivatives; nullopt
 // where the ray misses. Inline: the per-pixel step of every textured frame.
-inline std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, int height, Derivatives d) {
+inline std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, int j, int height,
+                                                Derivatives d) {
   std::optional<Footprint> f = m.at(i + 0.5, j + 0.5);
   if (!f || d == Derivatives::analytic) return f;
   const int qx = i & ~1;
   const int quad_bottom = height - 1 - ((height - 1 - j) & ~1), quad_top = quad_bottom - 1;
-  const int row = d == Derivatives::quad_fine ? j : quad_bottom, column = d == Derivatives::quad_fine ? i : qx;
+  const int row = d == Derivatives::quad_fine ? j : quad_bottom,
+            column = d == Derivatives::quad_fine ? i : qx;
   const auto left = m.uv_at(qx + 0.5, row + 0.5), right = m.uv_at(qx + 1.5, row + 0.5);
-  const auto top = m.uv_at(column + 0.5, quad_top + 0.5), bottom = m.uv_at(column + 0.5, quad_bottom + 0.5);
-  if (!left || !right || !top || !bottom) return f;  // a quad across the horizon: keep the exact ones
+  const auto top = m.uv_at(column + 0.5, quad_top + 0.5),
+             bottom = m.uv_at(column + 0.5, quad_bottom + 0.5);
+  if (!left || !right || !top || !bottom)
+    return f;  // a quad across the horizon: keep the exact ones
   f->duv_dx = *right - *left;
   f->duv_dy = *bottom - *top;
   return f;
@@ -99,7 +105,8 @@ inline std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, 
 
 // Throws SceneError naming the polygon when its scene filter is unknown, UsageError for bad
 // options given by the caller.
-TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                              const std::vector<Texture>& textures, const FilterChoice& choice);
+TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen,
+                              const VisibilityFrame& visible, const std::vector<Texture>& textures,
+                              const FilterChoice& choice);
 
 }  // namespace cgw

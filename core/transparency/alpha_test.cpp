@@ -8,8 +8,8 @@
 
 namespace cgw {
 
-FragmentTest alpha_test_of(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
-                           double cutoff) {
+FragmentTest alpha_test_of(const Scene& scene, const ScreenScene& screen,
+                           const std::vector<Texture>& textures, double cutoff) {
   struct Cut {
     std::optional<SurfaceMapping> mapping;
     const Texture* texture = nullptr;

@@ -11,7 +11,7 @@
 
 namespace cgw {
 
-FragmentTest alpha_test_of(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
-                           double cutoff);
+FragmentTest alpha_test_of(const Scene& scene, const ScreenScene& screen,
+                           const std::vector<Texture>& textures, double cutoff);
 
 }  // namespace cgw

@@ -22,7 +22,8 @@ bool is_opaque(const Scene& scene, PolygonId id) {
 }
 
 bool has_transparent_polygons(const Scene& scene) {
-  return std::any_of(scene.polygons.begin(), scene.polygons.end(), [&](const Polygon& p) { return !is_opaque(scene, p.id); });
+  return std::any_of(scene.polygons.begin(), scene.polygons.end(),
+                     [&](const Polygon& p) { return !is_opaque(scene, p.id); });
 }
 
 std::vector<glm::vec3> composite_layers(const Scene& scene, const Layers& layers,
@@ -36,7 +37,9 @@ std::vector<glm::vec3> composite_layers(const Scene& scene, const Layers& layers
       const PolygonId id = layers.frames[l].ids[k];
       glm::dvec3 own((*colours[l])[k]);
       if (clamp_each) own = glm::clamp(own, 0.0, 1.0);
-      c = !blend || is_opaque(scene, id) ? own : blend->over(own, transmission_of(scene, id), filter_colour_of(scene, id), c);
+      c = !blend || is_opaque(scene, id)
+              ? own
+              : blend->over(own, transmission_of(scene, id), filter_colour_of(scene, id), c);
       if (clamp_each) c = glm::clamp(c, 0.0, 1.0);
     }
     out[k] = glm::vec3(c);

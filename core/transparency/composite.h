@@ -2,9 +2,8 @@
 // blending a painter (or a z-buffer drawing sorted geometry with blending on) does at each pixel.
 #pragma once
 
-#include <vector>
-
 #include <glm/glm.hpp>
+#include <vector>
 
 #include "scene/scene.h"
 #include "transparency/layers.h"

@@ -17,9 +17,12 @@ class Filtered final : public TransparencyBlend {
 TransparencyInfo filtered_transparency_info() {
   TransparencyInfo info;
   info.name = "filtered";
-  info.summary = "I = I1 + Kt Ct I2 (Ct the surface's diffuse colour) over the layers, back to front";
+  info.summary =
+      "I = I1 + Kt Ct I2 (Ct the surface's diffuse colour) over the layers, back to front";
   info.options = layer_options();
-  info.create = [](const OptionValues& o) { return layer_settings("filtered", o, std::make_shared<Filtered>()); };
+  info.create = [](const OptionValues& o) {
+    return layer_settings("filtered", o, std::make_shared<Filtered>());
+  };
   return info;
 }
 

@@ -6,7 +6,8 @@ namespace cgw {
 namespace {
 class Interpolated final : public TransparencyBlend {
  public:
-  glm::dvec3 over(const glm::dvec3& own, const glm::dvec3& kt, const glm::dvec3&, const glm::dvec3& behind) const override {
+  glm::dvec3 over(const glm::dvec3& own, const glm::dvec3& kt, const glm::dvec3&,
+                  const glm::dvec3& behind) const override {
     return (1.0 - kt) * own + kt * behind;
   }
 };
@@ -17,7 +18,9 @@ TransparencyInfo interpolated_transparency_info() {
   info.name = "interpolated";
   info.summary = "I = (1 - Kt) I1 + Kt I2 over the layers, back to front";
   info.options = layer_options();
-  info.create = [](const OptionValues& o) { return layer_settings("interpolated", o, std::make_shared<Interpolated>()); };
+  info.create = [](const OptionValues& o) {
+    return layer_settings("interpolated", o, std::make_shared<Interpolated>());
+  };
   return info;
 }
 

@@ -14,13 +14,15 @@ struct Fragment {
   PolygonId id = kBackgroundId;
 };
 // Front first; an exact tie in depth goes to the lower id (the reference's rule, depth_wins).
-bool in_front(const Fragment& a, const Fragment& b) { return depth_wins(a.depth, a.id, b.depth, b.id); }
+bool in_front(const Fragment& a, const Fragment& b) {
+  return depth_wins(a.depth, a.id, b.depth, b.id);
+}
 
 // fn(pixel, fragment) for every pixel centre each polygon covers, polygons in `order`, but those
 // alpha testing discards (counted).
 template <typename Fn>
-void for_each_fragment(const ScreenScene& screen, const std::vector<std::size_t>& order, const FragmentTest& keep,
-                       LayerCounts& counts, Fn&& fn) {
+void for_each_fragment(const ScreenScene& screen, const std::vector<std::size_t>& order,
+                       const FragmentTest& keep, LayerCounts& counts, Fn&& fn) {
   for (std::size_t p : order) {
     const ScreenPolygon& poly = screen.polygons[p];
     for (int j = poly.row_begin; j < poly.row_end; ++j) {
@@ -44,8 +46,9 @@ std::vector<std::size_t> id_order(const ScreenScene& screen) {
 }
 
 // Each pixel's lists, front to back, cut at the first opaque surface and at max_layers.
-Layers from_lists(const ScreenScene& screen, std::vector<std::vector<PolygonId>>& lists, int max_layers,
-                  const std::function<bool(PolygonId)>& opaque, LayerCounts counts) {
+Layers from_lists(const ScreenScene& screen, std::vector<std::vector<PolygonId>>& lists,
+                  int max_layers, const std::function<bool(PolygonId)>& opaque,
+                  LayerCounts counts) {
   Layers out;
   out.counts = counts;
   out.per_pixel.assign(lists.size(), 0);
@@ -59,15 +62,17 @@ Layers from_lists(const ScreenScene& screen, std::vector<std::vector<PolygonId>>
     }
     out.per_pixel[k] = std::uint32_t(list.size());
     out.counts.max_layers_seen = std::max(out.counts.max_layers_seen, out.per_pixel[k]);
-    while (out.frames.size() < list.size()) out.frames.emplace_back(screen.width(), screen.height());
+    while (out.frames.size() < list.size())
+      out.frames.emplace_back(screen.width(), screen.height());
     for (std::size_t l = 0; l < list.size(); ++l) out.frames[l].ids[k] = list[l];
   }
   return out;
 }
 
-Layers a_buffer(const ScreenScene& screen, int max_layers, const std::function<bool(PolygonId)>& opaque,
-                const FragmentTest& keep) {
-  std::vector<std::vector<Fragment>> fragments(std::size_t(screen.width()) * std::size_t(screen.height()));
+Layers a_buffer(const ScreenScene& screen, int max_layers,
+                const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep) {
+  std::vector<std::vector<Fragment>> fragments(std::size_t(screen.width()) *
+                                               std::size_t(screen.height()));
   LayerCounts counts;
   for_each_fragment(screen, id_order(screen), keep, counts, [&](std::size_t k, const Fragment& f) {
     fragments[k].push_back(f);
@@ -83,8 +88,8 @@ Layers a_buffer(const ScreenScene& screen, int max_layers, const std::function<b
 }
 
 // Pass L keeps, at each pixel still open, the nearest fragment behind pass L-1's.
-Layers depth_peeling(const ScreenScene& screen, int max_passes, const std::function<bool(PolygonId)>& opaque,
-                     const FragmentTest& keep) {
+Layers depth_peeling(const ScreenScene& screen, int max_passes,
+                     const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep) {
   const std::size_t n = std::size_t(screen.width()) * std::size_t(screen.height());
   std::vector<Fragment> last(n, Fragment{-std::numeric_limits<double>::infinity(), kBackgroundId});
   std::vector<std::uint8_t> open(n, 1);
@@ -93,7 +98,8 @@ Layers depth_peeling(const ScreenScene& screen, int max_passes, const std::funct
   const std::vector<std::size_t> order = id_order(screen);
   for (int pass = 0; pass < max_passes + 1; ++pass) {
     // One pass more than kept tells which pixels had more layers than max_passes.
-    std::vector<Fragment> nearest(n, Fragment{std::numeric_limits<double>::infinity(), kBackgroundId});
+    std::vector<Fragment> nearest(n,
+                                  Fragment{std::numeric_limits<double>::infinity(), kBackgroundId});
     for_each_fragment(screen, order, keep, counts, [&](std::size_t k, const Fragment& f) {
       ++counts.fragments;
       if (!open[k] || !in_front(last[k], f)) return;  // not behind the last layer peeled
@@ -118,8 +124,10 @@ Layers depth_peeling(const ScreenScene& screen, int max_passes, const std::funct
 
 // Writes in painting order are back to front; the lists are front to back.
 Layers painted(const ScreenScene& screen, const std::vector<PaintWrite>& writes, int max_layers,
-               const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep, LayerCounts counts) {
-  std::vector<std::vector<PolygonId>> lists(std::size_t(screen.width()) * std::size_t(screen.height()));
+               const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep,
+               LayerCounts counts) {
+  std::vector<std::vector<PolygonId>> lists(std::size_t(screen.width()) *
+                                            std::size_t(screen.height()));
   const std::size_t w = std::size_t(screen.width());
   for (const PaintWrite& write : writes) {
     if (keep && !keep(write.id, int(write.pixel % w), int(write.pixel / w))) {
@@ -133,8 +141,8 @@ Layers painted(const ScreenScene& screen, const std::vector<PaintWrite>& writes,
   return from_lists(screen, lists, max_layers, opaque, counts);
 }
 
-Layers depth_sorted(const ScreenScene& screen, int max_layers, const std::function<bool(PolygonId)>& opaque,
-                    const FragmentTest& keep) {
+Layers depth_sorted(const ScreenScene& screen, int max_layers,
+                    const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep) {
   std::vector<std::size_t> order = id_order(screen);
   std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
     const ScreenPolygon& pa = screen.polygons[a];
@@ -154,11 +162,15 @@ Layers collect_layers(const ScreenScene& screen, LayerOrder order, int max_layer
                       const std::function<bool(PolygonId)>& opaque, const FragmentTest& keep) {
   max_layers = std::clamp(max_layers, 1, kMaxTransparentLayers);
   switch (order) {
-    case LayerOrder::a_buffer: return a_buffer(screen, max_layers, opaque, keep);
-    case LayerOrder::depth_peeling: return depth_peeling(screen, max_layers, opaque, keep);
+    case LayerOrder::a_buffer:
+      return a_buffer(screen, max_layers, opaque, keep);
+    case LayerOrder::depth_peeling:
+      return depth_peeling(screen, max_layers, opaque, keep);
     // The painter paints whole pieces; the cut-away fragments are left out of its writes.
-    case LayerOrder::painter: return painted(screen, paint_with_log(screen).writes, max_layers, opaque, keep, {});
-    case LayerOrder::depth_sorted: return depth_sorted(screen, max_layers, opaque, keep);
+    case LayerOrder::painter:
+      return painted(screen, paint_with_log(screen).writes, max_layers, opaque, keep, {});
+    case LayerOrder::depth_sorted:
+      return depth_sorted(screen, max_layers, opaque, keep);
   }
   return {};
 }

@@ -25,8 +25,8 @@ struct LayerCounts {
 };
 
 struct Layers {
-  std::vector<VisibilityFrame> frames;     // front to back; frames[0] the nearest
-  std::vector<std::uint32_t> per_pixel;    // layers kept at each pixel
+  std::vector<VisibilityFrame> frames;   // front to back; frames[0] the nearest
+  std::vector<std::uint32_t> per_pixel;  // layers kept at each pixel
   LayerCounts counts;
 };
 

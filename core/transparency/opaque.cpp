@@ -8,7 +8,8 @@ namespace cgw {
 TransparencyInfo opaque_transparency_info() {
   TransparencyInfo info;
   info.name = "opaque";
-  info.summary = "transmission ignored: the nearest surface alone (with alpha-test: the nearest not cut away)";
+  info.summary =
+      "transmission ignored: the nearest surface alone (with alpha-test: the nearest not cut away)";
   info.options = {alpha_test_option()};
   info.create = [](const OptionValues& o) {
     TransparencySettings s;

@@ -27,11 +27,10 @@
 #pragma once
 
 #include <functional>
+#include <glm/glm.hpp>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "common/options.h"
 #include "family/registry.h"

@@ -21,21 +21,25 @@ struct PixelCounterImage {
 struct VisibilityFrame {
   int width = 0;
   int height = 0;
-  std::vector<PolygonId> ids;                   // row-major, row 0 at the top; 0 = background
-  std::vector<float> depth;                     // window depth of the visible sample; 1 = background
+  std::vector<PolygonId> ids;  // row-major, row 0 at the top; 0 = background
+  std::vector<float> depth;    // window depth of the visible sample; 1 = background
   std::vector<std::uint32_t> depth_complexity;  // polygons whose area contains the sample
   CounterSet counters;
   std::vector<PixelCounterImage> pixel_counters;  // optional, algorithm-specific
 
   VisibilityFrame() = default;
   VisibilityFrame(int w, int h)
-      : width(w), height(h), ids(pixel_count(), kBackgroundId), depth(pixel_count(), 1.0f),
+      : width(w),
+        height(h),
+        ids(pixel_count(), kBackgroundId),
+        depth(pixel_count(), 1.0f),
         depth_complexity(pixel_count(), 0) {}
   std::size_t pixel_count() const {
     return static_cast<std::size_t>(width) * static_cast<std::size_t>(height);
   }
   std::size_t index(int i, int j) const {
-    return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i);
+    return static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+           static_cast<std::size_t>(i);
   }
 };
 

@@ -34,9 +34,9 @@
 #include <algorithm>
 #include <array>
 #include <cassert>
-#include <limits>
 #include <cstdint>
 #include <iterator>
+#include <limits>
 #include <list>
 #include <memory>
 #include <string>
@@ -107,10 +107,10 @@ class DepthSort {
       throw_if_cancelled();
       report_progress([&](double seconds) {
         return "painter: " + std::to_string(counts_.polygons_drawn) + " pieces drawn, " +
-               std::to_string(list_.size()) + " to go, " + std::to_string(counts_.splits) + " splits (at most " +
-               std::to_string(options_.max_splits) + ", --painter-max-splits), " +
-               std::to_string(counts_.pairs_tested) + " pair tests after " + std::to_string(static_cast<long>(seconds)) +
-               " s";
+               std::to_string(list_.size()) + " to go, " + std::to_string(counts_.splits) +
+               " splits (at most " + std::to_string(options_.max_splits) +
+               ", --painter-max-splits), " + std::to_string(counts_.pairs_tested) +
+               " pair tests after " + std::to_string(static_cast<long>(seconds)) + " s";
       });
       const std::size_t p = list_.front();
       if (chain_.empty()) push_chain(p);
@@ -187,13 +187,16 @@ class DepthSort {
     auto it = std::next(list_.begin());
     std::size_t walked = 0;
     for (; it != list_.end() && walked < walk_budget; ++it, ++walked) {
-      if (painter::depth_ranges_overlap(pieces_[p], pieces_[*it]) && fails_against(p, *it)) return it;
+      if (painter::depth_ranges_overlap(pieces_[p], pieces_[*it]) && fails_against(p, *it))
+        return it;
     }
     if (it == list_.end()) return it;
     const std::int64_t walked_to = key_[*std::prev(it)];
     near_.clear();
-    tiles_.near(pieces_[p].box, [&](std::size_t q) { return in_list_[q] != 0; }, near_);
-    std::erase_if(near_, [&](std::size_t q) { return key_[q] <= walked_to; });  // walked already (P too)
+    tiles_.near(
+        pieces_[p].box, [&](std::size_t q) { return in_list_[q] != 0; }, near_);
+    std::erase_if(near_,
+                  [&](std::size_t q) { return key_[q] <= walked_to; });  // walked already (P too)
     counts_.pairs_skipped_by_tiles += list_.size() - 1 - walked - near_.size();
     // In list order, lazily: when a failure comes it tends to come early.
     const auto later = [&](std::size_t a, std::size_t b) { return key_[a] > key_[b]; };
@@ -201,7 +204,8 @@ class DepthSort {
     for (auto end = near_.end(); end != near_.begin(); --end) {
       std::pop_heap(near_.begin(), end, later);
       const std::size_t q = *(end - 1);
-      if (painter::depth_ranges_overlap(pieces_[p], pieces_[q]) && fails_against(p, q)) return where_[q];
+      if (painter::depth_ranges_overlap(pieces_[p], pieces_[q]) && fails_against(p, q))
+        return where_[q];
     }
     return list_.end();
   }
@@ -408,13 +412,13 @@ class DepthSort {
   std::vector<PaintWrite>* log_;  // every write, when asked (paint_with_log)
   SampleWalker walker_;
   VisibilityFrame frame_;
-  std::vector<Piece> pieces_;           // every piece ever made; list_ holds indices into it
-  painter::PieceTiles tiles_;           // every piece by screen tile (painter_tiles.h)
-  std::list<std::size_t> list_;         // L: the pieces still to draw, head first
-  std::vector<char> in_list_;           // by piece
+  std::vector<Piece> pieces_;    // every piece ever made; list_ holds indices into it
+  painter::PieceTiles tiles_;    // every piece by screen tile (painter_tiles.h)
+  std::list<std::size_t> list_;  // L: the pieces still to draw, head first
+  std::vector<char> in_list_;    // by piece
   std::vector<std::list<std::size_t>::iterator> where_;  // by piece: its place in list_
-  std::vector<std::int64_t> key_;       // by piece: increasing along list_
-  std::vector<std::size_t> near_;       // first_failing_q's candidates
+  std::vector<std::int64_t> key_;                        // by piece: increasing along list_
+  std::vector<std::size_t> near_;                        // first_failing_q's candidates
   std::vector<std::size_t> chain_;      // the swaps since the last draw (see push_chain)
   std::vector<char> on_chain_;          // by piece
   std::vector<int> next_piece_number_;  // by polygon
@@ -443,27 +447,28 @@ PaintLog paint_with_log(const ScreenScene& scene) {
 }
 
 VisibilityAlgorithmInfo painter_info() {
-  return {"painter",
-          "painter's algorithm (Newell-Newell-Sancha depth sort): far to near with the four "
-          "ordering tests, swaps, cycles split by planes",
-          false,
-          true,
-          {OptionSpec{"painter-cycles",
-                      "what to do when polygons overlap in a cycle or interpenetrate: split P by "
-                      "Q's plane and go on, or stop with an error naming them",
-                      "split",
-                      {"split", "error"}},
-           OptionSpec{"painter-max-splits",
-                      "stop with an error once this many splits were needed (a whole number)",
-                      std::to_string(kDefaultMaxSplits),
-                      {}}},
-          [](const OptionValues& values) {
-            PainterOptions options;
-            options.cycles = parse_cycle_mode(values.at("painter-cycles"));
-            options.max_splits = static_cast<std::uint64_t>(whole_number_option(
-                "painter", values, "painter-max-splits", 0, std::numeric_limits<std::int64_t>::max()));
-            return std::make_unique<Painter>(options);
-          }};
+  return {
+      "painter",
+      "painter's algorithm (Newell-Newell-Sancha depth sort): far to near with the four "
+      "ordering tests, swaps, cycles split by planes",
+      false,
+      true,
+      {OptionSpec{"painter-cycles",
+                  "what to do when polygons overlap in a cycle or interpenetrate: split P by "
+                  "Q's plane and go on, or stop with an error naming them",
+                  "split",
+                  {"split", "error"}},
+       OptionSpec{"painter-max-splits",
+                  "stop with an error once this many splits were needed (a whole number)",
+                  std::to_string(kDefaultMaxSplits),
+                  {}}},
+      [](const OptionValues& values) {
+        PainterOptions options;
+        options.cycles = parse_cycle_mode(values.at("painter-cycles"));
+        options.max_splits = static_cast<std::uint64_t>(whole_number_option(
+            "painter", values, "painter-max-splits", 0, std::numeric_limits<std::int64_t>::max()));
+        return std::make_unique<Painter>(options);
+      }};
 }
 
 }  // namespace cgw

@@ -17,8 +17,8 @@ struct PaintWrite {
 };
 
 struct PaintLog {
-  VisibilityFrame frame;            // what the painter leaves: raycast's ids
-  std::vector<PaintWrite> writes;   // every write, in painting order
+  VisibilityFrame frame;           // what the painter leaves: raycast's ids
+  std::vector<PaintWrite> writes;  // every write, in painting order
 };
 
 // The painter with its defaults (cycles split). AlgorithmError when its split limit is reached.

@@ -18,7 +18,8 @@ std::size_t PieceTiles::entries_near(const PixelBox& box) const {
   std::size_t n = 0;
   const int c1 = tile_of_column(box.col_end - 1), r1 = tile_of_row(box.row_end - 1);
   for (int r = tile_of_row(box.row_begin); r <= r1; ++r) {
-    for (int c = tile_of_column(box.col_begin); c <= c1; ++c) n += tiles_[static_cast<std::size_t>(r * columns_ + c)].size();
+    for (int c = tile_of_column(box.col_begin); c <= c1; ++c)
+      n += tiles_[static_cast<std::size_t>(r * columns_ + c)].size();
   }
   return n;
 }

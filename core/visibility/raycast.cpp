@@ -25,9 +25,10 @@ class RayCast final : public VisibilityAlgorithm {
       throw_if_cancelled();
       report_progress([&](double seconds) {
         const double left = j > 0 ? seconds * (frame.height - j) / j : 0.0;
-        return "raycast: row " + std::to_string(j) + " of " + std::to_string(frame.height) + " after " +
-               std::to_string(static_cast<long>(seconds)) + " s, about " + std::to_string(static_cast<long>(left)) +
-               " s left (every ray tests all " + std::to_string(scene.polygons.size()) +
+        return "raycast: row " + std::to_string(j) + " of " + std::to_string(frame.height) +
+               " after " + std::to_string(static_cast<long>(seconds)) + " s, about " +
+               std::to_string(static_cast<long>(left)) + " s left (every ray tests all " +
+               std::to_string(scene.polygons.size()) +
                " polygons; raycast-kdtree casts the same rays through a tree)";
       });
       for (int i = 0; i < frame.width; ++i) {
@@ -58,7 +59,8 @@ class RayCast final : public VisibilityAlgorithm {
           frame.depth[at] = static_cast<float>(eye_depth_to_window(vt, best));
         }
         if (tracing(trace)) [[unlikely]] {
-          trace->record({{"step", "ray"}, {"x", i}, {"y", j}, {"hits", hit_count}, {"id", best_id}});
+          trace->record(
+              {{"step", "ray"}, {"x", i}, {"y", j}, {"hits", hit_count}, {"id", best_id}});
         }
       }
     }
@@ -76,7 +78,10 @@ VisibilityAlgorithmInfo raycast_info() {
   return {"raycast",
           "ray casting, brute force: every pixel's ray against every polygon, double precision "
           "(the reference)",
-          true, true, {}, [](const OptionValues&) { return std::make_unique<RayCast>(); }};
+          true,
+          true,
+          {},
+          [](const OptionValues&) { return std::make_unique<RayCast>(); }};
 }
 
 }  // namespace cgw

@@ -25,7 +25,8 @@ class RayCastKdTree final : public VisibilityAlgorithm {
   VisibilityFrame run(const ScreenScene& scene, Trace* trace) const override {
     VisibilityFrame frame(scene.width(), scene.height());
     const ScreenRayCaster caster(scene, options_);
-    std::vector<std::uint32_t> nodes_image(frame.pixel_count(), 0), tests_image(frame.pixel_count(), 0);
+    std::vector<std::uint32_t> nodes_image(frame.pixel_count(), 0),
+        tests_image(frame.pixel_count(), 0);
     auto cast_rows = [&](int lo, int hi, Trace* t) {
       RowCounts n;
       std::vector<std::uint32_t> mailbox(scene.polygons.size(), 0);
@@ -46,8 +47,12 @@ class RayCastKdTree final : public VisibilityAlgorithm {
           n.nodes += work.nodes_visited, n.reads += work.references_read;
           n.tests += work.primitives_tested, n.hits += hit.hits;
           if (tracing(t)) [[unlikely]] {
-            t->record({{"step", "ray"}, {"x", i}, {"y", j}, {"nodes", work.nodes_visited},
-                       {"tested", work.primitives_tested}, {"id", hit.id}});
+            t->record({{"step", "ray"},
+                       {"x", i},
+                       {"y", j},
+                       {"nodes", work.nodes_visited},
+                       {"tested", work.primitives_tested},
+                       {"id", hit.id}});
           }
         }
       }
@@ -73,7 +78,8 @@ class RayCastKdTree final : public VisibilityAlgorithm {
     c.set("visibility/nodes_per_ray", rays > 0 ? static_cast<double>(total.nodes) / rays : 0.0);
     c.set("visibility/tests_per_ray", rays > 0 ? static_cast<double>(total.tests) / rays : 0.0);
     c.set("visibility/references_read", static_cast<double>(total.reads));
-    c.set("visibility/references_per_ray", rays > 0 ? static_cast<double>(total.reads) / rays : 0.0);
+    c.set("visibility/references_per_ray",
+          rays > 0 ? static_cast<double>(total.reads) / rays : 0.0);
     c.set("kdtree/build_ms", caster.setup_ms());  // bounds, tree and leaf records
     c.set("kdtree/tree_build_ms", s.build_ms);
     c.set("kdtree/build_threads", s.build_threads);
@@ -104,26 +110,39 @@ class RayCastKdTree final : public VisibilityAlgorithm {
 VisibilityAlgorithmInfo raycast_kdtree_info() {
   VisibilityAlgorithmInfo info;
   info.name = "raycast-kdtree";
-  info.summary = "ray casting through a kd-tree (SAH or median splits, bounded height): the "
-                 "reference's answer with far fewer ray-polygon tests";
-  info.options = {{"split", "how nodes are split: sah (surface-area heuristic) or median", "sah",
-                   {"sah", "median"}},
-                  {"max-depth", "height bound of the tree; 0 = 8 + 1.3 log2 N (at most 64)", "0", {}},
-                  {"leaf-size", "a node with this many polygons or fewer is a leaf (1..64)", "2", {}},
-                  {"cost", "chance model of the split search: projected-area (rays along z) or surface-area",
-                   "projected-area", {"projected-area", "surface-area"}},
-                  {"clip", "a polygon inside a cell: its covered pixel centres (samples) or its box (boxes)",
-                   "samples", {"samples", "boxes"}},
-                  {"threads", "threads casting horizontal bands of the image", "1", {"1", "2", "4", "8"}},
-                  {"build-threads", "threads building the tree (subtrees side by side)", "1", {"1", "2", "4", "8"}}};
+  info.summary =
+      "ray casting through a kd-tree (SAH or median splits, bounded height): the "
+      "reference's answer with far fewer ray-polygon tests";
+  info.options = {
+      {"split",
+       "how nodes are split: sah (surface-area heuristic) or median",
+       "sah",
+       {"sah", "median"}},
+      {"max-depth", "height bound of the tree; 0 = 8 + 1.3 log2 N (at most 64)", "0", {}},
+      {"leaf-size", "a node with this many polygons or fewer is a leaf (1..64)", "2", {}},
+      {"cost",
+       "chance model of the split search: projected-area (rays along z) or surface-area",
+       "projected-area",
+       {"projected-area", "surface-area"}},
+      {"clip",
+       "a polygon inside a cell: its covered pixel centres (samples) or its box (boxes)",
+       "samples",
+       {"samples", "boxes"}},
+      {"threads", "threads casting horizontal bands of the image", "1", {"1", "2", "4", "8"}},
+      {"build-threads",
+       "threads building the tree (subtrees side by side)",
+       "1",
+       {"1", "2", "4", "8"}}};
   info.create = [](const OptionValues& options) {
     ScreenTreeOptions o;
     KdTreeOptions& tree = o.tree;
     tree.split = options.at("split") == "median" ? KdSplit::median : KdSplit::sah;
-    tree.max_depth = static_cast<int>(whole_number_option("raycast-kdtree", options, "max-depth", 0, kMaxKdDepth));
-    tree.leaf_size = static_cast<int>(whole_number_option("raycast-kdtree", options, "leaf-size", 1, 64));
-    tree.build_threads =
-        static_cast<int>(whole_number_option("raycast-kdtree", options, "build-threads", 1, kMaxKdBuildThreads));
+    tree.max_depth = static_cast<int>(
+        whole_number_option("raycast-kdtree", options, "max-depth", 0, kMaxKdDepth));
+    tree.leaf_size =
+        static_cast<int>(whole_number_option("raycast-kdtree", options, "leaf-size", 1, 64));
+    tree.build_threads = static_cast<int>(
+        whole_number_option("raycast-kdtree", options, "build-threads", 1, kMaxKdBuildThreads));
     o.cost = parse_kd_cost(options.at("cost")).value_or(KdCost::projected_area);
     o.clip = parse_kd_clip(options.at("clip")).value_or(KdClip::samples);
     return std::make_unique<RayCastKdTree>(o, std::stoi(options.at("threads")));

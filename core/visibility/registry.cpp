@@ -10,7 +10,9 @@ template <>
 VisibilityRegistry& VisibilityRegistry::instance() {
   static VisibilityRegistry registry = [] {
     // Every algorithm can be culled the same way.
-    VisibilityRegistry r("visibility algorithm", [](VisibilityAlgorithmInfo& info) { info.options.push_back(cull_option()); });
+    VisibilityRegistry r("visibility algorithm", [](VisibilityAlgorithmInfo& info) {
+      info.options.push_back(cull_option());
+    });
     // One line per algorithm. The reference comes first.
     r.add(raycast_info());
     r.add(raycast_kdtree_info());

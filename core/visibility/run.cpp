@@ -6,8 +6,8 @@
 #include <stdexcept>
 
 #include "accel/point_pvs.h"
-#include "common/options.h"
 #include "accel/region_pvs.h"
+#include "common/options.h"
 #include "pipeline/backface_cull.h"
 
 namespace cgw {
@@ -22,8 +22,9 @@ void keep_only(ScreenScene& scene, const std::vector<PolygonId>& sorted_ids) {
 // The camera's cell indexes its precomputed set; a camera in no cell culls nothing.
 CounterSet cull_to_region_pvs(ScreenScene& scene) {
   if (scene.world == nullptr || scene.world->cells.empty()) {
-    throw UsageError("cull=region-pvs needs a scene divided into cells and portals (see "
-                         "scenes/rooms.json and docs/acceleration.md)");
+    throw UsageError(
+        "cull=region-pvs needs a scene divided into cells and portals (see "
+        "scenes/rooms.json and docs/acceleration.md)");
   }
   const Scene& world = *scene.world;
   CounterSet c;
@@ -33,8 +34,9 @@ CounterSet cull_to_region_pvs(ScreenScene& scene) {
   if (cell) {
     const Cell& home = world.cells[*cell];
     if (home.pvs_polygons.empty() && !world.polygons.empty()) {
-      throw std::logic_error("cull=region-pvs: the cells' visible sets were not computed "
-                           "(precompute_region_pvs)");
+      throw std::logic_error(
+          "cull=region-pvs: the cells' visible sets were not computed "
+          "(precompute_region_pvs)");
     }
     keep_only(scene, home.pvs_polygons);
     c.set("visibility/pvs_cells", static_cast<double>(home.pvs_cells.size()));
@@ -61,8 +63,8 @@ CounterSet cull_to_point_pvs(ScreenScene& scene) {
 
 }  // namespace
 
-PreparedVisibility::PreparedVisibility(const VisibilityAlgorithmInfo& info, const OptionValues& given,
-                                       const ScreenScene& scene) {
+PreparedVisibility::PreparedVisibility(const VisibilityAlgorithmInfo& info,
+                                       const OptionValues& given, const ScreenScene& scene) {
   result_.algorithm = info.name;
   result_.label = info.name;
   result_.options = resolve_options(info.name, info.options, given);
@@ -73,10 +75,12 @@ PreparedVisibility::PreparedVisibility(const VisibilityAlgorithmInfo& info, cons
     // Frustum culling is a pipeline stage: the screen scene is built again with it, from the
     // world scene, and the pipeline's counters and time then show what it saved.
     if (scene.world == nullptr) {
-      throw std::logic_error("cull=frustum needs the world scene the screen scene came from "
-                           "(build_screen_scene of a named Scene, not of a temporary)");
+      throw std::logic_error(
+          "cull=frustum needs the world scene the screen scene came from "
+          "(build_screen_scene of a named Scene, not of a temporary)");
     }
-    culled_ = build_screen_scene(*scene.world, scene.width(), scene.height(), {.frustum_cull = true});
+    culled_ =
+        build_screen_scene(*scene.world, scene.width(), scene.height(), {.frustum_cull = true});
   }
   if (cull.back) {
     if (!culled_) culled_ = scene;

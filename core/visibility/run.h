@@ -18,7 +18,7 @@ struct VisibilityRun {
   std::string label;     // how the run was asked for; the algorithm's name unless a variant
   OptionValues options;  // complete, defaults included
   VisibilityFrame frame;
-  TimingStats time;      // of VisibilityAlgorithm::run() alone, the pipeline excluded
+  TimingStats time;  // of VisibilityAlgorithm::run() alone, the pipeline excluded
 };
 
 // run_visibility in its steps, for a bench that takes turns between algorithms (so that a slow
@@ -28,7 +28,8 @@ struct VisibilityRun {
 // frame, the timings and the shared counters, once. Not copyable: it points into itself.
 class PreparedVisibility {
  public:
-  PreparedVisibility(const VisibilityAlgorithmInfo& info, const OptionValues& given, const ScreenScene& scene);
+  PreparedVisibility(const VisibilityAlgorithmInfo& info, const OptionValues& given,
+                     const ScreenScene& scene);
   PreparedVisibility(const PreparedVisibility&) = delete;
   PreparedVisibility& operator=(const PreparedVisibility&) = delete;
   double run_once(Trace* trace = nullptr);  // ms

@@ -37,8 +37,8 @@ class AlgorithmError : public std::runtime_error {
 };
 
 struct VisibilityAlgorithmInfo {
-  std::string name;       // registry key, as typed on the command line
-  std::string summary;    // one line for `list`
+  std::string name;     // registry key, as typed on the command line
+  std::string summary;  // one line for `list`
   bool is_reference = false;
   // Exact: every depth decision is made in double precision at the pixel centre (ties to the
   // lower id), so the id buffer must equal the reference's on ANY scene, random ones included.

@@ -79,7 +79,7 @@ enum class Rule { empty, single, surrounder, pixel, depth_limit, subdivide };
 constexpr std::size_t kRuleCount = 6;
 
 const char* trace_name(Rule r) {
-  constexpr const char* kNames[kRuleCount] = {"empty", "single",     "surrounder",
+  constexpr const char* kNames[kRuleCount] = {"empty", "single",      "surrounder",
                                               "pixel", "depth_limit", "subdivide"};
   return kNames[static_cast<std::size_t>(r)];
 }
@@ -149,15 +149,24 @@ class Subdivision {
     }
 
     switch (rule) {
-      case Rule::empty: return;  // the frame starts as background
-      case Rule::single: paint_covered(w, list[0]); return;
-      case Rule::surrounder: paint_surrounder(w, *front, list); return;
-      case Rule::pixel: ++leaf_pixels_; decide_pixel(w.x0, w.y0, list); return;
+      case Rule::empty:
+        return;  // the frame starts as background
+      case Rule::single:
+        paint_covered(w, list[0]);
+        return;
+      case Rule::surrounder:
+        paint_surrounder(w, *front, list);
+        return;
+      case Rule::pixel:
+        ++leaf_pixels_;
+        decide_pixel(w.x0, w.y0, list);
+        return;
       case Rule::depth_limit:
         for (int j = w.y0; j < w.y1; ++j)
           for (int i = w.x0; i < w.x1; ++i) decide_pixel(i, j, list);
         return;
-      case Rule::subdivide: break;
+      case Rule::subdivide:
+        break;
     }
     // Quadrants, top-left first; a side of 1 is not split, so no quadrant is empty.
     const int xm = w.x0 + w.width() / 2, ym = w.y0 + w.height() / 2;
@@ -211,9 +220,9 @@ class Subdivision {
     for (const Entry& e : list) {
       if (e.relation != Relation::surrounding) continue;
       const DepthPlane& d = polygon(e).depth;
-      const double far = std::max({d.at_pixel_centre(w.x0, w.y0), d.at_pixel_centre(w.x1 - 1, w.y0),
-                                   d.at_pixel_centre(w.x0, w.y1 - 1),
-                                   d.at_pixel_centre(w.x1 - 1, w.y1 - 1)});
+      const double far =
+          std::max({d.at_pixel_centre(w.x0, w.y0), d.at_pixel_centre(w.x1 - 1, w.y0),
+                    d.at_pixel_centre(w.x0, w.y1 - 1), d.at_pixel_centre(w.x1 - 1, w.y1 - 1)});
       if (best != nullptr) ++depth_comparisons_;
       if (best == nullptr || depth_wins(far, polygon(e).id, best_far, polygon(*best).id)) {
         best = &e;
@@ -306,8 +315,14 @@ class Subdivision {
       polygons.push_back({{"id", polygon(list[k]).id},
                           {"class", std::string(warnock::to_string(list[k].relation))}});
     }
-    trace_->record({{"step", "window"}, {"x0", w.x0}, {"y0", w.y0}, {"x1", w.x1}, {"y1", w.y1},
-                    {"level", level}, {"rule", trace_name(rule)}, {"id", painter},
+    trace_->record({{"step", "window"},
+                    {"x0", w.x0},
+                    {"y0", w.y0},
+                    {"x1", w.x1},
+                    {"y1", w.y1},
+                    {"level", level},
+                    {"rule", trace_name(rule)},
+                    {"id", painter},
                     {"relevant", list.size()},
                     {"polygons", std::move(polygons)}});
   }
@@ -326,13 +341,14 @@ class Subdivision {
       set(std::string("windows_by_rule/") + counter_name(rule),
           windows_by_rule_[static_cast<std::size_t>(rule)]);
     }
-    for (Rule rule : {Rule::surrounder, Rule::single, Rule::empty, Rule::pixel, Rule::depth_limit}) {
+    for (Rule rule :
+         {Rule::surrounder, Rule::single, Rule::empty, Rule::pixel, Rule::depth_limit}) {
       set(std::string("pixels_by_rule/") + counter_name(rule),
           pixels_by_rule_[static_cast<std::size_t>(rule)]);
     }
     set("leaf_pixels", leaf_pixels_);
-    for (Relation r : {Relation::disjoint, Relation::contained, Relation::intersecting,
-                       Relation::surrounding}) {
+    for (Relation r :
+         {Relation::disjoint, Relation::contained, Relation::intersecting, Relation::surrounding}) {
       set("classified_" + std::string(warnock::to_string(r)),
           classified_[static_cast<std::size_t>(r)]);
     }
@@ -380,24 +396,23 @@ class Warnock final : public VisibilityAlgorithm {
 }  // namespace
 
 VisibilityAlgorithmInfo warnock_info() {
-  return {"warnock",
-          "Warnock area subdivision: quadrants until a window is empty, has one polygon, or a "
-          "surrounding polygon in front of all; a pixel's centre decides the rest",
-          false,
-          true,
-          {{kMaxDepthOption,
-            "deepest subdivision level (0 = the image); a larger window still undecided there is "
-            "decided pixel by pixel",
-            std::to_string(kDefaultMaxDepth),
-            {}},
-           {kMaxWindowsOption,
-            "most windows one run may visit before it stops with an error; auto = 2 x pixels, "
-            "more than a run can ever need",
-            kAutoWindows,
-            {}}},
-          [](const OptionValues& values) {
-            return std::make_unique<Warnock>(parse_options(values));
-          }};
+  return {
+      "warnock",
+      "Warnock area subdivision: quadrants until a window is empty, has one polygon, or a "
+      "surrounding polygon in front of all; a pixel's centre decides the rest",
+      false,
+      true,
+      {{kMaxDepthOption,
+        "deepest subdivision level (0 = the image); a larger window still undecided there is "
+        "decided pixel by pixel",
+        std::to_string(kDefaultMaxDepth),
+        {}},
+       {kMaxWindowsOption,
+        "most windows one run may visit before it stops with an error; auto = 2 x pixels, "
+        "more than a run can ever need",
+        kAutoWindows,
+        {}}},
+      [](const OptionValues& values) { return std::make_unique<Warnock>(parse_options(values)); }};
 }
 
 }  // namespace cgw

@@ -1,10 +1,10 @@
 #include "visibility/warnock_classify.h"
 
-#include "raster/integer_math.h"
-
 #include <algorithm>
 #include <array>
 #include <limits>
+
+#include "raster/integer_math.h"
 
 namespace cgw::warnock {
 namespace {
@@ -36,8 +36,8 @@ int side(const FixedPoint& a, const FixedPoint& b, std::int64_t px, std::int64_t
 bool segment_meets(const FixedPoint& a, const FixedPoint& b, const SampleRect& r) {
   if (std::max(a.x, b.x) < r.x0 || std::min(a.x, b.x) > r.x1) return false;
   if (std::max(a.y, b.y) < r.y0 || std::min(a.y, b.y) > r.y1) return false;
-  const std::array<int, 4> s{side(a, b, r.x0, r.y0), side(a, b, r.x1, r.y0),
-                             side(a, b, r.x0, r.y1), side(a, b, r.x1, r.y1)};
+  const std::array<int, 4> s{side(a, b, r.x0, r.y0), side(a, b, r.x1, r.y0), side(a, b, r.x0, r.y1),
+                             side(a, b, r.x1, r.y1)};
   const bool all_left = std::all_of(s.begin(), s.end(), [](int v) { return v > 0; });
   const bool all_right = std::all_of(s.begin(), s.end(), [](int v) { return v < 0; });
   return !all_left && !all_right;
@@ -55,10 +55,14 @@ bool boundary_meets(const ScreenPolygon& polygon, const SampleRect& r) {
 
 std::string_view to_string(Relation relation) {
   switch (relation) {
-    case Relation::disjoint: return "disjoint";
-    case Relation::contained: return "contained";
-    case Relation::intersecting: return "intersecting";
-    case Relation::surrounding: return "surrounding";
+    case Relation::disjoint:
+      return "disjoint";
+    case Relation::contained:
+      return "contained";
+    case Relation::intersecting:
+      return "intersecting";
+    case Relation::surrounding:
+      return "surrounding";
   }
   return "?";
 }

@@ -1,10 +1,10 @@
 #include "visibility/warnock_depth.h"
 
-#include "pipeline/ray_depth.h"
-
 #include <array>
 #include <cmath>
 #include <limits>
+
+#include "pipeline/ray_depth.h"
 
 namespace cgw::warnock {
 namespace {
@@ -47,8 +47,8 @@ bool wins_at_sample(const ScreenScene& scene, const ScreenPolygon& a, double za,
   return ray_depth_wins(a, b, sample_ray(scene.view, i, j));
 }
 
-bool in_front_everywhere(const ScreenPolygon& front, const ScreenPolygon& back,
-                         const Window& w, std::uint64_t& comparisons) {
+bool in_front_everywhere(const ScreenPolygon& front, const ScreenPolygon& back, const Window& w,
+                         std::uint64_t& comparisons) {
   // One eye-space plane gives bit-identical depths everywhere, the reference's included: the
   // id rule decides alone.
   if (same_eye_plane(front, back)) return front.id < back.id;

@@ -11,20 +11,20 @@
 #include <array>
 #include <atomic>
 #include <exception>
-#include <mutex>
 #include <limits>
 #include <memory>
+#include <mutex>
 #include <type_traits>
 
-#include "common/helper_threads.h"
 #include "common/cancel.h"
+#include "common/helper_threads.h"
 #include "common/vector_clones.h"
 #include "raster/depth_format.h"
 #include "raster/edge_stepper.h"
+#include "visibility/registry.h"
 #include "visibility/zbuffer_bins.h"
 #include "visibility/zbuffer_schedule.h"
 #include "visibility/zbuffer_span.h"
-#include "visibility/registry.h"
 
 namespace cgw {
 namespace {
@@ -44,10 +44,10 @@ struct DrawCounts {
 // Float32 (the default) takes the blocks of zbuffer_span.h instead, same bits.
 template <typename Format>
 [[gnu::always_inline]] inline void test_span(double dzdx, double row_depth, int begin, int end,
-                                            int width, PolygonId id,
-                                            typename Format::Key* depth_row, PolygonId* id_row,
-                                            std::uint32_t* complexity_row, DrawCounts& n,
-                                            zbuffer_span::Tally& tally) {
+                                             int width, PolygonId id,
+                                             typename Format::Key* depth_row, PolygonId* id_row,
+                                             std::uint32_t* complexity_row, DrawCounts& n,
+                                             zbuffer_span::Tally& tally) {
   using Key = typename Format::Key;
   if constexpr (std::is_same_v<Format, Float32Depth>) {
     zbuffer_span::test_span_float32(dzdx, row_depth, begin, end, width, id, depth_row, id_row,
@@ -102,7 +102,8 @@ Rows<Key> rows_at(int j, int width, Key* depth, VisibilityFrame& frame) {
 template <typename Format>
 CGW_VECTOR_CLONES void draw_small_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi,
                                                int width, int height, DepthKey<Format>* depth,
-                                               VisibilityFrame& frame, SmallPolygonSpanWalker& walker,
+                                               VisibilityFrame& frame,
+                                               SmallPolygonSpanWalker& walker,
                                                DrawCounts& n) noexcept {
   const int j_begin = std::max(poly.row_begin, row_lo);
   const int j_end = std::min(poly.row_end, row_hi);
@@ -143,8 +144,10 @@ void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi, const Sc
   using Key = DepthKey<Format>;
   const int j_begin = std::max(poly.row_begin, row_lo);
   const int j_end = std::min(poly.row_end, row_hi);
-  const std::vector<RasterEdge> small_edges(poly.edges, poly.edges + (poly.many_edges ? 0 : poly.edge_count));
-  walker.reset(poly.many_edges != nullptr ? *poly.many_edges : small_edges, j_begin, scene.height());
+  const std::vector<RasterEdge> small_edges(poly.edges,
+                                            poly.edges + (poly.many_edges ? 0 : poly.edge_count));
+  walker.reset(poly.many_edges != nullptr ? *poly.many_edges : small_edges, j_begin,
+               scene.height());
   for (int j = j_begin; j < j_end; ++j) {
     spans.clear();
     walker.next_row(j, scene.width(), spans);
@@ -165,8 +168,12 @@ void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi, const Sc
             r.ids[i] = poly.id;
             ++n.depth_writes;
           }
-          trace->record({{"step", "fragment"}, {"id", poly.id}, {"x", i}, {"y", j},
-                         {"z", Format::decode(z)}, {"written", wins}});
+          trace->record({{"step", "fragment"},
+                         {"id", poly.id},
+                         {"x", i},
+                         {"y", j},
+                         {"z", Format::decode(z)},
+                         {"written", wins}});
         }
       }
     }
@@ -187,11 +194,11 @@ void draw_band(const ScreenScene& scene, const BandBins& bins, int b, Visibility
     for (const BandPolygon& poly : bins.band(part, b)) {
       throw_if_cancelled();
       if (!kTraced && poly.many_edges == nullptr) {
-        draw_small_polygon_rows<Format>(poly, row_lo, row_hi, scene.width(), scene.height(),
-                                        depth, frame, small_walker, n);
+        draw_small_polygon_rows<Format>(poly, row_lo, row_hi, scene.width(), scene.height(), depth,
+                                        frame, small_walker, n);
       } else {
-        draw_polygon_rows<Format, kTraced>(poly, row_lo, row_hi, scene, frame, depth, trace,
-                                           walker, spans, n);
+        draw_polygon_rows<Format, kTraced>(poly, row_lo, row_hi, scene, frame, depth, trace, walker,
+                                           spans, n);
       }
     }
   }
@@ -237,8 +244,9 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   // A trace is one sequence of steps, polygon after polygon: one band, one thread.
   const std::size_t row_bytes = static_cast<std::size_t>(std::max(scene.width(), 1)) *
                                 (sizeof(Key) + sizeof(PolygonId) + sizeof(std::uint32_t));
-  const int band_rows = tracing(trace) ? scene.height()
-                                         : static_cast<int>(std::max<std::size_t>(kBandBytes / row_bytes, 1));
+  const int band_rows = tracing(trace)
+                            ? scene.height()
+                            : static_cast<int>(std::max<std::size_t>(kBandBytes / row_bytes, 1));
   const int workers = tracing(trace) ? 1 : std::clamp(threads, 1, std::max(scene.height(), 1));
   // Bins and bands on `workers` threads (zbuffer_schedule.h): the calling thread and helpers
   // kept from frame to frame (helper_threads.h says why no thread is started per frame).
@@ -304,10 +312,14 @@ class ZBuffer final : public VisibilityAlgorithm {
   ZBuffer(DepthFormat format, int threads) : format_(format), threads_(threads) {}
   VisibilityFrame run(const ScreenScene& scene, Trace* trace) const override {
     switch (format_) {
-      case DepthFormat::fixed24: return draw_polygons<FixedDepth<24>>(scene, threads_, trace);
-      case DepthFormat::fixed16: return draw_polygons<FixedDepth<16>>(scene, threads_, trace);
-      case DepthFormat::reversed: return draw_polygons<ReversedFloat32Depth>(scene, threads_, trace);
-      case DepthFormat::float32: break;
+      case DepthFormat::fixed24:
+        return draw_polygons<FixedDepth<24>>(scene, threads_, trace);
+      case DepthFormat::fixed16:
+        return draw_polygons<FixedDepth<16>>(scene, threads_, trace);
+      case DepthFormat::reversed:
+        return draw_polygons<ReversedFloat32Depth>(scene, threads_, trace);
+      case DepthFormat::float32:
+        break;
     }
     return draw_polygons<Float32Depth>(scene, threads_, trace);
   }
@@ -322,8 +334,9 @@ class ZBuffer final : public VisibilityAlgorithm {
 VisibilityAlgorithmInfo zbuffer_info() {
   VisibilityAlgorithmInfo info;
   info.name = "zbuffer";
-  info.summary = "z-buffer: per-polygon rasterisation, a depth test per pixel centre in a chosen "
-                 "depth format";
+  info.summary =
+      "z-buffer: per-polygon rasterisation, a depth test per pixel centre in a chosen "
+      "depth format";
   info.exact = false;  // depth is rounded to the buffer's format before it is compared
   info.options = {{"depth-format",
                    "how depth is stored: float32, fixed24/fixed16 (unsigned normalised integers), "

@@ -84,9 +84,9 @@ void BandBins::plan(const ScreenScene& scene, std::size_t first) noexcept {
   planned_parts_ = static_cast<int>(parts);
   budget_ = std::max<std::size_t>(chunk_entries_ / parts, 1);
   const double per_polygon = copies_per_polygon_ > 0 ? copies_per_polygon_ : 1.0;
-  const std::size_t share = std::clamp<std::size_t>(
-      static_cast<std::size_t>(static_cast<double>(budget_) / per_polygon), 1,
-      (total - first + parts - 1) / parts);
+  const std::size_t share =
+      std::clamp<std::size_t>(static_cast<std::size_t>(static_cast<double>(budget_) / per_polygon),
+                              1, (total - first + parts - 1) / parts);
   for (std::size_t p = 0; p < parts; ++p) {
     begin_[p] = std::min(first + p * share, total);
     end_[p] = std::min(begin_[p] + share, total);

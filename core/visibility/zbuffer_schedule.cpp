@@ -9,7 +9,8 @@ ZBufferSchedule::ZBufferSchedule(const ScreenScene& scene, int band_rows, int sh
   const int slots = shares > 1 ? 2 : 1;
   // Two sets of half a chunk each: the bins hold what one set of whole chunks held.
   const std::size_t entries = BandBins::kChunkEntries / static_cast<std::size_t>(slots);
-  for (int k = 0; k < slots; ++k) slots_.emplace_back(BandBins(scene.height(), band_rows, shares, entries));
+  for (int k = 0; k < slots; ++k)
+    slots_.emplace_back(BandBins(scene.height(), band_rows, shares, entries));
   band_chunks_drawn_.assign(static_cast<std::size_t>(slots_[0].bins.bands()), 0);
   plan_next_locked();
 }

@@ -1,8 +1,8 @@
 // The order of the z-buffer's work on several threads: chunk after chunk of the scene is binned
-// (zbuffer_bins.h) into one of two sets of bins (one, on one thread), share by share, while the previous chunk's
-// bands are drawn from the other set. Threads take items as they come free: a share to bin, or
-// a band to draw once its chunk is binned and the same band of the chunk before is drawn (so
-// a band sees its polygons in id order). The first item prepares the frame: the buffers'
+// (zbuffer_bins.h) into one of two sets of bins (one, on one thread), share by share, while the
+// previous chunk's bands are drawn from the other set. Threads take items as they come free: a
+// share to bin, or a band to draw once its chunk is binned and the same band of the chunk before is
+// drawn (so a band sees its polygons in id order). The first item prepares the frame: the buffers'
 // allocation and clearing (0.2 ms at 1024x768) overlap the first chunk's binning, and bands
 // wait for it. No barrier: a thread that is slow to start, or loses
 // its core, holds up only the item it holds, and one thread alone finishes the frame.
@@ -22,8 +22,8 @@ namespace cgw {
 struct ZBufferWork {
   enum class Kind { prepare, fill, draw, done };  // prepare: allocate and clear the frame
   Kind kind = Kind::done;
-  int slot = 0;             // which bins
-  int index = 0;            // the share to bin, or the band to draw
+  int slot = 0;              // which bins
+  int index = 0;             // the share to bin, or the band to draw
   bool first_chunk = false;  // a band of the first chunk: it clears the band's buffers first
   bool last_chunk = false;   // ... of the last: it finishes the band's pixels after
 };
@@ -48,7 +48,8 @@ class ZBufferSchedule {
 
  private:
   struct Slot {
-    explicit Slot(BandBins b) : bins(std::move(b)), band_taken(static_cast<std::size_t>(bins.bands()), 0) {}
+    explicit Slot(BandBins b)
+        : bins(std::move(b)), band_taken(static_cast<std::size_t>(bins.bands()), 0) {}
     BandBins bins;
     enum class Phase { free, filling, drawing } phase = Phase::free;
     int chunk = -1;
@@ -66,9 +67,9 @@ class ZBufferSchedule {
   int shares_ = 1;
   std::vector<Slot> slots_;
   std::vector<int> band_chunks_drawn_;  // per band, how many chunks have drawn it
-  std::size_t next_polygon_ = 0;  // where the next chunk starts, once known
-  bool next_known_ = true;        // false while the chunk before it is being binned
-  bool all_planned_ = false;      // the last chunk is planned
+  std::size_t next_polygon_ = 0;        // where the next chunk starts, once known
+  bool next_known_ = true;              // false while the chunk before it is being binned
+  bool all_planned_ = false;            // the last chunk is planned
   int chunks_planned_ = 0;
   bool finished_ = false;
   bool prepare_taken_ = false, prepared_ = false;

@@ -1,11 +1,10 @@
 #include "cli/args.h"
 
-#include "family/choice.h"
-
 #include <algorithm>
 #include <set>
 
 #include "common/number_text.h"
+#include "family/choice.h"
 #include "io/file_guard.h"
 #include "scene/scene_loader.h"
 #include "visibility/registry.h"
@@ -28,7 +27,6 @@ std::set<std::string> algorithm_option_names() {
   return names;
 }
 
-
 }  // namespace
 
 Args::Args(const CommandSpec& spec, const std::vector<std::string>& argv) : spec_(spec) {
@@ -37,7 +35,8 @@ Args::Args(const CommandSpec& spec, const std::vector<std::string>& argv) : spec
   for (std::size_t k = 0; k < argv.size(); ++k) {
     const std::string& arg = argv[k];
     if (arg.rfind("--", 0) != 0 || arg.size() == 2) {
-      throw UsageError("unexpected argument '" + arg + "' (see workbench " + spec.name + " --help)");
+      throw UsageError("unexpected argument '" + arg + "' (see workbench " + spec.name +
+                       " --help)");
     }
     std::string name = arg.substr(2);
     std::optional<std::string> inline_value;
@@ -65,7 +64,8 @@ Args::Args(const CommandSpec& spec, const std::vector<std::string>& argv) : spec
       throw UsageError("--" + name + " takes no value");
     }
     // No flag of any command means something by an empty value ("--algo ''" is not "all").
-    if (wants_value && value.empty()) throw UsageError("--" + name + " needs a value, got an empty one");
+    if (wants_value && value.empty())
+      throw UsageError("--" + name + " needs a value, got an empty one");
     auto& target = is_option ? algorithm_options_ : values_;
     if (target.count(name) > 0) throw UsageError("--" + name + " given twice");
     target[name] = value;
@@ -111,9 +111,12 @@ void Args::check_outputs() const {
 }
 
 std::string help_text(const CommandSpec& spec) {
-  std::string out = "usage: workbench " + spec.name + " " + spec.usage + "\n\n" + spec.summary + "\n\n";
+  std::string out =
+      "usage: workbench " + spec.name + " " + spec.usage + "\n\n" + spec.summary + "\n\n";
   std::size_t width = 0;
-  auto left = [](const FlagSpec& f) { return "--" + f.name + (f.value.empty() ? "" : " " + f.value); };
+  auto left = [](const FlagSpec& f) {
+    return "--" + f.name + (f.value.empty() ? "" : " " + f.value);
+  };
   for (const FlagSpec& f : spec.flags) width = std::max(width, left(f).size());
   for (const FlagSpec& f : spec.flags) {
     const std::string l = left(f);
@@ -126,8 +129,8 @@ std::string help_text(const CommandSpec& spec) {
 }
 
 namespace {
-std::pair<int, int> parse_named_pair(const std::string& text, const std::string& what, int lo, int hi,
-                                     const std::string& first, const std::string& second) {
+std::pair<int, int> parse_named_pair(const std::string& text, const std::string& what, int lo,
+                                     int hi, const std::string& first, const std::string& second) {
   const auto x = text.find('x');
   if (x == std::string::npos) {
     throw UsageError(what + " " + text + ": expected " + first + "x" + second + ", e.g. 640x480");

@@ -11,16 +11,16 @@
 namespace cgw::cli {
 
 struct FlagSpec {
-  std::string name;       // without "--"
-  std::string value;      // metavariable for the help text; empty for a flag without value
+  std::string name;   // without "--"
+  std::string value;  // metavariable for the help text; empty for a flag without value
   std::string help;
-  bool writes = false;    // the value is a file this command writes (refused when it is an input)
+  bool writes = false;  // the value is a file this command writes (refused when it is an input)
 };
 
 struct CommandSpec {
   std::string name;
   std::string summary;
-  std::string usage;      // e.g. "--scene F --algo NAME --out color.png"
+  std::string usage;  // e.g. "--scene F --algo NAME --out color.png"
   std::vector<FlagSpec> flags;
   bool takes_algorithm_options = false;  // accepts every registered algorithm's options too
 };
@@ -36,7 +36,8 @@ class Args {
   std::string require(const std::string& name) const;  // UsageError when missing
   // Numbers are read by common/number_text.h: decimal, finite, in range, else UsageError.
   int get_int(const std::string& name, int fallback, int min_value, int max_value) const;
-  double get_number(const std::string& name, double fallback, double min_value, double max_value) const;
+  double get_number(const std::string& name, double fallback, double min_value,
+                    double max_value) const;
   // "a,b,c" -> {"a","b","c"}; empty when the flag is absent, UsageError when it names nothing.
   std::vector<std::string> get_list(const std::string& name) const;
   // UsageError when a `writes` flag names a file already read as an input (io/file_guard.h):

@@ -15,6 +15,7 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
 // --family world-rays: the kd-tree world-space caster against Embree's rtcIntersect1 and
 // rtcOccluded1 on incoherent rays (bench_world_rays.cpp); --quick's sizes or the full ones.
 std::vector<std::size_t> world_ray_default_sizes(bool quick);
-int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, const std::filesystem::path& dir);
+int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
+                        const std::filesystem::path& dir);
 
 }  // namespace cgw::cli

@@ -64,14 +64,15 @@ std::optional<EmbreeTimes> time_embree(const Scene& scene, int threads, int repe
 
 // One variant at one thread count: `threads` casts, and builds unless the variant says.
 // Embree's ids, when given, are compared with those of the last timed run.
-RayRow time_ours(const Scene& scene, const ScreenScene& screen, const VisibilityChoice& choice, int threads,
-                 int repeat, const std::optional<EmbreeTimes>& embree) {
+RayRow time_ours(const Scene& scene, const ScreenScene& screen, const VisibilityChoice& choice,
+                 int threads, int repeat, const std::optional<EmbreeTimes>& embree) {
   RayRow row;
   row.label = choice.label;
   row.triangles = scene.polygons.size();
   row.threads = threads;
   row.rays = static_cast<double>(scene.image.width) * scene.image.height;
-  OptionValues options{{"threads", std::to_string(threads)}, {"build-threads", std::to_string(threads)}};
+  OptionValues options{{"threads", std::to_string(threads)},
+                       {"build-threads", std::to_string(threads)}};
   for (const auto& [name, value] : choice.options) options[name] = value;
   std::vector<double> builds, traces;
   VisibilityRun run;
@@ -82,7 +83,8 @@ RayRow time_ours(const Scene& scene, const ScreenScene& screen, const Visibility
     traces.push_back(run.time.median_ms - build);
   }
   const CounterSet& c = run.frame.counters;
-  row.references_per_triangle = c.get("kdtree/references") / std::max(1.0, static_cast<double>(row.triangles));
+  row.references_per_triangle =
+      c.get("kdtree/references") / std::max(1.0, static_cast<double>(row.triangles));
   row.tests_per_ray = c.get("visibility/tests_per_ray");
   row.reads_per_ray = c.get("visibility/references_per_ray");
   row.nodes_per_ray = c.get("visibility/nodes_per_ray");
@@ -117,37 +119,43 @@ std::string two_places(double v) { return format_value(std::round(v * 100) / 100
 void print_rows(const std::vector<RayRow>& rows) {
   std::size_t label_width = 8;
   for (const RayRow& r : rows) label_width = std::max(label_width, r.label.size() + 2);
-  std::cout << std::left << std::setw(static_cast<int>(label_width)) << "variant" << std::right << std::setw(9)
-            << "triangles" << std::setw(8) << "threads" << std::setw(11) << "build ms" << std::setw(9) << "refs/tri"
-            << std::setw(10) << "reads/ray" << std::setw(10) << "tests/ray" << std::setw(10) << "nodes/ray"
-            << std::setw(10) << "trace ms" << std::setw(9) << "Mrays/s" << std::setw(13) << "embree build"
-            << std::setw(10) << "trace ms" << std::setw(9) << "Mrays/s" << std::setw(10) << "ours/emb"
-            << std::setw(11) << "px differ" << "\n";
+  std::cout << std::left << std::setw(static_cast<int>(label_width)) << "variant" << std::right
+            << std::setw(9) << "triangles" << std::setw(8) << "threads" << std::setw(11)
+            << "build ms" << std::setw(9) << "refs/tri" << std::setw(10) << "reads/ray"
+            << std::setw(10) << "tests/ray" << std::setw(10) << "nodes/ray" << std::setw(10)
+            << "trace ms" << std::setw(9) << "Mrays/s" << std::setw(13) << "embree build"
+            << std::setw(10) << "trace ms" << std::setw(9) << "Mrays/s" << std::setw(10)
+            << "ours/emb" << std::setw(11) << "px differ"
+            << "\n";
   for (const RayRow& r : rows) {
     const double ours = mrays(r.rays, r.ours_trace_ms);
-    std::cout << std::left << std::setw(static_cast<int>(label_width)) << r.label << std::right << std::setw(9)
-              << r.triangles << std::setw(8) << r.threads << std::setw(11) << format_ms(r.ours_build_ms)
-              << std::setw(9) << two_places(r.references_per_triangle) << std::setw(10) << two_places(r.reads_per_ray)
-              << std::setw(10) << two_places(r.tests_per_ray) << std::setw(10) << two_places(r.nodes_per_ray)
+    std::cout << std::left << std::setw(static_cast<int>(label_width)) << r.label << std::right
+              << std::setw(9) << r.triangles << std::setw(8) << r.threads << std::setw(11)
+              << format_ms(r.ours_build_ms) << std::setw(9) << two_places(r.references_per_triangle)
+              << std::setw(10) << two_places(r.reads_per_ray) << std::setw(10)
+              << two_places(r.tests_per_ray) << std::setw(10) << two_places(r.nodes_per_ray)
               << std::setw(10) << format_ms(r.ours_trace_ms) << std::setw(9) << two_places(ours);
     if (r.embree) {
       const double theirs = mrays(r.rays, r.embree->trace_ms);
-      std::cout << std::setw(13) << format_ms(r.embree->build_ms) << std::setw(10) << format_ms(r.embree->trace_ms)
-                << std::setw(9) << two_places(theirs) << std::setw(10) << two_places(ours / theirs) << std::setw(11)
+      std::cout << std::setw(13) << format_ms(r.embree->build_ms) << std::setw(10)
+                << format_ms(r.embree->trace_ms) << std::setw(9) << two_places(theirs)
+                << std::setw(10) << two_places(ours / theirs) << std::setw(11)
                 << r.pixels_differing;
     }
     std::cout << "\n";
   }
-  std::cout << "\ndiffering pixels judged in exact arithmetic (ours | Embree's | neither | too close to call):\n";
+  std::cout << "\ndiffering pixels judged in exact arithmetic (ours | Embree's | neither | too "
+               "close to call):\n";
   for (const RayRow& r : rows) {
     if (!r.was_judged) continue;
-    std::cout << std::left << std::setw(static_cast<int>(label_width)) << r.label << std::right << std::setw(9)
-              << r.triangles << std::setw(11) << r.pixels_differing;
+    std::cout << std::left << std::setw(static_cast<int>(label_width)) << r.label << std::right
+              << std::setw(9) << r.triangles << std::setw(11) << r.pixels_differing;
     for (const char* kind : {"  coverage:", "  depth:"}) {
       const auto& v = r.judged[std::string_view(kind) == "  coverage:" ? 0 : 1];
       std::cout << kind << " " << v[0] << " | " << v[1] << " | " << v[2] << " | " << v[3];
     }
-    std::cout << "  (where ours is not exact, within " << r.largest_edge_distance << " px of an edge)";
+    std::cout << "  (where ours is not exact, within " << r.largest_edge_distance
+              << " px of an edge)";
     std::cout << "\n";
   }
 }
@@ -157,9 +165,11 @@ void print_rows(const std::vector<RayRow>& rows) {
 int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int width, int height,
                   int repeat, const std::filesystem::path& dir) {
   if (!peers::embree_available()) {
-    std::cout << "Embree was not found at build time (Debian: libembree-dev): timing raycast-kdtree alone\n";
+    std::cout << "Embree was not found at build time (Debian: libembree-dev): timing "
+                 "raycast-kdtree alone\n";
   }
-  const std::vector<VisibilityChoice> choices = parse_visibility_choices(args.get("algo").value_or("raycast-kdtree"));
+  const std::vector<VisibilityChoice> choices =
+      parse_visibility_choices(args.get("algo").value_or("raycast-kdtree"));
   for (const VisibilityChoice& c : choices) {
     if (c.info->name != "raycast-kdtree") {
       throw UsageError("bench --family rays: --algo takes raycast-kdtree variants, not " + c.label);
@@ -189,13 +199,15 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
   doc["height"] = height;
   doc["repeat"] = repeat;
   std::ofstream csv = open_output_file(dir / "rays.csv");
-  csv << "variant,triangles,threads,rays,kdtree_build_ms,kdtree_trace_ms,references_per_triangle,references_per_ray,"
+  csv << "variant,triangles,threads,rays,kdtree_build_ms,kdtree_trace_ms,references_per_triangle,"
+         "references_per_ray,"
          "tests_per_ray,nodes_per_ray,embree_build_ms,embree_trace_ms,pixels_differing\n";
   for (const RayRow& r : rows) {
-    csv << r.label << "," << r.triangles << "," << r.threads << "," << r.rays << "," << r.ours_build_ms << ","
-        << r.ours_trace_ms << "," << r.references_per_triangle << "," << r.reads_per_ray << "," << r.tests_per_ray
-        << "," << r.nodes_per_ray << "," << (r.embree ? r.embree->build_ms : 0.0) << ","
-        << (r.embree ? r.embree->trace_ms : 0.0) << "," << r.pixels_differing << "\n";
+    csv << r.label << "," << r.triangles << "," << r.threads << "," << r.rays << ","
+        << r.ours_build_ms << "," << r.ours_trace_ms << "," << r.references_per_triangle << ","
+        << r.reads_per_ray << "," << r.tests_per_ray << "," << r.nodes_per_ray << ","
+        << (r.embree ? r.embree->build_ms : 0.0) << "," << (r.embree ? r.embree->trace_ms : 0.0)
+        << "," << r.pixels_differing << "\n";
     nlohmann::ordered_json j;
     j["variant"] = r.label;
     j["triangles"] = r.triangles;
@@ -226,10 +238,11 @@ int run_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, int w
     doc["rows"].push_back(j);
   }
   write_json_file(dir / "rays.json", doc);
-  std::cout << "(trace: primary rays, one per pixel centre, depth complexity 10; medians of " << repeat
-            << "; threads: casting and building; reads: leaf records looked at, tests: exact tests; "
-               "px differ: pixels whose polygon Embree's float hits and our exact rule disagree on)\n"
-            << "wrote " << (dir / "rays.json").string() << ", rays.csv\n";
+  std::cout
+      << "(trace: primary rays, one per pixel centre, depth complexity 10; medians of " << repeat
+      << "; threads: casting and building; reads: leaf records looked at, tests: exact tests; "
+         "px differ: pixels whose polygon Embree's float hits and our exact rule disagree on)\n"
+      << "wrote " << (dir / "rays.json").string() << ", rays.csv\n";
   return kExitOk;
 }
 

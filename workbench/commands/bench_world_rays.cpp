@@ -47,7 +47,8 @@ constexpr int kBenchThreads[] = {1, 2};
 constexpr std::uint32_t kNoHit = 0xFFFFFFFFu;
 
 double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 double median(std::vector<double> v) {
@@ -55,7 +56,8 @@ double median(std::vector<double> v) {
   return v.empty() ? 0.0 : v[v.size() / 2];
 }
 
-std::vector<WorldRay> incoherent_rays(const WorldTriangles& triangles, std::size_t count, std::uint32_t seed) {
+std::vector<WorldRay> incoherent_rays(const WorldTriangles& triangles, std::size_t count,
+                                      std::uint32_t seed) {
   std::mt19937_64 rng(seed);
   std::uniform_int_distribution<std::size_t> pick(0, triangles.triangles.size() - 1);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -84,12 +86,14 @@ struct Answers {
 template <typename PerRay>
 double timed_pass(std::size_t rays, int threads, PerRay&& per_ray) {
   const auto start = std::chrono::steady_clock::now();
-  run_in_bands(static_cast<int>(rays), threads, [&](int band, int lo, int hi) { per_ray(band, lo, hi); });
+  run_in_bands(static_cast<int>(rays), threads,
+               [&](int band, int lo, int hi) { per_ray(band, lo, hi); });
   return ms_since(start);
 }
 
 struct Timing {
-  std::vector<double> ours_closest, fast_closest, embree_closest, ours_occluded, fast_occluded, embree_occluded;
+  std::vector<double> ours_closest, fast_closest, embree_closest, ours_occluded, fast_occluded,
+      embree_occluded;
 };
 
 struct EmbreeJudged {
@@ -101,8 +105,8 @@ struct EmbreeJudged {
   std::uint64_t ours_before_tmin = 0;  // ours is nearer than Embree's t_min: it cannot see it
   std::uint64_t occluded_differing = 0;
   std::uint64_t occluded_ours_before_tmin = 0;
-  std::uint64_t occluded_embree_missed = 0;    // ours hits past t_min, Embree says free
-  std::uint64_t occluded_embree_extra = 0;     // Embree occluded, double says nothing is hit
+  std::uint64_t occluded_embree_missed = 0;  // ours hits past t_min, Embree says free
+  std::uint64_t occluded_embree_extra = 0;   // Embree occluded, double says nothing is hit
 };
 
 struct SizeResult {
@@ -159,62 +163,71 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
   for (WorldRay& r : embree_rays) r.t_min = kEmbreeTMin;
   out.rays = rays.size();
 
-  Answers mine = make_answers(rays.size()), quick = make_answers(rays.size()), theirs = make_answers(rays.size());
+  Answers mine = make_answers(rays.size()), quick = make_answers(rays.size()),
+          theirs = make_answers(rays.size());
   std::vector<Timing> timing(std::size(kBenchThreads));
   for (int round = 0; round < rounds; ++round) {
     for (std::size_t ti = 0; ti < std::size(kBenchThreads); ++ti) {
       const int threads = kBenchThreads[ti];
-      std::vector<WorldRayCounts> closest_counts(static_cast<std::size_t>(threads)), occluded_counts(closest_counts);
-      std::vector<WorldRayCounts> fast_closest_counts(closest_counts), fast_occluded_counts(closest_counts);
-      timing[ti].ours_closest.push_back(timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
-        WorldRayCounts& c = closest_counts[static_cast<std::size_t>(band)];
-        for (int k = lo; k < hi; ++k) {
-          const auto i = static_cast<std::size_t>(k);
-          const std::optional<WorldHit> h = ours->closest(rays[i], c);
-          mine.triangle[i] = h ? h->triangle : kNoHit;
-          mine.t[i] = h ? h->t : 0.0;
-        }
-      }));
-      timing[ti].fast_closest.push_back(timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
-        WorldRayCounts& c = fast_closest_counts[static_cast<std::size_t>(band)];
-        for (int k = lo; k < hi; ++k) {
-          const auto i = static_cast<std::size_t>(k);
-          const std::optional<WorldHit> h = fast->closest(rays[i], c);
-          quick.triangle[i] = h ? h->triangle : kNoHit;
-          quick.t[i] = h ? h->t : 0.0;
-        }
-      }));
+      std::vector<WorldRayCounts> closest_counts(static_cast<std::size_t>(threads)),
+          occluded_counts(closest_counts);
+      std::vector<WorldRayCounts> fast_closest_counts(closest_counts),
+          fast_occluded_counts(closest_counts);
+      timing[ti].ours_closest.push_back(
+          timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
+            WorldRayCounts& c = closest_counts[static_cast<std::size_t>(band)];
+            for (int k = lo; k < hi; ++k) {
+              const auto i = static_cast<std::size_t>(k);
+              const std::optional<WorldHit> h = ours->closest(rays[i], c);
+              mine.triangle[i] = h ? h->triangle : kNoHit;
+              mine.t[i] = h ? h->t : 0.0;
+            }
+          }));
+      timing[ti].fast_closest.push_back(
+          timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
+            WorldRayCounts& c = fast_closest_counts[static_cast<std::size_t>(band)];
+            for (int k = lo; k < hi; ++k) {
+              const auto i = static_cast<std::size_t>(k);
+              const std::optional<WorldHit> h = fast->closest(rays[i], c);
+              quick.triangle[i] = h ? h->triangle : kNoHit;
+              quick.t[i] = h ? h->t : 0.0;
+            }
+          }));
       if (embree) {
-        timing[ti].embree_closest.push_back(timed_pass(rays.size(), threads, [&](int, int lo, int hi) {
-          for (int k = lo; k < hi; ++k) {
-            const auto i = static_cast<std::size_t>(k);
-            const auto h = embree->closest(embree_rays[i]);
-            theirs.triangle[i] = h ? h->triangle : kNoHit;
-            theirs.t[i] = h ? h->t : 0.0;
-          }
-        }));
+        timing[ti].embree_closest.push_back(
+            timed_pass(rays.size(), threads, [&](int, int lo, int hi) {
+              for (int k = lo; k < hi; ++k) {
+                const auto i = static_cast<std::size_t>(k);
+                const auto h = embree->closest(embree_rays[i]);
+                theirs.triangle[i] = h ? h->triangle : kNoHit;
+                theirs.t[i] = h ? h->t : 0.0;
+              }
+            }));
       }
-      timing[ti].ours_occluded.push_back(timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
-        WorldRayCounts& c = occluded_counts[static_cast<std::size_t>(band)];
-        for (int k = lo; k < hi; ++k) {
-          const auto i = static_cast<std::size_t>(k);
-          mine.occluded[i] = ours->occluded(rays[i], c) ? 1 : 0;
-        }
-      }));
-      timing[ti].fast_occluded.push_back(timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
-        WorldRayCounts& c = fast_occluded_counts[static_cast<std::size_t>(band)];
-        for (int k = lo; k < hi; ++k) {
-          const auto i = static_cast<std::size_t>(k);
-          quick.occluded[i] = fast->occluded(rays[i], c) ? 1 : 0;
-        }
-      }));
+      timing[ti].ours_occluded.push_back(
+          timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
+            WorldRayCounts& c = occluded_counts[static_cast<std::size_t>(band)];
+            for (int k = lo; k < hi; ++k) {
+              const auto i = static_cast<std::size_t>(k);
+              mine.occluded[i] = ours->occluded(rays[i], c) ? 1 : 0;
+            }
+          }));
+      timing[ti].fast_occluded.push_back(
+          timed_pass(rays.size(), threads, [&](int band, int lo, int hi) {
+            WorldRayCounts& c = fast_occluded_counts[static_cast<std::size_t>(band)];
+            for (int k = lo; k < hi; ++k) {
+              const auto i = static_cast<std::size_t>(k);
+              quick.occluded[i] = fast->occluded(rays[i], c) ? 1 : 0;
+            }
+          }));
       if (embree) {
-        timing[ti].embree_occluded.push_back(timed_pass(rays.size(), threads, [&](int, int lo, int hi) {
-          for (int k = lo; k < hi; ++k) {
-            const auto i = static_cast<std::size_t>(k);
-            theirs.occluded[i] = embree->occluded(embree_rays[i]) ? 1 : 0;
-          }
-        }));
+        timing[ti].embree_occluded.push_back(
+            timed_pass(rays.size(), threads, [&](int, int lo, int hi) {
+              for (int k = lo; k < hi; ++k) {
+                const auto i = static_cast<std::size_t>(k);
+                theirs.occluded[i] = embree->occluded(embree_rays[i]) ? 1 : 0;
+              }
+            }));
       }
       if (round == 0 && threads == 1) {
         mine.counts = closest_counts[0];
@@ -223,10 +236,14 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
         out.closest_nodes_per_ray = static_cast<double>(closest_counts[0].nodes_visited) / r;
         out.occluded_tests_per_ray = static_cast<double>(occluded_counts[0].triangle_tests) / r;
         out.occluded_nodes_per_ray = static_cast<double>(occluded_counts[0].nodes_visited) / r;
-        out.fast_closest_tests_per_ray = static_cast<double>(fast_closest_counts[0].triangle_tests) / r;
-        out.fast_closest_nodes_per_ray = static_cast<double>(fast_closest_counts[0].nodes_visited) / r;
-        out.fast_occluded_tests_per_ray = static_cast<double>(fast_occluded_counts[0].triangle_tests) / r;
-        out.fast_occluded_nodes_per_ray = static_cast<double>(fast_occluded_counts[0].nodes_visited) / r;
+        out.fast_closest_tests_per_ray =
+            static_cast<double>(fast_closest_counts[0].triangle_tests) / r;
+        out.fast_closest_nodes_per_ray =
+            static_cast<double>(fast_closest_counts[0].nodes_visited) / r;
+        out.fast_occluded_tests_per_ray =
+            static_cast<double>(fast_occluded_counts[0].triangle_tests) / r;
+        out.fast_occluded_nodes_per_ray =
+            static_cast<double>(fast_occluded_counts[0].nodes_visited) / r;
       }
     }
   }
@@ -239,17 +256,20 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
     out.fast_occluded_ms.push_back(median(timing[ti].fast_occluded));
     out.embree_occluded_ms.push_back(median(timing[ti].embree_occluded));
   }
-  out.hit_fraction = static_cast<double>(std::count_if(mine.triangle.begin(), mine.triangle.end(),
-                                                       [](std::uint32_t t) { return t != kNoHit; })) /
-                     static_cast<double>(rays.size());
+  out.hit_fraction =
+      static_cast<double>(std::count_if(mine.triangle.begin(), mine.triangle.end(),
+                                        [](std::uint32_t t) { return t != kNoHit; })) /
+      static_cast<double>(rays.size());
 
   for (std::size_t i = 0; i < rays.size(); ++i) {
-    if (quick.triangle[i] != mine.triangle[i] || quick.t[i] != mine.t[i]) ++out.fast_closest_differing;
+    if (quick.triangle[i] != mine.triangle[i] || quick.t[i] != mine.t[i])
+      ++out.fast_closest_differing;
     if (quick.occluded[i] != mine.occluded[i]) ++out.fast_occluded_differing;
   }
 
   // Brute force on an evenly spaced subsample, on both threads.
-  const auto budget_rays = static_cast<std::size_t>(kBruteForceBudget / static_cast<double>(std::max<std::size_t>(n, 1)));
+  const auto budget_rays = static_cast<std::size_t>(
+      kBruteForceBudget / static_cast<double>(std::max<std::size_t>(n, 1)));
   out.brute_checked = std::min(rays.size(), std::max(kBruteForceRays, budget_rays));
   const std::unique_ptr<WorldRayCaster> brute = make_brute_force_caster(soup);
   std::vector<std::uint64_t> closest_diff(2, 0), occluded_diff(2, 0);
@@ -259,7 +279,8 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
       const std::size_t i = static_cast<std::size_t>(k) * rays.size() / out.brute_checked;
       const std::optional<WorldHit> h = brute->closest(rays[i], c);
       const std::uint32_t tri = h ? h->triangle : kNoHit;
-      if (tri != mine.triangle[i] || (h && h->t != mine.t[i])) ++closest_diff[static_cast<std::size_t>(band)];
+      if (tri != mine.triangle[i] || (h && h->t != mine.t[i]))
+        ++closest_diff[static_cast<std::size_t>(band)];
       if (h.has_value() != (mine.occluded[i] != 0)) ++occluded_diff[static_cast<std::size_t>(band)];
     }
   });
@@ -272,22 +293,24 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
     for (std::size_t i = 0; i < rays.size(); ++i) {
       const std::uint32_t ours_tri = mine.triangle[i], their_tri = theirs.triangle[i];
       const bool ours_hit = ours_tri != kNoHit;
-      const bool same_polygon =
-          ours_hit == (their_tri != kNoHit) &&
-          (!ours_hit || triangles.triangles[ours_tri].polygon == triangles.triangles[their_tri].polygon);
+      const bool same_polygon = ours_hit == (their_tri != kNoHit) &&
+                                (!ours_hit || triangles.triangles[ours_tri].polygon ==
+                                                  triangles.triangles[their_tri].polygon);
       if (!same_polygon) {
         ++j.closest_differing;
         if (ours_hit && mine.t[i] <= kEmbreeTMin) {
           ++j.ours_before_tmin;
-        } else if (their_tri != kNoHit && triangles.triangles[their_tri].polygon == rays[i].exclude) {
+        } else if (their_tri != kNoHit &&
+                   triangles.triangles[their_tri].polygon == rays[i].exclude) {
           ++j.embree_self_hit;
         } else if (their_tri == kNoHit) {
           ++j.ours_right;  // ours is a hit in double past Embree's t_min that Embree missed
         } else {
           const WorldTriangle& w = triangles.triangles[their_tri];
           TriangleHit th;
-          const bool hits = intersect_triangle(RaySpace(rays[i].origin, rays[i].direction), w.a, w.b, w.c,
-                                               0.0, std::numeric_limits<double>::infinity(), th);
+          const bool hits =
+              intersect_triangle(RaySpace(rays[i].origin, rays[i].direction), w.a, w.b, w.c, 0.0,
+                                 std::numeric_limits<double>::infinity(), th);
           if (!hits || (ours_hit && th.t > mine.t[i])) {
             ++j.ours_right;
           } else if (ours_hit && th.t == mine.t[i]) {
@@ -312,59 +335,75 @@ SizeResult bench_size(std::size_t n, std::size_t ray_count, int rounds) {
   return out;
 }
 
-double mrays(std::size_t rays, double ms) { return ms > 0 ? static_cast<double>(rays) / ms / 1000.0 : 0.0; }
+double mrays(std::size_t rays, double ms) {
+  return ms > 0 ? static_cast<double>(rays) / ms / 1000.0 : 0.0;
+}
 std::string two_places(double v) { return format_value(std::round(v * 100) / 100); }
 
 void print_results(const std::vector<SizeResult>& results) {
   const auto ratio = [](const SizeResult& r, double ours_ms, double embree_ms) {
     return r.has_embree && ours_ms > 0 ? two_places(embree_ms / ours_ms) : std::string("-");
   };
-  std::cout << std::right << std::setw(10) << "triangles" << std::setw(8) << "threads" << std::setw(10) << "build ms"
-            << std::setw(10) << "fast bld" << std::setw(11) << "emb build" << std::setw(10) << "closest"
-            << std::setw(8) << "fast" << std::setw(10) << "emb isect" << std::setw(7) << "ratio" << std::setw(7)
-            << "fast" << std::setw(10) << "occluded" << std::setw(8) << "fast" << std::setw(10) << "emb occl"
-            << std::setw(7) << "ratio" << std::setw(7) << "fast" << std::setw(18) << "tests/ray" << std::setw(18)
+  std::cout << std::right << std::setw(10) << "triangles" << std::setw(8) << "threads"
+            << std::setw(10) << "build ms" << std::setw(10) << "fast bld" << std::setw(11)
+            << "emb build" << std::setw(10) << "closest" << std::setw(8) << "fast" << std::setw(10)
+            << "emb isect" << std::setw(7) << "ratio" << std::setw(7) << "fast" << std::setw(10)
+            << "occluded" << std::setw(8) << "fast" << std::setw(10) << "emb occl" << std::setw(7)
+            << "ratio" << std::setw(7) << "fast" << std::setw(18) << "tests/ray" << std::setw(18)
             << "fast tests" << std::setw(18) << "nodes/ray" << std::setw(18) << "fast nodes"
             << "   (Mrays/s; ratio: ours / Embree; tests and nodes: closest | occluded)\n";
   for (const SizeResult& r : results) {
     for (std::size_t ti = 0; ti < r.threads.size(); ++ti) {
-      const double oc = mrays(r.rays, r.ours_closest_ms[ti]), ec = mrays(r.rays, r.embree_closest_ms[ti]);
-      const double oo = mrays(r.rays, r.ours_occluded_ms[ti]), eo = mrays(r.rays, r.embree_occluded_ms[ti]);
-      const double fc = mrays(r.rays, r.fast_closest_ms[ti]), fo = mrays(r.rays, r.fast_occluded_ms[ti]);
+      const double oc = mrays(r.rays, r.ours_closest_ms[ti]),
+                   ec = mrays(r.rays, r.embree_closest_ms[ti]);
+      const double oo = mrays(r.rays, r.ours_occluded_ms[ti]),
+                   eo = mrays(r.rays, r.embree_occluded_ms[ti]);
+      const double fc = mrays(r.rays, r.fast_closest_ms[ti]),
+                   fo = mrays(r.rays, r.fast_occluded_ms[ti]);
       std::cout << std::setw(10) << r.triangles << std::setw(8) << r.threads[ti] << std::setw(10)
-                << format_ms(r.ours_build_ms) << std::setw(10) << format_ms(r.fast_build_ms) << std::setw(11)
-                << (r.has_embree ? format_ms(r.embree_build_ms) : "-") << std::setw(10) << two_places(oc)
-                << std::setw(8) << two_places(fc) << std::setw(10) << (r.has_embree ? two_places(ec) : "-")
-                << std::setw(7) << ratio(r, r.ours_closest_ms[ti], r.embree_closest_ms[ti]) << std::setw(7)
-                << ratio(r, r.fast_closest_ms[ti], r.embree_closest_ms[ti]) << std::setw(10) << two_places(oo)
-                << std::setw(8) << two_places(fo) << std::setw(10) << (r.has_embree ? two_places(eo) : "-")
-                << std::setw(7) << ratio(r, r.ours_occluded_ms[ti], r.embree_occluded_ms[ti]) << std::setw(7)
+                << format_ms(r.ours_build_ms) << std::setw(10) << format_ms(r.fast_build_ms)
+                << std::setw(11) << (r.has_embree ? format_ms(r.embree_build_ms) : "-")
+                << std::setw(10) << two_places(oc) << std::setw(8) << two_places(fc)
+                << std::setw(10) << (r.has_embree ? two_places(ec) : "-") << std::setw(7)
+                << ratio(r, r.ours_closest_ms[ti], r.embree_closest_ms[ti]) << std::setw(7)
+                << ratio(r, r.fast_closest_ms[ti], r.embree_closest_ms[ti]) << std::setw(10)
+                << two_places(oo) << std::setw(8) << two_places(fo) << std::setw(10)
+                << (r.has_embree ? two_places(eo) : "-") << std::setw(7)
+                << ratio(r, r.ours_occluded_ms[ti], r.embree_occluded_ms[ti]) << std::setw(7)
                 << ratio(r, r.fast_occluded_ms[ti], r.embree_occluded_ms[ti]) << std::setw(18)
-                << (two_places(r.closest_tests_per_ray) + " | " + two_places(r.occluded_tests_per_ray))
+                << (two_places(r.closest_tests_per_ray) + " | " +
+                    two_places(r.occluded_tests_per_ray))
                 << std::setw(18)
-                << (two_places(r.fast_closest_tests_per_ray) + " | " + two_places(r.fast_occluded_tests_per_ray))
+                << (two_places(r.fast_closest_tests_per_ray) + " | " +
+                    two_places(r.fast_occluded_tests_per_ray))
                 << std::setw(18)
-                << (two_places(r.closest_nodes_per_ray) + " | " + two_places(r.occluded_nodes_per_ray))
+                << (two_places(r.closest_nodes_per_ray) + " | " +
+                    two_places(r.occluded_nodes_per_ray))
                 << std::setw(18)
-                << (two_places(r.fast_closest_nodes_per_ray) + " | " + two_places(r.fast_occluded_nodes_per_ray))
+                << (two_places(r.fast_closest_nodes_per_ray) + " | " +
+                    two_places(r.fast_occluded_nodes_per_ray))
                 << "\n";
     }
   }
   std::cout << "\nfast against readable, every ray (closest differing, occluded differing):";
   for (const SizeResult& r : results) {
-    std::cout << "  " << r.triangles << ": " << r.fast_closest_differing << ", " << r.fast_occluded_differing;
+    std::cout << "  " << r.triangles << ": " << r.fast_closest_differing << ", "
+              << r.fast_occluded_differing;
   }
   std::cout << "\n";
-  std::cout << "\nhits: against brute force (rays checked: closest differing, occluded differing), and against "
+  std::cout << "\nhits: against brute force (rays checked: closest differing, occluded differing), "
+               "and against "
                "Embree on every ray\n";
   for (const SizeResult& r : results) {
-    std::cout << std::setw(10) << r.triangles << "  hit " << two_places(100 * r.hit_fraction) << "%  brute force "
-              << r.brute_checked << ": " << r.brute_closest_differing << ", " << r.brute_occluded_differing;
+    std::cout << std::setw(10) << r.triangles << "  hit " << two_places(100 * r.hit_fraction)
+              << "%  brute force " << r.brute_checked << ": " << r.brute_closest_differing << ", "
+              << r.brute_occluded_differing;
     if (r.has_embree) {
       const EmbreeJudged& j = r.embree;
-      std::cout << "  Embree closest " << j.closest_differing << " (ours right " << j.ours_right << ", Embree right "
-                << j.embree_right << ", tied " << j.tied << ", Embree self-hit " << j.embree_self_hit
-                << ", ours before its t_min " << j.ours_before_tmin << ")  occluded " << j.occluded_differing
+      std::cout << "  Embree closest " << j.closest_differing << " (ours right " << j.ours_right
+                << ", Embree right " << j.embree_right << ", tied " << j.tied
+                << ", Embree self-hit " << j.embree_self_hit << ", ours before its t_min "
+                << j.ours_before_tmin << ")  occluded " << j.occluded_differing
                 << " (ours before its t_min " << j.occluded_ours_before_tmin << ", Embree missed "
                 << j.occluded_embree_missed << ", Embree extra " << j.occluded_embree_extra << ")";
     }
@@ -375,19 +414,23 @@ void print_results(const std::vector<SizeResult>& results) {
 }  // namespace
 
 std::vector<std::size_t> world_ray_default_sizes(bool quick) {
-  return quick ? std::vector<std::size_t>{1000, 10000} : std::vector<std::size_t>{1000, 10000, 100000, 1000000};
+  return quick ? std::vector<std::size_t>{1000, 10000}
+               : std::vector<std::size_t>{1000, 10000, 100000, 1000000};
 }
 
-int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes, const std::filesystem::path& dir) {
+int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
+                        const std::filesystem::path& dir) {
   const bool quick = args.has("quick");
   const int rounds = args.get_int("repeat", quick ? 3 : 5, 1, kMaxRepeat);
   const std::size_t ray_count = quick ? kQuickRays : kRays;
   if (!peers::embree_available()) {
-    std::cout << "Embree was not found at build time (Debian: libembree-dev): timing the kd-tree casters alone\n";
+    std::cout << "Embree was not found at build time (Debian: libembree-dev): timing the kd-tree "
+                 "casters alone\n";
   }
   std::vector<SizeResult> results;
   for (std::size_t n : sizes) {
-    std::cerr << "bench world-rays: " << n << " triangles, " << ray_count << " rays, " << rounds << " rounds\n";
+    std::cerr << "bench world-rays: " << n << " triangles, " << ray_count << " rays, " << rounds
+              << " rounds\n";
     results.push_back(bench_size(n, ray_count, rounds));
   }
   print_results(results);
@@ -399,30 +442,39 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
   doc["rounds"] = rounds;
   doc["embree_t_min"] = kEmbreeTMin;
   std::ofstream csv = open_output_file(dir / "bench.csv");
-  csv << "triangles,threads,rays,kdtree_build_ms,embree_build_ms,kdtree_closest_ms,embree_intersect_ms,"
+  csv << "triangles,threads,rays,kdtree_build_ms,embree_build_ms,kdtree_closest_ms,embree_"
+         "intersect_ms,"
          "kdtree_occluded_ms,embree_occluded_ms,closest_ratio,occluded_ratio,closest_tests_per_ray,"
          "closest_nodes_per_ray,occluded_tests_per_ray,occluded_nodes_per_ray,brute_force_checked,"
          "brute_force_closest_differing,brute_force_occluded_differing,embree_closest_differing,"
-         "embree_occluded_differing,fast_build_ms,fast_closest_ms,fast_occluded_ms,fast_closest_ratio,"
-         "fast_occluded_ratio,fast_closest_tests_per_ray,fast_closest_nodes_per_ray,fast_occluded_tests_per_ray,"
+         "embree_occluded_differing,fast_build_ms,fast_closest_ms,fast_occluded_ms,fast_closest_"
+         "ratio,"
+         "fast_occluded_ratio,fast_closest_tests_per_ray,fast_closest_nodes_per_ray,fast_occluded_"
+         "tests_per_ray,"
          "fast_occluded_nodes_per_ray,fast_closest_differing,fast_occluded_differing\n";
   for (const SizeResult& r : results) {
     for (std::size_t ti = 0; ti < r.threads.size(); ++ti) {
-      const double closest_ratio = r.has_embree ? r.embree_closest_ms[ti] / r.ours_closest_ms[ti] : 0.0;
-      const double occluded_ratio = r.has_embree ? r.embree_occluded_ms[ti] / r.ours_occluded_ms[ti] : 0.0;
-      const double fast_closest_ratio = r.has_embree ? r.embree_closest_ms[ti] / r.fast_closest_ms[ti] : 0.0;
-      const double fast_occluded_ratio = r.has_embree ? r.embree_occluded_ms[ti] / r.fast_occluded_ms[ti] : 0.0;
+      const double closest_ratio =
+          r.has_embree ? r.embree_closest_ms[ti] / r.ours_closest_ms[ti] : 0.0;
+      const double occluded_ratio =
+          r.has_embree ? r.embree_occluded_ms[ti] / r.ours_occluded_ms[ti] : 0.0;
+      const double fast_closest_ratio =
+          r.has_embree ? r.embree_closest_ms[ti] / r.fast_closest_ms[ti] : 0.0;
+      const double fast_occluded_ratio =
+          r.has_embree ? r.embree_occluded_ms[ti] / r.fast_occluded_ms[ti] : 0.0;
       csv << r.triangles << "," << r.threads[ti] << "," << r.rays << "," << r.ours_build_ms << ","
-          << r.embree_build_ms << "," << r.ours_closest_ms[ti] << "," << r.embree_closest_ms[ti] << ","
-          << r.ours_occluded_ms[ti] << "," << r.embree_occluded_ms[ti] << "," << closest_ratio << ","
-          << occluded_ratio << "," << r.closest_tests_per_ray << "," << r.closest_nodes_per_ray << ","
-          << r.occluded_tests_per_ray << "," << r.occluded_nodes_per_ray << "," << r.brute_checked << ","
-          << r.brute_closest_differing << "," << r.brute_occluded_differing << "," << r.embree.closest_differing
-          << "," << r.embree.occluded_differing << "," << r.fast_build_ms << "," << r.fast_closest_ms[ti] << ","
-          << r.fast_occluded_ms[ti] << "," << fast_closest_ratio << "," << fast_occluded_ratio << ","
-          << r.fast_closest_tests_per_ray << "," << r.fast_closest_nodes_per_ray << ","
-          << r.fast_occluded_tests_per_ray << "," << r.fast_occluded_nodes_per_ray << ","
-          << r.fast_closest_differing << "," << r.fast_occluded_differing << "\n";
+          << r.embree_build_ms << "," << r.ours_closest_ms[ti] << "," << r.embree_closest_ms[ti]
+          << "," << r.ours_occluded_ms[ti] << "," << r.embree_occluded_ms[ti] << ","
+          << closest_ratio << "," << occluded_ratio << "," << r.closest_tests_per_ray << ","
+          << r.closest_nodes_per_ray << "," << r.occluded_tests_per_ray << ","
+          << r.occluded_nodes_per_ray << "," << r.brute_checked << "," << r.brute_closest_differing
+          << "," << r.brute_occluded_differing << "," << r.embree.closest_differing << ","
+          << r.embree.occluded_differing << "," << r.fast_build_ms << "," << r.fast_closest_ms[ti]
+          << "," << r.fast_occluded_ms[ti] << "," << fast_closest_ratio << ","
+          << fast_occluded_ratio << "," << r.fast_closest_tests_per_ray << ","
+          << r.fast_closest_nodes_per_ray << "," << r.fast_occluded_tests_per_ray << ","
+          << r.fast_occluded_nodes_per_ray << "," << r.fast_closest_differing << ","
+          << r.fast_occluded_differing << "\n";
       nlohmann::ordered_json j;
       j["triangles"] = r.triangles;
       j["threads"] = r.threads[ti];
@@ -477,11 +529,14 @@ int run_world_ray_bench(const Args& args, const std::vector<std::size_t>& sizes,
     }
   }
   write_json_file(dir / "bench.json", doc);
-  std::cout << "(incoherent rays: from a random point of a random triangle, uniform directions, the origin's "
+  std::cout << "(incoherent rays: from a random point of a random triangle, uniform directions, "
+               "the origin's "
                "polygon excluded; Embree: t_min "
             << kEmbreeTMin << " instead; medians of " << rounds
-            << " alternating rounds; ratio: ours / Embree; fast: bvh-fast, held to the same hits; build: ours = "
-               "triangulation + kd-tree (fast: its own 4-wide BVH) on one thread, Embree's BVH on all cores)\n"
+            << " alternating rounds; ratio: ours / Embree; fast: bvh-fast, held to the same hits; "
+               "build: ours = "
+               "triangulation + kd-tree (fast: its own 4-wide BVH) on one thread, Embree's BVH on "
+               "all cores)\n"
             << "wrote " << (dir / "bench.json").string() << ", bench.csv\n";
   return kExitOk;
 }

@@ -4,10 +4,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "cli/args.h"
 #include "common/number_text.h"
@@ -38,7 +37,7 @@ int run_texture_scale_bench(const Args& args);
 int run_shading_bench(const Args& args);
 // bench --family shadow (shadow_bench.cpp).
 int run_shadow_bench(const Args& args);
-Command gui_command();         // workbench/gui/gui_commands.cpp
+Command gui_command();  // workbench/gui/gui_commands.cpp
 Command screenshot_command();
 
 // Shared by the commands.

@@ -24,7 +24,8 @@ FlagSpec repeat_flag(int default_repeat) {
 SceneLimits scene_limits(const Args& args) {
   SceneLimits limits;
   if (auto v = args.get("max-texels")) {
-    limits.max_texels = static_cast<std::uint64_t>(parse_count(*v, "--max-texels", 1, std::int64_t{1} << 34));
+    limits.max_texels =
+        static_cast<std::uint64_t>(parse_count(*v, "--max-texels", 1, std::int64_t{1} << 34));
   }
   return limits;
 }

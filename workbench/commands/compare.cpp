@@ -30,8 +30,8 @@ SheetColumn column_for(const VisibilityResult& r, const VisibilityExperiment& ex
   c.lines.push_back("differs from " + experiment.reference_name + ": " +
                     std::to_string(r.error.pixels_differing) + " px");
   c.image = shade_flat(r.run.frame, scene);
-  c.depth_complexity = heat_map(r.run.frame.depth_complexity, r.run.frame.width,
-                                r.run.frame.height, max_complexity);
+  c.depth_complexity =
+      heat_map(r.run.frame.depth_complexity, r.run.frame.width, r.run.frame.height, max_complexity);
   c.difference = difference_image(reference_image, r.error.mask);
   c.difference_caption = "vs " + experiment.reference_name + " (magenta: differs)";
   return c;
@@ -51,7 +51,8 @@ int run_compare(const Args& args) {
   const Image8 reference_image = shade_flat(experiment.reference, scene);
   std::uint32_t max_complexity = 1;  // one scale for all heat maps, so they can be compared
   for (const VisibilityResult& r : experiment.results) {
-    for (std::uint32_t v : r.run.frame.depth_complexity) max_complexity = std::max(max_complexity, v);
+    for (std::uint32_t v : r.run.frame.depth_complexity)
+      max_complexity = std::max(max_complexity, v);
   }
   std::vector<SheetColumn> columns;
   for (const VisibilityResult& r : experiment.results) {
@@ -68,7 +69,8 @@ int run_compare(const Args& args) {
   write_png(dir / "contact_sheet.png", make_contact_sheet(heading, columns));
   write_json_file(dir / "stats.json", stats_json(scene, screen, experiment));
   print_table(std::cout, experiment);
-  std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", " << (dir / "stats.json").string()
+  std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", "
+            << (dir / "stats.json").string()
             << " and one PNG per algorithm (image, complexity_*, diff_*)\n";
   return kExitOk;
 }
@@ -76,21 +78,23 @@ int run_compare(const Args& args) {
 }  // namespace
 
 Command compare_command() {
-  Command c{{"compare",
-           "The main job: run visibility algorithms side by side on a scene and write one PNG per "
-           "algorithm, a contact sheet, difference images against the reference and stats.json.",
-           "--scene F --out DIR [--algo all|A,B] [--repeat N] [--size WxH]",
-           {scene_flag(), max_texels_flag(),
-            {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
-            {"algo", "LIST",
-             "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
-             "e.g. zbuffer,zbuffer:depth-format=fixed16"},
-            repeat_flag(kDefaultRepeat),
-            size_flag(),
-            vary_flag(),
-            profile_row_flag()},
-           true},
-          run_compare};
+  Command c{
+      {"compare",
+       "The main job: run visibility algorithms side by side on a scene and write one PNG per "
+       "algorithm, a contact sheet, difference images against the reference and stats.json.",
+       "--scene F --out DIR [--algo all|A,B] [--repeat N] [--size WxH]",
+       {scene_flag(),
+        max_texels_flag(),
+        {"out", "DIR", "output folder (created if missing; our files in it are overwritten)"},
+        {"algo", "LIST",
+         "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
+         "e.g. zbuffer,zbuffer:depth-format=fixed16"},
+        repeat_flag(kDefaultRepeat),
+        size_flag(),
+        vary_flag(),
+        profile_row_flag()},
+       true},
+      run_compare};
   const std::vector<FlagSpec> stages = stage_flags(true);
   c.spec.flags.insert(c.spec.flags.end(), stages.begin(), stages.end());
   return c;

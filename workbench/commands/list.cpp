@@ -6,8 +6,8 @@
 #include "illumination/illumination_model.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
-#include "transparency/transparency_method.h"
 #include "texture/registry.h"
+#include "transparency/transparency_method.h"
 #include "visibility/registry.h"
 
 namespace cgw::cli {
@@ -16,7 +16,8 @@ namespace {
 nlohmann::ordered_json options_json(const std::vector<OptionSpec>& specs) {
   nlohmann::ordered_json options = nlohmann::ordered_json::array();
   for (const OptionSpec& o : specs) {
-    options.push_back({{"name", o.name}, {"help", o.help}, {"default", o.default_value}, {"choices", o.choices}});
+    options.push_back(
+        {{"name", o.name}, {"help", o.help}, {"default", o.default_value}, {"choices", o.choices}});
   }
   return options;
 }
@@ -29,15 +30,18 @@ void print_options(const std::vector<OptionSpec>& specs) {
 }
 
 template <class Info>
-nlohmann::ordered_json family_json(const std::string& stage, const StageDescription* description, const Registry<Info>& registry) {
+nlohmann::ordered_json family_json(const std::string& stage, const StageDescription* description,
+                                   const Registry<Info>& registry) {
   nlohmann::ordered_json algorithms = nlohmann::ordered_json::array();
   for (const Info& info : registry.all()) {
     std::vector<OptionSpec> options;
     for (const OptionSpec& o : info.options) {
       if (o.name != cull_option().name) options.push_back(o);  // the cull stage's, listed once
     }
-    algorithms.push_back({{"name", info.name}, {"summary", info.summary},
-                          {"reference", info.is_reference}, {"options", options_json(options)}});
+    algorithms.push_back({{"name", info.name},
+                          {"summary", info.summary},
+                          {"reference", info.is_reference},
+                          {"options", options_json(options)}});
   }
   const Info* reference = registry.find_reference();
   nlohmann::ordered_json j = {{"family", stage}};
@@ -45,7 +49,8 @@ nlohmann::ordered_json family_json(const std::string& stage, const StageDescript
     j["summary"] = description->summary;
     j["default"] = description->default_value;
   }
-  j["reference"] = reference ? nlohmann::ordered_json(reference->name) : nlohmann::ordered_json(nullptr);
+  j["reference"] =
+      reference ? nlohmann::ordered_json(reference->name) : nlohmann::ordered_json(nullptr);
   j["algorithms"] = algorithms;
   return j;
 }
@@ -54,7 +59,8 @@ template <class Info>
 void print_family(const std::string& heading, const Registry<Info>& registry) {
   std::cout << heading << ":\n";
   for (const Info& info : registry.all()) {
-    std::cout << "  " << info.name << (info.is_reference ? " (reference)" : "") << "\n      " << info.summary << "\n";
+    std::cout << "  " << info.name << (info.is_reference ? " (reference)" : "") << "\n      "
+              << info.summary << "\n";
     std::vector<OptionSpec> options;
     for (const OptionSpec& o : info.options) {
       if (o.name != cull_option().name) options.push_back(o);
@@ -67,17 +73,22 @@ void print_family(const std::string& heading, const Registry<Info>& registry) {
 // first, where they have always been, then the others in the order a frame runs them.
 nlohmann::ordered_json registry_json() {
   nlohmann::ordered_json families = nlohmann::ordered_json::array();
-  families.push_back(family_json("visibility", &describe(Stage::visibility), VisibilityRegistry::instance()));
-  nlohmann::ordered_json texture = family_json("texture", &describe(Stage::filter), TextureFilterRegistry::instance());
+  families.push_back(
+      family_json("visibility", &describe(Stage::visibility), VisibilityRegistry::instance()));
+  nlohmann::ordered_json texture =
+      family_json("texture", &describe(Stage::filter), TextureFilterRegistry::instance());
   texture["reference"] = "the truth: the checker's closed form, else a supersampled integral";
   families.push_back(texture);
   families.push_back(family_json("cull", &describe(Stage::cull), CullRegistry::instance()));
-  families.push_back(family_json("shading", &describe(Stage::shading), ShadingRegistry::instance()));
-  families.push_back(family_json("illumination", &describe(Stage::illumination), IlluminationRegistry::instance()));
+  families.push_back(
+      family_json("shading", &describe(Stage::shading), ShadingRegistry::instance()));
+  families.push_back(family_json("illumination", &describe(Stage::illumination),
+                                 IlluminationRegistry::instance()));
   families.push_back(family_json("shadow", &describe(Stage::shadow), ShadowRegistry::instance()));
   nlohmann::ordered_json transparency =
       family_json("transparency", &describe(Stage::transparency), TransparencyRegistry::instance());
-  transparency["reference"] = "the same model with order=a-buffer (every fragment of a pixel sorted by depth)";
+  transparency["reference"] =
+      "the same model with order=a-buffer (every fragment of a pixel sorted by depth)";
   families.push_back(transparency);
   nlohmann::ordered_json interpolation = {{"family", "interpolation"},
                                           {"summary", describe(Stage::interpolation).summary},
@@ -85,7 +96,9 @@ nlohmann::ordered_json registry_json() {
                                           {"reference", "perspective"},
                                           {"algorithms", nlohmann::ordered_json::array()}};
   for (const std::string& v : stage_values(Stage::interpolation)) {
-    interpolation["algorithms"].push_back({{"name", v}, {"reference", v == "perspective"}, {"options", nlohmann::ordered_json::array()}});
+    interpolation["algorithms"].push_back({{"name", v},
+                                           {"reference", v == "perspective"},
+                                           {"options", nlohmann::ordered_json::array()}});
   }
   families.push_back(interpolation);
   return {{"families", families}};
@@ -96,11 +109,14 @@ int run_list(const Args& args) {
     std::cout << registry_json().dump(2) << "\n";
     return kExitOk;
   }
-  std::cout << "A frame is a recipe, one algorithm per stage (render --visibility A --shading B ...).\n";
+  std::cout
+      << "A frame is a recipe, one algorithm per stage (render --visibility A --shading B ...).\n";
   print_family("cull (--cull STAGE+STAGE..., ahead of visibility)", CullRegistry::instance());
   print_family("visibility (--visibility or --algo)", VisibilityRegistry::instance());
-  std::cout << "interpolation (--interpolation): " << join(stage_values(Stage::interpolation), ", ") << "\n";
-  print_family("texture (--filter; options as NAME:OPTION=VALUE in `texture --filter`)", TextureFilterRegistry::instance());
+  std::cout << "interpolation (--interpolation): " << join(stage_values(Stage::interpolation), ", ")
+            << "\n";
+  print_family("texture (--filter; options as NAME:OPTION=VALUE in `texture --filter`)",
+               TextureFilterRegistry::instance());
   print_family("shading (--shading)", ShadingRegistry::instance());
   print_family("illumination (--illumination)", IlluminationRegistry::instance());
   print_family("shadow (--shadow; options as NAME:OPTION=VALUE)", ShadowRegistry::instance());
@@ -112,8 +128,11 @@ int run_list(const Args& args) {
 }  // namespace
 
 Command list_command() {
-  return {{"list", "List the algorithm families, their algorithms and the options of each.",
-           "[--json]", {{"json", "", "print as JSON"}}, false},
+  return {{"list",
+           "List the algorithm families, their algorithms and the options of each.",
+           "[--json]",
+           {{"json", "", "print as JSON"}},
+           false},
           run_list};
 }
 

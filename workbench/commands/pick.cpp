@@ -50,10 +50,11 @@ int run_pick(const Args& args) {
     std::cout << "background";
   } else {
     std::cout << "polygon " << p.hit.id;
-    if (!doc["name"].get<std::string>().empty()) std::cout << " \"" << doc["name"].get<std::string>() << "\"";
-    std::cout << " (" << doc["origin"].get<std::string>() << ") at (" << format_value(p.world_point.x)
-              << ", " << format_value(p.world_point.y) << ", " << format_value(p.world_point.z)
-              << "), distance " << format_value(p.distance);
+    if (!doc["name"].get<std::string>().empty())
+      std::cout << " \"" << doc["name"].get<std::string>() << "\"";
+    std::cout << " (" << doc["origin"].get<std::string>() << ") at ("
+              << format_value(p.world_point.x) << ", " << format_value(p.world_point.y) << ", "
+              << format_value(p.world_point.z) << "), distance " << format_value(p.distance);
   }
   std::cout << "; " << p.hit.hits << " polygon(s) under the pixel, " << p.work.nodes_visited
             << " kd-tree nodes visited, " << p.work.primitives_tested << " polygons tested\n";
@@ -67,7 +68,9 @@ Command pick_command() {
            "Print the polygon under a pixel (its id, the world point and its distance from the "
            "eye), found by kd-tree ray casting.",
            "--scene F --pixel X,Y [--size WxH] [--json]",
-           {scene_flag(), max_texels_flag(), size_flag(),
+           {scene_flag(),
+            max_texels_flag(),
+            size_flag(),
             {"pixel", "X,Y", "the pixel, column X and row Y (row 0 at the top)"},
             {"json", "", "print the answer as JSON"}}},
           run_pick};

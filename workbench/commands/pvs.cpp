@@ -36,11 +36,15 @@ nlohmann::ordered_json region_table(Scene& scene, const SightSampling& sampling)
     for (PolygonId id : seen) {
       missing += !std::binary_search(cell.pvs_polygons.begin(), cell.pvs_polygons.end(), id);
     }
-    const double ratio = seen.empty() ? 0.0 : static_cast<double>(cell.pvs_polygons.size()) / static_cast<double>(seen.size());
+    const double ratio = seen.empty() ? 0.0
+                                      : static_cast<double>(cell.pvs_polygons.size()) /
+                                            static_cast<double>(seen.size());
     std::cout << std::left << std::setw(16) << cell.name << std::right << std::setw(8)
               << cell.pvs_cells.size() << std::setw(10) << cell.pvs_polygons.size() << std::setw(10)
               << seen.size() << std::setw(10) << format_value(ratio)
-              << (missing > 0 ? "  NOT A SUPERSET: " + std::to_string(missing) + " seen outside the set" : "")
+              << (missing > 0
+                      ? "  NOT A SUPERSET: " + std::to_string(missing) + " seen outside the set"
+                      : "")
               << "\n";
     nlohmann::ordered_json row;
     row["cell"] = cell.name;
@@ -55,7 +59,8 @@ nlohmann::ordered_json region_table(Scene& scene, const SightSampling& sampling)
 
 int run_pvs(const Args& args) {
   Scene scene = load_cli_scene(args);
-  const SightSampling sampling{args.get_int("face-size", 64, 8, 1024), args.get_int("positions", 3, 1, 16)};
+  const SightSampling sampling{args.get_int("face-size", 64, 8, 1024),
+                               args.get_int("positions", 3, 1, 16)};
   nlohmann::ordered_json doc;
   doc["scene"] = scene.source;
   doc["polygons"] = scene.polygons.size();
@@ -63,14 +68,15 @@ int run_pvs(const Args& args) {
 
   const ScreenScene screen = build_screen_scene(scene);
   const PointPvs point = compute_point_pvs(screen);
-  const VisibilityExperiment e = run_visibility_experiment(screen, parse_visibility_choices("raycast"), {}, 1);
+  const VisibilityExperiment e =
+      run_visibility_experiment(screen, parse_visibility_choices("raycast"), {}, 1);
   std::set<PolygonId> seen(e.reference.ids.begin(), e.reference.ids.end());
   seen.erase(kBackgroundId);
-  std::cout << "from-point (the camera, " << screen.width() << "x" << screen.height() << "): "
-            << point.polygons.size() << " polygons in the set, " << seen.size() << " seen, of "
-            << screen.polygons.size() << " in view; " << format_ms(point.build_ms) << " ms, "
-            << point.nodes_occluded << " of " << point.nodes_visited << " kd-tree nodes and "
-            << point.polygons_occluded << " polygons found hidden\n";
+  std::cout << "from-point (the camera, " << screen.width() << "x" << screen.height()
+            << "): " << point.polygons.size() << " polygons in the set, " << seen.size()
+            << " seen, of " << screen.polygons.size() << " in view; " << format_ms(point.build_ms)
+            << " ms, " << point.nodes_occluded << " of " << point.nodes_visited
+            << " kd-tree nodes and " << point.polygons_occluded << " polygons found hidden\n";
   nlohmann::ordered_json p;
   p["pvs_polygons"] = point.polygons;
   p["seen"] = seen.size();
@@ -87,15 +93,18 @@ int run_pvs(const Args& args) {
 }  // namespace
 
 Command pvs_command() {
-  return {{"pvs",
-           "Compute a scene's potentially visible sets (per cell, ahead of time; and for the "
-           "camera) and check them against what ray casting sees.",
-           "--scene F [--size WxH] [--positions N] [--face-size PX] [--json pvs.json]",
-           {scene_flag(), max_texels_flag(), size_flag(),
-            {"positions", "N", "viewpoints per axis inside each cell for the check (default 3)"},
-            {"face-size", "PX", "pixels per side of the six views from each viewpoint (default 64)"},
-            {"json", "FILE", "write the sets and the check as JSON", true}}},
-          run_pvs};
+  return {
+      {"pvs",
+       "Compute a scene's potentially visible sets (per cell, ahead of time; and for the "
+       "camera) and check them against what ray casting sees.",
+       "--scene F [--size WxH] [--positions N] [--face-size PX] [--json pvs.json]",
+       {scene_flag(),
+        max_texels_flag(),
+        size_flag(),
+        {"positions", "N", "viewpoints per axis inside each cell for the check (default 3)"},
+        {"face-size", "PX", "pixels per side of the six views from each viewpoint (default 64)"},
+        {"json", "FILE", "write the sets and the check as JSON", true}}},
+      run_pvs};
 }
 
 }  // namespace cgw::cli

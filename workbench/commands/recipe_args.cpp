@@ -7,15 +7,17 @@ std::vector<FlagSpec> stage_flags(bool with_visibility) {
   for (const StageDescription& d : frame_stages()) {
     if (d.stage == Stage::cull) continue;  // an algorithm option (--cull), as before
     if (d.stage == Stage::visibility && !with_visibility) continue;
-    flags.push_back({d.name, "NAME", d.summary + ": " + join(stage_values(d.stage), ", ") + " (default " +
-                                         d.default_value + ")"});
+    flags.push_back({d.name, "NAME",
+                     d.summary + ": " + join(stage_values(d.stage), ", ") + " (default " +
+                         d.default_value + ")"});
   }
   return flags;
 }
 
 FlagSpec vary_flag() {
   return {"vary", "STAGE=A,B",
-          "vary one stage of the frame, the others fixed, e.g. shading=flat,gouraud,phong; each variant is "
+          "vary one stage of the frame, the others fixed, e.g. shading=flat,gouraud,phong; each "
+          "variant is "
           "measured against the shading reference (exact) of its recipe"};
 }
 
@@ -28,7 +30,8 @@ Recipe recipe_from_args(const Args& args, std::optional<Stage> skip) {
     if (d.stage == Stage::cull || d.stage == skip) continue;
     if (auto value = args.get(d.name)) recipe.set(d.stage, *value);
   }
-  if (auto algo = args.get("algo"); algo && skip != Stage::visibility) recipe.set(Stage::visibility, *algo);
+  if (auto algo = args.get("algo"); algo && skip != Stage::visibility)
+    recipe.set(Stage::visibility, *algo);
   const OptionValues& given = args.algorithm_options();
   if (auto it = given.find("cull"); it != given.end()) recipe.set(Stage::cull, it->second);
   return recipe;

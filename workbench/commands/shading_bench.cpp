@@ -19,14 +19,17 @@ namespace cgw::cli {
 namespace {
 
 std::string surface_scene_text(const std::string& kind, int slices, int width, int height) {
-  const std::string shape = kind == "torus" ? R"("type": "torus", "radius": 0.45, "major_radius": 1.1)"
-                                            : R"("type": "sphere", "radius": 1.3)";
-  return R"({"image": {"width": )" + std::to_string(width) + R"(, "height": )" + std::to_string(height) +
+  const std::string shape = kind == "torus"
+                                ? R"("type": "torus", "radius": 0.45, "major_radius": 1.1)"
+                                : R"("type": "sphere", "radius": 1.3)";
+  return R"({"image": {"width": )" + std::to_string(width) + R"(, "height": )" +
+         std::to_string(height) +
          R"(}, "camera": {"eye": [0, 1.6, 4.2], "fovy": 45}, "ambient": [0.1, 0.1, 0.1],
     "materials": [{"name": "m", "ambient": [0.6, 0.3, 0.2], "diffuse": [0.7, 0.35, 0.25], "specular": [0.6, 0.6, 0.6], "exponent": 40}],
     "lights": [{"type": "point", "position": [3, 4, 4], "intensity": [0.9, 0.9, 0.85]},
                {"type": "point", "position": [-4, 1, 2], "intensity": [0.25, 0.3, 0.45]}],
-    "surfaces": [{)" + shape + R"(, "slices": )" + std::to_string(slices) + R"(, "stacks": )" +
+    "surfaces": [{)" +
+         shape + R"(, "slices": )" + std::to_string(slices) + R"(, "stacks": )" +
          std::to_string(std::max(kind == "torus" ? 3 : 2, slices / 2)) + R"(, "material": "m"}]})";
 }
 
@@ -92,35 +95,48 @@ int run_shading_scale_bench(const Args& args) {
   const FrameComparison vs_double = compare_frames(*ours_frame, readable);
   const FrameComparison vs_exact = compare_frames(*ours_frame, exact);
   const double pixels = ours_frame->counters.get("visibility/pixels_covered");
-  const TimingStats o = summarize_times(ours_ms), g = summarize_times(gl_ms), r = summarize_times(ratio);
-  std::cout << file << " " << screen.width() << "x" << screen.height() << ", " << scene.lights.size() << " lights, "
-            << format_value(pixels) << " pixels covered, " << rounds << " rounds\n";
-  std::cout << "  ours (" << ours << ", surface buffer + shading): " << format_ms(o.median_ms) << " ms median, "
-            << format_value(pixels / o.median_ms / 1e3) << " Mpixels/s\n";
+  const TimingStats o = summarize_times(ours_ms), g = summarize_times(gl_ms),
+                    r = summarize_times(ratio);
+  std::cout << file << " " << screen.width() << "x" << screen.height() << ", "
+            << scene.lights.size() << " lights, " << format_value(pixels) << " pixels covered, "
+            << rounds << " rounds\n";
+  std::cout << "  ours (" << ours << ", surface buffer + shading): " << format_ms(o.median_ms)
+            << " ms median, " << format_value(pixels / o.median_ms / 1e3) << " Mpixels/s\n";
   if (have_gl) {
-    std::cout << "  llvmpipe gl-blinn-glsl (the whole draw and read-back): " << format_ms(g.median_ms) << " ms median, "
+    std::cout << "  llvmpipe gl-blinn-glsl (the whole draw and read-back): "
+              << format_ms(g.median_ms) << " ms median, "
               << format_value(pixels / g.median_ms / 1e3) << " Mpixels/s\n";
-    std::cout << "  ours / llvmpipe rate: median " << format_value(r.median_ms) << " (rounds " << format_value(r.min_ms)
-              << " .. " << format_value(r.max_ms) << "); target >= 1: " << (r.min_ms >= 1.0 ? "met in every round" : r.median_ms >= 1.0 ? "met in the median" : "NOT met") << "\n";
+    std::cout << "  ours / llvmpipe rate: median " << format_value(r.median_ms) << " (rounds "
+              << format_value(r.min_ms) << " .. " << format_value(r.max_ms) << "); target >= 1: "
+              << (r.min_ms >= 1.0      ? "met in every round"
+                  : r.median_ms >= 1.0 ? "met in the median"
+                                       : "NOT met")
+              << "\n";
   } else {
     std::cout << "  llvmpipe: gl-blinn-glsl is not registered here\n";
   }
-  std::cout << "  against the double-precision path: max " << format_value(vs_double.error.max_error * 255.0)
-            << " steps, within one step " << format_value(100.0 * vs_double.error.within_one_step) << " %; target within 1/255: "
+  std::cout << "  against the double-precision path: max "
+            << format_value(vs_double.error.max_error * 255.0) << " steps, within one step "
+            << format_value(100.0 * vs_double.error.within_one_step) << " %; target within 1/255: "
             << (vs_double.error.max_error <= 1.0 / 255 + 1e-9 ? "met" : "NOT met") << "\n";
   std::cout << "  against the exact surface: RMSE " << format_value(vs_exact.error.rmse) << "\n";
-  nlohmann::ordered_json doc = {{"scene", file},
-                                {"width", screen.width()},
-                                {"height", screen.height()},
-                                {"lights", scene.lights.size()},
-                                {"pixels_covered", pixels},
-                                {"rounds", rounds},
-                                {"ours", {{"shading", ours}, {"median_ms", o.median_ms}, {"min_ms", o.min_ms}, {"max_ms", o.max_ms}}},
-                                {"max_error_vs_double", vs_double.error.max_error},
-                                {"within_one_step_vs_double", vs_double.error.within_one_step},
-                                {"rmse_vs_exact", vs_exact.error.rmse}};
+  nlohmann::ordered_json doc = {
+      {"scene", file},
+      {"width", screen.width()},
+      {"height", screen.height()},
+      {"lights", scene.lights.size()},
+      {"pixels_covered", pixels},
+      {"rounds", rounds},
+      {"ours",
+       {{"shading", ours}, {"median_ms", o.median_ms}, {"min_ms", o.min_ms}, {"max_ms", o.max_ms}}},
+      {"max_error_vs_double", vs_double.error.max_error},
+      {"within_one_step_vs_double", vs_double.error.within_one_step},
+      {"rmse_vs_exact", vs_exact.error.rmse}};
   if (have_gl) {
-    doc["llvmpipe"] = {{"shading", "gl-blinn-glsl"}, {"median_ms", g.median_ms}, {"min_ms", g.min_ms}, {"max_ms", g.max_ms}};
+    doc["llvmpipe"] = {{"shading", "gl-blinn-glsl"},
+                       {"median_ms", g.median_ms},
+                       {"min_ms", g.min_ms},
+                       {"max_ms", g.max_ms}};
     doc["rate_ratio"] = {{"median", r.median_ms}, {"min", r.min_ms}, {"max", r.max_ms}};
   }
   std::filesystem::create_directories(dir);
@@ -135,8 +151,10 @@ int run_shading_bench(const Args& args) {
   const bool quick = args.has("quick");
   const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
   const auto [width, height] = parse_size(args.get("size").value_or(quick ? "160x120" : "640x480"));
-  const std::vector<int> levels = parse_levels(args.get("levels").value_or(quick ? "6,12,24" : "6,8,12,16,24,32,48,64,96"));
-  const std::vector<Choice> methods = parse_choices(ShadingRegistry::instance(), args.get("algo").value_or("flat,gouraud,phong"));
+  const std::vector<int> levels =
+      parse_levels(args.get("levels").value_or(quick ? "6,12,24" : "6,8,12,16,24,32,48,64,96"));
+  const std::vector<Choice> methods =
+      parse_choices(ShadingRegistry::instance(), args.get("algo").value_or("flat,gouraud,phong"));
   const std::string illumination = args.get("illumination").value_or("blinn");
 
   std::vector<BenchRow> rows;
@@ -175,11 +193,13 @@ int run_shading_bench(const Args& args) {
       }
     }
   }
-  std::cout << std::left << std::setw(22) << "scene" << std::setw(11) << "triangles" << std::setw(10) << "method"
-            << std::setw(12) << "ms" << std::setw(11) << "RMSE" << "beyond 1 step\n";
+  std::cout << std::left << std::setw(22) << "scene" << std::setw(11) << "triangles"
+            << std::setw(10) << "method" << std::setw(12) << "ms" << std::setw(11) << "RMSE"
+            << "beyond 1 step\n";
   for (const BenchRow& r : rows) {
-    std::cout << std::setw(22) << r.scene << std::setw(11) << r.triangles << std::setw(10) << r.label << std::setw(12)
-              << format_ms(r.time.median_ms) << std::setw(11) << format_value(r.fraction) << r.pixels_differing << "\n";
+    std::cout << std::setw(22) << r.scene << std::setw(11) << r.triangles << std::setw(10)
+              << r.label << std::setw(12) << format_ms(r.time.median_ms) << std::setw(11)
+              << format_value(r.fraction) << r.pixels_differing << "\n";
   }
   // For each Phong level: the coarsest Gouraud level at least as close to the exact surface.
   std::cout << "\nGouraud needed to match Phong (RMSE against the exact surface):\n";
@@ -187,12 +207,14 @@ int run_shading_bench(const Args& args) {
     if (p.label != "phong") continue;
     const BenchRow* match = nullptr;
     for (const BenchRow& g : rows) {
-      if (g.label == "gouraud" && g.series == p.series && g.fraction <= p.fraction && (!match || g.triangles < match->triangles)) match = &g;
+      if (g.label == "gouraud" && g.series == p.series && g.fraction <= p.fraction &&
+          (!match || g.triangles < match->triangles))
+        match = &g;
     }
-    std::cout << "  " << std::setw(20) << p.scene << " phong RMSE " << std::setw(10) << format_value(p.fraction) << " "
-              << format_ms(p.time.median_ms) << " ms: "
-              << (match ? "gouraud at " + std::to_string(match->triangles) + " triangles (" + match->scene + "), " +
-                              format_ms(match->time.median_ms) + " ms"
+    std::cout << "  " << std::setw(20) << p.scene << " phong RMSE " << std::setw(10)
+              << format_value(p.fraction) << " " << format_ms(p.time.median_ms) << " ms: "
+              << (match ? "gouraud at " + std::to_string(match->triangles) + " triangles (" +
+                              match->scene + "), " + format_ms(match->time.median_ms) + " ms"
                         : std::string("no gouraud level measured is as close"))
               << "\n";
   }

@@ -19,12 +19,13 @@ namespace {
 
 std::vector<std::string> sweep(bool quick) {
   std::vector<std::string> out;
-  const std::vector<int> resolutions = quick ? std::vector<int>{128, 512} : std::vector<int>{128, 256, 512, 1024, 2048};
+  const std::vector<int> resolutions =
+      quick ? std::vector<int>{128, 512} : std::vector<int>{128, 256, 512, 1024, 2048};
   for (int r : resolutions) {
     const std::string res = "shadow-zbuffer:resolution=" + std::to_string(r);
-    out.push_back(res);                          // no bias: acne
-    out.push_back(res + ":slope-bias=1");        // slope-scaled: the cure
-    out.push_back(res + ":bias=0.1");            // constant: cures acne here, leaks
+    out.push_back(res);                    // no bias: acne
+    out.push_back(res + ":slope-bias=1");  // slope-scaled: the cure
+    out.push_back(res + ":bias=0.1");      // constant: cures acne here, leaks
     if (!quick) out.push_back(res + ":slope-bias=2:pcf=3");
   }
   out.push_back("shadow-polygons");
@@ -40,8 +41,8 @@ int run_shadow_bench(const Args& args) {
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
   const int repeat = args.get_int("repeat", quick ? 1 : kDefaultRepeat, 1, kMaxRepeat);
-  const std::string files =
-      args.get("scenes").value_or("scenes/shadow_cornell_box_30.json,scenes/shadow_thin_wall.json,scenes/shadow_pole.json");
+  const std::string files = args.get("scenes").value_or(
+      "scenes/shadow_cornell_box_30.json,scenes/shadow_thin_wall.json,scenes/shadow_pole.json");
   const std::vector<std::string> choices = args.has("algo") ? args.get_list("algo") : sweep(quick);
   const std::string shading = "phong";
 
@@ -84,19 +85,22 @@ int run_shadow_bench(const Args& args) {
       rows.push_back(row);
     }
   }
-  std::cout << std::left << std::setw(24) << "scene" << std::setw(48) << "shadow" << std::setw(11) << "ms"
-            << std::setw(8) << "acne" << std::setw(10) << "aliasing" << std::setw(8) << "leaks" << "wrong %\n";
+  std::cout << std::left << std::setw(24) << "scene" << std::setw(48) << "shadow" << std::setw(11)
+            << "ms" << std::setw(8) << "acne" << std::setw(10) << "aliasing" << std::setw(8)
+            << "leaks"
+            << "wrong %\n";
   for (const BenchRow& r : rows) {
-    std::cout << std::setw(24) << r.scene << std::setw(48) << r.label << std::setw(11) << format_ms(r.time.median_ms)
-              << std::setw(8) << r.counters.get("shadow/acne_pixels") << std::setw(10)
-              << r.counters.get("shadow/aliasing_pixels") << std::setw(8) << r.counters.get("shadow/leak_pixels")
-              << format_value(100.0 * r.fraction) << "\n";
+    std::cout << std::setw(24) << r.scene << std::setw(48) << r.label << std::setw(11)
+              << format_ms(r.time.median_ms) << std::setw(8) << r.counters.get("shadow/acne_pixels")
+              << std::setw(10) << r.counters.get("shadow/aliasing_pixels") << std::setw(8)
+              << r.counters.get("shadow/leak_pixels") << format_value(100.0 * r.fraction) << "\n";
   }
   std::filesystem::create_directories(dir);
   write_json_file(dir / "bench.json", bench_json(rows));
   write_bench_csv(dir / "bench.csv", rows);
   write_bench_svg(dir / "bench.svg", rows,
-                  "x = shadow preparation + shading, y = fraction of covered pixels whose shadow differs from shadow-rays'");
+                  "x = shadow preparation + shading, y = fraction of covered pixels whose shadow "
+                  "differs from shadow-rays'");
   std::cout << "wrote " << (dir / "bench.json").string() << ", bench.csv, bench.svg\n";
   return kExitOk;
 }

@@ -27,19 +27,20 @@ int run_stats(const Args& args) {
 
 Command stats_command() {
   Command c{{"stats",
-           "Run visibility algorithms on a scene and dump, per algorithm, its counters, its time "
-           "(median, min, max over --repeat runs) and its error against the reference.",
-           "--scene F --json out.json [--algo all|A,B] [--repeat N] [--size WxH]",
-           {scene_flag(), max_texels_flag(),
-            {"json", "FILE", "where to write the stats JSON (docs/stats-format.md)", true},
-            {"algo", "LIST",
-             "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
-             "e.g. zbuffer,zbuffer:depth-format=fixed16"},
-            repeat_flag(kDefaultRepeat),
-            size_flag(),
-            vary_flag()},
-           true},
-          run_stats};
+             "Run visibility algorithms on a scene and dump, per algorithm, its counters, its time "
+             "(median, min, max over --repeat runs) and its error against the reference.",
+             "--scene F --json out.json [--algo all|A,B] [--repeat N] [--size WxH]",
+             {scene_flag(),
+              max_texels_flag(),
+              {"json", "FILE", "where to write the stats JSON (docs/stats-format.md)", true},
+              {"algo", "LIST",
+               "'all' (default) or a comma-separated list of NAME or NAME:OPTION=VALUE variants, "
+               "e.g. zbuffer,zbuffer:depth-format=fixed16"},
+              repeat_flag(kDefaultRepeat),
+              size_flag(),
+              vary_flag()},
+             true},
+            run_stats};
   const std::vector<FlagSpec> stages = stage_flags(true);
   c.spec.flags.insert(c.spec.flags.end(), stages.begin(), stages.end());
   return c;

@@ -21,15 +21,18 @@ std::vector<std::string> default_texture_scenes() {
   if (std::filesystem::is_directory(dir)) {
     for (const auto& entry : std::filesystem::directory_iterator(dir)) {
       const std::string name = entry.path().filename().string();
-      if (name.rfind("texture_", 0) == 0 && entry.path().extension() == ".json") out.push_back(entry.path().string());
+      if (name.rfind("texture_", 0) == 0 && entry.path().extension() == ".json")
+        out.push_back(entry.path().string());
     }
   }
   std::sort(out.begin(), out.end());
-  if (out.empty()) throw UsageError("--family texture: no scenes/texture_*.json here; give --scenes");
+  if (out.empty())
+    throw UsageError("--family texture: no scenes/texture_*.json here; give --scenes");
   return out;
 }
 
-BenchRow row_for(const Scene& scene, const TextureExperiment& e, const TextureResult& r, int supersample) {
+BenchRow row_for(const Scene& scene, const TextureExperiment& e, const TextureResult& r,
+                 int supersample) {
   BenchRow row;
   row.scene = scene.source;
   row.series = "file";
@@ -45,10 +48,12 @@ BenchRow row_for(const Scene& scene, const TextureExperiment& e, const TextureRe
   row.counters.set("texture/psnr_db", r.error.psnr_db);
   row.counters.set("texture/max_error", r.error.max_error);
   row.counters.set("texture/ssim", r.error.ssim);
-  row.reference = "truth (" + std::to_string(supersample) + "x" + std::to_string(supersample) + " supersampled)";
+  row.reference = "truth (" + std::to_string(supersample) + "x" + std::to_string(supersample) +
+                  " supersampled)";
   row.fraction = r.error.rmse;
   row.pixels_differing =
-      r.error.pixels - static_cast<std::uint64_t>(std::llround(r.error.within_one_step * double(r.error.pixels)));
+      r.error.pixels -
+      static_cast<std::uint64_t>(std::llround(r.error.within_one_step * double(r.error.pixels)));
   return row;
 }
 
@@ -57,7 +62,8 @@ BenchRow row_for(const Scene& scene, const TextureExperiment& e, const TextureRe
 int run_texture_bench(const Args& args) {
   if (args.has("scale")) return run_texture_scale_bench(args);
   for (const char* flag : {"threads", "supersample", "gl-aniso-stride", "lanes"}) {
-    if (args.has(flag)) throw UsageError(std::string("--") + flag + " belongs to --family texture --scale");
+    if (args.has(flag))
+      throw UsageError(std::string("--") + flag + " belongs to --family texture --scale");
   }
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
@@ -77,16 +83,17 @@ int run_texture_bench(const Args& args) {
     }
     std::cerr << "bench: " << file << "\n";
     const TextureExperiment e = run_texture_experiment(scene, choices, supersample, repeat);
-    std::cout << file << " (" << e.truth.width << "x" << e.truth.height << ", truth " << supersample << "x"
-              << supersample << ")\n";
+    std::cout << file << " (" << e.truth.width << "x" << e.truth.height << ", truth " << supersample
+              << "x" << supersample << ")\n";
     print_texture_table(std::cout, e.results);
     for (const TextureResult& r : e.results) rows.push_back(row_for(scene, e, r, supersample));
   }
   std::filesystem::create_directories(dir);
   write_json_file(dir / "bench.json", bench_json(rows));
   write_bench_csv(dir / "bench.csv", rows);
-  write_bench_svg(dir / "bench.svg", rows,
-                  "x = the frame's sampling loop, y = RMSE against the supersampled truth, sRGB 0..1");
+  write_bench_svg(
+      dir / "bench.svg", rows,
+      "x = the frame's sampling loop, y = RMSE against the supersampled truth, sRGB 0..1");
   std::cout << "wrote " << (dir / "bench.json").string() << ", bench.csv, bench.svg\n";
   return kExitOk;
 }

@@ -34,19 +34,19 @@ namespace cgw::cli {
 namespace {
 
 constexpr const char* kScaleScene = "scenes/bench/texture_scale.json";
-constexpr int kQuickDivisor = 8;          // --quick: texture and image sides / 8
+constexpr int kQuickDivisor = 8;  // --quick: texture and image sides / 8
 // The truth: 32 x 32 sub-samples per pixel, not the texture command's 16 x 16. Near the horizon
 // a pixel covers thousands of texels; 32 x 32 moved every RMSE here by at most 0.003 against
 // 16 x 16 (docs/texture.md) and costs about 12 s, once per run.
 constexpr int kScaleSupersample = 32;
 constexpr int kQuickSupersample = 4;
-constexpr int kScaleRepeat = 5;           // medians of 5: the shared machine is noisy
+constexpr int kScaleRepeat = 5;  // medians of 5: the shared machine is noisy
 // llvmpipe draws one untimed frame before each timed one: in turns with ours and OIIO's its
 // texture has left the caches, and back to back its frames find it there. Ours builds its
 // levels right before its timed frame.
 constexpr int kWarmFrames = 1;
-constexpr int kLlvmpipeThreads = 2;       // llvmpipe with as many threads as ours
-constexpr int kDefaultThreads = 2;        // ours and OIIO's, to match
+constexpr int kLlvmpipeThreads = 2;  // llvmpipe with as many threads as ours
+constexpr int kDefaultThreads = 2;   // ours and OIIO's, to match
 // Whole frames. llvmpipe's anisotropic filter took minutes per frame when drawn into OSMesa's own
 // buffer with the upper-left origin (the plain peer's setup); into the framebuffer object the
 // timed draw uses it takes a second or two at 1024x768 (docs/texture.md). --gl-aniso-stride
@@ -78,8 +78,8 @@ void shrink_for_quick(Scene& scene) {
   }
 }
 
-ImageError error_against_truth(const std::vector<glm::vec3>& color, const std::vector<std::uint8_t>& drawn,
-                               const TexturedFrame& truth) {
+ImageError error_against_truth(const std::vector<glm::vec3>& color,
+                               const std::vector<std::uint8_t>& drawn, const TexturedFrame& truth) {
   std::vector<std::uint8_t> mask(drawn.size());
   for (std::size_t k = 0; k < mask.size(); ++k) mask[k] = drawn[k] && truth.textured[k];
   return image_error(color, truth.color, mask, truth.width, truth.height);
@@ -100,8 +100,9 @@ ScaleMeasure summarize(const Timed& t, const TexturedFrame& truth) {
   return m;
 }
 
-ScaleMeasure summarize_llvmpipe(const gl::GlTexturedTiming& t, const TextureExperiment& e, int stride,
-                                const TexturedFrame& ours, std::optional<ImageError>& ours_on_rows) {
+ScaleMeasure summarize_llvmpipe(const gl::GlTexturedTiming& t, const TextureExperiment& e,
+                                int stride, const TexturedFrame& ours,
+                                std::optional<ImageError>& ours_on_rows) {
   ScaleMeasure m;
   m.ran = true;
   m.frame_ms = t.frame_ms;
@@ -115,8 +116,9 @@ ScaleMeasure summarize_llvmpipe(const gl::GlTexturedTiming& t, const TextureExpe
     ours_on_rows = error_against_truth(ours.color, rows_mask, e.truth);
     std::size_t drawn = 0;
     for (std::uint8_t r : t.row_drawn) drawn += r;
-    m.note = "one row in " + std::to_string(stride) + " (" + std::to_string(drawn) + " of " + std::to_string(t.height) +
-             " rows, one scissored pass each), " + std::to_string(t.samples) + " pixels";
+    m.note = "one row in " + std::to_string(stride) + " (" + std::to_string(drawn) + " of " +
+             std::to_string(t.height) + " rows, one scissored pass each), " +
+             std::to_string(t.samples) + " pixels";
   }
   return m;
 }
@@ -128,21 +130,25 @@ int run_texture_scale_bench(const Args& args) {
   const bool quick = args.has("quick");
   const int repeat = args.get_int("repeat", quick ? 1 : kScaleRepeat, 1, kMaxRepeat);
   const int threads = args.get_int("threads", kDefaultThreads, 1, kMaxTextureThreads);
-  const int supersample =
-      args.get_int("supersample", quick ? kQuickSupersample : kScaleSupersample, 1, kMaxSupersample);
+  const int supersample = args.get_int("supersample", quick ? kQuickSupersample : kScaleSupersample,
+                                       1, kMaxSupersample);
   const int aniso_stride = args.get_int("gl-aniso-stride", kDefaultAnisoStride, 1, kMaxStride);
   const int lanes = args.get_int("lanes", 8, 4, 8);
   if (lanes != 4 && lanes != 8) throw UsageError("--lanes: 4 or 8, not " + std::to_string(lanes));
   const auto choices = parse_texture_choices(args.get("algo").value_or("all"));
   for (const TextureChoice& c : choices) {
-    if (c.filter.empty()) throw UsageError("--scale: name the filters; 'scene' has no single filter to time");
+    if (c.filter.empty())
+      throw UsageError("--scale: name the filters; 'scene' has no single filter to time");
   }
   const std::vector<std::string> files = split_list(args.get("scenes").value_or(kScaleScene));
-  if (files.size() != 1) throw UsageError("--scale: one scene (--scenes F), not " + std::to_string(files.size()));
-  if (!std::filesystem::exists(files[0])) throw UsageError("--scale: no " + files[0] + " here; give --scenes");
+  if (files.size() != 1)
+    throw UsageError("--scale: one scene (--scenes F), not " + std::to_string(files.size()));
+  if (!std::filesystem::exists(files[0]))
+    throw UsageError("--scale: no " + files[0] + " here; give --scenes");
   Scene scene = load_cli_scene_file(args, files[0]);
   if (quick) shrink_for_quick(scene);
-  if (auto size = args.get("size")) std::tie(scene.image.width, scene.image.height) = parse_size(*size);
+  if (auto size = args.get("size"))
+    std::tie(scene.image.width, scene.image.height) = parse_size(*size);
   gl::set_llvmpipe_threads(kLlvmpipeThreads);
   const WideLanesAllowed lanes_for_run(lanes == 8);
 
@@ -150,7 +156,8 @@ int run_texture_scale_bench(const Args& args) {
   const auto t_truth = std::chrono::steady_clock::now();
   const TextureExperiment e = prepare_texture_experiment(scene, supersample);
   ScaleRun run;
-  run.truth_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_truth).count();
+  run.truth_ms =
+      std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_truth).count();
   run.scene = scene.source;
   run.width = e.truth.width;
   run.height = e.truth.height;
@@ -176,13 +183,14 @@ int run_texture_scale_bench(const Args& args) {
     const auto oiio_mode = peers::oiio_mode(choice.filter);
     const bool with_gl = gl::gl_has_filter(choice.filter);
     const int stride = choice.filter == "aniso" ? aniso_stride : 1;
-    std::cerr << "bench scale: " << choice.label << ": " << repeat << " rounds of" << (with_gl ? " llvmpipe" : "")
-              << (with_gl && stride > 1 ? " (rows sampled)" : "") << " ours"
-              << (oiio_mode ? " OpenImageIO " + oiio_mode->name : std::string()) << "\n";
+    std::cerr << "bench scale: " << choice.label << ": " << repeat << " rounds of"
+              << (with_gl ? " llvmpipe" : "") << (with_gl && stride > 1 ? " (rows sampled)" : "")
+              << " ours" << (oiio_mode ? " OpenImageIO " + oiio_mode->name : std::string()) << "\n";
     Timed ours, theirs;
     const auto ours_and_oiio = [&] {
-      ours.frame = render_textured(scene, e.screen, e.visible, e.textures,
-                                   {choice.filter, options, FilterChoice{}.fallback, Derivatives::analytic, threads});
+      ours.frame = render_textured(
+          scene, e.screen, e.visible, e.textures,
+          {choice.filter, options, FilterChoice{}.fallback, Derivatives::analytic, threads});
       ours.ms.push_back(ours.frame.sample_ms);
       if (!oiio_mode) return;
       theirs.frame = oiio.render(scene, e.screen, e.visible, choice.filter, options, threads);
@@ -203,7 +211,8 @@ int run_texture_scale_bench(const Args& args) {
       row.oiio_matching = oiio_mode->matching;
     }
     if (gl_timing) {
-      row.llvmpipe = summarize_llvmpipe(*gl_timing, e, stride, ours.frame, row.ours_on_llvmpipe_rows);
+      row.llvmpipe =
+          summarize_llvmpipe(*gl_timing, e, stride, ours.frame, row.ours_on_llvmpipe_rows);
       row.llvmpipe.mode = choice.filter;
       run.renderer = gl_timing->renderer;
     }

@@ -25,25 +25,28 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
   SheetColumn c;
   const Frame& f = r.frame;
   c.title = f.recipe.label();
-  c.lines.push_back("visibility " + format_ms(f.visibility.time.median_ms) + " ms, shading " +
-                    format_ms(f.surface_time.median_ms + f.shading_time.median_ms + f.transparency_ms) + " ms");
-  c.lines.push_back("evaluations " + format_value(f.counters.get("shading/lighting_evaluations")) + ", pow " +
-                    format_value(f.counters.get("shading/pow_calls")));
+  c.lines.push_back(
+      "visibility " + format_ms(f.visibility.time.median_ms) + " ms, shading " +
+      format_ms(f.surface_time.median_ms + f.shading_time.median_ms + f.transparency_ms) + " ms");
+  c.lines.push_back("evaluations " + format_value(f.counters.get("shading/lighting_evaluations")) +
+                    ", pow " + format_value(f.counters.get("shading/pow_calls")));
   c.lines.push_back("RMSE " + format_value(r.against_reference.error.rmse) + ", max " +
                     format_value(r.against_reference.error.max_error * 255.0) + " steps");
-  c.lines.push_back("within 1 step: " + format_value(100.0 * r.against_reference.error.within_one_step) + " %");
+  c.lines.push_back(
+      "within 1 step: " + format_value(100.0 * r.against_reference.error.within_one_step) + " %");
   c.image = f.image();
   if (const auto& shadow = r.against_reference.shadow) {
     // A frame with shadows: where they part from the reference's, in place of lights per pixel.
-    c.lines.push_back("shadow " + format_ms(f.counters.get("shadow/build_ms")) + " ms build; px: acne " +
-                      format_value(double(shadow->acne_pixels)) + ", aliasing " +
-                      format_value(double(shadow->aliasing_pixels)) + ", leaks " +
+    c.lines.push_back("shadow " + format_ms(f.counters.get("shadow/build_ms")) +
+                      " ms build; px: acne " + format_value(double(shadow->acne_pixels)) +
+                      ", aliasing " + format_value(double(shadow->aliasing_pixels)) + ", leaks " +
                       format_value(double(shadow->leak_pixels)));
     c.depth_complexity = shadow_error_image(c.image, shadow->kind);
     c.depth_complexity_caption = "acne red, leaks blue, aliasing yellow";
   } else if (!f.layers_per_pixel.empty()) {
     // Transparency: how many layers each pixel composited, in place of lights per pixel.
-    c.lines.push_back("layers: mean " + format_value(f.counters.get("transparency/layers_per_pixel")) + ", max " +
+    c.lines.push_back("layers: mean " +
+                      format_value(f.counters.get("transparency/layers_per_pixel")) + ", max " +
                       format_value(f.counters.get("transparency/max_layers")) + ", truncated px " +
                       format_value(f.counters.get("transparency/pixels_truncated")) + ", passes " +
                       format_value(f.counters.get("transparency/peeling_passes")));
@@ -53,7 +56,8 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
     c.depth_complexity = heat_map(f.shaded.lights, f.width(), f.height(), max_lights);
     c.depth_complexity_caption = "lights per pixel";
   }
-  c.difference = error_heat_map(f.color(), reference.color(), f.width(), f.height(), kErrorHeatFullScale);
+  c.difference =
+      error_heat_map(f.color(), reference.color(), f.width(), f.height(), kErrorHeatFullScale);
   c.difference_caption = "error vs " + r.reference_label + " (red: 16 steps)";
   return c;
 }
@@ -61,7 +65,8 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
 }  // namespace
 
 FlagSpec profile_row_flag() {
-  return {"profile-row", "Y", "with --vary: plot image row Y across the variants (profile.svg, profile.csv)"};
+  return {"profile-row", "Y",
+          "with --vary: plot image row Y across the variants (profile.svg, profile.csv)"};
 }
 
 bool asks_for_frames(const Args& args) {
@@ -89,20 +94,24 @@ int run_vary(const Args& args, bool images) {
 
   const auto doc = frame_experiment_json(scene, e);
   int width = 44;
-  for (const FrameResult& r : e.results) width = std::max(width, int(r.frame.recipe.label().size()) + 2);
-  const bool shadows = std::any_of(e.results.begin(), e.results.end(),
-                                   [](const FrameResult& r) { return r.against_reference.shadow.has_value(); });
-  std::cout << std::left << std::setw(width) << "recipe" << std::setw(12) << "shading ms" << std::setw(12)
-            << "RMSE" << std::setw(10) << "max step" << std::setw(15) << "within 1 step" << (shadows ? "shadow px: acne/aliasing/leak" : "") << "\n";
+  for (const FrameResult& r : e.results)
+    width = std::max(width, int(r.frame.recipe.label().size()) + 2);
+  const bool shadows = std::any_of(e.results.begin(), e.results.end(), [](const FrameResult& r) {
+    return r.against_reference.shadow.has_value();
+  });
+  std::cout << std::left << std::setw(width) << "recipe" << std::setw(12) << "shading ms"
+            << std::setw(12) << "RMSE" << std::setw(10) << "max step" << std::setw(15)
+            << "within 1 step" << (shadows ? "shadow px: acne/aliasing/leak" : "") << "\n";
   for (const FrameResult& r : e.results) {
     std::cout << std::setw(width) << r.frame.recipe.label() << std::setw(12)
-              << format_ms(r.frame.surface_time.median_ms + r.frame.shading_time.median_ms + r.frame.transparency_ms)
-              << std::setw(12)
-              << format_value(r.against_reference.error.rmse) << std::setw(10)
-              << format_value(r.against_reference.error.max_error * 255.0)
-              << std::setw(15) << (format_value(100.0 * r.against_reference.error.within_one_step) + " %");
+              << format_ms(r.frame.surface_time.median_ms + r.frame.shading_time.median_ms +
+                           r.frame.transparency_ms)
+              << std::setw(12) << format_value(r.against_reference.error.rmse) << std::setw(10)
+              << format_value(r.against_reference.error.max_error * 255.0) << std::setw(15)
+              << (format_value(100.0 * r.against_reference.error.within_one_step) + " %");
     if (const auto& shadow = r.against_reference.shadow) {
-      std::cout << shadow->acne_pixels << " / " << shadow->aliasing_pixels << " / " << shadow->leak_pixels;
+      std::cout << shadow->acne_pixels << " / " << shadow->aliasing_pixels << " / "
+                << shadow->leak_pixels;
     }
     std::cout << "\n";
   }
@@ -118,32 +127,39 @@ int run_vary(const Args& args, bool images) {
   }
   std::vector<SheetColumn> columns;
   for (const FrameResult& r : e.results) {
-    const Frame& reference = *std::find_if(e.references.begin(), e.references.end(), [&](const Frame& f) {
-      return f.recipe.label() == r.reference_label;
-    });
+    const Frame& reference =
+        *std::find_if(e.references.begin(), e.references.end(),
+                      [&](const Frame& f) { return f.recipe.label() == r.reference_label; });
     columns.push_back(column_for(r, reference, max_lights));
     const std::string stem = label_to_file_stem(r.frame.recipe.get(variation.stage));
     write_png(dir / (stem + ".png"), columns.back().image);
     write_png(dir / ("error_" + stem + ".png"), columns.back().difference);
-    const char* second = r.against_reference.shadow ? "shadow_error_" : !r.frame.layers_per_pixel.empty() ? "layers_" : "lights_";
+    const char* second = r.against_reference.shadow          ? "shadow_error_"
+                         : !r.frame.layers_per_pixel.empty() ? "layers_"
+                                                             : "lights_";
     write_png(dir / (second + stem + ".png"), columns.back().depth_complexity);
   }
   for (const Frame& reference : e.references) {
-    write_png(dir / ("reference_" + label_to_file_stem(reference.recipe.label()) + ".png"), reference.image());
+    write_png(dir / ("reference_" + label_to_file_stem(reference.recipe.label()) + ".png"),
+              reference.image());
   }
   if (args.has("profile-row")) {
     const int row = args.get_int("profile-row", 0, 0, screen.height() - 1);
     std::vector<ProfileLine> lines;
     for (const SheetColumn& c : columns) lines.push_back(row_profile(c.title, c.image, row));
-    for (const Frame& reference : e.references) lines.push_back(row_profile(reference.recipe.label() + " (reference)", reference.image(), row));
+    for (const Frame& reference : e.references)
+      lines.push_back(
+          row_profile(reference.recipe.label() + " (reference)", reference.image(), row));
     write_profile_csv(dir / "profile.csv", lines);
     write_profile_svg(dir / "profile.svg", scene.source + ": row " + std::to_string(row), lines);
   }
   const std::string heading = scene.source + "  " + std::to_string(screen.width()) + "x" +
-                              std::to_string(screen.height()) + ", vary " + describe(variation.stage).name;
+                              std::to_string(screen.height()) + ", vary " +
+                              describe(variation.stage).name;
   write_png(dir / "contact_sheet.png", make_contact_sheet(heading, columns));
   write_json_file(dir / "stats.json", doc);
-  std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", " << (dir / "stats.json").string()
+  std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", "
+            << (dir / "stats.json").string()
             << " and per variant its image, error_* and lights_* heat maps\n";
   return kExitOk;
 }

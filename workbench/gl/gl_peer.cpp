@@ -9,13 +9,12 @@
 // vertices are single precision, and its fill convention is the implementation's.
 #include "gl/gl_peer.h"
 
-#include <memory>
-#include <stdexcept>
-#include <string>
-
 #include <GL/osmesa.h>
 
 #include <glm/gtc/type_ptr.hpp>
+#include <memory>
+#include <stdexcept>
+#include <string>
 
 #include "geometry/triangulate.h"
 #include "gl/osmesa_context.h"
@@ -42,7 +41,8 @@ class GlPeer final : public VisibilityAlgorithm {
   // timed runs: the bench times drawing, not start-up.
   void prepare(const ScreenScene& scene) const override { run(scene, nullptr); }
 
-  VisibilityFrame run(const ScreenScene& scene, Trace* /*trace: GL's steps are not visible*/) const override {
+  VisibilityFrame run(const ScreenScene& scene,
+                      Trace* /*trace: GL's steps are not visible*/) const override {
     const int w = scene.width(), h = scene.height();
     if (!context_ || context_->width() != w || context_->height() != h) {
       context_ = std::make_unique<OsMesaContext>(w, h);
@@ -107,8 +107,8 @@ class GlPeer final : public VisibilityAlgorithm {
         const std::size_t src = std::size_t(j) * std::size_t(w) + std::size_t(i);
         const std::uint8_t* p = &rgba[src * 4];
         const std::size_t at = frame.index(i, j);
-        frame.ids[at] = PolygonId{p[0]} | PolygonId{p[1]} << 8 | PolygonId{p[2]} << 16 |
-                        PolygonId{p[3]} << 24;
+        frame.ids[at] =
+            PolygonId{p[0]} | PolygonId{p[1]} << 8 | PolygonId{p[2]} << 16 | PolygonId{p[3]} << 24;
         frame.depth_complexity[at] = stencil[src];
         fragments += stencil[src];
         if (frame.ids[at] != kBackgroundId) {
@@ -130,8 +130,9 @@ class GlPeer final : public VisibilityAlgorithm {
 VisibilityAlgorithmInfo gl_peer_info() {
   VisibilityAlgorithmInfo info;
   info.name = "gl";
-  info.summary = "OpenGL through OSMesa (llvmpipe): flat colour = id, 24-bit depth test; the "
-                 "independent peer";
+  info.summary =
+      "OpenGL through OSMesa (llvmpipe): flat colour = id, 24-bit depth test; the "
+      "independent peer";
   info.exact = false;
   info.independent_peer = true;
   info.create = [](const OptionValues&) { return std::make_unique<GlPeer>(); };

@@ -27,13 +27,15 @@ GLuint compile(GLenum kind, const char* source, const std::string& owner) {
     gl.get_shader_log(shader, GLsizei(log.size()), nullptr, log.data());
     gl.delete_shader(shader);
     throw std::runtime_error(owner + ": " + renderer() + " did not compile the " +
-                             (kind == GL_VERTEX_SHADER ? "vertex" : "fragment") + " shader: " + log.data());
+                             (kind == GL_VERTEX_SHADER ? "vertex" : "fragment") +
+                             " shader: " + log.data());
   }
   return shader;
 }
 }  // namespace
 
-GLuint link_program(const char* vertex_source, const char* fragment_source, const std::string& owner) {
+GLuint link_program(const char* vertex_source, const char* fragment_source,
+                    const std::string& owner) {
   const ShaderFunctions& gl = shader_functions();
   const GLuint vertex = compile(GL_VERTEX_SHADER, vertex_source, owner);
   const GLuint fragment = compile(GL_FRAGMENT_SHADER, fragment_source, owner);
@@ -48,7 +50,8 @@ GLuint link_program(const char* vertex_source, const char* fragment_source, cons
   if (ok != GL_TRUE) {
     std::array<GLchar, 4096> log{};
     gl.get_program_log(program, GLsizei(log.size()), nullptr, log.data());
-    throw std::runtime_error(owner + ": " + renderer() + " did not link the program: " + log.data());
+    throw std::runtime_error(owner + ": " + renderer() +
+                             " did not link the program: " + log.data());
   }
   return program;
 }

@@ -267,13 +267,16 @@ void main() {
 }
 )";
 
-GLuint link_blinn_program() { return link_program(kVertexShader, kFragmentShader, "gl-blinn-glsl"); }
+GLuint link_blinn_program() {
+  return link_program(kVertexShader, kFragmentShader, "gl-blinn-glsl");
+}
 
 // ---- The peer. ----
 
 class GlShading final : public ShadingMethod {
  public:
-  GlShading(Method method, int bits, Blend blend = Blend::none) : method_(method), bits_(bits), blend_(blend) {}
+  GlShading(Method method, int bits, Blend blend = Blend::none)
+      : method_(method), bits_(bits), blend_(blend) {}
 
   ShadedFrame shade(const ShadingContext& c) const override {
     const std::string name = method_name(method_);
@@ -498,9 +501,10 @@ class GlShading final : public ShadingMethod {
     std::vector<const ScreenPolygon*> order;
     for (const ScreenPolygon& sp : c.screen.polygons) order.push_back(&sp);
     if (blend_ != Blend::none) {  // far to near by the farthest depth, as depth-sorted
-      std::stable_sort(order.begin(), order.end(), [](const ScreenPolygon* a, const ScreenPolygon* b) {
-        return a->z_max != b->z_max ? a->z_max > b->z_max : a->id < b->id;
-      });
+      std::stable_sort(order.begin(), order.end(),
+                       [](const ScreenPolygon* a, const ScreenPolygon* b) {
+                         return a->z_max != b->z_max ? a->z_max > b->z_max : a->id < b->id;
+                       });
     }
     glBegin(GL_TRIANGLES);
     for (const ScreenPolygon* spp : order) {
@@ -559,7 +563,8 @@ class GlShading final : public ShadingMethod {
     const glm::dvec3 k = blend_ == Blend::filtered ? kt * filter_colour_of(scene, id) : kt;
     glEnable(GL_BLEND);
     blend_color(GLclampf(k.x), GLclampf(k.y), GLclampf(k.z), 0.0f);  // alpha: stays 1 where drawn
-    glBlendFunc(blend_ == Blend::filtered ? GL_ONE : GL_ONE_MINUS_CONSTANT_COLOR, GL_CONSTANT_COLOR);
+    glBlendFunc(blend_ == Blend::filtered ? GL_ONE : GL_ONE_MINUS_CONSTANT_COLOR,
+                GL_CONSTANT_COLOR);
   }
 
   Method method_;
@@ -577,8 +582,10 @@ ShadingInfo gl_info(Method method, std::string summary) {
   info.options = {kColorBitsOption};
   if (method == Method::blinn_glsl) {
     info.options.push_back({"blend",
-                            "none; or interpolated / filtered: transparent polygons drawn far to near (by their farthest "
-                            "depth, no depth test) with GL's blending, the peer of --transparency MODEL:order=depth-sorted",
+                            "none; or interpolated / filtered: transparent polygons drawn far to "
+                            "near (by their farthest "
+                            "depth, no depth test) with GL's blending, the peer of --transparency "
+                            "MODEL:order=depth-sorted",
                             "none",
                             {"none", "interpolated", "filtered"}});
   }

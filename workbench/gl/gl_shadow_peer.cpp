@@ -88,7 +88,8 @@ class MaskContext {
  public:
   MaskContext() {
     context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-    if (context_ == nullptr) throw std::runtime_error("gl-shadow-map: OSMesa cannot create a GL context");
+    if (context_ == nullptr)
+      throw std::runtime_error("gl-shadow-map: OSMesa cannot create a GL context");
   }
   ~MaskContext() { OSMesaDestroyContext(context_); }
   MaskContext(const MaskContext&) = delete;
@@ -97,11 +98,13 @@ class MaskContext {
   std::vector<std::uint8_t>& bind(int width, int height) {
     buffer_.assign(std::size_t(width) * std::size_t(height) * 4, 0);
     if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
-      throw std::runtime_error("gl-shadow-map: OSMesa cannot make a " + std::to_string(width) + "x" +
-                               std::to_string(height) + " buffer current");
+      throw std::runtime_error("gl-shadow-map: OSMesa cannot make a " + std::to_string(width) +
+                               "x" + std::to_string(height) + " buffer current");
     }
-    static const auto clip_control = reinterpret_cast<ClipControlFn>(OSMesaGetProcAddress("glClipControl"));
-    if (clip_control == nullptr) throw std::runtime_error("gl-shadow-map: " + renderer() + " lacks glClipControl");
+    static const auto clip_control =
+        reinterpret_cast<ClipControlFn>(OSMesaGetProcAddress("glClipControl"));
+    if (clip_control == nullptr)
+      throw std::runtime_error("gl-shadow-map: " + renderer() + " lacks glClipControl");
     clip_control(kUpperLeft, kNegativeOneToOne);
     glViewport(0, 0, width, height);
     return buffer_;
@@ -130,98 +133,111 @@ void draw_polygons(const Scene& scene, const glm::dmat4& to_eye) {
 
 class PreparedMask final : public PreparedShadows {
  public:
-  PreparedMask(const Scene& scene, const ScreenScene& screen, const Lighting& lighting, int resolution, double bias,
-               double slope_bias)
+  PreparedMask(const Scene& scene, const ScreenScene& screen, const Lighting& lighting,
+               int resolution, double bias, double slope_bias)
       : view_(screen.view) {
     for (const Light& l : lighting.lights) {
       if (l.kind != LightKind::directional && bias != 0.0) {
-        throw AlgorithmError("gl-shadow-map: a constant bias has no glPolygonOffset equivalent for " + l.origin +
-                             ", a " + std::string(to_string(l.kind)) +
-                             " light (its maps are perspective: window depth is not linear in distance); use slope-bias");
+        throw AlgorithmError(
+            "gl-shadow-map: a constant bias has no glPolygonOffset equivalent for " + l.origin +
+            ", a " + std::string(to_string(l.kind)) +
+            " light (its maps are perspective: window depth is not linear in distance); use "
+            "slope-bias");
       }
     }
     MaskContext context;
     const int w = screen.width(), h = screen.height();
     const ShaderFunctions& gl = shader_functions();
     for (std::size_t li = 0; li < lighting.lights.size(); ++li) {
-     const Light& l = lighting.lights[li];
-     Mask mask{std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h), 1),
-               std::vector<PolygonId>(std::size_t(w) * std::size_t(h), kBackgroundId)};
-     const std::vector<LightView> views = light_views(scene, l);
-     for (std::size_t face = 0; face < views.size(); ++face) {
-      const LightView& light = views[face];
-      const ViewTransform lv = make_view_transform(light.camera, resolution, resolution);
-      // 1. The depth map, biased by glPolygonOffset, into a comparing depth texture.
-      context.bind(resolution, resolution);
-      glEnable(GL_DEPTH_TEST);
-      glDepthFunc(GL_LESS);
-      glClearDepth(1.0);
-      glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
-      glDisable(GL_CULL_FACE);
-      glEnable(GL_POLYGON_OFFSET_FILL);
-      glPolygonOffset(GLfloat(slope_bias), GLfloat(bias / ((light.camera.far - light.camera.near) * kDepthStep)));
-      glMatrixMode(GL_PROJECTION);
-      glLoadMatrixd(glm::value_ptr(lv.projection));
-      glMatrixMode(GL_MODELVIEW);
-      glLoadIdentity();
-      draw_polygons(scene, lv.view);
-      glDisable(GL_POLYGON_OFFSET_FILL);
-      GLuint textures[2] = {0, 0};  // depth, ids
-      glGenTextures(2, textures);
-      const auto copy = [&](int unit, GLuint texture, GLint format) {
-        gl.active_texture(GLenum(GL_TEXTURE0 + unit));
-        glBindTexture(GL_TEXTURE_2D, texture);
-        glCopyTexImage2D(GL_TEXTURE_2D, 0, GLenum(format), 0, 0, resolution, resolution, 0);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-      };
-      copy(1, textures[1], GL_RGBA8);
-      copy(0, textures[0], GL_DEPTH_COMPONENT24);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
-      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
-      build.maps += 1;
-      build.texels_written += std::uint64_t(resolution) * std::uint64_t(resolution);
-      // 2. The mask from the camera.
-      std::vector<std::uint8_t>& rgba = context.bind(w, h);
-      glClearColor(0, 0, 0, 0);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-      const GLuint program = link_program(kMaskVertexShader, kMaskFragmentShader, "gl-shadow-map");
-      gl.use_program(program);
-      const glm::mat4 eye_to_light_clip(lv.projection * lv.view * glm::inverse(screen.view.view));
-      gl.uniform_matrix4fv(gl.uniform_location(program, "eye_to_light_clip"), 1, GL_FALSE, glm::value_ptr(eye_to_light_clip));
-      gl.uniform1i(gl.uniform_location(program, "depth_map"), 0);
-      gl.uniform1i(gl.uniform_location(program, "id_map"), 1);
-      const glm::mat4 eye_to_world(glm::inverse(screen.view.view));
-      gl.uniform_matrix4fv(gl.uniform_location(program, "eye_to_world"), 1, GL_FALSE, glm::value_ptr(eye_to_world));
-      gl.uniform1i(gl.uniform_location(program, "face"), l.kind == LightKind::directional ? -1 : GLint(face));
-      const glm::vec3 light_position(l.position);
-      gl.uniform3fv(gl.uniform_location(program, "light_position"), 1, glm::value_ptr(light_position));
-      glMatrixMode(GL_PROJECTION);
-      glLoadMatrixd(glm::value_ptr(screen.view.projection));
-      glMatrixMode(GL_MODELVIEW);
-      glLoadIdentity();
-      draw_polygons(scene, screen.view.view);
-      glFinish();
-      gl.use_program(0);
-      gl.delete_program(program);
-      glDeleteTextures(2, textures);
-      if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
-        throw std::runtime_error("gl-shadow-map: OpenGL error " + std::to_string(error) + " (" + renderer() + ")");
+      const Light& l = lighting.lights[li];
+      Mask mask{std::vector<std::uint8_t>(std::size_t(w) * std::size_t(h), 1),
+                std::vector<PolygonId>(std::size_t(w) * std::size_t(h), kBackgroundId)};
+      const std::vector<LightView> views = light_views(scene, l);
+      for (std::size_t face = 0; face < views.size(); ++face) {
+        const LightView& light = views[face];
+        const ViewTransform lv = make_view_transform(light.camera, resolution, resolution);
+        // 1. The depth map, biased by glPolygonOffset, into a comparing depth texture.
+        context.bind(resolution, resolution);
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_LESS);
+        glClearDepth(1.0);
+        glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
+        glDisable(GL_CULL_FACE);
+        glEnable(GL_POLYGON_OFFSET_FILL);
+        glPolygonOffset(GLfloat(slope_bias),
+                        GLfloat(bias / ((light.camera.far - light.camera.near) * kDepthStep)));
+        glMatrixMode(GL_PROJECTION);
+        glLoadMatrixd(glm::value_ptr(lv.projection));
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        draw_polygons(scene, lv.view);
+        glDisable(GL_POLYGON_OFFSET_FILL);
+        GLuint textures[2] = {0, 0};  // depth, ids
+        glGenTextures(2, textures);
+        const auto copy = [&](int unit, GLuint texture, GLint format) {
+          gl.active_texture(GLenum(GL_TEXTURE0 + unit));
+          glBindTexture(GL_TEXTURE_2D, texture);
+          glCopyTexImage2D(GL_TEXTURE_2D, 0, GLenum(format), 0, 0, resolution, resolution, 0);
+          glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+          glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+          glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+          glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+        };
+        copy(1, textures[1], GL_RGBA8);
+        copy(0, textures[0], GL_DEPTH_COMPONENT24);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+        build.maps += 1;
+        build.texels_written += std::uint64_t(resolution) * std::uint64_t(resolution);
+        // 2. The mask from the camera.
+        std::vector<std::uint8_t>& rgba = context.bind(w, h);
+        glClearColor(0, 0, 0, 0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        const GLuint program =
+            link_program(kMaskVertexShader, kMaskFragmentShader, "gl-shadow-map");
+        gl.use_program(program);
+        const glm::mat4 eye_to_light_clip(lv.projection * lv.view * glm::inverse(screen.view.view));
+        gl.uniform_matrix4fv(gl.uniform_location(program, "eye_to_light_clip"), 1, GL_FALSE,
+                             glm::value_ptr(eye_to_light_clip));
+        gl.uniform1i(gl.uniform_location(program, "depth_map"), 0);
+        gl.uniform1i(gl.uniform_location(program, "id_map"), 1);
+        const glm::mat4 eye_to_world(glm::inverse(screen.view.view));
+        gl.uniform_matrix4fv(gl.uniform_location(program, "eye_to_world"), 1, GL_FALSE,
+                             glm::value_ptr(eye_to_world));
+        gl.uniform1i(gl.uniform_location(program, "face"),
+                     l.kind == LightKind::directional ? -1 : GLint(face));
+        const glm::vec3 light_position(l.position);
+        gl.uniform3fv(gl.uniform_location(program, "light_position"), 1,
+                      glm::value_ptr(light_position));
+        glMatrixMode(GL_PROJECTION);
+        glLoadMatrixd(glm::value_ptr(screen.view.projection));
+        glMatrixMode(GL_MODELVIEW);
+        glLoadIdentity();
+        draw_polygons(scene, screen.view.view);
+        glFinish();
+        gl.use_program(0);
+        gl.delete_program(program);
+        glDeleteTextures(2, textures);
+        if (const GLenum error = glGetError(); error != GL_NO_ERROR) {
+          throw std::runtime_error("gl-shadow-map: OpenGL error " + std::to_string(error) + " (" +
+                                   renderer() + ")");
+        }
+        for (std::size_t k = 0; k < mask.lit.size(); ++k) {  // the pixels this face drew
+          if (rgba[k * 4 + 3] == 0) continue;
+          mask.lit[k] = rgba[k * 4] >= 128 ? 1 : 0;
+          mask.occluder[k] = mask.lit[k]
+                                 ? kBackgroundId
+                                 : PolygonId(rgba[k * 4 + 1]) << 8 | PolygonId(rgba[k * 4 + 2]);
+        }
       }
-      for (std::size_t k = 0; k < mask.lit.size(); ++k) {  // the pixels this face drew
-        if (rgba[k * 4 + 3] == 0) continue;
-        mask.lit[k] = rgba[k * 4] >= 128 ? 1 : 0;
-        mask.occluder[k] = mask.lit[k] ? kBackgroundId : PolygonId(rgba[k * 4 + 1]) << 8 | PolygonId(rgba[k * 4 + 2]);
-      }
-     }
-     masks_.push_back(std::move(mask));
+      masks_.push_back(std::move(mask));
     }
   }
 
-  ShadowAnswer query(std::size_t light, const ShadowSample& s, ShadowCounts& counts) const override {
-    const glm::dvec3 w = clip_to_window(view_, view_.projection * view_.view * glm::dvec4(s.position, 1.0));
+  ShadowAnswer query(std::size_t light, const ShadowSample& s,
+                     ShadowCounts& counts) const override {
+    const glm::dvec3 w =
+        clip_to_window(view_, view_.projection * view_.view * glm::dvec4(s.position, 1.0));
     const int i = std::clamp(int(std::floor(w.x)), 0, view_.width - 1);
     const int j = std::clamp(int(std::floor(w.y)), 0, view_.height - 1);
     ++counts.depth_compares;  // done by GL; one looked up here
@@ -240,8 +256,10 @@ class PreparedMask final : public PreparedShadows {
 
 class GlShadowMap final : public ShadowMethod {
  public:
-  GlShadowMap(int resolution, double bias, double slope_bias) : resolution_(resolution), bias_(bias), slope_bias_(slope_bias) {}
-  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene& screen, const Lighting& lighting) const override {
+  GlShadowMap(int resolution, double bias, double slope_bias)
+      : resolution_(resolution), bias_(bias), slope_bias_(slope_bias) {}
+  std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene& screen,
+                                           const Lighting& lighting) const override {
     return std::make_unique<PreparedMask>(scene, screen, lighting, resolution_, bias_, slope_bias_);
   }
 
@@ -255,14 +273,21 @@ class GlShadowMap final : public ShadowMethod {
 ShadowInfo gl_shadow_map_info() {
   ShadowInfo info;
   info.name = "gl-shadow-map";
-  info.summary = "OpenGL's shadow map (depth texture compare, glPolygonOffset, a cube for a point light); the peer of shadow-zbuffer";
-  info.options = {{"resolution", "texels along each side of the depth map (16..4096)", "512", {}},
-                  {"bias", "constant depth bias in world units, as glPolygonOffset's units (0..10)", "0", {}},
-                  {"slope-bias", "glPolygonOffset's factor: texels of depth per texel of slope (0..100)", "0", {}}};
+  info.summary =
+      "OpenGL's shadow map (depth texture compare, glPolygonOffset, a cube for a point light); the "
+      "peer of shadow-zbuffer";
+  info.options = {
+      {"resolution", "texels along each side of the depth map (16..4096)", "512", {}},
+      {"bias", "constant depth bias in world units, as glPolygonOffset's units (0..10)", "0", {}},
+      {"slope-bias",
+       "glPolygonOffset's factor: texels of depth per texel of slope (0..100)",
+       "0",
+       {}}};
   info.create = [](const OptionValues& o) {
-    return std::make_unique<GlShadowMap>(int(whole_number_option("gl-shadow-map", o, "resolution", 16, 4096)),
-                                         number_option("gl-shadow-map", o, "bias", 0.0, 10.0),
-                                         number_option("gl-shadow-map", o, "slope-bias", 0.0, 100.0));
+    return std::make_unique<GlShadowMap>(
+        int(whole_number_option("gl-shadow-map", o, "resolution", 16, 4096)),
+        number_option("gl-shadow-map", o, "bias", 0.0, 10.0),
+        number_option("gl-shadow-map", o, "slope-bias", 0.0, 100.0));
   };
   return info;
 }

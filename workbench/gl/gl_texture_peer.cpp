@@ -8,15 +8,14 @@
 //     and derives the LOD from its own (finite-difference) derivatives.
 #include "gl/gl_texture_peer.h"
 
-#include <cstdlib>
-#include <map>
-#include <stdexcept>
-
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
 
+#include <cstdlib>
 #include <glm/gtc/type_ptr.hpp>
+#include <map>
+#include <stdexcept>
 
 #include "geometry/triangulate.h"
 #include "gl/gl_texture_setup.h"
@@ -48,33 +47,42 @@ const std::map<std::string, GlFilterSetup>& gl_filters() {
 
 GLint gl_wrap(WrapMode mode) {
   switch (mode) {
-    case WrapMode::repeat: return GL_REPEAT;
-    case WrapMode::mirrored_repeat: return GL_MIRRORED_REPEAT;
-    case WrapMode::clamp_to_edge: return GL_CLAMP_TO_EDGE;
-    case WrapMode::clamp_to_border: return GL_CLAMP_TO_BORDER;
+    case WrapMode::repeat:
+      return GL_REPEAT;
+    case WrapMode::mirrored_repeat:
+      return GL_MIRRORED_REPEAT;
+    case WrapMode::clamp_to_edge:
+      return GL_CLAMP_TO_EDGE;
+    case WrapMode::clamp_to_border:
+      return GL_CLAMP_TO_BORDER;
   }
   return GL_REPEAT;
 }
 
 GLint gl_env(TextureCombine combine) {
   switch (combine) {
-    case TextureCombine::replace: return GL_REPLACE;
-    case TextureCombine::decal: return GL_DECAL;
-    case TextureCombine::modulate: return GL_MODULATE;
+    case TextureCombine::replace:
+      return GL_REPLACE;
+    case TextureCombine::decal:
+      return GL_DECAL;
+    case TextureCombine::modulate:
+      return GL_MODULATE;
   }
   return GL_REPLACE;
 }
 
-GLuint upload(const Texture& t, const GlFilterSetup& f, const std::string& filter, const OptionValues& options) {
+GLuint upload(const Texture& t, const GlFilterSetup& f, const std::string& filter,
+              const OptionValues& options) {
   GLuint name = 0;
   glGenTextures(1, &name);
   glBindTexture(GL_TEXTURE_2D, name);
   glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
   const std::vector<TextureLevel> levels =
-      f.mipmapped ? build_mip_levels(t, parse_mip_build_options(options)) : std::vector<TextureLevel>{t.base()};
+      f.mipmapped ? build_mip_levels(t, parse_mip_build_options(options))
+                  : std::vector<TextureLevel>{t.base()};
   for (std::size_t k = 0; k < levels.size(); ++k) {
-    glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(k), GL_RGBA32F, levels[k].width, levels[k].height, 0, GL_RGBA,
-                 GL_FLOAT, levels[k].texels.data());
+    glTexImage2D(GL_TEXTURE_2D, static_cast<GLint>(k), GL_RGBA32F, levels[k].width,
+                 levels[k].height, 0, GL_RGBA, GL_FLOAT, levels[k].texels.data());
   }
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 0);
   glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, static_cast<GLint>(levels.size()) - 1);
@@ -104,8 +112,10 @@ const GlFilterSetup* find_gl_filter(const std::string& filter) {
 }
 
 void set_up_textured_state(const ScreenScene& screen) {
-  static const auto clip_control = reinterpret_cast<ClipControlFn>(OSMesaGetProcAddress("glClipControl"));
-  if (clip_control == nullptr) throw std::runtime_error("gl: this OpenGL lacks glClipControl (GL 4.5)");
+  static const auto clip_control =
+      reinterpret_cast<ClipControlFn>(OSMesaGetProcAddress("glClipControl"));
+  if (clip_control == nullptr)
+    throw std::runtime_error("gl: this OpenGL lacks glClipControl (GL 4.5)");
   clip_control(kUpperLeft, kNegativeOneToOne);
 
   glViewport(0, 0, screen.width(), screen.height());
@@ -124,18 +134,21 @@ void set_up_textured_state(const ScreenScene& screen) {
 }
 
 std::map<int, unsigned> upload_scene_textures(const Scene& scene, const ScreenScene& screen,
-                                              const std::vector<Texture>& textures, const GlFilterSetup& setup,
-                                              const std::string& filter, const OptionValues& options) {
+                                              const std::vector<Texture>& textures,
+                                              const GlFilterSetup& setup, const std::string& filter,
+                                              const OptionValues& options) {
   std::map<int, unsigned> names;
   for (const ScreenPolygon& poly : screen.polygons) {
     const Polygon& p = scene.polygons[poly.id - 1];
     if (p.texture < 0 || names.count(p.texture) > 0) continue;
-    names[p.texture] = upload(textures[static_cast<std::size_t>(p.texture)], setup, filter, options);
+    names[p.texture] =
+        upload(textures[static_cast<std::size_t>(p.texture)], setup, filter, options);
   }
   return names;
 }
 
-void draw_textured_polygons(const Scene& scene, const ScreenScene& screen, const std::map<int, unsigned>& names) {
+void draw_textured_polygons(const Scene& scene, const ScreenScene& screen,
+                            const std::map<int, unsigned>& names) {
   for (const ScreenPolygon& poly : screen.polygons) {
     const Polygon& p = scene.polygons[poly.id - 1];
     if (p.texture < 0) continue;
@@ -159,16 +172,19 @@ void delete_textures(const std::map<int, unsigned>& names) {
 
 bool gl_has_filter(const std::string& filter) { return find_gl_filter(filter) != nullptr; }
 
-GlTexturedImage draw_textured_gl(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
-                                 const std::string& filter, const OptionValues& options) {
+GlTexturedImage draw_textured_gl(const Scene& scene, const ScreenScene& screen,
+                                 const std::vector<Texture>& textures, const std::string& filter,
+                                 const OptionValues& options) {
   const GlFilterSetup* setup = find_gl_filter(filter);
-  if (setup == nullptr) throw std::runtime_error("gl: no GL counterpart for texture filter " + filter);
+  if (setup == nullptr)
+    throw std::runtime_error("gl: no GL counterpart for texture filter " + filter);
   setenv("GALLIVM_PERF", "no_filter_hacks", /*overwrite=*/1);
   const int w = screen.width(), h = screen.height();
   OsMesaContext context(w, h);
   set_up_textured_state(screen);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  const std::map<int, unsigned> names = upload_scene_textures(scene, screen, textures, *setup, filter, options);
+  const std::map<int, unsigned> names =
+      upload_scene_textures(scene, screen, textures, *setup, filter, options);
   draw_textured_polygons(scene, screen, names);
   glFinish();
   delete_textures(names);

@@ -6,10 +6,9 @@
 #pragma once
 
 #include <cstdint>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "common/options.h"
 #include "pipeline/screen_scene.h"
@@ -30,7 +29,8 @@ bool gl_has_filter(const std::string& filter);
 
 // `filter` and `options` as for our registry (options complete, e.g. from resolve_options).
 // Throws std::runtime_error when GL lacks what is needed.
-GlTexturedImage draw_textured_gl(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
-                                 const std::string& filter, const OptionValues& options);
+GlTexturedImage draw_textured_gl(const Scene& scene, const ScreenScene& screen,
+                                 const std::vector<Texture>& textures, const std::string& filter,
+                                 const OptionValues& options);
 
 }  // namespace cgw::gl

@@ -26,9 +26,11 @@ void set_up_textured_state(const ScreenScene& screen);
 // Every texture the scene's visible polygons use, uploaded as RGBA32F with its parameters: GL
 // texture names by scene texture index.
 std::map<int, unsigned> upload_scene_textures(const Scene& scene, const ScreenScene& screen,
-                                              const std::vector<Texture>& textures, const GlFilterSetup& setup,
-                                              const std::string& filter, const OptionValues& options);
-void draw_textured_polygons(const Scene& scene, const ScreenScene& screen, const std::map<int, unsigned>& names);
+                                              const std::vector<Texture>& textures,
+                                              const GlFilterSetup& setup, const std::string& filter,
+                                              const OptionValues& options);
+void draw_textured_polygons(const Scene& scene, const ScreenScene& screen,
+                            const std::map<int, unsigned>& names);
 void delete_textures(const std::map<int, unsigned>& names);
 
 }  // namespace cgw::gl

@@ -1,12 +1,12 @@
 #include "gl/gl_texture_timing.h"
 
-#include <chrono>
-#include <cstdlib>
-#include <stdexcept>
-
 #include <GL/gl.h>
 #include <GL/glext.h>
 #include <GL/osmesa.h>
+
+#include <chrono>
+#include <cstdlib>
+#include <stdexcept>
 
 #include "color/srgb.h"
 #include "gl/gl_texture_setup.h"
@@ -56,7 +56,8 @@ class SrgbFramebuffer {
     gl_.gen_renderbuffers(2, buffers_);
     gl_.bind_renderbuffer(GL_RENDERBUFFER, buffers_[0]);
     gl_.renderbuffer_storage(GL_RENDERBUFFER, GL_SRGB8_ALPHA8, w, h);
-    gl_.framebuffer_renderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, buffers_[0]);
+    gl_.framebuffer_renderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER,
+                                 buffers_[0]);
     gl_.bind_renderbuffer(GL_RENDERBUFFER, buffers_[1]);
     gl_.renderbuffer_storage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, w, h);
     gl_.framebuffer_renderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, buffers_[1]);
@@ -88,11 +89,13 @@ std::vector<int> rows_to_draw(int height, int stride) {
 
 }  // namespace
 
-GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
-                                  const std::string& filter, const OptionValues& options,
-                                  const GlTimingOptions& timing, const std::function<void()>& between_frames) {
+GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen,
+                                  const std::vector<Texture>& textures, const std::string& filter,
+                                  const OptionValues& options, const GlTimingOptions& timing,
+                                  const std::function<void()>& between_frames) {
   const GlFilterSetup* setup = find_gl_filter(filter);
-  if (setup == nullptr) throw std::runtime_error("gl: no GL counterpart for texture filter " + filter);
+  if (setup == nullptr)
+    throw std::runtime_error("gl: no GL counterpart for texture filter " + filter);
   if (timing.repeat < 1 || timing.row_stride < 1 || timing.warm_frames < 0) {
     throw std::invalid_argument("gl timing: repeat and stride >= 1, warm frames >= 0");
   }
@@ -102,9 +105,11 @@ GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen,
   SrgbFramebuffer framebuffer(w, h);
   set_up_textured_state(screen);
   glEnable(GL_FRAMEBUFFER_SRGB);
-  const std::map<int, unsigned> names = upload_scene_textures(scene, screen, textures, *setup, filter, options);
+  const std::map<int, unsigned> names =
+      upload_scene_textures(scene, screen, textures, *setup, filter, options);
 
-  const std::vector<int> rows = timing.row_stride == 1 ? std::vector<int>{} : rows_to_draw(h, timing.row_stride);
+  const std::vector<int> rows =
+      timing.row_stride == 1 ? std::vector<int>{} : rows_to_draw(h, timing.row_stride);
   const auto draw_frame = [&] {
     if (rows.empty()) {
       draw_textured_polygons(scene, screen, names);
@@ -137,7 +142,8 @@ GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen,
     const auto t0 = std::chrono::steady_clock::now();
     draw_frame();
     glFinish();
-    out.frame_ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    out.frame_ms.push_back(
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     if (between_frames) between_frames();
   }
   glDisable(GL_FRAMEBUFFER_SRGB);  // read the stored sRGB codes as they are
@@ -154,7 +160,8 @@ GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen,
   out.row_drawn.assign(std::size_t(h), rows.empty() ? 1 : 0);
   for (int j : rows) out.row_drawn[std::size_t(j)] = 1;
   for (std::size_t k = 0; k < out.linear.size(); ++k) {
-    for (int c = 0; c < 3; ++c) out.linear[k][c] = srgb_to_linear(static_cast<float>(rgba[4 * k + std::size_t(c)]) / 255.0f);
+    for (int c = 0; c < 3; ++c)
+      out.linear[k][c] = srgb_to_linear(static_cast<float>(rgba[4 * k + std::size_t(c)]) / 255.0f);
     out.covered[k] = rgba[4 * k + 3] != 0 ? 1 : 0;  // every texture here is opaque
     out.samples += out.covered[k];
   }

@@ -15,10 +15,9 @@
 
 #include <cstdint>
 #include <functional>
+#include <glm/glm.hpp>
 #include <string>
 #include <vector>
-
-#include <glm/glm.hpp>
 
 #include "common/options.h"
 #include "pipeline/screen_scene.h"
@@ -35,19 +34,20 @@ struct GlTimingOptions {
 
 struct GlTexturedTiming {
   int width = 0, height = 0;
-  std::vector<glm::vec3> linear;      // GL's colour, decoded from sRGB8
-  std::vector<std::uint8_t> covered;  // 1 where GL drew a textured polygon (drawn rows only)
+  std::vector<glm::vec3> linear;        // GL's colour, decoded from sRGB8
+  std::vector<std::uint8_t> covered;    // 1 where GL drew a textured polygon (drawn rows only)
   std::vector<std::uint8_t> row_drawn;  // per row: 1 if it was drawn
-  std::vector<double> frame_ms;       // per timed frame: the draw calls and glFinish
-  std::uint64_t samples = 0;          // textured pixels per frame
+  std::vector<double> frame_ms;         // per timed frame: the draw calls and glFinish
+  std::uint64_t samples = 0;            // textured pixels per frame
   std::string renderer;
 };
 
 // `filter` and `options` as for draw_textured_gl. Throws std::runtime_error when GL lacks what
 // is needed (glClipControl, framebuffer objects, sRGB colour buffers).
 // `between_frames` runs after each timed frame, untimed; it must not draw with GL.
-GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen, const std::vector<Texture>& textures,
-                                  const std::string& filter, const OptionValues& options, const GlTimingOptions& timing,
+GlTexturedTiming time_textured_gl(const Scene& scene, const ScreenScene& screen,
+                                  const std::vector<Texture>& textures, const std::string& filter,
+                                  const OptionValues& options, const GlTimingOptions& timing,
                                   const std::function<void()>& between_frames = {});
 
 }  // namespace cgw::gl

@@ -1,10 +1,10 @@
 #include "gl/osmesa_context.h"
 
+#include <GL/osmesa.h>
+
 #include <cstdlib>
 #include <stdexcept>
 #include <string>
-
-#include <GL/osmesa.h>
 
 namespace cgw::gl {
 
@@ -14,7 +14,8 @@ constexpr int kStencilBits = 8;  // counts fragments per pixel (depth complexity
 OsMesaContext::OsMesaContext(int width, int height)
     : width_(width), height_(height), rgba_(std::size_t(width) * std::size_t(height) * 4) {
   context_ = OSMesaCreateContextExt(OSMESA_RGBA, kDepthBits, kStencilBits, 0, nullptr);
-  if (context_ == nullptr) throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
+  if (context_ == nullptr)
+    throw std::runtime_error("OSMesa: cannot create an off-screen GL context");
   make_current();
 }
 
@@ -25,8 +26,8 @@ OsMesaContext::~OsMesaContext() {
 void OsMesaContext::make_current() {
   if (!OSMesaMakeCurrent(static_cast<OSMesaContext>(context_), rgba_.data(), GL_UNSIGNED_BYTE,
                          width_, height_)) {
-    throw std::runtime_error("OSMesa: cannot make the context current at " + std::to_string(width_) +
-                             "x" + std::to_string(height_));
+    throw std::runtime_error("OSMesa: cannot make the context current at " +
+                             std::to_string(width_) + "x" + std::to_string(height_));
   }
 }
 

@@ -1,9 +1,9 @@
 #include "gui/app.h"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <exception>
-
-#include <imgui.h>
 
 #include "accel/region_pvs.h"
 #include "gui/camera_control.h"
@@ -17,7 +17,7 @@ namespace fs = std::filesystem;
 constexpr auto kScenePollInterval = std::chrono::milliseconds(500);
 constexpr std::size_t kDefaultPanes = 2;
 constexpr const char* kDefaultSceneName = "default.json";
-constexpr float kPanesShare = 0.7f;  // of the window's height; the rest: summary and plot
+constexpr float kPanesShare = 0.7f;   // of the window's height; the rest: summary and plot
 constexpr float kImageShare = 0.45f;  // of the panes' height, at most, for the image
 
 }  // namespace
@@ -26,17 +26,22 @@ std::vector<fs::path> list_scene_files(const fs::path& dir) {
   std::vector<fs::path> files;
   std::error_code ec;
   for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    if (entry.is_regular_file() && entry.path().extension() == ".json") files.push_back(entry.path());
+    if (entry.is_regular_file() && entry.path().extension() == ".json")
+      files.push_back(entry.path());
   }
   std::sort(files.begin(), files.end());
   return files;
 }
 
 WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
-    : gl_(gl), options_(options), repeat_(std::max(options.repeat, 1)), light_editor_(options.light_editor), weber_ramp_(options.weber_ramp) {
-  scenes_dir_ = !options.scenes_dir.empty()       ? options.scenes_dir
-                : !options.scene.empty()          ? options.scene.parent_path()
-                                                  : fs::path("scenes");
+    : gl_(gl),
+      options_(options),
+      repeat_(std::max(options.repeat, 1)),
+      light_editor_(options.light_editor),
+      weber_ramp_(options.weber_ramp) {
+  scenes_dir_ = !options.scenes_dir.empty() ? options.scenes_dir
+                : !options.scene.empty()    ? options.scene.parent_path()
+                                            : fs::path("scenes");
   if (scenes_dir_.empty()) scenes_dir_ = ".";
   scene_files_ = list_scene_files(scenes_dir_);
   if (options.image_size) {
@@ -46,10 +51,12 @@ WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
   std::vector<std::string> specs = options.panes;
   if (specs.empty()) {
     const std::vector<StageAlgorithm> algorithms = stage_algorithms(options.vary);
-    for (std::size_t k = 0; k < std::min(kDefaultPanes, algorithms.size()); ++k) specs.push_back(algorithms[k].name);
+    for (std::size_t k = 0; k < std::min(kDefaultPanes, algorithms.size()); ++k)
+      specs.push_back(algorithms[k].name);
   }
   if (specs.size() > static_cast<std::size_t>(kMaxPanes)) {
-    throw UsageError("at most " + std::to_string(kMaxPanes) + " panes, got " + std::to_string(specs.size()));
+    throw UsageError("at most " + std::to_string(kMaxPanes) + " panes, got " +
+                     std::to_string(specs.size()));
   }
   for (const std::string& text : specs) {
     const PaneSpec spec = parse_pane_spec(text, options.vary);
@@ -59,11 +66,12 @@ WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
   }
   if (options.probe) hovered_ = *options.probe;
   // Without --scene: the folder's default.json where there is one, else its first scene.
-  const auto default_scene = std::find(scene_files_.begin(), scene_files_.end(), scenes_dir_ / kDefaultSceneName);
+  const auto default_scene =
+      std::find(scene_files_.begin(), scene_files_.end(), scenes_dir_ / kDefaultSceneName);
   const fs::path first = !options.scene.empty()                ? options.scene
                          : default_scene != scene_files_.end() ? *default_scene
-                         : !scene_files_.empty()              ? scene_files_.front()
-                                                              : fs::path();
+                         : !scene_files_.empty()               ? scene_files_.front()
+                                                               : fs::path();
   if (first.empty()) {
     scene_error_ = "no scene: give --scene FILE or put *.json files in " + scenes_dir_.string();
   } else {
@@ -108,7 +116,8 @@ void WorkbenchApp::load_scene_file(const fs::path& path) {
     }
     scene_ = std::move(loaded);
     scene_error_.clear();
-    shared_version_ = new_scene_version();  // the polygons may have changed even if the camera did not
+    shared_version_ =
+        new_scene_version();  // the polygons may have changed even if the camera did not
     mark_all_panes();
   } catch (const std::exception& e) {
     // Shown in the window; the panes keep the last good scene's results.
@@ -157,7 +166,8 @@ std::uint64_t WorkbenchApp::version_for(const Pane& pane) const {
 
 void WorkbenchApp::launch_runs() {
   if (!scene_) return;
-  const bool any = std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.needs_run; });
+  const bool any =
+      std::any_of(panes_.begin(), panes_.end(), [](const Pane& p) { return p.needs_run; });
   if (!any) return;
   // A new batch replaces the running one, so every pane not yet up to date goes into it.
   std::vector<PaneJob> jobs;
@@ -167,7 +177,8 @@ void WorkbenchApp::launch_runs() {
     PaneRequest request = p.request(version_for(p), repeat_);
     p.waiting_for = next_ticket_++;
     p.needs_run = false;
-    jobs.push_back({static_cast<int>(k), p.waiting_for, p.family, scene_for(p), std::move(request), p.label()});
+    jobs.push_back({static_cast<int>(k), p.waiting_for, p.family, scene_for(p), std::move(request),
+                    p.label()});
   }
   runner_.start(std::move(jobs));
 }
@@ -233,7 +244,8 @@ void WorkbenchApp::frame() {
   ImGui::SetNextWindowPos(viewport->WorkPos);
   ImGui::SetNextWindowSize(viewport->WorkSize);
   const ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_NoMove |
-                                 ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_NoBringToFrontOnFocus;
+                                 ImGuiWindowFlags_NoSavedSettings |
+                                 ImGuiWindowFlags_NoBringToFrontOnFocus;
   ImGui::Begin("CG Workbench", nullptr, flags);
   draw_toolbar();
   if (!scene_error_.empty()) {
@@ -243,7 +255,8 @@ void WorkbenchApp::frame() {
   }
   const float panes_height = std::max(ImGui::GetContentRegionAvail().y * kPanesShare, 200.0f);
   if (ImGui::BeginChild("panes", {0.0f, panes_height}, false)) {
-    const ImGuiTableFlags table_flags = ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchSame;
+    const ImGuiTableFlags table_flags =
+        ImGuiTableFlags_BordersInnerV | ImGuiTableFlags_SizingStretchSame;
     if (ImGui::BeginTable("pane_columns", pane_count(), table_flags)) {
       for (int k = 0; k < pane_count(); ++k) {
         ImGui::TableNextColumn();

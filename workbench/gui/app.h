@@ -42,9 +42,9 @@ struct GuiOptions {
   std::string layer;                 // heat view: the per-pixel counter (empty: each pane's first)
   std::filesystem::path bench_json;  // shown in the scatter plot
   int repeat = 3;  // timed runs per pane: the median hides the first run's cold caches
-  std::optional<std::size_t> trace_step;  // replay every pane's trace, at this step
+  std::optional<std::size_t> trace_step;     // replay every pane's trace, at this step
   std::optional<std::pair<int, int>> probe;  // a pixel to describe, as if hovered
-  SceneLimits limits;                         // the loader's (--max-texels)
+  SceneLimits limits;                        // the loader's (--max-texels)
 };
 
 // The scene files the picker offers: DIR's *.json, sorted.

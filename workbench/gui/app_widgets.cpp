@@ -1,10 +1,10 @@
 // The widgets of WorkbenchApp's frame: toolbar, panes, summary and plot (app.cpp holds its state
 // and the runs).
+#include <imgui.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-
-#include <imgui.h>
 
 #include "color/channel_image.h"
 #include "gui/app.h"
@@ -27,15 +27,16 @@ constexpr float kFamilyComboWidth = 90.0f;
 constexpr float kMinCountersHeight = 90.0f;
 constexpr float kMinFieldWidth = 40.0f;
 constexpr float kMinScale = 0.05f;  // a very narrow pane still has an image to hover
-constexpr float kControlRows = 6.0f;  // heading, family, two of stages, views, layer; and the options' rows
+constexpr float kControlRows =
+    6.0f;  // heading, family, two of stages, views, layer; and the options' rows
 constexpr std::size_t kMinOptionRows = 1;
 constexpr float kLightEditorWidth = 380.0f;
 constexpr float kLightEditorHeight = 520.0f;
 constexpr float kLightEditorMargin = 12.0f;
-constexpr float kPositionSpeed = 0.05f;   // world units per pixel dragged
+constexpr float kPositionSpeed = 0.05f;  // world units per pixel dragged
 constexpr float kDirectionSpeed = 0.01f;
 constexpr float kAttenuationSpeed = 0.005f;
-constexpr float kAngleSpeed = 0.2f;       // degrees per pixel dragged
+constexpr float kAngleSpeed = 0.2f;  // degrees per pixel dragged
 constexpr double kMaxSpotCutoff = 90.0;
 constexpr double kMaxSpotExponent = 128.0;
 constexpr LightKind kLightKinds[] = {LightKind::point, LightKind::directional, LightKind::spot};
@@ -54,7 +55,8 @@ bool combo(const char* label, const std::vector<std::string>& items, std::string
         value = items[k];
         changed = true;
       }
-      if (k < tooltips.size() && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tooltips[k].c_str());
+      if (k < tooltips.size() && ImGui::IsItemHovered())
+        ImGui::SetTooltip("%s", tooltips[k].c_str());
     }
     ImGui::EndCombo();
   }
@@ -66,11 +68,12 @@ bool combo(const char* label, const std::vector<std::string>& items, std::string
 bool has_combo(Stage stage) { return stage != Stage::cull; }
 
 // The chosen algorithm of `stage` in `recipe` among the stage's algorithms (null if none is).
-const StageAlgorithm* chosen(const std::vector<StageAlgorithm>& algorithms, const Recipe& recipe, Stage stage) {
+const StageAlgorithm* chosen(const std::vector<StageAlgorithm>& algorithms, const Recipe& recipe,
+                             Stage stage) {
   const Choice* choice = stage_choice(recipe, stage);
   const std::string name = choice != nullptr ? choice->name : recipe.get(stage);
-  const auto it =
-      std::find_if(algorithms.begin(), algorithms.end(), [&](const StageAlgorithm& a) { return a.name == name; });
+  const auto it = std::find_if(algorithms.begin(), algorithms.end(),
+                               [&](const StageAlgorithm& a) { return a.name == name; });
   return it == algorithms.end() ? nullptr : &*it;
 }
 
@@ -94,7 +97,8 @@ std::size_t other_option_rows(const Pane& pane) {
 // options, and those when shown.
 std::size_t option_rows(const Pane& pane) {
   const std::size_t others = other_option_rows(pane);
-  return option_rows(pane.recipe, pane.stage) + (others > 0 ? 1 + (pane.other_options ? others : 0) : 0);
+  return option_rows(pane.recipe, pane.stage) +
+         (others > 0 ? 1 + (pane.other_options ? others : 0) : 0);
 }
 
 // A combo box of a stage's algorithms; true when the pane's recipe changed.
@@ -106,7 +110,8 @@ bool stage_combo(const char* id, Recipe& recipe, Stage stage, const std::string&
     summaries.push_back(a.summary);
   }
   const StageAlgorithm* entry = chosen(algorithms, recipe, stage);
-  std::string shown = entry == nullptr ? recipe.get(stage) : names[std::size_t(entry - algorithms.data())];
+  std::string shown =
+      entry == nullptr ? recipe.get(stage) : names[std::size_t(entry - algorithms.data())];
   std::string preview = prefix + shown;
   bool changed = false;
   if (ImGui::BeginCombo(id, preview.c_str())) {
@@ -149,8 +154,8 @@ void WorkbenchApp::draw_toolbar() {
     size[1] = scene_->image.height;
   }
   ImGui::InputInt2("size", size);
-  if (ImGui::IsItemDeactivatedAfterEdit() && size[0] > 0 && size[1] > 0 && size[0] <= kMaxImageSide &&
-      size[1] <= kMaxImageSide) {
+  if (ImGui::IsItemDeactivatedAfterEdit() && size[0] > 0 && size[1] > 0 &&
+      size[0] <= kMaxImageSide && size[1] <= kMaxImageSide) {
     image_size_[0] = size[0];
     image_size_[1] = size[1];
     mark_all_panes();
@@ -159,7 +164,8 @@ void WorkbenchApp::draw_toolbar() {
   ImGui::SameLine();
   ImGui::SetNextItemWidth(80.0f);
   if (ImGui::SliderInt("runs", &repeat_, 1, kMaxRepeatInWindow)) mark_all_panes();
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("timed runs per pane; the time shown is their median");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("timed runs per pane; the time shown is their median");
   ImGui::SameLine();
   if (ImGui::Button("+ pane") && pane_count() < kMaxPanes) {
     const Pane& last = panes_.back();
@@ -187,7 +193,8 @@ void WorkbenchApp::draw_toolbar() {
     shared_version_ = new_scene_version();
     mark_all_panes();
   }
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("on an image: drag to orbit, right-drag to pan, wheel to dolly");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("on an image: drag to orbit, right-drag to pan, wheel to dolly");
   const RunnerStatus status = runner_.status();
   if (status.busy) {
     ImGui::SameLine();
@@ -206,7 +213,8 @@ void WorkbenchApp::draw_pane(int k, float width, float image_height) {
   // the pane with the most options needs (two options a row).
   std::size_t rows = kMinOptionRows;
   for (const Pane& p : panes_) rows = std::max(rows, option_rows(p));
-  const float controls_height = (kControlRows + static_cast<float>(rows)) * ImGui::GetFrameHeightWithSpacing();
+  const float controls_height =
+      (kControlRows + static_cast<float>(rows)) * ImGui::GetFrameHeightWithSpacing();
   if (ImGui::BeginChild("controls", {0.0f, controls_height}, false)) draw_pane_controls(pane, k);
   ImGui::EndChild();
   if (!pane.output) {
@@ -270,7 +278,8 @@ void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
   if (other_option_rows(pane) > 0) {
     // Folded by default: the pane's own stage is what it is about, and the image matters more.
     ImGui::SetNextItemOpen(pane.other_options);
-    pane.other_options = ImGui::TreeNodeEx("options of the other stages", ImGuiTreeNodeFlags_NoTreePushOnOpen);
+    pane.other_options =
+        ImGui::TreeNodeEx("options of the other stages", ImGuiTreeNodeFlags_NoTreePushOnOpen);
     if (pane.other_options) {
       for (const StageDescription& d : frame_stages()) {
         if (has_combo(d.stage) && d.stage != pane.stage) draw_stage_options(pane, d.stage);
@@ -292,7 +301,8 @@ void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
   if (pane.view == ViewMode::channels) {
     std::string chosen = channel_choice_from_string(pane.layer) ? pane.layer : "hsv/H";
     ImGui::SetNextItemWidth(-FLT_MIN);
-    if (combo("##channel", all_channel_choices(), chosen) || pane.layer != chosen) pane.layer = chosen;
+    if (combo("##channel", all_channel_choices(), chosen) || pane.layer != chosen)
+      pane.layer = chosen;
   }
   if (pane.view == ViewMode::diff) {
     const int other = diff_partner(pane, k);
@@ -378,9 +388,10 @@ void WorkbenchApp::update_texture(Pane& pane, int k) {
   if (const int other = diff_partner(pane, k); pane.view == ViewMode::diff && other >= 0) {
     request.other = panes_[std::size_t(other)].output.get();
   }
-  const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(pane.output.get())) + "|" +
-                          std::string(to_string(request.mode)) + "|" + request.layer + "|" +
-                          std::to_string(request.heat_max) + "|" + std::to_string(request.error_max) + "|" +
+  const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(pane.output.get())) +
+                          "|" + std::string(to_string(request.mode)) + "|" + request.layer + "|" +
+                          std::to_string(request.heat_max) + "|" +
+                          std::to_string(request.error_max) + "|" +
                           std::to_string(reinterpret_cast<std::uintptr_t>(request.other));
   if (key == pane.texture_key) return;
   pane.view_shown = make_view(*pane.output, request);
@@ -390,7 +401,8 @@ void WorkbenchApp::update_texture(Pane& pane, int k) {
 
 int WorkbenchApp::diff_partner(const Pane& pane, int k) const {
   if (pane_count() < 2) return -1;
-  if (pane.diff_with >= 0 && pane.diff_with != k && pane.diff_with < pane_count()) return pane.diff_with;
+  if (pane.diff_with >= 0 && pane.diff_with != k && pane.diff_with < pane_count())
+    return pane.diff_with;
   return (k + 1) % pane_count();
 }
 
@@ -399,12 +411,14 @@ void WorkbenchApp::move_camera(Pane& pane, float image_height) {
   Camera& camera = camera_of(pane);
   const Camera before = camera;
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Left)) {
-    camera = orbit(camera, -io.MouseDelta.x * kOrbitRadiansPerPixel, io.MouseDelta.y * kOrbitRadiansPerPixel);
+    camera = orbit(camera, -io.MouseDelta.x * kOrbitRadiansPerPixel,
+                   io.MouseDelta.y * kOrbitRadiansPerPixel);
   }
   if (ImGui::IsItemActive() && ImGui::IsMouseDragging(ImGuiMouseButton_Right)) {
     camera = pan(camera, -io.MouseDelta.x / image_height, io.MouseDelta.y / image_height);
   }
-  if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f) camera = dolly(camera, io.MouseWheel * kDollyPerWheelStep);
+  if (ImGui::IsItemHovered() && io.MouseWheel != 0.0f)
+    camera = dolly(camera, io.MouseWheel * kDollyPerWheelStep);
   if (same_camera(before, camera)) return;
   if (cameras_linked_) {
     shared_version_ = new_scene_version();
@@ -418,13 +432,15 @@ void WorkbenchApp::move_camera(Pane& pane, float image_height) {
 void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_height) {
   const PaneOutput& out = *pane.output;
   update_texture(pane, k);
-  const float scale = std::max(std::min(width / float(out.width), image_height / float(out.height)), kMinScale);
+  const float scale =
+      std::max(std::min(width / float(out.width), image_height / float(out.height)), kMinScale);
   const ImVec2 size{float(out.width) * scale, float(out.height) * scale};
-  ImGui::InvisibleButton("image", size, ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
+  ImGui::InvisibleButton("image", size,
+                         ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   const ImVec2 origin = ImGui::GetItemRectMin();
   ImDrawList* draw = ImGui::GetWindowDrawList();
-  draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(pane.texture->id())), origin,
-                 {origin.x + size.x, origin.y + size.y});
+  draw->AddImage(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(pane.texture->id())),
+                 origin, {origin.x + size.x, origin.y + size.y});
   if (ImGui::IsItemHovered()) {
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     hovered_next_ = {std::clamp(int((mouse.x - origin.x) / scale), 0, out.width - 1),
@@ -473,19 +489,22 @@ void WorkbenchApp::draw_pane_details(Pane& pane) {
       ImGui::SameLine();
       ImGui::SetNextItemWidth(-FLT_MIN);
       float speed = static_cast<float>(pane.player.steps_per_second);
-      if (ImGui::SliderFloat("##speed", &speed, 1.0f, 10000.0f, "%.0f steps/s", ImGuiSliderFlags_Logarithmic)) {
+      if (ImGui::SliderFloat("##speed", &speed, 1.0f, 10000.0f, "%.0f steps/s",
+                             ImGuiSliderFlags_Logarithmic)) {
         pane.player.steps_per_second = speed;
       }
       int step = static_cast<int>(pane.player.step());
       ImGui::SetNextItemWidth(-FLT_MIN);
-      if (ImGui::SliderInt("##step", &step, 0, static_cast<int>(pane.player.steps()) - 1, "step %d")) {
+      if (ImGui::SliderInt("##step", &step, 0, static_cast<int>(pane.player.steps()) - 1,
+                           "step %d")) {
         pane.player.set_step(static_cast<std::size_t>(step));
       }
       ImGui::TextWrapped("%s", out.describe_step(pane.player.step()).c_str());
     }
     ImGui::TextDisabled("%s", out.trace_note().c_str());
   }
-  const ImGuiTableFlags flags = ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersOuter;
+  const ImGuiTableFlags flags =
+      ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersOuter;
   const float height = std::max(ImGui::GetContentRegionAvail().y, kMinCountersHeight);
   if (ImGui::BeginTable("counters", 2, flags, {0.0f, height})) {
     ImGui::TableSetupColumn("counter", ImGuiTableColumnFlags_WidthStretch, kCounterNameWeight);
@@ -497,9 +516,11 @@ void WorkbenchApp::draw_pane_details(Pane& pane) {
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(value.c_str());
     };
-    row("time", format_ms(out.time.median_ms) + " ms (median of " + std::to_string(out.time.repeat) + ")");
+    row("time",
+        format_ms(out.time.median_ms) + " ms (median of " + std::to_string(out.time.repeat) + ")");
     row("differs from " + out.reference, std::to_string(out.pixels_differing) + " px");
-    for (const Counter& c : out.counters.all()) row(short_counter_name(c.name), format_value(c.value));
+    for (const Counter& c : out.counters.all())
+      row(short_counter_name(c.name), format_value(c.value));
     ImGui::EndTable();
   }
 }
@@ -517,16 +538,19 @@ void WorkbenchApp::draw_bottom() {
     all_rmse = all_rmse && out->counters.has("error/rmse");
   }
   const bool by_rmse = any && all_rmse;
-  const ErrorAxis axis = by_rmse ? ErrorAxis{"RMSE against the reference (sRGB 0..1)", false} : ErrorAxis{};
+  const ErrorAxis axis =
+      by_rmse ? ErrorAxis{"RMSE against the reference (sRGB 0..1)", false} : ErrorAxis{};
   std::vector<ScatterPoint> points;
   for (std::size_t k = 0; k < panes_.size(); ++k) {
     const PaneOutput* out = outputs[k];
     if (out != nullptr && out->failure.empty()) {
       const double error = by_rmse ? out->counters.get("error/rmse") : out->fraction_differing;
-      points.push_back({labels[k], scene_path_.filename().string(), out->time.median_ms, error, false});
+      points.push_back(
+          {labels[k], scene_path_.filename().string(), out->time.median_ms, error, false});
     }
   }
-  if (ImGui::BeginChild("summary", {width * (1.0f - kPlotShare), 0.0f}, true)) draw_summary_table(outputs);
+  if (ImGui::BeginChild("summary", {width * (1.0f - kPlotShare), 0.0f}, true))
+    draw_summary_table(outputs);
   ImGui::EndChild();
   ImGui::SameLine();
   if (ImGui::BeginChild("plot", {0.0f, 0.0f}, true)) {
@@ -543,7 +567,8 @@ void WorkbenchApp::draw_bottom() {
     if (!bench_points_.empty()) {
       std::vector<std::string> scenes{"(none)"};
       for (const ScatterPoint& p : bench_points_) {
-        if (std::find(scenes.begin(), scenes.end(), p.scene) == scenes.end()) scenes.push_back(p.scene);
+        if (std::find(scenes.begin(), scenes.end(), p.scene) == scenes.end())
+          scenes.push_back(p.scene);
       }
       std::string shown = bench_scene_.empty() ? "(none)" : bench_scene_;
       ImGui::SameLine();
@@ -553,16 +578,19 @@ void WorkbenchApp::draw_bottom() {
         if (p.scene == bench_scene_) points.push_back(p);
       }
     }
-    if (!bench_error_.empty()) ImGui::TextColored({1.0f, 0.45f, 0.45f, 1.0f}, "%s", bench_error_.c_str());
+    if (!bench_error_.empty())
+      ImGui::TextColored({1.0f, 0.45f, 0.45f, 1.0f}, "%s", bench_error_.c_str());
     draw_scatter_plot(points, ImGui::GetContentRegionAvail(), axis);
   }
   ImGui::EndChild();
 }
 
 void WorkbenchApp::draw_weber_ramp() {
-  ImGui::SetNextWindowPos({kLightEditorMargin * 4.0f, kLightEditorMargin * 6.0f}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos({kLightEditorMargin * 4.0f, kLightEditorMargin * 6.0f},
+                          ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowBgAlpha(1.0f);  // the grey levels are the point: nothing may show through
-  if (!ImGui::Begin("weber ramp", &weber_ramp_, ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize)) {
+  if (!ImGui::Begin("weber ramp", &weber_ramp_,
+                    ImGuiWindowFlags_NoSavedSettings | ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
     return;
   }
@@ -580,15 +608,17 @@ void WorkbenchApp::draw_weber_ramp() {
     weber_size_ = {float(ramp.width), float(ramp.height)};
     weber_key_ = key;
   }
-  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(weber_texture_->id())), weber_size_);
+  ImGui::Image(reinterpret_cast<ImTextureID>(static_cast<std::uintptr_t>(weber_texture_->id())),
+               weber_size_);
   ImGui::End();
 }
 
 void WorkbenchApp::draw_light_editor() {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
-  ImGui::SetNextWindowPos({viewport->WorkPos.x + viewport->WorkSize.x - kLightEditorWidth - kLightEditorMargin,
-                           viewport->WorkPos.y + kLightEditorMargin * 4.0f},
-                          ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowPos(
+      {viewport->WorkPos.x + viewport->WorkSize.x - kLightEditorWidth - kLightEditorMargin,
+       viewport->WorkPos.y + kLightEditorMargin * 4.0f},
+      ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSize({kLightEditorWidth, kLightEditorHeight}, ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("lights", &light_editor_, ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::End();
@@ -618,7 +648,8 @@ void WorkbenchApp::draw_light_editor() {
   for (std::size_t i = 0; i < lights.size(); ++i) {
     Light& light = lights[i];
     ImGui::PushID(static_cast<int>(i));
-    const std::string header = "light " + std::to_string(i) + ": " + std::string(to_string(light.kind)) + "###light";
+    const std::string header =
+        "light " + std::to_string(i) + ": " + std::string(to_string(light.kind)) + "###light";
     if (ImGui::CollapsingHeader(header.c_str(), ImGuiTreeNodeFlags_DefaultOpen)) {
       std::string kind(to_string(light.kind));
       std::vector<std::string> kinds;
@@ -628,12 +659,12 @@ void WorkbenchApp::draw_light_editor() {
         changed = true;
       }
       if (light.kind != LightKind::directional) {
-        changed |= ImGui::DragScalarN("position", ImGuiDataType_Double, &light.position[0], 3, kPositionSpeed, nullptr,
-                                      nullptr, "%.2f");
+        changed |= ImGui::DragScalarN("position", ImGuiDataType_Double, &light.position[0], 3,
+                                      kPositionSpeed, nullptr, nullptr, "%.2f");
       }
       if (light.kind != LightKind::point) {
-        if (ImGui::DragScalarN("direction", ImGuiDataType_Double, &light.direction[0], 3, kDirectionSpeed, nullptr,
-                               nullptr, "%.3f")) {
+        if (ImGui::DragScalarN("direction", ImGuiDataType_Double, &light.direction[0], 3,
+                               kDirectionSpeed, nullptr, nullptr, "%.3f")) {
           // Where the light travels: a unit vector (light_term() takes -direction as L).
           if (glm::length(light.direction) > 0.0) light.direction = glm::normalize(light.direction);
           changed = true;
@@ -642,7 +673,8 @@ void WorkbenchApp::draw_light_editor() {
       colour("colour Ip", light.intensity);
       if (light.kind != LightKind::directional) {
         double c[3] = {light.c0, light.c1, light.c2};
-        if (ImGui::DragScalarN("c0 c1 c2", ImGuiDataType_Double, c, 3, kAttenuationSpeed, &zero, nullptr, "%.3f")) {
+        if (ImGui::DragScalarN("c0 c1 c2", ImGuiDataType_Double, c, 3, kAttenuationSpeed, &zero,
+                               nullptr, "%.3f")) {
           for (double& v : c) v = std::max(v, 0.0);
           if (c[0] + c[1] + c[2] > 0.0) {  // not all 0, as the scene file requires
             light.c0 = c[0], light.c1 = c[1], light.c2 = c[2];
@@ -652,10 +684,10 @@ void WorkbenchApp::draw_light_editor() {
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("f(d) = min(1 / (c0 + c1 d + c2 d^2), 1)");
       }
       if (light.kind == LightKind::spot) {
-        changed |= ImGui::DragScalar("cutoff (deg)", ImGuiDataType_Double, &light.spot_cutoff_deg, kAngleSpeed, &zero,
-                                     &kMaxSpotCutoff, "%.1f");
-        changed |= ImGui::DragScalar("exponent", ImGuiDataType_Double, &light.spot_exponent, kAngleSpeed, &zero,
-                                     &kMaxSpotExponent, "%.1f");
+        changed |= ImGui::DragScalar("cutoff (deg)", ImGuiDataType_Double, &light.spot_cutoff_deg,
+                                     kAngleSpeed, &zero, &kMaxSpotCutoff, "%.1f");
+        changed |= ImGui::DragScalar("exponent", ImGuiDataType_Double, &light.spot_exponent,
+                                     kAngleSpeed, &zero, &kMaxSpotExponent, "%.1f");
         if (ImGui::IsItemHovered()) ImGui::SetTooltip("inside the cone: cos(angle)^exponent");
       }
       if (ImGui::Button("remove")) removed = i;

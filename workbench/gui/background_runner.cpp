@@ -7,11 +7,14 @@
 
 namespace cgw::gui {
 
-std::shared_ptr<const PaneOutput> run_pane_job(const PaneJob& job, const std::atomic<bool>& cancel) {
-  return run_pane(job.scene, job.family != nullptr ? *job.family : *pane_families().front(), job.request, cancel);
+std::shared_ptr<const PaneOutput> run_pane_job(const PaneJob& job,
+                                               const std::atomic<bool>& cancel) {
+  return run_pane(job.scene, job.family != nullptr ? *job.family : *pane_families().front(),
+                  job.request, cancel);
 }
 
-BackgroundRunner::BackgroundRunner(PaneJobRunner run) : run_(std::move(run)), thread_([this] { work(); }) {}
+BackgroundRunner::BackgroundRunner(PaneJobRunner run)
+    : run_(std::move(run)), thread_([this] { work(); }) {}
 
 BackgroundRunner::~BackgroundRunner() {
   {

@@ -28,7 +28,8 @@ struct PaneJob {
 };
 
 // What a job runs: run_pane() of the pane model, unless a test asks for something else.
-using PaneJobRunner = std::function<std::shared_ptr<const PaneOutput>(const PaneJob&, const std::atomic<bool>& cancel)>;
+using PaneJobRunner = std::function<std::shared_ptr<const PaneOutput>(
+    const PaneJob&, const std::atomic<bool>& cancel)>;
 std::shared_ptr<const PaneOutput> run_pane_job(const PaneJob& job, const std::atomic<bool>& cancel);
 
 struct PaneResult {
@@ -68,8 +69,8 @@ class BackgroundRunner {
   std::vector<PaneJob> pending_;
   bool has_pending_ = false;
   bool quit_ = false;
-  bool running_batch_ = false;  // the worker is inside a batch (it resets busy when done)
-  std::atomic<bool> cancel_{false};  // the batch: no further jobs
+  bool running_batch_ = false;         // the worker is inside a batch (it resets busy when done)
+  std::atomic<bool> cancel_{false};    // the batch: no further jobs
   std::atomic<bool> stop_now_{false};  // the running job too, through its cancellation points
   RunnerStatus status_;
   std::vector<PaneResult> finished_;

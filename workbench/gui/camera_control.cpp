@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -27,9 +26,11 @@ Camera orbit(const Camera& camera, double yaw, double pitch) {
   const double length = glm::length(offset);
   if (length < kMinDistance) return out;
   const double angle_to_up = std::acos(std::clamp(glm::dot(offset / length, up), -1.0, 1.0));
-  const double limited = std::clamp(angle_to_up - pitch, kMinPoleAngle, glm::pi<double>() - kMinPoleAngle);
+  const double limited =
+      std::clamp(angle_to_up - pitch, kMinPoleAngle, glm::pi<double>() - kMinPoleAngle);
   const glm::dvec3 right = glm::cross(up, offset);
-  if (glm::length(right) > kMinDistance) offset = rotate(offset, limited - angle_to_up, glm::normalize(right));
+  if (glm::length(right) > kMinDistance)
+    offset = rotate(offset, limited - angle_to_up, glm::normalize(right));
   out.eye = camera.target + offset;
   return out;
 }
@@ -63,7 +64,8 @@ Camera dolly(const Camera& camera, double factor) {
 
 bool same_camera(const Camera& a, const Camera& b) {
   return a.projection == b.projection && a.eye == b.eye && a.target == b.target && a.up == b.up &&
-         a.fovy_deg == b.fovy_deg && a.ortho_height == b.ortho_height && a.near == b.near && a.far == b.far;
+         a.fovy_deg == b.fovy_deg && a.ortho_height == b.ortho_height && a.near == b.near &&
+         a.far == b.far;
 }
 
 }  // namespace cgw::gui

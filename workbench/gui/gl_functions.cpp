@@ -1,10 +1,10 @@
 #include "gui/gl_functions.h"
 
+#include <GL/gl.h>
+
 #include <cstring>
 #include <stdexcept>
 #include <string>
-
-#include <GL/gl.h>
 
 namespace cgw::gui {
 namespace {

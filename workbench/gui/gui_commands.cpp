@@ -18,7 +18,8 @@ constexpr int kDefaultScreenshotFrames = 3;
 constexpr int kMaxTraceStep = 100'000'000;
 
 // A window or image size: parse_size's range, which is the loader's image side (kMaxWindowSide).
-std::pair<int, int> checked_size(const Args& args, const std::string& flag, std::pair<int, int> fallback) {
+std::pair<int, int> checked_size(const Args& args, const std::string& flag,
+                                 std::pair<int, int> fallback) {
   const auto text = args.get(flag);
   return text ? parse_size(*text, "--" + flag) : fallback;
 }
@@ -33,7 +34,8 @@ gui::GuiOptions gui_options(const Args& args) {
   if (auto vary = args.get("vary")) {
     if (vary->find('=') != std::string::npos) {  // --vary STAGE=A,B,C: the panes too
       if (args.has("panes")) {
-        throw UsageError("--vary " + *vary + " names the panes; leave --panes out, or give --vary STAGE");
+        throw UsageError("--vary " + *vary +
+                         " names the panes; leave --panes out, or give --vary STAGE");
       }
       const Variation v = parse_variation(*vary);
       o.vary = v.stage;
@@ -53,38 +55,45 @@ gui::GuiOptions gui_options(const Args& args) {
   if (args.has("image-size")) o.image_size = checked_size(args, "image-size", {0, 0});
   if (auto view = args.get("view")) {
     const auto mode = gui::view_mode_from_string(*view);
-    if (!mode) throw UsageError("--view " + *view + ": expected image, heat, error, diff or channels");
+    if (!mode)
+      throw UsageError("--view " + *view + ": expected image, heat, error, diff or channels");
     o.view = *mode;
   }
   if (auto layer = args.get("layer")) o.layer = *layer;
   if (auto bench = args.get("bench")) o.bench_json = *bench;
   o.repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
-  if (args.has("trace-step")) o.trace_step = static_cast<std::size_t>(args.get_int("trace-step", 0, 0, kMaxTraceStep));
-  if (args.has("probe")) o.probe = parse_pair(args.require("probe"), "--probe", 0, kMaxWindowSide - 1);  // "XxY", as sizes are written
+  if (args.has("trace-step"))
+    o.trace_step = static_cast<std::size_t>(args.get_int("trace-step", 0, 0, kMaxTraceStep));
+  if (args.has("probe"))
+    o.probe = parse_pair(args.require("probe"), "--probe", 0,
+                         kMaxWindowSide - 1);  // "XxY", as sizes are written
   return o;
 }
 
 std::vector<FlagSpec> shared_flags() {
   std::vector<FlagSpec> flags = {
-          {"scene", "FILE", "scene file (default: default.json of --scenes, else its first *.json)"},
-          {"scenes", "DIR", "folder the scene picker lists (default: the scene's folder)"},
-          max_texels_flag(),
-          {"panes", "LIST", "1 to 4 comma-separated panes: [FAMILY/]VALUE[:OPTION=VALUE...], each a value of the "
-                            "stage --vary names (FAMILY/: of that family's stage: visibility/, texture/, shading/), "
-                            "e.g. zbuffer,zbuffer:depth-format=fixed16,painter (default: the stage's first two)"},
-          {"vary", "STAGE[=A,B]", "the stage the panes vary, the others fixed by the stage flags: visibility "
-                                  "(default), interpolation, filter, shading, illumination; STAGE=A,B,C gives the "
-                                  "panes too, as for compare"},
-          {"light-editor", "", "open the light editor"},
-          {"weber-ramp", "", "open the Weber-law grey ramp (chapter 8) beside a linear one"},
-          {"image-size", "WxH", "the algorithms' image size, overriding the scene's"},
-          {"view", "MODE", "every pane's view: image (default), heat, error, diff or channels"},
-          {"layer", "NAME", "heat view: the per-pixel counter, e.g. 'subdivision level' (default: each pane's first); "
-                            "channels view: a colour model's channel, e.g. hsv/S, yiq/I (default hsv/H)"},
-          {"bench", "FILE", "a bench.json of `workbench bench`, shown in the speed/error plot"},
-          repeat_flag(kDefaultRepeat),
-          {"trace-step", "K", "replay every pane's trace, showing step K"},
-          {"probe", "XxY", "describe this pixel in every pane, as if hovered"}};
+      {"scene", "FILE", "scene file (default: default.json of --scenes, else its first *.json)"},
+      {"scenes", "DIR", "folder the scene picker lists (default: the scene's folder)"},
+      max_texels_flag(),
+      {"panes", "LIST",
+       "1 to 4 comma-separated panes: [FAMILY/]VALUE[:OPTION=VALUE...], each a value of the "
+       "stage --vary names (FAMILY/: of that family's stage: visibility/, texture/, shading/), "
+       "e.g. zbuffer,zbuffer:depth-format=fixed16,painter (default: the stage's first two)"},
+      {"vary", "STAGE[=A,B]",
+       "the stage the panes vary, the others fixed by the stage flags: visibility "
+       "(default), interpolation, filter, shading, illumination; STAGE=A,B,C gives the "
+       "panes too, as for compare"},
+      {"light-editor", "", "open the light editor"},
+      {"weber-ramp", "", "open the Weber-law grey ramp (chapter 8) beside a linear one"},
+      {"image-size", "WxH", "the algorithms' image size, overriding the scene's"},
+      {"view", "MODE", "every pane's view: image (default), heat, error, diff or channels"},
+      {"layer", "NAME",
+       "heat view: the per-pixel counter, e.g. 'subdivision level' (default: each pane's first); "
+       "channels view: a colour model's channel, e.g. hsv/S, yiq/I (default hsv/H)"},
+      {"bench", "FILE", "a bench.json of `workbench bench`, shown in the speed/error plot"},
+      repeat_flag(kDefaultRepeat),
+      {"trace-step", "K", "replay every pane's trace, showing step K"},
+      {"probe", "XxY", "describe this pixel in every pane, as if hovered"}};
   for (FlagSpec& f : stage_flags(true)) flags.push_back(std::move(f));
   return flags;
 }
@@ -106,13 +115,15 @@ int run_screenshot(const Args& args) {
   // The window shows a bad scene's error in place of panes; a script asking for a picture of the
   // scene gets the error and exit 2, unless it asked for the picture of the error.
   if (!frame.scene_error.empty() && !args.has("draw-scene-error")) {
-    std::cerr << "error: " << frame.scene_error << "\n(--draw-scene-error writes the window showing it)\n";
+    std::cerr << "error: " << frame.scene_error
+              << "\n(--draw-scene-error writes the window showing it)\n";
     return kExitBadInput;
   }
   write_png(out, frame.image);
-  if (!frame.scene_error.empty()) std::cerr << "warning: the window shows a scene error: " << frame.scene_error << "\n";
-  std::cout << "wrote " << out.string() << " (" << width << "x" << height << "), " << frames << " frames, "
-            << format_ms(frame.ms_per_frame) << " ms per frame headless\n";
+  if (!frame.scene_error.empty())
+    std::cerr << "warning: the window shows a scene error: " << frame.scene_error << "\n";
+  std::cout << "wrote " << out.string() << " (" << width << "x" << height << "), " << frames
+            << " frames, " << format_ms(frame.ms_per_frame) << " ms per frame headless\n";
   return kExitOk;
 }
 
@@ -121,29 +132,38 @@ int run_screenshot(const Args& args) {
 Command gui_command() {
   std::vector<FlagSpec> flags = shared_flags();
   flags.push_back({"size", "WxH", "window size (default 1400x900)"});
-  flags.push_back({"frames", "N", "quit after N frames with every pane's result in (default: run until closed)"});
-  flags.push_back({"capture", "FILE", "write the last frame's pixels to this PNG (with --frames)", true});
-  return {{"gui",
-           "The workbench window: 1 to 4 panes side by side, each an algorithm with its options and "
-           "view (image, heat map, error, difference), one camera, counters, a summary table, "
-           "step-through of traces and a speed/error plot. `workbench` alone opens it when DISPLAY is set.",
-           "[--scene F] [--panes A,B,...] [--vary STAGE] [--shading M --illumination M ...] [--size WxH] "
-           "[--frames N --capture out.png]",
-           std::move(flags)},
-          run_gui};
+  flags.push_back({"frames", "N",
+                   "quit after N frames with every pane's result in (default: run until closed)"});
+  flags.push_back(
+      {"capture", "FILE", "write the last frame's pixels to this PNG (with --frames)", true});
+  return {
+      {"gui",
+       "The workbench window: 1 to 4 panes side by side, each an algorithm with its options and "
+       "view (image, heat map, error, difference), one camera, counters, a summary table, "
+       "step-through of traces and a speed/error plot. `workbench` alone opens it when DISPLAY is "
+       "set.",
+       "[--scene F] [--panes A,B,...] [--vary STAGE] [--shading M --illumination M ...] [--size "
+       "WxH] "
+       "[--frames N --capture out.png]",
+       std::move(flags)},
+      run_gui};
 }
 
 Command screenshot_command() {
   std::vector<FlagSpec> flags = shared_flags();
   flags.push_back({"out", "FILE", "the PNG to write", true});
-  flags.push_back({"size", "WxH", "the picture's size, as a window of that size (default 1280x800)"});
+  flags.push_back(
+      {"size", "WxH", "the picture's size, as a window of that size (default 1280x800)"});
   flags.push_back({"frames", "N", "frames drawn before the picture is taken (default 3)"});
-  flags.push_back({"draw-scene-error", "", "a scene that fails to load: write the window showing its error (exit 0) "
-                                           "instead of exit 2"});
+  flags.push_back({"draw-scene-error", "",
+                   "a scene that fails to load: write the window showing its error (exit 0) "
+                   "instead of exit 2"});
   return {{"screenshot",
-           "Draws the window's frame headless (the same ImGui code, into an OSMesa buffer) and writes it "
+           "Draws the window's frame headless (the same ImGui code, into an OSMesa buffer) and "
+           "writes it "
            "as a PNG.",
-           "--out gui.png [--scene F] [--panes A,B] [--vary STAGE] [--shading M --illumination M ...] [--size WxH] "
+           "--out gui.png [--scene F] [--panes A,B] [--vary STAGE] [--shading M --illumination M "
+           "...] [--size WxH] "
            "[--view image|heat|error|diff]",
            std::move(flags)},
           run_screenshot};

@@ -1,16 +1,16 @@
 #include "gui/headless.h"
 
-#include <algorithm>
-#include <chrono>
-
 #include <GL/osmesa.h>
 #include <backends/imgui_impl_opengl2.h>
 #include <imgui.h>
 
+#include <algorithm>
+#include <chrono>
+
+#include "color/channel_image.h"
 #include "gl/osmesa_context.h"
 #include "gui/imgui_session.h"
 #include "gui/views.h"
-#include "color/channel_image.h"
 
 namespace cgw::gui {
 namespace {
@@ -66,7 +66,8 @@ void check_layer(const WorkbenchApp& app, const GuiOptions& options) {
   if (options.layer.empty()) return;
   if (options.view == ViewMode::channels) {
     if (!channel_choice_from_string(options.layer)) {
-      throw UsageError("--layer " + options.layer + ": the channels view takes a colour model's channel: " +
+      throw UsageError("--layer " + options.layer +
+                       ": the channels view takes a colour model's channel: " +
                        join(all_channel_choices(), ", "));
     }
     return;
@@ -80,7 +81,8 @@ void check_layer(const WorkbenchApp& app, const GuiOptions& options) {
       if (std::find(known.begin(), known.end(), l.name) == known.end()) known.push_back(l.name);
     }
   }
-  throw UsageError("--layer " + options.layer + ": no pane keeps it; the panes keep: " + join(known, ", "));
+  throw UsageError("--layer " + options.layer +
+                   ": no pane keeps it; the panes keep: " + join(known, ", "));
 }
 }  // namespace
 

@@ -3,9 +3,9 @@
 // the window adds where an image lies on screen and how a step of a trace is drawn over it.
 #pragma once
 
-#include <cstddef>
-
 #include <imgui.h>
+
+#include <cstddef>
 
 #include "frame/pane_model.h"
 

@@ -4,21 +4,20 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <numeric>
 #include <stdexcept>
 #include <system_error>
-
-#include <nlohmann/json.hpp>
 
 #include "io/file_guard.h"
 
 namespace cgw::gui {
 namespace {
 
-constexpr float kMargin = 44.0f;      // room for the axis labels
-constexpr double kMinTimeMs = 1e-4;   // log axis: times below this are drawn at it
+constexpr float kMargin = 44.0f;     // room for the axis labels
+constexpr double kMinTimeMs = 1e-4;  // log axis: times below this are drawn at it
 constexpr std::size_t kMaxLabels = 24;
-constexpr double kMinDecades = 0.5;   // narrowest time axis
+constexpr double kMinDecades = 0.5;  // narrowest time axis
 constexpr ImU32 kPaneColor = IM_COL32(255, 200, 40, 255);
 constexpr ImU32 kBenchColor = IM_COL32(90, 160, 255, 220);
 constexpr ImU32 kFrontColor = IM_COL32(255, 90, 90, 255);
@@ -46,8 +45,9 @@ std::vector<ScatterPoint> load_bench_points(const std::filesystem::path& path) {
   std::vector<ScatterPoint> points;
   for (const auto& row : doc["rows"]) {
     if (!row.value("ran", false) || !row.contains("time_ms") || !row.contains("error")) continue;
-    points.push_back({row.value("algorithm", std::string("?")), row.value("scene", std::string("?")),
-                      row["time_ms"].value("median", 0.0), row["error"].value("fraction", 0.0), true});
+    points.push_back({row.value("algorithm", std::string("?")),
+                      row.value("scene", std::string("?")), row["time_ms"].value("median", 0.0),
+                      row["error"].value("fraction", 0.0), true});
   }
   return points;
 }
@@ -61,12 +61,14 @@ std::vector<std::size_t> pareto_front(const std::vector<ScatterPoint>& points) {
   });
   std::vector<std::size_t> front;
   for (std::size_t k : order) {
-    if (front.empty() || points[k].error_fraction < points[front.back()].error_fraction) front.push_back(k);
+    if (front.empty() || points[k].error_fraction < points[front.back()].error_fraction)
+      front.push_back(k);
   }
   return front;
 }
 
-void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size, const ErrorAxis& axis) {
+void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size,
+                       const ErrorAxis& axis) {
   ImGui::InvisibleButton("scatter", size);
   ImDrawList* draw = ImGui::GetWindowDrawList();
   const ImVec2 p0 = ImGui::GetItemRectMin(), p1 = ImGui::GetItemRectMax();
@@ -92,7 +94,8 @@ void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size, con
   const auto to_screen = [&](const ScatterPoint& p) {
     const double t = std::log10(std::max(p.time_ms, kMinTimeMs));
     const double u = (t - t_lo) / (t_hi - t_lo), v = p.error_fraction / e_hi;
-    return ImVec2{a.x + static_cast<float>(u) * (b.x - a.x), b.y - static_cast<float>(v) * (b.y - a.y)};
+    return ImVec2{a.x + static_cast<float>(u) * (b.x - a.x),
+                  b.y - static_cast<float>(v) * (b.y - a.y)};
   };
   char text[64];
   // Ticks at 1, 2 and 5 times each power of ten inside the range.
@@ -124,7 +127,8 @@ void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size, con
     }
     const std::vector<std::size_t> front = pareto_front(subset);
     for (std::size_t k = 1; k < front.size(); ++k) {
-      draw->AddLine(to_screen(subset[front[k - 1]]), to_screen(subset[front[k]]), kFrontColor, 2.0f);
+      draw->AddLine(to_screen(subset[front[k - 1]]), to_screen(subset[front[k]]), kFrontColor,
+                    2.0f);
     }
   }
   // Panes first, so their labels win over the bench's; a label that would overlap one already
@@ -154,11 +158,11 @@ void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size, con
       const ImVec2 at = to_screen(p);
       if (std::abs(at.x - mouse.x) < 5.0f && std::abs(at.y - mouse.y) < 5.0f) {
         if (axis.percent) {
-          ImGui::SetTooltip("%s (%s)\n%.4g ms, %.4g%% differing", p.label.c_str(), p.scene.c_str(), p.time_ms,
-                            p.error_fraction * 100.0);
+          ImGui::SetTooltip("%s (%s)\n%.4g ms, %.4g%% differing", p.label.c_str(), p.scene.c_str(),
+                            p.time_ms, p.error_fraction * 100.0);
         } else {
-          ImGui::SetTooltip("%s (%s)\n%.4g ms, %s %.4g", p.label.c_str(), p.scene.c_str(), p.time_ms,
-                            axis.caption.c_str(), p.error_fraction);
+          ImGui::SetTooltip("%s (%s)\n%.4g ms, %s %.4g", p.label.c_str(), p.scene.c_str(),
+                            p.time_ms, axis.caption.c_str(), p.error_fraction);
         }
         break;
       }

@@ -3,11 +3,11 @@
 // faster and more accurate) is joined. Drawn with ImGui's draw lists, no plotting library.
 #pragma once
 
+#include <imgui.h>
+
 #include <filesystem>
 #include <string>
 #include <vector>
-
-#include <imgui.h>
 
 namespace cgw::gui {
 
@@ -34,6 +34,7 @@ struct ErrorAxis {
   bool percent = true;
 };
 
-void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size, const ErrorAxis& axis = {});
+void draw_scatter_plot(const std::vector<ScatterPoint>& points, ImVec2 size,
+                       const ErrorAxis& axis = {});
 
 }  // namespace cgw::gui

@@ -1,9 +1,9 @@
 #include "gui/summary_table.h"
 
+#include <imgui.h>
+
 #include <algorithm>
 #include <string_view>
-
-#include <imgui.h>
 
 #include "report/format.h"
 
@@ -31,7 +31,8 @@ std::string cell_text(const std::string& row, double value) {
 // Measures where more is better (the texture family's PSNR and SSIM against its truth).
 bool higher_is_better(const std::string& row) {
   const auto ends_with = [&](std::string_view suffix) {
-    return row.size() >= suffix.size() && row.compare(row.size() - suffix.size(), suffix.size(), suffix) == 0;
+    return row.size() >= suffix.size() &&
+           row.compare(row.size() - suffix.size(), suffix.size(), suffix) == 0;
   };
   return ends_with("psnr_db") || ends_with("ssim");
 }
@@ -60,14 +61,16 @@ std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes
     }
     if (higher_is_better(name)) {
       std::vector<std::optional<double>> negated;
-      for (const auto& v : row.values) negated.push_back(v ? std::optional<double>(-*v) : std::nullopt);
+      for (const auto& v : row.values)
+        negated.push_back(v ? std::optional<double>(-*v) : std::nullopt);
       row.best = lowest_values(negated);
     } else {
       row.best = lowest_values(row.values);
     }
     rows.push_back(std::move(row));
   };
-  add("time (ms, median)", [](const PaneOutput& p) { return std::optional<double>(p.time.median_ms); });
+  add("time (ms, median)",
+      [](const PaneOutput& p) { return std::optional<double>(p.time.median_ms); });
   // Texture and shading panes measure an image error: their best is the lowest RMSE, and what
   // they count is pixels more than one 8-bit step off (visibility panes: ids that differ).
   constexpr const char* kRmse = "error/rmse";
@@ -103,7 +106,8 @@ std::vector<std::string> distinguishing_labels(const std::vector<const PaneOutpu
     if (p != nullptr) parts.push_back(label_parts(p->label));
   }
   const auto shared = [&](const std::string& part) {
-    return parts.size() > 1 && std::all_of(parts.begin(), parts.end(), [&](const std::vector<std::string>& others) {
+    return parts.size() > 1 &&
+           std::all_of(parts.begin(), parts.end(), [&](const std::vector<std::string>& others) {
              return std::find(others.begin() + 1, others.end(), part) != others.end();
            });
   };
@@ -128,7 +132,8 @@ void draw_summary_table(const std::vector<const PaneOutput*>& panes) {
   const std::vector<std::string> labels = distinguishing_labels(panes);
   const int columns = static_cast<int>(panes.size()) + 1;
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
-                                ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY | ImGuiTableFlags_SizingFixedFit;
+                                ImGuiTableFlags_ScrollX | ImGuiTableFlags_ScrollY |
+                                ImGuiTableFlags_SizingFixedFit;
   if (!ImGui::BeginTable("summary", columns, flags)) return;
   ImGui::TableSetupScrollFreeze(1, 1);
   ImGui::TableSetupColumn("measure (best: green)");

@@ -65,8 +65,10 @@ class TraceDrawer {
     }
     const Event& e = events[step];
     if (e.contains("id")) polygon_outline(e["id"].get<PolygonId>(), kCurrent, 3.0f);
-    if (e.contains("p") && e["p"].is_number()) polygon_outline(e["p"].get<PolygonId>(), kCurrent, 3.0f);
-    if (e.contains("q") && e["q"].is_number()) polygon_outline(e["q"].get<PolygonId>(), kOther, 3.0f);
+    if (e.contains("p") && e["p"].is_number())
+      polygon_outline(e["p"].get<PolygonId>(), kCurrent, 3.0f);
+    if (e.contains("q") && e["q"].is_number())
+      polygon_outline(e["q"].get<PolygonId>(), kOther, 3.0f);
   }
 
   // Warnock: every window decided so far, coloured by the rule that decided it.
@@ -96,7 +98,8 @@ class TraceDrawer {
     for (std::size_t k = step + 1; k-- > 0 && drawn < kMaxShapes; ++drawn) {
       const Event& e = events[k];
       const bool written = e.value("written", true);
-      pixel(e.value("x", 0), e.value("y", 0), written ? IM_COL32(40, 255, 40, 200) : IM_COL32(255, 40, 40, 220));
+      pixel(e.value("x", 0), e.value("y", 0),
+            written ? IM_COL32(40, 255, 40, 200) : IM_COL32(255, 40, 40, 220));
     }
     const Event& e = events[step];
     const int x = e.value("x", 0), y = e.value("y", 0);
@@ -112,7 +115,8 @@ class TraceDrawer {
     c_.draw->AddLine({c_.origin.x, line_y}, {c_.at(out_.width, 0).x, line_y}, kCurrent, 1.0f);
     // The scanline event of this row lists the active edges, whichever step is current.
     std::size_t row_step = step;
-    while (row_step > 0 && !(kind_of(events[row_step]) == "scanline" && events[row_step].value("y", -1) == y)) {
+    while (row_step > 0 &&
+           !(kind_of(events[row_step]) == "scanline" && events[row_step].value("y", -1) == y)) {
       --row_step;
     }
     const Event& line = events[row_step];
@@ -128,7 +132,8 @@ class TraceDrawer {
       const Event& e = events[k];
       if (kind_of(e) != "interval" || e.value("y", -1) != y) continue;
       const ImVec2 a = c_.at(e.value("x0", 0), y + 0.5), b = c_.at(e.value("x1", 0), y + 0.5);
-      c_.draw->AddLine({a.x, a.y + 8.0f}, {b.x, b.y + 8.0f}, polygon_color(e.value("visible", 0u)), 4.0f);
+      c_.draw->AddLine({a.x, a.y + 8.0f}, {b.x, b.y + 8.0f}, polygon_color(e.value("visible", 0u)),
+                       4.0f);
       if (k == step) c_.draw->AddRect({a.x, a.y + 5.0f}, {b.x, b.y + 11.0f}, kCurrent);
     }
   }

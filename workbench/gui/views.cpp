@@ -39,7 +39,8 @@ View error_view(const PaneOutput& out, const ViewRequest& request) {
   for (std::size_t k = 0; k < image.pixels.size(); ++k) {
     const float e = out.error[k];
     if (e > 0.0f) {
-      image.pixels[k] = heat_color(kErrorRampStart + (1.0 - kErrorRampStart) * std::min(e / max, 1.0f));
+      image.pixels[k] =
+          heat_color(kErrorRampStart + (1.0 - kErrorRampStart) * std::min(e / max, 1.0f));
     } else {
       const Rgb8 p = out.image.pixels[k];
       image.pixels[k] = {dim(p.r), dim(p.g), dim(p.b)};
@@ -47,15 +48,18 @@ View error_view(const PaneOutput& out, const ViewRequest& request) {
   }
   char scale[32];
   std::snprintf(scale, sizeof scale, "%.3g", static_cast<double>(max));
-  return {std::move(image),
-          out.error_meaning + " (white " + scale + "): " + std::to_string(out.pixels_differing) + " px",
-          out.pixels_differing};
+  return {
+      std::move(image),
+      out.error_meaning + " (white " + scale + "): " + std::to_string(out.pixels_differing) + " px",
+      out.pixels_differing};
 }
 
 View diff_view(const PaneOutput& out, const ViewRequest& request) {
   const PaneOutput* other = request.other;
-  if (other == nullptr || !other->failure.empty()) return {Image8(out.width, out.height), "no other pane to compare with", 0};
-  if (other->width != out.width || other->height != out.height || other->identity.size() != out.identity.size()) {
+  if (other == nullptr || !other->failure.empty())
+    return {Image8(out.width, out.height), "no other pane to compare with", 0};
+  if (other->width != out.width || other->height != out.height ||
+      other->identity.size() != out.identity.size()) {
     return {Image8(out.width, out.height), "sizes differ: cannot compare", 0};
   }
   std::vector<std::uint8_t> mask(out.identity.size(), 0);
@@ -65,18 +69,24 @@ View diff_view(const PaneOutput& out, const ViewRequest& request) {
     differing += mask[k];
   }
   return {difference_image(out.image, mask),
-          "magenta: differs from " + other->label + " (" + std::to_string(differing) + " px)", differing};
+          "magenta: differs from " + other->label + " (" + std::to_string(differing) + " px)",
+          differing};
 }
 
 }  // namespace
 
 std::string_view to_string(ViewMode mode) {
   switch (mode) {
-    case ViewMode::image: return "image";
-    case ViewMode::heat: return "heat";
-    case ViewMode::error: return "error";
-    case ViewMode::diff: return "diff";
-    case ViewMode::channels: return "channels";
+    case ViewMode::image:
+      return "image";
+    case ViewMode::heat:
+      return "heat";
+    case ViewMode::error:
+      return "error";
+    case ViewMode::diff:
+      return "diff";
+    case ViewMode::channels:
+      return "channels";
   }
   return "image";
 }
@@ -122,14 +132,20 @@ float error_max(const PaneOutput& out) {
 
 View make_view(const PaneOutput& out, const ViewRequest& request) {
   switch (request.mode) {
-    case ViewMode::image: return {out.image, "the frame's image", 0};
-    case ViewMode::heat: return heat_view(out, request);
-    case ViewMode::error: return error_view(out, request);
-    case ViewMode::diff: return diff_view(out, request);
+    case ViewMode::image:
+      return {out.image, "the frame's image", 0};
+    case ViewMode::heat:
+      return heat_view(out, request);
+    case ViewMode::error:
+      return error_view(out, request);
+    case ViewMode::diff:
+      return diff_view(out, request);
     case ViewMode::channels: {
-      const auto choice = channel_choice_from_string(request.layer.empty() ? "hsv/H" : request.layer);
+      const auto choice =
+          channel_choice_from_string(request.layer.empty() ? "hsv/H" : request.layer);
       if (!choice) return {out.image, "unknown channel '" + request.layer + "' (e.g. hsv/S)", 0};
-      return {channel_image(out.image, *choice), to_string(*choice) + ": the channel's range, black to white", 0};
+      return {channel_image(out.image, *choice),
+              to_string(*choice) + ": the channel's range, black to white", 0};
     }
   }
   return {out.image, "", 0};

@@ -15,24 +15,24 @@
 namespace cgw::gui {
 
 enum class ViewMode { image, heat, error, diff, channels };
-inline constexpr ViewMode kViewModes[] = {ViewMode::image, ViewMode::heat, ViewMode::error, ViewMode::diff,
-                                          ViewMode::channels};
+inline constexpr ViewMode kViewModes[] = {ViewMode::image, ViewMode::heat, ViewMode::error,
+                                          ViewMode::diff, ViewMode::channels};
 
 std::string_view to_string(ViewMode mode);
 std::optional<ViewMode> view_mode_from_string(std::string_view name);
 
 struct ViewRequest {
   ViewMode mode = ViewMode::image;
-  std::string layer;                   // heat: the per-pixel counter by name (empty: the first);
-                                       // channels: the colour model's channel, "hsv/S" (empty: "hsv/H")
-  std::uint32_t heat_max = 0;          // one scale for every pane showing this layer; 0: own max
-  float error_max = 0.0f;              // one scale for every pane's error; 0: own max
-  const PaneOutput* other = nullptr;   // diff: the pane compared with
+  std::string layer;           // heat: the per-pixel counter by name (empty: the first);
+                               // channels: the colour model's channel, "hsv/S" (empty: "hsv/H")
+  std::uint32_t heat_max = 0;  // one scale for every pane showing this layer; 0: own max
+  float error_max = 0.0f;      // one scale for every pane's error; 0: own max
+  const PaneOutput* other = nullptr;  // diff: the pane compared with
 };
 
 struct View {
   Image8 image;
-  std::string caption;  // what the colours mean
+  std::string caption;              // what the colours mean
   std::uint64_t pixels_marked = 0;  // error/diff: pixels that differ
 };
 

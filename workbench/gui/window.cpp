@@ -1,15 +1,15 @@
 #include "gui/window.h"
 
+#include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <backends/imgui_impl_opengl3.h>
+#include <imgui.h>
+
 #include <algorithm>
 #include <chrono>
 #include <iostream>
 #include <stdexcept>
 #include <string>
-
-#include <GLFW/glfw3.h>
-#include <backends/imgui_impl_glfw.h>
-#include <backends/imgui_impl_opengl3.h>
-#include <imgui.h>
 
 #include "gui/imgui_session.h"
 #include "io/image_io.h"
@@ -72,7 +72,8 @@ class Backends {
   Backends& operator=(const Backends&) = delete;
 };
 
-void write_capture(const GlFunctions& gl, int width, int height, const std::filesystem::path& path) {
+void write_capture(const GlFunctions& gl, int width, int height,
+                   const std::filesystem::path& path) {
   gl.ReadBuffer(kBackBuffer);
   write_png(path, read_back(gl, width, height));
 }
@@ -105,20 +106,28 @@ int run_window(const GuiOptions& options, const WindowOptions& window_options) {
     begin_gl_frame(gl, width, height, kClearColor[0], kClearColor[1], kClearColor[2]);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     if (window_options.frames > 0) {
-      if (app.results_ready() && frames_with_results++ == 0) first_with_results = std::chrono::steady_clock::now();
-      const double waited = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (app.results_ready() && frames_with_results++ == 0)
+        first_with_results = std::chrono::steady_clock::now();
+      const double waited =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       const bool timed_out = waited > window_options.max_wait_seconds;
       if (frames_with_results >= window_options.frames || timed_out) {
-        if (!window_options.capture.empty()) write_capture(gl, width, height, window_options.capture);
+        if (!window_options.capture.empty())
+          write_capture(gl, width, height, window_options.capture);
         if (timed_out) {
-          std::cerr << "error: the panes' results did not arrive within " << window_options.max_wait_seconds << " s\n";
+          std::cerr << "error: the panes' results did not arrive within "
+                    << window_options.max_wait_seconds << " s\n";
           return 1;
         }
         // From the first frame with results to the last: frames drawn, swaps included.
-        const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - first_with_results).count();
-        std::cout << "drew " << frames_with_results << " frames with results at " << width << "x" << height << ", "
-                  << ms / std::max(frames_with_results - 1, 1) << " ms per frame"
-                  << (window_options.capture.empty() ? "" : ", wrote " + window_options.capture.string()) << "\n";
+        const double ms = std::chrono::duration<double, std::milli>(
+                              std::chrono::steady_clock::now() - first_with_results)
+                              .count();
+        std::cout << "drew " << frames_with_results << " frames with results at " << width << "x"
+                  << height << ", " << ms / std::max(frames_with_results - 1, 1) << " ms per frame"
+                  << (window_options.capture.empty() ? ""
+                                                     : ", wrote " + window_options.capture.string())
+                  << "\n";
         return 0;
       }
     }

@@ -22,7 +22,8 @@ std::optional<EmbreeCast> embree_cast(const Scene&, int, int, int) { return std:
 namespace {
 
 double ms_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+      .count();
 }
 
 // Owns the device and the scene; Embree's handles are reference counted C objects.
@@ -47,10 +48,10 @@ class EmbreeScene {
       }
     }
     RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                          3 * sizeof(float), positions.size() / 3));
-    auto* i = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), indices.size() / 3));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), positions.size() / 3));
+    auto* i = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), indices.size() / 3));
     std::copy(positions.begin(), positions.end(), v);
     std::copy(indices.begin(), indices.end(), i);
     rtcCommitGeometry(g);
@@ -96,17 +97,20 @@ std::optional<EmbreeCast> embree_cast(const Scene& scene, int width, int height,
         const EyeRay eye = sample_ray(vt, i, j);
         const glm::dvec3 o = to_world * eye.origin, d = to_world * eye.direction;
         RTCRayHit rh{};
-        rh.ray.org_x = static_cast<float>(o.x), rh.ray.org_y = static_cast<float>(o.y), rh.ray.org_z = static_cast<float>(o.z);
-        rh.ray.dir_x = static_cast<float>(d.x), rh.ray.dir_y = static_cast<float>(d.y), rh.ray.dir_z = static_cast<float>(d.z);
-        // The eye ray's parameter is eye-space depth, so near and far clip it as the view volume does.
+        rh.ray.org_x = static_cast<float>(o.x), rh.ray.org_y = static_cast<float>(o.y),
+        rh.ray.org_z = static_cast<float>(o.z);
+        rh.ray.dir_x = static_cast<float>(d.x), rh.ray.dir_y = static_cast<float>(d.y),
+        rh.ray.dir_z = static_cast<float>(d.z);
+        // The eye ray's parameter is eye-space depth, so near and far clip it as the view volume
+        // does.
         rh.ray.tnear = static_cast<float>(scene.camera.near);
         rh.ray.tfar = static_cast<float>(scene.camera.far);
         rh.ray.mask = std::numeric_limits<unsigned>::max();
         rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
         rtcIntersect1(embree.scene(), &context, &rh);
         if (rh.hit.geomID != RTC_INVALID_GEOMETRY_ID) {
-          out.ids[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) + static_cast<std::size_t>(i)] =
-              embree.id_of(rh.hit.primID);
+          out.ids[static_cast<std::size_t>(j) * static_cast<std::size_t>(width) +
+                  static_cast<std::size_t>(i)] = embree.id_of(rh.hit.primID);
         }
       }
     }

@@ -11,8 +11,8 @@
 namespace cgw::peers {
 
 struct EmbreeCast {
-  double build_ms = 0.0;  // rtcCommitScene (BVH build)
-  double trace_ms = 0.0;  // one rtcIntersect1 per pixel centre
+  double build_ms = 0.0;       // rtcCommitScene (BVH build)
+  double trace_ms = 0.0;       // one rtcIntersect1 per pixel centre
   std::vector<PolygonId> ids;  // row-major, like VisibilityFrame::ids
 };
 

@@ -25,15 +25,16 @@ class EmbreeWorld final : public EmbreeWorldScene {
     scene_ = rtcNewScene(device_);
     const std::size_t n = triangles.triangles.size();
     RTCGeometry g = rtcNewGeometry(device_, RTC_GEOMETRY_TYPE_TRIANGLE);
-    auto* v = static_cast<float*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
-    auto* idx = static_cast<unsigned*>(
-        rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
+    auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), 3 * n));
+    auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), n));
     for (std::size_t k = 0; k < n; ++k) {
       const WorldTriangle& t = triangles.triangles[k];
       const glm::dvec3 corners[3] = {t.a, t.b, t.c};
       for (std::size_t c = 0; c < 3; ++c) {
-        for (int axis = 0; axis < 3; ++axis) v[9 * k + 3 * c + static_cast<std::size_t>(axis)] = static_cast<float>(corners[c][axis]);
+        for (int axis = 0; axis < 3; ++axis)
+          v[9 * k + 3 * c + static_cast<std::size_t>(axis)] = static_cast<float>(corners[c][axis]);
         idx[3 * k + c] = static_cast<unsigned>(3 * k + c);
       }
     }
@@ -42,7 +43,8 @@ class EmbreeWorld final : public EmbreeWorldScene {
     rtcReleaseGeometry(g);
     const auto start = std::chrono::steady_clock::now();
     rtcCommitScene(scene_);
-    build_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    build_ms_ =
+        std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   ~EmbreeWorld() override {
     rtcReleaseScene(scene_);

@@ -1,12 +1,12 @@
 #include "peers/oiio_texture_peer.h"
 
+#include <OpenImageIO/imageio.h>
+#include <OpenImageIO/texture.h>
+
 #include <algorithm>
 #include <chrono>
 #include <map>
 #include <stdexcept>
-
-#include <OpenImageIO/imageio.h>
-#include <OpenImageIO/texture.h>
 
 #include "texture/mip_pyramid.h"
 #include "texture/textured_pixels.h"
@@ -25,9 +25,12 @@ constexpr float kCacheMegabytes = 2048.0f;
 
 TextureOpt::Wrap oiio_wrap(const TextureSampling& sampling, WrapMode mode) {
   switch (mode) {
-    case WrapMode::repeat: return TextureOpt::WrapPeriodic;
-    case WrapMode::mirrored_repeat: return TextureOpt::WrapMirror;
-    case WrapMode::clamp_to_edge: return TextureOpt::WrapClamp;
+    case WrapMode::repeat:
+      return TextureOpt::WrapPeriodic;
+    case WrapMode::mirrored_repeat:
+      return TextureOpt::WrapMirror;
+    case WrapMode::clamp_to_edge:
+      return TextureOpt::WrapClamp;
     case WrapMode::clamp_to_border:
       if (sampling.border != glm::vec4(0, 0, 0, 0) && sampling.border != glm::vec4(0, 0, 0, 1)) {
         throw std::runtime_error("OpenImageIO's TextureSystem has no border colour but black");
@@ -41,9 +44,12 @@ TextureOpt::Wrap oiio_wrap(const TextureSampling& sampling, WrapMode mode) {
 // (OIIO 2.4 writes MIP levels to OpenEXR, not to TIFF; sizes round down, as ours do).
 void write_pyramid(const std::vector<TextureLevel>& levels, const std::filesystem::path& file) {
   auto out = OIIO::ImageOutput::create(file.string());
-  if (!out) throw std::runtime_error("OpenImageIO: cannot write " + file.string() + ": " + OIIO::geterror());
+  if (!out)
+    throw std::runtime_error("OpenImageIO: cannot write " + file.string() + ": " +
+                             OIIO::geterror());
   if (!out->supports("tiles") || !out->supports("mipmap")) {
-    throw std::runtime_error("OpenImageIO: " + file.string() + ": the format has no tiled MIP-maps");
+    throw std::runtime_error("OpenImageIO: " + file.string() +
+                             ": the format has no tiled MIP-maps");
   }
   for (std::size_t k = 0; k < levels.size(); ++k) {
     OIIO::ImageSpec spec(levels[k].width, levels[k].height, 4, OIIO::TypeDesc::FLOAT);
@@ -55,10 +61,12 @@ void write_pyramid(const std::vector<TextureLevel>& levels, const std::filesyste
     const auto mode = k == 0 ? OIIO::ImageOutput::Create : OIIO::ImageOutput::AppendMIPLevel;
     if (!out->open(file.string(), spec, mode) ||
         !out->write_image(OIIO::TypeDesc::FLOAT, levels[k].texels.data())) {
-      throw std::runtime_error("OpenImageIO: cannot write " + file.string() + ": " + out->geterror());
+      throw std::runtime_error("OpenImageIO: cannot write " + file.string() + ": " +
+                               out->geterror());
     }
   }
-  if (!out->close()) throw std::runtime_error("OpenImageIO: cannot write " + file.string() + ": " + out->geterror());
+  if (!out->close())
+    throw std::runtime_error("OpenImageIO: cannot write " + file.string() + ": " + out->geterror());
 }
 
 }  // namespace
@@ -67,10 +75,14 @@ std::optional<OiioMode> oiio_mode(const std::string& filter) {
   static const std::map<std::string, OiioMode> modes = {
       {"nearest", {"closest/NoMIP", true, TextureOpt::InterpClosest, TextureOpt::MipModeNoMIP}},
       {"bilinear", {"bilinear/NoMIP", true, TextureOpt::InterpBilinear, TextureOpt::MipModeNoMIP}},
-      {"nearest-mip-nearest", {"closest/OneLevel", true, TextureOpt::InterpClosest, TextureOpt::MipModeOneLevel}},
-      {"linear-mip-nearest", {"bilinear/OneLevel", true, TextureOpt::InterpBilinear, TextureOpt::MipModeOneLevel}},
-      {"nearest-mip-linear", {"closest/Trilinear", true, TextureOpt::InterpClosest, TextureOpt::MipModeTrilinear}},
-      {"trilinear", {"bilinear/Trilinear", true, TextureOpt::InterpBilinear, TextureOpt::MipModeTrilinear}},
+      {"nearest-mip-nearest",
+       {"closest/OneLevel", true, TextureOpt::InterpClosest, TextureOpt::MipModeOneLevel}},
+      {"linear-mip-nearest",
+       {"bilinear/OneLevel", true, TextureOpt::InterpBilinear, TextureOpt::MipModeOneLevel}},
+      {"nearest-mip-linear",
+       {"closest/Trilinear", true, TextureOpt::InterpClosest, TextureOpt::MipModeTrilinear}},
+      {"trilinear",
+       {"bilinear/Trilinear", true, TextureOpt::InterpBilinear, TextureOpt::MipModeTrilinear}},
       {"aniso", {"bilinear/Aniso", true, TextureOpt::InterpBilinear, TextureOpt::MipModeAniso}},
       {"ripmap", {"bilinear/Aniso", false, TextureOpt::InterpBilinear, TextureOpt::MipModeAniso}},
       {"sat", {"bilinear/Aniso", false, TextureOpt::InterpBilinear, TextureOpt::MipModeAniso}},
@@ -81,9 +93,9 @@ std::optional<OiioMode> oiio_mode(const std::string& filter) {
   return found->second;
 }
 
-// OpenImageIO 2.4's TextureSystem::destroy frees its object through the wrong type (AddressSanitizer
-// reports a new-delete type mismatch inside libOpenImageIO), so the process keeps one private system
-// for good and every peer empties its cache of the peer's files when it is done.
+// OpenImageIO 2.4's TextureSystem::destroy frees its object through the wrong type
+// (AddressSanitizer reports a new-delete type mismatch inside libOpenImageIO), so the process keeps
+// one private system for good and every peer empties its cache of the peer's files when it is done.
 static OIIO::TextureSystem& process_texture_system() {
   static OIIO::TextureSystem* const system = [] {
     OIIO::TextureSystem* made = OIIO::TextureSystem::create(/*shared=*/false);
@@ -104,11 +116,13 @@ struct OiioTexturePeer::State {
   }
 };
 
-OiioTexturePeer::OiioTexturePeer(const std::vector<Texture>& textures, const std::filesystem::path& temp_dir)
+OiioTexturePeer::OiioTexturePeer(const std::vector<Texture>& textures,
+                                 const std::filesystem::path& temp_dir)
     : state_(std::make_unique<State>()) {
   std::filesystem::create_directories(temp_dir);
   for (std::size_t t = 0; t < textures.size(); ++t) {
-    oiio_wrap(textures[t].sampling, textures[t].sampling.wrap_s);  // refuse what OIIO cannot do, early
+    oiio_wrap(textures[t].sampling,
+              textures[t].sampling.wrap_s);  // refuse what OIIO cannot do, early
     oiio_wrap(textures[t].sampling, textures[t].sampling.wrap_t);
     const std::filesystem::path file = temp_dir / ("texture_" + std::to_string(t) + ".exr");
     write_pyramid(build_mip_levels(textures[t], MipBuildOptions{}), file);
@@ -120,14 +134,17 @@ OiioTexturePeer::OiioTexturePeer(const std::vector<Texture>& textures, const std
 
 OiioTexturePeer::~OiioTexturePeer() = default;
 
-TexturedFrame OiioTexturePeer::render(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                                      const std::string& filter, const OptionValues& options, int threads) const {
+TexturedFrame OiioTexturePeer::render(const Scene& scene, const ScreenScene& screen,
+                                      const VisibilityFrame& visible, const std::string& filter,
+                                      const OptionValues& options, int threads) const {
   const std::optional<OiioMode> mode = oiio_mode(filter);
-  if (!mode) throw std::runtime_error("OpenImageIO: no TextureSystem mode for texture filter " + filter);
+  if (!mode)
+    throw std::runtime_error("OpenImageIO: no TextureSystem mode for texture filter " + filter);
   OIIO::TextureSystem& ts = *state_->system;
   threads = std::clamp(threads, 1, kMaxTextureThreads);
 
-  // Per texture one TextureOpt (its wrap modes), per thread one Perthread: all made before the clock.
+  // Per texture one TextureOpt (its wrap modes), per thread one Perthread: all made before the
+  // clock.
   std::vector<TextureOpt> opts(state_->files.size());
   std::vector<OIIO::TextureSystem::TextureHandle*> handles(state_->files.size());
   for (std::size_t t = 0; t < opts.size(); ++t) {
@@ -139,7 +156,8 @@ TexturedFrame OiioTexturePeer::render(const Scene& scene, const ScreenScene& scr
     if (max_aniso != options.end()) opts[t].anisotropic = std::stoi(max_aniso->second);
     handles[t] = ts.get_texture_handle(state_->files[t]);
     if (handles[t] == nullptr || !ts.good(handles[t])) {
-      throw std::runtime_error("OpenImageIO: cannot open " + state_->files[t].string() + ": " + ts.geterror());
+      throw std::runtime_error("OpenImageIO: cannot open " + state_->files[t].string() + ": " +
+                               ts.geterror());
     }
   }
   struct ThreadInfos {  // destroyed however the loop ends
@@ -151,8 +169,9 @@ TexturedFrame OiioTexturePeer::render(const Scene& scene, const ScreenScene& scr
   } thread_infos{ts, {}};
   for (int t = 0; t < threads; ++t) thread_infos.infos.push_back(ts.create_thread_info());
   const std::vector<OIIO::TextureSystem::Perthread*>& perthread = thread_infos.infos;
-  std::vector<std::vector<TextureOpt>> thread_opts(perthread.size(), opts);  // OIIO may write into them
-  struct alignas(64) Counts {  // per thread, a cache line each
+  std::vector<std::vector<TextureOpt>> thread_opts(perthread.size(),
+                                                   opts);  // OIIO may write into them
+  struct alignas(64) Counts {                              // per thread, a cache line each
     std::uint64_t samples = 0, failures = 0;
   };
   std::vector<Counts> counts(perthread.size());
@@ -169,10 +188,11 @@ TexturedFrame OiioTexturePeer::render(const Scene& scene, const ScreenScene& scr
         for (std::size_t m = 0; m < footprints.size(); ++m) {
           const Footprint fp = footprints[m];
           glm::vec4 texel(0.0f);
-          if (!ts.texture(handles[tex], perthread[t], thread_opts[t][tex], static_cast<float>(fp.uv.x),
-                          static_cast<float>(fp.uv.y), static_cast<float>(fp.duv_dx.x),
-                          static_cast<float>(fp.duv_dx.y), static_cast<float>(fp.duv_dy.x),
-                          static_cast<float>(fp.duv_dy.y), 4, &texel[0])) {
+          if (!ts.texture(handles[tex], perthread[t], thread_opts[t][tex],
+                          static_cast<float>(fp.uv.x), static_cast<float>(fp.uv.y),
+                          static_cast<float>(fp.duv_dx.x), static_cast<float>(fp.duv_dx.y),
+                          static_cast<float>(fp.duv_dy.x), static_cast<float>(fp.duv_dy.y), 4,
+                          &texel[0])) {
             ++counts[t].failures;
           }
           f.color[first + m] = combine(p.texture_combine, p.color, texel);
@@ -184,7 +204,9 @@ TexturedFrame OiioTexturePeer::render(const Scene& scene, const ScreenScene& scr
       std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t_start).count();
   std::uint64_t total = 0, failed = 0;
   for (const Counts& c : counts) total += c.samples, failed += c.failures;
-  if (failed > 0) throw std::runtime_error("OpenImageIO: " + std::to_string(failed) + " lookups failed: " + ts.geterror());
+  if (failed > 0)
+    throw std::runtime_error("OpenImageIO: " + std::to_string(failed) +
+                             " lookups failed: " + ts.geterror());
   f.counters.set("texture/samples", static_cast<double>(total));
   return f;
 }

@@ -22,10 +22,10 @@ namespace cgw::peers {
 
 // The TextureSystem mode standing in for one of our filters.
 struct OiioMode {
-  std::string name;    // "bilinear/trilinear" = interpolation/MIP mode, as OIIO names them
+  std::string name;       // "bilinear/trilinear" = interpolation/MIP mode, as OIIO names them
   bool matching = false;  // false: OIIO has no such filter; its aniso mode does the same job
-  int interp = 0;      // TextureOpt::InterpMode
-  int mip = 0;         // TextureOpt::MipMode
+  int interp = 0;         // TextureOpt::InterpMode
+  int mip = 0;            // TextureOpt::MipMode
 };
 // nullopt for a filter name we do not know. ripmap, sat and ewa get OIIO's aniso, marked inexact.
 std::optional<OiioMode> oiio_mode(const std::string& filter);
@@ -43,8 +43,9 @@ class OiioTexturePeer {
   // Every textured pixel through OIIO's mode for `filter`; `options` complete (resolve_options),
   // max-aniso read for aniso. sample_ms times the loop as render_textured does; counters hold
   // texture/samples only (OIIO does not say how many texels it read).
-  TexturedFrame render(const Scene& scene, const ScreenScene& screen, const VisibilityFrame& visible,
-                       const std::string& filter, const OptionValues& options, int threads) const;
+  TexturedFrame render(const Scene& scene, const ScreenScene& screen,
+                       const VisibilityFrame& visible, const std::string& filter,
+                       const OptionValues& options, int threads) const;
 
  private:
   struct State;

@@ -28,7 +28,8 @@ std::map<std::string, double> fit_time_exponents(const std::vector<BenchRow>& ro
   std::map<std::string, std::vector<std::pair<double, double>>> points;
   for (const BenchRow& r : rows) {
     if (r.ran && r.series == series && r.triangles >= min_triangles && r.time.median_ms > 0.0) {
-      points[r.label].push_back({std::log(static_cast<double>(r.triangles)), std::log(r.time.median_ms)});
+      points[r.label].push_back(
+          {std::log(static_cast<double>(r.triangles)), std::log(r.time.median_ms)});
     }
   }
   std::map<std::string, double> out;
@@ -56,11 +57,14 @@ nlohmann::ordered_json bench_json(const std::vector<BenchRow>& rows) {
       row["skipped"] = r.skipped;
     } else {
       row["pipeline_ms"] = r.pipeline_ms;
-      row["time_ms"] = {{"median", r.time.median_ms}, {"min", r.time.min_ms},
-                        {"max", r.time.max_ms}, {"repeat", r.time.repeat}};
+      row["time_ms"] = {{"median", r.time.median_ms},
+                        {"min", r.time.min_ms},
+                        {"max", r.time.max_ms},
+                        {"repeat", r.time.repeat}};
       row["counters"] = nlohmann::ordered_json::object();
       for (const Counter& c : r.counters.all()) row["counters"][c.name] = c.value;
-      row["error"] = {{"reference", r.reference}, {"pixels_differing", r.pixels_differing},
+      row["error"] = {{"reference", r.reference},
+                      {"pixels_differing", r.pixels_differing},
                       {"fraction", r.fraction}};
     }
     doc["rows"].push_back(std::move(row));
@@ -68,7 +72,8 @@ nlohmann::ordered_json bench_json(const std::vector<BenchRow>& rows) {
   }
   doc["time_exponents"] = nlohmann::ordered_json::object();
   for (const std::string& s : series) {
-    for (const auto& [label, b] : fit_time_exponents(rows, s, 1000)) doc["time_exponents"][s][label] = b;
+    for (const auto& [label, b] : fit_time_exponents(rows, s, 1000))
+      doc["time_exponents"][s][label] = b;
   }
   return doc;
 }
@@ -98,7 +103,8 @@ void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchR
     if (std::find(labels.begin(), labels.end(), r.label) == labels.end()) labels.push_back(r.label);
   }
   if (t_hi <= 0) t_lo = 1e-3, t_hi = 1;
-  const double lx0 = std::floor(std::log10(t_lo)), lx1 = std::max(lx0 + 1, std::ceil(std::log10(t_hi)));
+  const double lx0 = std::floor(std::log10(t_lo)),
+               lx1 = std::max(lx0 + 1, std::ceil(std::log10(t_hi)));
   const double ly0 = std::log10(kErrorFloor), ly1 = 0.0;
   const int pw = kPlotWidth - 2 * kPlotMargin, ph = kPlotHeight - 2 * kPlotMargin;
   auto px = [&](double ms) {
@@ -148,7 +154,8 @@ void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchR
   }
   for (const BenchRow& r : rows) {
     if (!r.ran) continue;
-    const auto k = static_cast<std::size_t>(std::find(labels.begin(), labels.end(), r.label) - labels.begin());
+    const auto k =
+        static_cast<std::size_t>(std::find(labels.begin(), labels.end(), r.label) - labels.begin());
     out << "<circle cx='" << px(r.time.median_ms) << "' cy='" << py(r.fraction) << "' r='4' fill='"
         << kPalette[k % std::size(kPalette)] << "'><title>" << r.label << " on " << r.scene << ": "
         << r.time.median_ms << " ms, " << r.pixels_differing << " px</title></circle>\n";
@@ -156,8 +163,8 @@ void write_bench_svg(const std::filesystem::path& path, const std::vector<BenchR
   for (std::size_t k = 0; k < labels.size(); ++k) {
     const int y = kPlotMargin + 16 * static_cast<int>(k);
     out << "<circle cx='" << kPlotWidth + 10 << "' cy='" << y << "' r='4' fill='"
-        << kPalette[k % std::size(kPalette)] << "'/><text x='" << kPlotWidth + 20 << "' y='" << y + 4
-        << "'>" << labels[k] << "</text>\n";
+        << kPalette[k % std::size(kPalette)] << "'/><text x='" << kPlotWidth + 20 << "' y='"
+        << y + 4 << "'>" << labels[k] << "</text>\n";
   }
   out << "</svg>\n";
   if (!out) throw std::runtime_error(path.string() + ": cannot write file");
@@ -174,8 +181,9 @@ void print_bench_table(std::ostream& out, const std::vector<BenchRow>& rows) {
                     r.triangles, r.label.c_str(), r.skipped.c_str());
     } else {
       const double frags = r.counters.get("visibility/fragments");
-      const std::string rate =
-          frags > 0 && r.time.median_ms > 0 ? format_value(std::round(frags / r.time.median_ms / 1e1) / 1e2) : "-";
+      const std::string rate = frags > 0 && r.time.median_ms > 0
+                                   ? format_value(std::round(frags / r.time.median_ms / 1e1) / 1e2)
+                                   : "-";
       std::snprintf(line, sizeof line, "%-26s %9zu %-30s %11s %11s %14llu %12s\n", r.scene.c_str(),
                     r.triangles, r.label.c_str(), format_ms(r.time.median_ms).c_str(), rate.c_str(),
                     static_cast<unsigned long long>(r.pixels_differing), r.reference.c_str());

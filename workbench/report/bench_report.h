@@ -4,11 +4,10 @@
 
 #include <filesystem>
 #include <map>
+#include <nlohmann/json.hpp>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "measure/counters.h"
 #include "measure/timing.h"
@@ -17,16 +16,16 @@ namespace cgw {
 
 struct BenchRow {
   std::string scene;
-  std::string series;        // "dc10" / "px300" for generated soups, "file" for scene files
+  std::string series;  // "dc10" / "px300" for generated soups, "file" for scene files
   std::size_t triangles = 0;
   int width = 0, height = 0;
-  std::string label;         // algorithm, or algorithm:option=value
+  std::string label;  // algorithm, or algorithm:option=value
   bool ran = false;
   std::string skipped;       // why it did not run
   double pipeline_ms = 0.0;  // the shared view pipeline for this scene
   TimingStats time;
   CounterSet counters;
-  std::string reference;     // what the error is measured against
+  std::string reference;  // what the error is measured against
   std::uint64_t pixels_differing = 0;
   double fraction = 0.0;
 };

@@ -10,7 +10,8 @@ nlohmann::ordered_json recipe_json(const Recipe& recipe) {
   return j;
 }
 
-nlohmann::ordered_json frame_json(const Frame& frame, const FrameComparison* against, const std::string& reference_label) {
+nlohmann::ordered_json frame_json(const Frame& frame, const FrameComparison* against,
+                                  const std::string& reference_label) {
   nlohmann::ordered_json j;
   j["label"] = frame.recipe.label();
   j["recipe"] = recipe_json(frame.recipe);
@@ -26,22 +27,20 @@ nlohmann::ordered_json frame_json(const Frame& frame, const FrameComparison* aga
     j["error"] = {{"reference", reference_label},
                   {"pixels", against->error.pixels},
                   {"rmse", against->error.rmse},
-                  {"psnr_db", std::isfinite(against->error.psnr_db) ? nlohmann::ordered_json(against->error.psnr_db)
-                                                                    : nlohmann::ordered_json(nullptr)},
+                  {"psnr_db", std::isfinite(against->error.psnr_db)
+                                  ? nlohmann::ordered_json(against->error.psnr_db)
+                                  : nlohmann::ordered_json(nullptr)},
                   {"max_error", against->error.max_error},
                   {"ssim", against->error.ssim},
                   {"within_one_step", against->error.within_one_step},
                   {"pixels_beyond_one_step", against->pixels_beyond_one_step}};
     if (against->shadow) {
       const ShadowComparison& s = *against->shadow;
-      j["error"]["shadow"] = {{"compared", s.compared},
-                              {"acne", s.acne},
-                              {"aliasing", s.aliasing},
-                              {"leaks", s.leaks},
-                              {"acne_pixels", s.acne_pixels},
-                              {"aliasing_pixels", s.aliasing_pixels},
-                              {"leak_pixels", s.leak_pixels},
-                              {"mean_abs_difference", s.mean_abs_difference}};
+      j["error"]["shadow"] = {
+          {"compared", s.compared},       {"acne", s.acne},
+          {"aliasing", s.aliasing},       {"leaks", s.leaks},
+          {"acne_pixels", s.acne_pixels}, {"aliasing_pixels", s.aliasing_pixels},
+          {"leak_pixels", s.leak_pixels}, {"mean_abs_difference", s.mean_abs_difference}};
     }
   }
   return j;
@@ -52,7 +51,8 @@ nlohmann::ordered_json frame_experiment_json(const Scene& scene, const FrameExpe
   j["scene"] = scene.source;
   j["vary"] = {{"stage", describe(e.variation.stage).name}, {"values", e.variation.values}};
   nlohmann::ordered_json frames = nlohmann::ordered_json::array();
-  for (const FrameResult& r : e.results) frames.push_back(frame_json(r.frame, &r.against_reference, r.reference_label));
+  for (const FrameResult& r : e.results)
+    frames.push_back(frame_json(r.frame, &r.against_reference, r.reference_label));
   j["frames"] = frames;
   return j;
 }

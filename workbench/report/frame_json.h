@@ -9,7 +9,8 @@
 namespace cgw {
 
 nlohmann::ordered_json recipe_json(const Recipe& recipe);
-nlohmann::ordered_json frame_json(const Frame& frame, const FrameComparison* against, const std::string& reference_label);
+nlohmann::ordered_json frame_json(const Frame& frame, const FrameComparison* against,
+                                  const std::string& reference_label);
 nlohmann::ordered_json frame_experiment_json(const Scene& scene, const FrameExperiment& experiment);
 
 }  // namespace cgw

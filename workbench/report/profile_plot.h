@@ -18,6 +18,7 @@ struct ProfileLine {
 
 ProfileLine row_profile(const std::string& label, const Image8& image, int row);
 void write_profile_csv(const std::filesystem::path& path, const std::vector<ProfileLine>& lines);
-void write_profile_svg(const std::filesystem::path& path, const std::string& title, const std::vector<ProfileLine>& lines);
+void write_profile_svg(const std::filesystem::path& path, const std::string& title,
+                       const std::vector<ProfileLine>& lines);
 
 }  // namespace cgw

@@ -13,9 +13,9 @@ namespace {
 // Counters every visibility run carries (the pipeline's, plus coverage).
 const std::set<std::string>& shared_counter_names() {
   static const std::set<std::string> names{
-      "visibility/polygons_in", "visibility/polygons_clipped", "visibility/polygons_outside",
-      "visibility/polygons_degenerate", "visibility/polygons_culled_back",
-      "visibility/pixels_covered"};
+      "visibility/polygons_in",          "visibility/polygons_clipped",
+      "visibility/polygons_outside",     "visibility/polygons_degenerate",
+      "visibility/polygons_culled_back", "visibility/pixels_covered"};
   return names;
 }
 

@@ -22,7 +22,7 @@ struct SheetColumn {
   Image8 image;                    // the result
   Image8 depth_complexity;         // heat map (or another per-pixel count, captioned)
   std::string depth_complexity_caption = "depth complexity";
-  Image8 difference;               // against the reference
+  Image8 difference;  // against the reference
   std::string difference_caption;
 };
 

@@ -1,8 +1,8 @@
 #include "report/text_renderer.h"
 
-#include <cmath>
-
 #include <imgui.h>
+
+#include <cmath>
 
 namespace cgw {
 
@@ -29,8 +29,10 @@ void TextRenderer::draw(Image8& image, int x, int y, const std::string& text, Rg
     const ImFontGlyph* g = font_->FindGlyph(static_cast<ImWchar>(c));
     const int gx0 = static_cast<int>(std::lround(g->U0 * static_cast<float>(atlas_width_)));
     const int gy0 = static_cast<int>(std::lround(g->V0 * static_cast<float>(atlas_height_)));
-    const int gw = static_cast<int>(std::lround((g->U1 - g->U0) * static_cast<float>(atlas_width_)));
-    const int gh = static_cast<int>(std::lround((g->V1 - g->V0) * static_cast<float>(atlas_height_)));
+    const int gw =
+        static_cast<int>(std::lround((g->U1 - g->U0) * static_cast<float>(atlas_width_)));
+    const int gh =
+        static_cast<int>(std::lround((g->V1 - g->V0) * static_cast<float>(atlas_height_)));
     const int ox = static_cast<int>(std::lround(pen + g->X0));
     const int oy = y + static_cast<int>(std::lround(g->Y0));
     for (int v = 0; v < gh; ++v) {

@@ -12,9 +12,11 @@ nlohmann::ordered_json counters_json(const CounterSet& counters) {
 }
 
 nlohmann::ordered_json error_json(const ImageError& e) {
-  return {{"pixels", e.pixels}, {"rmse", e.rmse},
+  return {{"pixels", e.pixels},
+          {"rmse", e.rmse},
           {"psnr_db", std::isfinite(e.psnr_db) ? nlohmann::ordered_json(e.psnr_db) : nullptr},
-          {"max", e.max_error}, {"ssim", e.ssim},
+          {"max", e.max_error},
+          {"ssim", e.ssim},
           {"within_one_8bit_step", e.within_one_step}};
 }
 
@@ -23,7 +25,9 @@ nlohmann::ordered_json result_json(const TextureResult& r) {
   j["label"] = r.choice.label;
   j["filter"] = r.choice.filter;
   j["options"] = r.choice.options;
-  j["time_ms"] = {{"median", r.time.median_ms}, {"min", r.time.min_ms}, {"max", r.time.max_ms},
+  j["time_ms"] = {{"median", r.time.median_ms},
+                  {"min", r.time.min_ms},
+                  {"max", r.time.max_ms},
                   {"repeat", r.time.repeat}};
   j["ns_per_sample"] = r.ns_per_sample;
   j["error"] = error_json(r.error);
@@ -35,17 +39,19 @@ nlohmann::ordered_json result_json(const TextureResult& r) {
 
 void print_texture_table(std::ostream& out, const std::vector<TextureResult>& results,
                          const std::string& first_column) {
-  out << std::left << std::setw(34) << first_column << std::right << std::setw(10) << "ns/sample" << std::setw(10)
-      << "fetches" << std::setw(12) << "memory KiB" << std::setw(9) << "RMSE" << std::setw(9) << "PSNR"
-      << std::setw(8) << "max" << std::setw(8) << "SSIM" << "\n";
+  out << std::left << std::setw(34) << first_column << std::right << std::setw(10) << "ns/sample"
+      << std::setw(10) << "fetches" << std::setw(12) << "memory KiB" << std::setw(9) << "RMSE"
+      << std::setw(9) << "PSNR" << std::setw(8) << "max" << std::setw(8) << "SSIM"
+      << "\n";
   out << std::fixed;
   for (const TextureResult& r : results) {
-    out << std::left << std::setw(34) << r.choice.label << std::right << std::setprecision(1) << std::setw(10)
-        << r.ns_per_sample << std::setw(10) << r.frame.counters.get("texture/texel_fetches_per_sample")
-        << std::setprecision(0) << std::setw(12) << r.frame.counters.get("texture/memory_bytes") / 1024.0
-        << std::setprecision(4) << std::setw(9) << r.error.rmse << std::setprecision(2) << std::setw(9)
-        << r.error.psnr_db << std::setprecision(3) << std::setw(8) << r.error.max_error << std::setw(8)
-        << r.error.ssim << "\n";
+    out << std::left << std::setw(34) << r.choice.label << std::right << std::setprecision(1)
+        << std::setw(10) << r.ns_per_sample << std::setw(10)
+        << r.frame.counters.get("texture/texel_fetches_per_sample") << std::setprecision(0)
+        << std::setw(12) << r.frame.counters.get("texture/memory_bytes") / 1024.0
+        << std::setprecision(4) << std::setw(9) << r.error.rmse << std::setprecision(2)
+        << std::setw(9) << r.error.psnr_db << std::setprecision(3) << std::setw(8)
+        << r.error.max_error << std::setw(8) << r.error.ssim << "\n";
   }
   out << std::defaultfloat;
 }

@@ -1,9 +1,8 @@
 // What people read of a texture experiment: a speed-against-error table and JSON per filter.
 #pragma once
 
-#include <ostream>
-
 #include <nlohmann/json.hpp>
+#include <ostream>
 
 #include "texture/texture_experiment.h"
 

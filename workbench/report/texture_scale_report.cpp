@@ -37,9 +37,10 @@ std::string fixed(double v, int decimals) {
 
 // The rate ratio of each round (ours and theirs timed in the same round), lowest and highest:
 // how far the shared machine moved it. Empty unless both have a frame in every round.
-std::optional<std::pair<double, double>> round_ratio_range(const ScaleMeasure& ours, const ScaleMeasure& theirs) {
-  if (!ours.ran || !theirs.ran || ours.frame_ms.empty() || ours.frame_ms.size() != theirs.frame_ms.size() ||
-      ours.samples <= 0 || theirs.samples <= 0) {
+std::optional<std::pair<double, double>> round_ratio_range(const ScaleMeasure& ours,
+                                                           const ScaleMeasure& theirs) {
+  if (!ours.ran || !theirs.ran || ours.frame_ms.empty() ||
+      ours.frame_ms.size() != theirs.frame_ms.size() || ours.samples <= 0 || theirs.samples <= 0) {
     return std::nullopt;
   }
   std::pair<double, double> range{std::numeric_limits<double>::infinity(), 0.0};
@@ -97,13 +98,14 @@ nlohmann::ordered_json measure_json(const ScaleMeasure& m) {
 std::vector<ScaleTarget> scale_targets(const ScaleRun& run) {
   std::vector<ScaleTarget> out;
   {
-    ScaleTarget t{"trilinear >= llvmpipe's trilinear rate", std::nullopt, "not measured in this run"};
+    ScaleTarget t{"trilinear >= llvmpipe's trilinear rate", std::nullopt,
+                  "not measured in this run"};
     const ScaleRow* r = find_row(run, "trilinear");
     if (r != nullptr && r->ours.ran && r->llvmpipe.ran) {
       const double q = ratio(r->ours, r->llvmpipe);
       t.met = q >= kTrilinearTarget;
-      t.detail = "ours " + mega(r->ours.rate()) + " vs llvmpipe " + mega(r->llvmpipe.rate()) + " Msamples/s: " +
-                 fixed(q, 2) + "x" + per_round(r->ours, r->llvmpipe);
+      t.detail = "ours " + mega(r->ours.rate()) + " vs llvmpipe " + mega(r->llvmpipe.rate()) +
+                 " Msamples/s: " + fixed(q, 2) + "x" + per_round(r->ours, r->llvmpipe);
     }
     out.push_back(t);
   }
@@ -116,16 +118,18 @@ std::vector<ScaleTarget> scale_targets(const ScaleRun& run) {
       const ImageError ours_error = r->ours_on_llvmpipe_rows.value_or(r->ours.error);
       const bool fast = q >= kAnisoTarget, accurate = ours_error.rmse <= r->llvmpipe.error.rmse;
       t.met = fast && accurate;
-      t.detail = "ours " + mega(r->ours.rate()) + " vs llvmpipe " + mega(r->llvmpipe.rate()) + " Msamples/s: " +
-                 fixed(q, 2) + "x" + per_round(r->ours, r->llvmpipe) + " (" + (fast ? "met" : "not met") +
-                 "); RMSE ours " + fixed(ours_error.rmse, 4) + " vs llvmpipe " + fixed(r->llvmpipe.error.rmse, 4) +
+      t.detail = "ours " + mega(r->ours.rate()) + " vs llvmpipe " + mega(r->llvmpipe.rate()) +
+                 " Msamples/s: " + fixed(q, 2) + "x" + per_round(r->ours, r->llvmpipe) + " (" +
+                 (fast ? "met" : "not met") + "); RMSE ours " + fixed(ours_error.rmse, 4) +
+                 " vs llvmpipe " + fixed(r->llvmpipe.error.rmse, 4) +
                  (r->ours_on_llvmpipe_rows ? " on the rows llvmpipe drew" : "") + " (" +
                  (accurate ? "met" : "not met") + ")";
     }
     out.push_back(t);
   }
   {
-    ScaleTarget t{"every filter >= 10x OIIO's matching mode", std::nullopt, "not measured in this run"};
+    ScaleTarget t{"every filter >= 10x OIIO's matching mode", std::nullopt,
+                  "not measured in this run"};
     std::vector<std::string> failed, stand_ins;
     double worst = 0.0;
     std::string worst_label;
@@ -146,8 +150,9 @@ std::vector<ScaleTarget> scale_targets(const ScaleRun& run) {
     }
     if (compared > 0) {
       t.met = failed.empty();
-      t.detail = std::to_string(compared - static_cast<int>(failed.size())) + " of " + std::to_string(compared) +
-                 " filters with a matching mode; lowest " + worst_label + " " + fixed(worst, 1) + "x";
+      t.detail = std::to_string(compared - static_cast<int>(failed.size())) + " of " +
+                 std::to_string(compared) + " filters with a matching mode; lowest " + worst_label +
+                 " " + fixed(worst, 1) + "x";
       for (const std::string& f : failed) t.detail += "; below: " + f;
       if (!stand_ins.empty()) {
         t.detail += " (no matching mode, against OIIO's aniso:";
@@ -161,26 +166,30 @@ std::vector<ScaleTarget> scale_targets(const ScaleRun& run) {
 }
 
 void print_scale_table(std::ostream& out, const ScaleRun& run) {
-  out << run.scene << ": " << run.texture_width << "x" << run.texture_height << " texture at " << run.width << "x"
-      << run.height << ", truth " << run.truth_label << " ("
-      << fixed(run.truth_ms / 1000.0, 1) << " s); ours and OIIO " << run.threads << " thread(s), ours " << run.lanes
-      << " lanes, llvmpipe "
-      << run.llvmpipe_threads << " (LP_NUM_THREADS); Msamples/s from medians\n";
-  out << std::left << std::setw(22) << "filter" << std::right << std::setw(9) << "ours" << std::setw(10)
-      << "llvmpipe" << std::setw(9) << "OIIO" << std::setw(9) << "/llvm" << std::setw(9) << "/OIIO"
-      << std::setw(10) << "RMSE" << std::setw(10) << "llvmpipe" << std::setw(9) << "OIIO" << std::setw(9)
-      << "fetches" << "  OIIO mode\n";
+  out << run.scene << ": " << run.texture_width << "x" << run.texture_height << " texture at "
+      << run.width << "x" << run.height << ", truth " << run.truth_label << " ("
+      << fixed(run.truth_ms / 1000.0, 1) << " s); ours and OIIO " << run.threads
+      << " thread(s), ours " << run.lanes << " lanes, llvmpipe " << run.llvmpipe_threads
+      << " (LP_NUM_THREADS); Msamples/s from medians\n";
+  out << std::left << std::setw(22) << "filter" << std::right << std::setw(9) << "ours"
+      << std::setw(10) << "llvmpipe" << std::setw(9) << "OIIO" << std::setw(9) << "/llvm"
+      << std::setw(9) << "/OIIO" << std::setw(10) << "RMSE" << std::setw(10) << "llvmpipe"
+      << std::setw(9) << "OIIO" << std::setw(9) << "fetches"
+      << "  OIIO mode\n";
   std::vector<std::string> notes;
   for (const ScaleRow& r : run.rows) {
-    const bool sampled_rows = r.llvmpipe.ran && !r.llvmpipe.note.empty();  // marked *, explained below
-    out << std::left << std::setw(22) << r.label << std::right << rate_cell(r.ours, 9) << rate_cell(r.llvmpipe, 9)
-        << (sampled_rows ? "*" : " ") << rate_cell(r.oiio, 9) << ratio_cell(ratio(r.ours, r.llvmpipe))
-        << ratio_cell(ratio(r.ours, r.oiio)) << rmse_cell(r.ours, 10) << rmse_cell(r.llvmpipe, 10)
-        << rmse_cell(r.oiio, 9) << std::setw(9) << fixed(r.fetches_per_sample, 1) << "  "
+    const bool sampled_rows =
+        r.llvmpipe.ran && !r.llvmpipe.note.empty();  // marked *, explained below
+    out << std::left << std::setw(22) << r.label << std::right << rate_cell(r.ours, 9)
+        << rate_cell(r.llvmpipe, 9) << (sampled_rows ? "*" : " ") << rate_cell(r.oiio, 9)
+        << ratio_cell(ratio(r.ours, r.llvmpipe)) << ratio_cell(ratio(r.ours, r.oiio))
+        << rmse_cell(r.ours, 10) << rmse_cell(r.llvmpipe, 10) << rmse_cell(r.oiio, 9)
+        << std::setw(9) << fixed(r.fetches_per_sample, 1) << "  "
         << (r.oiio.ran ? r.oiio.mode + (r.oiio_matching ? "" : " (stand-in)") : "-") << "\n";
     if (sampled_rows) {
       std::string note = "* llvmpipe " + r.label + ": " + r.llvmpipe.note;
-      if (r.ours_on_llvmpipe_rows) note += "; ours on those rows: RMSE " + fixed(r.ours_on_llvmpipe_rows->rmse, 4);
+      if (r.ours_on_llvmpipe_rows)
+        note += "; ours on those rows: RMSE " + fixed(r.ours_on_llvmpipe_rows->rmse, 4);
       notes.push_back(note);
     }
   }
@@ -189,8 +198,11 @@ void print_scale_table(std::ostream& out, const ScaleRun& run) {
 
 void print_scale_targets(std::ostream& out, const std::vector<ScaleTarget>& targets) {
   for (const ScaleTarget& t : targets) {
-    out << "target: " << t.name << ": " << (!t.met ? "not measured" : *t.met ? "met" : "NOT met") << " - " << t.detail
-        << "\n";
+    out << "target: " << t.name << ": "
+        << (!t.met   ? "not measured"
+            : *t.met ? "met"
+                     : "NOT met")
+        << " - " << t.detail << "\n";
   }
 }
 
@@ -202,8 +214,10 @@ nlohmann::ordered_json scale_json(const ScaleRun& run, const std::vector<ScaleTa
   doc["width"] = run.width;
   doc["height"] = run.height;
   doc["texture"] = {run.texture_width, run.texture_height};
-  doc["truth"] = {{"label", run.truth_label}, {"supersample_per_axis", run.supersample}, {"ms", run.truth_ms}};
-  doc["threads"] = {{"ours", run.threads}, {"oiio", run.threads}, {"llvmpipe", run.llvmpipe_threads}};
+  doc["truth"] = {
+      {"label", run.truth_label}, {"supersample_per_axis", run.supersample}, {"ms", run.truth_ms}};
+  doc["threads"] = {
+      {"ours", run.threads}, {"oiio", run.threads}, {"llvmpipe", run.llvmpipe_threads}};
   doc["ours_lanes"] = run.lanes;
   doc["renderer"] = run.renderer;
   doc["rows"] = nlohmann::ordered_json::array();
@@ -222,26 +236,31 @@ nlohmann::ordered_json scale_json(const ScaleRun& run, const std::vector<ScaleTa
   }
   doc["targets"] = nlohmann::ordered_json::array();
   for (const ScaleTarget& t : targets) {
-    doc["targets"].push_back({{"target", t.name},
-                              {"met", t.met ? nlohmann::ordered_json(*t.met) : nlohmann::ordered_json(nullptr)},
-                              {"detail", t.detail}});
+    doc["targets"].push_back(
+        {{"target", t.name},
+         {"met", t.met ? nlohmann::ordered_json(*t.met) : nlohmann::ordered_json(nullptr)},
+         {"detail", t.detail}});
   }
   return doc;
 }
 
 void write_scale_csv(const std::filesystem::path& path, const ScaleRun& run) {
   std::ofstream out = open_output_file(path);
-  out << "filter,ours_samples_per_s,llvmpipe_samples_per_s,oiio_samples_per_s,ours_over_llvmpipe,ours_over_oiio,"
+  out << "filter,ours_samples_per_s,llvmpipe_samples_per_s,oiio_samples_per_s,ours_over_llvmpipe,"
+         "ours_over_oiio,"
          "ours_rmse,llvmpipe_rmse,oiio_rmse,ours_median_ms,llvmpipe_median_ms,oiio_median_ms,"
          "texel_fetches_per_sample,oiio_mode,llvmpipe_note\n";
-  const auto num = [](const ScaleMeasure& m, double v) { return m.ran ? std::to_string(v) : std::string(); };
+  const auto num = [](const ScaleMeasure& m, double v) {
+    return m.ran ? std::to_string(v) : std::string();
+  };
   for (const ScaleRow& r : run.rows) {
-    out << r.label << "," << num(r.ours, r.ours.rate()) << "," << num(r.llvmpipe, r.llvmpipe.rate()) << ","
-        << num(r.oiio, r.oiio.rate()) << "," << ratio(r.ours, r.llvmpipe) << "," << ratio(r.ours, r.oiio) << ","
-        << num(r.ours, r.ours.error.rmse) << "," << num(r.llvmpipe, r.llvmpipe.error.rmse) << ","
-        << num(r.oiio, r.oiio.error.rmse) << "," << num(r.ours, r.ours.median_ms()) << ","
-        << num(r.llvmpipe, r.llvmpipe.median_ms()) << "," << num(r.oiio, r.oiio.median_ms()) << ","
-        << r.fetches_per_sample << "," << (r.oiio.ran ? r.oiio.mode : "") << ",\"" << r.llvmpipe.note << "\"\n";
+    out << r.label << "," << num(r.ours, r.ours.rate()) << "," << num(r.llvmpipe, r.llvmpipe.rate())
+        << "," << num(r.oiio, r.oiio.rate()) << "," << ratio(r.ours, r.llvmpipe) << ","
+        << ratio(r.ours, r.oiio) << "," << num(r.ours, r.ours.error.rmse) << ","
+        << num(r.llvmpipe, r.llvmpipe.error.rmse) << "," << num(r.oiio, r.oiio.error.rmse) << ","
+        << num(r.ours, r.ours.median_ms()) << "," << num(r.llvmpipe, r.llvmpipe.median_ms()) << ","
+        << num(r.oiio, r.oiio.median_ms()) << "," << r.fetches_per_sample << ","
+        << (r.oiio.ran ? r.oiio.mode : "") << ",\"" << r.llvmpipe.note << "\"\n";
   }
   if (!out) throw std::runtime_error(path.string() + ": cannot write file");
 }

@@ -5,12 +5,11 @@
 #pragma once
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <ostream>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "measure/image_error.h"
 #include "measure/timing.h"
@@ -21,11 +20,11 @@ namespace cgw {
 // or of the draw calls and glFinish (llvmpipe).
 struct ScaleMeasure {
   bool ran = false;
-  std::string mode;          // the peer's name for what ran, e.g. "bilinear/Trilinear"
-  std::string note;          // how it was measured, when not the whole frame, or why it did not run
+  std::string mode;  // the peer's name for what ran, e.g. "bilinear/Trilinear"
+  std::string note;  // how it was measured, when not the whole frame, or why it did not run
   std::vector<double> frame_ms;  // each timed frame, in round order (the bench's rounds)
-  double samples = 0.0;      // textured pixels in the timed frame
-  ImageError error;          // against the truth, over the pixels it drew
+  double samples = 0.0;          // textured pixels in the timed frame
+  ImageError error;              // against the truth, over the pixels it drew
   double median_ms() const { return frame_ms.empty() ? 0.0 : summarize_times(frame_ms).median_ms; }
   double rate() const {
     const double ms = median_ms();
@@ -49,9 +48,9 @@ struct ScaleRun {
   int supersample = 0;
   std::string truth_label;  // TextureExperiment::truth_label(): the closed form on a checker
   double truth_ms = 0.0;
-  int threads = 0;                // ours and OIIO's
-  int lanes = 0;                  // ours: samples per vector step (8 under AVX-512, else 4)
-  std::string llvmpipe_threads;   // LP_NUM_THREADS as llvmpipe saw it
+  int threads = 0;               // ours and OIIO's
+  int lanes = 0;                 // ours: samples per vector step (8 under AVX-512, else 4)
+  std::string llvmpipe_threads;  // LP_NUM_THREADS as llvmpipe saw it
   std::string renderer;
   std::vector<ScaleRow> rows;
 };
