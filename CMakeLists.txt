@@ -13,6 +13,11 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 option(CGW_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer (float-cast-overflow included)" OFF)
 option(CGW_FUZZ "Build only the libFuzzer targets of fuzz/ (needs clang: preset fuzz)" OFF)
 option(CGW_WERROR "Treat warnings as errors" ON)
+# OFF: no per-instruction-set copies of the lane loops (common/vector_clones.h): each is compiled
+# once, for the x86-64 baseline, and the eight-lane AVX-512 paths are left out. The sanitizer
+# build (preset asan) is built so, which keeps that configuration a tested product.
+option(CGW_VECTOR_CLONES "Compile the lane loops for AVX2 and AVX-512 beside the baseline" ON)
+option(CGW_BENCHMARKS "Build the Google Benchmark programs (benchmarks/)" ON)
 # Only for measuring what trace sites cost when no trace is asked for (scripts/measure_trace_cost.sh).
 option(CGW_COMPILE_OUT_TRACES "Compile every algorithm's trace recording out" OFF)
 
@@ -28,6 +33,9 @@ endif()
 add_compile_options(-ffp-contract=off)
 if(CGW_WERROR)
   add_compile_options(-Werror)
+endif()
+if(NOT CGW_VECTOR_CLONES)
+  add_compile_definitions(CGW_NO_VECTOR_CLONES)
 endif()
 if(CGW_COMPILE_OUT_TRACES)
   add_compile_definitions(CGW_NO_TRACES)
@@ -60,7 +68,9 @@ endif()
 
 add_subdirectory(core)
 add_subdirectory(workbench)
-add_subdirectory(benchmarks)
+if(CGW_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
 
 enable_testing()
 add_subdirectory(tests)

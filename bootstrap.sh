@@ -19,6 +19,7 @@ packages=(cmake ninja-build g++ pkg-config
           libgtest-dev libbenchmark-dev nlohmann-json3-dev libtinyobjloader-dev
           libembree-dev
           clang-14 libclang-rt-14-dev  # the libFuzzer targets (fuzz/)
+          clang-format-14  # the test that the sources are formatted (scripts/check_format.sh)
           xvfb xauth)  # xvfb-run: the test that opens the GUI in a real window
 missing=()
 for p in "${packages[@]}"; do

@@ -9,3 +9,5 @@ target_compile_definitions(cgw_tests PRIVATE
 target_include_directories(cgw_tests PRIVATE ${PROJECT_SOURCE_DIR}/fuzz)
 add_dependencies(cgw_tests workbench)
 gtest_discover_tests(cgw_tests DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+# Every C++ file formatted as .clang-format says (clang-format-14; bootstrap.sh installs it).
+add_test(NAME source_format COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/check_format.sh)

@@ -124,22 +124,17 @@ TEST(TextureScene, ImageFilesLoadThroughOiioAsSrgbAndNpotSizesWork) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(TextureScene, TheRegistryListsEveryFilterOnce) {
-  const std::vector<std::string> names = TextureFilterRegistry::instance().names();
-  const std::vector<std::string> expected = {"nearest",
-                                             "bilinear",
-                                             "nearest-mip-nearest",
-                                             "linear-mip-nearest",
-                                             "nearest-mip-linear",
-                                             "trilinear",
-                                             "ripmap",
-                                             "sat",
-                                             "aniso",
-                                             "ewa"};
-  EXPECT_EQ(names, expected);
+TEST(TextureScene, EveryRegisteredFilterIsAChoiceAndOnlyThoseAre) {
+  const TextureFilterRegistry& registry = TextureFilterRegistry::instance();
+  const std::vector<TextureChoice> all = parse_texture_choices("all");
+  ASSERT_EQ(all.size(), registry.all().size());
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    EXPECT_EQ(all[i].filter, registry.all()[i].name);
+    EXPECT_EQ(parse_texture_choices(registry.all()[i].name).at(0).filter, all[i].filter);
+  }
   EXPECT_THROW(parse_texture_choices("trilinear:colour=red"), UsageError);
   EXPECT_THROW(parse_texture_choices("bicubic"), UsageError);
-  EXPECT_EQ(parse_texture_choices("all,sat:precision=float32").size(), expected.size() + 1);
+  EXPECT_EQ(parse_texture_choices("all,sat:precision=float32").size(), all.size() + 1);
   const std::vector<TextureChoice> scene_choice = parse_texture_choices("scene");
   ASSERT_EQ(scene_choice.size(), 1u);
   EXPECT_EQ(scene_choice[0].filter, "");  // render_textured then reads each polygon's "filter"

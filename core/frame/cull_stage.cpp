@@ -9,23 +9,18 @@ template <>
 CullRegistry& CullRegistry::instance() {
   static CullRegistry registry = [] {
     CullRegistry r("cull stage");
-    r.add({"back",
-           "back faces, by their signed area on screen (a view-direction test is wrong in "
-           "perspective)",
-           false,
-           {}});
-    r.add({"frustum",
-           "whole objects whose bounding box is outside the view frustum, before clipping",
-           false,
-           {}});
-    r.add({"region-pvs",
-           "polygons outside the camera cell's precomputed potentially visible set",
-           false,
-           {}});
-    r.add({"point-pvs",
-           "polygons outside a visible set found for this viewpoint by occlusion tests",
-           false,
-           {}});
+    r.add({.name = "back",
+           .summary =
+               "back faces, by their signed area on screen (a view-direction test is wrong in "
+               "perspective)"});
+    r.add({.name = "frustum",
+           .summary =
+               "whole objects whose bounding box is outside the view frustum, before clipping"});
+    r.add({.name = "region-pvs",
+           .summary = "polygons outside the camera cell's precomputed potentially visible set"});
+    r.add(
+        {.name = "point-pvs",
+         .summary = "polygons outside a visible set found for this viewpoint by occlusion tests"});
     return r;
   }();
   return registry;

@@ -15,7 +15,7 @@ struct CullStageInfo {
   std::string name;
   std::string summary;
   bool is_reference = false;
-  std::vector<OptionSpec> options;
+  std::vector<OptionSpec> options = {};
 };
 
 using CullRegistry = Registry<CullStageInfo>;

@@ -86,8 +86,8 @@ struct IlluminationInfo {
   std::string name;
   std::string summary;
   bool is_reference = false;
-  std::vector<OptionSpec> options;
-  std::function<std::unique_ptr<IlluminationModel>(const OptionValues&)> create;
+  std::vector<OptionSpec> options = {};
+  std::function<std::unique_ptr<IlluminationModel>(const OptionValues&)> create = {};
 };
 
 using IlluminationRegistry = Registry<IlluminationInfo>;

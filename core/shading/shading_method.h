@@ -65,8 +65,8 @@ struct ShadingInfo {
   std::string summary;
   bool is_reference = false;
   bool needs_surface = true;  // reads the surface buffer
-  std::vector<OptionSpec> options;
-  std::function<std::unique_ptr<ShadingMethod>(const OptionValues&)> create;
+  std::vector<OptionSpec> options = {};
+  std::function<std::unique_ptr<ShadingMethod>(const OptionValues&)> create = {};
   bool independent_peer = false;  // another implementation (OpenGL), registered from outside core
 };
 

@@ -63,8 +63,8 @@ struct ShadowInfo {
   std::string name;
   std::string summary;
   bool is_reference = false;
-  std::vector<OptionSpec> options;
-  std::function<std::unique_ptr<ShadowMethod>(const OptionValues&)> create;
+  std::vector<OptionSpec> options = {};
+  std::function<std::unique_ptr<ShadowMethod>(const OptionValues&)> create = {};
 };
 
 using ShadowRegistry = Registry<ShadowInfo>;

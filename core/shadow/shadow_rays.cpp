@@ -66,9 +66,9 @@ ShadowInfo shadow_rays_info() {
   info.is_reference = true;
   info.options = {
       {"caster",
-       "bvh-fast: a 4-wide BVH walked in float, hits decided in double (the same shadows); kdtree: "
-       "the "
-       "readable kd-tree over the scene's triangles; brute-force: every triangle per ray",
+       "bvh-fast: a 4-wide BVH walked in float, hits decided in double (the same shadows); "
+       "kdtree: the readable kd-tree over the scene's triangles; brute-force: every triangle "
+       "per ray",
        "bvh-fast",
        {"bvh-fast", "kdtree", "brute-force"}},
       {"offset",

@@ -24,10 +24,11 @@ class Bilinear final : public TextureFilter {
 }  // namespace
 
 TextureFilterInfo bilinear_info() {
-  return {"bilinear",
-          "bilinear interpolation of the base level (OpenGL LINEAR); no mip-maps",
-          {},
-          [](const OptionValues&, const Texture& t) { return std::make_unique<Bilinear>(t); }};
+  return {.name = "bilinear",
+          .summary = "bilinear interpolation of the base level (OpenGL LINEAR); no mip-maps",
+          .create = [](const OptionValues&, const Texture& t) {
+            return std::make_unique<Bilinear>(t);
+          }};
 }
 
 }  // namespace cgw

@@ -169,30 +169,32 @@ class Ewa final : public TextureFilter {
 }  // namespace
 
 TextureFilterInfo ewa_info() {
-  return {"ewa", "elliptical weighted average with a Gaussian weight table (the quality reference)",
-          mip_filter_option_specs(
-              {{"max-aniso",
-                "largest ellipse eccentricity before the minor axis is lengthened, 1 to 256",
-                "16",
-                {}},
-               {"gauss-alpha",
-                "Gaussian weight exp(-alpha r^2) - exp(-alpha): 6 has the pixel box's variance, "
-                "2 is pbrt's wider one; 0.5 to 32",
-                "6",
-                {}},
-               {"minor-texels",
-                "texels the ellipse's minor axis spans at least on the finer level read "
-                "(1 is pbrt's level choice; each doubling doubles the fetches), 1 to 16",
-                "2",
-                {}}}),
-          [](const OptionValues& v, const Texture& t) {
-            const auto max_aniso =
-                static_cast<double>(whole_number_option("ewa", v, "max-aniso", 1, kMaxAnisoLimit));
-            return std::make_unique<Ewa>(
-                t, parse_mip_build_options(v), parse_lod_options("ewa", v), max_aniso,
-                number_option("ewa", v, "gauss-alpha", kMinAlpha, kMaxAlpha),
-                number_option("ewa", v, "minor-texels", 1, kMaxMinorTexels));
-          }};
+  return {
+      .name = "ewa",
+      .summary = "elliptical weighted average with a Gaussian weight table (the quality reference)",
+      .options = mip_filter_option_specs(
+          {{"max-aniso",
+            "largest ellipse eccentricity before the minor axis is lengthened, 1 to 256",
+            "16",
+            {}},
+           {"gauss-alpha",
+            "Gaussian weight exp(-alpha r^2) - exp(-alpha): 6 has the pixel box's variance, "
+            "2 is pbrt's wider one; 0.5 to 32",
+            "6",
+            {}},
+           {"minor-texels",
+            "texels the ellipse's minor axis spans at least on the finer level read "
+            "(1 is pbrt's level choice; each doubling doubles the fetches), 1 to 16",
+            "2",
+            {}}}),
+      .create = [](const OptionValues& v, const Texture& t) {
+        const auto max_aniso =
+            static_cast<double>(whole_number_option("ewa", v, "max-aniso", 1, kMaxAnisoLimit));
+        return std::make_unique<Ewa>(t, parse_mip_build_options(v), parse_lod_options("ewa", v),
+                                     max_aniso,
+                                     number_option("ewa", v, "gauss-alpha", kMinAlpha, kMaxAlpha),
+                                     number_option("ewa", v, "minor-texels", 1, kMaxMinorTexels));
+      }};
 }
 
 }  // namespace cgw

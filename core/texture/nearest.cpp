@@ -24,10 +24,10 @@ class Nearest final : public TextureFilter {
 }  // namespace
 
 TextureFilterInfo nearest_info() {
-  return {"nearest",
-          "nearest texel of the base level (OpenGL NEAREST); no mip-maps",
-          {},
-          [](const OptionValues&, const Texture& t) { return std::make_unique<Nearest>(t); }};
+  return {
+      .name = "nearest",
+      .summary = "nearest texel of the base level (OpenGL NEAREST); no mip-maps",
+      .create = [](const OptionValues&, const Texture& t) { return std::make_unique<Nearest>(t); }};
 }
 
 }  // namespace cgw

@@ -16,8 +16,8 @@ TextureFilterRegistry& TextureFilterRegistry::instance() {
     r.add(nearest_mip_linear_info());
     r.add(trilinear_info());
     r.add(ripmap_info());
-    r.add(summed_area_table_info());
-    r.add(anisotropic_info());
+    r.add(sat_info());
+    r.add(aniso_info());
     r.add(ewa_info());
     return r;
   }();

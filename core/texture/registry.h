@@ -15,7 +15,7 @@ namespace cgw {
 // registry.cpp. No filter is the reference: the truth (closed form or supersampled) is.
 using TextureFilterRegistry = Registry<TextureFilterInfo>;
 
-// One factory per filter file (the four mip modes share mipmap.cpp).
+// One factory per filter file, named as the filter (the four mip modes share mip_filter.h).
 TextureFilterInfo nearest_info();
 TextureFilterInfo bilinear_info();
 TextureFilterInfo nearest_mip_nearest_info();
@@ -23,8 +23,8 @@ TextureFilterInfo linear_mip_nearest_info();
 TextureFilterInfo nearest_mip_linear_info();
 TextureFilterInfo trilinear_info();
 TextureFilterInfo ripmap_info();
-TextureFilterInfo summed_area_table_info();
-TextureFilterInfo anisotropic_info();
+TextureFilterInfo sat_info();
+TextureFilterInfo aniso_info();
 TextureFilterInfo ewa_info();
 
 }  // namespace cgw

@@ -77,8 +77,10 @@ TextureFilterInfo ripmap_info() {
   std::vector<OptionSpec> options = mip_filter_option_specs();
   std::erase_if(options,
                 [](const OptionSpec& o) { return o.name == "gamma"; });  // always linear light
-  return {"ripmap", "u and v downsampled separately; four bilinear lookups blended",
-          std::move(options), [](const OptionValues& v, const Texture& t) {
+  return {.name = "ripmap",
+          .summary = "u and v downsampled separately; four bilinear lookups blended",
+          .options = std::move(options),
+          .create = [](const OptionValues& v, const Texture& t) {
             return std::make_unique<Ripmap>(t, parse_mip_build_options(v),
                                             parse_lod_options("ripmap", v));
           }};

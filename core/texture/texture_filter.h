@@ -65,10 +65,10 @@ void sample_level_run(const TextureLevel& level, const TextureSampling& sampling
 struct TextureFilterInfo {
   std::string name;     // registry key, as typed on the command line and in scene files
   std::string summary;  // one line for `list`
-  std::vector<OptionSpec> options;
+  std::vector<OptionSpec> options = {};
   // Receives options checked and completed with defaults by resolve_options(). The texture must
   // outlive the filter.
-  std::function<std::unique_ptr<TextureFilter>(const OptionValues&, const Texture&)> create;
+  std::function<std::unique_ptr<TextureFilter>(const OptionValues&, const Texture&)> create = {};
   bool is_reference = false;  // none is: the family's reference is the truth
 };
 

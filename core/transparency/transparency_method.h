@@ -66,8 +66,8 @@ struct TransparencyInfo {
   std::string name;
   std::string summary;
   bool is_reference = false;
-  std::vector<OptionSpec> options;
-  std::function<TransparencySettings(const OptionValues&)> create;
+  std::vector<OptionSpec> options = {};
+  std::function<TransparencySettings(const OptionValues&)> create = {};
 };
 
 using TransparencyRegistry = Registry<TransparencyInfo>;

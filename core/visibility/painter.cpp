@@ -448,21 +448,22 @@ PaintLog paint_with_log(const ScreenScene& scene) {
 
 VisibilityAlgorithmInfo painter_info() {
   return {
-      "painter",
-      "painter's algorithm (Newell-Newell-Sancha depth sort): far to near with the four "
-      "ordering tests, swaps, cycles split by planes",
-      false,
-      true,
-      {OptionSpec{"painter-cycles",
-                  "what to do when polygons overlap in a cycle or interpenetrate: split P by "
-                  "Q's plane and go on, or stop with an error naming them",
-                  "split",
-                  {"split", "error"}},
-       OptionSpec{"painter-max-splits",
-                  "stop with an error once this many splits were needed (a whole number)",
-                  std::to_string(kDefaultMaxSplits),
-                  {}}},
-      [](const OptionValues& values) {
+      .name = "painter",
+      .summary =
+          "painter's algorithm (Newell-Newell-Sancha depth sort): far to near with the four "
+          "ordering tests, swaps, cycles split by planes",
+      .options = {OptionSpec{
+                      "painter-cycles",
+                      "what to do when polygons overlap in a cycle or interpenetrate: split P by "
+                      "Q's plane and go on, or stop with an error naming them",
+                      "split",
+                      {"split", "error"}},
+                  OptionSpec{
+                      "painter-max-splits",
+                      "stop with an error once this many splits were needed (a whole number)",
+                      std::to_string(kDefaultMaxSplits),
+                      {}}},
+      .create = [](const OptionValues& values) {
         PainterOptions options;
         options.cycles = parse_cycle_mode(values.at("painter-cycles"));
         options.max_splits = static_cast<std::uint64_t>(whole_number_option(

@@ -75,13 +75,12 @@ class RayCast final : public VisibilityAlgorithm {
 }  // namespace
 
 VisibilityAlgorithmInfo raycast_info() {
-  return {"raycast",
-          "ray casting, brute force: every pixel's ray against every polygon, double precision "
-          "(the reference)",
-          true,
-          true,
-          {},
-          [](const OptionValues&) { return std::make_unique<RayCast>(); }};
+  return {.name = "raycast",
+          .summary =
+              "ray casting, brute force: every pixel's ray against every polygon, double precision "
+              "(the reference)",
+          .is_reference = true,
+          .create = [](const OptionValues&) { return std::make_unique<RayCast>(); }};
 }
 
 }  // namespace cgw

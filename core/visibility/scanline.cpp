@@ -211,13 +211,11 @@ class Scanline final : public VisibilityAlgorithm {
 }  // namespace
 
 VisibilityAlgorithmInfo scanline_info() {
-  return {"scanline",
-          "scanline (span) hidden-surface removal: intervals between active edges, depths at "
-          "interval ends, split where polygons penetrate; no z-buffer",
-          false,
-          true,
-          {},
-          [](const OptionValues&) { return std::make_unique<Scanline>(); }};
+  return {.name = "scanline",
+          .summary =
+              "scanline (span) hidden-surface removal: intervals between active edges, depths at "
+              "interval ends, split where polygons penetrate; no z-buffer",
+          .create = [](const OptionValues&) { return std::make_unique<Scanline>(); }};
 }
 
 }  // namespace cgw

@@ -142,13 +142,11 @@ class ScanlineZBuffer final : public VisibilityAlgorithm {
 }  // namespace
 
 VisibilityAlgorithmInfo scanline_zbuffer_info() {
-  return {"scanline-zbuffer",
-          "scanline z-buffer: polygon/edge classification tables, active polygon/edge tables, "
-          "one-scanline depth buffer, depth by increments",
-          false,
-          true,
-          {},
-          [](const OptionValues&) { return std::make_unique<ScanlineZBuffer>(); }};
+  return {.name = "scanline-zbuffer",
+          .summary =
+              "scanline z-buffer: polygon/edge classification tables, active polygon/edge tables, "
+              "one-scanline depth buffer, depth by increments",
+          .create = [](const OptionValues&) { return std::make_unique<ScanlineZBuffer>(); }};
 }
 
 }  // namespace cgw

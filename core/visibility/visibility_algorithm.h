@@ -45,9 +45,9 @@ struct VisibilityAlgorithmInfo {
   // Inexact algorithms (low-precision depth formats) must still match on the shipped scenes
   // where the docs say so; elsewhere their difference is a measured property.
   bool exact = true;
-  std::vector<OptionSpec> options;
+  std::vector<OptionSpec> options = {};
   // Receives options already checked and completed with defaults by resolve_options().
-  std::function<std::unique_ptr<VisibilityAlgorithm>(const OptionValues&)> create;
+  std::function<std::unique_ptr<VisibilityAlgorithm>(const OptionValues&)> create = {};
   // An outside implementation (OpenGL) run for comparison: it follows its own conventions, so
   // its differences are measured and documented, never owed.
   bool independent_peer = false;

@@ -397,22 +397,24 @@ class Warnock final : public VisibilityAlgorithm {
 
 VisibilityAlgorithmInfo warnock_info() {
   return {
-      "warnock",
-      "Warnock area subdivision: quadrants until a window is empty, has one polygon, or a "
-      "surrounding polygon in front of all; a pixel's centre decides the rest",
-      false,
-      true,
-      {{kMaxDepthOption,
-        "deepest subdivision level (0 = the image); a larger window still undecided there is "
-        "decided pixel by pixel",
-        std::to_string(kDefaultMaxDepth),
-        {}},
-       {kMaxWindowsOption,
-        "most windows one run may visit before it stops with an error; auto = 2 x pixels, "
-        "more than a run can ever need",
-        kAutoWindows,
-        {}}},
-      [](const OptionValues& values) { return std::make_unique<Warnock>(parse_options(values)); }};
+      .name = "warnock",
+      .summary =
+          "Warnock area subdivision: quadrants until a window is empty, has one polygon, or a "
+          "surrounding polygon in front of all; a pixel's centre decides the rest",
+      .options =
+          {{kMaxDepthOption,
+            "deepest subdivision level (0 = the image); a larger window still undecided there is "
+            "decided pixel by pixel",
+            std::to_string(kDefaultMaxDepth),
+            {}},
+           {kMaxWindowsOption,
+            "most windows one run may visit before it stops with an error; auto = 2 x pixels, "
+            "more than a run can ever need",
+            kAutoWindows,
+            {}}},
+      .create = [](const OptionValues& values) {
+        return std::make_unique<Warnock>(parse_options(values));
+      }};
 }
 
 }  // namespace cgw

@@ -130,14 +130,15 @@ void Anisotropic::sample_run(const FootprintRun& footprints, RunResults& out) co
 
 }  // namespace
 
-TextureFilterInfo anisotropic_info() {
-  return {"aniso", "trilinear probes along the footprint's major axis, level from the minor axis",
-          mip_filter_option_specs(
+TextureFilterInfo aniso_info() {
+  return {.name = "aniso",
+          .summary = "trilinear probes along the footprint's major axis, level from the minor axis",
+          .options = mip_filter_option_specs(
               {{"max-aniso",
                 "most trilinear probes per sample (OpenGL MAX_ANISOTROPY), 1 to 256",
                 "16",
                 {}}}),
-          [](const OptionValues& v, const Texture& t) {
+          .create = [](const OptionValues& v, const Texture& t) {
             const int max_aniso =
                 static_cast<int>(whole_number_option("aniso", v, "max-aniso", 1, kMaxAnisoLimit));
             return std::make_unique<Anisotropic>(t, parse_mip_build_options(v),

@@ -9,13 +9,12 @@
 //      mirrored_repeat: the rectangle is clamped to the texture (an approximation),
 //   4. average = four-corner sum / area.
 // A rotated footprint's bounding box is larger than the footprint: sat blurs at 45 degrees.
-#include "texture/summed_area_table.h"
-
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
 
 #include "texture/registry.h"
+#include "texture/summed_area_table.h"
 
 namespace cgw {
 namespace {
@@ -139,18 +138,19 @@ class Sat final : public TextureFilter {
 
 }  // namespace
 
-TextureFilterInfo summed_area_table_info() {
-  return {"sat",
-          "summed-area table: the footprint's bounding rectangle averaged from four reads",
-          {{"precision",
-            "exact: 64-bit integer sums of 16-bit fixed-point texels; float32: float sums "
-            "(loses low bits on large textures, for comparison)",
-            "exact",
-            {"exact", "float32"}}},
-          [](const OptionValues& v, const Texture& t) -> std::unique_ptr<TextureFilter> {
-            if (v.at("precision") == "float32") return std::make_unique<Sat<float>>(t);
-            return std::make_unique<Sat<std::uint64_t>>(t);
-          }};
+TextureFilterInfo sat_info() {
+  return {
+      .name = "sat",
+      .summary = "summed-area table: the footprint's bounding rectangle averaged from four reads",
+      .options = {{"precision",
+                   "exact: 64-bit integer sums of 16-bit fixed-point texels; float32: float sums "
+                   "(loses low bits on large textures, for comparison)",
+                   "exact",
+                   {"exact", "float32"}}},
+      .create = [](const OptionValues& v, const Texture& t) -> std::unique_ptr<TextureFilter> {
+        if (v.at("precision") == "float32") return std::make_unique<Sat<float>>(t);
+        return std::make_unique<Sat<std::uint64_t>>(t);
+      }};
 }
 
 }  // namespace cgw

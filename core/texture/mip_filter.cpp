@@ -1,8 +1,8 @@
-// The four mip-map modes of OpenGL (course ch. 8, "Mipmapping"): the level of detail from the
-// footprint picks one level (nearest mip) or blends the two around it (linear mip, trilinear
-// when the texels are bilinear too). One class, four registered names.
+// The one class behind the four mip-map filters (nearest_mip_nearest.cpp, linear_mip_nearest.cpp,
+// nearest_mip_linear.cpp, trilinear.cpp): a level pyramid and the shared mip sampling.
+#include "texture/mip_filter.h"
+
 #include "texture/mip_sampling.h"
-#include "texture/registry.h"
 
 namespace cgw {
 namespace {
@@ -31,7 +31,9 @@ class Mipmap final : public TextureFilter {
   std::vector<TextureLevel> levels_;
 };
 
-TextureFilterInfo mipmap_info(std::string name, std::string summary, MipMode mode) {
+}  // namespace
+
+TextureFilterInfo mip_filter_info(std::string name, std::string summary, MipMode mode) {
   std::vector<OptionSpec> options =
       mip_filter_option_specs({{"lod-log2",
                                 "exact: lambda = log2(rho); llvmpipe: Mesa llvmpipe's "
@@ -43,34 +45,15 @@ TextureFilterInfo mipmap_info(std::string name, std::string summary, MipMode mod
                                 "4.6 8.14.2); zero: c = 0 always, as llvmpipe does",
                                 "spec",
                                 {"spec", "zero"}}});
-  return {name, std::move(summary), std::move(options),
-          [name, mode](const OptionValues& v, const Texture& t) {
+  return {.name = name,
+          .summary = std::move(summary),
+          .options = std::move(options),
+          .create = [name, mode](const OptionValues& v, const Texture& t) {
             return std::make_unique<Mipmap>(
                 t, mode, parse_mip_build_options(v), parse_lod_options(name, v),
                 v.at("lod-log2") == "llvmpipe",
                 v.at("mag-switch") == "zero" ? MagSwitch::zero : MagSwitch::spec);
           }};
-}
-
-}  // namespace
-
-TextureFilterInfo nearest_mip_nearest_info() {
-  return mipmap_info("nearest-mip-nearest",
-                     "nearest texel in the nearest level (NEAREST_MIPMAP_NEAREST)",
-                     MipMode::nearest_mip_nearest);
-}
-TextureFilterInfo linear_mip_nearest_info() {
-  return mipmap_info("linear-mip-nearest", "bilinear in the nearest level (LINEAR_MIPMAP_NEAREST)",
-                     MipMode::linear_mip_nearest);
-}
-TextureFilterInfo nearest_mip_linear_info() {
-  return mipmap_info("nearest-mip-linear",
-                     "nearest texel in two levels, blended (NEAREST_MIPMAP_LINEAR)",
-                     MipMode::nearest_mip_linear);
-}
-TextureFilterInfo trilinear_info() {
-  return mipmap_info("trilinear", "bilinear in two levels, blended (LINEAR_MIPMAP_LINEAR)",
-                     MipMode::trilinear);
 }
 
 }  // namespace cgw
