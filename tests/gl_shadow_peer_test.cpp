@@ -69,10 +69,28 @@ TEST_F(GlShadowPeer, APointLightsCubeAgreesOnceTheSlopeIsBiased) {
   }
 }
 
-TEST_F(GlShadowPeer, AConstantBiasWithAPointLightIsRefused) {
-  const Scene scene = load_scene(kScenes / "shadow_pole.json");
-  const ScreenScene screen = build_screen_scene(scene);
-  EXPECT_THROW(shadowed(scene, screen, "gl-shadow-map:bias=0.1"), AlgorithmError);
+TEST_F(GlShadowPeer, APointLightsConstantBiasIsAppliedByTheMaskShaderAsOursIs) {
+  // Perspective maps: the bias moves the fragment's depth towards the light in the shader
+  // (glPolygonOffset's units are window depth, not linear in distance there). Both biases
+  // give the same lit and shadowed pixels as ours, and the bias does change the answer.
+  for (const char* name : {"shadow_thin_wall", "shadow_pole"}) {
+    SCOPED_TRACE(name);
+    const Scene scene = load_scene(kScenes / (std::string(name) + ".json"));
+    const ScreenScene screen = build_screen_scene(scene);
+    for (const char* bias : {":bias=0.05", ":bias=0.3", ":bias=0.02:slope-bias=1"}) {
+      SCOPED_TRACE(bias);
+      const Frame ours = shadowed(
+          scene, screen, std::string("shadow-zbuffer:resolution=512:depth-format=fixed24") + bias);
+      const Frame gl = shadowed(scene, screen, std::string("gl-shadow-map:resolution=512") + bias);
+      const ShadowComparison c = between(ours, gl);
+      ASSERT_GT(c.compared, 10000u);
+      EXPECT_LT(double(c.acne + c.aliasing + c.leaks) / double(c.compared), 0.001);
+    }
+    const Frame unbiased = shadowed(scene, screen, "gl-shadow-map:resolution=512");
+    const Frame biased = shadowed(scene, screen, "gl-shadow-map:resolution=512:bias=0.3");
+    const ShadowComparison moved = between(unbiased, biased);
+    EXPECT_GT(moved.acne + moved.aliasing + moved.leaks, 0u) << "the bias changed nothing";
+  }
 }
 
 }  // namespace

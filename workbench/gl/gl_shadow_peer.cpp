@@ -17,9 +17,12 @@
 // larger of its x and y slopes per texel where ours is the whole gradient (up to sqrt 2 more):
 // where the two disagree is a property of the two formulas, counted, not a bug.
 // A directional light has one orthographic map; a point light the same cube of six as ours, one
-// mask pass per face drawing the fragments that face holds. A constant bias with a point light
-// is refused: its maps are perspective, and glPolygonOffset's units are window depth, which is
-// not linear in distance there (the slope bias carries over).
+// mask pass per face drawing the fragments that face holds. A point light's maps are
+// perspective, where window depth is not linear in distance and glPolygonOffset's units cannot
+// carry a bias in world units: there the mask shader applies it, as a shadow-mapping shader
+// does, moving the fragment's depth b towards the light before the texture unit compares
+// (d - b <= d(texel), the same inequality as shadow-zbuffer's); the slope bias stays
+// glPolygonOffset's factor.
 #include "gl/gl_shadow_peer.h"
 
 #include <GL/osmesa.h>
@@ -45,12 +48,16 @@ constexpr GLenum kNegativeOneToOne = 0x935E;  // GL_NEGATIVE_ONE_TO_ONE
 constexpr double kDepthStep = 2.0 / 16777216.0;
 
 constexpr const char* kMaskVertexShader = R"(#version 130
-uniform mat4 eye_to_light_clip;
+uniform mat4 eye_to_light_eye;
+uniform mat4 light_projection;
 uniform mat4 eye_to_world;
 out vec4 light_clip;
+out vec3 light_eye;
 out vec3 world;
 void main() {
-  light_clip = eye_to_light_clip * gl_Vertex;  // vertices come in the camera's eye space
+  vec4 le = eye_to_light_eye * gl_Vertex;  // vertices come in the camera's eye space
+  light_eye = le.xyz;
+  light_clip = light_projection * le;
   world = (eye_to_world * gl_Vertex).xyz;
   gl_Position = ftransform();
 }
@@ -67,7 +74,10 @@ uniform sampler2DShadow depth_map;
 uniform sampler2D id_map;
 uniform int face;  // -1: a directional light's one map
 uniform vec3 light_position;
+uniform mat4 light_projection;
+uniform float depth_bias;  // world units, towards the light (perspective maps only)
 in vec4 light_clip;
+in vec3 light_eye;
 in vec3 world;
 void main() {
   if (face >= 0) {
@@ -78,6 +88,10 @@ void main() {
   }
   vec3 ndc = light_clip.xyz / light_clip.w;
   vec3 coord = vec3(0.5 + 0.5 * ndc.x, 0.5 - 0.5 * ndc.y, 0.5 + 0.5 * ndc.z);
+  if (depth_bias > 0.0) {  // the same point's depth, depth_bias nearer the light
+    vec4 nearer = light_projection * vec4(light_eye.xy, light_eye.z + depth_bias, 1.0);
+    coord.z = 0.5 + 0.5 * nearer.z / nearer.w;
+  }
   float lit = texture(depth_map, coord);
   vec4 id = texture(id_map, coord.xy);
   gl_FragColor = vec4(lit, id.g, id.b, 1.0);
@@ -136,15 +150,6 @@ class PreparedMask final : public PreparedShadows {
   PreparedMask(const Scene& scene, const ScreenScene& screen, const Lighting& lighting,
                int resolution, double bias, double slope_bias)
       : view_(screen.view) {
-    for (const Light& l : lighting.lights) {
-      if (l.kind != LightKind::directional && bias != 0.0) {
-        throw AlgorithmError(
-            "gl-shadow-map: a constant bias has no glPolygonOffset equivalent for " + l.origin +
-            ", a " + std::string(to_string(l.kind)) +
-            " light (its maps are perspective: window depth is not linear in distance); use "
-            "slope-bias");
-      }
-    }
     MaskContext context;
     const int w = screen.width(), h = screen.height();
     const ShaderFunctions& gl = shader_functions();
@@ -164,8 +169,10 @@ class PreparedMask final : public PreparedShadows {
         glClear(GL_DEPTH_BUFFER_BIT | GL_COLOR_BUFFER_BIT);
         glDisable(GL_CULL_FACE);
         glEnable(GL_POLYGON_OFFSET_FILL);
-        glPolygonOffset(GLfloat(slope_bias),
-                        GLfloat(bias / ((light.camera.far - light.camera.near) * kDepthStep)));
+        const bool perspective = light.camera.projection == Projection::perspective;
+        const double units =
+            perspective ? 0.0 : bias / ((light.camera.far - light.camera.near) * kDepthStep);
+        glPolygonOffset(GLfloat(slope_bias), GLfloat(units));
         glMatrixMode(GL_PROJECTION);
         glLoadMatrixd(glm::value_ptr(lv.projection));
         glMatrixMode(GL_MODELVIEW);
@@ -196,9 +203,14 @@ class PreparedMask final : public PreparedShadows {
         const GLuint program =
             link_program(kMaskVertexShader, kMaskFragmentShader, "gl-shadow-map");
         gl.use_program(program);
-        const glm::mat4 eye_to_light_clip(lv.projection * lv.view * glm::inverse(screen.view.view));
-        gl.uniform_matrix4fv(gl.uniform_location(program, "eye_to_light_clip"), 1, GL_FALSE,
-                             glm::value_ptr(eye_to_light_clip));
+        const glm::mat4 eye_to_light_eye(lv.view * glm::inverse(screen.view.view));
+        const glm::mat4 light_projection(lv.projection);
+        gl.uniform_matrix4fv(gl.uniform_location(program, "eye_to_light_eye"), 1, GL_FALSE,
+                             glm::value_ptr(eye_to_light_eye));
+        gl.uniform_matrix4fv(gl.uniform_location(program, "light_projection"), 1, GL_FALSE,
+                             glm::value_ptr(light_projection));
+        const GLfloat depth_bias = perspective ? GLfloat(bias) : 0.0f;
+        gl.uniform1fv(gl.uniform_location(program, "depth_bias"), 1, &depth_bias);
         gl.uniform1i(gl.uniform_location(program, "depth_map"), 0);
         gl.uniform1i(gl.uniform_location(program, "id_map"), 1);
         const glm::mat4 eye_to_world(glm::inverse(screen.view.view));
@@ -278,7 +290,11 @@ ShadowInfo gl_shadow_map_info() {
       "peer of shadow-zbuffer";
   info.options = {
       {"resolution", "texels along each side of the depth map (16..4096)", "512", {}},
-      {"bias", "constant depth bias in world units, as glPolygonOffset's units (0..10)", "0", {}},
+      {"bias",
+       "constant depth bias in world units: glPolygonOffset's units for a directional light's "
+       "map, the mask shader's for a point light's (0..10)",
+       "0",
+       {}},
       {"slope-bias",
        "glPolygonOffset's factor: texels of depth per texel of slope (0..100)",
        "0",
