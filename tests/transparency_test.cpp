@@ -170,6 +170,30 @@ TEST(TransparencyScenes, AlphaTestingCutsHolesBeforeTheDepthTest) {
   EXPECT_NE(reference.color(), cut.color()) << "the pane is seen through the holes";
 }
 
+// scenes/alpha_test_distance.json: a fence receding to the horizon, a checker of alpha 1 and 0.
+// Close by, every filter cuts the same holes; far away a mip-mapped filter reads the squares'
+// average (alpha near 1/2), as a GPU's alpha test does, where nearest keeps 0 or 1.
+TEST(TransparencyScenes, TheAlphaTestReadsAlphaThroughTheFramesTextureFilter) {
+  const Loaded s("alpha_test_distance");
+  const Scene& scene = s.scene;
+  const ScreenScene& screen = s.screen;
+  const auto cut = [&](const std::string& filter, const std::string& cutoff) {
+    Recipe r;
+    r.set(Stage::shading, "unlit");
+    r.set(Stage::filter, filter);
+    r.set(Stage::transparency, "opaque:alpha-test=" + cutoff);
+    return render_frame(scene, screen, r).counters.get("transparency/fragments_cut");
+  };
+  const double nearest_low = cut("nearest", "0.3"), nearest_high = cut("nearest", "0.7");
+  const double trilinear_low = cut("trilinear", "0.3"), trilinear_high = cut("trilinear", "0.7");
+  // nearest reads 0 or 1: the two cut-offs cut the same fragments.
+  EXPECT_EQ(nearest_low, nearest_high);
+  EXPECT_GT(nearest_low, 1000.0);
+  // trilinear's averaged alpha passes 0.3 and fails 0.7 in the distance.
+  EXPECT_LT(trilinear_low, 0.9 * nearest_low);
+  EXPECT_GT(trilinear_high, 1.1 * nearest_high);
+}
+
 TEST(TransparencyScenes, AlphaOfAProceduralTextureIsCheckedOnLoad) {
   const std::string head = R"({"textures": [{"name": "t", "procedural": "checker", )";
   const std::string tail =

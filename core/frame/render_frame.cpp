@@ -179,7 +179,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   if ((transparency.blend && has_transparent_polygons(scene)) || alpha_test) {
     const auto t0 = std::chrono::steady_clock::now();
     const FragmentTest keep =
-        alpha_test ? alpha_test_of(scene, screen, *textures, transparency.alpha_cutoff)
+        alpha_test ? alpha_test_of(scene, screen, *textures, transparency.alpha_cutoff, filter)
                    : FragmentTest{};
     const Layers layers = collect_layers(
         screen, transparency.order, transparency.max_layers,

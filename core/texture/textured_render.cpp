@@ -10,6 +10,7 @@
 
 #include "common/vector_clones.h"
 #include "scene/scene_loader.h"
+#include "texture/filter_cache.h"
 #include "texture/textured_pixels.h"
 
 namespace cgw {
@@ -77,44 +78,6 @@ CGW_VECTOR_CLONES void combine_run(TextureCombine mode, const glm::vec3& surface
       return combine_each<TextureCombine::decal>(surface, texels, color);
   }
 }
-
-// One filter instance per (texture, filter name): mip levels and tables are built once.
-class FilterCache {
- public:
-  FilterCache(const Scene& scene, const std::vector<Texture>& textures, const FilterChoice& choice)
-      : scene_(scene), textures_(textures), choice_(choice) {}
-
-  const TextureFilter& for_polygon(const Polygon& p) {
-    std::string name = choice_.filter;
-    OptionValues given = choice_.options;
-    if (name.empty()) {
-      name = p.texture_filter.empty() ? choice_.fallback : p.texture_filter;
-      given.clear();
-      if (TextureFilterRegistry::instance().find(name) == nullptr) {
-        throw SceneError(scene_.source,
-                         (p.texture_origin.empty() ? p.origin : p.texture_origin) + ".filter",
-                         "unknown texture filter '" + name +
-                             "'; valid: " + join(TextureFilterRegistry::instance().names(), ", "));
-      }
-    }
-    auto& slot = filters_[{p.texture, name}];
-    if (!slot) {
-      const TextureFilterInfo& info = TextureFilterRegistry::instance().get(name);
-      slot = info.create(resolve_options(info.name, info.options, given),
-                         textures_[static_cast<std::size_t>(p.texture)]);
-      memory_ += slot->memory_bytes();
-    }
-    return *slot;
-  }
-  std::size_t memory() const { return memory_; }
-
- private:
-  const Scene& scene_;
-  const std::vector<Texture>& textures_;
-  const FilterChoice& choice_;
-  std::map<std::pair<int, std::string>, std::unique_ptr<TextureFilter>> filters_;
-  std::size_t memory_ = 0;
-};
 
 }  // namespace
 
