@@ -8,6 +8,7 @@
 
 #include "frame/render_frame.h"
 #include "scene/scene_loader.h"
+#include "shadow/detail_pieces.h"
 #include "shadow/light_views.h"
 #include "visibility/visibility_algorithm.h"
 
@@ -112,7 +113,47 @@ TEST(ShadowScenes, ShadowPolygonsAgreeWithShadowRaysButOnShadowEdges) {
     EXPECT_LE(c.acne + c.aliasing + c.leaks, c.compared / 1000);
     EXPECT_TRUE(differences_only_on_shadow_edges(rays, c));
     EXPECT_GT(detail.counters.get("shadow/detail_polygons"), 0.0);
+    EXPECT_GT(detail.counters.get("shadow/lit_pieces"), 0.0);
+    EXPECT_GT(detail.counters.get("shadow/shadowed_pieces"), 0.0);
   }
+}
+
+// The notes' detail polygons: a receiver cut into convex pieces that tile it, lit or in one
+// shadow, the shadowed ones covering exactly the union of the shadows on it.
+TEST(ShadowDetailPieces, PiecesTileTheReceiverAndTheShadowedOnesCoverTheShadows) {
+  const std::vector<glm::dvec2> square = {{0, 0}, {4, 0}, {4, 4}, {0, 4}};
+  // A triangle inside (area 2), a square over the right edge (inside: 1 x 2), and a clockwise
+  // square overlapping the first shadow (adds 1 x 1 outside it).
+  const std::vector<std::pair<PolygonId, std::vector<glm::dvec2>>> shadows = {
+      {7, {{1, 1}, {3, 1}, {1, 3}}},
+      {8, {{3, 2}, {5, 2}, {5, 4}, {3, 4}}},
+      {9, {{0, 0}, {0, 1}, {1, 1}, {1, 0}}}};
+  const std::vector<DetailPiece> pieces = split_into_detail_pieces(square, shadows, 1000);
+  double lit = 0, shadowed = 0;
+  for (const DetailPiece& p : pieces) {
+    const double a = area_of(p.outline);
+    EXPECT_GT(a, 0.0) << "each piece counter-clockwise, not degenerate";
+    for (std::size_t i = 0; i < p.outline.size(); ++i) {  // convex: every turn to the left
+      const glm::dvec2 u = p.outline[(i + 1) % p.outline.size()] - p.outline[i];
+      const glm::dvec2 v =
+          p.outline[(i + 2) % p.outline.size()] - p.outline[(i + 1) % p.outline.size()];
+      EXPECT_GE(u.x * v.y - u.y * v.x, -1e-12);
+    }
+    (p.shadowed_by == kBackgroundId ? lit : shadowed) += a;
+  }
+  EXPECT_NEAR(lit + shadowed, 16.0, 1e-12);
+  EXPECT_NEAR(shadowed, 2.0 + 2.0 + 1.0, 1e-12);
+  const auto state_at = [&](glm::dvec2 q) {
+    for (const DetailPiece& p : pieces) {
+      if (p.contains(q)) return p.shadowed_by;
+    }
+    return PolygonId(999);
+  };
+  EXPECT_EQ(state_at({1.5, 1.5}), 7u);
+  EXPECT_EQ(state_at({3.5, 3.0}), 8u);
+  EXPECT_EQ(state_at({0.5, 0.5}), 9u);
+  EXPECT_EQ(state_at({3.0, 0.5}), kBackgroundId);
+  EXPECT_THROW(split_into_detail_pieces(square, shadows, 2), AlgorithmError);
 }
 
 TEST(ShadowScenes, NoShadowsAreMeasuredAgainstTheTrueOnes) {

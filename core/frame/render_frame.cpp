@@ -60,6 +60,8 @@ void publish(const Frame& f, CounterSet& c) {
     if (b.pairs_tested) {
       c.set("shadow/pairs_tested", double(b.pairs_tested));
       c.set("shadow/detail_polygons", double(b.detail_polygons));
+      c.set("shadow/lit_pieces", double(b.lit_pieces));
+      c.set("shadow/shadowed_pieces", double(b.shadowed_pieces));
       c.set("shadow/polygon_tests", double(q.polygon_tests));
     }
     if (b.triangles) {

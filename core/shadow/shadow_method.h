@@ -32,6 +32,8 @@ struct ShadowBuild {
   std::uint64_t texels_written = 0;  // shadow-zbuffer: map texels that got a depth
   std::uint64_t detail_polygons = 0;  // shadow-polygons: shadow polygons cast onto receivers
   std::uint64_t pairs_tested = 0;     // shadow-polygons: occluder/receiver pairs looked at
+  std::uint64_t lit_pieces = 0;       // shadow-polygons: lit detail pieces receivers are cut into
+  std::uint64_t shadowed_pieces = 0;  // shadow-polygons: pieces in a shadow
   std::uint64_t triangles = 0;        // shadow-rays: triangles in the caster
 };
 

@@ -5,15 +5,19 @@
 //      light itself (a part beyond the light never meets a ray from P to it);
 //   2. that part is cast onto P's plane from the light (a central projection for a point light,
 //      a parallel one for a directional light): a shadow polygon on P;
-//   3. a point of P is in shadow when it lies inside one of P's shadow polygons.
-// The shadow polygons are P's detail polygons: kept beside P, in its plane, rather than cut out
-// of it, which answers the same question for every point without splitting P. Exact for polygon
-// scenes: it agrees with shadow-rays but at points on a shadow's edge. The work grows with the
-// square of the polygon count (pairs, bounded first by their boxes), so it has a limit.
+//   3. P is cut by its shadow polygons into convex pieces, each lit or in one shadow
+//      (shadow/detail_pieces.h): the lit pieces are the notes' detail polygons, the parts of P
+//      the light reaches, attached to P as surface detail;
+//   4. a point of P takes the state of the piece it lies in (a point on P's rim, in no piece
+//      through rounding, is in shadow when it lies inside one of the shadow polygons).
+// Exact for polygon scenes: it agrees with shadow-rays but at points on a shadow's edge. The
+// work grows with the square of the polygon count (pairs, bounded first by their boxes), and the
+// pieces with the shadows on P, so both have a limit.
 #include <algorithm>
 #include <cmath>
 
 #include "accel/aabb.h"
+#include "shadow/detail_pieces.h"
 #include "shadow/shadow_method.h"
 #include "visibility/visibility_algorithm.h"
 
@@ -92,7 +96,8 @@ bool inside(const ShadowPolygon& s, const glm::dvec2& p) {
 
 class PreparedDetail final : public PreparedShadows {
  public:
-  PreparedDetail(const Scene& scene, const Lighting& lighting, std::size_t limit) {
+  PreparedDetail(const Scene& scene, const Lighting& lighting, std::size_t limit,
+                 std::size_t max_pieces) {
     if (scene.polygons.size() > limit) {
       throw AlgorithmError("shadow-polygons: " + std::to_string(scene.polygons.size()) +
                            " polygons is more than its limit of " + std::to_string(limit) +
@@ -109,15 +114,32 @@ class PreparedDetail final : public PreparedShadows {
     for (const Plane& p : planes) flatten_.emplace_back(p.normal);
     for (const Light& light : lighting.lights) {
       std::vector<std::vector<ShadowPolygon>> on(n + 1);
-      for (std::size_t r = 0; r < n; ++r) cast_onto(scene, planes, boxes, light, r, on[r + 1]);
+      std::vector<std::vector<DetailPiece>> pieces(n + 1);
+      for (std::size_t r = 0; r < n; ++r) {
+        cast_onto(scene, planes, boxes, light, r, on[r + 1]);
+        pieces[r + 1] = split(scene.polygons[r], flatten_[r], on[r + 1], max_pieces);
+      }
       shadows_.push_back(std::move(on));
+      pieces_.push_back(std::move(pieces));
     }
+  }
+
+  // The pieces of polygon `id` for light `light` (for tests and views).
+  const std::vector<DetailPiece>& pieces(std::size_t light, PolygonId id) const {
+    return pieces_[light][id];
   }
 
   ShadowAnswer query(std::size_t light, const ShadowSample& s,
                      ShadowCounts& counts) const override {
     if (s.polygon == kBackgroundId || s.polygon > flatten_.size()) return {};
     const glm::dvec2 p = flatten_[s.polygon - 1](s.position);
+    for (const DetailPiece& piece : pieces_[light][s.polygon]) {
+      ++counts.polygon_tests;
+      if (piece.contains(p)) {
+        return piece.shadowed_by == kBackgroundId ? ShadowAnswer{}
+                                                  : ShadowAnswer{0.0, piece.shadowed_by};
+      }
+    }
     for (const ShadowPolygon& shadow : shadows_[light][s.polygon]) {
       ++counts.polygon_tests;
       if (inside(shadow, p)) return {0.0, shadow.caster};
@@ -176,20 +198,37 @@ class PreparedDetail final : public PreparedShadows {
     }
   }
 
+  std::vector<DetailPiece> split(const Polygon& receiver, const Flatten& flat,
+                                 const std::vector<ShadowPolygon>& shadows,
+                                 std::size_t max_pieces) {
+    if (shadows.empty()) return {};  // wholly lit: no piece needed, nothing is in shadow
+    std::vector<glm::dvec2> outline;
+    for (const glm::dvec3& v : receiver.vertices) outline.push_back(flat(v));
+    std::vector<std::pair<PolygonId, std::vector<glm::dvec2>>> cast;
+    for (const ShadowPolygon& s : shadows) cast.emplace_back(s.caster, s.outline);
+    std::vector<DetailPiece> pieces = split_into_detail_pieces(outline, cast, max_pieces);
+    for (const DetailPiece& piece : pieces) {
+      ++(piece.shadowed_by == kBackgroundId ? build.lit_pieces : build.shadowed_pieces);
+    }
+    return pieces;
+  }
+
   std::vector<Flatten> flatten_;
   std::vector<std::vector<std::vector<ShadowPolygon>>> shadows_;  // [light][receiver id]
+  std::vector<std::vector<std::vector<DetailPiece>>> pieces_;     // [light][receiver id]
 };
 
 class ShadowPolygons final : public ShadowMethod {
  public:
-  explicit ShadowPolygons(std::size_t limit) : limit_(limit) {}
+  ShadowPolygons(std::size_t limit, std::size_t max_pieces)
+      : limit_(limit), max_pieces_(max_pieces) {}
   std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&,
                                            const Lighting& lighting) const override {
-    return std::make_unique<PreparedDetail>(scene, lighting, limit_);
+    return std::make_unique<PreparedDetail>(scene, lighting, limit_, max_pieces_);
   }
 
  private:
-  std::size_t limit_;
+  std::size_t limit_, max_pieces_;
 };
 }  // namespace
 
@@ -197,15 +236,20 @@ ShadowInfo shadow_polygons_info() {
   ShadowInfo info;
   info.name = "shadow-polygons";
   info.summary =
-      "shadow detail polygons: the others' outlines cast onto each polygon from the light (object "
-      "space)";
+      "shadow detail polygons: each polygon cut, in object space, into the pieces the light "
+      "reaches and the pieces the others' shadows cover";
   info.options = {{"max-polygons",
                    "refuse scenes with more polygons than this (the pairs grow as its square)",
                    "4000",
+                   {}},
+                  {"max-pieces",
+                   "refuse a receiver cut into more detail pieces than this (1..1000000)",
+                   "100000",
                    {}}};
   info.create = [](const OptionValues& o) {
     return std::make_unique<ShadowPolygons>(
-        std::size_t(whole_number_option("shadow-polygons", o, "max-polygons", 1, 100000)));
+        std::size_t(whole_number_option("shadow-polygons", o, "max-polygons", 1, 100000)),
+        std::size_t(whole_number_option("shadow-polygons", o, "max-pieces", 1, 1000000)));
   };
   return info;
 }
