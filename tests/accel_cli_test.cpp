@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <string>
 
+#include "scene/scene_loader.h"
+#include "visibility/run.h"
 #include "workbench_runner.h"
 
 namespace fs = std::filesystem;
@@ -30,6 +32,31 @@ TEST_F(AccelCli, PickPrintsThePolygonUnderAPixelAsTextOrJson) {
   EXPECT_EQ(j["id"], 1);
   EXPECT_NEAR(j["point"][2].get<double>(), -4.0, 1e-9) << "on the back wall, z = -4";
   EXPECT_GT(j["distance"].get<double>(), 0.0);
+}
+
+// At this pixel of the rooms nine walls contain the centre, and the tree's ray, stopping at the
+// nearest, tests only one: pick says both, each for what it is.
+TEST_F(AccelCli, PickCountsEveryPolygonContainingThePixelCentreApartFromTheTreesTests) {
+  const cgw::Scene rooms = cgw::load_scene(fs::path(CGW_SOURCE_DIR) / "scenes" / "rooms.json");
+  const cgw::VisibilityFrame truth =
+      cgw::run_visibility(cgw::VisibilityRegistry::instance().get("raycast"), {},
+                          cgw::build_screen_scene(rooms))
+          .frame;
+  const std::uint32_t all = truth.depth_complexity[truth.index(250, 120)];
+  const Outcome json = run("pick --scene " + scene("rooms.json") + " --pixel 250,120 --json");
+  ASSERT_EQ(json.exit_code, 0) << json.output;
+  const nlohmann::json j = nlohmann::json::parse(json.output);
+  EXPECT_EQ(j["polygons_containing_centre"], all);
+  EXPECT_GT(all, 1u);
+  EXPECT_LT(j["kdtree_tested_containing_centre"].get<std::uint32_t>(), all);
+  EXPECT_LE(j["kdtree_tested_containing_centre"].get<std::uint32_t>(),
+            j["kdtree_polygons_tested"].get<std::uint32_t>());
+  EXPECT_GT(j["kdtree_nodes_visited"].get<std::uint32_t>(), 0u);
+  const Outcome text = run("pick --scene " + scene("rooms.json") + " --pixel 250,120");
+  ASSERT_EQ(text.exit_code, 0) << text.output;
+  EXPECT_NE(text.output.find(std::to_string(all) + " polygon(s) contain the pixel centre"),
+            std::string::npos)
+      << text.output;
 }
 
 TEST_F(AccelCli, PickOutsideTheImageOrMalformedIsAUsageError) {

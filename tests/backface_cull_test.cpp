@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "frame/recipe.h"
 #include "measure/visibility_experiment.h"
 #include "scene/scene_loader.h"
 #include "test_scenes.h"
@@ -77,12 +78,29 @@ TEST(BackfaceCull, LeavesTheImageOfAClosedSolidUnchangedAndHalvesItsFragments) {
   EXPECT_GT(plain.counters.get("visibility/depth_complexity"), 1.4);
 }
 
-TEST(BackfaceCull, IsAnOptionOfEveryVisibilityAlgorithm) {
+// Culling is the stage ahead of visibility, not an option repeated on every algorithm; the
+// choice "NAME:cull=back" still writes it, and any algorithm can be culled.
+TEST(BackfaceCull, IsAStageAheadOfEveryVisibilityAlgorithmNotAnOptionOfIt) {
+  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes" / "default.json");
+  const ScreenScene screen = build_screen_scene(scene);
   for (const VisibilityAlgorithmInfo& info : VisibilityRegistry::instance().all()) {
     const bool has = std::any_of(info.options.begin(), info.options.end(),
                                  [](const OptionSpec& o) { return o.name == "cull"; });
-    EXPECT_TRUE(has) << info.name;
+    EXPECT_FALSE(has) << info.name;
+    if (info.independent_peer) continue;
+    const VisibilityRun run = run_visibility(info, {}, screen, 1, nullptr, "back");
+    EXPECT_EQ(run.cull, "back");
+    EXPECT_EQ(run.options.count("cull"), 0u);
   }
+  const std::vector<VisibilityChoice> written = parse_visibility_choices("painter:cull=back");
+  ASSERT_EQ(written.size(), 1u);
+  EXPECT_EQ(written[0].cull, "back");
+  EXPECT_EQ(written[0].label, "painter:cull=back");
+  EXPECT_TRUE(written[0].options.empty());
+  Recipe r;
+  r.set(Stage::visibility, "zbuffer:cull=back");
+  EXPECT_EQ(r.cull, "back");
+  EXPECT_THROW(r.set(Stage::visibility, "zbuffer:cull=sideways"), UsageError);
 }
 
 }  // namespace

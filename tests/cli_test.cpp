@@ -12,6 +12,8 @@
 
 #include "common/vector_clones.h"
 #include "io/image_io.h"
+#include "measure/counter_descriptions.h"
+#include "report/summary.h"
 #include "workbench_runner.h"
 
 namespace {
@@ -38,6 +40,24 @@ TEST_F(WorkbenchCli, ListNamesEveryVisibilityAlgorithm) {
   const auto doc = nlohmann::json::parse(j.output);
   EXPECT_EQ(doc["families"][0]["family"], "visibility");
   EXPECT_GE(doc["families"][0]["algorithms"].size(), 2u);
+}
+
+// list --json describes every counter of the core table, with who keeps it.
+TEST_F(WorkbenchCli, ListJsonDescribesEveryCounter) {
+  const Outcome j = run("list --json");
+  ASSERT_EQ(j.exit_code, 0);
+  const auto counters = nlohmann::json::parse(j.output).at("counters");
+  ASSERT_EQ(counters.size(), cgw::counter_descriptions().size());
+  bool found = false;
+  for (const auto& c : counters) {
+    EXPECT_FALSE(c.at("meaning").get<std::string>().empty()) << c;
+    EXPECT_FALSE(c.at("unit").get<std::string>().empty()) << c;
+    if (c.at("name") != "visibility/depth_tests") continue;
+    found = true;
+    EXPECT_EQ(c.at("kept_by")[0].at("family"), "visibility");
+    EXPECT_EQ(c.at("kept_by")[0].at("algorithms")[0], "zbuffer");
+  }
+  EXPECT_TRUE(found);
 }
 
 TEST_F(WorkbenchCli, RenderWritesImageIdsDepthHeatAndStats) {
@@ -122,8 +142,13 @@ TEST_F(WorkbenchCli, CompareWritesOnePngPerAlgorithmASheetDiffsAndStats) {
     EXPECT_TRUE(fs::exists(dir_ / "out" / ("complexity_" + algo + ".png"))) << algo;
   }
   const cgw::Image8 sheet = cgw::read_png(dir_ / "out" / "contact_sheet.png");
-  EXPECT_GT(sheet.width, static_cast<int>(algorithms.size()) * 480) << "images side by side";
-  EXPECT_GT(sheet.height, 3 * 360) << "image, heat map and difference rows";
+  // Side by side, wrapped into rows no wider than kMaxSheetWidth.
+  const int n = static_cast<int>(algorithms.size());
+  const int per_row = std::min(n, (cgw::kMaxSheetWidth - 10) / (480 + 10));
+  const int rows = (n + per_row - 1) / per_row;
+  EXPECT_GE(sheet.width, per_row * 480) << "images side by side";
+  EXPECT_LE(sheet.width, cgw::kMaxSheetWidth);
+  EXPECT_GT(sheet.height, rows * 3 * 360) << "image, heat map and difference, in every row";
   const auto stats = read_json("out/stats.json");
   ASSERT_EQ(stats["results"].size(), algorithms.size());
   for (const auto& r : stats["results"]) {

@@ -5,10 +5,13 @@
 // itself drawn headless (lights edited, panes varying the shading stage).
 #include <gtest/gtest.h>
 #include <imgui.h>
+#include <imgui_internal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <set>
 #include <thread>
 
@@ -59,7 +62,13 @@ TEST(GuiPaneSpec, ParsesFamilyAlgorithmAndOptionsAndFillsDefaults) {
   EXPECT_EQ(spec.stage, Stage::visibility);
   EXPECT_EQ(spec.algorithm, "zbuffer");
   EXPECT_EQ(spec.options.at("depth-format"), "fixed16");
-  EXPECT_EQ(spec.options.at("cull"), "none");  // a default every visibility algorithm has
+  EXPECT_EQ(spec.options.count("cull"), 0u) << "culling is a stage of its own, not an option";
+  // Written as an option, the cull stage is kept for set_stage() to apply to the recipe.
+  const PaneSpec culled = parse_pane_spec("zbuffer:cull=back+frustum");
+  Recipe culled_recipe;
+  set_stage(culled_recipe, culled.stage, culled.algorithm, culled.options);
+  EXPECT_EQ(culled_recipe.cull, "back+frustum");
+  EXPECT_EQ(culled_recipe.visibility.options.count("cull"), 0u);
   EXPECT_EQ(parse_pane_spec("painter").family, find_pane_family("visibility"));
   // A spec without a family sets the stage --vary names, in that stage's family.
   const PaneSpec gouraud = parse_pane_spec("gouraud", Stage::shading);
@@ -110,6 +119,29 @@ TEST(GuiVisibilityFamily, PaneShowsWhatRunVisibilityComputes) {
   EXPECT_GT(out->trace_steps(), 0u);
 }
 
+// The probe's depth complexity is the same in every pane (nine walls at this pixel of the
+// rooms); a kd-tree pane adds its own count, the one polygon its ray tested and hit.
+TEST(GuiVisibilityFamily, ProbeSaysTheSameDepthComplexityInEveryPaneAndTheTreesHitsApart) {
+  const Scene scene = load_scene(kScenes / "rooms.json");
+  const std::uint64_t version = new_scene_version();
+  std::vector<std::string> complexity;
+  for (const char* algorithm : {"raycast", "raycast-kdtree", "zbuffer"}) {
+    const std::vector<std::string> lines =
+        run_spec(algorithm, scene, version, false)->probe(250, 120);
+    const auto line = std::find_if(lines.begin(), lines.end(), [](const std::string& l) {
+      return l.rfind("depth complexity ", 0) == 0;
+    });
+    ASSERT_NE(line, lines.end()) << algorithm;
+    complexity.push_back(line->substr(0, line->find(',')));
+    if (std::string(algorithm) == "raycast-kdtree") {
+      EXPECT_NE(line->find("hits among tested 1"), std::string::npos) << *line;
+    }
+  }
+  EXPECT_EQ(complexity[0], "depth complexity 9");
+  EXPECT_EQ(complexity[1], complexity[0]);
+  EXPECT_EQ(complexity[2], complexity[0]);
+}
+
 TEST(GuiVisibilityFamily, ErrorIsNonZeroExactlyWhereTheIdDiffersFromRayCasting) {
   const Scene scene = load_scene(kScenes / "depth_precision_1e4.json");
   const auto out = run_spec("zbuffer:depth-format=fixed16", scene, new_scene_version(), false);
@@ -127,7 +159,7 @@ TEST(GuiVisibilityFamily, ErrorIsNonZeroExactlyWhereTheIdDiffersFromRayCasting) 
   }
   EXPECT_GT(differing, 0u) << "fixed16 is coarser than this scene's gaps";
   EXPECT_EQ(out->pixels_differing, differing);
-  const View view = make_view(*out, {ViewMode::error, "", 0, 0.0f, nullptr});
+  const View view = make_view(*out, {ViewMode::error, "", 0, 0.0f, nullptr, 1});
   EXPECT_EQ(view.pixels_marked, differing);
 }
 
@@ -145,7 +177,7 @@ TEST(GuiPaneRecipe, EveryStagesComboListsItsRegistrysValues) {
   EXPECT_EQ(pane_label(recipe, Stage::shading), "phong / illumination phong");
   set_stage(recipe, Stage::visibility, "zbuffer", {{"depth-format", "fixed16"}});
   EXPECT_EQ(recipe.visibility.label, "zbuffer:depth-format=fixed16");
-  EXPECT_EQ(stage_options(recipe, Stage::visibility).at("cull"), "none")
+  EXPECT_EQ(stage_options(recipe, Stage::visibility).at("threads"), "1")
       << "completed with the defaults";
   EXPECT_THROW(set_stage(recipe, Stage::shading, "nosuch", {}), UsageError);
 }
@@ -189,12 +221,12 @@ TEST(GuiViews, DiffMarksThePixelsWhereTwoPanesSeeDifferentPolygons) {
   b.image = a.image;
   a.identity = {1, 2, 3, 4, 5, 6};
   b.identity = {1, 2, 9, 4, 9, 6};
-  const View view = make_view(a, {ViewMode::diff, "", 0, 0.0f, &b});
+  const View view = make_view(a, {ViewMode::diff, "", 0, 0.0f, &b, 1});
   EXPECT_EQ(view.pixels_marked, 2u);
   EXPECT_EQ(view.image.at(2, 0), view.image.at(1, 1));  // both differing pixels look alike
   EXPECT_NE(view.image.at(2, 0), view.image.at(0, 0));  // and unlike an agreeing one
   b.width = 4;
-  EXPECT_EQ(make_view(a, {ViewMode::diff, "", 0, 0.0f, &b}).pixels_marked, 0u);
+  EXPECT_EQ(make_view(a, {ViewMode::diff, "", 0, 0.0f, &b, 1}).pixels_marked, 0u);
 }
 
 TEST(GuiViews, HeatViewUsesTheSharedScale) {
@@ -202,8 +234,8 @@ TEST(GuiViews, HeatViewUsesTheSharedScale) {
   a.width = 2;
   a.height = 1;
   a.layers.push_back({"depth complexity", {1, 2}});
-  const View own = make_view(a, {ViewMode::heat, "", 0, 0.0f, nullptr});
-  const View shared = make_view(a, {ViewMode::heat, "depth complexity", 4, 0.0f, nullptr});
+  const View own = make_view(a, {ViewMode::heat, "", 0, 0.0f, nullptr, 1});
+  const View shared = make_view(a, {ViewMode::heat, "depth complexity", 4, 0.0f, nullptr, 1});
   EXPECT_EQ(own.image.at(1, 0), Rgb8(255, 255, 255)) << "2 is its own maximum";
   EXPECT_NE(shared.image.at(1, 0), own.image.at(1, 0)) << "2 of 4 is not the top of the ramp";
   EXPECT_EQ(view_mode_from_string("heat"), ViewMode::heat);
@@ -249,12 +281,25 @@ TEST(GuiSummary, LabelsLeaveOutTheStagesEveryPaneShares) {
 }
 
 TEST(GuiScatter, ParetoFrontKeepsOnlyPointsNothingElseBeatsOnBothAxes) {
-  const std::vector<ScatterPoint> points = {{"slow exact", "s", 10.0, 0.0, false},
-                                            {"fast rough", "s", 1.0, 0.2, false},
-                                            {"dominated", "s", 5.0, 0.3, false},
-                                            {"middle", "s", 3.0, 0.05, false},
-                                            {"same time, worse", "s", 3.0, 0.1, false}};
+  const std::vector<ScatterPoint> points = {{"slow exact", "s", 10.0, 0.0, false, {}},
+                                            {"fast rough", "s", 1.0, 0.2, false, {}},
+                                            {"dominated", "s", 5.0, 0.3, false, {}},
+                                            {"middle", "s", 3.0, 0.05, false, {}},
+                                            {"same time, worse", "s", 3.0, 0.1, false, {}}};
   EXPECT_EQ(pareto_front(points), (std::vector<std::size_t>{1, 3, 0}));
+}
+
+TEST(GuiScatter, ParetoFrontOfAMeasureWhereHigherIsBetterKeepsTheHighest) {
+  // PSNR in dB: the slow one is exact (infinite), the fast one the worst.
+  const std::vector<ScatterPoint> points = {
+      {"slow exact", "s", 10.0, std::numeric_limits<double>::infinity(), false, {}},
+      {"fast rough", "s", 1.0, 20.0, false, {}},
+      {"dominated", "s", 5.0, 18.0, false, {}},
+      {"middle", "s", 3.0, 35.0, false, {}},
+      {"same time, worse", "s", 3.0, 30.0, false, {}}};
+  EXPECT_EQ(pareto_front(points, true), (std::vector<std::size_t>{1, 3, 0}));
+  EXPECT_EQ(pareto_front(points), (std::vector<std::size_t>{1, 2}))
+      << "read as an error, the lowest PSNR would look best";
 }
 
 TEST(GuiScatter, LoadsTheRowsThatRanFromBenchJson) {
@@ -274,7 +319,8 @@ TEST(GuiScatter, LoadsTheRowsThatRanFromBenchJson) {
   EXPECT_EQ(points[0].label, ran.label);
   EXPECT_EQ(points[0].scene, ran.scene);
   EXPECT_DOUBLE_EQ(points[0].time_ms, 1.5);
-  EXPECT_DOUBLE_EQ(points[0].error_fraction, 0.25);
+  EXPECT_DOUBLE_EQ(points[0].error, 0.25);
+  EXPECT_TRUE(points[0].counters.all().empty());
   EXPECT_TRUE(points[0].from_bench);
   std::ofstream(path) << "{\"not\": 1}";
   EXPECT_THROW(load_bench_points(path), std::runtime_error);
@@ -560,6 +606,108 @@ TEST(GuiApp, EditingALightRerunsEveryPaneUnderTheNewLight) {
   EXPECT_EQ(app.pane(1).output->identity, before_ids->identity)
       << "the ids do not depend on the lights";
   canvas.draw(app);
+}
+
+// The tooltip ImGui shows this frame, if any.
+const ImGuiWindow* visible_tooltip() {
+  for (const ImGuiWindow* w : GImGui->Windows) {
+    if ((w->Flags & ImGuiWindowFlags_Tooltip) != 0 && w->Active) return w;
+  }
+  return nullptr;
+}
+
+TEST(GuiScatter, HoveringAPointShowsItsNumbers) {
+  HeadlessCanvas canvas(480, 320);
+  ScatterPoint point;
+  point.label = "zbuffer";
+  point.scene = "default.json";
+  point.time_ms = 2.5;
+  point.error = 0.004;
+  const std::vector<ScatterPoint> points{point};
+  const auto plot = [&] {
+    ImGui::SetNextWindowPos({0.0f, 0.0f});
+    ImGui::SetNextWindowSize({480.0f, 320.0f});
+    ImGui::Begin("plot", nullptr, ImGuiWindowFlags_NoDecoration);
+    draw_scatter_plot(points, ImGui::GetContentRegionAvail());
+    ImGui::End();
+  };
+  // Where the point is: the pixels of its colour.
+  const Image8 image = canvas.draw(plot);
+  double sx = 0.0, sy = 0.0, n = 0.0;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = 0; x < image.width; ++x) {
+      const Rgb8 c = image.at(x, y);
+      if (c.r == 255 && c.g == 200 && c.b == 40) sx += x, sy += y, n += 1.0;
+    }
+  }
+  ASSERT_GT(n, 10.0) << "the point and its label are drawn";
+  ImGuiIO& io = ImGui::GetIO();
+  bool shown = false;
+  // The point is the disc left of its label: its label (the colour right of the middle, well
+  // away from the disc) shows the numbers as well.
+  for (int y = 0; y < image.height && !shown; ++y) {
+    for (int x = 0; x < image.width && !shown; ++x) {
+      const Rgb8 c = image.at(x, y);
+      if (!(c.r == 255 && c.g == 200 && c.b == 40) || x < sx / n + 20.0) continue;
+      io.MousePos = {float(x), float(y)};
+      canvas.draw(plot);
+      canvas.draw(plot);
+      shown = visible_tooltip() != nullptr;
+    }
+  }
+  EXPECT_TRUE(shown) << "a tooltip with the point's numbers, on hovering its label";
+}
+
+TEST(GuiApp, HoveringAPaneOnThePlotShowsItsNumbers) {
+  HeadlessCanvas canvas(1280, 800);
+  GuiOptions options;
+  options.scene = kScenes / "default.json";
+  options.panes = {"zbuffer", "painter"};
+  options.repeat = 1;
+  WorkbenchApp app(options, canvas.gl());
+  app.wait_for_results();
+  canvas.draw(app);
+  const Image8 image = canvas.draw(app);
+  ImGuiIO& io = ImGui::GetIO();
+  bool shown = false;
+  int tried = 0;
+  // The panes' points (and labels) in the plot's colour, in the window's bottom right.
+  for (int y = image.height / 2; y < image.height && !shown && tried < 400; ++y) {
+    for (int x = image.width / 2; x < image.width && !shown && tried < 400; ++x) {
+      const Rgb8 c = image.at(x, y);
+      if (!(c.r == 255 && c.g == 200 && c.b == 40)) continue;
+      ++tried;
+      io.MousePos = {float(x), float(y)};
+      canvas.draw(app);
+      canvas.draw(app);
+      const ImGuiWindow* tooltip = visible_tooltip();
+      shown = tooltip != nullptr;
+    }
+  }
+  EXPECT_GT(tried, 0) << "the panes' points are drawn";
+  EXPECT_TRUE(shown) << "a tooltip with a point's numbers";
+}
+
+TEST(GuiApp, TheScenesLongDescriptionIsWrappedInItsTooltip) {
+  HeadlessCanvas canvas(1280, 800);
+  GuiOptions options;
+  options.scene = kScenes / "painter_cycle.json";
+  options.panes = {"painter"};
+  WorkbenchApp app(options, canvas.gl());
+  app.wait_for_results();
+  ASSERT_GT(app.scene()->description.size(), 400u);
+  canvas.draw(app);
+  ImGuiIO& io = ImGui::GetIO();
+  const ImGuiWindow* tooltip = nullptr;
+  for (float x = 12.0f; x < 200.0f && tooltip == nullptr; x += 20.0f) {  // the scene picker
+    io.MousePos = {x, 14.0f};
+    canvas.draw(app);
+    canvas.draw(app);
+    tooltip = visible_tooltip();
+  }
+  ASSERT_NE(tooltip, nullptr) << "hovering the scene picker shows the scene's description";
+  EXPECT_LT(tooltip->Size.x, 640.0f) << "wrapped, not one line across the window";
+  EXPECT_GT(tooltip->Size.y, 4.0f * ImGui::GetTextLineHeight()) << "on several lines";
 }
 
 TEST(GuiApp, RejectsMoreThanFourPanes) {

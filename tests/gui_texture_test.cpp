@@ -9,9 +9,12 @@
 #include <set>
 
 #include "frame/pane_model.h"
+#include "gui/scatter_plot.h"
 #include "gui/summary_table.h"
 #include "gui/views.h"
 #include "io/image_io.h"
+#include "measure/image_measure.h"
+#include "measure/visualize.h"
 #include "scene/scene_loader.h"
 #include "texture/registry.h"
 #include "texture/texture_experiment.h"
@@ -122,9 +125,22 @@ TEST(GuiTextureFamily, PaneShowsWhatTheTextureExperimentComputes) {
     EXPECT_FLOAT_EQ(error_max(*out), static_cast<float>(r.error.max_error));
     EXPECT_EQ(out->reference, "truth: closed-form checker");
     EXPECT_GT(out->pixels_differing, 0u) << "no filter matches the truth at the horizon";
-    const View error = make_view(*out, {ViewMode::error, "", 0, 0.0f, nullptr});
-    EXPECT_EQ(error.pixels_marked, out->pixels_differing);
+    // The error view: the filter's luma minus the truth's, signed, beyond one 8-bit step.
+    std::vector<float> signed_expected = signed_luma_errors(r.frame.color, e.truth.color);
+    std::uint64_t beyond = 0;
+    for (std::size_t k = 0; k < signed_expected.size(); ++k) {
+      if (!e.truth.textured[k]) signed_expected[k] = 0.0f;
+      beyond += beyond_threshold(signed_expected[k], 1.0 / 255.0);
+    }
+    EXPECT_EQ(out->signed_error, signed_expected);
+    const View error = make_view(*out, {ViewMode::error, "", 0, 0.0f, nullptr, 1});
+    EXPECT_EQ(error.pixels_marked, beyond);
     EXPECT_EQ(error.image.width, out->width);
+    ASSERT_TRUE(error.bar);
+    EXPECT_TRUE(
+        std::any_of(error.bar->ticks.begin(), error.bar->ticks.end(),
+                    [](const ColorBar::Tick& t) { return t.label == "0" && t.position == 0.5; }))
+        << "a diverging bar, 0 in the middle";
   }
 }
 
@@ -135,11 +151,11 @@ TEST(GuiTextureFamily, HeatAndDiffViewsWork) {
   const auto ewa = run_texture_pane("texture/ewa", scene, version);
   EXPECT_EQ(nearest->texture_truth, ewa->texture_truth) << "one truth per scene version";
   const View heat =
-      make_view(*ewa, {ViewMode::heat, "level of detail (tenths, +1)", 0, 0.0f, nullptr});
+      make_view(*ewa, {ViewMode::heat, "level of detail (tenths, +1)", 0, 0.0f, nullptr, 1});
   EXPECT_NE(heat.caption.find("level of detail"), std::string::npos) << heat.caption;
-  const View diff = make_view(*nearest, {ViewMode::diff, "", 0, 0.0f, ewa.get()});
+  const View diff = make_view(*nearest, {ViewMode::diff, "", 0, 0.0f, ewa.get(), 1});
   EXPECT_GT(diff.pixels_marked, 0u) << diff.caption;
-  const View same = make_view(*nearest, {ViewMode::diff, "", 0, 0.0f, nearest.get()});
+  const View same = make_view(*nearest, {ViewMode::diff, "", 0, 0.0f, nearest.get(), 1});
   EXPECT_EQ(same.pixels_marked, 0u);
   EXPECT_FALSE(nearest->probe(10, 10).empty());
   EXPECT_TRUE(nearest->probe(-1, 10).empty());
@@ -192,6 +208,101 @@ TEST(GuiTextureFamily, SummaryPutsRmseRightAfterTimeAndCountsPixelsBeyondOneStep
   EXPECT_EQ(std::count_if(rows.begin(), rows.end(),
                           [](const SummaryRow& r) { return r.name == "error/rmse"; }),
             1);
+}
+
+TEST(GuiTextureFamily, SummaryAndPlotRankByTheChosenMeasure) {
+  const Scene scene = load_scene(kScenes / "texture_checker_horizon.json");
+  const std::uint64_t version = new_scene_version();
+  const auto nearest = run_texture_pane("texture/nearest", scene, version);
+  const auto ewa = run_texture_pane("texture/ewa", scene, version);
+  const std::vector<const PaneOutput*> panes{nearest.get(), ewa.get()};
+  ASSERT_LT(nearest->pixels_differing, ewa->pixels_differing)
+      << "the count of differing pixels favours nearest on the checker's edges";
+  for (ImageMeasure m : kImageMeasures) {
+    SCOPED_TRACE(std::string(to_string(m)));
+    const std::vector<SummaryRow> rows = summary_rows(panes, m);
+    ASSERT_GE(rows.size(), 3u);
+    EXPECT_EQ(rows[1].name, measure_counter(m)) << "the ranked measure comes right after time";
+    EXPECT_EQ(rows[1].best, (std::vector<bool>{false, true})) << "ewa is the better filter";
+    EXPECT_EQ(rows[2].name, "pixels beyond one step");
+    EXPECT_EQ(rows[2].best, (std::vector<bool>{false, false})) << "shown, not ranked";
+    const PaneErrors plot = pane_errors(panes, m);
+    ASSERT_TRUE(plot.by_measure);
+    EXPECT_EQ(plot.axis.higher_is_better, higher_is_better(m));
+    EXPECT_NE(plot.axis.caption.find(measure_caption(m)), std::string::npos);
+    ASSERT_EQ(plot.values.size(), 2u);
+    EXPECT_EQ(plot.values[0], nearest->counters.get(measure_counter(m)));
+    EXPECT_EQ(plot.values[1], ewa->counters.get(measure_counter(m)));
+    std::vector<ScatterPoint> points;
+    for (std::size_t k = 0; k < 2; ++k)
+      points.push_back({"p", "s", 1.0 + double(k), *plot.values[k], false, {}});
+    // ewa is slower but better: both on the front, whichever measure ranks them.
+    EXPECT_EQ(pareto_front(points, plot.axis.higher_is_better), (std::vector<std::size_t>{0, 1}));
+  }
+}
+
+TEST(GuiTextureFamily, SignedDiffMarksOnlyWhatIsBeyondTheThresholdNotEveryEdge) {
+  const Scene scene = load_scene(kScenes / "texture_checker_horizon.json");
+  const std::uint64_t version = new_scene_version();
+  const auto trilinear = run_texture_pane("texture/trilinear", scene, version);
+  const auto aniso = run_texture_pane("texture/aniso", scene, version);
+  std::uint64_t any_difference = 0;
+  for (std::size_t k = 0; k < trilinear->identity.size(); ++k)
+    any_difference += trilinear->identity[k] != aniso->identity[k];
+  const View one = make_view(*trilinear, {ViewMode::diff, "", 0, 0.0f, aniso.get(), 1});
+  const View none = make_view(*trilinear, {ViewMode::diff, "", 0, 0.0f, aniso.get(), 0});
+  const View eight = make_view(*trilinear, {ViewMode::diff, "", 0, 0.0f, aniso.get(), 8});
+  EXPECT_LE(none.pixels_marked, any_difference);
+  EXPECT_LT(one.pixels_marked, none.pixels_marked);
+  EXPECT_LT(eight.pixels_marked, one.pixels_marked);
+  EXPECT_GT(eight.pixels_marked, 0u);
+  ASSERT_TRUE(one.bar);
+  // Both signs are there: trilinear blurs, so it is darker than aniso in some places and
+  // brighter in others; the pixels within the threshold show the image, dimmed.
+  std::size_t bluer = 0, redder = 0;
+  const std::vector<float> d = signed_luma_differences(trilinear->image, aniso->image);
+  for (std::size_t k = 0; k < d.size(); ++k) {
+    const Rgb8 c = one.image.pixels[k];
+    if (!beyond_threshold(d[k], 1.0 / 255.0)) {
+      const Rgb8 p = trilinear->image.pixels[k];
+      EXPECT_EQ(pack(c),
+                pack(Rgb8{std::uint8_t(p.r / 4), std::uint8_t(p.g / 4), std::uint8_t(p.b / 4)}));
+      continue;
+    }
+    (d[k] < 0 ? bluer : redder) += 1;
+    if (d[k] < 0) {
+      EXPECT_GT(c.b, c.r);
+    } else {
+      EXPECT_GT(c.r, c.b);
+    }
+  }
+  EXPECT_GT(bluer, 0u);
+  EXPECT_GT(redder, 0u);
+}
+
+TEST(GuiTextureFamily, TexelFetchesAreOnALogScaleWithTheirColourBar) {
+  const Scene scene = load_scene(kScenes / "texture_checker_horizon.json");
+  const std::uint64_t version = new_scene_version();
+  const auto nearest = run_texture_pane("texture/nearest", scene, version);
+  const auto trilinear = run_texture_pane("texture/trilinear", scene, version);
+  const auto ewa = run_texture_pane("texture/ewa", scene, version);
+  const std::uint32_t shared = layer_max(*ewa, "texel fetches");
+  ASSERT_GT(shared, 100u);
+  const View a = make_view(*nearest, {ViewMode::heat, "texel fetches", shared, 0.0f, nullptr, 1});
+  const View b = make_view(*trilinear, {ViewMode::heat, "texel fetches", shared, 0.0f, nullptr, 1});
+  ASSERT_TRUE(a.bar);
+  EXPECT_NE(a.bar->title.find("log scale"), std::string::npos);
+  // A textured pixel where trilinear reads 8 texels and nearest 1: apart on the log scale.
+  const std::vector<std::uint8_t>& textured = nearest->texture_truth->truth.textured;
+  std::size_t apart = 0, compared = 0;
+  for (std::size_t k = 0; k < textured.size(); ++k) {
+    if (!textured[k] || trilinear->layers[0].values[k] != 8) continue;
+    ++compared;
+    const Rgb8 p = a.image.pixels[k], q = b.image.pixels[k];
+    apart += std::abs(p.r - q.r) + std::abs(p.g - q.g) + std::abs(p.b - q.b) > 100;
+  }
+  ASSERT_GT(compared, 1000u);
+  EXPECT_EQ(apart, compared);
 }
 
 TEST(GuiTextureFamily, SceneWithoutTexturesGivesAMessageNotACrash) {

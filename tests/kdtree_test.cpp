@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <random>
 #include <set>
 
@@ -257,12 +258,13 @@ TEST(RayCastKdTree, TestsFarFewerPolygonsPerRayThanBruteForce) {
   EXPECT_LE(tree.get("kdtree/max_depth"), tree.get("kdtree/depth_bound"));
   // Per-pixel images of the work, for heat maps.
   const VisibilityFrame& f = e.results[1].run.frame;
-  ASSERT_EQ(f.pixel_counters.size(), 2u);
+  ASSERT_EQ(f.pixel_counters.size(), 3u);
   EXPECT_EQ(f.pixel_counters[0].name, "nodes_visited");
   EXPECT_EQ(f.pixel_counters[0].values.size(), f.pixel_count());
   std::uint64_t total = 0;
   for (std::uint32_t v : f.pixel_counters[1].values) total += v;
   EXPECT_EQ(static_cast<double>(total), tree.get("visibility/ray_polygon_tests"));
+  EXPECT_EQ(f.pixel_counters[2].name, "hits_among_tested");
 }
 
 // Each triangle squashed into a needle across many rows, upright or slanted (`slant` columns
@@ -379,6 +381,60 @@ TEST(Pick, ReportsTheReferenceIdAndAPointOnThatPolygonUnderThePixel) {
     }
   }
   EXPECT_GT(hits, 10);
+}
+
+// Depth complexity is every polygon containing the pixel centre, as brute force counts it; the
+// tree's own hits are only those among the polygons it tested, shown as their own layer.
+TEST(RayCastKdTree, ReportsTheTrueDepthComplexityAndItsOwnHitsApart) {
+  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/rooms.json");
+  const ScreenScene screen = build_screen_scene(scene);
+  const VisibilityExperiment e =
+      run_visibility_experiment(screen, parse_visibility_choices("raycast,raycast-kdtree"), {}, 1);
+  ASSERT_EQ(e.results.size(), 2u);
+  const VisibilityFrame& brute = e.results[0].run.frame;
+  const VisibilityFrame& tree = e.results[1].run.frame;
+  EXPECT_EQ(tree.depth_complexity, brute.depth_complexity);
+  const PixelCounterImage* hits = nullptr;
+  for (const PixelCounterImage& c : tree.pixel_counters) {
+    if (c.name == "hits_among_tested") hits = &c;
+  }
+  ASSERT_NE(hits, nullptr);
+  std::uint64_t fewer = 0, hit_sum = 0;
+  for (std::size_t k = 0; k < tree.pixel_count(); ++k) {
+    ASSERT_LE(hits->values[k], tree.depth_complexity[k]) << k;
+    fewer += hits->values[k] < tree.depth_complexity[k];
+    hit_sum += hits->values[k];
+  }
+  EXPECT_GT(fewer, 1000u) << "the rooms hide many walls behind the nearest one";
+  EXPECT_EQ(static_cast<double>(hit_sum), tree.counters.get("visibility/hits"));
+  // The count is not part of the algorithm's own (timed) run: it is the run's completion.
+  const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get("raycast-kdtree");
+  EXPECT_FALSE(info.counts_depth_complexity);
+  const VisibilityFrame own =
+      info.create(resolve_options(info.name, info.options, {}))->run(screen, nullptr);
+  EXPECT_EQ(own.ids, tree.ids);
+  EXPECT_TRUE(std::all_of(own.depth_complexity.begin(), own.depth_complexity.end(),
+                          [](std::uint32_t n) { return n == 0; }));
+}
+
+// pick: the polygons containing the pixel centre are all of them, not the tree's hits.
+TEST(Pick, CountsEveryPolygonContainingThePixelCentre) {
+  const Scene scene = load_scene(std::filesystem::path(CGW_SOURCE_DIR) / "scenes/rooms.json");
+  const ScreenScene screen = build_screen_scene(scene);
+  const VisibilityExperiment e =
+      run_visibility_experiment(screen, parse_visibility_choices("raycast"), {}, 1);
+  const ScreenRayCaster caster(screen);
+  int fewer = 0;
+  for (int j = 2; j < screen.height(); j += 23) {
+    for (int i = 3; i < screen.width(); i += 29) {
+      const PickResult p = pick(caster, i, j);
+      const std::uint32_t all = e.reference.depth_complexity[e.reference.index(i, j)];
+      EXPECT_EQ(p.polygons_containing_centre, all) << i << "," << j;
+      EXPECT_LE(p.hit.hits, all) << i << "," << j;
+      fewer += p.hit.hits < all;
+    }
+  }
+  EXPECT_GT(fewer, 10);
 }
 
 }  // namespace

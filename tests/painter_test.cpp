@@ -221,6 +221,80 @@ TEST(Painter, TraceShowsTheSwapCycleAndSplitOfTheThreeBars) {
   }
 }
 
+// Twice the signed area of a polygon given as [[x, y], ...].
+double twice_area(const std::vector<glm::dvec2>& p) {
+  double a = 0.0;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    const glm::dvec2& u = p[k];
+    const glm::dvec2& v = p[(k + 1) % p.size()];
+    a += u.x * v.y - v.x * u.y;
+  }
+  return a;
+}
+
+bool inside(const std::vector<glm::dvec2>& p, glm::dvec2 q) {  // even-odd rule
+  bool in = false;
+  for (std::size_t k = 0, j = p.size() - 1; k < p.size(); j = k++) {
+    if ((p[k].y > q.y) != (p[j].y > q.y) &&
+        q.x < (p[j].x - p[k].x) * (q.y - p[k].y) / (p[j].y - p[k].y) + p[k].x) {
+      in = !in;
+    }
+  }
+  return in;
+}
+
+std::vector<glm::dvec2> points_of(const nlohmann::ordered_json& list) {
+  std::vector<glm::dvec2> out;
+  for (const auto& p : list) out.emplace_back(p[0].get<double>(), p[1].get<double>());
+  return out;
+}
+
+TEST(Painter, SplitStepRecordsWhereQsPlaneCutsPAndEachPiecesOutline) {
+  const Scene scene = three_bar_cycle();
+  const ScreenScene screen = build_screen_scene(scene);
+  Trace trace;
+  run_visibility(VisibilityRegistry::instance().get("painter"), kSplit, screen, 1, &trace);
+  const auto polygon = [&](PolygonId id) -> const ScreenPolygon& {
+    return *std::find_if(screen.polygons.begin(), screen.polygons.end(),
+                         [&](const ScreenPolygon& p) { return p.id == id; });
+  };
+  int splits = 0;
+  for (const auto& e : trace.events()) {
+    if (e["step"] != "split" || !e["by"].is_number() || e["piece"] != 0) continue;
+    ++splits;
+    const ScreenPolygon& p = polygon(e["p"].get<PolygonId>());
+    const ScreenPolygon& q = polygon(e["by"].get<PolygonId>());
+    // The line: where the two depth planes agree, across P (its ends on P's outline).
+    const std::vector<glm::dvec2> line = points_of(e["line"]);
+    ASSERT_EQ(line.size(), 2u) << e.dump();
+    for (const glm::dvec2& end : line) {
+      EXPECT_NEAR(p.depth.at(end.x, end.y), q.depth.at(end.x, end.y), 1e-5) << e.dump();
+    }
+    EXPECT_GT(glm::length(line[1] - line[0]), 4.0) << "the cut crosses the bar";
+    // The outlines: two pieces that tile P, the first where Q is in front.
+    std::vector<glm::dvec2> whole;
+    for (const glm::dvec3& v : p.window) whole.emplace_back(v.x, v.y);
+    ASSERT_EQ(e["outlines"].size(), 2u);
+    const std::vector<glm::dvec2> first = points_of(e["outlines"][0]);
+    const std::vector<glm::dvec2> second = points_of(e["outlines"][1]);
+    EXPECT_NEAR(std::abs(twice_area(first)) + std::abs(twice_area(second)),
+                std::abs(twice_area(whole)), 0.1)
+        << "to the thousandth of a pixel the trace keeps";
+    EXPECT_GT(std::abs(twice_area(first)), 0.0);
+    EXPECT_GT(std::abs(twice_area(second)), 0.0);
+    for (int j = 0; j < kHeight; ++j) {
+      for (int i = 0; i < kWidth; ++i) {
+        const glm::dvec2 c{i + 0.5, j + 0.5};
+        const double gap = q.depth.at(c.x, c.y) - p.depth.at(c.x, c.y);
+        if (!inside(whole, c) || std::abs(gap) < 1e-3) continue;
+        EXPECT_EQ(inside(first, c), gap < 0.0) << "pixel " << i << ", " << j;
+        EXPECT_EQ(inside(second, c), gap > 0.0) << "pixel " << i << ", " << j;
+      }
+    }
+  }
+  EXPECT_GE(splits, 1);
+}
+
 // A random polygon in window pixels on a random plane (sometimes the plane of an earlier
 // polygon, for exact ties), partly outside the image now and then.
 struct RandomScenes {

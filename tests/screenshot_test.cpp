@@ -182,6 +182,101 @@ TEST_F(Screenshot, PanesVaryingTheShadingStageShowEachItsOwnShading) {
   EXPECT_EQ(unknown.exit_code, 2) << unknown.output;
 }
 
+// The box [x0, x1) x [y0, y1) of the pixels in columns [from, to) whose colour is one of
+// `colours`; x1 = 0 when there are none.
+struct Box {
+  int x0 = 1 << 30, y0 = 1 << 30, x1 = 0, y1 = 0;
+  int width() const { return x1 - x0; }
+};
+Box colour_box(const Image8& image, int from, int to, const std::set<std::uint32_t>& colours) {
+  Box box;
+  for (int y = 0; y < image.height; ++y) {
+    for (int x = from; x < to; ++x) {
+      const Rgb8 c = image.at(x, y);
+      if (!colours.count(std::uint32_t(c.r) << 16 | std::uint32_t(c.g) << 8 | c.b)) continue;
+      box.x0 = std::min(box.x0, x), box.y0 = std::min(box.y0, y);
+      box.x1 = std::max(box.x1, x + 1), box.y1 = std::max(box.y1, y + 1);
+    }
+  }
+  return box;
+}
+
+TEST_F(Screenshot, ImagesFillTheirPanesAndTheZoomAndTextSizeAreTheirs) {
+  const fs::path scene = kScenes / "default.json";
+  const std::set<std::uint32_t> colours = polygon_colours(scene);
+  const auto shot = [&](const std::string& name, const std::string& flags) {
+    const fs::path out = dir / name;
+    const Outcome o = workbench("screenshot --scene '" + scene.string() +
+                                "' --panes zbuffer,painter --size 1920x1080 --repeat 1 --out '" +
+                                out.string() + "' " + flags);
+    EXPECT_EQ(o.exit_code, 0) << o.output;
+    return read_png(out);
+  };
+  // Two panes on a 1920x1080 screen: each image spans most of its pane's width.
+  const Image8 plain = shot("plain.png", "");
+  const Box left = colour_box(plain, 0, 960, colours),
+            right = colour_box(plain, 960, 1920, colours);
+  EXPECT_GT(left.width(), 520) << "the polygons of the first pane's image";
+  EXPECT_GT(right.width(), 520);
+  // Zoom 0.5: the image half as large (above 1 it is larger than the pane, which scrolls).
+  const Box half = colour_box(shot("zoom.png", "--zoom 0.5"), 0, 960, colours);
+  EXPECT_NEAR(half.width(), left.width() / 2, left.width() / 20);
+  // Text size 2: the controls above the image are twice as tall, so the image starts lower.
+  const Image8 large = shot("large.png", "--font-scale 2");
+  EXPECT_GT(colour_box(large, 0, 960, colours).y0, left.y0 + 100);
+  const Outcome bad = workbench("screenshot --scene '" + scene.string() +
+                                "' --font-scale 9 --out '" + (dir / "bad.png").string() + "'");
+  EXPECT_EQ(bad.exit_code, 2) << bad.output;
+}
+
+TEST_F(Screenshot, TheProbeIsMarkedBlackAndWhiteSoItShowsOnALightPolygon) {
+  const fs::path scene = dir / "light.json";
+  std::ofstream(scene) << R"({"image": {"width": 64, "height": 48},
+    "polygons": [{"color": [1.0, 0.95, 0.6],
+                  "vertices": [[-50, -50, 0], [50, -50, 0], [50, 50, 0], [-50, 50, 0]]}]})";
+  const fs::path out = dir / "probe.png";
+  const Outcome o =
+      workbench("screenshot --scene '" + scene.string() + "' --panes zbuffer --out '" +
+                out.string() + "' --size 800x600 --probe 32x24");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const Image8 image = read_png(out);
+  const std::set<std::uint32_t> light = polygon_colours(scene);
+  const Box box = colour_box(image, 0, image.width, light);
+  ASSERT_GT(box.width(), 100);
+  std::size_t black = 0, white = 0;
+  for (int y = box.y0; y < box.y1; ++y) {
+    for (int x = box.x0; x < box.x1; ++x) {
+      const Rgb8 c = image.at(x, y);
+      black += c.r == 0 && c.g == 0 && c.b == 0;
+      white += c.r == 255 && c.g == 255 && c.b == 255;
+    }
+  }
+  EXPECT_GT(black, 20u) << "the mark's dark ring, on the light polygon";
+  EXPECT_GT(white, 10u) << "and its light one";
+}
+
+TEST_F(Screenshot, StepThroughDrawsThePaintersCutAndWarnocksImageWindowByWindow) {
+  const fs::path scene = kScenes / "painter_cycle.json";
+  const auto shot = [&](const std::string& panes, int step) {
+    const fs::path out = dir / ("step" + std::to_string(step) + ".png");
+    const Outcome o = workbench("screenshot --scene '" + scene.string() + "' --panes " + panes +
+                                " --size 1200x800 --repeat 1 --trace-step " + std::to_string(step) +
+                                " --out '" + out.string() + "'");
+    EXPECT_EQ(o.exit_code, 0) << o.output;
+    return read_png(out);
+  };
+  // Painter: step 9 splits bar 3 by bar 1's plane; the cut is drawn in magenta.
+  const std::set<std::uint32_t> cut{0xFF3CDCu};
+  EXPECT_GT(count_colours(shot("painter", 9), 0, 1200, cut), 5u);
+  EXPECT_EQ(count_colours(shot("painter", 10), 0, 1200, cut), 0u) << "not on the next step";
+  // Warnock: early in the replay, few of the image's pixels are decided and shown.
+  const std::set<std::uint32_t> colours = polygon_colours(scene);
+  const std::size_t early = count_colours(shot("warnock", 50), 0, 1200, colours);
+  const std::size_t done = count_colours(shot("warnock", 100000), 0, 1200, colours);
+  EXPECT_GT(done, kMinPanePixels);
+  EXPECT_LT(early, done / 4);
+}
+
 TEST_F(Screenshot, TheLightEditorOpensOverThePanes) {
   const fs::path with = dir / "lights.png", without = dir / "no_lights.png";
   const std::string common = "screenshot --scene '" + (kScenes / "shading_lights.json").string() +

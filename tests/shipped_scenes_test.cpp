@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "measure/visibility_experiment.h"
+#include "pipeline/depth_complexity.h"
 #include "pipeline/screen_scene.h"
 #include "scene/scene_loader.h"
 
@@ -57,6 +58,32 @@ TEST(ShippedScenes, EveryAlgorithmMatchesTheReferenceIdBufferOnEveryScene) {
       if (owed) {
         EXPECT_EQ(r.error.pixels_differing, 0u) << r.run.algorithm << " on " << path.filename();
       }
+    }
+  }
+}
+
+// Depth complexity means one thing for every algorithm: the polygons whose area contains the
+// pixel centre. Brute-force ray casting counts every hit, so its image is the oracle; the shared
+// count (pipeline/depth_complexity.h) is held to it too. `gl` counts with GL's own fill rule.
+TEST(ShippedScenes, EveryAlgorithmGivesTheReferencesDepthComplexityImageOnEveryScene) {
+  for (const auto& path : shipped_scenes()) {
+    const Scene scene = load_scene(path);
+    const VisibilityExperiment e = run_all(scene);
+    const VisibilityFrame& reference = result_of(e, "raycast").run.frame;
+    // Pixels whose count differs (every pixel, when the sizes differ).
+    const auto differing = [&](const std::vector<std::uint32_t>& image) {
+      const std::vector<std::uint32_t>& truth = reference.depth_complexity;
+      if (image.size() != truth.size()) return truth.size();
+      std::size_t n = 0;
+      for (std::size_t k = 0; k < image.size(); ++k) n += image[k] != truth[k];
+      return n;
+    };
+    EXPECT_EQ(differing(count_depth_complexity(build_screen_scene(scene))), 0u)
+        << "the shared count on " << path.filename();
+    for (const VisibilityResult& r : e.results) {
+      if (VisibilityRegistry::instance().get(r.run.algorithm).independent_peer) continue;
+      EXPECT_EQ(differing(r.run.frame.depth_complexity), 0u)
+          << r.run.algorithm << " on " << path.filename();
     }
   }
 }

@@ -9,6 +9,7 @@
 
 #include "accel/sample_clipper.h"
 #include "common/bands.h"
+#include "pipeline/depth_complexity.h"
 #include "pipeline/ray_depth.h"
 
 namespace cgw {
@@ -241,6 +242,7 @@ ScreenHit ScreenRayCaster::cast(int i, int j, RayWork& work) const {
 PickResult pick(const ScreenRayCaster& caster, int i, int j) {
   PickResult result;
   result.hit = caster.cast(i, j, result.work);
+  result.polygons_containing_centre = polygons_containing_sample(caster.scene(), i, j);
   if (result.hit.id == kBackgroundId) return result;
   const ViewTransform& vt = caster.scene().view;
   const EyeRay ray = sample_ray(vt, i, j);

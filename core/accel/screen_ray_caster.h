@@ -54,7 +54,9 @@ struct ScreenHit {
   PolygonId id = kBackgroundId;
   std::size_t polygon = 0;  // index into ScreenScene::polygons when id != background
   double eye_depth = 0.0;   // ray parameter: eye-space depth (ray_depth)
-  std::uint32_t hits = 0;   // candidates whose area contains the sample
+  // Polygons the walk tested whose area contains the sample: not every polygon there, since the
+  // walk stops at the nearest (the depth complexity is pipeline/depth_complexity.h's).
+  std::uint32_t hits = 0;
 };
 
 struct RayWork {
@@ -116,7 +118,10 @@ class ScreenRayCaster {
 
 // What is under a pixel, in world terms, for `workbench pick` and the GUI.
 struct PickResult {
-  ScreenHit hit;
+  ScreenHit hit;  // hit.hits: among the polygons the tree tested
+  // Every polygon whose area contains the pixel centre (the depth complexity), counted by
+  // testing them all: the tree's walk stops at the nearest.
+  std::uint32_t polygons_containing_centre = 0;
   glm::dvec3 world_point{0.0};  // where the pixel centre's ray meets the polygon
   double distance = 0.0;        // from the eye to world_point
   RayWork work;

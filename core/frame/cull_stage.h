@@ -1,6 +1,7 @@
 // The cull stage, ahead of visibility: what may be dropped before any algorithm looks at the
 // scene (docs/acceleration.md). A recipe's cull stage is "none" or members joined by '+'
-// ("back+frustum+point-pvs"); it reaches the visibility algorithm as its `cull` option.
+// ("back+frustum+point-pvs"); run_visibility() culls the screen scene by it before the algorithm
+// is prepared, so no algorithm knows of culling. "zbuffer:cull=back" stays a way to write it.
 #pragma once
 
 #include <string>

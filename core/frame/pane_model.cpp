@@ -8,11 +8,13 @@
 #include "frame/cull_stage.h"
 #include "illumination/light_terms.h"
 #include "measure/id_difference.h"
+#include "pipeline/backface_cull.h"
 #include "shadow/shadow_images.h"
 #include "shadow/shadow_method.h"
 #include "texture/registry.h"
 #include "transparency/transparency_method.h"
 #include "visibility/registry.h"
+#include "visibility/trace_steps.h"
 
 namespace cgw {
 
@@ -27,8 +29,6 @@ constexpr float kOneStep = 1.0f / 255.0f;
 // References kept: a few scene versions (linked panes share one).
 constexpr std::size_t kReferenceCacheSize = 8;
 constexpr std::size_t kTextureCacheSize = 4;
-// A trace step printed under the slider, at most this long.
-constexpr std::size_t kMaxDescription = 160;
 
 const PaneFamily kVisibilityFamily{
     "visibility", Stage::visibility,
@@ -146,6 +146,10 @@ void measure_texture(PaneOutput& out, const Scene& scene, const ScreenScene& scr
     differing += out.error[k] > kOneStep;
   }
   out.error_meaning = "largest sRGB channel |filter - truth|";
+  out.signed_error = signed_luma_errors(f.color, truth.color);
+  for (std::size_t k = 0; k < out.signed_error.size(); ++k) {
+    if (!truth.textured[k]) out.signed_error[k] = 0.0f;
+  }
   out.pixels_differing = differing;
   out.fraction_differing = textured > 0 ? double(differing) / double(textured) : 0.0;
   for (const Rgb8& c : out.image.pixels) out.identity.push_back(packed(c));
@@ -204,13 +208,19 @@ void measure_shading(PaneOutput& out, const Scene& scene, const ScreenScene& scr
   }
 }
 
-std::vector<PixelLayer> visibility_layers(const PaneOutput& out) {
+// `traced`: the per-pixel counters that only the traced run keeps (the z-buffer's depth writes).
+std::vector<PixelLayer> visibility_layers(const PaneOutput& out,
+                                          const std::vector<PixelCounterImage>& traced) {
   const VisibilityFrame& f = out.frame->visibility.frame;
-  std::vector<PixelLayer> layers{{"depth complexity", f.depth_complexity}};
-  for (const PixelCounterImage& counter : f.pixel_counters) {  // kd-tree nodes visited...
-    std::string name = counter.name;
-    std::replace(name.begin(), name.end(), '_', ' ');
-    layers.push_back({name, counter.values});
+  std::vector<PixelLayer> layers{{"depth complexity", f.depth_complexity, {"polygons per pixel"}}};
+  for (const auto* counters : {&f.pixel_counters, &traced}) {
+    for (const PixelCounterImage& counter : *counters) {  // kd-tree nodes visited...
+      std::string name = counter.name;
+      std::replace(name.begin(), name.end(), '_', ' ');
+      const bool known = std::any_of(layers.begin(), layers.end(),
+                                     [&](const PixelLayer& l) { return l.name == name; });
+      if (!known) layers.push_back({name, counter.values});
+    }
   }
   if (out.trace) {
     for (PixelLayer& layer : layers_from_trace(*out.trace, f.width, f.height))
@@ -222,7 +232,11 @@ std::vector<PixelLayer> visibility_layers(const PaneOutput& out) {
 std::vector<PixelLayer> texture_layers(const PaneOutput& out) {
   if (!out.frame->textured) return {};
   const TexturedFrame& t = *out.frame->textured;
-  return {{"texel fetches", t.fetches}, {"level of detail (tenths, +1)", lod_codes(t)}};
+  // Fetches span decades (1 a pixel for nearest, hundreds for EWA): on a log scale. The level
+  // of detail is kept in tenths of a level, 1 added so that level 0 is not black; its bar says
+  // the level.
+  return {{"texel fetches", t.fetches, {"texels per pixel", true}},
+          {"level of detail (tenths, +1)", lod_codes(t), {"mip level lambda", false, 1.0, 0.1}}};
 }
 
 // A light's depth maps (a cube's six faces in a grid) resampled to the pane's size, as grey levels.
@@ -242,7 +256,7 @@ PixelLayer depth_map_layer(const PaneOutput& out) {
 
 std::vector<PixelLayer> shading_layers(const PaneOutput& out) {
   if (!out.lit()) return {};  // unlit: no light reaches anything
-  std::vector<PixelLayer> layers{{"lights per pixel", out.frame->shaded.lights}};
+  std::vector<PixelLayer> layers{{"lights per pixel", out.frame->shaded.lights, {"lights"}}};
   if (!out.frame->layers_per_pixel.empty())
     layers.insert(layers.begin(), {"transparency layers per pixel", out.frame->layers_per_pixel});
   if (out.frame->shadows && !out.frame->shadows->depth_maps(0).empty())
@@ -359,7 +373,11 @@ void set_stage(Recipe& recipe, Stage stage, const std::string& algorithm,
   const auto entry = std::find_if(algorithms.begin(), algorithms.end(),
                                   [&](const StageAlgorithm& a) { return a.name == algorithm; });
   if (entry == algorithms.end()) return;
-  OptionValues complete = resolve_options(entry->name, entry->options, options);
+  OptionValues own = options;
+  if (stage == Stage::visibility) {  // the cull stage written as an option sets the stage
+    if (const std::string cull = take_cull_stage(own); cull != "none") recipe.cull = cull;
+  }
+  OptionValues complete = resolve_options(entry->name, entry->options, own);
   *choice = {entry->name, complete, pane_label(entry->name, complete, entry->options)};
 }
 
@@ -448,7 +466,11 @@ PaneSpec parse_pane_spec(const std::string& text, Stage bare_stage) {
                      "'; valid: " + join(names, ", "));
   }
   spec.algorithm = entry->name;
+  // "zbuffer:cull=back": the cull stage written as an option, kept for set_stage() to apply.
+  const std::string cull =
+      spec.stage == Stage::visibility ? take_cull_stage(choice.options) : "none";
   spec.options = resolve_options(entry->name, entry->options, choice.options);
+  if (cull != "none") spec.options["cull"] = cull;
   return spec;
 }
 
@@ -657,9 +679,7 @@ std::string PaneOutput::trace_note() const {
 
 std::string PaneOutput::describe_step(std::size_t step) const {
   if (!trace || step >= trace->events().size()) return {};
-  std::string text = trace->events()[step].dump();
-  if (text.size() > kMaxDescription) text = text.substr(0, kMaxDescription - 3) + "...";
-  return text;
+  return describe_trace_step(recipe.visibility.name, trace->events()[step]);
 }
 
 std::optional<std::size_t> PaneOutput::step_for_row(int row) const {
@@ -771,10 +791,14 @@ std::shared_ptr<const PaneOutput> run_pane(const Scene& scene, const PaneFamily&
       std::make_shared<const Frame>(render_frame(scene, *out->screen, out->recipe, options));
   if (cancel) return nullptr;
   const VisibilityFrame& f = out->frame->visibility.frame;
+  std::vector<PixelCounterImage> traced_counters;
   if (request.record_trace) {
     Trace trace(request.trace_limit);
-    run_visibility(VisibilityRegistry::instance().get(out->recipe.visibility.name),
-                   out->frame->visibility.options, *out->screen, 1, &trace);
+    traced_counters =
+        run_visibility(VisibilityRegistry::instance().get(out->recipe.visibility.name),
+                       out->frame->visibility.options, *out->screen, 1, &trace,
+                       out->frame->visibility.cull)
+            .frame.pixel_counters;
     out->row_steps = scanline_steps_by_row(trace, f.height);
     out->trace = std::move(trace);
   }
@@ -792,11 +816,17 @@ std::shared_ptr<const PaneOutput> run_pane(const Scene& scene, const PaneFamily&
   const auto add = [](std::vector<PixelLayer>& to, std::vector<PixelLayer> layers) {
     for (PixelLayer& l : layers) to.push_back(std::move(l));
   };
-  add(&family == &kVisibilityFamily ? own : others, visibility_layers(*out));
+  add(&family == &kVisibilityFamily ? own : others, visibility_layers(*out, traced_counters));
   add(&family == &kTextureFamily ? own : others, texture_layers(*out));
   add(&family == &kShadingFamily ? own : others, shading_layers(*out));
   add(own, std::move(others));
   out->layers = std::move(own);
+  if (out->trace && out->trace->truncated()) {
+    for (const std::string& name : trace_layer_names(*out->trace)) {
+      out->layers_note += name + " is left out: it is recovered from the whole trace, and " +
+                          out->trace_note() + ". ";
+    }
+  }
 
   if (&family == &kTextureFamily) {
     measure_texture(*out, scene, *out->screen, repeat);
@@ -823,37 +853,30 @@ std::vector<std::size_t> scanline_steps_by_row(const Trace& trace, int height) {
   return rows;
 }
 
+std::vector<std::string> trace_layer_names(const Trace& trace) {
+  if (trace.events().empty()) return {};
+  if (kind_of(trace.events().front()) == "window") return {"subdivision level"};
+  return {};
+}
+
 std::vector<PixelLayer> layers_from_trace(const Trace& trace, int width, int height) {
-  if (trace.truncated() || trace.events().empty() || width <= 0 || height <= 0) return {};
+  if (trace.truncated() || trace_layer_names(trace).empty() || width <= 0 || height <= 0) return {};
   const std::size_t n = std::size_t(width) * std::size_t(height);
-  const auto inside = [&](int x, int y) { return x >= 0 && y >= 0 && x < width && y < height; };
   const auto at = [&](int x, int y) {
     return std::size_t(y) * std::size_t(width) + std::size_t(x);
   };
-  const std::string kind = kind_of(trace.events().front());
-  if (kind == "fragment") {
-    PixelLayer writes{"depth writes", std::vector<std::uint32_t>(n, 0)};
-    for (const Event& e : trace.events()) {
-      const int x = e.value("x", -1), y = e.value("y", -1);
-      if (inside(x, y) && e.value("written", false)) ++writes.values[at(x, y)];
-    }
-    return {std::move(writes)};
-  }
-  if (kind == "window") {
-    // The deepest window containing a pixel is the one that decided it.
-    PixelLayer level{"subdivision level", std::vector<std::uint32_t>(n, 0)};
-    for (const Event& e : trace.events()) {
-      const auto value = static_cast<std::uint32_t>(e.value("level", 0) + 1);
-      for (int y = std::max(e.value("y0", 0), 0); y < std::min(e.value("y1", 0), height); ++y) {
-        for (int x = std::max(e.value("x0", 0), 0); x < std::min(e.value("x1", 0), width); ++x) {
-          std::uint32_t& v = level.values[at(x, y)];
-          v = std::max(v, value);
-        }
+  // Warnock's windows: the deepest window containing a pixel is the one that decided it.
+  PixelLayer level{"subdivision level", std::vector<std::uint32_t>(n, 0)};
+  for (const Event& e : trace.events()) {
+    const auto value = static_cast<std::uint32_t>(e.value("level", 0) + 1);
+    for (int y = std::max(e.value("y0", 0), 0); y < std::min(e.value("y1", 0), height); ++y) {
+      for (int x = std::max(e.value("x0", 0), 0); x < std::min(e.value("x1", 0), width); ++x) {
+        std::uint32_t& v = level.values[at(x, y)];
+        v = std::max(v, value);
       }
     }
-    return {std::move(level)};
   }
-  return {};
+  return {std::move(level)};
 }
 
 }  // namespace cgw

@@ -28,6 +28,7 @@
 
 #include "accel/screen_ray_caster.h"
 #include "frame/render_frame.h"
+#include "measure/visualize.h"
 #include "texture/texture_experiment.h"
 #include "visibility/trace.h"
 
@@ -106,10 +107,11 @@ struct PaneRequest {
   std::optional<Stage> stage{};  // the stage `algorithm` sets; empty: the family's
 };
 
-// A per-pixel counter as an image of counts (shown as a heat map).
+// A per-pixel counter as an image of counts (shown as a heat map, with its colour bar).
 struct PixelLayer {
   std::string name;
   std::vector<std::uint32_t> values;
+  HeatAxis axis{};  // its unit and scale (texel fetches: log), for the map and its bar
 };
 
 // 5. The illumination equation at one pixel, term by term (illumination_model.h):
@@ -174,9 +176,13 @@ class PaneOutput {
   int width = 0, height = 0;
   Image8 image;  // render_frame's, sRGB
   std::vector<PixelLayer>
-      layers;                 // per-pixel counters; [0], the family's own, is the default heat map
-  std::string reference;      // what the error is measured against
-  std::vector<float> error;   // per pixel, 0 where the pixel agrees with the reference
+      layers;                // per-pixel counters; [0], the family's own, is the default heat map
+  std::string layers_note;   // non-empty: a layer left out, and why (a truncated trace)
+  std::string reference;     // what the error is measured against
+  std::vector<float> error;  // per pixel, 0 where the pixel agrees with the reference
+  // Texture panes: per pixel, the luma of the filter's texels minus the truth's (positive:
+  // brighter than the truth), 0 where untextured; the error view shows it on a diverging map.
+  std::vector<float> signed_error;
   std::string error_meaning;  // what the error values are, for the legend
   std::uint64_t pixels_differing = 0;
   double fraction_differing = 0.0;
@@ -207,6 +213,7 @@ class PaneOutput {
   bool lit() const { return frame && frame->shaded.counts.evaluations > 0; }
   std::size_t trace_steps() const { return trace ? trace->events().size() : 0; }
   std::string trace_note() const;  // e.g. "first 200000 of 512000 steps kept"
+  // Step `step` in words (visibility/trace_steps.h), e.g. "painter: swap P=3 Q=5 (...)".
   std::string describe_step(std::size_t step) const;
   // The step that shows image row `row` (a scanline's), when the trace has one.
   std::optional<std::size_t> step_for_row(int row) const;
@@ -253,9 +260,12 @@ std::shared_ptr<const PaneOutput> run_pane(const Scene& scene, const PaneFamily&
                                            const std::atomic<bool>& cancel,
                                            PaneReferences& references = shared_pane_references());
 
-// Per-pixel counters recovered from a complete trace (depth writes of the z-buffer, the level
-// of Warnock's window that decided each pixel); none when the trace is truncated.
+// Per-pixel counters recovered from a complete trace (the level of Warnock's window that
+// decided each pixel); none when the trace is truncated. The z-buffer's depth writes per pixel
+// are counted by its traced run itself, so they do not depend on the trace's length.
 std::vector<PixelLayer> layers_from_trace(const Trace& trace, int width, int height);
+// The names of the layers layers_from_trace() gives for a complete trace of this kind.
+std::vector<std::string> trace_layer_names(const Trace& trace);
 // By image row, the first step of a scanline or interval event on it (npos where none).
 std::vector<std::size_t> scanline_steps_by_row(const Trace& trace, int height);
 

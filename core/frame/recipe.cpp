@@ -2,6 +2,7 @@
 
 #include "frame/cull_stage.h"
 #include "illumination/illumination_model.h"
+#include "pipeline/backface_cull.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
 #include "texture/registry.h"
@@ -80,9 +81,16 @@ void Recipe::set(Stage stage, const std::string& text) {
     case Stage::cull:
       cull = parse_cull_stage(text);
       return;
-    case Stage::visibility:
-      visibility = parse_choice(VisibilityRegistry::instance(), text);
+    case Stage::visibility: {
+      // "zbuffer:cull=back" is the cull stage written as an option: it sets the stage.
+      Choice choice = parse_choice_text(text);
+      const std::string written = take_cull_stage(choice.options);
+      const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get(choice.name);
+      resolve_options(info.name, info.options, choice.options);  // validates
+      if (written != "none") cull = written;
+      visibility = std::move(choice);
       return;
+    }
     case Stage::interpolation: {
       const auto i = interpolation_from_string(text);
       if (!i) throw UsageError("unknown interpolation '" + text + "'; valid: perspective, screen");

@@ -100,8 +100,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   const VisibilityAlgorithmInfo& vis = VisibilityRegistry::instance().get(recipe.visibility.name);
   OptionValues vis_options = options.visibility_options;
   for (const auto& [k, v] : recipe.visibility.options) vis_options[k] = v;
-  if (recipe.cull != "none" || !vis_options.count("cull")) vis_options["cull"] = recipe.cull;
-  f.visibility = run_visibility(vis, vis_options, screen, repeat, options.trace);
+  f.visibility = run_visibility(vis, vis_options, screen, repeat, options.trace, recipe.cull);
   f.visibility.label = recipe.visibility.label;
   const VisibilityFrame& visible = f.visibility.frame;
 

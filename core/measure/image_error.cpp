@@ -49,6 +49,13 @@ ImageError image_error(const std::vector<glm::vec3>& linear,
       e.rmse > 0 ? 20.0 * std::log10(1.0 / e.rmse) : std::numeric_limits<double>::infinity();
   e.within_one_step = static_cast<double>(close) / static_cast<double>(e.pixels);
 
+  // SSIM, Z. Wang, A. C. Bovik, H. R. Sheikh, E. P. Simoncelli, "Image quality assessment: from
+  // error visibility to structural similarity", IEEE Trans. Image Processing 13(4), 2004, eq. 13:
+  //   SSIM(a, b) = (2 mu_a mu_b + C1)(2 sigma_ab + C2) / ((mu_a^2 + mu_b^2 + C1)(sigma_a^2 +
+  //   sigma_b^2 + C2)),  C1 = (K1 L)^2, C2 = (K2 L)^2, K1 = 0.01, K2 = 0.03, L = 1 (the range),
+  // with means, variances and covariance over a uniform window around each masked pixel (the
+  // paper's sliding-window form; 7x7 so that it centres on the pixel, cut at the image's edge),
+  // averaged over the masked pixels (the paper's mean SSIM).
   double ssim_sum = 0.0;
   for (int j = 0; j < height; ++j) {
     for (int i = 0; i < width; ++i) {
@@ -80,6 +87,23 @@ std::vector<float> pixel_errors(const std::vector<glm::vec3>& linear,
     const glm::dvec3 d = glm::abs(encoded(linear[k]) - encoded(reference[k]));
     out[k] = static_cast<float>(std::max({d.r, d.g, d.b}));
   }
+  return out;
+}
+
+std::vector<float> signed_luma_errors(const std::vector<glm::vec3>& linear,
+                                      const std::vector<glm::vec3>& reference) {
+  std::vector<float> out(std::min(linear.size(), reference.size()), 0.0f);
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = static_cast<float>(luma(encoded(linear[k])) - luma(encoded(reference[k])));
+  return out;
+}
+
+std::vector<float> signed_luma_differences(const Image8& image, const Image8& reference) {
+  if (image.width != reference.width || image.height != reference.height) return {};
+  std::vector<float> out(image.pixels.size(), 0.0f);
+  const auto y = [](const Rgb8& c) { return luma(glm::dvec3(c.r, c.g, c.b) / 255.0); };
+  for (std::size_t k = 0; k < out.size(); ++k)
+    out[k] = static_cast<float>(y(image.pixels[k]) - y(reference.pixels[k]));
   return out;
 }
 

@@ -30,6 +30,13 @@ ImageError image_error(const std::vector<glm::vec3>& linear,
 std::vector<float> pixel_errors(const std::vector<glm::vec3>& linear,
                                 const std::vector<glm::vec3>& reference_linear);
 
+// Signed error per pixel: the luma (Rec. 709 weights, of the encoded colours, as SSIM's) of
+// `linear` minus that of the reference; positive where the image is brighter.
+std::vector<float> signed_luma_errors(const std::vector<glm::vec3>& linear,
+                                      const std::vector<glm::vec3>& reference_linear);
+// The same of two encoded images (the sizes must match; empty otherwise).
+std::vector<float> signed_luma_differences(const Image8& image, const Image8& reference);
+
 // |error| per pixel (largest channel, encoded) as a heat map, full scale at `full_scale`.
 Image8 error_heat_map(const std::vector<glm::vec3>& linear,
                       const std::vector<glm::vec3>& reference_linear, int width, int height,

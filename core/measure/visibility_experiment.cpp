@@ -4,6 +4,7 @@
 
 #include "family/choice.h"
 #include "family/experiment.h"
+#include "pipeline/backface_cull.h"
 
 namespace cgw {
 namespace {
@@ -18,8 +19,26 @@ bool declares(const VisibilityAlgorithmInfo& info, const std::string& option) {
 std::vector<VisibilityChoice> parse_visibility_choices(const std::string& list) {
   const VisibilityRegistry& registry = VisibilityRegistry::instance();
   std::vector<VisibilityChoice> out;
-  for (Choice& c : parse_choices(registry, list))
-    out.push_back({&registry.get(c.name), std::move(c.options), c.label});
+  const auto add = [&](VisibilityChoice choice) {
+    for (const VisibilityChoice& c : out) {
+      if (c.label == choice.label) return;  // a repeated label is kept once
+    }
+    out.push_back(std::move(choice));
+  };
+  for (const std::string& item : split_list(list.empty() ? "all" : list, ',')) {
+    if (item.empty()) continue;
+    if (item == "all") {
+      for (const VisibilityAlgorithmInfo& info : registry.all()) add({&info, {}, info.name});
+      continue;
+    }
+    // The cull stage written as an option is taken out before the registry checks the rest.
+    Choice c = parse_choice_text(item);
+    std::string cull = take_cull_stage(c.options);
+    const VisibilityAlgorithmInfo& info = registry.get(c.name);
+    resolve_options(info.name, info.options, c.options);  // validates names and values
+    add({&info, std::move(c.options), item, std::move(cull)});
+  }
+  if (out.empty()) throw UsageError("no " + registry.noun() + " named in '" + list + "'");
   return out;
 }
 
@@ -51,7 +70,10 @@ VisibilityExperiment run_visibility_experiment(
 VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
                                                const std::vector<VisibilityChoice>& choices,
                                                const OptionValues& given, int repeat) {
-  for (const auto& [name, value] : given) {
+  // --cull is the cull stage for every choice that names none.
+  OptionValues shared = given;
+  const std::string shared_cull = take_cull_stage(shared);
+  for (const auto& [name, value] : shared) {
     const bool used = std::any_of(choices.begin(), choices.end(), [&](const VisibilityChoice& c) {
       return declares(*c.info, name);
     });
@@ -65,11 +87,12 @@ VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
   ExperimentSteps<VisibilityChoice, VisibilityResult, Reference> steps;
   steps.run = [&](const VisibilityChoice& choice) {
     OptionValues own;
-    for (const auto& [name, value] : given) {
+    for (const auto& [name, value] : shared) {
       if (declares(*choice.info, name)) own[name] = value;
     }
     for (const auto& [name, value] : choice.options) own[name] = value;
-    VisibilityResult result{run_visibility(*choice.info, own, scene, repeat), {}};
+    const std::string& cull = choice.cull != "none" ? choice.cull : shared_cull;
+    VisibilityResult result{run_visibility(*choice.info, own, scene, repeat, nullptr, cull), {}};
     result.run.label = choice.label;
     return result;
   };
@@ -81,7 +104,7 @@ VisibilityExperiment run_visibility_experiment(const ScreenScene& scene,
     // The reference is the truth: a result counts as the reference only if it ran with the
     // defaults (a culled or otherwise varied raycast is just another result).
     auto ran_with_defaults = [&](const VisibilityResult& r, const VisibilityAlgorithmInfo& info) {
-      return r.run.algorithm == info.name &&
+      return r.run.algorithm == info.name && r.run.cull == "none" &&
              r.run.options == resolve_options(info.name, info.options, {});
     };
     const auto reference_result =

@@ -26,8 +26,9 @@ struct VisibilityExperiment {
 // variants of one algorithm can stand side by side.
 struct VisibilityChoice {
   const VisibilityAlgorithmInfo* info = nullptr;
-  OptionValues options;  // fixed by the choice; they win over the experiment-wide options
-  std::string label;     // the text that named it: "zbuffer" or "zbuffer:depth-format=fixed16"
+  OptionValues options;       // fixed by the choice; they win over the experiment-wide options
+  std::string label;          // the text that named it: "zbuffer" or "zbuffer:depth-format=fixed16"
+  std::string cull = "none";  // the cull stage ahead of it ("zbuffer:cull=back" writes it)
 };
 
 // The exact algorithm that stands in for the reference when the reference did not run with its
@@ -46,7 +47,8 @@ VisibilityExperiment run_visibility_experiment(
     const OptionValues& given, int repeat);
 
 // "all" (or empty) -> every registered algorithm; otherwise a comma-separated list of "all",
-// NAME or NAME:OPTION=VALUE[:OPTION=VALUE...]. Unknown names and options are UsageErrors.
+// NAME or NAME:OPTION=VALUE[:OPTION=VALUE...]; OPTION "cull" is the cull stage ahead of it.
+// Unknown names and options are UsageErrors.
 std::vector<VisibilityChoice> parse_visibility_choices(const std::string& list);
 std::vector<const VisibilityAlgorithmInfo*> select_visibility_algorithms(const std::string& list);
 

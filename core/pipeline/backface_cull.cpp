@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "common/options.h"
+
 namespace cgw {
 
 std::string to_string(CullMode mode) {
@@ -42,6 +44,17 @@ std::size_t cull_back_faces(ScreenScene& scene) {
   const auto before = scene.polygons.size();
   std::erase_if(scene.polygons, [](const ScreenPolygon& p) { return !is_front_facing(p); });
   return before - scene.polygons.size();
+}
+
+std::string take_cull_stage(std::map<std::string, std::string>& options) {
+  const auto it = options.find("cull");
+  if (it == options.end()) return "none";
+  const std::optional<CullMode> mode = cull_mode_from_string(it->second);
+  if (!mode) {
+    throw UsageError("cull '" + it->second + "': valid: " + join(all_cull_mode_names(), ", "));
+  }
+  options.erase(it);
+  return to_string(*mode);
 }
 
 }  // namespace cgw

@@ -9,6 +9,7 @@
 #pragma once
 
 #include <cstddef>
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -32,6 +33,11 @@ struct CullMode {
 std::string to_string(CullMode mode);
 std::optional<CullMode> cull_mode_from_string(std::string_view name);
 std::vector<std::string> all_cull_mode_names();  // every valid value, "none" first
+
+// The "cull" key of a visibility choice's options ("zbuffer:cull=back", `--cull back`: the cull
+// stage written as an option), taken out and checked (UsageError naming the valid values);
+// "none" when there is none.
+std::string take_cull_stage(std::map<std::string, std::string>& options);
 
 // Counter-clockwise on screen as the viewer sees it. Window y points down, which flips the sign
 // of the shoelace area: a front face has a negative twice_signed_area.

@@ -29,11 +29,13 @@
 // and counted in visibility/forced_draws.)
 //
 // Trace: "compare" (p, q, settled_by, p_piece, q_piece), "swap" (p, q), "cycle" (p, q, ids on
-// the chain), "split" (p, by, pieces, piece, into: the new piece numbers), "draw" (id, piece),
+// the chain), "split" (p, by, pieces, piece, into: the new piece numbers; line: where the cut
+// crosses the piece split, outlines: the two new pieces', in window pixels), "draw" (id, piece),
 // and finally "order" (the ids in drawing order). Piece 0 is a whole polygon.
 #include <algorithm>
 #include <array>
 #include <cassert>
+#include <cmath>
 #include <cstdint>
 #include <iterator>
 #include <limits>
@@ -87,6 +89,17 @@ struct PainterCounts {
   std::uint64_t fragments = 0, forced_draws = 0;
   std::array<std::uint64_t, static_cast<std::size_t>(Settled::failed) + 1> settled{};  // by kind
 };
+
+// Window points as [[x, y], ...], to a thousandth of a pixel (the sampling grid is 1/256).
+nlohmann::ordered_json points_json(const std::vector<glm::dvec2>& points) {
+  constexpr double kPerPixel = 1000.0;
+  nlohmann::ordered_json out = nlohmann::ordered_json::array();
+  for (const glm::dvec2& p : points) {
+    out.push_back(
+        {std::round(p.x * kPerPixel) / kPerPixel, std::round(p.y * kPerPixel) / kPerPixel});
+  }
+  return out;
+}
 
 // One run of the depth sort: the list L, its pieces, the chain of swaps, the frame painted.
 class DepthSort {
@@ -356,6 +369,15 @@ class DepthSort {
   }
 
   void replace(std::size_t x, std::pair<Piece, Piece> halves, nlohmann::ordered_json by) {
+    nlohmann::ordered_json geometry;
+    if (tracing(trace_)) {
+      // For drawing the split: where the cut crosses the piece, and the two pieces' outlines.
+      const painter::CutLine line = painter::cut_line(scene_, pieces_[x], halves.first.cuts.back());
+      geometry["line"] =
+          points_json(painter::chord(painter::piece_outline(scene_, pieces_[x]), line));
+      geometry["outlines"] = {points_json(painter::piece_outline(scene_, halves.first)),
+                              points_json(painter::piece_outline(scene_, halves.second))};
+    }
     const PolygonId id = id_of(x);
     const int parent = pieces_[x].number;
     int& number = next_piece_number_[pieces_[x].poly];
@@ -378,6 +400,7 @@ class DepthSort {
       event["pieces"] = 2;
       event["piece"] = parent;
       event["into"] = {pieces_[first].number, pieces_[second].number};
+      for (const auto& item : geometry.items()) event[item.key()] = item.value();
       trace_->record(std::move(event));
     }
   }

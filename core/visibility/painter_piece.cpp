@@ -1,5 +1,6 @@
 #include "visibility/painter_piece.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -72,6 +73,71 @@ bool SampleWalker::passes_cuts(const Piece& piece, int i, int j, const EyeRay& r
     if (!cut_keeps(scene_, self, cut, i, j, ray)) return false;
   }
   return true;
+}
+
+CutLine cut_line(const ScreenScene& scene, const Piece& piece, const Cut& cut) {
+  CutLine line;
+  switch (cut.kind) {
+    case Cut::Kind::plane: {
+      const DepthPlane& self = scene.polygons[piece.poly].depth;
+      const DepthPlane& other = scene.polygons[cut.other].depth;
+      line = {other.dzdx - self.dzdx, other.dzdy - self.dzdy, other.z0 - self.z0};
+      break;
+    }
+    case Cut::Kind::column:
+      line = {1.0, 0.0, -static_cast<double>(cut.at)};
+      break;
+    case Cut::Kind::row:
+      line = {0.0, 1.0, -static_cast<double>(cut.at)};
+      break;
+  }
+  if (!cut.keep_first) line = {-line.a, -line.b, -line.c};
+  return line;
+}
+
+namespace {
+
+double side(const CutLine& line, const glm::dvec2& p) {
+  return line.a * p.x + line.b * p.y + line.c;
+}
+
+// Sutherland and Hodgman's clip of a polygon by one half-plane (side < 0 kept).
+std::vector<glm::dvec2> clip(const std::vector<glm::dvec2>& polygon, const CutLine& line) {
+  std::vector<glm::dvec2> out;
+  for (std::size_t k = 0; k < polygon.size(); ++k) {
+    const glm::dvec2& a = polygon[k];
+    const glm::dvec2& b = polygon[(k + 1) % polygon.size()];
+    const double sa = side(line, a), sb = side(line, b);
+    if (sa < 0.0) out.push_back(a);
+    if ((sa < 0.0) != (sb < 0.0)) out.push_back(a + (b - a) * (sa / (sa - sb)));
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<glm::dvec2> piece_outline(const ScreenScene& scene, const Piece& piece) {
+  std::vector<glm::dvec2> outline;
+  for (const glm::dvec3& v : scene.polygons[piece.poly].window) outline.emplace_back(v.x, v.y);
+  for (const Cut& cut : piece.cuts) outline = clip(outline, cut_line(scene, piece, cut));
+  return outline;
+}
+
+std::vector<glm::dvec2> chord(const std::vector<glm::dvec2>& outline, const CutLine& line) {
+  const glm::dvec2 along(-line.b, line.a);
+  std::vector<glm::dvec2> crossings;
+  for (std::size_t k = 0; k < outline.size(); ++k) {
+    const glm::dvec2& a = outline[k];
+    const glm::dvec2& b = outline[(k + 1) % outline.size()];
+    const double sa = side(line, a), sb = side(line, b);
+    if ((sa < 0.0) != (sb < 0.0)) crossings.push_back(a + (b - a) * (sa / (sa - sb)));
+  }
+  if (crossings.size() < 2) return {};
+  const auto by_position = [&](const glm::dvec2& p, const glm::dvec2& q) {
+    return glm::dot(p, along) < glm::dot(q, along);
+  };
+  return {*std::min_element(crossings.begin(), crossings.end(), by_position),
+          *std::max_element(crossings.begin(), crossings.end(), by_position)};
 }
 
 Piece whole_polygon(const ScreenScene& scene, std::size_t poly, SampleWalker& walker) {

@@ -91,6 +91,25 @@ class SampleWalker {
   std::vector<std::int64_t> scratch_;
 };
 
+// Where a cut divides the window plane, for drawing: the piece keeps the side where
+// a x + b y + c < 0 (window pixels). A plane cut's line is where the two polygons' window-depth
+// planes meet (z_other - z_self = 0: the other is nearer on the kept side when keep_first), which
+// is where their eye-space planes cross, seen from the eye; a column or row cut's is x = at or
+// y = at, between the samples it separates.
+struct CutLine {
+  double a = 0.0, b = 0.0, c = 0.0;
+};
+CutLine cut_line(const ScreenScene& scene, const Piece& piece, const Cut& cut);
+
+// The piece's outline in window pixels: its polygon's clipped window vertices cut by the line of
+// each of its cuts (empty when nothing is left). The samples are the piece; this is the region
+// they tile, for drawing.
+std::vector<glm::dvec2> piece_outline(const ScreenScene& scene, const Piece& piece);
+
+// The part of `line` inside `outline` (its first and last crossing of the outline's edges, so
+// the whole chord for a convex outline); empty when the line misses it.
+std::vector<glm::dvec2> chord(const std::vector<glm::dvec2>& outline, const CutLine& line);
+
 // The whole polygon as the first piece, measured.
 Piece whole_polygon(const ScreenScene& scene, std::size_t poly, SampleWalker& walker);
 

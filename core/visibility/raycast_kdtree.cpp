@@ -1,7 +1,13 @@
 // Ray casting with a kd-tree (accel/screen_ray_caster.h): the reference's answer at every
 // pixel, with far fewer ray-polygon tests. The tree is built inside the timed run (a moving
 // scene rebuilds it every frame) and its build time is reported on its own.
-// Per-pixel counters: nodes_visited and primitives_tested, for heat maps.
+// Depth complexity (every polygon containing the pixel centre) is not counted here: a ray stops
+// at its nearest hit, which is the whole saving of the tree, so its hits are only those among
+// the polygons it tested. Counting every polygon inside the run would add a pass over every
+// (pixel, polygon) pair, a z-buffer's worth of work, and the bench would time that instead of
+// the tree; so the info says so and run_visibility() counts coverage afterwards, untimed
+// (pipeline/depth_complexity.h).
+// Per-pixel counters: nodes_visited, primitives_tested and hits_among_tested, for heat maps.
 // Trace: one step per ray, with the nodes it visited, the polygons it tested and its id.
 #include <algorithm>
 #include <string>
@@ -26,7 +32,7 @@ class RayCastKdTree final : public VisibilityAlgorithm {
     VisibilityFrame frame(scene.width(), scene.height());
     const ScreenRayCaster caster(scene, options_);
     std::vector<std::uint32_t> nodes_image(frame.pixel_count(), 0),
-        tests_image(frame.pixel_count(), 0);
+        tests_image(frame.pixel_count(), 0), hits_image(frame.pixel_count(), 0);
     auto cast_rows = [&](int lo, int hi, Trace* t) {
       RowCounts n;
       std::vector<std::uint32_t> mailbox(scene.polygons.size(), 0);
@@ -38,7 +44,7 @@ class RayCastKdTree final : public VisibilityAlgorithm {
           const ScreenHit hit = caster.cast(i, j, mailbox, ++ray, work);
           const std::size_t at = frame.index(i, j);
           frame.ids[at] = hit.id;
-          frame.depth_complexity[at] = hit.hits;
+          hits_image[at] = hit.hits;
           if (hit.id != kBackgroundId) {
             frame.depth[at] = static_cast<float>(eye_depth_to_window(scene.view, hit.eye_depth));
           }
@@ -97,6 +103,7 @@ class RayCastKdTree final : public VisibilityAlgorithm {
     c.set("visibility/memory_bytes", static_cast<double>(caster.memory_bytes()));
     frame.pixel_counters.push_back({"nodes_visited", std::move(nodes_image)});
     frame.pixel_counters.push_back({"primitives_tested", std::move(tests_image)});
+    frame.pixel_counters.push_back({"hits_among_tested", std::move(hits_image)});
     return frame;
   }
 
@@ -110,6 +117,7 @@ class RayCastKdTree final : public VisibilityAlgorithm {
 VisibilityAlgorithmInfo raycast_kdtree_info() {
   VisibilityAlgorithmInfo info;
   info.name = "raycast-kdtree";
+  info.counts_depth_complexity = false;  // see the top of this file
   info.summary =
       "ray casting through a kd-tree (SAH or median splits, bounded height): the "
       "reference's answer with far fewer ray-polygon tests";

@@ -13,11 +13,9 @@
 namespace cgw {
 
 // An instance of the one family machinery (family/registry.h); instance() is defined in
-// registry.cpp, and every algorithm added gets the `cull` option.
+// registry.cpp. Culling is not an option of the algorithms but the stage ahead of them
+// (frame/cull_stage.h), which run_visibility() applies.
 using VisibilityRegistry = Registry<VisibilityAlgorithmInfo>;
-
-// The options every visibility algorithm has; run_visibility() applies them.
-const OptionSpec& cull_option();
 
 // One factory per algorithm file.
 VisibilityAlgorithmInfo zbuffer_info();

@@ -9,6 +9,7 @@
 #include "accel/region_pvs.h"
 #include "common/options.h"
 #include "pipeline/backface_cull.h"
+#include "pipeline/depth_complexity.h"
 
 namespace cgw {
 namespace {
@@ -64,13 +65,19 @@ CounterSet cull_to_point_pvs(ScreenScene& scene) {
 }  // namespace
 
 PreparedVisibility::PreparedVisibility(const VisibilityAlgorithmInfo& info,
-                                       const OptionValues& given, const ScreenScene& scene) {
+                                       const OptionValues& given, const ScreenScene& scene,
+                                       const std::string& cull_stage) {
   result_.algorithm = info.name;
   result_.label = info.name;
-  result_.options = resolve_options(info.name, info.options, given);
+  OptionValues own = given;
+  const std::string written = take_cull_stage(own);
+  OptionValues stage{{"cull", cull_stage}};
+  result_.cull = cull_stage == "none" ? written : take_cull_stage(stage);
+  result_.options = resolve_options(info.name, info.options, own);
+  count_depth_complexity_ = !info.counts_depth_complexity;
   algorithm_ = info.create(result_.options);
   // Culling happens before the algorithm and outside its timing, as a pipeline stage would.
-  const CullMode cull = *cull_mode_from_string(result_.options.at(cull_option().name));
+  const CullMode cull = *cull_mode_from_string(result_.cull);
   if (cull.frustum && !scene.options.frustum_cull) {
     // Frustum culling is a pipeline stage: the screen scene is built again with it, from the
     // world scene, and the pipeline's counters and time then show what it saved.
@@ -105,6 +112,9 @@ double PreparedVisibility::run_once(Trace* trace) {
 VisibilityRun PreparedVisibility::finish() {
   VisibilityRun result = std::move(result_);
   result.time = summarize_times(std::move(samples_));
+  if (count_depth_complexity_ && !result.frame.ids.empty()) {
+    result.frame.depth_complexity = count_depth_complexity(*input_);
+  }
   CounterSet shared;
   const PipelineCounts& pc = input_->counts;
   shared.set("visibility/polygons_in", static_cast<double>(pc.polygons_in));
@@ -134,8 +144,9 @@ VisibilityRun PreparedVisibility::finish() {
 }
 
 VisibilityRun run_visibility(const VisibilityAlgorithmInfo& info, const OptionValues& given,
-                             const ScreenScene& scene, int repeat, Trace* trace) {
-  PreparedVisibility prepared(info, given, scene);
+                             const ScreenScene& scene, int repeat, Trace* trace,
+                             const std::string& cull) {
+  PreparedVisibility prepared(info, given, scene, cull);
   const int runs = std::max(repeat, 1);
   for (int k = 0; k < runs; ++k) prepared.run_once(k + 1 == runs ? trace : nullptr);
   return prepared.finish();

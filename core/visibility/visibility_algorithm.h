@@ -19,8 +19,9 @@ namespace cgw {
 class VisibilityAlgorithm {
  public:
   virtual ~VisibilityAlgorithm() = default;
-  // Fills ids, depth, depth_complexity and the algorithm's counters. Must follow the shared
-  // sampling rule (raster/sampling.h). The pipeline's counts are added by run_visibility().
+  // Fills ids, depth, depth_complexity (unless the info says it does not count it) and the
+  // algorithm's counters. Must follow the shared sampling rule (raster/sampling.h). The
+  // pipeline's counts are added by run_visibility().
   // `trace` is null unless a trace was asked for; then the algorithm records its steps in it.
   virtual VisibilityFrame run(const ScreenScene& scene, Trace* trace) const = 0;
   // One-time set-up that should not be timed (a GL context, JIT-compiled shaders), called by
@@ -51,6 +52,11 @@ struct VisibilityAlgorithmInfo {
   // An outside implementation (OpenGL) run for comparison: it follows its own conventions, so
   // its differences are measured and documented, never owed.
   bool independent_peer = false;
+  // False for an algorithm whose own work does not meet every polygon at a sample (a ray that
+  // stops at its nearest hit): run() leaves depth_complexity at 0 and run_visibility() fills it
+  // with count_depth_complexity() afterwards, outside the timed runs, so that it means the same
+  // for every algorithm and the algorithm's time stays its own work.
+  bool counts_depth_complexity = true;
 };
 
 }  // namespace cgw

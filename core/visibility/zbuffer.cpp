@@ -7,6 +7,8 @@
 // (raster/depth_format.h); low-precision formats lose depth order where surfaces are closer
 // than one depth step, which is the measured z-fighting of docs/visibility.md.
 // Trace: every fragment in drawing order, with its stored depth and whether it was written.
+// A traced run also counts the depth writes at each pixel (the pixel counter `depth_writes`),
+// whether or not the trace keeps every step: a heat map needs the counts, not the steps.
 #include <algorithm>
 #include <array>
 #include <atomic>
@@ -140,7 +142,8 @@ CGW_VECTOR_CLONES void draw_span(const DepthPlane& plane, double row_depth, Pixe
 template <typename Format, bool kTraced>
 void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi, const ScreenScene& scene,
                        VisibilityFrame& frame, DepthKey<Format>* depth, Trace* trace,
-                       PolygonSpanWalker& walker, std::vector<PixelSpan>& spans, DrawCounts& n) {
+                       std::uint32_t* writes, PolygonSpanWalker& walker,
+                       std::vector<PixelSpan>& spans, DrawCounts& n) {
   using Key = DepthKey<Format>;
   const int j_begin = std::max(poly.row_begin, row_lo);
   const int j_end = std::min(poly.row_end, row_hi);
@@ -167,6 +170,8 @@ void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi, const Sc
             r.depth[i] = z;
             r.ids[i] = poly.id;
             ++n.depth_writes;
+            ++writes[static_cast<std::size_t>(j) * static_cast<std::size_t>(scene.width()) +
+                     static_cast<std::size_t>(i)];
           }
           trace->record({{"step", "fragment"},
                          {"id", poly.id},
@@ -185,7 +190,7 @@ void draw_polygon_rows(const BandPolygon& poly, int row_lo, int row_hi, const Sc
 // kTraced is a template parameter so that the untraced loop has no trace code in it at all.
 template <typename Format, bool kTraced>
 void draw_band(const ScreenScene& scene, const BandBins& bins, int b, VisibilityFrame& frame,
-               DepthKey<Format>* depth, Trace* trace, DrawCounts& n) {
+               DepthKey<Format>* depth, Trace* trace, std::uint32_t* writes, DrawCounts& n) {
   PolygonSpanWalker walker;
   SmallPolygonSpanWalker small_walker;
   std::vector<PixelSpan> spans;
@@ -197,8 +202,8 @@ void draw_band(const ScreenScene& scene, const BandBins& bins, int b, Visibility
         draw_small_polygon_rows<Format>(poly, row_lo, row_hi, scene.width(), scene.height(), depth,
                                         frame, small_walker, n);
       } else {
-        draw_polygon_rows<Format, kTraced>(poly, row_lo, row_hi, scene, frame, depth, trace, walker,
-                                           spans, n);
+        draw_polygon_rows<Format, kTraced>(poly, row_lo, row_hi, scene, frame, depth, trace, writes,
+                                           walker, spans, n);
       }
     }
   }
@@ -234,6 +239,9 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
   Key* depth = nullptr;
   const auto prepare = [&] {
     frame = VisibilityFrame(scene.width(), scene.height());
+    if (tracing(trace))
+      frame.pixel_counters.push_back(
+          {"depth_writes", std::vector<std::uint32_t>(frame.pixel_count(), 0)});
     if constexpr (kInPlace) {
       depth = frame.depth.data();
     } else {
@@ -274,9 +282,10 @@ VisibilityFrame draw_polygons(const ScreenScene& scene, int threads, Trace* trac
           const std::size_t hi = static_cast<std::size_t>(bins.row_end(b)) * width;
           if (w.first_chunk) std::fill(depth + lo, depth + hi, std::numeric_limits<Key>::max());
           if (tracing(trace)) {
-            draw_band<Format, true>(scene, bins, b, frame, depth, trace, n);
+            draw_band<Format, true>(scene, bins, b, frame, depth, trace,
+                                    frame.pixel_counters.front().values.data(), n);
           } else {
-            draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, n);
+            draw_band<Format, false>(scene, bins, b, frame, depth, nullptr, nullptr, n);
           }
           if (w.last_chunk) covered_here += finish_rows<Format>(frame, depth, lo, hi);
         }

@@ -20,7 +20,7 @@ const FlagSpec* find_flag(const CommandSpec& spec, const std::string& name) {
 }
 
 std::set<std::string> algorithm_option_names() {
-  std::set<std::string> names;
+  std::set<std::string> names = {"cull"};  // the cull stage ahead of visibility, as --cull
   for (const auto& info : VisibilityRegistry::instance().all()) {
     for (const OptionSpec& o : info.options) names.insert(o.name);
   }

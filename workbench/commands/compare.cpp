@@ -6,6 +6,7 @@
 #include "commands/vary.h"
 #include "io/image_io.h"
 #include "measure/visualize.h"
+#include "report/color_bar_image.h"
 #include "report/format.h"
 #include "report/stats_json.h"
 #include "report/summary.h"
@@ -32,6 +33,8 @@ SheetColumn column_for(const VisibilityResult& r, const VisibilityExperiment& ex
   c.image = shade_flat(r.run.frame, scene);
   c.depth_complexity =
       heat_map(r.run.frame.depth_complexity, r.run.frame.width, r.run.frame.height, max_complexity);
+  c.depth_complexity_bar =
+      heat_color_bar("depth complexity", max_complexity, HeatAxis{"polygons per pixel"});
   c.difference = difference_image(reference_image, r.error.mask);
   c.difference_caption = "vs " + experiment.reference_name + " (magenta: differs)";
   return c;
@@ -60,7 +63,8 @@ int run_compare(const Args& args) {
     const SheetColumn& c = columns.back();
     const std::string stem = label_to_file_stem(r.run.label);
     write_png(dir / (stem + ".png"), c.image);
-    write_png(dir / ("complexity_" + stem + ".png"), c.depth_complexity);
+    write_png(dir / ("complexity_" + stem + ".png"),
+              with_color_bar(c.depth_complexity, *c.depth_complexity_bar));
     write_png(dir / ("diff_" + stem + ".png"), c.difference);
   }
   const std::string heading = scene.source + "  " + std::to_string(screen.width()) + "x" +

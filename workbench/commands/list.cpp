@@ -4,6 +4,7 @@
 #include "frame/cull_stage.h"
 #include "frame/recipe.h"
 #include "illumination/illumination_model.h"
+#include "measure/counter_descriptions.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
 #include "texture/registry.h"
@@ -34,14 +35,10 @@ nlohmann::ordered_json family_json(const std::string& stage, const StageDescript
                                    const Registry<Info>& registry) {
   nlohmann::ordered_json algorithms = nlohmann::ordered_json::array();
   for (const Info& info : registry.all()) {
-    std::vector<OptionSpec> options;
-    for (const OptionSpec& o : info.options) {
-      if (o.name != cull_option().name) options.push_back(o);  // the cull stage's, listed once
-    }
     algorithms.push_back({{"name", info.name},
                           {"summary", info.summary},
                           {"reference", info.is_reference},
-                          {"options", options_json(options)}});
+                          {"options", options_json(info.options)}});
   }
   const Info* reference = registry.find_reference();
   nlohmann::ordered_json j = {{"family", stage}};
@@ -61,12 +58,22 @@ void print_family(const std::string& heading, const Registry<Info>& registry) {
   for (const Info& info : registry.all()) {
     std::cout << "  " << info.name << (info.is_reference ? " (reference)" : "") << "\n      "
               << info.summary << "\n";
-    std::vector<OptionSpec> options;
-    for (const OptionSpec& o : info.options) {
-      if (o.name != cull_option().name) options.push_back(o);
-    }
-    print_options(options);
+    print_options(info.options);
   }
+}
+
+// Every counter any algorithm sets: its name (or pattern), unit, meaning and who keeps it.
+nlohmann::ordered_json counters_json() {
+  nlohmann::ordered_json counters = nlohmann::ordered_json::array();
+  for (const CounterDescription& d : counter_descriptions()) {
+    nlohmann::ordered_json kept_by = nlohmann::ordered_json::array();
+    for (const CounterKeeper& k : d.kept_by) {
+      kept_by.push_back({{"family", k.family}, {"algorithms", k.algorithms}});
+    }
+    counters.push_back(
+        {{"name", d.name}, {"unit", d.unit}, {"meaning", d.meaning}, {"kept_by", kept_by}});
+  }
+  return counters;
 }
 
 // Every stage of the frame recipe. Visibility and texture (the filter stage's family name) come
@@ -101,7 +108,7 @@ nlohmann::ordered_json registry_json() {
                                            {"options", nlohmann::ordered_json::array()}});
   }
   families.push_back(interpolation);
-  return {{"families", families}};
+  return {{"families", families}, {"counters", counters_json()}};
 }
 
 int run_list(const Args& args) {
@@ -129,7 +136,8 @@ int run_list(const Args& args) {
 
 Command list_command() {
   return {{"list",
-           "List the algorithm families, their algorithms and the options of each.",
+           "List the algorithm families, their algorithms and the options of each (with "
+           "--json, also every counter: its unit, meaning and who keeps it).",
            "[--json]",
            {{"json", "", "print as JSON"}},
            false},

@@ -1,4 +1,7 @@
 // workbench pick: what is under one pixel, found by the kd-tree ray caster the GUI uses too.
+// Two different counts: the polygons whose area contains the pixel centre (the depth complexity,
+// every one of them), and the tree's work for the one ray: nodes visited, polygons tested, and
+// how many of those contain the centre (fewer, as the walk stops at the nearest).
 #include <iostream>
 
 #include "accel/screen_ray_caster.h"
@@ -38,9 +41,10 @@ int run_pick(const Args& args) {
     doc["distance"] = p.distance;
     doc["eye_depth"] = p.hit.eye_depth;
   }
-  doc["polygons_under_pixel"] = p.hit.hits;
-  doc["nodes_visited"] = p.work.nodes_visited;
-  doc["polygons_tested"] = p.work.primitives_tested;
+  doc["polygons_containing_centre"] = p.polygons_containing_centre;
+  doc["kdtree_nodes_visited"] = p.work.nodes_visited;
+  doc["kdtree_polygons_tested"] = p.work.primitives_tested;
+  doc["kdtree_tested_containing_centre"] = p.hit.hits;
   if (args.has("json")) {
     std::cout << doc.dump(2) << "\n";
     return kExitOk;
@@ -56,8 +60,10 @@ int run_pick(const Args& args) {
               << format_value(p.world_point.x) << ", " << format_value(p.world_point.y) << ", "
               << format_value(p.world_point.z) << "), distance " << format_value(p.distance);
   }
-  std::cout << "; " << p.hit.hits << " polygon(s) under the pixel, " << p.work.nodes_visited
-            << " kd-tree nodes visited, " << p.work.primitives_tested << " polygons tested\n";
+  std::cout << "; " << p.polygons_containing_centre
+            << " polygon(s) contain the pixel centre (depth complexity); the kd-tree ray visited "
+            << p.work.nodes_visited << " node(s) and tested " << p.work.primitives_tested
+            << " polygon(s), " << p.hit.hits << " of them containing the centre\n";
   return kExitOk;
 }
 
@@ -66,7 +72,9 @@ int run_pick(const Args& args) {
 Command pick_command() {
   return {{"pick",
            "Print the polygon under a pixel (its id, the world point and its distance from the "
-           "eye), found by kd-tree ray casting.",
+           "eye), found by kd-tree ray casting; how many polygons contain the pixel centre; and "
+           "the kd-tree ray's work (nodes visited, polygons tested, those of them containing the "
+           "centre).",
            "--scene F --pixel X,Y [--size WxH] [--json]",
            {scene_flag(),
             max_texels_flag(),

@@ -5,7 +5,7 @@ namespace cgw::cli {
 std::vector<FlagSpec> stage_flags(bool with_visibility) {
   std::vector<FlagSpec> flags;
   for (const StageDescription& d : frame_stages()) {
-    if (d.stage == Stage::cull) continue;  // an algorithm option (--cull), as before
+    if (d.stage == Stage::cull) continue;  // --cull, taken with the algorithm options (args.cpp)
     if (d.stage == Stage::visibility && !with_visibility) continue;
     flags.push_back({d.name, "NAME",
                      d.summary + ": " + join(stage_values(d.stage), ", ") + " (default " +

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iostream>
 #include <optional>
 
@@ -6,6 +7,7 @@
 #include "frame/render_frame.h"
 #include "io/image_io.h"
 #include "measure/visualize.h"
+#include "report/color_bar_image.h"
 #include "report/frame_json.h"
 #include "report/stats_json.h"
 #include "shadow/shadow_images.h"
@@ -25,6 +27,17 @@ const std::vector<std::uint32_t>& pixel_counter(const VisibilityFrame& frame,
   }
   throw UsageError("--heat-counter " + name +
                    ": this algorithm keeps per pixel: " + join(known, ", "));
+}
+
+// A per-pixel count as a heat map on its own scale, with its colour bar under it.
+Image8 counter_heat_map(const std::vector<std::uint32_t>& values, int width, int height,
+                        const std::string& name, const std::string& unit) {
+  std::uint32_t max = 0;
+  for (std::uint32_t v : values) max = std::max(max, v);
+  std::string title = name;
+  std::replace(title.begin(), title.end(), '_', ' ');
+  return with_color_bar(heat_map(values, width, height, max),
+                        heat_color_bar(title, max, HeatAxis{unit.empty() ? "per pixel" : unit}));
 }
 
 // Lit frames: error and lights-per-pixel outputs against the shading reference.
@@ -68,20 +81,25 @@ int run_render(const Args& args) {
   if (auto depth = args.get("depth"))
     write_float_image(*depth, visible.width, visible.height, visible.depth);
   if (auto heat = args.get("heat")) {
-    write_png(*heat, heat_map(pixel_counter(visible,
-                                            args.get("heat-counter").value_or("depth_complexity")),
-                              visible.width, visible.height));
+    const std::string counter = args.get("heat-counter").value_or("depth_complexity");
+    write_png(*heat,
+              counter_heat_map(pixel_counter(visible, counter), visible.width, visible.height,
+                               counter, counter == "depth_complexity" ? "polygons per pixel" : ""));
   } else if (args.has("heat-counter")) {
     throw UsageError("--heat-counter chooses what --heat shows; give --heat FILE too");
   }
   if (auto lights = args.get("lights-heat"))
-    write_png(*lights, heat_map(frame.shaded.lights, visible.width, visible.height));
+    write_png(*lights, counter_heat_map(frame.shaded.lights, visible.width, visible.height,
+                                        "lights reaching the pixel", "lights per pixel"));
   if (auto error = args.get("error-heat")) {
     if (!reference)
       throw UsageError(
           "--error-heat compares a lit frame with the shading reference; give --shading");
-    write_png(*error, error_heat_map(frame.color(), reference->color(), visible.width,
-                                     visible.height, kErrorHeatFullScale));
+    write_png(*error,
+              with_color_bar(
+                  error_heat_map(frame.color(), reference->color(), visible.width, visible.height,
+                                 kErrorHeatFullScale),
+                  ramp_color_bar("|error| vs " + reference->recipe.label(), kErrorHeatFullScale)));
   }
   if (auto layers = args.get("layers-heat")) {
     if (frame.layers_per_pixel.empty()) {
@@ -89,7 +107,8 @@ int run_render(const Args& args) {
           "--layers-heat shows a transparency model's layers per pixel; give --transparency "
           "interpolated or filtered on a scene with transparent materials");
     }
-    write_png(*layers, heat_map(frame.layers_per_pixel, visible.width, visible.height));
+    write_png(*layers, counter_heat_map(frame.layers_per_pixel, visible.width, visible.height,
+                                        "transparency layers", "layers per pixel"));
   }
   if (auto map = args.get("shadow-map")) {
     if (!frame.shadows || frame.shadows->depth_maps(0).empty()) {
@@ -161,7 +180,8 @@ Command render_command() {
         size_flag(),
         {"ids", "FILE", "polygon ids, one 32-bit unsigned channel (TIFF); 0 = background", true},
         {"depth", "FILE", "window depth in [0,1], one float channel (EXR); 1 = background", true},
-        {"heat", "FILE", "heat map of a per-pixel counter, depth complexity by default (PNG)",
+        {"heat", "FILE",
+         "heat map of a per-pixel counter, depth complexity by default (PNG, with its colour bar)",
          true},
         {"heat-counter", "NAME",
          "the counter --heat shows: depth_complexity, or one the algorithm keeps "

@@ -1,5 +1,6 @@
 #include "commands/vary.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
@@ -10,6 +11,7 @@
 #include "io/image_io.h"
 #include "measure/visibility_experiment.h"
 #include "measure/visualize.h"
+#include "report/color_bar_image.h"
 #include "report/format.h"
 #include "report/frame_json.h"
 #include "report/profile_plot.h"
@@ -50,15 +52,22 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
                       format_value(f.counters.get("transparency/max_layers")) + ", truncated px " +
                       format_value(f.counters.get("transparency/pixels_truncated")) + ", passes " +
                       format_value(f.counters.get("transparency/peeling_passes")));
-    c.depth_complexity = heat_map(f.layers_per_pixel, f.width(), f.height());
+    const std::uint32_t max_layers =
+        *std::max_element(f.layers_per_pixel.begin(), f.layers_per_pixel.end());
+    c.depth_complexity = heat_map(f.layers_per_pixel, f.width(), f.height(), max_layers);
     c.depth_complexity_caption = "layers per pixel";
+    c.depth_complexity_bar =
+        heat_color_bar("transparency layers", max_layers, HeatAxis{"layers per pixel"});
   } else {
     c.depth_complexity = heat_map(f.shaded.lights, f.width(), f.height(), max_lights);
     c.depth_complexity_caption = "lights per pixel";
+    c.depth_complexity_bar =
+        heat_color_bar("lights reaching the pixel", max_lights, HeatAxis{"lights per pixel"});
   }
   c.difference =
       error_heat_map(f.color(), reference.color(), f.width(), f.height(), kErrorHeatFullScale);
-  c.difference_caption = "error vs " + r.reference_label + " (red: 16 steps)";
+  c.difference_caption = "error vs " + r.reference_label;
+  c.difference_bar = ramp_color_bar("largest sRGB channel |error| (0..1)", kErrorHeatFullScale);
   return c;
 }
 
@@ -133,11 +142,14 @@ int run_vary(const Args& args, bool images) {
     columns.push_back(column_for(r, reference, max_lights));
     const std::string stem = label_to_file_stem(r.frame.recipe.get(variation.stage));
     write_png(dir / (stem + ".png"), columns.back().image);
-    write_png(dir / ("error_" + stem + ".png"), columns.back().difference);
+    const SheetColumn& c = columns.back();
+    write_png(dir / ("error_" + stem + ".png"), with_color_bar(c.difference, *c.difference_bar));
     const char* second = r.against_reference.shadow          ? "shadow_error_"
                          : !r.frame.layers_per_pixel.empty() ? "layers_"
                                                              : "lights_";
-    write_png(dir / (second + stem + ".png"), columns.back().depth_complexity);
+    write_png(dir / (second + stem + ".png"),
+              c.depth_complexity_bar ? with_color_bar(c.depth_complexity, *c.depth_complexity_bar)
+                                     : c.depth_complexity);
   }
   for (const Frame& reference : e.references) {
     write_png(dir / ("reference_" + label_to_file_stem(reference.recipe.label()) + ".png"),

@@ -17,8 +17,20 @@ namespace fs = std::filesystem;
 constexpr auto kScenePollInterval = std::chrono::milliseconds(500);
 constexpr std::size_t kDefaultPanes = 2;
 constexpr const char* kDefaultSceneName = "default.json";
-constexpr float kPanesShare = 0.7f;   // of the window's height; the rest: summary and plot
-constexpr float kImageShare = 0.45f;  // of the panes' height, at most, for the image
+constexpr float kPanesShare = 0.7f;     // of the window's height; the rest: summary and plot
+constexpr float kBaseFontSize = 13.0f;  // ImGui's font at text size 1
+
+// The session's font nearest below `scale` times the base size (imgui_session.cpp loads it at
+// whole multiples, so that text stays sharp), and the factor that makes up the rest.
+std::pair<ImFont*, float> font_for(float scale) {
+  const ImFontAtlas& atlas = *ImGui::GetIO().Fonts;
+  const float wanted = kBaseFontSize * scale;
+  ImFont* best = atlas.Fonts.empty() ? nullptr : atlas.Fonts[0];
+  for (ImFont* f : atlas.Fonts) {
+    if (f->FontSize <= wanted + 0.5f && (best == nullptr || f->FontSize > best->FontSize)) best = f;
+  }
+  return {best, best != nullptr ? wanted / best->FontSize : scale};
+}
 
 }  // namespace
 
@@ -37,8 +49,13 @@ WorkbenchApp::WorkbenchApp(const GuiOptions& options, const GlFunctions& gl)
     : gl_(gl),
       options_(options),
       repeat_(std::max(options.repeat, 1)),
+      font_scale_(std::clamp(options.font_scale, kMinFontScale, kMaxFontScale)),
+      zoom_(std::clamp(options.zoom, kMinZoom, kMaxZoom)),
+      show_stages_(options.show_stages),
       light_editor_(options.light_editor),
-      weber_ramp_(options.weber_ramp) {
+      weber_ramp_(options.weber_ramp),
+      rank_by_(options.rank_by),
+      threshold_steps_(options.threshold_steps) {
   scenes_dir_ = !options.scenes_dir.empty() ? options.scenes_dir
                 : !options.scene.empty()    ? options.scene.parent_path()
                                             : fs::path("scenes");
@@ -240,6 +257,17 @@ void WorkbenchApp::frame() {
   const float dt = ImGui::GetIO().DeltaTime;
   for (Pane& p : panes_) p.player.advance(dt);
 
+  // Text size: the nearest sharp font, the style's sizes scaled from the session's own.
+  if (!base_style_) base_style_ = ImGui::GetStyle();
+  if (styled_for_ != font_scale_) {
+    ImGui::GetStyle() = *base_style_;
+    ImGui::GetStyle().ScaleAllSizes(font_scale_);
+    styled_for_ = font_scale_;
+  }
+  const auto [font, font_factor] = font_for(font_scale_);
+  ImGui::GetIO().FontGlobalScale = font_factor;
+  if (font != nullptr) ImGui::PushFont(font);
+
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(viewport->WorkPos);
   ImGui::SetNextWindowSize(viewport->WorkSize);
@@ -261,7 +289,7 @@ void WorkbenchApp::frame() {
       for (int k = 0; k < pane_count(); ++k) {
         ImGui::TableNextColumn();
         ImGui::PushID(k);
-        draw_pane(k, ImGui::GetContentRegionAvail().x, panes_height * kImageShare);
+        draw_pane(k, ImGui::GetContentRegionAvail().x, panes_height);
         ImGui::PopID();
       }
       ImGui::EndTable();
@@ -272,6 +300,7 @@ void WorkbenchApp::frame() {
   ImGui::End();
   if (light_editor_) draw_light_editor();
   if (weber_ramp_) draw_weber_ramp();
+  if (font != nullptr) ImGui::PopFont();
   if (!options_.probe || hovered_next_.first >= 0) hovered_ = hovered_next_;
 }
 

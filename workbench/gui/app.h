@@ -41,11 +41,22 @@ struct GuiOptions {
   ViewMode view = ViewMode::image;
   std::string layer;                 // heat view: the per-pixel counter (empty: each pane's first)
   std::filesystem::path bench_json;  // shown in the scatter plot
-  int repeat = 3;  // timed runs per pane: the median hides the first run's cold caches
+  // Texture and shading panes: the image measure the summary and the plot rank them by.
+  ImageMeasure rank_by = kDefaultImageMeasure;
+  int threshold_steps = 1;  // texture panes' signed error and diff views: what is left unmarked
+  int repeat = 3;           // timed runs per pane: the median hides the first run's cold caches
   std::optional<std::size_t> trace_step;     // replay every pane's trace, at this step
   std::optional<std::pair<int, int>> probe;  // a pixel to describe, as if hovered
   SceneLimits limits;                        // the loader's (--max-texels)
+  // For a projector: text size (1 = ImGui's 13-pixel font) and the images' size, 1 = as large
+  // as the pane shows them whole (2: twice that, scrolled).
+  float font_scale = 1.0f;
+  float zoom = 1.0f;
+  bool show_stages = true;  // every stage's combo box in each pane (off: larger images)
 };
+
+inline constexpr float kMinFontScale = 0.75f, kMaxFontScale = 3.0f;
+inline constexpr float kMinZoom = 0.25f, kMaxZoom = 8.0f;
 
 // The scene files the picker offers: DIR's *.json, sorted.
 std::vector<std::filesystem::path> list_scene_files(const std::filesystem::path& dir);
@@ -88,11 +99,13 @@ class WorkbenchApp {
   void load_bench(const std::filesystem::path& path);
 
   void draw_toolbar();
-  void draw_pane(int k, float width, float image_height);
+  // `height`: the panes' area, which the image fills below the controls (times the zoom).
+  void draw_pane(int k, float width, float height);
   void draw_pane_controls(Pane& pane, int k);
   void draw_pane_image(Pane& pane, int k, float width, float image_height);
   void draw_pane_details(Pane& pane);
   void draw_stage_options(Pane& pane, Stage stage);
+  void draw_other_stages(Pane& pane);  // their combo boxes, then their options (folded)
   void draw_light_editor();
   // The Weber-law grey ramp of chapter 8 beside a linear one (report/colour_report.h), levels
   // and darkest intensity set by sliders.
@@ -125,6 +138,11 @@ class WorkbenchApp {
   std::pair<int, int> hovered_{-1, -1};       // image pixel under the mouse, last frame
   std::pair<int, int> hovered_next_{-1, -1};  // found while drawing this frame
   int repeat_ = 1;
+  float font_scale_ = 1.0f;
+  float zoom_ = 1.0f;
+  bool show_stages_ = true;               // every stage's combo box in the panes
+  std::optional<ImGuiStyle> base_style_;  // the session's style, scaled by font_scale_
+  float styled_for_ = 1.0f;
   bool light_editor_ = false;
   bool weber_ramp_ = false;
   int weber_levels_ = 16;
@@ -137,6 +155,8 @@ class WorkbenchApp {
   std::string bench_error_;
   std::vector<ScatterPoint> bench_points_;
   std::string bench_scene_;  // shown bench rows: this scene's ("" = all)
+  ImageMeasure rank_by_ = kDefaultImageMeasure;
+  int threshold_steps_ = 1;
 
   BackgroundRunner runner_;
 };

@@ -9,6 +9,7 @@
 #include "color/channel_image.h"
 #include "gui/app.h"
 #include "gui/camera_control.h"
+#include "gui/color_bar_widget.h"
 #include "gui/summary_table.h"
 #include "report/colour_report.h"
 #include "report/format.h"
@@ -22,16 +23,18 @@ constexpr double kOrbitRadiansPerPixel = 0.01;
 constexpr double kDollyPerWheelStep = 0.1;
 constexpr float kPlotShare = 0.5f;  // of the bottom row's width
 constexpr int kMaxRepeatInWindow = 9;
-constexpr float kSceneComboWidth = 220.0f;
-constexpr float kFamilyComboWidth = 90.0f;
+constexpr float kSceneComboEms = 17.0f;
 constexpr float kMinCountersHeight = 90.0f;
 constexpr float kMinFieldWidth = 40.0f;
-constexpr float kMinScale = 0.05f;  // a very narrow pane still has an image to hover
+constexpr float kMeasureComboWidth = 70.0f;
+constexpr int kMaxThresholdSteps = 64;
+constexpr float kMinFieldEms = 5.0f;  // a text field wants at least this, beside its name
+constexpr float kMinScale = 0.05f;    // a very narrow pane still has an image to hover
 constexpr float kControlRows =
     6.0f;  // heading, family, two of stages, views, layer; and the options' rows
 constexpr std::size_t kMinOptionRows = 1;
-constexpr float kLightEditorWidth = 380.0f;
-constexpr float kLightEditorHeight = 520.0f;
+constexpr float kLightEditorEms = 29.0f;  // its width, in font sizes
+constexpr float kLightEditorHeightEms = 40.0f;
 constexpr float kLightEditorMargin = 12.0f;
 constexpr float kPositionSpeed = 0.05f;  // world units per pixel dragged
 constexpr float kDirectionSpeed = 0.01f;
@@ -43,7 +46,51 @@ constexpr LightKind kLightKinds[] = {LightKind::point, LightKind::directional, L
 constexpr float kCounterNameWeight = 1.5f;  // names are longer than values
 const int kMaxImageSide = SceneLimits{}.max_image_side;
 const ImVec4 kPaneHeading{1.0f, 0.85f, 0.4f, 1.0f};
+// The probe's mark: white inside black, seen on light and dark polygons alike.
 constexpr ImU32 kProbeMark = IM_COL32(255, 255, 255, 255);
+constexpr ImU32 kProbeMarkEdge = IM_COL32(0, 0, 0, 255);
+constexpr float kTooltipEms = 36.0f;  // tooltips wrap at this many font sizes
+// The details column beside an image (font sizes), when the image keeps this share of the size
+// it has with the details under it.
+constexpr float kDetailsEms = 24.0f;
+constexpr float kBesideShare = 0.85f;
+constexpr std::size_t kTraceListContext = 2;  // steps listed before and after the current one
+const ImVec4 kCurrentStepText{1.0f, 0.9f, 0.0f, 1.0f};  // the trace drawing's current colour
+const ImVec4 kOtherStepText{0.65f, 0.65f, 0.65f, 1.0f};
+
+// Widths given in font sizes, so that the toolbar grows with the text size.
+float em(float n) { return n * ImGui::GetFontSize(); }
+
+// A tooltip whose long text wraps instead of running off the window.
+void wrapped_tooltip(const std::string& text) {
+  ImGui::BeginTooltip();
+  ImGui::PushTextWrapPos(em(kTooltipEms));
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::PopTextWrapPos();
+  ImGui::EndTooltip();
+}
+
+// Toolbar items flow: the next one goes on this row if it fits, else on a new row.
+void next_in_row(float width) {
+  ImGui::SameLine();
+  if (ImGui::GetContentRegionAvail().x < width) ImGui::NewLine();
+}
+float labelled(float field, const char* label) {
+  return field + ImGui::GetStyle().ItemInnerSpacing.x + ImGui::CalcTextSize(label).x;
+}
+float button_width(const char* label) {
+  return ImGui::CalcTextSize(label).x + ImGui::GetStyle().FramePadding.x * 2.0f;
+}
+float checkbox_width(const char* label) {
+  return ImGui::GetFrameHeight() + ImGui::GetStyle().ItemInnerSpacing.x +
+         ImGui::CalcTextSize(label).x;
+}
+
+// The width a combo box needs to show `preview` whole: the text, its padding and the arrow.
+float combo_width(const std::string& preview) {
+  return ImGui::CalcTextSize(preview.c_str()).x + ImGui::GetStyle().FramePadding.x * 2.0f +
+         ImGui::GetFrameHeight();
+}
 
 bool combo(const char* label, const std::vector<std::string>& items, std::string& value,
            const std::vector<std::string>& tooltips = {}) {
@@ -55,17 +102,16 @@ bool combo(const char* label, const std::vector<std::string>& items, std::string
         value = items[k];
         changed = true;
       }
-      if (k < tooltips.size() && ImGui::IsItemHovered())
-        ImGui::SetTooltip("%s", tooltips[k].c_str());
+      if (k < tooltips.size() && ImGui::IsItemHovered()) wrapped_tooltip(tooltips[k]);
     }
     ImGui::EndCombo();
   }
   return changed;
 }
 
-// The stages a pane has a combo box for, in the order a frame runs them. The cull stage is the
-// visibility algorithm's `cull` option, as on the command line.
-bool has_combo(Stage stage) { return stage != Stage::cull; }
+// The stages a pane has a combo box for, in the order a frame runs them: every one, the cull
+// stage ahead of visibility included.
+bool has_combo(Stage) { return true; }
 
 // The chosen algorithm of `stage` in `recipe` among the stage's algorithms (null if none is).
 const StageAlgorithm* chosen(const std::vector<StageAlgorithm>& algorithms, const Recipe& recipe,
@@ -101,18 +147,28 @@ std::size_t option_rows(const Pane& pane) {
          (others > 0 ? 1 + (pane.other_options ? others : 0) : 0);
 }
 
+// A stage's algorithm as its combo box names it: "reference" marked.
+std::string algorithm_entry(const StageAlgorithm& a) {
+  return a.name + (a.is_reference ? " (reference)" : "");
+}
+
+// What a stage's combo box shows: `prefix`, then the chosen algorithm.
+std::string stage_preview(const Recipe& recipe, Stage stage, const std::string& prefix) {
+  const std::vector<StageAlgorithm> algorithms = stage_algorithms(stage);
+  const StageAlgorithm* entry = chosen(algorithms, recipe, stage);
+  return prefix + (entry == nullptr ? recipe.get(stage) : algorithm_entry(*entry));
+}
+
 // A combo box of a stage's algorithms; true when the pane's recipe changed.
 bool stage_combo(const char* id, Recipe& recipe, Stage stage, const std::string& prefix) {
   const std::vector<StageAlgorithm> algorithms = stage_algorithms(stage);
   std::vector<std::string> names, summaries;
   for (const StageAlgorithm& a : algorithms) {
-    names.push_back(a.name + (a.is_reference ? " (reference)" : ""));
+    names.push_back(algorithm_entry(a));
     summaries.push_back(a.summary);
   }
   const StageAlgorithm* entry = chosen(algorithms, recipe, stage);
-  std::string shown =
-      entry == nullptr ? recipe.get(stage) : names[std::size_t(entry - algorithms.data())];
-  std::string preview = prefix + shown;
+  const std::string preview = stage_preview(recipe, stage, prefix);
   bool changed = false;
   if (ImGui::BeginCombo(id, preview.c_str())) {
     for (std::size_t k = 0; k < names.size(); ++k) {
@@ -121,13 +177,12 @@ bool stage_combo(const char* id, Recipe& recipe, Stage stage, const std::string&
         set_stage(recipe, stage, algorithms[k].name, {});
         changed = true;
       }
-      if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", summaries[k].c_str());
+      if (ImGui::IsItemHovered()) wrapped_tooltip(summaries[k]);
     }
     ImGui::EndCombo();
   }
-  if (ImGui::IsItemHovered()) {
-    ImGui::SetTooltip("%s: %s", describe(stage).name.c_str(), describe(stage).summary.c_str());
-  }
+  if (ImGui::IsItemHovered())
+    wrapped_tooltip(describe(stage).name + ": " + describe(stage).summary);
   return changed;
 }
 
@@ -135,7 +190,7 @@ bool stage_combo(const char* id, Recipe& recipe, Stage stage, const std::string&
 
 void WorkbenchApp::draw_toolbar() {
   std::string scene_name = scene_path_.filename().string();
-  ImGui::SetNextItemWidth(kSceneComboWidth);
+  ImGui::SetNextItemWidth(em(kSceneComboEms));
   if (ImGui::BeginCombo("scene", scene_name.c_str(), ImGuiComboFlags_HeightLarge)) {
     scene_files_ = list_scene_files(scenes_dir_);
     for (const auto& f : scene_files_) {
@@ -143,11 +198,10 @@ void WorkbenchApp::draw_toolbar() {
     }
     ImGui::EndCombo();
   }
-  if (ImGui::IsItemHovered() && scene_ && !scene_->description.empty()) {
-    ImGui::SetTooltip("%s", scene_->description.c_str());
-  }
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(120.0f);
+  if (ImGui::IsItemHovered() && scene_ && !scene_->description.empty())
+    wrapped_tooltip(scene_->description);
+  next_in_row(labelled(em(9.0f), "size"));
+  ImGui::SetNextItemWidth(em(9.0f));
   int size[2] = {image_size_[0], image_size_[1]};
   if (size[0] <= 0 && scene_) {
     size[0] = scene_->image.width;
@@ -161,32 +215,46 @@ void WorkbenchApp::draw_toolbar() {
     mark_all_panes();
     shared_version_ = new_scene_version();
   }
-  ImGui::SameLine();
-  ImGui::SetNextItemWidth(80.0f);
+  next_in_row(labelled(em(6.0f), "runs"));
+  ImGui::SetNextItemWidth(em(6.0f));
   if (ImGui::SliderInt("runs", &repeat_, 1, kMaxRepeatInWindow)) mark_all_panes();
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip("timed runs per pane; the time shown is their median");
-  ImGui::SameLine();
+  next_in_row(labelled(em(6.0f), "text"));
+  ImGui::SetNextItemWidth(em(6.0f));
+  // Applied from the next frame on: the font is chosen before the window is begun.
+  ImGui::SliderFloat("text", &font_scale_, kMinFontScale, kMaxFontScale, "%.2fx");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("text size (--font-scale), e.g. 2 for a projector");
+  next_in_row(labelled(em(6.0f), "zoom"));
+  ImGui::SetNextItemWidth(em(6.0f));
+  ImGui::SliderFloat("zoom", &zoom_, kMinZoom, kMaxZoom, "%.2fx", ImGuiSliderFlags_Logarithmic);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("image size (--zoom): 1 fills the pane, more scrolls it");
+  next_in_row(button_width("+ pane"));
   if (ImGui::Button("+ pane") && pane_count() < kMaxPanes) {
     const Pane& last = panes_.back();
     add_pane(last.family, last.stage, last.recipe);
     panes_.back().needs_run = true;
   }
-  ImGui::SameLine();
+  next_in_row(button_width("- pane"));
   if (ImGui::Button("- pane") && pane_count() > 1) panes_.pop_back();
-  ImGui::SameLine();
+  next_in_row(checkbox_width("link cameras"));
   if (ImGui::Checkbox("link cameras", &cameras_linked_)) {
     if (!cameras_linked_) {
       for (Pane& p : panes_) p.camera = shared_camera_;
     }
     mark_all_panes();
   }
-  ImGui::SameLine();
+  next_in_row(checkbox_width("stages"));
+  ImGui::Checkbox("stages", &show_stages_);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("every stage's combo box in each pane (off: more room for the images)");
+  next_in_row(button_width("lights"));
   if (ImGui::Button("lights")) light_editor_ = !light_editor_;
-  ImGui::SameLine();
+  next_in_row(button_width("weber ramp"));
   if (ImGui::Button("weber ramp")) weber_ramp_ = !weber_ramp_;
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("the light editor: the scene's lights and ambient");
-  ImGui::SameLine();
+  next_in_row(button_width("reset camera"));
   if (ImGui::Button("reset camera")) {
     shared_camera_ = home_camera_;
     for (Pane& p : panes_) p.camera = home_camera_;
@@ -197,26 +265,36 @@ void WorkbenchApp::draw_toolbar() {
     ImGui::SetTooltip("on an image: drag to orbit, right-drag to pan, wheel to dolly");
   const RunnerStatus status = runner_.status();
   if (status.busy) {
-    ImGui::SameLine();
+    next_in_row(em(14.0f));
     const float fraction = status.total > 0 ? float(status.done) / float(status.total) : 0.0f;
     const std::string text = status.running + " (" + std::to_string(status.done) + "/" +
                              std::to_string(status.total) + ")";
-    ImGui::ProgressBar(fraction, {180.0f, 0.0f}, text.c_str());
-    ImGui::SameLine();
+    ImGui::ProgressBar(fraction, {em(14.0f), 0.0f}, text.c_str());
+    next_in_row(button_width("cancel"));
     if (ImGui::Button("cancel")) cancel_runs();
   }
 }
 
-void WorkbenchApp::draw_pane(int k, float width, float image_height) {
+void WorkbenchApp::draw_pane(int k, float width, float height) {
   Pane& pane = panes_[static_cast<std::size_t>(k)];
   // Controls in a box of one height, so the images of all panes start on one line: as high as
-  // the pane with the most options needs (two options a row).
-  std::size_t rows = kMinOptionRows;
-  for (const Pane& p : panes_) rows = std::max(rows, option_rows(p));
-  const float controls_height =
-      (kControlRows + static_cast<float>(rows)) * ImGui::GetFrameHeightWithSpacing();
-  if (ImGui::BeginChild("controls", {0.0f, controls_height}, false)) draw_pane_controls(pane, k);
+  // the pane with the most controls took last frame (before that, two options a row).
+  float controls_height = 0.0f;
+  for (const Pane& p : panes_) {
+    const float estimate =
+        (kControlRows + static_cast<float>(std::max(kMinOptionRows, option_rows(p)))) *
+        ImGui::GetFrameHeightWithSpacing();
+    controls_height =
+        std::max(controls_height, p.controls_height > 0.0f ? p.controls_height : estimate);
+  }
+  if (ImGui::BeginChild("controls", {0.0f, controls_height}, false)) {
+    draw_pane_controls(pane, k);
+    pane.controls_height = ImGui::GetCursorPosY();
+  }
   ImGui::EndChild();
+  // The image fills what is left of the panes' height but a line for its caption.
+  const float image_height =
+      height - controls_height - 2.0f * ImGui::GetTextLineHeightWithSpacing();
   if (!pane.output) {
     if (scene_) {
       ImGui::TextDisabled("running %s ...", pane.label().c_str());
@@ -231,8 +309,26 @@ void WorkbenchApp::draw_pane(int k, float width, float image_height) {
     ImGui::PopStyleColor();
     return;
   }
-  draw_pane_image(pane, k, width, image_height);
-  draw_pane_details(pane);
+  // The probe, the step-through and the counters beside the image where that costs the image
+  // little (a wide pane), else under it (the pane scrolls).
+  const PaneOutput& out = *pane.output;
+  const float side = em(kDetailsEms) + ImGui::GetStyle().ItemSpacing.x;
+  const auto fit = [&](float w) {
+    return std::min(w / float(out.width), std::max(image_height, 1.0f) / float(out.height));
+  };
+  const bool beside = width > side && fit(width - side) >= kBesideShare * fit(width);
+  ImGui::BeginGroup();
+  draw_pane_image(pane, k, beside ? width - side : width, image_height);
+  ImGui::EndGroup();
+  if (beside) {
+    ImGui::SameLine();
+    const float details_height =
+        std::max(image_height, 1.0f) + ImGui::GetTextLineHeightWithSpacing();
+    if (ImGui::BeginChild("details", {0.0f, details_height}, false)) draw_pane_details(pane);
+    ImGui::EndChild();
+  } else {
+    draw_pane_details(pane);
+  }
 }
 
 void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
@@ -245,52 +341,37 @@ void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
   }
   // The family: the stage the pane is about (its combo box comes first) and what its error is
   // measured against.
-  ImGui::SetNextItemWidth(kFamilyComboWidth);
   std::vector<std::string> family_names, family_summaries;
+  float family_width = 0.0f;  // the longest family name, whole
   for (const PaneFamily* f : pane_families()) {
     family_names.push_back(f->name);
     family_summaries.push_back("error: " + f->summary);
+    family_width = std::max(family_width, combo_width(f->name));
   }
+  ImGui::SetNextItemWidth(family_width);
   std::string family = pane.family->name;
   if (combo("##family", family_names, family, family_summaries)) {
     pane.family = find_pane_family(family);
     pane.stage = pane.family->stage;
     pane.needs_run = true;
   }
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("error: %s", pane.family->summary.c_str());
+  if (ImGui::IsItemHovered()) wrapped_tooltip("error: " + pane.family->summary);
   ImGui::SameLine();
   ImGui::SetNextItemWidth(-FLT_MIN);
   ImGui::PushID(static_cast<int>(pane.stage));
   if (stage_combo("##lead", pane.recipe, pane.stage, "")) pane.needs_run = true;
   ImGui::PopID();
   draw_stage_options(pane, pane.stage);
-  // The other stages, two a row, each named in its box.
-  const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
-  int shown = 0;
-  for (const StageDescription& d : frame_stages()) {
-    if (!has_combo(d.stage) || d.stage == pane.stage) continue;
-    if (shown++ % 2 == 1) ImGui::SameLine();
-    ImGui::PushID(static_cast<int>(d.stage));
-    ImGui::SetNextItemWidth(half);
-    if (stage_combo("##stage", pane.recipe, d.stage, d.name + ": ")) pane.needs_run = true;
-    ImGui::PopID();
+  // The other stages, two a row, each named in its box; one whose name and value do not fit in
+  // half the pane has a row of its own. Hidden with the toolbar's `stages`, for larger images.
+  if (show_stages_) draw_other_stages(pane);
+  // The view modes flow onto a second row in a narrow pane.
+  for (std::size_t n = 0; n < std::size(kViewModes); ++n) {
+    const ViewMode m = kViewModes[n];
+    const std::string name(to_string(m));
+    if (n > 0) next_in_row(checkbox_width(name.c_str()));  // a radio button is as wide
+    if (ImGui::RadioButton(name.c_str(), pane.view == m)) pane.view = m;
   }
-  if (other_option_rows(pane) > 0) {
-    // Folded by default: the pane's own stage is what it is about, and the image matters more.
-    ImGui::SetNextItemOpen(pane.other_options);
-    pane.other_options =
-        ImGui::TreeNodeEx("options of the other stages", ImGuiTreeNodeFlags_NoTreePushOnOpen);
-    if (pane.other_options) {
-      for (const StageDescription& d : frame_stages()) {
-        if (has_combo(d.stage) && d.stage != pane.stage) draw_stage_options(pane, d.stage);
-      }
-    }
-  }
-  for (ViewMode m : kViewModes) {
-    if (ImGui::RadioButton(std::string(to_string(m)).c_str(), pane.view == m)) pane.view = m;
-    ImGui::SameLine();
-  }
-  ImGui::NewLine();
   if (pane.view == ViewMode::heat && pane.output) {
     std::vector<std::string> layers;
     for (const PixelLayer& l : pane.output->layers) layers.push_back(l.name);
@@ -314,8 +395,51 @@ void WorkbenchApp::draw_pane_controls(Pane& pane, int k) {
         if (j != k) others.push_back(std::to_string(j + 1) + ": " + panes_[std::size_t(j)].label());
       }
       std::string chosen = std::to_string(other + 1) + ": " + panes_[std::size_t(other)].label();
-      ImGui::SetNextItemWidth(-FLT_MIN);
+      ImGui::SetNextItemWidth(pane.family == find_pane_family("texture")
+                                  ? ImGui::GetContentRegionAvail().x * 0.5f
+                                  : -FLT_MIN);
       if (combo("##diff", others, chosen)) pane.diff_with = std::stoi(chosen) - 1;
+      if (pane.family == find_pane_family("texture")) ImGui::SameLine();
+    }
+  }
+  // Texture panes show their error and diff signed; what is within the threshold is unmarked.
+  if ((pane.view == ViewMode::diff || pane.view == ViewMode::error) &&
+      pane.family == find_pane_family("texture")) {
+    ImGui::SetNextItemWidth(-FLT_MIN);
+    ImGui::SliderInt("##threshold", &threshold_steps_, 0, kMaxThresholdSteps,
+                     "unmarked within %d step(s)");
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("errors within this many 8-bit steps are not marked (every pane)");
+  }
+}
+
+void WorkbenchApp::draw_other_stages(Pane& pane) {
+  const float full = ImGui::GetContentRegionAvail().x;
+  const float half = (full - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+  bool half_row_open = false;
+  for (const StageDescription& d : frame_stages()) {
+    if (!has_combo(d.stage) || d.stage == pane.stage) continue;
+    const bool fits_half = combo_width(stage_preview(pane.recipe, d.stage, d.name + ": ")) <= half;
+    if (fits_half && half_row_open) {
+      ImGui::SameLine();
+      half_row_open = false;
+    } else {
+      half_row_open = fits_half;
+    }
+    ImGui::PushID(static_cast<int>(d.stage));
+    ImGui::SetNextItemWidth(fits_half ? half : full);
+    if (stage_combo("##stage", pane.recipe, d.stage, d.name + ": ")) pane.needs_run = true;
+    ImGui::PopID();
+  }
+  if (other_option_rows(pane) > 0) {
+    // Folded by default: the pane's own stage is what it is about, and the image matters more.
+    ImGui::SetNextItemOpen(pane.other_options);
+    pane.other_options =
+        ImGui::TreeNodeEx("options of the other stages", ImGuiTreeNodeFlags_NoTreePushOnOpen);
+    if (pane.other_options) {
+      for (const StageDescription& d : frame_stages()) {
+        if (has_combo(d.stage) && d.stage != pane.stage) draw_stage_options(pane, d.stage);
+      }
     }
   }
 }
@@ -335,16 +459,29 @@ void WorkbenchApp::draw_stage_options(Pane& pane, Stage stage) {
       // resolve_options() says what is valid; the field keeps its old value.
     }
   };
-  const float half = (ImGui::GetContentRegionAvail().x - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+  // An option that does not fit in half the pane whole has a row of its own.
+  const float full = ImGui::GetContentRegionAvail().x;
+  const float half = (full - ImGui::GetStyle().ItemSpacing.x) * 0.5f;
+  bool half_row_open = false;
   ImGui::PushID(static_cast<int>(stage));
   for (std::size_t n = 0; n < entry->options.size(); ++n) {
     const OptionSpec& o = entry->options[n];
     const std::string value = options[o.name];
-    if (n % 2 == 1) ImGui::SameLine();
+    const std::string preview = o.name + ": " + value;
+    const float label = ImGui::CalcTextSize(o.name.c_str()).x + ImGui::GetStyle().ItemSpacing.x;
+    const float needed = o.choices.empty() ? label + std::max(combo_width(value), em(kMinFieldEms))
+                                           : combo_width(preview);
+    const bool fits_half = needed <= half;
+    if (fits_half && half_row_open) {
+      ImGui::SameLine();
+      half_row_open = false;
+    } else {
+      half_row_open = fits_half;
+    }
+    const float width = fits_half ? half : full;
     ImGui::PushID(o.name.c_str());
     if (!o.choices.empty()) {
-      ImGui::SetNextItemWidth(half);
-      const std::string preview = o.name + ": " + value;
+      ImGui::SetNextItemWidth(width);
       if (ImGui::BeginCombo("##choice", preview.c_str())) {
         for (const std::string& choice : o.choices) {
           if (ImGui::Selectable(choice.c_str(), choice == value) && choice != value) {
@@ -360,8 +497,7 @@ void WorkbenchApp::draw_stage_options(Pane& pane, Stage stage) {
       std::snprintf(buffer, sizeof buffer, "%s", value.c_str());
       ImGui::TextUnformatted(o.name.c_str());
       ImGui::SameLine();
-      const float label = ImGui::CalcTextSize(o.name.c_str()).x + ImGui::GetStyle().ItemSpacing.x;
-      ImGui::SetNextItemWidth(std::max(half - label, kMinFieldWidth));
+      ImGui::SetNextItemWidth(std::max(width - label, kMinFieldWidth));
       ImGui::InputText("##text", buffer, sizeof buffer);
       if (ImGui::IsItemDeactivatedAfterEdit()) {
         OptionValues edited = options;
@@ -370,7 +506,7 @@ void WorkbenchApp::draw_stage_options(Pane& pane, Stage stage) {
       }
     }
     ImGui::PopID();
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s: %s", o.name.c_str(), o.help.c_str());
+    if (ImGui::IsItemHovered()) wrapped_tooltip(o.name + ": " + o.help);
   }
   ImGui::PopID();
 }
@@ -388,15 +524,31 @@ void WorkbenchApp::update_texture(Pane& pane, int k) {
   if (const int other = diff_partner(pane, k); pane.view == ViewMode::diff && other >= 0) {
     request.other = panes_[std::size_t(other)].output.get();
   }
+  request.threshold_steps = threshold_steps_;
   const std::string key = std::to_string(reinterpret_cast<std::uintptr_t>(pane.output.get())) +
                           "|" + std::string(to_string(request.mode)) + "|" + request.layer + "|" +
                           std::to_string(request.heat_max) + "|" +
                           std::to_string(request.error_max) + "|" +
-                          std::to_string(reinterpret_cast<std::uintptr_t>(request.other));
-  if (key == pane.texture_key) return;
-  pane.view_shown = make_view(*pane.output, request);
-  pane.texture->upload(pane.view_shown.image);
-  pane.texture_key = key;
+                          std::to_string(reinterpret_cast<std::uintptr_t>(request.other)) + "|" +
+                          std::to_string(request.threshold_steps);
+  // A replay that builds the image (Warnock's) shows it as it stands at the step.
+  const PaneOutput& out = *pane.output;
+  if (pane.decided_for != &out) {
+    pane.decided_steps = pixel_decision_steps(out);
+    pane.decided_for = &out;
+  }
+  const bool building = pane.show_trace && !pane.decided_steps.empty();
+  const std::string shown_key =
+      key + (building ? "|step " + std::to_string(pane.player.step()) : std::string());
+  if (shown_key == pane.texture_key) return;
+  if (key != pane.view_key) {
+    pane.view_shown = make_view(out, request);
+    pane.view_key = key;
+  }
+  pane.texture->upload(
+      building ? image_at_step(pane.view_shown.image, pane.decided_steps, pane.player.step())
+               : pane.view_shown.image);
+  pane.texture_key = shown_key;
 }
 
 int WorkbenchApp::diff_partner(const Pane& pane, int k) const {
@@ -432,9 +584,20 @@ void WorkbenchApp::move_camera(Pane& pane, float image_height) {
 void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_height) {
   const PaneOutput& out = *pane.output;
   update_texture(pane, k);
-  const float scale =
-      std::max(std::min(width / float(out.width), image_height / float(out.height)), kMinScale);
+  // Zoom 1: as large as the pane shows it whole; more: larger, in a box that scrolls (the wheel
+  // stays the camera's dolly, the scroll bars move the view).
+  const float fit =
+      std::max(std::min(width / float(out.width), std::max(image_height, 1.0f) / float(out.height)),
+               kMinScale);
+  const float scale = fit * zoom_;
   const ImVec2 size{float(out.width) * scale, float(out.height) * scale};
+  const bool scrolled = size.x > width + 0.5f || size.y > image_height + 0.5f;
+  if (scrolled) {
+    const float bar = ImGui::GetStyle().ScrollbarSize;
+    ImGui::BeginChild("zoomed", {width, std::min(size.y, std::max(image_height, 1.0f)) + bar},
+                      false,
+                      ImGuiWindowFlags_HorizontalScrollbar | ImGuiWindowFlags_NoScrollWithMouse);
+  }
   ImGui::InvisibleButton("image", size,
                          ImGuiButtonFlags_MouseButtonLeft | ImGuiButtonFlags_MouseButtonRight);
   const ImVec2 origin = ImGui::GetItemRectMin();
@@ -458,10 +621,17 @@ void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_h
   }
   const auto [hx, hy] = hovered_;
   if (hx >= 0 && hx < out.width && hy >= 0 && hy < out.height) {
-    // The same pixel is marked in every pane.
-    draw->AddRect(canvas.at(hx - 1, hy - 1), canvas.at(hx + 2, hy + 2), kProbeMark, 0.0f, 0, 2.0f);
+    // The same pixel is marked in every pane: white inside black, seen on any colour.
+    const ImVec2 a = canvas.at(hx - 1, hy - 1), b = canvas.at(hx + 2, hy + 2);
+    draw->AddRect({a.x - 1.0f, a.y - 1.0f}, {b.x + 1.0f, b.y + 1.0f}, kProbeMarkEdge, 0.0f, 0,
+                  4.0f);
+    draw->AddRect(a, b, kProbeMark, 0.0f, 0, 2.0f);
   }
-  ImGui::TextWrapped("%s", pane.view_shown.caption.c_str());
+  if (scrolled) ImGui::EndChild();
+  if (pane.view_shown.bar) color_bar_widget(*pane.view_shown.bar, size.x);
+  ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + width);
+  ImGui::TextUnformatted(pane.view_shown.caption.c_str());
+  ImGui::PopTextWrapPos();
 }
 
 void WorkbenchApp::draw_pane_details(Pane& pane) {
@@ -470,7 +640,7 @@ void WorkbenchApp::draw_pane_details(Pane& pane) {
   if (hx >= 0 && hx < out.width && hy >= 0 && hy < out.height) {
     std::string text = "pixel (" + std::to_string(hx) + ", " + std::to_string(hy) + ")";
     for (const std::string& line : out.probe(hx, hy)) text += "\n  " + line;
-    ImGui::TextUnformatted(text.c_str());
+    ImGui::TextWrapped("%s", text.c_str());
   } else {
     ImGui::TextDisabled("hover an image to probe a pixel");
   }
@@ -499,20 +669,36 @@ void WorkbenchApp::draw_pane_details(Pane& pane) {
                            "step %d")) {
         pane.player.set_step(static_cast<std::size_t>(step));
       }
-      ImGui::TextWrapped("%s", out.describe_step(pane.player.step()).c_str());
+      // The steps around the current one, in words; the current one in the step's colour.
+      // Clicking a step goes to it.
+      const std::size_t current = pane.player.step();
+      const std::size_t first = current > kTraceListContext ? current - kTraceListContext : 0;
+      const std::size_t last = std::min(current + kTraceListContext, out.trace_steps() - 1);
+      for (std::size_t n = first; n <= last; ++n) {
+        const std::string line = std::to_string(n) + "  " + out.describe_step(n);
+        ImGui::PushStyleColor(ImGuiCol_Text, n == current ? kCurrentStepText : kOtherStepText);
+        ImGui::TextWrapped("%s", line.c_str());
+        ImGui::PopStyleColor();
+        if (ImGui::IsItemClicked() && n != current) pane.player.set_step(n);
+      }
     }
     ImGui::TextDisabled("%s", out.trace_note().c_str());
   }
+  if (!out.layers_note.empty() && pane.view == ViewMode::heat)
+    ImGui::TextWrapped("%s", out.layers_note.c_str());
   const ImGuiTableFlags flags =
       ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollY | ImGuiTableFlags_BordersOuter;
   const float height = std::max(ImGui::GetContentRegionAvail().y, kMinCountersHeight);
   if (ImGui::BeginTable("counters", 2, flags, {0.0f, height})) {
     ImGui::TableSetupColumn("counter", ImGuiTableColumnFlags_WidthStretch, kCounterNameWeight);
-    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthStretch, 1.0f);
-    const auto row = [](const std::string& name, const std::string& value) {
+    // Values whole (a time with its runs, a count), names in the rest.
+    ImGui::TableSetupColumn("value", ImGuiTableColumnFlags_WidthFixed);
+    const auto row = [](const std::string& name, const std::string& value,
+                        const std::string& counter = {}) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(name.c_str());
+      if (!counter.empty()) measure_tooltip(counter);
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(value.c_str());
     };
@@ -520,7 +706,7 @@ void WorkbenchApp::draw_pane_details(Pane& pane) {
         format_ms(out.time.median_ms) + " ms (median of " + std::to_string(out.time.repeat) + ")");
     row("differs from " + out.reference, std::to_string(out.pixels_differing) + " px");
     for (const Counter& c : out.counters.all())
-      row(short_counter_name(c.name), format_value(c.value));
+      row(short_counter_name(c.name), format_value(c.value), c.name);
     ImGui::EndTable();
   }
 }
@@ -530,30 +716,36 @@ void WorkbenchApp::draw_bottom() {
   std::vector<const PaneOutput*> outputs;
   for (const Pane& p : panes_) outputs.push_back(p.output.get());
   const std::vector<std::string> labels = distinguishing_labels(outputs);
-  // Panes that measure an image error (texture, shading) are ranked by its RMSE.
-  bool any = false, all_rmse = true;
-  for (const PaneOutput* out : outputs) {
-    if (out == nullptr || !out->failure.empty()) continue;
-    any = true;
-    all_rmse = all_rmse && out->counters.has("error/rmse");
-  }
-  const bool by_rmse = any && all_rmse;
-  const ErrorAxis axis =
-      by_rmse ? ErrorAxis{"RMSE against the reference (sRGB 0..1)", false} : ErrorAxis{};
+  // Panes that measure an image error (texture, shading) are ranked by the measure chosen, in
+  // the summary and on the plot alike.
+  const PaneErrors errors = pane_errors(outputs, rank_by_);
   std::vector<ScatterPoint> points;
   for (std::size_t k = 0; k < panes_.size(); ++k) {
-    const PaneOutput* out = outputs[k];
-    if (out != nullptr && out->failure.empty()) {
-      const double error = by_rmse ? out->counters.get("error/rmse") : out->fraction_differing;
-      points.push_back(
-          {labels[k], scene_path_.filename().string(), out->time.median_ms, error, false});
+    if (const PaneOutput* out = outputs[k]; errors.values[k]) {
+      points.push_back({labels[k],
+                        scene_path_.filename().string(),
+                        out->time.median_ms,
+                        *errors.values[k],
+                        false,
+                        {}});
     }
   }
   if (ImGui::BeginChild("summary", {width * (1.0f - kPlotShare), 0.0f}, true))
-    draw_summary_table(outputs);
+    draw_summary_table(outputs, rank_by_);
   ImGui::EndChild();
   ImGui::SameLine();
   if (ImGui::BeginChild("plot", {0.0f, 0.0f}, true)) {
+    if (errors.by_measure) {  // texture and shading panes: the image measure they are ranked by
+      std::vector<std::string> measures;
+      for (ImageMeasure m : kImageMeasures) measures.push_back(std::string(to_string(m)));
+      std::string measure(to_string(rank_by_));
+      ImGui::SetNextItemWidth(kMeasureComboWidth);
+      if (combo("rank by##measure", measures, measure))
+        rank_by_ = image_measure_from_string(measure).value_or(kDefaultImageMeasure);
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the error the summary ranks the panes by and the plot shows");
+      ImGui::SameLine();
+    }
     char path[512];
     std::snprintf(path, sizeof path, "%s", bench_path_text_.c_str());
     ImGui::SetNextItemWidth(ImGui::GetContentRegionAvail().x * 0.45f);
@@ -574,13 +766,21 @@ void WorkbenchApp::draw_bottom() {
       ImGui::SameLine();
       ImGui::SetNextItemWidth(-FLT_MIN);
       if (combo("##bench_scene", scenes, shown)) bench_scene_ = shown == "(none)" ? "" : shown;
-      for (const ScatterPoint& p : bench_points_) {
-        if (p.scene == bench_scene_) points.push_back(p);
+      for (ScatterPoint p : bench_points_) {
+        if (p.scene != bench_scene_) continue;
+        // A bench row on an image measure's axis: its counter of that measure (a texture bench's
+        // texture/psnr_db ...), or nothing where it has none.
+        if (errors.by_measure) {
+          const std::optional<double> value = measure_from_counters(p.counters, rank_by_);
+          if (!value) continue;
+          p.error = *value;
+        }
+        points.push_back(std::move(p));
       }
     }
     if (!bench_error_.empty())
       ImGui::TextColored({1.0f, 0.45f, 0.45f, 1.0f}, "%s", bench_error_.c_str());
-    draw_scatter_plot(points, ImGui::GetContentRegionAvail(), axis);
+    draw_scatter_plot(points, ImGui::GetContentRegionAvail(), errors.axis);
   }
   ImGui::EndChild();
 }
@@ -594,9 +794,9 @@ void WorkbenchApp::draw_weber_ramp() {
     ImGui::End();
     return;
   }
-  ImGui::SetNextItemWidth(200.0f);
+  ImGui::SetNextItemWidth(em(15.0f));
   ImGui::SliderInt("levels n", &weber_levels_, 2, 32);
-  ImGui::SetNextItemWidth(200.0f);
+  ImGui::SetNextItemWidth(em(15.0f));
   ImGui::SliderFloat("darkest Y0", &weber_y0_, 0.001f, 0.5f, "%.3f", ImGuiSliderFlags_Logarithmic);
   ImGui::TextUnformatted("top: Y_i = Y0^((n-i)/n), equal ratios; below: equal differences");
   const std::string key = std::to_string(weber_levels_) + "|" + std::to_string(weber_y0_);
@@ -616,10 +816,11 @@ void WorkbenchApp::draw_weber_ramp() {
 void WorkbenchApp::draw_light_editor() {
   const ImGuiViewport* viewport = ImGui::GetMainViewport();
   ImGui::SetNextWindowPos(
-      {viewport->WorkPos.x + viewport->WorkSize.x - kLightEditorWidth - kLightEditorMargin,
+      {viewport->WorkPos.x + viewport->WorkSize.x - em(kLightEditorEms) - kLightEditorMargin,
        viewport->WorkPos.y + kLightEditorMargin * 4.0f},
       ImGuiCond_FirstUseEver);
-  ImGui::SetNextWindowSize({kLightEditorWidth, kLightEditorHeight}, ImGuiCond_FirstUseEver);
+  ImGui::SetNextWindowSize({em(kLightEditorEms), em(kLightEditorHeightEms)},
+                           ImGuiCond_FirstUseEver);
   if (!ImGui::Begin("lights", &light_editor_, ImGuiWindowFlags_NoSavedSettings)) {
     ImGui::End();
     return;

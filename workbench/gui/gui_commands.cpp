@@ -6,6 +6,7 @@
 #include "gui/headless.h"
 #include "gui/window.h"
 #include "io/image_io.h"
+#include "measure/image_measure.h"
 #include "report/format.h"
 #include "scene/scene_loader.h"
 
@@ -16,6 +17,7 @@ constexpr int kMaxWindowSide = 8192;
 constexpr int kMaxFrames = 100'000;
 constexpr int kDefaultScreenshotFrames = 3;
 constexpr int kMaxTraceStep = 100'000'000;
+constexpr int kMaxThresholdSteps = 64;
 
 // A window or image size: parse_size's range, which is the loader's image side (kMaxWindowSide).
 std::pair<int, int> checked_size(const Args& args, const std::string& flag,
@@ -61,9 +63,19 @@ gui::GuiOptions gui_options(const Args& args) {
   }
   if (auto layer = args.get("layer")) o.layer = *layer;
   if (auto bench = args.get("bench")) o.bench_json = *bench;
+  if (auto rank = args.get("rank-by")) {
+    const auto measure = image_measure_from_string(*rank);
+    if (!measure) throw UsageError("--rank-by " + *rank + ": expected " + image_measure_names());
+    o.rank_by = *measure;
+  }
+  o.threshold_steps = args.get_int("threshold", o.threshold_steps, 0, kMaxThresholdSteps);
   o.repeat = args.get_int("repeat", kDefaultRepeat, 1, kMaxRepeat);
   if (args.has("trace-step"))
     o.trace_step = static_cast<std::size_t>(args.get_int("trace-step", 0, 0, kMaxTraceStep));
+  o.font_scale = static_cast<float>(
+      args.get_number("font-scale", 1.0, gui::kMinFontScale, gui::kMaxFontScale));
+  o.zoom = static_cast<float>(args.get_number("zoom", 1.0, gui::kMinZoom, gui::kMaxZoom));
+  o.show_stages = !args.has("hide-stages");
   if (args.has("probe"))
     o.probe = parse_pair(args.require("probe"), "--probe", 0,
                          kMaxWindowSide - 1);  // "XxY", as sizes are written
@@ -91,9 +103,21 @@ std::vector<FlagSpec> shared_flags() {
        "heat view: the per-pixel counter, e.g. 'subdivision level' (default: each pane's first); "
        "channels view: a colour model's channel, e.g. hsv/S, yiq/I (default hsv/H)"},
       {"bench", "FILE", "a bench.json of `workbench bench`, shown in the speed/error plot"},
+      {"rank-by", "MEASURE",
+       "texture and shading panes: the error the summary ranks by and the plot shows: rmse "
+       "(default), psnr, ssim or max"},
+      {"threshold", "STEPS",
+       "texture panes' error and diff views (signed): errors within this many 8-bit steps are "
+       "left unmarked, 0 to 64 (default 1)"},
       repeat_flag(kDefaultRepeat),
       {"trace-step", "K", "replay every pane's trace, showing step K"},
-      {"probe", "XxY", "describe this pixel in every pane, as if hovered"}};
+      {"probe", "XxY", "describe this pixel in every pane, as if hovered"},
+      {"font-scale", "S", "text size, 0.75 to 3 (default 1; 2 for a projector)"},
+      {"zoom", "Z",
+       "image size, 0.25 to 8: 1 (default) as large as each pane shows its image whole, more "
+       "scrolls it"},
+      {"hide-stages", "",
+       "show only each pane's own stage, not every stage's combo box (more room for images)"}};
   for (FlagSpec& f : stage_flags(true)) flags.push_back(std::move(f));
   return flags;
 }

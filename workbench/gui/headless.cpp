@@ -49,10 +49,14 @@ HeadlessCanvas::~HeadlessCanvas() = default;
 const GlFunctions& HeadlessCanvas::gl() const { return parts_->gl; }
 
 Image8 HeadlessCanvas::draw(WorkbenchApp& app) {
+  return draw([&app] { app.frame(); });
+}
+
+Image8 HeadlessCanvas::draw(const std::function<void()>& content) {
   parts_->context.make_current();
   ImGui_ImplOpenGL2_NewFrame();
   ImGui::NewFrame();
-  app.frame();
+  content();
   ImGui::Render();
   begin_gl_frame(parts_->gl, width_, height_, kClearColor[0], kClearColor[1], kClearColor[2]);
   ImGui_ImplOpenGL2_RenderDrawData(ImGui::GetDrawData());

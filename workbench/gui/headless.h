@@ -3,6 +3,7 @@
 // then read back. `workbench screenshot` and the tests use it.
 #pragma once
 
+#include <functional>
 #include <memory>
 
 #include "gui/app.h"
@@ -22,6 +23,8 @@ class HeadlessCanvas {
   const GlFunctions& gl() const;
   // Draws one frame of `app` (ImGui frame, OpenGL2 backend) and reads it back.
   Image8 draw(WorkbenchApp& app);
+  // The same for any ImGui content (a widget alone, in the tests).
+  Image8 draw(const std::function<void()>& content);
 
  private:
   struct Parts;

@@ -1,5 +1,6 @@
 // An ImGui context for one window or one headless run, with the workbench's settings: no
-// imgui.ini (screenshots must not depend on a previous session), dark style.
+// imgui.ini (screenshots must not depend on a previous session), dark style, ImGui's font at
+// one, two and three times its size.
 #pragma once
 
 struct ImGuiContext;

@@ -5,6 +5,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "gui/gl_functions.h"
 #include "gui/pane_output.h"
@@ -32,9 +33,15 @@ struct Pane {
 
   bool show_trace = false;
   TracePlayer player;
+  // For a replay that builds the image (Warnock's): by pixel, the step that decided it
+  // (pixel_decision_steps()), for the output `decided_for`.
+  std::vector<std::uint32_t> decided_steps;
+  const PaneOutput* decided_for = nullptr;
+  float controls_height = 0.0f;  // what its controls took last frame
 
   std::unique_ptr<GlTexture> texture;
   std::string texture_key;  // what the texture shows; re-uploaded when it changes
+  std::string view_key;     // what view_shown was made for
   View view_shown;          // its caption and counts
 
   std::string label() const { return pane_label(recipe, stage); }

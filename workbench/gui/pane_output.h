@@ -6,6 +6,11 @@
 #include <imgui.h>
 
 #include <cstddef>
+#include <cstdint>
+#include <glm/glm.hpp>
+#include <string>
+#include <string_view>
+#include <vector>
 
 #include "frame/pane_model.h"
 
@@ -29,8 +34,45 @@ struct ImageCanvas {
   }
 };
 
-// Draws the state after `step` of the pane's visibility trace over its image, the way the course
-// draws each algorithm's steps (trace_drawing.cpp).
+// What step k of a trace looks like over the image: shapes in image pixel coordinates, in
+// drawing order (trace_drawing.cpp draws each algorithm's steps the way the course does).
+struct TraceShape {
+  enum class Kind {
+    outline,      // a closed polygon through `points`
+    line,         // from points[0] to points[1]
+    rect,         // corners points[0] and points[1]
+    filled_rect,  // the same, filled
+    label,        // `text` at points[0]
+  };
+  Kind kind = Kind::outline;
+  std::vector<glm::dvec2> points;
+  ImU32 color = 0;
+  float thickness = 1.0f;
+  std::string text;
+  bool current = false;  // drawn for the current step itself (not for the steps before it)
+};
+
+struct TraceDrawing {
+  std::vector<TraceShape> shapes;
+  // Non-empty where the algorithm's table has no drawing for the step: said on the image.
+  std::string note;
+};
+
+// The drawing of the state after `step` of the pane's visibility trace. Each algorithm has a
+// table, step name -> drawer, under the names of visibility/trace_steps.h; a step missing from
+// it is drawn as a note saying so.
+TraceDrawing trace_drawing(const PaneOutput& out, std::size_t step);
+// Whether `algorithm`'s table draws `step` (the tests hold it to every step recorded).
+bool has_step_drawer(std::string_view algorithm, std::string_view step);
+// Draws trace_drawing(out, step) over the pane's image.
 void draw_trace(const PaneOutput& out, const ImageCanvas& canvas, std::size_t step);
+
+// Traces that build the image region by region (Warnock's windows): by pixel, the step that
+// decided it (kNotDecided where no kept step did). Empty for the other algorithms.
+inline constexpr std::uint32_t kNotDecided = 0xFFFFFFFFu;
+std::vector<std::uint32_t> pixel_decision_steps(const PaneOutput& out);
+// `view` as it stands after `step`: the pixels decided so far, the others hatched grey.
+Image8 image_at_step(const Image8& view, const std::vector<std::uint32_t>& decided,
+                     std::size_t step);
 
 }  // namespace cgw::gui

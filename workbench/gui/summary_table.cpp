@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <string_view>
 
+#include "measure/counter_descriptions.h"
 #include "report/format.h"
 
 namespace cgw::gui {
@@ -52,7 +53,8 @@ std::vector<bool> lowest_values(const std::vector<std::optional<double>>& values
   return best;
 }
 
-std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes) {
+std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes,
+                                     ImageMeasure measure) {
   std::vector<SummaryRow> rows;
   const auto add = [&](const std::string& name, auto value_of) {
     SummaryRow row{name, {}, {}};
@@ -71,19 +73,22 @@ std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes
   };
   add("time (ms, median)",
       [](const PaneOutput& p) { return std::optional<double>(p.time.median_ms); });
-  // Texture and shading panes measure an image error: their best is the lowest RMSE, and what
-  // they count is pixels more than one 8-bit step off (visibility panes: ids that differ).
-  constexpr const char* kRmse = "error/rmse";
+  // Texture and shading panes measure an image error: they are ranked by the measure chosen
+  // (RMSE by default), the plot's axis too. What they count is pixels more than one 8-bit step
+  // off: shown, but not marked best, since it favours the sharpest filter (visibility panes: ids
+  // that differ, their error).
+  const std::string ranked(measure_counter(measure));
   const bool image_error = std::any_of(panes.begin(), panes.end(), [&](const PaneOutput* p) {
-    return p != nullptr && p->failure.empty() && p->counters.has(kRmse);
+    return p != nullptr && p->failure.empty() && p->counters.has(ranked);
   });
   if (image_error) {
-    add(kRmse, [&](const PaneOutput& p) {
-      return p.counters.has(kRmse) ? std::optional<double>(p.counters.get(kRmse)) : std::nullopt;
+    add(ranked, [&](const PaneOutput& p) {
+      return p.counters.has(ranked) ? std::optional<double>(p.counters.get(ranked)) : std::nullopt;
     });
   }
   add(image_error ? "pixels beyond one step" : "pixels differing",
       [](const PaneOutput& p) { return std::optional<double>(double(p.pixels_differing)); });
+  if (image_error) rows.back().best.assign(panes.size(), false);
   std::vector<std::string> names;  // every pane's counters, in first-seen order
   for (const PaneOutput* p : panes) {
     if (p == nullptr) continue;
@@ -92,12 +97,31 @@ std::vector<SummaryRow> summary_rows(const std::vector<const PaneOutput*>& panes
     }
   }
   for (const std::string& name : names) {
-    if (image_error && name == kRmse) continue;  // shown above
+    if (image_error && name == ranked) continue;  // shown above
     add(name, [&](const PaneOutput& p) {
       return p.counters.has(name) ? std::optional<double>(p.counters.get(name)) : std::nullopt;
     });
   }
   return rows;
+}
+
+std::string measure_help(const std::string& row) {
+  if (row == "time (ms, median)") {
+    return "the pane's own stage, median of its timed runs, in ms (shading panes: the shadow "
+           "and transparency stages' work once per frame added)";
+  }
+  if (row == "pixels differing") return "pixels whose polygon id differs from the reference's";
+  if (row == "pixels beyond one step") {
+    return "pixels more than one 8-bit step (1/255, sRGB-encoded) from the reference's colour";
+  }
+  const CounterDescription* d = describe_counter(row);
+  return d ? counter_help_text(*d) : std::string();
+}
+
+void measure_tooltip(const std::string& row) {
+  if (!ImGui::IsItemHovered()) return;
+  const std::string help = measure_help(row);
+  if (!help.empty()) ImGui::SetTooltip("%s", help.c_str());
 }
 
 std::vector<std::string> distinguishing_labels(const std::vector<const PaneOutput*>& panes) {
@@ -127,8 +151,8 @@ std::vector<std::string> distinguishing_labels(const std::vector<const PaneOutpu
   return out;
 }
 
-void draw_summary_table(const std::vector<const PaneOutput*>& panes) {
-  const std::vector<SummaryRow> rows = summary_rows(panes);
+void draw_summary_table(const std::vector<const PaneOutput*>& panes, ImageMeasure measure) {
+  const std::vector<SummaryRow> rows = summary_rows(panes, measure);
   const std::vector<std::string> labels = distinguishing_labels(panes);
   const int columns = static_cast<int>(panes.size()) + 1;
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg |
@@ -145,7 +169,10 @@ void draw_summary_table(const std::vector<const PaneOutput*>& panes) {
   for (const SummaryRow& row : rows) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(short_counter_name(row.name).c_str());
+    const bool ranked_row = row.name == measure_counter(measure);
+    ImGui::TextUnformatted(
+        (short_counter_name(row.name) + (ranked_row ? " (ranked by)" : "")).c_str());
+    measure_tooltip(row.name);
     for (std::size_t k = 0; k < row.values.size(); ++k) {
       ImGui::TableNextColumn();
       if (row.best[k]) ImGui::TableSetBgColor(ImGuiTableBgTarget_CellBg, kBestCell);

@@ -1,6 +1,9 @@
 // What a pane's image area shows: the algorithm's image, a per-pixel counter as a heat map, the
 // error against the family's reference as a heat map, where it differs from another pane, or
-// one channel of the image in a colour model (color/channel_image.h).
+// one channel of the image in a colour model (color/channel_image.h); with the colour bar of the
+// maps (measure/visualize.h). Texture panes show their error and their difference from another
+// pane signed, on a diverging map (luma: red brighter, blue darker), leaving out what is within
+// a threshold: a filter's image differs from another's by a step or two on nearly every edge.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +14,7 @@
 
 #include "gui/pane_output.h"
 #include "io/image.h"
+#include "measure/visualize.h"
 
 namespace cgw::gui {
 
@@ -28,12 +32,15 @@ struct ViewRequest {
   std::uint32_t heat_max = 0;  // one scale for every pane showing this layer; 0: own max
   float error_max = 0.0f;      // one scale for every pane's error; 0: own max
   const PaneOutput* other = nullptr;  // diff: the pane compared with
+  int threshold_steps = 1;  // texture panes' signed views: |error| within this many 8-bit steps
+                            // is left unmarked
 };
 
 struct View {
   Image8 image;
   std::string caption;              // what the colours mean
   std::uint64_t pixels_marked = 0;  // error/diff: pixels that differ
+  std::optional<ColorBar> bar;      // the map's scale and unit (heat, error, texture diff)
 };
 
 View make_view(const PaneOutput& out, const ViewRequest& request);

@@ -28,7 +28,10 @@ nlohmann::ordered_json stats_json(const Scene& scene, const ScreenScene& screen,
     item["family"] = "visibility";
     item["algorithm"] = r.run.algorithm;
     item["label"] = r.run.label;
+    item["cull"] = r.run.cull;
     item["options"] = nlohmann::ordered_json::object();
+    // The cull stage stays among the options too, where format 1 always had it.
+    item["options"]["cull"] = r.run.cull;
     for (const auto& [k, v] : r.run.options) item["options"][k] = v;
     item["time_ms"] = {{"median", r.run.time.median_ms},
                        {"min", r.run.time.min_ms},

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <set>
 
+#include "report/color_bar_image.h"
 #include "report/format.h"
 #include "report/text_renderer.h"
 
@@ -67,26 +68,48 @@ Image8 make_contact_sheet(const std::string& heading, const std::vector<SheetCol
   const TextRenderer text;
   const int lh = text.line_height();
   int tile_w = 0, tile_h = 0;
-  std::size_t max_lines = 0;
+  std::size_t max_lines = 0, panel_count = 2;
   for (const SheetColumn& c : columns) {
     tile_w = std::max({tile_w, c.image.width, text.text_width(c.title)});
     tile_h = std::max(tile_h, c.image.height);
     max_lines = std::max(max_lines, c.lines.size());
+    panel_count = std::max(panel_count, 2 + c.more.size());
     for (const std::string& l : c.lines) tile_w = std::max(tile_w, text.text_width(l));
+  }
+  // The maps under each image, in one order: depth complexity, difference, the others.
+  const auto panels_of = [](const SheetColumn& c) {
+    std::vector<SheetPanel> panels{
+        {c.depth_complexity_caption, c.depth_complexity, c.depth_complexity_bar},
+        {c.difference_caption, c.difference, c.difference_bar}};
+    panels.insert(panels.end(), c.more.begin(), c.more.end());
+    return panels;
+  };
+  // A panel row has a bar's height where any column's map there has a bar.
+  std::vector<int> bar_h(panel_count, 0);
+  for (const SheetColumn& c : columns) {
+    const std::vector<SheetPanel> panels = panels_of(c);
+    for (std::size_t p = 0; p < panels.size(); ++p) {
+      if (panels[p].bar) bar_h[p] = color_bar_height(text);
+    }
   }
   const int label_h = lh * static_cast<int>(max_lines + 1) + kGap;
   const int caption_h = lh + 2;
-  const int column_h = tile_h + label_h + 2 * (caption_h + tile_h + kGap);
+  int column_h = tile_h + label_h;
+  for (std::size_t p = 0; p < panel_count; ++p) column_h += caption_h + tile_h + bar_h[p] + kGap;
   const int n = static_cast<int>(columns.size());
-  const int width = std::max(2 * kMargin + n * tile_w + std::max(0, n - 1) * kMargin,
+  const int per_row =
+      std::clamp((kMaxSheetWidth - kMargin) / std::max(1, tile_w + kMargin), 1, std::max(n, 1));
+  const int rows = (n + per_row - 1) / per_row;
+  const int width = std::max(2 * kMargin + per_row * tile_w + (per_row - 1) * kMargin,
                              2 * kMargin + text.text_width(heading));
   const int top = kMargin + lh + kGap;
-  Image8 sheet(width, top + column_h + kMargin, kSheetBackground);
+  Image8 sheet(width, top + rows * (column_h + kMargin), kSheetBackground);
   text.draw(sheet, kMargin, kMargin, heading, kTitleColor);
   for (int k = 0; k < n; ++k) {
     const SheetColumn& c = columns[static_cast<std::size_t>(k)];
-    const int x = kMargin + k * (tile_w + kMargin);
-    int y = top;
+    const int x = kMargin + (k % per_row) * (tile_w + kMargin);
+    const int row_top = top + (k / per_row) * (column_h + kMargin);
+    int y = row_top;
     blit(sheet, c.image, x, y);
     y += tile_h + kGap / 2;
     text.draw(sheet, x, y, c.title, kTitleColor);
@@ -95,12 +118,17 @@ Image8 make_contact_sheet(const std::string& heading, const std::vector<SheetCol
       text.draw(sheet, x, y, l, kTextColor);
       y += lh;
     }
-    y = top + tile_h + label_h;
-    text.draw(sheet, x, y, c.depth_complexity_caption, kCaptionColor);
-    blit(sheet, c.depth_complexity, x, y + caption_h);
-    y += caption_h + tile_h + kGap;
-    text.draw(sheet, x, y, c.difference_caption, kCaptionColor);
-    blit(sheet, c.difference, x, y + caption_h);
+    y = row_top + tile_h + label_h;
+    const std::vector<SheetPanel> panels = panels_of(c);
+    for (std::size_t p = 0; p < panel_count; ++p) {
+      if (p < panels.size()) {
+        text.draw(sheet, x, y, panels[p].caption, kCaptionColor);
+        blit(sheet, panels[p].image, x, y + caption_h);
+        if (panels[p].bar)
+          draw_color_bar(sheet, x, y + caption_h + tile_h, tile_w, *panels[p].bar, text);
+      }
+      y += caption_h + tile_h + bar_h[p] + kGap;
+    }
   }
   return sheet;
 }
