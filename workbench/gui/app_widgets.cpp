@@ -26,7 +26,6 @@ constexpr int kMaxRepeatInWindow = 9;
 constexpr float kSceneComboEms = 17.0f;
 constexpr float kMinCountersHeight = 90.0f;
 constexpr float kMinFieldWidth = 40.0f;
-constexpr float kMeasureComboWidth = 70.0f;
 constexpr int kMaxThresholdSteps = 64;
 constexpr float kMinFieldEms = 5.0f;  // a text field wants at least this, beside its name
 constexpr float kMinScale = 0.05f;    // a very narrow pane still has an image to hover
@@ -251,9 +250,11 @@ void WorkbenchApp::draw_toolbar() {
     ImGui::SetTooltip("every stage's combo box in each pane (off: more room for the images)");
   next_in_row(button_width("lights"));
   if (ImGui::Button("lights")) light_editor_ = !light_editor_;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the light editor: the scene's lights and ambient");
   next_in_row(button_width("weber ramp"));
   if (ImGui::Button("weber ramp")) weber_ramp_ = !weber_ramp_;
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the light editor: the scene's lights and ambient");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Weber's law: a grey ramp of equal brightness ratios beside a linear one");
   next_in_row(button_width("reset camera"));
   if (ImGui::Button("reset camera")) {
     shared_camera_ = home_camera_;
@@ -739,7 +740,9 @@ void WorkbenchApp::draw_bottom() {
       std::vector<std::string> measures;
       for (ImageMeasure m : kImageMeasures) measures.push_back(std::string(to_string(m)));
       std::string measure(to_string(rank_by_));
-      ImGui::SetNextItemWidth(kMeasureComboWidth);
+      float widest = 0.0f;  // the longest measure's name whole, at any text size
+      for (const std::string& m : measures) widest = std::max(widest, combo_width(m));
+      ImGui::SetNextItemWidth(widest);
       if (combo("rank by##measure", measures, measure))
         rank_by_ = image_measure_from_string(measure).value_or(kDefaultImageMeasure);
       if (ImGui::IsItemHovered())
