@@ -585,6 +585,8 @@ void WorkbenchApp::move_camera(Pane& pane, float image_height) {
 void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_height) {
   const PaneOutput& out = *pane.output;
   update_texture(pane, k);
+  // A view with a colour bar keeps room for it under the image, so that its scale shows.
+  if (pane.view_shown.bar) image_height -= color_bar_height();
   // Zoom 1: as large as the pane shows it whole; more: larger, in a box that scrolls (the wheel
   // stays the camera's dolly, the scroll bars move the view).
   const float fit =

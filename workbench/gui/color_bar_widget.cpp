@@ -17,6 +17,11 @@ constexpr ImU32 kFrameColor = IM_COL32(110, 110, 118, 255);
 
 }  // namespace
 
+float color_bar_height() {
+  return ImGui::GetTextLineHeightWithSpacing() + kStripHeight + kTickLength +
+         ImGui::GetTextLineHeight() + ImGui::GetStyle().ItemSpacing.y;
+}
+
 void color_bar_widget(const ColorBar& bar, float width) {
   ImGui::TextUnformatted(bar.title.c_str());
   const ImVec2 p0 = ImGui::GetCursorScreenPos();

@@ -6,7 +6,9 @@
 
 namespace cgw::gui {
 
-// Takes the next `width` x (two lines and the strip) of the window's layout.
+// Takes the next `width` x color_bar_height() of the window's layout.
 void color_bar_widget(const ColorBar& bar, float width);
+// Its height at the current text size: the title, the strip, its ticks and their labels.
+float color_bar_height();
 
 }  // namespace cgw::gui
