@@ -118,7 +118,7 @@ void measure_visibility(PaneOutput& out, const ScreenScene& screen, std::uint64_
   out.time = out.frame->visibility.time;
 }
 
-void measure_texture(PaneOutput& out, const Scene& scene, const ScreenScene& screen, int repeat) {
+void measure_texture(PaneOutput& out, const Scene& scene, int repeat) {
   const TexturedFrame& f = *out.frame->textured;
   const TextureExperiment& e = *out.texture_truth;
   const TexturedFrame& truth = e.truth;
@@ -130,8 +130,7 @@ void measure_texture(PaneOutput& out, const Scene& scene, const ScreenScene& scr
     choice.options = out.recipe.filter.options;
   }
   for (int r = 1; r < repeat; ++r) {
-    samples.push_back(
-        render_textured(scene, screen, out.frame->visibility.frame, e.textures, choice).sample_ms);
+    samples.push_back(render_textured(scene, out.frame->surface, e.textures, choice).sample_ms);
   }
   out.time = summarize_times(samples);
   out.reference = "truth: " + e.truth_label();
@@ -829,7 +828,7 @@ std::shared_ptr<const PaneOutput> run_pane(const Scene& scene, const PaneFamily&
   }
 
   if (&family == &kTextureFamily) {
-    measure_texture(*out, scene, *out->screen, repeat);
+    measure_texture(*out, scene, repeat);
   } else if (&family == &kShadingFamily) {
     measure_shading(*out, scene, *out->screen, request.scene_version, references);
   } else {

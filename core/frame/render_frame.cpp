@@ -104,7 +104,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   f.visibility.label = recipe.visibility.label;
   const VisibilityFrame& visible = f.visibility.frame;
 
-  // 2. Texturing.
+  // 2. The textures and the filter choice.
   std::vector<Texture> own_textures;
   const std::vector<Texture>* textures = has_textures(scene) ? options.textures : nullptr;
   if (has_textures(scene) && !textures) {
@@ -116,9 +116,8 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
     filter.filter = recipe.filter.name;
     filter.options = recipe.filter.options;
   }
-  if (textures) f.textured = render_textured(scene, screen, visible, *textures, filter);
 
-  // 3. The surface buffer.
+  // 3. The surface buffer, which the texturing, the shadows and the shading read.
   const ShadingInfo& method_info = ShadingRegistry::instance().get(recipe.shading.name);
   const OptionValues method_options =
       resolve_options(method_info.name, method_info.options, recipe.shading.options);
@@ -126,7 +125,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   const int threads =
       method_options.count("threads") ? threads_from(method_info.name, method_options) : 1;
   const bool shadows = recipe.shadow.name != "none";
-  const bool needs_surface = method_info.needs_surface || shadows;
+  const bool needs_surface = method_info.needs_surface || shadows || textures != nullptr;
   if (needs_surface) {
     std::vector<double> samples;
     for (int r = 0; r < repeat; ++r) {
@@ -137,6 +136,8 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
     }
     f.surface_time = summarize_times(samples);
   }
+  // 3b. Texturing: each pixel's footprint as the buffer interpolated it.
+  if (textures) f.textured = render_textured(scene, f.surface, *textures, filter);
 
   // 4-5. Shadows and shading.
   const IlluminationInfo& model_info =
@@ -192,12 +193,12 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
         colours.push_back(&f.shaded.color);  // the visible surface, shaded already
         continue;
       }
-      std::optional<TexturedFrame> textured;
-      if (textures) textured = render_textured(scene, screen, layers.frames[l], *textures, filter);
       SurfaceBuffer surface;
       if (needs_surface)
         surface =
             build_surface_buffer(scene, screen, layers.frames[l], recipe.interpolation, threads);
+      std::optional<TexturedFrame> textured;
+      if (textures) textured = render_textured(scene, surface, *textures, filter);
       shaded_layers[l] = method->shade(context_for(layers.frames[l], surface, textured));
       f.shaded.counts += shaded_layers[l].counts;
       colours.push_back(&shaded_layers[l].color);

@@ -43,7 +43,7 @@ struct Frame {
   Recipe recipe;
   VisibilityRun visibility;
   std::optional<TexturedFrame> textured;  // when the scene has textured polygons
-  SurfaceBuffer surface;                  // empty when neither shading nor shadows need one
+  SurfaceBuffer surface;  // empty when neither texturing, shading nor shadows need one
   std::shared_ptr<const PreparedShadows> shadows;  // null without shadows
   ShadowFactors shadow;                         // S_i per pixel and light (empty without shadows)
   ShadedFrame shaded;                           // with transparency: the composited colour

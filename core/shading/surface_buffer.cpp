@@ -116,13 +116,14 @@ SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen
     prepared[id] = prepare(screen.view, polygon, screen.polygons[id - 1], interpolation);
     any_uvs = any_uvs || !polygon.uvs.empty();
   }
-  if (any_uvs) {
-    b.uv.assign(n, glm::vec2(0.0f));
-    b.duv_dx.assign(n, glm::vec2(0.0f));
-    b.duv_dy.assign(n, glm::vec2(0.0f));
-  } else {
-    b.uv.clear(), b.duv_dx.clear(), b.duv_dy.clear();
+  for (std::vector<double>* field : {&b.u, &b.v, &b.du_dx, &b.dv_dx, &b.du_dy, &b.dv_dy}) {
+    if (any_uvs) {
+      field->assign(n, 0.0);
+    } else {
+      field->clear();
+    }
   }
+  if (any_uvs) b.u.assign(n, std::numeric_limits<double>::quiet_NaN());
 
   // 2. Every pixel, in bands of rows.
   std::vector<std::uint64_t> tests(std::size_t(std::max(threads, 1)), 0);
@@ -172,10 +173,22 @@ SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen
         b.normal[k] = glm::vec3(polygon.normals.empty() ? g.facing_normal()
                                                         : g.facing * mix(polygon.normals));
         if (!polygon.uvs.empty()) {
-          b.uv[k] = glm::vec2(mix(polygon.uvs));
-          if (const auto f = pp.mapping->at(i + 0.5, j + 0.5)) {
-            b.duv_dx[k] = glm::vec2(f->duv_dx);
-            b.duv_dy[k] = glm::vec2(f->duv_dy);
+          std::optional<Footprint> f;
+          if (!pp.affine) {
+            f = pp.mapping->at(i + 0.5, j + 0.5);
+          } else {  // uv affine in window space: its derivatives are the weights' steps
+            const auto uv_at = [&](const glm::dvec3& at) {
+              const glm::dvec3 w = barycentric(at, pp.space[c[0]], pp.space[c[1]], pp.space[c[2]]);
+              return w.x * polygon.uvs[c[0]] + w.y * polygon.uvs[c[1]] + w.z * polygon.uvs[c[2]];
+            };
+            const glm::dvec2 uv = mix(polygon.uvs);
+            f = Footprint{uv, uv_at(point + glm::dvec3(1, 0, 0)) - uv_at(point),
+                          uv_at(point + glm::dvec3(0, 1, 0)) - uv_at(point)};
+          }
+          if (f) {
+            b.u[k] = f->uv.x, b.v[k] = f->uv.y;
+            b.du_dx[k] = f->duv_dx.x, b.dv_dx[k] = f->duv_dx.y;
+            b.du_dy[k] = f->duv_dy.x, b.dv_dy[k] = f->duv_dy.y;
           }
         }
       }

@@ -6,9 +6,14 @@
 //      (normal, colour, uv, a lit colour) interpolates the same way,
 //   3. the weights perspective-correct (from the eye ray's exact hit on the polygon's plane) or,
 //      to show the course's perspective distortion, affine in window space (`screen`),
-//   4. from them: world position, interpolated normal, uv and its exact window derivatives, the
-//      polygon's plane normal; normals face the viewer (two-sided lighting, as
-//      GL_LIGHT_MODEL_TWO_SIDE: a polygon seen from behind is lit on the side that is seen).
+//   4. from them: world position, interpolated normal, uv and its exact window derivatives (the
+//      texture's footprint, which the texturing stage reads), the polygon's plane normal; normals
+//      face the viewer (two-sided lighting, as GL_LIGHT_MODEL_TWO_SIDE: a polygon seen from
+//      behind is lit on the side that is seen).
+// The footprint: perspective-correct, the polygon's closed-form projective mapping at the pixel
+// centre (texture/surface_mapping.h, what the texture family samples with, to the bit); screen-
+// affine, uv interpolated linearly in window space across the triangle and its derivatives those
+// of that affine map (the course's perspective distortion, which a texture shows best).
 #pragma once
 
 #include <array>
@@ -21,6 +26,7 @@
 #include "geometry/triangulate.h"
 #include "pipeline/screen_scene.h"
 #include "scene/scene.h"
+#include "texture/footprint.h"
 #include "visibility/frame.h"
 
 namespace cgw {
@@ -47,9 +53,10 @@ struct SurfaceBuffer {
   std::vector<glm::vec3> weights;       // barycentric weights of that triangle's corners
   std::vector<glm::dvec3> position;     // world space (double: scenes far from the origin)
   std::vector<glm::vec3> normal;  // interpolated vertex normals (not renormalised), facing the eye
-  // Where the polygon has uvs (empty when no polygon seen has any): uv and its exact window
-  // derivatives (texture/surface_mapping.h).
-  std::vector<glm::vec2> uv, duv_dx, duv_dy;
+  // Where the polygon has uvs (empty when no polygon seen has any): the footprint, field by field
+  // (so that a row's run is a FootprintRun into them); u is NaN at a pixel without one (no uvs,
+  // or the eye ray parallel to the plane).
+  std::vector<double> u, v, du_dx, dv_dx, du_dy, dv_dy;
   std::vector<PolygonGeometry> geometry;  // by polygon id (empty for unseen polygons)
   std::uint64_t triangle_tests = 0;       // barycentric tests to find each pixel's triangle
 
@@ -58,6 +65,17 @@ struct SurfaceBuffer {
     return geometry[ids[pixel]].triangles[triangle[pixel]];
   }
   glm::dvec3 face_normal(std::size_t pixel) const { return geometry[ids[pixel]].facing_normal(); }
+  bool has_footprint(std::size_t pixel) const { return !u.empty() && u[pixel] == u[pixel]; }
+  // The footprints of pixels first .. first + n - 1 (all of which must have one).
+  FootprintRun footprints(std::size_t first, std::size_t n) const {
+    return {u.data() + first,
+            v.data() + first,
+            du_dx.data() + first,
+            dv_dx.data() + first,
+            du_dy.data() + first,
+            dv_dy.data() + first,
+            n};
+  }
   // `values` per vertex of the pixel's polygon, weighted (a pixel with a polygon only).
   template <typename T>
   T interpolate(std::size_t pixel, const std::vector<T>& values) const {

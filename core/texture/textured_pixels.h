@@ -23,6 +23,7 @@
 
 #include "common/cancel.h"
 #include "common/helper_threads.h"
+#include "shading/surface_buffer.h"
 #include "texture/textured_render.h"
 
 namespace cgw {
@@ -54,17 +55,17 @@ inline int run_end(const PolygonId* ids, int i, int end, PolygonId id) {
   return i;
 }
 
-template <typename VisitRun>
-void for_each_textured_run(const VisibilityFrame& visible,
-                           const std::vector<std::optional<SurfaceMapping>>& mappings,
-                           Derivatives derivatives, int threads, VisitRun&& visit) {
+// The threads' skeleton of both loops below: rows in chunks from a counter, row(thread, j,
+// thread's footprint buffer) for each; the caller's Cancelled is thrown after every thread has
+// stopped.
+template <typename VisitRow>
+void for_each_textured_row(int width, int height, int threads, VisitRow&& row) {
   threads = std::clamp(threads, 1, kMaxTextureThreads);
-  const int width = visible.width, height = visible.height;
   std::vector<FootprintBuffer> buffers(static_cast<std::size_t>(threads),
                                        FootprintBuffer(static_cast<std::size_t>(width)));
   std::atomic<int> next_row{0}, next_slot{0};
   const std::thread::id caller = std::this_thread::get_id();
-  std::exception_ptr failure;  // the caller's Cancelled, thrown after every thread has stopped
+  std::exception_ptr failure;
   run_with_helpers(threads - 1, [&] {
     const int t = next_slot.fetch_add(1);  // at most `threads` calls: one buffer each
     FootprintBuffer& footprints = buffers[static_cast<std::size_t>(t)];
@@ -78,37 +79,76 @@ void for_each_textured_run(const VisibilityFrame& visible,
           return;
         }
       }
-      for (int j = row0; j < std::min(row0 + kTexturedRowsPerChunk, height); ++j) {
-        const std::size_t row = std::size_t(j) * std::size_t(width);
-        for (int i = 0; i < width;) {
-          const PolygonId id = visible.ids[row + std::size_t(i)];
-          if (id == kBackgroundId || !mappings[id]) {  // the run of untextured pixels
-            i = run_end(visible.ids.data() + row, i, width, id);
-            continue;
-          }
-          // The run: pixels from i on that see `id` and have a footprint.
-          const int first = i;
-          std::size_t n = 0;
-          if (derivatives == Derivatives::analytic) {
-            const int end = run_end(visible.ids.data() + row, i, width, id);
-            n = mappings[id]->row_footprints(i, j + 0.5, std::size_t(end - i), footprints);
-            i += static_cast<int>(n);
-          } else {
-            for (; i < width && visible.ids[row + std::size_t(i)] == id; ++i) {
-              const std::optional<Footprint> fp =
-                  pixel_footprint(*mappings[id], i, j, height, derivatives);
-              if (!fp) break;
-              footprints.set(n++, *fp);
-            }
-          }
-          if (n > 0) visit(t, row + std::size_t(first), id, footprints.run(n));
-          if (i < width && visible.ids[row + std::size_t(i)] == id)
-            ++i;  // the pixel without a footprint
+      for (int j = row0; j < std::min(row0 + kTexturedRowsPerChunk, height); ++j)
+        row(t, j, footprints);
+    }
+  });
+  if (failure) std::rethrow_exception(failure);
+}
+
+template <typename VisitRun>
+void for_each_textured_run(const VisibilityFrame& visible,
+                           const std::vector<std::optional<SurfaceMapping>>& mappings,
+                           Derivatives derivatives, int threads, VisitRun&& visit) {
+  const int width = visible.width, height = visible.height;
+  for_each_textured_row(width, height, threads, [&](int t, int j, FootprintBuffer& footprints) {
+    const std::size_t row = std::size_t(j) * std::size_t(width);
+    for (int i = 0; i < width;) {
+      const PolygonId id = visible.ids[row + std::size_t(i)];
+      if (id == kBackgroundId || !mappings[id]) {  // the run of untextured pixels
+        i = run_end(visible.ids.data() + row, i, width, id);
+        continue;
+      }
+      // The run: pixels from i on that see `id` and have a footprint.
+      const int first = i;
+      std::size_t n = 0;
+      if (derivatives == Derivatives::analytic) {
+        const int end = run_end(visible.ids.data() + row, i, width, id);
+        n = mappings[id]->row_footprints(i, j + 0.5, std::size_t(end - i), footprints);
+        i += static_cast<int>(n);
+      } else {
+        for (; i < width && visible.ids[row + std::size_t(i)] == id; ++i) {
+          const std::optional<Footprint> fp =
+              pixel_footprint(*mappings[id], i, j, height, derivatives);
+          if (!fp) break;
+          footprints.set(n++, *fp);
+        }
+      }
+      if (n > 0) visit(t, row + std::size_t(first), id, footprints.run(n));
+      if (i < width && visible.ids[row + std::size_t(i)] == id)
+        ++i;  // the pixel without a footprint
+    }
+  });
+}
+
+// The same runs, their footprints read from a surface buffer (shading/surface_buffer.h) rather
+// than computed: `textured[id]` says which polygons are textured.
+template <typename VisitRun>
+void for_each_surface_run(const SurfaceBuffer& surface, const std::vector<char>& textured,
+                          int threads, VisitRun&& visit) {
+  const int width = surface.width, height = surface.height;
+  for_each_textured_row(width, height, threads, [&](int t, int j, FootprintBuffer&) {
+    const std::size_t row = std::size_t(j) * std::size_t(width);
+    for (int i = 0; i < width;) {
+      const PolygonId id = surface.ids[row + std::size_t(i)];
+      const int end = run_end(surface.ids.data() + row, i, width, id);
+      if (id == kBackgroundId || !textured[id]) {
+        i = end;
+        continue;
+      }
+      while (i < end) {  // the pixels with a footprint, in runs
+        for (; i < end && !surface.has_footprint(row + std::size_t(i)); ++i) {
+        }
+        const int first = i;
+        for (; i < end && surface.has_footprint(row + std::size_t(i)); ++i) {
+        }
+        if (i > first) {
+          visit(t, row + std::size_t(first), id,
+                surface.footprints(row + std::size_t(first), std::size_t(i - first)));
         }
       }
     }
   });
-  if (failure) std::rethrow_exception(failure);
 }
 
 }  // namespace cgw

@@ -81,18 +81,20 @@ CGW_VECTOR_CLONES void combine_run(TextureCombine mode, const glm::vec3& surface
 
 }  // namespace
 
-TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen,
-                              const VisibilityFrame& visible, const std::vector<Texture>& textures,
-                              const FilterChoice& choice) {
-  TexturedFrame f = blank_textured_frame(scene, visible);
-  const auto mappings = surface_mappings(scene, screen);
+namespace {
 
-  // Filters are created (levels built) before the clock starts.
+// The frame loop of both entry points below: filters made for the polygons `textured` marks
+// (before the clock starts), then each run that for_each_run(visit) hands over sampled,
+// combined and counted.
+template <typename ForEachRun>
+TexturedFrame textured_frame(const Scene& scene, TexturedFrame f, const std::vector<char>& textured,
+                             const std::vector<Texture>& textures, const FilterChoice& choice,
+                             ForEachRun&& for_each_run) {
   const auto t_prepare = std::chrono::steady_clock::now();
   FilterCache cache(scene, textures, choice);
   std::vector<const TextureFilter*> filter_of(scene.polygons.size() + 1, nullptr);
-  for (const ScreenPolygon& sp : screen.polygons) {
-    if (mappings[sp.id]) filter_of[sp.id] = &cache.for_polygon(scene.polygons[sp.id - 1]);
+  for (std::size_t id = 1; id < textured.size(); ++id) {
+    if (textured[id]) filter_of[id] = &cache.for_polygon(scene.polygons[id - 1]);
   }
   struct alignas(64) ThreadState {  // per thread: the run's texels and the counts (summed after)
     std::vector<glm::vec4> texels;
@@ -102,24 +104,22 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen,
       static_cast<std::size_t>(std::clamp(choice.threads, 1, kMaxTextureThreads)));
   for (ThreadState& t : threads) t.texels.resize(static_cast<std::size_t>(f.width));
   const auto t_start = std::chrono::steady_clock::now();
-  for_each_textured_run(
-      visible, mappings, choice.derivatives, choice.threads,
-      [&](int thread, std::size_t first, PolygonId id, const FootprintRun& footprints) {
-        ThreadState& t = threads[static_cast<std::size_t>(thread)];
-        const std::size_t n = footprints.size();
-        // The fetch and LOD counts go straight into the frame's images.
-        RunResults run{std::span(t.texels.data(), n), std::span(f.fetches.data() + first, n),
-                       std::span(f.lod.data() + first, n)};
-        filter_of[id]->sample_run(footprints, run);
-        const Polygon& p = scene.polygons[id - 1];
-        combine_run(p.texture_combine, p.color, run.texels, f.color.data() + first);
-        std::fill_n(f.textured.data() + first, n, std::uint8_t{1});
-        std::uint64_t fetch_sum = 0;
-        for (const std::uint32_t k : run.fetches) fetch_sum += k;
-        t.fetches += fetch_sum;
-        t.probes += run.probes;
-        t.samples += n;
-      });
+  for_each_run([&](int thread, std::size_t first, PolygonId id, const FootprintRun& footprints) {
+    ThreadState& t = threads[static_cast<std::size_t>(thread)];
+    const std::size_t n = footprints.size();
+    // The fetch and LOD counts go straight into the frame's images.
+    RunResults run{std::span(t.texels.data(), n), std::span(f.fetches.data() + first, n),
+                   std::span(f.lod.data() + first, n)};
+    filter_of[id]->sample_run(footprints, run);
+    const Polygon& p = scene.polygons[id - 1];
+    combine_run(p.texture_combine, p.color, run.texels, f.color.data() + first);
+    std::fill_n(f.textured.data() + first, n, std::uint8_t{1});
+    std::uint64_t fetch_sum = 0;
+    for (const std::uint32_t k : run.fetches) fetch_sum += k;
+    t.fetches += fetch_sum;
+    t.probes += run.probes;
+    t.samples += n;
+  });
   const auto t_end = std::chrono::steady_clock::now();
   std::uint64_t samples = 0, fetches = 0, probes = 0;
   for (const ThreadState& t : threads) {
@@ -137,6 +137,43 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen,
   f.counters.set("texture/memory_bytes", static_cast<double>(cache.memory()));
   f.counters.set("texture/prepare_ms", prepare_ms);
   return f;
+}
+
+}  // namespace
+
+TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen,
+                              const VisibilityFrame& visible, const std::vector<Texture>& textures,
+                              const FilterChoice& choice) {
+  const auto mappings = surface_mappings(scene, screen);
+  std::vector<char> textured(mappings.size(), 0);
+  for (const ScreenPolygon& sp : screen.polygons) textured[sp.id] = mappings[sp.id] ? 1 : 0;
+  return textured_frame(
+      scene, blank_textured_frame(scene, visible), textured, textures, choice, [&](auto&& visit) {
+        for_each_textured_run(visible, mappings, choice.derivatives, choice.threads, visit);
+      });
+}
+
+TexturedFrame render_textured(const Scene& scene, const SurfaceBuffer& surface,
+                              const std::vector<Texture>& textures, const FilterChoice& choice) {
+  TexturedFrame blank;
+  blank.width = surface.width;
+  blank.height = surface.height;
+  const std::size_t n = surface.pixel_count();
+  blank.color.assign(n, scene.image.background);
+  blank.textured.assign(n, 0);
+  blank.fetches.assign(n, 0);
+  blank.lod.assign(n, 0.0f);
+  std::vector<char> textured(scene.polygons.size() + 1, 0);
+  if (!surface.u.empty()) {
+    for (PolygonId id : surface.ids) {
+      if (id == kBackgroundId || id > scene.polygons.size() || textured[id]) continue;
+      const Polygon& p = scene.polygons[id - 1];
+      textured[id] = p.texture >= 0 && !p.uvs.empty() ? 1 : 0;
+    }
+  }
+  return textured_frame(scene, std::move(blank), textured, textures, choice, [&](auto&& visit) {
+    for_each_surface_run(surface, textured, choice.threads, visit);
+  });
 }
 
 std::vector<std::uint32_t> lod_codes(const TexturedFrame& f) {

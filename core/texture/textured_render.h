@@ -108,5 +108,12 @@ inline std::optional<Footprint> pixel_footprint(const SurfaceMapping& m, int i, 
 TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen,
                               const VisibilityFrame& visible, const std::vector<Texture>& textures,
                               const FilterChoice& choice);
+// The same stage after the surface buffer (the frame pipeline's): each pixel's footprint read
+// from the buffer, so that its interpolation (perspective-correct or screen-affine) is the
+// texture's too. With perspective interpolation and analytic derivatives the texels are the
+// ones above, to the bit.
+struct SurfaceBuffer;
+TexturedFrame render_textured(const Scene& scene, const SurfaceBuffer& surface,
+                              const std::vector<Texture>& textures, const FilterChoice& choice);
 
 }  // namespace cgw
