@@ -8,6 +8,7 @@
 #include <numbers>
 #include <random>
 
+#include "geometry/polygon_area.h"
 #include "measure/id_difference.h"
 #include "measure/triangle_soup.h"
 #include "pipeline/screen_scene.h"
@@ -221,17 +222,6 @@ TEST(Painter, TraceShowsTheSwapCycleAndSplitOfTheThreeBars) {
   }
 }
 
-// Twice the signed area of a polygon given as [[x, y], ...].
-double twice_area(const std::vector<glm::dvec2>& p) {
-  double a = 0.0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const glm::dvec2& u = p[k];
-    const glm::dvec2& v = p[(k + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return a;
-}
-
 bool inside(const std::vector<glm::dvec2>& p, glm::dvec2 q) {  // even-odd rule
   bool in = false;
   for (std::size_t k = 0, j = p.size() - 1; k < p.size(); j = k++) {
@@ -277,11 +267,11 @@ TEST(Painter, SplitStepRecordsWhereQsPlaneCutsPAndEachPiecesOutline) {
     ASSERT_EQ(e["outlines"].size(), 2u);
     const std::vector<glm::dvec2> first = points_of(e["outlines"][0]);
     const std::vector<glm::dvec2> second = points_of(e["outlines"][1]);
-    EXPECT_NEAR(std::abs(twice_area(first)) + std::abs(twice_area(second)),
-                std::abs(twice_area(whole)), 0.1)
+    EXPECT_NEAR(std::abs(twice_signed_area(first)) + std::abs(twice_signed_area(second)),
+                std::abs(twice_signed_area(whole)), 0.1)
         << "to the thousandth of a pixel the trace keeps";
-    EXPECT_GT(std::abs(twice_area(first)), 0.0);
-    EXPECT_GT(std::abs(twice_area(second)), 0.0);
+    EXPECT_GT(std::abs(twice_signed_area(first)), 0.0);
+    EXPECT_GT(std::abs(twice_signed_area(second)), 0.0);
     for (int j = 0; j < kHeight; ++j) {
       for (int i = 0; i < kWidth; ++i) {
         const glm::dvec2 c{i + 0.5, j + 0.5};

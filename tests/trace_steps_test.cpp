@@ -13,6 +13,7 @@
 #include <set>
 
 #include "frame/pane_model.h"
+#include "geometry/polygon_area.h"
 #include "gui/pane_output.h"
 #include "scene/scene_loader.h"
 #include "visibility/registry.h"
@@ -49,15 +50,7 @@ std::shared_ptr<const PaneOutput> run_pane_of(const std::string& algorithm, cons
   return out;
 }
 
-double twice_area(const std::vector<glm::dvec2>& p) {
-  double a = 0.0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const glm::dvec2& u = p[k];
-    const glm::dvec2& v = p[(k + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return std::abs(a);
-}
+double twice_area(const std::vector<glm::dvec2>& p) { return std::abs(twice_signed_area(p)); }
 
 TEST(TraceSteps, EveryStepOfEveryAlgorithmOnTheShippedScenesHasWordsAndADrawing) {
   std::set<std::string> seen;

@@ -2,7 +2,6 @@
 
 #include "frame/cull_stage.h"
 #include "illumination/illumination_model.h"
-#include "pipeline/backface_cull.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
 #include "texture/registry.h"
@@ -83,12 +82,9 @@ void Recipe::set(Stage stage, const std::string& text) {
       return;
     case Stage::visibility: {
       // "zbuffer:cull=back" is the cull stage written as an option: it sets the stage.
-      Choice choice = parse_choice_text(text);
-      const std::string written = take_cull_stage(choice.options);
-      const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get(choice.name);
-      resolve_options(info.name, info.options, choice.options);  // validates
+      std::string written;
+      visibility = parse_visibility_choice(text, written);
       if (written != "none") cull = written;
-      visibility = std::move(choice);
       return;
     }
     case Stage::interpolation: {

@@ -31,12 +31,9 @@ std::vector<VisibilityChoice> parse_visibility_choices(const std::string& list) 
       for (const VisibilityAlgorithmInfo& info : registry.all()) add({&info, {}, info.name});
       continue;
     }
-    // The cull stage written as an option is taken out before the registry checks the rest.
-    Choice c = parse_choice_text(item);
-    std::string cull = take_cull_stage(c.options);
-    const VisibilityAlgorithmInfo& info = registry.get(c.name);
-    resolve_options(info.name, info.options, c.options);  // validates names and values
-    add({&info, std::move(c.options), item, std::move(cull)});
+    std::string cull;
+    Choice c = parse_visibility_choice(item, cull);
+    add({&registry.get(c.name), std::move(c.options), item, std::move(cull)});
   }
   if (out.empty()) throw UsageError("no " + registry.noun() + " named in '" + list + "'");
   return out;

@@ -49,11 +49,14 @@ std::size_t cull_back_faces(ScreenScene& scene) {
 std::string take_cull_stage(std::map<std::string, std::string>& options) {
   const auto it = options.find("cull");
   if (it == options.end()) return "none";
-  const std::optional<CullMode> mode = cull_mode_from_string(it->second);
-  if (!mode) {
-    throw UsageError("cull '" + it->second + "': valid: " + join(all_cull_mode_names(), ", "));
-  }
+  std::string cull = checked_cull_stage(it->second);
   options.erase(it);
+  return cull;
+}
+
+std::string checked_cull_stage(const std::string& text) {
+  const std::optional<CullMode> mode = cull_mode_from_string(text);
+  if (!mode) throw UsageError("cull '" + text + "': valid: " + join(all_cull_mode_names(), ", "));
   return to_string(*mode);
 }
 

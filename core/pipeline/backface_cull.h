@@ -38,6 +38,8 @@ std::vector<std::string> all_cull_mode_names();  // every valid value, "none" fi
 // stage written as an option), taken out and checked (UsageError naming the valid values);
 // "none" when there is none.
 std::string take_cull_stage(std::map<std::string, std::string>& options);
+// `text` checked and written the one way to_string() writes it (UsageError otherwise).
+std::string checked_cull_stage(const std::string& text);
 
 // Counter-clockwise on screen as the viewer sees it. Window y points down, which flips the sign
 // of the shoelace area: a front face has a negative twice_signed_area.

@@ -7,6 +7,7 @@
 
 #include "accel/frustum.h"
 #include "common/cancel.h"
+#include "geometry/polygon_area.h"
 #include "pipeline/clip.h"
 
 namespace cgw {
@@ -53,20 +54,10 @@ bool plane_is_edge_on(const ViewTransform& vt, const glm::dvec3& n, double d) {
   return vt.camera.projection == Projection::perspective ? d == 0.0 : n.z == 0.0;
 }
 
-std::int64_t twice_area(const std::vector<FixedPoint>& p) {
-  std::int64_t a = 0;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    const FixedPoint& u = p[k];
-    const FixedPoint& v = p[(k + 1) % p.size()];
-    a += u.x * v.y - v.x * u.y;
-  }
-  return a;
-}
-
 // Clipping keeps every vertex inside the view volume, so window coordinates lie in the image up to
 // rounding. A vertex with w ~ 0 (a plane through the eye, near = 1e-9) can divide to infinity or
 // NaN; snapping that to the fixed grid would overflow. This margin keeps every product of
-// twice_area() far inside int64 (2^20 pixels * 2^8 subpixel steps, squared, is 2^56).
+// twice_signed_area() far inside int64 (2^20 pixels * 2^8 subpixel steps, squared, is 2^56).
 constexpr double kWindowMargin = 1 << 16;
 bool snappable(const glm::dvec3& win, const ViewTransform& vt) {
   return std::isfinite(win.x) && std::isfinite(win.y) && std::isfinite(win.z) &&
@@ -199,7 +190,7 @@ ScreenScene build_screen_scene(const Scene& scene, int width, int height,
       ++out.counts.polygons_degenerate;
       continue;
     }
-    sp.twice_signed_area = twice_area(sp.fixed);
+    sp.twice_signed_area = twice_signed_area(sp.fixed);
     if (sp.twice_signed_area == 0) {
       ++out.counts.polygons_degenerate;
       continue;

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "common/options.h"
+#include "geometry/polygon_area.h"
 #include "geometry/triangulate.h"
 #include "visibility/visibility_algorithm.h"
 
@@ -57,15 +58,7 @@ DetailPiece piece_of(Outline outline, PolygonId shadowed_by) {
 
 }  // namespace
 
-double area_of(const Outline& outline) {
-  double twice = 0.0;
-  for (std::size_t i = 0, n = outline.size(); i < n; ++i) {
-    const glm::dvec2& a = outline[i];
-    const glm::dvec2& b = outline[(i + 1) % n];
-    twice += a.x * b.y - b.x * a.y;
-  }
-  return twice / 2.0;
-}
+double area_of(const Outline& outline) { return twice_signed_area(outline) / 2.0; }
 
 bool DetailPiece::contains(const glm::dvec2& p) const {
   if (p.x < lo.x || p.x > hi.x || p.y < lo.y || p.y > hi.y) return false;

@@ -26,10 +26,14 @@ std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene,
 }
 
 TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& visible) {
+  return blank_textured_frame(scene, visible.width, visible.height);
+}
+
+TexturedFrame blank_textured_frame(const Scene& scene, int width, int height) {
   TexturedFrame f;
-  f.width = visible.width;
-  f.height = visible.height;
-  const std::size_t n = visible.pixel_count();
+  f.width = width;
+  f.height = height;
+  const std::size_t n = std::size_t(width) * std::size_t(height);
   f.color.assign(n, scene.image.background);
   f.textured.assign(n, 0);
   f.fetches.assign(n, 0);
@@ -155,14 +159,6 @@ TexturedFrame render_textured(const Scene& scene, const ScreenScene& screen,
 
 TexturedFrame render_textured(const Scene& scene, const SurfaceBuffer& surface,
                               const std::vector<Texture>& textures, const FilterChoice& choice) {
-  TexturedFrame blank;
-  blank.width = surface.width;
-  blank.height = surface.height;
-  const std::size_t n = surface.pixel_count();
-  blank.color.assign(n, scene.image.background);
-  blank.textured.assign(n, 0);
-  blank.fetches.assign(n, 0);
-  blank.lod.assign(n, 0.0f);
   std::vector<char> textured(scene.polygons.size() + 1, 0);
   if (!surface.u.empty()) {
     for (PolygonId id : surface.ids) {
@@ -171,9 +167,9 @@ TexturedFrame render_textured(const Scene& scene, const SurfaceBuffer& surface,
       textured[id] = p.texture >= 0 && !p.uvs.empty() ? 1 : 0;
     }
   }
-  return textured_frame(scene, std::move(blank), textured, textures, choice, [&](auto&& visit) {
-    for_each_surface_run(surface, textured, choice.threads, visit);
-  });
+  return textured_frame(
+      scene, blank_textured_frame(scene, surface.width, surface.height), textured, textures, choice,
+      [&](auto&& visit) { for_each_surface_run(surface, textured, choice.threads, visit); });
 }
 
 std::vector<std::uint32_t> lod_codes(const TexturedFrame& f) {

@@ -69,6 +69,7 @@ std::vector<std::optional<SurfaceMapping>> surface_mappings(const Scene& scene,
 
 // A frame of the visibility frame's size: background colour, nothing textured, no counts.
 TexturedFrame blank_textured_frame(const Scene& scene, const VisibilityFrame& visible);
+TexturedFrame blank_textured_frame(const Scene& scene, int width, int height);
 
 // Inline: every textured pixel calls it.
 inline glm::vec3 combine(TextureCombine mode, const glm::vec3& surface, const glm::vec4& texel) {

@@ -2,6 +2,8 @@
 
 #include <stdexcept>
 
+#include "pipeline/backface_cull.h"
+
 namespace cgw {
 
 template <>
@@ -20,6 +22,14 @@ VisibilityRegistry& VisibilityRegistry::instance() {
     return r;
   }();
   return registry;
+}
+
+Choice parse_visibility_choice(const std::string& text, std::string& cull) {
+  Choice choice = parse_choice_text(text);
+  cull = take_cull_stage(choice.options);
+  const VisibilityAlgorithmInfo& info = VisibilityRegistry::instance().get(choice.name);
+  resolve_options(info.name, info.options, choice.options);  // validates names and values
+  return choice;
 }
 
 }  // namespace cgw

@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "family/choice.h"
 #include "family/registry.h"
 #include "visibility/visibility_algorithm.h"
 
@@ -16,6 +17,10 @@ namespace cgw {
 // registry.cpp. Culling is not an option of the algorithms but the stage ahead of them
 // (frame/cull_stage.h), which run_visibility() applies.
 using VisibilityRegistry = Registry<VisibilityAlgorithmInfo>;
+
+// One "NAME[:OPTION=VALUE...]" choice, checked against the registry; a "cull" option is the cull
+// stage written into the choice: it is taken out into `cull` ("none" when absent).
+Choice parse_visibility_choice(const std::string& text, std::string& cull);
 
 // One factory per algorithm file.
 VisibilityAlgorithmInfo zbuffer_info();

@@ -71,8 +71,7 @@ PreparedVisibility::PreparedVisibility(const VisibilityAlgorithmInfo& info,
   result_.label = info.name;
   OptionValues own = given;
   const std::string written = take_cull_stage(own);
-  OptionValues stage{{"cull", cull_stage}};
-  result_.cull = cull_stage == "none" ? written : take_cull_stage(stage);
+  result_.cull = cull_stage == "none" ? written : checked_cull_stage(cull_stage);
   result_.options = resolve_options(info.name, info.options, own);
   count_depth_complexity_ = !info.counts_depth_complexity;
   algorithm_ = info.create(result_.options);
