@@ -50,6 +50,7 @@ endif()
 # --- Dependencies: Debian 12 packages only, nothing vendored or downloaded. ---
 find_package(PkgConfig REQUIRED)
 find_package(glm REQUIRED)
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(tinyobjloader REQUIRED)
 find_package(GTest REQUIRED)

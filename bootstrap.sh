@@ -18,6 +18,8 @@ packages=(cmake ninja-build g++ pkg-config
           libglfw3-dev libosmesa6-dev libimgui-dev libglm-dev libopenimageio-dev
           libgtest-dev libbenchmark-dev nlohmann-json3-dev libtinyobjloader-dev
           libembree-dev
+          libeigen3-dev  # radiosity's dense reference solve (core/radiosity/)
+          povray  # the ray tracer's peer (workbench/peers/)
           clang-14 libclang-rt-14-dev  # the libFuzzer targets (fuzz/)
           clang-format-14  # the test that the sources are formatted (scripts/check_format.sh)
           xvfb xauth)  # xvfb-run: the test that opens the GUI in a real window

@@ -3,4 +3,4 @@ file(GLOB_RECURSE CGW_CORE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}
 add_library(cgw_core STATIC ${CGW_CORE_SOURCES})
 target_include_directories(cgw_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(cgw_core PUBLIC glm::glm nlohmann_json::nlohmann_json
-                      PRIVATE tinyobjloader::tinyobjloader PkgConfig::OIIO)
+                      PRIVATE Eigen3::Eigen tinyobjloader::tinyobjloader PkgConfig::OIIO)

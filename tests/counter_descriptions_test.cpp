@@ -23,6 +23,7 @@
 #include "gl/gl_shadow_peer.h"
 #include "gui/summary_table.h"
 #include "illumination/illumination_model.h"
+#include "raytrace/raytrace_method.h"
 #include "scene/scene_loader.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
@@ -58,7 +59,8 @@ using Keepers = std::vector<std::pair<std::string, std::string>>;
 Keepers keepers_of(const Recipe& r) {
   Keepers k = {{"visibility", r.visibility.name}, {"texture", r.filter.name},
                {"shading", r.shading.name},       {"illumination", r.illumination.name},
-               {"shadow", r.shadow.name},         {"transparency", r.transparency.name}};
+               {"shadow", r.shadow.name},         {"transparency", r.transparency.name},
+               {"raytrace", r.raytrace.name}};
   std::string cull = r.cull;
   for (std::size_t at = 0; cull != "none" && at != std::string::npos;) {
     const std::size_t plus = cull.find('+', at);
@@ -161,6 +163,14 @@ TEST(CounterDescriptions, EveryCounterOfEveryRegisteredAlgorithmIsDescribedAsKep
       expect_frame_described(scene, r, seen);
     }
   }
+  // Ray tracing, with each anti-aliasing, on the glass sphere (reflected, refracted and shadow
+  // rays, total internal reflection).
+  const Scene glass = small_scene("raytrace_glass_sphere.json", 48, 36);
+  for (const char* raytrace : {"whitted", "whitted:aa=adaptive", "whitted:aa=uniform"}) {
+    Recipe r;
+    r.set(Stage::raytrace, raytrace);
+    expect_frame_described(glass, r, seen);
+  }
   // The window's panes add their error against the pane's reference.
   const std::atomic<bool> cancel{false};
   for (const PaneFamily* family : pane_families()) {
@@ -200,9 +210,9 @@ TEST(CounterDescriptions, PatternsStandForTheirFamiliesOfNamesOnly) {
 // keepers name registered members of their families.
 TEST(CounterDescriptions, EveryEntryIsCompleteAndNamesRegisteredAlgorithms) {
   register_peers();
-  std::set<std::string> family_members[7];
-  const std::vector<std::string> families = {"visibility",   "cull",   "texture",     "shading",
-                                             "illumination", "shadow", "transparency"};
+  std::set<std::string> family_members[8];
+  const std::vector<std::string> families = {"visibility", "cull",   "texture",      "shading",
+                                             "illumination", "shadow", "transparency", "raytrace"};
   for (const auto& i : VisibilityRegistry::instance().all()) family_members[0].insert(i.name);
   for (const auto& i : CullRegistry::instance().all()) family_members[1].insert(i.name);
   for (const auto& i : TextureFilterRegistry::instance().all()) family_members[2].insert(i.name);
@@ -210,6 +220,7 @@ TEST(CounterDescriptions, EveryEntryIsCompleteAndNamesRegisteredAlgorithms) {
   for (const auto& i : IlluminationRegistry::instance().all()) family_members[4].insert(i.name);
   for (const auto& i : ShadowRegistry::instance().all()) family_members[5].insert(i.name);
   for (const auto& i : TransparencyRegistry::instance().all()) family_members[6].insert(i.name);
+  for (const auto& i : RaytraceRegistry::instance().all()) family_members[7].insert(i.name);
   std::set<std::string_view> names;
   for (const CounterDescription& d : counter_descriptions()) {
     EXPECT_TRUE(names.insert(d.name).second) << d.name << " is described twice";

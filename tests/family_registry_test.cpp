@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "illumination/illumination_model.h"
+#include "radiosity/form_factor/form_factor_method.h"
+#include "radiosity/solver/radiosity_solver.h"
+#include "raytrace/raytrace_method.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
 #include "texture/registry.h"
@@ -40,7 +43,7 @@ void expect_one_file_per_member(const Registry<Info>& registry, const std::strin
         << registry.noun() << " '" << info.name << "' should live in core/" << directory << "/"
         << file_name_of(info.name);
   }
-  EXPECT_GE(checked, 3u) << registry.noun();
+  EXPECT_GE(checked, 2u) << registry.noun();
 }
 
 TEST(FamilyRegistry, EveryAlgorithmIsOneFileNamedAfterIt) {
@@ -50,6 +53,9 @@ TEST(FamilyRegistry, EveryAlgorithmIsOneFileNamedAfterIt) {
   expect_one_file_per_member(IlluminationRegistry::instance(), "illumination");
   expect_one_file_per_member(ShadowRegistry::instance(), "shadow");
   expect_one_file_per_member(TransparencyRegistry::instance(), "transparency");
+  expect_one_file_per_member(RaytraceRegistry::instance(), "raytrace");
+  expect_one_file_per_member(FormFactorRegistry::instance(), "radiosity/form_factor");
+  expect_one_file_per_member(RadiositySolverRegistry::instance(), "radiosity/solver");
 }
 
 TEST(FamilyRegistry, AtMostOneReferencePerFamily) {
@@ -62,6 +68,9 @@ TEST(FamilyRegistry, AtMostOneReferencePerFamily) {
   EXPECT_EQ(references(TextureFilterRegistry::instance()), 0u);  // the truth is the reference
   EXPECT_EQ(references(ShadingRegistry::instance()), 1u);
   EXPECT_EQ(references(ShadowRegistry::instance()), 1u);
+  EXPECT_EQ(references(RaytraceRegistry::instance()), 0u);  // whitted traced deep is
+  EXPECT_EQ(references(FormFactorRegistry::instance()), 1u);
+  EXPECT_EQ(references(RadiositySolverRegistry::instance()), 1u);
 }
 
 }  // namespace

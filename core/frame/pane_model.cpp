@@ -9,6 +9,7 @@
 #include "illumination/light_terms.h"
 #include "measure/id_difference.h"
 #include "pipeline/backface_cull.h"
+#include "raytrace/raytrace_method.h"
 #include "shadow/shadow_images.h"
 #include "shadow/shadow_method.h"
 #include "texture/registry.h"
@@ -292,6 +293,7 @@ const PaneFamily& pane_family_of(Stage stage) {
     case Stage::illumination:
     case Stage::shadow:
     case Stage::transparency:
+    case Stage::raytrace:
       return kShadingFamily;
   }
   return kVisibilityFamily;
@@ -314,6 +316,9 @@ std::vector<StageAlgorithm> stage_algorithms(Stage stage) {
       return out;
     case Stage::transparency:
       add_registry(out, TransparencyRegistry::instance());
+      return out;
+    case Stage::raytrace:
+      add_registry(out, RaytraceRegistry::instance());
       return out;
     case Stage::filter:
     case Stage::cull:
@@ -356,6 +361,8 @@ const Choice* stage_choice(const Recipe& recipe, Stage stage) {
       return &recipe.shadow;
     case Stage::transparency:
       return &recipe.transparency;
+    case Stage::raytrace:
+      return &recipe.raytrace;
     case Stage::cull:
     case Stage::interpolation:
       return nullptr;

@@ -1,7 +1,9 @@
 #include "frame/recipe.h"
 
+#include "common/number_text.h"
 #include "frame/cull_stage.h"
 #include "illumination/illumination_model.h"
+#include "raytrace/raytrace_method.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
 #include "texture/registry.h"
@@ -35,6 +37,8 @@ const std::vector<StageDescription>& frame_stages() {
        "how much of each light reaches a point: the S_i of the illumination equation", "none"},
       {Stage::transparency, "transparency",
        "how surfaces behind a transparent one show through, and in which order", "opaque"},
+      {Stage::raytrace, "raytrace",
+       "rays beyond visibility: reflection, refraction and shadow rays (replaces shading)", "none"},
   };
   return stages;
 }
@@ -71,6 +75,8 @@ std::vector<std::string> stage_values(Stage stage) {
       return ShadowRegistry::instance().names();
     case Stage::transparency:
       return TransparencyRegistry::instance().names();
+    case Stage::raytrace:
+      return RaytraceRegistry::instance().names();
   }
   return {};
 }
@@ -118,6 +124,10 @@ void Recipe::set(Stage stage, const std::string& text) {
         info.create(resolve_options(info.name, info.options, transparency.options));
       }
       return;
+    case Stage::raytrace:
+      raytrace = parse_choice(RaytraceRegistry::instance(), text);
+      raytrace_settings(raytrace.name, raytrace.options);  // checks the numbers
+      return;
   }
 }
 
@@ -139,17 +149,22 @@ std::string Recipe::get(Stage stage) const {
       return shadow.label;
     case Stage::transparency:
       return transparency.label;
+    case Stage::raytrace:
+      return raytrace.label;
   }
   return {};
 }
 
 std::string Recipe::label() const {
   std::vector<std::string> parts;
+  // A ray tracer lights every hit itself: it shows in place of the shading method.
+  const bool traced = raytrace.name != "none";
+  const bool lit = shading.name != "unlit" || traced;
   for (const StageDescription& d : frame_stages()) {
     const std::string value = get(d.stage);
-    // Visibility and shading always show, and the illumination model of a lit frame; the rest
-    // when they differ from their defaults.
-    const bool lit = shading.name != "unlit";
+    // Visibility and shading (or the ray tracer) always show, and the illumination model of a lit
+    // frame; the rest when they differ from their defaults.
+    if (d.stage == Stage::shading && traced) continue;
     if (d.stage == Stage::visibility || d.stage == Stage::shading ||
         (d.stage == Stage::illumination && lit) || value != d.default_value) {
       parts.push_back(value);
@@ -176,6 +191,16 @@ Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied) {
       if (option != "order" && option != "max-layers") text += ":" + option + "=" + value;
     }
     r.transparency = parse_choice(TransparencyRegistry::instance(), text);
+  }
+  if (recipe.raytrace.name != "none" || varied == Stage::raytrace) {
+    std::string text = "whitted:max-depth=" + std::to_string(kDeepReferenceDepth) +
+                       ":min-weight=" + number_text(kDeepReferenceWeight);
+    if (recipe.raytrace.name == "whitted") {
+      for (const auto& [option, value] : recipe.raytrace.options) {
+        if (option != "max-depth" && option != "min-weight") text += ":" + option + "=" + value;
+      }
+    }
+    r.raytrace = parse_choice(RaytraceRegistry::instance(), text);
   }
   return r;
 }

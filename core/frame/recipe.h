@@ -10,6 +10,9 @@
 //                 shadow-rays: the reference)
 //   transparency  how the surfaces behind a transparent one show through (opaque, interpolated,
 //                 filtered; each with an order, a-buffer: the reference)
+//   raytrace      rays beyond visibility (none, whitted): with a ray tracer, each pixel's colour is
+//                 its tree of rays', lit by the illumination model at every hit; the shading and
+//                 transparency stages then have nothing to do (the tracer refracts)
 // Any stage can be varied while the others stay fixed (`compare --vary
 // shading=flat,gouraud,phong`).
 #pragma once
@@ -32,7 +35,8 @@ enum class Stage {
   shading,
   illumination,
   shadow,
-  transparency
+  transparency,
+  raytrace
 };
 
 struct StageDescription {
@@ -57,6 +61,7 @@ struct Recipe {
   Choice illumination{"blinn", {}, "blinn"};
   Choice shadow{"none", {}, "none"};
   Choice transparency{"opaque", {}, "opaque"};
+  Choice raytrace{"none", {}, "none"};
 
   // Sets one stage from its text ("phong", "zbuffer:depth-format=fixed16", "back+frustum"),
   // checked against the stage's registry (UsageError naming what is valid).
@@ -71,7 +76,9 @@ struct Recipe {
 // shaded `exact`ly with perspective-correct interpolation, and with the shadow family's reference
 // (shadow-rays) where the recipe casts shadows or its shadow stage is the one `varied` (so that
 // "none" is measured against the true shadows too), and its transparency model's layers found
-// by the A-buffer, every one kept.
+// by the A-buffer, every one kept; and where the recipe ray-traces or its raytrace stage is the
+// one varied, whitted traced deep (max-depth 32, min-weight 1e-6) with the recipe's other
+// ray-tracing options.
 Recipe reference_recipe(const Recipe& recipe, std::optional<Stage> varied = std::nullopt);
 
 // "--vary STAGE=A,B,C": the stage and its values, each checked.

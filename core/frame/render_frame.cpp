@@ -21,6 +21,33 @@ bool has_textures(const Scene& scene) {
                      [](const Polygon& p) { return p.texture >= 0; });
 }
 
+void publish_raytrace(const RaytracedFrame& r, CounterSet& c) {
+  const RaytraceCounts& n = r.counts;
+  c.set("raytrace/primary_rays", double(n.primary));
+  c.set("raytrace/reflected_rays", double(n.reflected));
+  c.set("raytrace/refracted_rays", double(n.refracted));
+  c.set("raytrace/shadow_rays", double(n.shadow));
+  c.set("raytrace/rays_per_pixel", r.rays.empty() ? 0.0 : double(n.rays()) / double(r.rays.size()));
+  c.set("raytrace/missed", double(n.missed));
+  c.set("raytrace/stopped_by_weight", double(n.by_weight));
+  c.set("raytrace/stopped_by_depth", double(n.by_depth));
+  c.set("raytrace/total_internal_reflections", double(n.total_internal_reflections));
+  c.set("raytrace/media_overflows", double(n.media_overflows));
+  const std::uint64_t traced = n.rays();
+  c.set("raytrace/triangle_tests_per_ray",
+        traced ? double(n.triangle_tests) / double(traced) : 0.0);
+  c.set("raytrace/samples", double(n.samples));
+  c.set("raytrace/aa_splits", double(n.aa_splits));
+  for (std::size_t d = 0; d < n.rays_at_depth.size(); ++d) {
+    if (n.rays_at_depth[d] > 0)
+      c.set("raytrace/rays_at_depth_" + std::to_string(d), double(n.rays_at_depth[d]));
+  }
+  c.set("raytrace/triangles", double(r.triangles));
+  c.set("raytrace/build_ms", r.build_ms);
+  c.set("raytrace/ms", r.trace_ms);
+  c.set("raytrace/rays_per_second", r.trace_ms > 0 ? double(traced) / (r.trace_ms / 1000.0) : 0.0);
+}
+
 void publish(const Frame& f, CounterSet& c) {
   const ShadedFrame& s = f.shaded;
   c.set("shading/lighting_evaluations", double(s.counts.evaluations));
@@ -71,6 +98,7 @@ void publish(const Frame& f, CounterSet& c) {
       c.set("shadow/nodes_visited", double(q.nodes_visited));
     }
   }
+  if (f.raytraced) publish_raytrace(*f.raytraced, c);
   if (!f.layers_per_pixel.empty()) {
     std::uint64_t layered = 0, layers = 0;
     for (std::uint32_t n : f.layers_per_pixel) layered += n > 0, layers += n;
@@ -125,7 +153,10 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   const int threads =
       method_options.count("threads") ? threads_from(method_info.name, method_options) : 1;
   const bool shadows = recipe.shadow.name != "none";
-  const bool needs_surface = method_info.needs_surface || shadows || textures != nullptr;
+  const RaytraceSettings raytrace =
+      raytrace_settings(recipe.raytrace.name, recipe.raytrace.options);
+  const bool needs_surface = method_info.needs_surface || shadows || textures != nullptr ||
+                             (raytrace.enabled && raytrace.primary == PrimaryRays::visibility);
   if (needs_surface) {
     std::vector<double> samples;
     for (int r = 0; r < repeat; ++r) {
@@ -162,52 +193,67 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
                           textured ? &textured->textured : nullptr,
                           model_info.name};
   };
-  const ShadingContext context = context_for(visible, f.surface, f.textured);
-  std::vector<double> samples;
-  for (int r = 0; r < repeat; ++r) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f.shaded = method->shade(context);
-    samples.push_back(ms_since(t0));
-  }
-  f.shading_time = summarize_times(samples);
-
-  // 5b. Transparency: every layer a pixel shows, each textured and shaded as the visible one is,
-  // then composited back to front.
-  const TransparencyInfo& transparency_info =
-      TransparencyRegistry::instance().get(recipe.transparency.name);
-  const TransparencySettings transparency = transparency_info.create(resolve_options(
-      transparency_info.name, transparency_info.options, recipe.transparency.options));
-  const bool alpha_test = transparency.alpha_cutoff > 0.0 && textures;
-  if ((transparency.blend && has_transparent_polygons(scene)) || alpha_test) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const FragmentTest keep =
-        alpha_test ? alpha_test_of(scene, screen, *textures, transparency.alpha_cutoff, filter)
-                   : FragmentTest{};
-    const Layers layers = collect_layers(
-        screen, transparency.order, transparency.max_layers,
-        [&](PolygonId id) { return !transparency.blend || is_opaque(scene, id); }, keep);
-    std::vector<ShadedFrame> shaded_layers(layers.frames.size());
-    std::vector<const std::vector<glm::vec3>*> colours;
-    for (std::size_t l = 0; l < layers.frames.size(); ++l) {
-      if (l == 0 && layers.frames[0].ids == visible.ids) {
-        colours.push_back(&f.shaded.color);  // the visible surface, shaded already
-        continue;
-      }
-      SurfaceBuffer surface;
-      if (needs_surface)
-        surface =
-            build_surface_buffer(scene, screen, layers.frames[l], recipe.interpolation, threads);
-      std::optional<TexturedFrame> textured;
-      if (textures) textured = render_textured(scene, surface, *textures, filter);
-      shaded_layers[l] = method->shade(context_for(layers.frames[l], surface, textured));
-      f.shaded.counts += shaded_layers[l].counts;
-      colours.push_back(&shaded_layers[l].color);
+  if (raytrace.enabled) {
+    // 5c. The ray tracer colours every pixel; it lights each hit itself and refracts through
+    // transparent surfaces, so neither the shading method nor the transparency model runs.
+    const RaytraceInput input{
+        scene,    screen, visible, &f.surface, f.textured ? &*f.textured : nullptr,
+        textures, filter, *model,  lighting};
+    f.raytraced = raytrace_frame(input, raytrace, repeat);
+    f.shaded.width = visible.width;
+    f.shaded.height = visible.height;
+    f.shaded.color = f.raytraced->color;
+    f.shaded.lights.assign(f.shaded.color.size(), 0);
+    f.shaded.counts = f.raytraced->counts.illumination;
+    f.shading_time = summarize_times({f.raytraced->trace_ms});
+  } else {
+    const ShadingContext context = context_for(visible, f.surface, f.textured);
+    std::vector<double> samples;
+    for (int r = 0; r < repeat; ++r) {
+      const auto t0 = std::chrono::steady_clock::now();
+      f.shaded = method->shade(context);
+      samples.push_back(ms_since(t0));
     }
-    f.shaded.color =
-        composite_layers(scene, layers, colours, transparency.blend.get(), transparency.clamp_each);
-    f.layers_per_pixel = layers.per_pixel;
-    f.layer_counts = layers.counts;
-    f.transparency_ms = ms_since(t0);
+    f.shading_time = summarize_times(samples);
+
+    // 5b. Transparency: every layer a pixel shows, each textured and shaded as the visible one is,
+    // then composited back to front.
+    const TransparencyInfo& transparency_info =
+        TransparencyRegistry::instance().get(recipe.transparency.name);
+    const TransparencySettings transparency = transparency_info.create(resolve_options(
+        transparency_info.name, transparency_info.options, recipe.transparency.options));
+    const bool alpha_test = transparency.alpha_cutoff > 0.0 && textures;
+    if ((transparency.blend && has_transparent_polygons(scene)) || alpha_test) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const FragmentTest keep =
+          alpha_test ? alpha_test_of(scene, screen, *textures, transparency.alpha_cutoff, filter)
+                     : FragmentTest{};
+      const Layers layers = collect_layers(
+          screen, transparency.order, transparency.max_layers,
+          [&](PolygonId id) { return !transparency.blend || is_opaque(scene, id); }, keep);
+      std::vector<ShadedFrame> shaded_layers(layers.frames.size());
+      std::vector<const std::vector<glm::vec3>*> colours;
+      for (std::size_t l = 0; l < layers.frames.size(); ++l) {
+        if (l == 0 && layers.frames[0].ids == visible.ids) {
+          colours.push_back(&f.shaded.color);  // the visible surface, shaded already
+          continue;
+        }
+        SurfaceBuffer surface;
+        if (needs_surface)
+          surface =
+              build_surface_buffer(scene, screen, layers.frames[l], recipe.interpolation, threads);
+        std::optional<TexturedFrame> textured;
+        if (textures) textured = render_textured(scene, surface, *textures, filter);
+        shaded_layers[l] = method->shade(context_for(layers.frames[l], surface, textured));
+        f.shaded.counts += shaded_layers[l].counts;
+        colours.push_back(&shaded_layers[l].color);
+      }
+      f.shaded.color = composite_layers(scene, layers, colours, transparency.blend.get(),
+                                        transparency.clamp_each);
+      f.layers_per_pixel = layers.per_pixel;
+      f.layer_counts = layers.counts;
+      f.transparency_ms = ms_since(t0);
+    }
   }
 
   // 6. S_i at every pixel.

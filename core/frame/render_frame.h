@@ -9,6 +9,8 @@
 //   5. shading with the chosen illumination model and shadows, timed; with a transparency model
 //      and transparent polygons, every layer of each pixel found in the model's order, each
 //      shaded the same way, and the layers composited back to front,
+//   5c. with a ray tracer (raytrace stage): each pixel's tree of rays instead of steps 5 and 5b
+//      (raytrace/raytraced_frame.h), timed,
 //   6. with shadows: each light's S_i at every pixel (frame/shadow_factors.h), untimed, for
 //   comparisons,
 //   7. every stage's counters into one CounterSet.
@@ -23,6 +25,7 @@
 #include "io/image.h"
 #include "measure/image_error.h"
 #include "measure/timing.h"
+#include "raytrace/raytraced_frame.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
 #include "texture/textured_render.h"
@@ -49,6 +52,7 @@ struct Frame {
   ShadedFrame shaded;                           // with transparency: the composited colour
   std::vector<std::uint32_t> layers_per_pixel;  // transparency: layers composited (empty when none)
   LayerCounts layer_counts;
+  std::optional<RaytracedFrame> raytraced;  // with a ray tracer: its rays per pixel and counts
   double transparency_ms = 0.0;  // finding, shading and compositing the layers
   CounterSet counters;           // every stage's, visibility's included
   TimingStats surface_time, shading_time;

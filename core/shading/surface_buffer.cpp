@@ -101,10 +101,15 @@ SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen
   b.geometry.assign(polygons, {});
   b.triangle_tests = 0;
 
-  // 1. Every polygon seen, prepared once.
+  // 1. Every polygon seen, prepared once. The screen scene holds only the polygons that survived
+  // clipping and culling, in id order: found by id, not by position.
+  std::vector<const ScreenPolygon*> screen_of(polygons, nullptr);
+  for (const ScreenPolygon& sp : screen.polygons) {
+    if (sp.id < polygons) screen_of[sp.id] = &sp;
+  }
   std::vector<char> seen(polygons, 0);
   for (PolygonId id : b.ids) {
-    if (id < polygons) seen[id] = 1;
+    if (id < polygons && screen_of[id]) seen[id] = 1;
   }
   seen[kBackgroundId] = 0;
   std::vector<PreparedPolygon> prepared(polygons);
@@ -113,7 +118,7 @@ SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen
     if (!seen[id]) continue;
     const Polygon& polygon = scene.polygons[id - 1];
     b.geometry[id] = polygon_geometry(polygon, scene.camera);
-    prepared[id] = prepare(screen.view, polygon, screen.polygons[id - 1], interpolation);
+    prepared[id] = prepare(screen.view, polygon, *screen_of[id], interpolation);
     any_uvs = any_uvs || !polygon.uvs.empty();
   }
   for (std::vector<double>* field : {&b.u, &b.v, &b.du_dx, &b.dv_dx, &b.du_dy, &b.dv_dy}) {
@@ -133,9 +138,9 @@ SurfaceBuffer build_surface_buffer(const Scene& scene, const ScreenScene& screen
       for (int i = 0; i < b.width; ++i) {
         const std::size_t k = visible.index(i, j);
         const PolygonId id = b.ids[k];
-        if (id == kBackgroundId || id >= polygons) continue;
+        if (id == kBackgroundId || id >= polygons || !seen[id]) continue;
         const Polygon& polygon = scene.polygons[id - 1];
-        const ScreenPolygon& sp = screen.polygons[id - 1];
+        const ScreenPolygon& sp = *screen_of[id];
         const PreparedPolygon& pp = prepared[id];
         const PolygonGeometry& g = b.geometry[id];
         // The point in the weights' space: the eye ray's hit on the plane, or the pixel centre.

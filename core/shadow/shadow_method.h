@@ -25,6 +25,8 @@
 
 namespace cgw {
 
+class WorldRayCaster;
+
 // What preparing cost: published as shadow/... counters beside the queries' ShadowCounts.
 struct ShadowBuild {
   double build_ms = 0.0;
@@ -81,6 +83,14 @@ ShadowInfo shadow_rays_info();
 std::unique_ptr<PreparedShadows> prepare_shadows(const Scene& scene, const ScreenScene& screen,
                                                  const Lighting& lighting, const std::string& name,
                                                  const OptionValues& options);
+
+// shadow-rays through a caster the caller has built already (the ray tracer's), so that one tree
+// serves every ray of a frame; `offset` as shadow-rays' option. `filtered`: a transparent surface
+// between the point and the light passes the mean of its Kt instead of hiding the light (the
+// straight line to the light, not refracted: POV-Ray's rule for transparent objects' shadows).
+std::unique_ptr<PreparedShadows> shadow_rays_through(std::shared_ptr<const WorldRayCaster> caster,
+                                                     const Scene& scene, const Lighting& lighting,
+                                                     double offset, bool filtered);
 
 // A point's offset to the light: the unit vector towards it and the distance along it (infinity
 // for a directional light), the same for every method.

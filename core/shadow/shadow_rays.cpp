@@ -13,11 +13,22 @@
 namespace cgw {
 
 namespace {
+// A transparent surface on the way to the light: what it passes (the mean of its Kt).
+double passed_by(const Scene& scene, PolygonId id) {
+  const Polygon& p = scene.polygons[id - 1];
+  const Material m =
+      p.material >= 0 ? scene.materials[std::size_t(p.material)] : default_material(p.color);
+  return (m.kt.x + m.kt.y + m.kt.z) / 3.0;
+}
+
+// How many transparent surfaces a filtered shadow ray passes before it counts as blocked.
+constexpr int kMaxFilteredSurfaces = 64;
+
 class PreparedRays final : public PreparedShadows {
  public:
-  PreparedRays(const Scene& scene, const Lighting& lighting, const std::string& caster,
-               double offset)
-      : lights_(lighting.lights), caster_(make_world_caster(caster, scene)) {
+  PreparedRays(std::shared_ptr<const WorldRayCaster> caster, const Scene& scene,
+               const Lighting& lighting, double offset, bool filtered)
+      : scene_(scene), lights_(lighting.lights), caster_(std::move(caster)), filtered_(filtered) {
     Aabb box;
     for (const Polygon& p : scene.polygons) {
       for (const glm::dvec3& v : p.vertices) box.extend(v);
@@ -31,17 +42,31 @@ class PreparedRays final : public PreparedShadows {
   ShadowAnswer query(std::size_t light, const ShadowSample& s,
                      ShadowCounts& counts) const override {
     const TowardLight to = toward_light(lights_[light], s.position);
-    const WorldRay ray{s.position, to.direction, t_min_, to.distance, s.polygon};
+    WorldRay ray{s.position, to.direction, t_min_, to.distance, s.polygon};
     WorldRayCounts rc;
-    const bool hidden = caster_->occluded(ray, rc);
+    double visible = 1.0;
+    if (!filtered_) {
+      visible = caster_->occluded(ray, rc) ? 0.0 : 1.0;
+    } else {
+      for (int passed = 0; visible > 0.0; ++passed) {
+        const auto hit = caster_->closest(ray, rc);
+        if (!hit) break;
+        visible = passed < kMaxFilteredSurfaces ? visible * passed_by(scene_, hit->polygon) : 0.0;
+        ray.origin = hit->point;
+        ray.t_max -= hit->t;
+        ray.exclude = hit->polygon;
+      }
+    }
     counts.rays += rc.rays, counts.triangle_tests += rc.triangle_tests,
         counts.nodes_visited += rc.nodes_visited;
-    return {hidden ? 0.0 : 1.0, kBackgroundId};
+    return {visible, kBackgroundId};
   }
 
  private:
+  const Scene& scene_;
   std::vector<Light> lights_;
-  std::unique_ptr<WorldRayCaster> caster_;
+  std::shared_ptr<const WorldRayCaster> caster_;
+  bool filtered_ = false;
   double t_min_ = 0.0;
 };
 
@@ -50,7 +75,7 @@ class ShadowRays final : public ShadowMethod {
   ShadowRays(std::string caster, double offset) : caster_(std::move(caster)), offset_(offset) {}
   std::unique_ptr<PreparedShadows> prepare(const Scene& scene, const ScreenScene&,
                                            const Lighting& lighting) const override {
-    return std::make_unique<PreparedRays>(scene, lighting, caster_, offset_);
+    return shadow_rays_through(make_world_caster(caster_, scene), scene, lighting, offset_, false);
   }
 
  private:
@@ -58,6 +83,12 @@ class ShadowRays final : public ShadowMethod {
   double offset_;
 };
 }  // namespace
+
+std::unique_ptr<PreparedShadows> shadow_rays_through(std::shared_ptr<const WorldRayCaster> caster,
+                                                     const Scene& scene, const Lighting& lighting,
+                                                     double offset, bool filtered) {
+  return std::make_unique<PreparedRays>(std::move(caster), scene, lighting, offset, filtered);
+}
 
 ShadowInfo shadow_rays_info() {
   ShadowInfo info;

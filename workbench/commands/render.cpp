@@ -63,7 +63,7 @@ int run_render(const Args& args) {
   const std::string& algorithm = frame.visibility.algorithm;
 
   // The shading reference, when the frame is lit and something asks for its error.
-  const bool lit = recipe.shading.name != "unlit";
+  const bool lit = recipe.shading.name != "unlit" || frame.raytraced;
   std::optional<Frame> reference;
   std::optional<FrameComparison> comparison;
   if (lit && (args.has("stats") || args.has("error-heat") || args.has("shadow-error"))) {
@@ -110,6 +110,17 @@ int run_render(const Args& args) {
     write_png(*layers, counter_heat_map(frame.layers_per_pixel, visible.width, visible.height,
                                         "transparency layers", "layers per pixel"));
   }
+  for (const char* flag : {"rays-heat", "ray-depth-heat"}) {
+    const auto file = args.get(flag);
+    if (!file) continue;
+    if (!frame.raytraced)
+      throw UsageError(std::string("--") + flag + " shows the ray tracer's rays per pixel; give --raytrace whitted");
+    const bool rays = std::string(flag) == "rays-heat";
+    write_png(*file, counter_heat_map(rays ? frame.raytraced->rays : frame.raytraced->depth,
+                                      visible.width, visible.height,
+                                      rays ? "rays per pixel" : "depth reached + 1",
+                                      rays ? "rays (every kind)" : "bounces + 1"));
+  }
   if (auto map = args.get("shadow-map")) {
     if (!frame.shadows || frame.shadows->depth_maps(0).empty()) {
       throw UsageError(
@@ -140,9 +151,16 @@ int run_render(const Args& args) {
   if (trace) write_json_file(*args.get("trace"), trace_json(algorithm, *trace));
   std::cout << frame.recipe.label() << ": " << visible.width << "x" << visible.height << " in "
             << frame.visibility.time.median_ms << " ms visibility";
-  if (lit)
+  if (frame.raytraced) {
+    const RaytracedFrame& r = *frame.raytraced;
+    std::cout << " + " << frame.surface_time.median_ms << " ms surface + " << r.trace_ms
+              << " ms rays (" << r.counts.rays() << " rays: " << r.counts.primary << " primary, "
+              << r.counts.reflected << " reflected, " << r.counts.refracted << " refracted, "
+              << r.counts.shadow << " shadow)";
+  } else if (lit) {
     std::cout << " + " << frame.surface_time.median_ms << " ms surface + "
               << frame.shading_time.median_ms << " ms shading";
+  }
   if (!frame.layers_per_pixel.empty()) {
     std::cout << " + " << frame.transparency_ms << " ms transparency ("
               << frame.counters.get("transparency/max_layers") << " layers at most)";
@@ -171,7 +189,8 @@ Command render_command() {
        "[--depth d.exr] [--heat complexity.png [--heat-counter NAME]] [--error-heat e.png] "
        "[--lights-heat l.png] [--shadow NAME] [--shadow-map m.png] [--shadow-error s.png] "
        "[--transparency NAME] "
-       "[--layers-heat l.png] [--stats s.json]",
+       "[--layers-heat l.png] [--raytrace NAME] [--rays-heat r.png] [--ray-depth-heat d.png] "
+       "[--stats s.json]",
        {scene_flag(),
         max_texels_flag(),
         {"algo", "NAME",
@@ -193,6 +212,10 @@ Command render_command() {
          "lit frames: per-pixel error against the shading reference (PNG, red = 16 steps)", true},
         {"lights-heat", "FILE", "lit frames: lights that reached each pixel (PNG)", true},
         {"layers-heat", "FILE", "transparency: layers composited at each pixel (PNG)", true},
+        {"rays-heat", "FILE", "raytrace: rays of every kind cast for each pixel (PNG)", true},
+        {"ray-depth-heat", "FILE",
+         "raytrace: the deepest bounce each pixel's rays reached, + 1 (PNG; 0 = nothing hit)",
+         true},
         {"shadow-map", "FILE",
          "shadow-zbuffer: the first light's depth maps (PNG; a cube's six faces)", true},
         {"shadow-error", "FILE",
