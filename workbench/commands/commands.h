@@ -27,6 +27,7 @@ Command compare_command();
 Command bench_command();
 Command pick_command();
 Command pvs_command();
+Command povray_command();  // workbench/commands/povray.cpp
 Command texture_command();
 Command colour_command();
 Command color_command();  // the same, spelt the American way
