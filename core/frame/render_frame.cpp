@@ -268,6 +268,44 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   return f;
 }
 
+RayTree ray_tree_at(const Scene& scene, const ScreenScene& screen, const Frame& frame, int x, int y,
+                    const std::vector<Texture>* textures) {
+  const Recipe& recipe = frame.recipe;
+  const RaytraceSettings settings =
+      raytrace_settings(recipe.raytrace.name, recipe.raytrace.options);
+  if (!settings.enabled) throw UsageError("a ray tree needs a ray tracer: give --raytrace whitted");
+  if (x < 0 || y < 0 || x >= frame.width() || y >= frame.height())
+    throw UsageError("pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                     std::to_string(frame.width()) + "x" + std::to_string(frame.height()) +
+                     " frame");
+  std::vector<Texture> own_textures;
+  if (has_textures(scene) && !textures) {
+    own_textures = make_scene_textures(scene);
+    textures = &own_textures;
+  }
+  FilterChoice filter;
+  if (recipe.filter.name != "scene") {
+    filter.filter = recipe.filter.name;
+    filter.options = recipe.filter.options;
+  }
+  const IlluminationInfo& model_info =
+      IlluminationRegistry::instance().get(recipe.illumination.name);
+  const auto model = model_info.create(
+      resolve_options(model_info.name, model_info.options, recipe.illumination.options));
+  Lighting lighting = scene_lighting(scene);
+  lighting.shadow = frame.shadows.get();
+  const RaytraceInput input{scene,
+                            screen,
+                            frame.visibility.frame,
+                            &frame.surface,
+                            frame.textured ? &*frame.textured : nullptr,
+                            has_textures(scene) ? textures : nullptr,
+                            filter,
+                            *model,
+                            lighting};
+  return trace_pixel(input, settings, x, y);
+}
+
 FrameComparison compare_frames(const Frame& frame, const Frame& reference) {
   FrameComparison c;
   const std::size_t n = frame.shaded.color.size();

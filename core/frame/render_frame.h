@@ -53,8 +53,8 @@ struct Frame {
   std::vector<std::uint32_t> layers_per_pixel;  // transparency: layers composited (empty when none)
   LayerCounts layer_counts;
   std::optional<RaytracedFrame> raytraced;  // with a ray tracer: its rays per pixel and counts
-  double transparency_ms = 0.0;  // finding, shading and compositing the layers
-  CounterSet counters;           // every stage's, visibility's included
+  double transparency_ms = 0.0;             // finding, shading and compositing the layers
+  CounterSet counters;                      // every stage's, visibility's included
   TimingStats surface_time, shading_time;
 
   int width() const { return shaded.width; }
@@ -65,6 +65,11 @@ struct Frame {
 
 Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& recipe,
                    const FrameOptions& options = {});
+
+// The ray tree of pixel (x, y) of a ray-traced frame, traced again as the frame traced it (its
+// recipe, shadows and texture filter). Throws UsageError when the frame has no ray tracer.
+RayTree ray_tree_at(const Scene& scene, const ScreenScene& screen, const Frame& frame, int x, int y,
+                    const std::vector<Texture>* textures = nullptr);
 
 // One frame against the shading family's reference (reference_recipe()): the error in display
 // terms over the pixels either covers.

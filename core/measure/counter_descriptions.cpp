@@ -524,11 +524,11 @@ std::vector<CounterDescription> make_table() {
       {.name = "shading/rmse",
        .unit = "ratio",
        .meaning = "RMSE of the frame's colours against its reference's (sRGB-encoded, 0..1)",
-       .kept_by = {{"bench", {"shading", "shadow"}}}},
+       .kept_by = {{"bench", {"shading", "shadow", "raytrace"}}}},
       {.name = "shading/max_error",
        .unit = "ratio",
        .meaning = "largest channel error against the reference (sRGB-encoded, 0..1)",
-       .kept_by = {{"bench", {"shading"}}}},
+       .kept_by = {{"bench", {"shading", "raytrace"}}}},
       // Shadows: every method but `none`.
       {.name = "shadow/build_ms",
        .unit = "ms",

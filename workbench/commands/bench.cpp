@@ -72,6 +72,7 @@ int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
   if (family == "texture") return run_texture_bench(args);
   if (family == "shadow") return run_shadow_bench(args);
+  if (family == "raytrace") return run_raytrace_bench(args);
   if (family == "shading") {
     if (args.has("scale") && (args.has("levels") || args.has("algo")))
       throw UsageError("--levels and --algo are not for --family shading --scale");
@@ -86,8 +87,9 @@ int run_bench(const Args& args) {
                        " belongs to --family texture --scale (or shading --scale)");
   }
   if (family != "visibility" && family != "rays" && family != "world-rays") {
-    throw UsageError("--family " + family +
-                     ": expected visibility, texture, shading, shadow, rays or world-rays");
+    throw UsageError(
+        "--family " + family +
+        ": expected visibility, texture, shading, shadow, raytrace, rays or world-rays");
   }
   const std::filesystem::path dir = args.require("out");
   const bool quick = args.has("quick");
@@ -255,7 +257,9 @@ Command bench_command() {
          "against Embree's rtcIntersect1 and rtcOccluded1 on incoherent rays); shadow "
          "(shadow-zbuffer at a sweep of resolutions and biases, shadow-polygons, against "
          "shadow-rays: time against wrongly shadowed pixels); shading (flat, gouraud, phong on a "
-         "sphere and a torus at tessellation levels: time against RMSE to the exact surface)"},
+         "sphere and a torus at tessellation levels: time against RMSE to the exact surface); "
+         "raytrace (whitted at a sweep of max-depth x min-weight on the ray-tracing scenes: "
+         "time against RMSE to whitted traced deep; --threads N)"},
         {"levels", "LIST",
          "--family shading: the surfaces' slices (default 6,8,12,16,24,32,48,64,96)"},
         {"illumination", "NAME", "--family shading: the illumination model (default blinn)"},

@@ -38,6 +38,7 @@ int run_texture_scale_bench(const Args& args);
 int run_shading_bench(const Args& args);
 // bench --family shadow (shadow_bench.cpp).
 int run_shadow_bench(const Args& args);
+int run_raytrace_bench(const Args& args);  // raytrace_bench.cpp
 Command gui_command();  // workbench/gui/gui_commands.cpp
 Command screenshot_command();
 

@@ -5,6 +5,7 @@
 #include "frame/recipe.h"
 #include "illumination/illumination_model.h"
 #include "measure/counter_descriptions.h"
+#include "raytrace/raytrace_method.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
 #include "texture/registry.h"
@@ -97,6 +98,10 @@ nlohmann::ordered_json registry_json() {
   transparency["reference"] =
       "the same model with order=a-buffer (every fragment of a pixel sorted by depth)";
   families.push_back(transparency);
+  nlohmann::ordered_json raytrace =
+      family_json("raytrace", &describe(Stage::raytrace), RaytraceRegistry::instance());
+  raytrace["reference"] = "whitted traced deep: max-depth=32, min-weight=1e-6";
+  families.push_back(raytrace);
   nlohmann::ordered_json interpolation = {{"family", "interpolation"},
                                           {"summary", describe(Stage::interpolation).summary},
                                           {"default", describe(Stage::interpolation).default_value},
@@ -129,6 +134,8 @@ int run_list(const Args& args) {
   print_family("shadow (--shadow; options as NAME:OPTION=VALUE)", ShadowRegistry::instance());
   print_family("transparency (--transparency; reference: the same model with order=a-buffer)",
                TransparencyRegistry::instance());
+  print_family("raytrace (--raytrace; reference: whitted with max-depth=32, min-weight=1e-6)",
+               RaytraceRegistry::instance());
   return kExitOk;
 }
 

@@ -1,12 +1,17 @@
 // workbench pick: what is under one pixel, found by the kd-tree ray caster the GUI uses too.
 // Two different counts: the polygons whose area contains the pixel centre (the depth complexity,
 // every one of them), and the tree's work for the one ray: nodes visited, polygons tested, and
-// how many of those contain the centre (fewer, as the walk stops at the nearest).
+// how many of those contain the centre (fewer, as the walk stops at the nearest). With a ray
+// tracer (--raytrace), the pixel's tree of rays: each ray's kind, depth, weight, hit and what it
+// adds to the pixel.
 #include <iostream>
 
 #include "accel/screen_ray_caster.h"
 #include "commands/commands.h"
+#include "commands/recipe_args.h"
+#include "frame/render_frame.h"
 #include "report/format.h"
+#include "report/ray_tree_text.h"
 
 namespace cgw::cli {
 namespace {
@@ -45,6 +50,14 @@ int run_pick(const Args& args) {
   doc["kdtree_nodes_visited"] = p.work.nodes_visited;
   doc["kdtree_polygons_tested"] = p.work.primitives_tested;
   doc["kdtree_tested_containing_centre"] = p.hit.hits;
+  // With a ray tracer: the pixel's tree of rays.
+  std::optional<RayTree> tree;
+  if (args.has("raytrace")) {
+    const Recipe recipe = recipe_from_args(args);
+    const Frame frame = render_frame(scene, screen, recipe);
+    tree = ray_tree_at(scene, screen, frame, x, y);
+    doc["ray_tree"] = ray_tree_json(*tree, scene);
+  }
   if (args.has("json")) {
     std::cout << doc.dump(2) << "\n";
     return kExitOk;
@@ -64,24 +77,33 @@ int run_pick(const Args& args) {
             << " polygon(s) contain the pixel centre (depth complexity); the kd-tree ray visited "
             << p.work.nodes_visited << " node(s) and tested " << p.work.primitives_tested
             << " polygon(s), " << p.hit.hits << " of them containing the centre\n";
+  if (tree) {
+    std::cout << "ray tree (" << args.get("raytrace").value_or("") << "): pixel colour "
+              << format_value(tree->color.x) << " " << format_value(tree->color.y) << " "
+              << format_value(tree->color.z) << ", " << tree->nodes.size() << " rays\n";
+    for (const std::string& line : ray_tree_lines(*tree, scene)) std::cout << "  " << line << "\n";
+  }
   return kExitOk;
 }
 
 }  // namespace
 
 Command pick_command() {
-  return {{"pick",
-           "Print the polygon under a pixel (its id, the world point and its distance from the "
-           "eye), found by kd-tree ray casting; how many polygons contain the pixel centre; and "
-           "the kd-tree ray's work (nodes visited, polygons tested, those of them containing the "
-           "centre).",
-           "--scene F --pixel X,Y [--size WxH] [--json]",
-           {scene_flag(),
-            max_texels_flag(),
-            size_flag(),
-            {"pixel", "X,Y", "the pixel, column X and row Y (row 0 at the top)"},
-            {"json", "", "print the answer as JSON"}}},
-          run_pick};
+  Command c{{"pick",
+             "Print the polygon under a pixel (its id, the world point and its distance from the "
+             "eye), found by kd-tree ray casting; how many polygons contain the pixel centre; and "
+             "the kd-tree ray's work (nodes visited, polygons tested, those of them containing the "
+             "centre).",
+             "--scene F --pixel X,Y [--size WxH] [--json] [--raytrace whitted[:options] (the "
+             "pixel's ray tree) with the frame's other stages]",
+             {scene_flag(),
+              max_texels_flag(),
+              size_flag(),
+              {"pixel", "X,Y", "the pixel, column X and row Y (row 0 at the top)"},
+              {"json", "", "print the answer as JSON"}}},
+            run_pick};
+  for (const FlagSpec& f : stage_flags(true)) c.spec.flags.push_back(f);
+  return c;
 }
 
 }  // namespace cgw::cli
