@@ -10,6 +10,7 @@
 #include "frame/render_frame.h"
 #include "pipeline/view_transform.h"
 #include "raytrace/ray_tracer.h"
+#include "raytrace/ray_tree_projection.h"
 #include "scene/scene_loader.h"
 
 namespace cgw {
@@ -374,6 +375,37 @@ TEST(SurfaceBuffer, FindsEachPolygonsScreenFormByIdWhenEarlierOnesWereDropped) {
     }
   }
   EXPECT_GT(checked, 1000u);
+}
+
+TEST(RayTreeProjection, ThePrimaryRayIsAPointOnItsPixelAndWhatIsBehindTheEyeIsCut) {
+  const Scene scene = small("raytrace_glass_sphere.json", 160, 120);
+  const ScreenScene screen = build_screen_scene(scene);
+  Recipe r;
+  r.set(Stage::raytrace, "whitted");
+  const Frame f = render_frame(scene, screen, r);
+  const RayTree tree = ray_tree_at(scene, screen, f, 80, 55);
+  const auto segments = project_ray_tree(tree, screen.view, 10.0);
+  ASSERT_FALSE(segments.empty());
+  // Seen from the eye, the primary ray is the pixel centre itself.
+  EXPECT_EQ(segments[0].kind, RayKind::primary);
+  for (const glm::dvec2& p : {segments[0].a, segments[0].b}) {
+    EXPECT_NEAR(p.x, 80.5, 1e-6);
+    EXPECT_NEAR(p.y, 55.5, 1e-6);
+  }
+  // A ray towards the eye's back is cut at the near plane, and one wholly behind it is dropped.
+  RayTree behind;
+  RayNode towards;
+  towards.origin = glm::dvec3(0.0);
+  towards.direction = glm::normalize(scene.camera.eye - glm::dvec3(0.0));
+  towards.t = 2.0 * glm::length(scene.camera.eye);
+  towards.kind = RayKind::reflected;
+  behind.nodes.push_back(towards);
+  RayNode back = towards;
+  back.origin = scene.camera.eye + towards.direction;
+  behind.nodes.push_back(back);
+  const auto cut = project_ray_tree(behind, screen.view, 10.0);
+  ASSERT_EQ(cut.size(), 1u);
+  EXPECT_TRUE(std::isfinite(cut[0].b.x) && std::isfinite(cut[0].b.y));
 }
 
 }  // namespace

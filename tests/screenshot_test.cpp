@@ -379,4 +379,20 @@ TEST_F(Screenshot, BareWorkbenchWithADisplayOpensTheWindow) {
   EXPECT_EQ(o.exit_code, 124) << o.output;
 }
 
+TEST_F(Screenshot, TheProbedPixelsRayTreeIsDrawnOverTheRayTracedPaneOnly) {
+  const fs::path out = dir / "rays.png";
+  const Outcome o =
+      workbench("screenshot --scene '" + (kScenes / "raytrace_glass_sphere.json").string() +
+                "' --vary raytrace=whitted,none --shading phong --probe 160x110 "
+                "--hide-stages --repeat 1 --size 1000x700 --out '" +
+                out.string() + "'");
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  const Image8 image = read_png(out);
+  // The reflected ray cyan, the refracted orange, the shadow ray yellow (ray_tree_drawing.cpp).
+  for (const std::uint32_t colour : {0x40E0FFu, 0xFFA020u, 0xFFF040u}) {
+    EXPECT_GT(count_colours(image, 0, 500, {colour}), 5u) << std::hex << colour;
+    EXPECT_EQ(count_colours(image, 500, 1000, {colour}), 0u) << std::hex << colour;
+  }
+}
+
 }  // namespace

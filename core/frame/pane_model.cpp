@@ -9,6 +9,7 @@
 #include "illumination/light_terms.h"
 #include "measure/id_difference.h"
 #include "pipeline/backface_cull.h"
+#include "raytrace/ray_tree_text.h"
 #include "raytrace/raytrace_method.h"
 #include "shadow/shadow_images.h"
 #include "shadow/shadow_method.h"
@@ -255,6 +256,11 @@ PixelLayer depth_map_layer(const PaneOutput& out) {
 }
 
 std::vector<PixelLayer> shading_layers(const PaneOutput& out) {
+  if (out.frame->raytraced) {  // what the ray tracer cast, first
+    const RaytracedFrame& r = *out.frame->raytraced;
+    return {{"rays per pixel", r.rays, {"rays (every kind)"}},
+            {"depth reached (+1)", r.depth, {"bounces + 1"}}};
+  }
   if (!out.lit()) return {};  // unlit: no light reaches anything
   std::vector<PixelLayer> layers{{"lights per pixel", out.frame->shaded.lights, {"lights"}}};
   if (!out.frame->layers_per_pixel.empty())
@@ -669,10 +675,25 @@ std::vector<std::string> PaneOutput::probe(int x, int y) const {
     std::snprintf(text, sizeof text, "error %.4f", static_cast<double>(error[at]));
     lines.push_back(text);
   }
+  if (const auto tree = ray_tree(x, y)) {
+    lines.push_back("ray tree: " + std::to_string(tree->nodes.size()) +
+                    " rays (drawn over the image: primary white, reflected cyan, refracted "
+                    "orange, shadow yellow, hidden red)");
+    for (std::string& line : ray_tree_lines(*tree, *scene)) lines.push_back("  " + line);
+    return lines;  // the tree's local terms say what lighting_lines would
+  }
   if (const auto lit = lighting(x, y)) {
     for (std::string& line : lighting_lines(*lit)) lines.push_back(std::move(line));
   }
   return lines;
+}
+
+std::optional<RayTree> PaneOutput::ray_tree(int x, int y) const {
+  if (!frame || !frame->raytraced || !scene || !screen) return std::nullopt;
+  if (x < 0 || y < 0 || x >= width || y >= height) return std::nullopt;
+  if (!ray_tree_ || ray_tree_->pixel_x != x || ray_tree_->pixel_y != y)
+    ray_tree_ = std::make_shared<const RayTree>(ray_tree_at(*scene, *screen, *frame, x, y));
+  return *ray_tree_;
 }
 
 std::string PaneOutput::trace_note() const {

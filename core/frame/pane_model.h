@@ -211,6 +211,9 @@ class PaneOutput {
   // frame has no surface buffer; one is built for the probe the first time it is asked).
   std::optional<LightingAtPixel> lighting(int x, int y) const;
   bool lit() const { return frame && frame->shaded.counts.evaluations > 0; }
+  // On a ray-traced pane: pixel (x, y)'s tree of rays, traced again as the frame traced it (the
+  // last one asked is kept; asked from one thread, as the probe is).
+  std::optional<RayTree> ray_tree(int x, int y) const;
   std::size_t trace_steps() const { return trace ? trace->events().size() : 0; }
   std::string trace_note() const;  // e.g. "first 200000 of 512000 steps kept"
   // Step `step` in words (visibility/trace_steps.h), e.g. "painter: swap P=3 Q=5 (...)".
@@ -223,6 +226,7 @@ class PaneOutput {
   // in world terms, by the same pick() as `workbench pick`.
   mutable std::shared_ptr<const ScreenRayCaster> picker_;
   mutable std::shared_ptr<const SurfaceBuffer> surface_;
+  mutable std::shared_ptr<const RayTree> ray_tree_;
 };
 
 // A run that failed: only its label and message.

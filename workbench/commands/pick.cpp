@@ -11,7 +11,7 @@
 #include "commands/recipe_args.h"
 #include "frame/render_frame.h"
 #include "report/format.h"
-#include "report/ray_tree_text.h"
+#include "raytrace/ray_tree_text.h"
 
 namespace cgw::cli {
 namespace {

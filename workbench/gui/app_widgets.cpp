@@ -623,6 +623,11 @@ void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_h
     draw->PopClipRect();
   }
   const auto [hx, hy] = hovered_;
+  if (const auto tree = out.ray_tree(hx, hy)) {
+    draw->PushClipRect(origin, {origin.x + size.x, origin.y + size.y}, true);
+    draw_ray_tree(*tree, *out.screen, canvas, out.scene.get());
+    draw->PopClipRect();
+  }
   if (hx >= 0 && hx < out.width && hy >= 0 && hy < out.height) {
     // The same pixel is marked in every pane: white inside black, seen on any colour.
     const ImVec2 a = canvas.at(hx - 1, hy - 1), b = canvas.at(hx + 2, hy + 2);

@@ -66,6 +66,9 @@ TraceDrawing trace_drawing(const PaneOutput& out, std::size_t step);
 bool has_step_drawer(std::string_view algorithm, std::string_view step);
 // Draws trace_drawing(out, step) over the pane's image.
 void draw_trace(const PaneOutput& out, const ImageCanvas& canvas, std::size_t step);
+// A pixel's ray tree over the image (ray_tree_drawing.cpp); `scene` sizes the rays that miss.
+void draw_ray_tree(const RayTree& tree, const ScreenScene& screen, const ImageCanvas& canvas,
+                   const Scene* scene);
 
 // Traces that build the image region by region (Warnock's windows): by pixel, the step that
 // decided it (kNotDecided where no kept step did). Empty for the other algorithms.

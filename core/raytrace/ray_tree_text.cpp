@@ -1,4 +1,4 @@
-#include "report/ray_tree_text.h"
+#include "raytrace/ray_tree_text.h"
 
 #include <cstdio>
 
