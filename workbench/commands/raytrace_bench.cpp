@@ -75,7 +75,7 @@ int run_raytrace_bench(const Args& args) {
       rows.push_back(row);
     }
   }
-  std::cout << std::left << std::setw(24) << "scene" << std::setw(64) << "raytrace" << std::setw(11)
+  std::cout << std::left << std::setw(24) << "scene" << std::setw(72) << "raytrace" << std::setw(11)
             << "ms" << std::setw(10) << "rays" << std::setw(10) << "by depth" << std::setw(11)
             << "by weight"
             << "RMSE\n";
@@ -83,7 +83,7 @@ int run_raytrace_bench(const Args& args) {
     const double rays =
         r.counters.get("raytrace/primary_rays") + r.counters.get("raytrace/reflected_rays") +
         r.counters.get("raytrace/refracted_rays") + r.counters.get("raytrace/shadow_rays");
-    std::cout << std::setw(24) << r.scene << std::setw(64) << r.label << std::setw(11)
+    std::cout << std::setw(24) << r.scene << std::setw(72) << r.label << std::setw(11)
               << format_ms(r.time.median_ms) << std::setw(10) << rays << std::setw(10)
               << r.counters.get("raytrace/stopped_by_depth") << std::setw(11)
               << r.counters.get("raytrace/stopped_by_weight") << format_value(r.fraction) << "\n";

@@ -58,6 +58,16 @@ SheetColumn column_for(const FrameResult& r, const Frame& reference, std::uint32
     c.depth_complexity_caption = "layers per pixel";
     c.depth_complexity_bar =
         heat_color_bar("transparency layers", max_layers, HeatAxis{"layers per pixel"});
+  } else if (f.raytraced) {
+    // A ray tracer: the rays each pixel cost, in place of lights per pixel.
+    const RaytracedFrame& t = *f.raytraced;
+    c.lines.push_back("rays " + format_value(f.counters.get("raytrace/rays_per_pixel")) +
+                      "/px; cut: depth " + format_value(double(t.counts.by_depth)) + ", weight " +
+                      format_value(double(t.counts.by_weight)));
+    const std::uint32_t max_rays = *std::max_element(t.rays.begin(), t.rays.end());
+    c.depth_complexity = heat_map(t.rays, f.width(), f.height(), max_rays);
+    c.depth_complexity_caption = "rays per pixel";
+    c.depth_complexity_bar = heat_color_bar("rays per pixel", max_rays, HeatAxis{"rays"});
   } else {
     c.depth_complexity = heat_map(f.shaded.lights, f.width(), f.height(), max_lights);
     c.depth_complexity_caption = "lights per pixel";

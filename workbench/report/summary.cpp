@@ -64,6 +64,16 @@ void print_table(std::ostream& out, const VisibilityExperiment& experiment) {
       << ")\n";
 }
 
+namespace {
+// `line` cut to `width` pixels, "..." marking the cut (a long reference label under a tile).
+std::string fitted(const TextRenderer& text, const std::string& line, int width) {
+  if (text.text_width(line) <= width) return line;
+  std::string cut = line;
+  while (!cut.empty() && text.text_width(cut + "...") > width) cut.pop_back();
+  return cut + "...";
+}
+}  // namespace
+
 Image8 make_contact_sheet(const std::string& heading, const std::vector<SheetColumn>& columns) {
   const TextRenderer text;
   const int lh = text.line_height();
@@ -122,7 +132,7 @@ Image8 make_contact_sheet(const std::string& heading, const std::vector<SheetCol
     const std::vector<SheetPanel> panels = panels_of(c);
     for (std::size_t p = 0; p < panel_count; ++p) {
       if (p < panels.size()) {
-        text.draw(sheet, x, y, panels[p].caption, kCaptionColor);
+        text.draw(sheet, x, y, fitted(text, panels[p].caption, tile_w), kCaptionColor);
         blit(sheet, panels[p].image, x, y + caption_h);
         if (panels[p].bar)
           draw_color_bar(sheet, x, y + caption_h + tile_h, tile_w, *panels[p].bar, text);
