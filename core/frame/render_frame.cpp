@@ -21,6 +21,29 @@ bool has_textures(const Scene& scene) {
                      [](const Polygon& p) { return p.texture >= 0; });
 }
 
+// The scene's textures: the caller's, else made into `own`; null for a scene without any.
+const std::vector<Texture>* scene_textures(const Scene& scene, const std::vector<Texture>* given,
+                                           std::vector<Texture>& own) {
+  if (!has_textures(scene)) return nullptr;
+  if (given) return given;
+  own = make_scene_textures(scene);
+  return &own;
+}
+
+FilterChoice filter_choice_of(const Recipe& recipe) {
+  FilterChoice filter;
+  if (recipe.filter.name != "scene") {  // "scene": each polygon's own
+    filter.filter = recipe.filter.name;
+    filter.options = recipe.filter.options;
+  }
+  return filter;
+}
+
+std::unique_ptr<IlluminationModel> illumination_model_of(const Recipe& recipe) {
+  const IlluminationInfo& info = IlluminationRegistry::instance().get(recipe.illumination.name);
+  return info.create(resolve_options(info.name, info.options, recipe.illumination.options));
+}
+
 void publish_raytrace(const RaytracedFrame& r, CounterSet& c) {
   const RaytraceCounts& n = r.counts;
   c.set("raytrace/primary_rays", double(n.primary));
@@ -134,16 +157,8 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
 
   // 2. The textures and the filter choice.
   std::vector<Texture> own_textures;
-  const std::vector<Texture>* textures = has_textures(scene) ? options.textures : nullptr;
-  if (has_textures(scene) && !textures) {
-    own_textures = make_scene_textures(scene);
-    textures = &own_textures;
-  }
-  FilterChoice filter;
-  if (recipe.filter.name != "scene") {
-    filter.filter = recipe.filter.name;
-    filter.options = recipe.filter.options;
-  }
+  const std::vector<Texture>* textures = scene_textures(scene, options.textures, own_textures);
+  const FilterChoice filter = filter_choice_of(recipe);
 
   // 3. The surface buffer, which the texturing, the shadows and the shading read.
   const ShadingInfo& method_info = ShadingRegistry::instance().get(recipe.shading.name);
@@ -171,10 +186,8 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   if (textures) f.textured = render_textured(scene, f.surface, *textures, filter);
 
   // 4-5. Shadows and shading.
-  const IlluminationInfo& model_info =
-      IlluminationRegistry::instance().get(recipe.illumination.name);
-  const auto model = model_info.create(
-      resolve_options(model_info.name, model_info.options, recipe.illumination.options));
+  const std::string& model_name = recipe.illumination.name;
+  const auto model = illumination_model_of(recipe);
   const auto method = method_info.create(method_options);
   Lighting lighting = scene_lighting(scene);
   if (shadows) {
@@ -191,7 +204,7 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
                           lighting,
                           textured ? &textured->color : nullptr,
                           textured ? &textured->textured : nullptr,
-                          model_info.name};
+                          model_name};
   };
   if (raytrace.enabled) {
     // 5c. The ray tracer colours every pixel; it lights each hit itself and refracts through
@@ -279,19 +292,9 @@ RayTree ray_tree_at(const Scene& scene, const ScreenScene& screen, const Frame& 
                      std::to_string(frame.width()) + "x" + std::to_string(frame.height()) +
                      " frame");
   std::vector<Texture> own_textures;
-  if (has_textures(scene) && !textures) {
-    own_textures = make_scene_textures(scene);
-    textures = &own_textures;
-  }
-  FilterChoice filter;
-  if (recipe.filter.name != "scene") {
-    filter.filter = recipe.filter.name;
-    filter.options = recipe.filter.options;
-  }
-  const IlluminationInfo& model_info =
-      IlluminationRegistry::instance().get(recipe.illumination.name);
-  const auto model = model_info.create(
-      resolve_options(model_info.name, model_info.options, recipe.illumination.options));
+  textures = scene_textures(scene, textures, own_textures);
+  const FilterChoice filter = filter_choice_of(recipe);
+  const auto model = illumination_model_of(recipe);
   Lighting lighting = scene_lighting(scene);
   lighting.shadow = frame.shadows.get();
   const RaytraceInput input{scene,
@@ -299,7 +302,7 @@ RayTree ray_tree_at(const Scene& scene, const ScreenScene& screen, const Frame& 
                             frame.visibility.frame,
                             &frame.surface,
                             frame.textured ? &*frame.textured : nullptr,
-                            has_textures(scene) ? textures : nullptr,
+                            textures,
                             filter,
                             *model,
                             lighting};
