@@ -83,6 +83,10 @@ TEST_F(PovrayPeer, TracesTheGlassSphereWithinOneStepOfOursOnAverage) {
   const double ours = doc["ours"]["shadow"].get<double>(),
                theirs = doc["povray"]["shadow"].get<double>();
   EXPECT_NEAR(ours, theirs, 0.01 * theirs);
+  // The same rays timed through our caster alone and through Embree (built in here).
+  EXPECT_GT(doc["same_rays"]["rays"].get<double>(), 96.0 * 72.0);
+  EXPECT_GT(doc["same_rays"]["our_caster_rays_per_second"].get<double>(), 0.0);
+  EXPECT_GT(doc["same_rays"]["embree_rays_per_second"].get<double>(), 0.0);
   for (const char* file : {"scene.pov", "povray.png", "ours.png", "difference.png"})
     EXPECT_TRUE(std::filesystem::exists(dir_ / "out" / file)) << file;
 }

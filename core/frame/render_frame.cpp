@@ -281,19 +281,18 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
   return f;
 }
 
-RayTree ray_tree_at(const Scene& scene, const ScreenScene& screen, const Frame& frame, int x, int y,
-                    const std::vector<Texture>* textures) {
+namespace {
+// use(input, settings) with the ray tracer's input rebuilt from a frame: its recipe's settings,
+// illumination model, filter and textures, its shadow stage.
+template <typename Use>
+auto with_raytrace_input(const Scene& scene, const ScreenScene& screen, const Frame& frame,
+                         const std::vector<Texture>* textures, Use&& use) {
   const Recipe& recipe = frame.recipe;
   const RaytraceSettings settings =
       raytrace_settings(recipe.raytrace.name, recipe.raytrace.options);
   if (!settings.enabled) throw UsageError("a ray tree needs a ray tracer: give --raytrace whitted");
-  if (x < 0 || y < 0 || x >= frame.width() || y >= frame.height())
-    throw UsageError("pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
-                     std::to_string(frame.width()) + "x" + std::to_string(frame.height()) +
-                     " frame");
   std::vector<Texture> own_textures;
   textures = scene_textures(scene, textures, own_textures);
-  const FilterChoice filter = filter_choice_of(recipe);
   const auto model = illumination_model_of(recipe);
   Lighting lighting = scene_lighting(scene);
   lighting.shadow = frame.shadows.get();
@@ -303,10 +302,31 @@ RayTree ray_tree_at(const Scene& scene, const ScreenScene& screen, const Frame& 
                             &frame.surface,
                             frame.textured ? &*frame.textured : nullptr,
                             textures,
-                            filter,
+                            filter_choice_of(recipe),
                             *model,
                             lighting};
-  return trace_pixel(input, settings, x, y);
+  return use(input, settings);
+}
+}  // namespace
+
+RayTree ray_tree_at(const Scene& scene, const ScreenScene& screen, const Frame& frame, int x, int y,
+                    const std::vector<Texture>* textures) {
+  if (x < 0 || y < 0 || x >= frame.width() || y >= frame.height())
+    throw UsageError("pixel " + std::to_string(x) + "," + std::to_string(y) + " is outside the " +
+                     std::to_string(frame.width()) + "x" + std::to_string(frame.height()) +
+                     " frame");
+  return with_raytrace_input(scene, screen, frame, textures,
+                             [&](const RaytraceInput& input, const RaytraceSettings& settings) {
+                               return trace_pixel(input, settings, x, y);
+                             });
+}
+
+std::vector<LoggedRay> frame_rays(const Scene& scene, const ScreenScene& screen, const Frame& frame,
+                                  const std::vector<Texture>* textures) {
+  return with_raytrace_input(scene, screen, frame, textures,
+                             [&](const RaytraceInput& input, const RaytraceSettings& settings) {
+                               return raytrace_rays(input, settings);
+                             });
 }
 
 FrameComparison compare_frames(const Frame& frame, const Frame& reference) {

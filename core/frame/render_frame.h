@@ -71,6 +71,11 @@ Frame render_frame(const Scene& scene, const ScreenScene& screen, const Recipe& 
 RayTree ray_tree_at(const Scene& scene, const ScreenScene& screen, const Frame& frame, int x, int y,
                     const std::vector<Texture>* textures = nullptr);
 
+// Every ray a ray-traced frame asks of its caster (raytrace_rays()), its eye rays included, for
+// timing the same rays through another caster.
+std::vector<LoggedRay> frame_rays(const Scene& scene, const ScreenScene& screen, const Frame& frame,
+                                  const std::vector<Texture>* textures = nullptr);
+
 // One frame against the shading family's reference (reference_recipe()): the error in display
 // terms over the pixels either covers.
 struct FrameComparison {

@@ -95,6 +95,7 @@ glm::dvec3 RayTracer::cast(const WorldRay& ray, const Path& path, const PixelSam
       break;
   }
   ++counts.rays_at_depth[std::size_t(path.depth)];
+  if (log_) log_->push_back({ray, false});
   WorldRayCounts rc;
   const std::optional<WorldHit> hit = caster_.closest(ray, rc);
   counts.triangle_tests += rc.triangle_tests, counts.nodes_visited += rc.nodes_visited;
@@ -150,6 +151,14 @@ glm::dvec3 RayTracer::shade_hit(const WorldRay& ray, const SurfaceHit& hit, cons
   in.reflectance = reflectance_of(m);
   if (hit.texel) in.reflectance.ka = in.reflectance.kd = *hit.texel;
   in.polygon = hit.polygon;
+  if (log_) {
+    for (const Light& light : lighting_.lights) {
+      const TowardLight to = toward_light(light, hit.point);
+      if (glm::dot(to.direction, normal) > 0.0)
+        log_->push_back(
+            {WorldRay{hit.point, to.direction, t_min_, to.distance, hit.polygon}, true});
+    }
+  }
   const std::uint64_t shadow_rays_before = counts.illumination.shadow.rays;
   const glm::dvec3 local = model_.evaluate(in, lighting_, counts.illumination).color;
   counts.shadow += counts.illumination.shadow.rays - shadow_rays_before;

@@ -63,6 +63,13 @@ struct RaytraceCounts {
   std::uint64_t rays() const { return primary + reflected + refracted + shadow; }
 };
 
+// A ray the tracer asked the caster about, for timing the same rays through another caster:
+// `occlusion` for a shadow ray (any hit ends it), else the closest hit.
+struct LoggedRay {
+  WorldRay ray;
+  bool occlusion = false;
+};
+
 // A surface point a ray found.
 struct SurfaceHit {
   glm::dvec3 point{0.0};
@@ -99,6 +106,9 @@ class RayTracer {
                    RayTree* tree = nullptr) const;
   // Where a secondary ray starts along its direction (a fraction of the scene's size).
   double t_min() const { return t_min_; }
+  // Every ray asked of the caster from now on is appended to `log` (null: none), with a shadow
+  // ray to each light a hit faces (as shadows=rays casts it). One thread only.
+  void log_rays(std::vector<LoggedRay>* log) { log_ = log; }
 
  private:
   struct Media {
@@ -136,6 +146,7 @@ class RayTracer {
   std::vector<Material> material_;        // by polygon id
   std::vector<char> solid_;               // by polygon id: a face that bounds a solid
   double t_min_ = 0.0;
+  std::vector<LoggedRay>* log_ = nullptr;
 };
 
 }  // namespace cgw

@@ -59,6 +59,12 @@ class FrameTracer {
   }
 
   std::uint64_t triangles() const { return caster_->triangles().triangles.size(); }
+  const WorldRayCaster& caster() const { return *caster_; }
+  // The eye rays the visibility stage answered are logged too: another caster would cast them.
+  void log_rays(std::vector<LoggedRay>* log) {
+    log_ = log;
+    tracer_->log_rays(log);
+  }
 
   // The eye ray through window point (x, y), clipped to [near, far] as visibility clips.
   WorldRay eye_ray(double x, double y) const {
@@ -75,6 +81,7 @@ class FrameTracer {
     const WorldRay ray = eye_ray(i + 0.5, j + 0.5);
     if (settings_.primary == PrimaryRays::cast)
       return tracer_->trace(ray, {i + 0.5, j + 0.5, 1.0}, counts, tree);
+    if (log_) log_->push_back({ray, false});
     const std::size_t k = in_.visible.index(i, j);
     const PolygonId id = in_.visible.ids[k];
     if (id == kBackgroundId || id > in_.scene.polygons.size()) {
@@ -158,6 +165,7 @@ class FrameTracer {
   std::vector<const TextureFilter*> filter_of_;
   std::vector<std::optional<SurfaceMapping>> mappings_;
   std::unique_ptr<RayTracer> tracer_;
+  std::vector<LoggedRay>* log_ = nullptr;
 };
 
 void check_input(const RaytraceInput& in, const RaytraceSettings& s) {
@@ -250,6 +258,21 @@ RaytracedFrame raytrace_frame(const RaytraceInput& in, const RaytraceSettings& s
   }
   f.trace_ms = summarize_times(samples).median_ms;
   return f;
+}
+
+std::vector<LoggedRay> raytrace_rays(const RaytraceInput& in, const RaytraceSettings& s) {
+  RaytraceSettings centre = s;
+  centre.antialiasing = AntiAliasing::none;
+  centre.threads = 1;
+  check_input(in, centre);
+  FrameTracer tracer(in, centre);
+  std::vector<LoggedRay> log;
+  tracer.log_rays(&log);
+  RaytraceCounts counts;
+  for (int j = 0; j < in.visible.height; ++j) {
+    for (int i = 0; i < in.visible.width; ++i) tracer.centre(i, j, counts, nullptr);
+  }
+  return log;
 }
 
 RayTree trace_pixel(const RaytraceInput& in, const RaytraceSettings& s, int x, int y) {

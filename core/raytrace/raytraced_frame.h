@@ -54,6 +54,10 @@ struct RaytraceInput {
 RaytracedFrame raytrace_frame(const RaytraceInput& input, const RaytraceSettings& settings,
                               int repeat = 1);
 
+// Every ray the frame asks of the caster, one pixel centre after another (no anti-aliasing, one
+// thread), for timing the same rays through another caster (workbench povray's Embree rate).
+std::vector<LoggedRay> raytrace_rays(const RaytraceInput& input, const RaytraceSettings& settings);
+
 // The ray tree of pixel (x, y), traced as raytrace_frame() traces it (without anti-aliasing: the
 // pixel centre's tree).
 RayTree trace_pixel(const RaytraceInput& input, const RaytraceSettings& settings, int x, int y);

@@ -1,9 +1,12 @@
 // workbench povray: our Whitted ray tracer and POV-Ray 3.7 on the same scene, the same limits,
 // the same threads: both images, their difference, and both rates.
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <thread>
 
 #include "color/srgb.h"
 #include "commands/commands.h"
@@ -13,6 +16,7 @@
 #include "io/image_io.h"
 #include "measure/image_error.h"
 #include "measure/visualize.h"
+#include "peers/embree_world_peer.h"
 #include "peers/povray_peer.h"
 #include "peers/povray_scene.h"
 #include "report/color_bar_image.h"
@@ -46,6 +50,33 @@ ImageDifference difference(const Image8& a, const Image8& b) {
   for (double& m : d.mean) m /= double(std::max<std::size_t>(a.pixels.size(), 1));
   return d;
 }
+
+// Rays per second of `cast` over `rays` on `threads` threads (contiguous shares), the median of
+// three rounds.
+template <typename Cast>
+double rays_per_second(const std::vector<LoggedRay>& rays, int threads, Cast&& cast) {
+  std::vector<double> rates;
+  for (int round = 0; round < 3; ++round) {
+    const auto t0 = std::chrono::steady_clock::now();
+    std::vector<std::jthread> workers;
+    const std::size_t n = rays.size(),
+                      share = (n + std::size_t(threads) - 1) / std::size_t(threads);
+    for (std::size_t begin = 0; begin < n; begin += share) {
+      workers.emplace_back([&, begin] {
+        for (std::size_t k = begin; k < std::min(n, begin + share); ++k) cast(rays[k]);
+      });
+    }
+    workers.clear();  // joins
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    rates.push_back(s > 0 ? double(n) / s : 0.0);
+  }
+  std::sort(rates.begin(), rates.end());
+  return rates[1];
+}
+
+// Where a ray leaving a surface starts for Embree, which knows no polygon to exclude: a small
+// offset along it, relative to the scene's size.
+constexpr double kEmbreeRelativeOffset = 1e-5;
 
 std::vector<glm::vec3> decoded(const Image8& image) {
   std::vector<glm::vec3> out(image.pixels.size());
@@ -86,7 +117,8 @@ int run_povray_command(const Args& args) {
   const int repeat = args.get_int("repeat", 3, 1, kMaxRepeat);
   FrameOptions options;
   options.repeat = repeat;
-  const Frame frame = render_frame(scene, build_screen_scene(scene), recipe, options);
+  const ScreenScene screen = build_screen_scene(scene);
+  const Frame frame = render_frame(scene, screen, recipe, options);
   const Image8 ours = frame.image();
   write_png(dir / "ours.png", ours);
   if (theirs.image.width != ours.width || theirs.image.height != ours.height)
@@ -102,6 +134,33 @@ int run_povray_command(const Args& args) {
   const double our_rate = double(n.rays()) / (frame.raytraced->trace_ms / 1000.0);
   const double their_rays = double(theirs.rays + theirs.shadow_rays);
   const double their_rate = theirs.trace_seconds > 0 ? their_rays / theirs.trace_seconds : 0.0;
+
+  // The physical anchor: every ray the frame asked its caster, through our caster alone and
+  // through Embree 3 (rtcIntersect1, rtcOccluded1), on the same threads.
+  const std::vector<LoggedRay> rays = frame_rays(scene, screen, frame);
+  const auto caster = make_world_caster(settings.caster, scene);
+  const double caster_rate = rays_per_second(rays, threads, [&](const LoggedRay& r) {
+    WorldRayCounts c;
+    if (r.occlusion) return void(caster->occluded(r.ray, c));
+    (void)caster->closest(r.ray, c);
+  });
+  double embree_rate = 0.0;
+  if (const auto embree = peers::make_embree_world_scene(caster->triangles())) {
+    double size = 1.0;
+    for (const Polygon& p : scene.polygons) {
+      for (const glm::dvec3& v : p.vertices)
+        size = std::max({size, std::abs(v.x), std::abs(v.y), std::abs(v.z)});
+    }
+    std::vector<LoggedRay> offset = rays;
+    for (LoggedRay& r : offset) {
+      if (r.ray.exclude != kBackgroundId)
+        r.ray.t_min = std::max(r.ray.t_min, kEmbreeRelativeOffset * size);
+    }
+    embree_rate = rays_per_second(offset, threads, [&](const LoggedRay& r) {
+      if (r.occlusion) return void(embree->occluded(r.ray));
+      (void)embree->closest(r.ray);
+    });
+  }
 
   nlohmann::ordered_json doc;
   doc["scene"] = scene.source;
@@ -125,6 +184,9 @@ int run_povray_command(const Args& args) {
                    {"shadow", theirs.shadow_rays},
                    {"trace_ms", theirs.trace_seconds * 1000.0},
                    {"rays_per_second", their_rate}};
+  doc["same_rays"] = {{"rays", rays.size()},
+                      {"our_caster_rays_per_second", caster_rate},
+                      {"embree_rays_per_second", embree_rate}};
   write_json_file(dir / "povray.json", doc);
 
   std::cout << frame.recipe.label() << " against POV-Ray 3.7 on " << scene.source << " ("
@@ -140,6 +202,12 @@ int run_povray_command(const Args& args) {
             << " eye/reflected/refracted, " << theirs.reflected << " reflected, "
             << theirs.refracted << " refracted, " << theirs.shadow_rays << " shadow tests) in "
             << theirs.trace_seconds * 1000.0 << " ms: " << their_rate / 1e6 << " M rays/s\n";
+  std::cout << "  the frame's " << rays.size() << " rays (eye, reflected, refracted, shadow) cast "
+            << "alone: our " << settings.caster << " caster " << caster_rate / 1e6
+            << " M rays/s, Embree 3 "
+            << (embree_rate > 0 ? std::to_string(embree_rate / 1e6) + " M rays/s"
+                                : std::string("not built in"))
+            << "\n";
   for (const std::string& a : pov.approximations) std::cout << "  approximated: " << a << "\n";
   std::cout << "  -> " << dir.string() << "/{scene.pov, povray.png, ours.png, difference.png, "
             << "povray.json}\n";
