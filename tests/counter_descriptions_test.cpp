@@ -211,7 +211,7 @@ TEST(CounterDescriptions, PatternsStandForTheirFamiliesOfNamesOnly) {
 TEST(CounterDescriptions, EveryEntryIsCompleteAndNamesRegisteredAlgorithms) {
   register_peers();
   std::set<std::string> family_members[8];
-  const std::vector<std::string> families = {"visibility", "cull",   "texture",      "shading",
+  const std::vector<std::string> families = {"visibility",   "cull",   "texture",      "shading",
                                              "illumination", "shadow", "transparency", "raytrace"};
   for (const auto& i : VisibilityRegistry::instance().all()) family_members[0].insert(i.name);
   for (const auto& i : CullRegistry::instance().all()) family_members[1].insert(i.name);

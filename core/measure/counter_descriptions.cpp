@@ -640,7 +640,8 @@ std::vector<CounterDescription> make_table() {
       // Ray tracing.
       {.name = "raytrace/primary_rays",
        .unit = "count",
-       .meaning = "eye rays: one per sample (a pixel centre answered by the visibility stage counts one)",
+       .meaning =
+           "eye rays: one per sample (a pixel centre answered by the visibility stage counts one)",
        .kept_by = kRayTracers},
       {.name = "raytrace/reflected_rays",
        .unit = "count",
@@ -652,7 +653,8 @@ std::vector<CounterDescription> make_table() {
        .kept_by = kRayTracers},
       {.name = "raytrace/shadow_rays",
        .unit = "count",
-       .meaning = "rays from hits to lights (shadows=rays or filtered; a filtered ray counts each surface it passes)",
+       .meaning = "rays from hits to lights (shadows=rays or filtered; a filtered ray counts each "
+                  "surface it passes)",
        .kept_by = kRayTracers},
       {.name = "raytrace/rays_per_pixel",
        .unit = "mean",
@@ -676,7 +678,8 @@ std::vector<CounterDescription> make_table() {
        .kept_by = kRayTracers},
       {.name = "raytrace/media_overflows",
        .unit = "count",
-       .meaning = "solids entered while already inside kMaxNestedMedia (8) others: their index is not kept",
+       .meaning = "solids entered while already inside kMaxNestedMedia (8) others: their index is "
+                  "not kept",
        .kept_by = kRayTracers},
       {.name = "raytrace/triangle_tests_per_ray",
        .unit = "mean",
@@ -684,7 +687,8 @@ std::vector<CounterDescription> make_table() {
        .kept_by = kRayTracers},
       {.name = "raytrace/samples",
        .unit = "count",
-       .meaning = "primary samples: pixels, n x n per pixel (uniform), corners and splits (adaptive)",
+       .meaning =
+           "primary samples: pixels, n x n per pixel (uniform), corners and splits (adaptive)",
        .kept_by = kRayTracers},
       {.name = "raytrace/aa_splits",
        .unit = "count",
@@ -692,7 +696,8 @@ std::vector<CounterDescription> make_table() {
        .kept_by = kRayTracers},
       {.name = "raytrace/rays_at_depth_<n>",
        .unit = "count",
-       .meaning = "primary, reflected and refracted rays cast at bounce n (0: primary), the histogram of depths reached",
+       .meaning = "primary, reflected and refracted rays cast at bounce n (0: primary), the "
+                  "histogram of depths reached",
        .kept_by = kRayTracers},
       {.name = "raytrace/triangles",
        .unit = "count",

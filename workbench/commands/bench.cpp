@@ -72,6 +72,7 @@ int run_bench(const Args& args) {
   const std::string family = args.get("family").value_or("visibility");
   if (family == "texture") return run_texture_bench(args);
   if (family == "shadow") return run_shadow_bench(args);
+  if (family == "radiosity") return run_radiosity_bench(args);
   if (family == "raytrace") return run_raytrace_bench(args);
   if (family == "shading") {
     if (args.has("scale") && (args.has("levels") || args.has("algo")))
@@ -259,7 +260,8 @@ Command bench_command() {
          "shadow-rays: time against wrongly shadowed pixels); shading (flat, gouraud, phong on a "
          "sphere and a torus at tessellation levels: time against RMSE to the exact surface); "
          "raytrace (whitted at a sweep of max-depth x min-weight on the ray-tracing scenes: "
-         "time against RMSE to whitted traced deep; --threads N)"},
+         "time against RMSE to whitted traced deep; --threads N); radiosity (form-factor "
+         "methods against the closed forms, solvers' residual against time)"},
         {"levels", "LIST",
          "--family shading: the surfaces' slices (default 6,8,12,16,24,32,48,64,96)"},
         {"illumination", "NAME", "--family shading: the illumination model (default blinn)"},

@@ -28,6 +28,7 @@ Command bench_command();
 Command pick_command();
 Command pvs_command();
 Command povray_command();  // workbench/commands/povray.cpp
+Command radiosity_command();
 Command texture_command();
 Command colour_command();
 Command color_command();  // the same, spelt the American way
@@ -38,8 +39,10 @@ int run_texture_scale_bench(const Args& args);
 int run_shading_bench(const Args& args);
 // bench --family shadow (shadow_bench.cpp).
 int run_shadow_bench(const Args& args);
+// bench --family radiosity (radiosity_bench.cpp).
+int run_radiosity_bench(const Args& args);
 int run_raytrace_bench(const Args& args);  // raytrace_bench.cpp
-Command gui_command();  // workbench/gui/gui_commands.cpp
+Command gui_command();                     // workbench/gui/gui_commands.cpp
 Command screenshot_command();
 
 // Shared by the commands.

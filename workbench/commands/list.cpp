@@ -5,6 +5,8 @@
 #include "frame/recipe.h"
 #include "illumination/illumination_model.h"
 #include "measure/counter_descriptions.h"
+#include "radiosity/form_factor/form_factor_method.h"
+#include "radiosity/solver/radiosity_solver.h"
 #include "raytrace/raytrace_method.h"
 #include "shading/shading_method.h"
 #include "shadow/shadow_method.h"
@@ -102,6 +104,9 @@ nlohmann::ordered_json registry_json() {
       family_json("raytrace", &describe(Stage::raytrace), RaytraceRegistry::instance());
   raytrace["reference"] = "whitted traced deep: max-depth=32, min-weight=1e-6";
   families.push_back(raytrace);
+  // Radiosity is solved ahead of any frame (workbench radiosity), not a stage of its recipe.
+  families.push_back(family_json("radiosity-form-factor", nullptr, FormFactorRegistry::instance()));
+  families.push_back(family_json("radiosity-solver", nullptr, RadiositySolverRegistry::instance()));
   nlohmann::ordered_json interpolation = {{"family", "interpolation"},
                                           {"summary", describe(Stage::interpolation).summary},
                                           {"default", describe(Stage::interpolation).default_value},
@@ -136,6 +141,9 @@ int run_list(const Args& args) {
                TransparencyRegistry::instance());
   print_family("raytrace (--raytrace; reference: whitted with max-depth=32, min-weight=1e-6)",
                RaytraceRegistry::instance());
+  std::cout << "Radiosity, solved ahead of any frame (workbench radiosity):\n";
+  print_family("radiosity form factors (--form-factor)", FormFactorRegistry::instance());
+  print_family("radiosity solvers (--solver)", RadiositySolverRegistry::instance());
   return kExitOk;
 }
 

@@ -10,8 +10,8 @@
 #include "commands/commands.h"
 #include "commands/recipe_args.h"
 #include "frame/render_frame.h"
-#include "report/format.h"
 #include "raytrace/ray_tree_text.h"
+#include "report/format.h"
 
 namespace cgw::cli {
 namespace {

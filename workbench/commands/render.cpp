@@ -114,12 +114,13 @@ int run_render(const Args& args) {
     const auto file = args.get(flag);
     if (!file) continue;
     if (!frame.raytraced)
-      throw UsageError(std::string("--") + flag + " shows the ray tracer's rays per pixel; give --raytrace whitted");
+      throw UsageError(std::string("--") + flag +
+                       " shows the ray tracer's rays per pixel; give --raytrace whitted");
     const bool rays = std::string(flag) == "rays-heat";
-    write_png(*file, counter_heat_map(rays ? frame.raytraced->rays : frame.raytraced->depth,
-                                      visible.width, visible.height,
-                                      rays ? "rays per pixel" : "depth reached + 1",
-                                      rays ? "rays (every kind)" : "bounces + 1"));
+    write_png(*file,
+              counter_heat_map(rays ? frame.raytraced->rays : frame.raytraced->depth, visible.width,
+                               visible.height, rays ? "rays per pixel" : "depth reached + 1",
+                               rays ? "rays (every kind)" : "bounces + 1"));
   }
   if (auto map = args.get("shadow-map")) {
     if (!frame.shadows || frame.shadows->depth_maps(0).empty()) {

@@ -54,8 +54,9 @@ PovRun run_povray(const std::filesystem::path& pov_file, const std::filesystem::
   // POV-Ray reads its configuration from HOME, which may be unset or unwritable: point it away.
   const std::string command = "HOME=/nonexistent " + shell_quoted(exe) + " -D -A +FN +W" +
                               std::to_string(width) + " +H" + std::to_string(height) + " +WT" +
-                              std::to_string(threads) + " File_Gamma=sRGB +I" + shell_quoted(pov_file) +
-                              " +O" + shell_quoted(png_file) + " > " + shell_quoted(log_file) + " 2>&1";
+                              std::to_string(threads) + " File_Gamma=sRGB +I" +
+                              shell_quoted(pov_file) + " +O" + shell_quoted(png_file) + " > " +
+                              shell_quoted(log_file) + " 2>&1";
   const int status = std::system(command.c_str());
   PovRun run;
   {
