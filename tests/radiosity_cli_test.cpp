@@ -109,7 +109,10 @@ TEST_F(RadiosityCli, ListNamesBothFamiliesAndTheirReferences) {
 }
 
 TEST_F(RadiosityCli, TheBenchSweepsTheMethodsAgainstTheClosedFormsAndTheSolversAgainstDirect) {
-  const Outcome o = run("bench --family radiosity --quick --out " + path("b"));
+  // Its scenes are named as from the repository's root, where the bench is run.
+  const Outcome o =
+      cgw::test::run_shell("cd '" + std::string(CGW_SOURCE_DIR) + "' && '" + CGW_WORKBENCH_EXE +
+                           "' bench --family radiosity --quick --out " + path("b"));
   ASSERT_EQ(o.exit_code, 0) << o.output;
   const nlohmann::json doc = read_json("b/bench.json");
   std::map<std::string, double> error;
