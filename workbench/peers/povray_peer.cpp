@@ -2,7 +2,6 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <regex>
 #include <sstream>
 #include <stdexcept>
 
@@ -17,10 +16,25 @@ std::string shell_quoted(const std::filesystem::path& p) {
   return out + "'";
 }
 
+// The whole number after `label` (spaces between), 0 when the label is not there.
 std::uint64_t count_after(const std::string& log, const std::string& label) {
-  const std::regex re(label + R"(\s+(\d+))");
-  std::smatch m;
-  return std::regex_search(log, m, re) ? std::stoull(m[1].str()) : 0;
+  const std::size_t at = log.find(label);
+  if (at == std::string::npos) return 0;
+  std::size_t k = at + label.size();
+  while (k < log.size() && log[k] == ' ') ++k;
+  std::uint64_t n = 0;
+  for (; k < log.size() && log[k] >= '0' && log[k] <= '9'; ++k)
+    n = 10 * n + std::uint64_t(log[k] - '0');
+  return n;
+}
+
+// "Trace Time:  0 hours  0 minutes  0 seconds (0.034 seconds)": the number in the brackets.
+double trace_seconds_of(const std::string& log) {
+  const std::size_t at = log.find("Trace Time:");
+  if (at == std::string::npos) return 0.0;
+  const std::size_t open = log.find('(', at), end = log.find('\n', at);
+  if (open == std::string::npos || open > end) return 0.0;
+  return std::strtod(log.c_str() + open + 1, nullptr);
 }
 
 std::string last_lines(const std::string& text, int n) {
@@ -74,9 +88,7 @@ PovRun run_povray(const std::filesystem::path& pov_file, const std::filesystem::
   run.shadow_rays = count_after(run.log, "Shadow Ray Tests:");
   run.reflected = count_after(run.log, "Reflected Rays:");
   run.refracted = count_after(run.log, "Refracted Rays:");
-  const std::regex trace_time(R"(Trace Time:[^(]*\(([0-9.]+) seconds\))");
-  std::smatch m;
-  if (std::regex_search(run.log, m, trace_time)) run.trace_seconds = std::stod(m[1].str());
+  run.trace_seconds = trace_seconds_of(run.log);
   return run;
 }
 
