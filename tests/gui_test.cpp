@@ -20,6 +20,7 @@
 #include "gui/background_runner.h"
 #include "gui/camera_control.h"
 #include "gui/headless.h"
+#include "gui/probe_pin.h"
 #include "gui/scatter_plot.h"
 #include "gui/summary_table.h"
 #include "gui/trace_player.h"
@@ -325,6 +326,19 @@ TEST(GuiScatter, LoadsTheRowsThatRanFromBenchJson) {
   std::ofstream(path) << "{\"not\": 1}";
   EXPECT_THROW(load_bench_points(path), std::runtime_error);
   fs::remove(path);
+}
+
+TEST(GuiProbePin, AClickPinsThePixelUntilItIsClickedAgain) {
+  ProbePin pin;
+  EXPECT_EQ(pin.probed({5, 6}), std::make_pair(5, 6));  // unpinned: the mouse's pixel
+  pin.click({10, 20});
+  EXPECT_EQ(pin.probed({5, 6}), std::make_pair(10, 20));    // the mouse moves on, the probe stays
+  EXPECT_EQ(pin.probed({-1, -1}), std::make_pair(10, 20));  // and off the image too
+  pin.click({30, 40});                                      // another pixel: the pin moves
+  EXPECT_EQ(pin.probed({5, 6}), std::make_pair(30, 40));
+  pin.click({30, 40});  // the pinned one again: it lets go
+  EXPECT_FALSE(pin.pinned());
+  EXPECT_EQ(pin.probed({5, 6}), std::make_pair(5, 6));
 }
 
 TEST(GuiCamera, OrbitKeepsTheDistanceAndTurnsByTheAngleAsked) {

@@ -301,7 +301,11 @@ void WorkbenchApp::frame() {
   if (light_editor_) draw_light_editor();
   if (weber_ramp_) draw_weber_ramp();
   if (font != nullptr) ImGui::PopFont();
-  if (!options_.probe || hovered_next_.first >= 0) hovered_ = hovered_next_;
+  if (pin_.pinned()) {
+    hovered_ = *pin_.pinned();
+  } else if (!options_.probe || hovered_next_.first >= 0) {
+    hovered_ = hovered_next_;
+  }
 }
 
 }  // namespace cgw::gui

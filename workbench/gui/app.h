@@ -22,6 +22,7 @@
 #include "gui/background_runner.h"
 #include "gui/gl_functions.h"
 #include "gui/pane.h"
+#include "gui/probe_pin.h"
 #include "gui/scatter_plot.h"
 #include "scene/scene_loader.h"
 
@@ -137,6 +138,7 @@ class WorkbenchApp {
   std::vector<Pane> panes_;
   std::pair<int, int> hovered_{-1, -1};       // image pixel under the mouse, last frame
   std::pair<int, int> hovered_next_{-1, -1};  // found while drawing this frame
+  ProbePin pin_;                              // a clicked pixel the probe stays on
   int repeat_ = 1;
   float font_scale_ = 1.0f;
   float zoom_ = 1.0f;

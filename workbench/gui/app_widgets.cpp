@@ -28,7 +28,9 @@ constexpr float kMinCountersHeight = 90.0f;
 constexpr float kMinFieldWidth = 40.0f;
 constexpr int kMaxThresholdSteps = 64;
 constexpr float kMinFieldEms = 5.0f;  // a text field wants at least this, beside its name
-constexpr float kMinScale = 0.05f;    // a very narrow pane still has an image to hover
+// Screen pixels the mouse may move between press and release and still count as a click.
+constexpr float kClickSlack = 3.0f;
+constexpr float kMinScale = 0.05f;  // a very narrow pane still has an image to hover
 constexpr float kControlRows =
     6.0f;  // heading, family, two of stages, views, layer; and the options' rows
 constexpr std::size_t kMinOptionRows = 1;
@@ -611,6 +613,10 @@ void WorkbenchApp::draw_pane_image(Pane& pane, int k, float width, float image_h
     const ImVec2 mouse = ImGui::GetIO().MousePos;
     hovered_next_ = {std::clamp(int((mouse.x - origin.x) / scale), 0, out.width - 1),
                      std::clamp(int((mouse.y - origin.y) / scale), 0, out.height - 1)};
+    // A click, not the end of a drag (which orbits the camera), pins the probe there.
+    const float drag = ImGui::GetIO().MouseDragMaxDistanceSqr[ImGuiMouseButton_Left];
+    if (ImGui::IsMouseReleased(ImGuiMouseButton_Left) && drag < kClickSlack * kClickSlack)
+      pin_.click(hovered_next_);
   }
   move_camera(pane, size.y);
   const ImageCanvas canvas{draw, origin, scale};
@@ -647,10 +653,11 @@ void WorkbenchApp::draw_pane_details(Pane& pane) {
   const auto [hx, hy] = hovered_;
   if (hx >= 0 && hx < out.width && hy >= 0 && hy < out.height) {
     std::string text = "pixel (" + std::to_string(hx) + ", " + std::to_string(hy) + ")";
+    if (pin_.pinned()) text += ", pinned (click it again to follow the mouse)";
     for (const std::string& line : out.probe(hx, hy)) text += "\n  " + line;
     ImGui::TextWrapped("%s", text.c_str());
   } else {
-    ImGui::TextDisabled("hover an image to probe a pixel");
+    ImGui::TextDisabled("hover an image to probe a pixel; click to pin it");
   }
   if (out.trace_steps() > 0) {
     ImGui::Checkbox("replay steps", &pane.show_trace);
