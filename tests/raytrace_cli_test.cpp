@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <map>
 
 #include "workbench_runner.h"
 
@@ -24,6 +25,26 @@ TEST_F(RaytraceCli, RenderWritesTheImageAndTheRayHeatMaps) {
   const nlohmann::json& counters = stats["frames"][0]["counters"];
   EXPECT_GT(counters["raytrace/reflected_rays"].get<double>(), 0.0) << counters.dump();
   EXPECT_GT(counters["raytrace/stopped_by_depth"].get<double>(), 0.0);
+}
+
+TEST_F(RaytraceCli, CompareVariesTheStageAgainstTheDeepReference) {
+  const test::Outcome o = test::run_workbench(
+      "compare --scene " + test::shipped_scene("raytrace_glass_sphere.json") +
+      " --size 48x36 --shading phong --vary raytrace=none,whitted:max-depth=1,whitted --out " +
+      path("c"));
+  ASSERT_EQ(o.exit_code, 0) << o.output;
+  // A ray-traced variant's second map is its rays per pixel; the unlit-by-rays one its lights.
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "c" / "rays_whitted.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "c" / "lights_none.png"));
+  EXPECT_TRUE(std::filesystem::exists(dir_ / "c" / "contact_sheet.png"));
+  // Each variant against whitted traced deep: the deeper, the closer.
+  const nlohmann::json doc = read_json("c/stats.json");
+  std::map<std::string, double> rmse;
+  for (const auto& f : doc["frames"])
+    rmse[f["label"].get<std::string>()] = f["error"]["rmse"].get<double>();
+  ASSERT_EQ(rmse.size(), 3u) << doc.dump();
+  EXPECT_GT(rmse["zbuffer / phong / blinn"], rmse["zbuffer / blinn / whitted:max-depth=1"]);
+  EXPECT_GT(rmse["zbuffer / blinn / whitted:max-depth=1"], rmse["zbuffer / blinn / whitted"]);
 }
 
 TEST_F(RaytraceCli, PickPrintsThePixelsRayTree) {

@@ -156,6 +156,7 @@ int run_vary(const Args& args, bool images) {
     write_png(dir / ("error_" + stem + ".png"), with_color_bar(c.difference, *c.difference_bar));
     const char* second = r.against_reference.shadow          ? "shadow_error_"
                          : !r.frame.layers_per_pixel.empty() ? "layers_"
+                         : r.frame.raytraced                 ? "rays_"
                                                              : "lights_";
     write_png(dir / (second + stem + ".png"),
               c.depth_complexity_bar ? with_color_bar(c.depth_complexity, *c.depth_complexity_bar)
@@ -182,7 +183,8 @@ int run_vary(const Args& args, bool images) {
   write_json_file(dir / "stats.json", doc);
   std::cout << "wrote " << (dir / "contact_sheet.png").string() << ", "
             << (dir / "stats.json").string()
-            << " and per variant its image, error_* and lights_* heat maps\n";
+            << " and per variant its image, error_* and lights_* heat maps (shadow_error_*, "
+               "layers_*, rays_* where the variant casts shadows, blends layers or traces rays)\n";
   return kExitOk;
 }
 
