@@ -24,6 +24,7 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/options.h"
@@ -62,6 +63,20 @@ class FormFactorMethod {
  public:
   virtual ~FormFactorMethod() = default;
   virtual std::unique_ptr<PreparedFormFactors> prepare(const RadiosityMesh& mesh) const = 0;
+};
+
+// A method that keeps its checked settings and does all its work in a Prepared made from them
+// (Prepared(mesh, settings)): the hemicube, ray-cast and Nusselt methods.
+template <class Prepared, class Settings>
+class MethodWithSettings final : public FormFactorMethod {
+ public:
+  explicit MethodWithSettings(Settings settings) : settings_(std::move(settings)) {}
+  std::unique_ptr<PreparedFormFactors> prepare(const RadiosityMesh& mesh) const override {
+    return std::make_unique<Prepared>(mesh, settings_);
+  }
+
+ private:
+  Settings settings_;
 };
 
 struct FormFactorInfo {

@@ -133,17 +133,6 @@ class PreparedHemicube final : public PreparedFormFactors {
   Scene patches_;  // the patches as polygons, id = patch index + 1
 };
 
-class Hemicube final : public FormFactorMethod {
- public:
-  explicit Hemicube(Settings settings) : settings_(std::move(settings)) {}
-  std::unique_ptr<PreparedFormFactors> prepare(const RadiosityMesh& mesh) const override {
-    return std::make_unique<PreparedHemicube>(mesh, settings_);
-  }
-
- private:
-  Settings settings_;
-};
-
 }  // namespace
 
 double hemicube_top_delta(double x, double y, double pixel_area) {
@@ -245,7 +234,7 @@ FormFactorInfo hemicube_form_factor_info() {
        {}},
   };
   info.create = [](const OptionValues& o) {
-    return std::make_unique<Hemicube>(hemicube_settings(o));
+    return std::make_unique<MethodWithSettings<PreparedHemicube, Settings>>(hemicube_settings(o));
   };
   return info;
 }

@@ -94,17 +94,6 @@ class PreparedNusselt final : public PreparedFormFactors {
   int side_ = 32;
 };
 
-class Nusselt final : public FormFactorMethod {
- public:
-  explicit Nusselt(Settings settings) : settings_(std::move(settings)) {}
-  std::unique_ptr<PreparedFormFactors> prepare(const RadiosityMesh& mesh) const override {
-    return std::make_unique<PreparedNusselt>(mesh, settings_);
-  }
-
- private:
-  Settings settings_;
-};
-
 }  // namespace
 
 FormFactorInfo nusselt_form_factor_info() {
@@ -121,7 +110,7 @@ FormFactorInfo nusselt_form_factor_info() {
     Settings s;
     s.samples = int(whole_number_option("nusselt", o, "samples", 1, kMaxSamples));
     s.caster = o.at("caster");
-    return std::make_unique<Nusselt>(std::move(s));
+    return std::make_unique<MethodWithSettings<PreparedNusselt, Settings>>(std::move(s));
   };
   return info;
 }

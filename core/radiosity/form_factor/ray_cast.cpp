@@ -204,17 +204,6 @@ class PreparedRayCast final : public PreparedFormFactors {
   std::unique_ptr<WorldRayCaster> caster_;
 };
 
-class RayCast final : public FormFactorMethod {
- public:
-  explicit RayCast(Settings settings) : settings_(std::move(settings)) {}
-  std::unique_ptr<PreparedFormFactors> prepare(const RadiosityMesh& mesh) const override {
-    return std::make_unique<PreparedRayCast>(mesh, settings_);
-  }
-
- private:
-  Settings settings_;
-};
-
 }  // namespace
 
 FormFactorInfo ray_cast_form_factor_info() {
@@ -241,7 +230,7 @@ FormFactorInfo ray_cast_form_factor_info() {
     s.samples = int(whole_number_option("ray-cast", o, "samples", 1, kMaxSamples));
     s.contour = o.at("kernel") == "contour";
     s.caster = o.at("caster");
-    return std::make_unique<RayCast>(std::move(s));
+    return std::make_unique<MethodWithSettings<PreparedRayCast, Settings>>(std::move(s));
   };
   return info;
 }
